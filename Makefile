@@ -1,0 +1,38 @@
+# sinew: the two commands a fresh machine needs are `make demo` and `make test`.
+# Both install missing Debian packages first (scripts/install-deps, as root).
+
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+
+.PHONY: all build deps test demo bench goldens clean
+
+all: build
+
+deps:
+	@sh scripts/install-deps
+
+$(BUILD)/build.ninja:
+	cmake -S . -B $(BUILD) -G Ninja $(CMAKE_FLAGS)
+
+build: $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: deps
+	@$(MAKE) --no-print-directory build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+demo: deps
+	@$(MAKE) --no-print-directory build
+	@sh scripts/demo $(BUILD)/bin demo
+
+bench: deps
+	@$(MAKE) --no-print-directory build
+	@sh scripts/bench $(BUILD)/bin
+
+# Regenerate the expected outputs of every golden-file test; review the diff like code.
+goldens: build
+	python3 tests/golden/run_golden.py --bin $(BUILD)/bin --root . --update tests/golden
+
+clean:
+	rm -rf $(BUILD) demo

@@ -1,0 +1,109 @@
+#pragma once
+// The rig: bones as rigid bodies, the joints between them, the locator muscles on them and
+// the end effector. rig-import builds it, the .rig file stores it (formats/rig.md), and the
+// physics backend builds a world from it. Everything is in SI units (m, kg, s, rad, N).
+//
+// Frames (Drake's notation): W is the world at the rig's rest pose, B a body's frame, J a
+// joint's frame. X_WB is the pose of B in W; p_BL_B is point L measured from B's origin,
+// expressed in B.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lib/core/error.h"
+#include "lib/geometry/convex_hull.h"
+
+namespace sinew {
+
+struct Body {
+  std::string name;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // rest pose
+  ConvexHull hull;          // collision shape, vertices in B
+  MassProperties mass;      // centre of mass and inertia in B
+  bool kinematic = false;   // moved only by its animation (§6.4), never by forces
+};
+
+// The thesis's joint types (table 4.2): revjnt, sphjnt, fixjnt, and a 6-DoF joint.
+enum class JointType { Revolute, Spherical, Fixed, SixDof };
+
+// One degree of freedom of a joint: a rotation about, or a translation along, a unit axis of
+// the joint frame J. The coordinate is 0 at the rest pose.
+struct JointAxis {
+  enum class Kind { Rotation, Translation };
+  std::string name;                                   // "flexion", "abduction", "twist", "x", ...
+  Kind kind = Kind::Rotation;
+  Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();  // unit vector in J
+  bool limited = true;
+  double lower = 0, upper = 0;  // rad (rotation) or m (translation), at the rest pose 0
+  double stiffness = 0;         // spring, N·m/rad or N/m, towards `spring_rest`
+  double spring_rest = 0;       // rad or m
+  double damping = 0;           // N·m·s/rad or N·s/m
+};
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::Revolute;
+  std::string parent;   // body nearer the rig's root
+  std::string child;    // body the joint moves
+  Eigen::Isometry3d X_WJ = Eigen::Isometry3d::Identity();  // joint frame at rest
+  std::vector<JointAxis> axes;  // in the order they compose, parent side first; none for fixjnt
+};
+
+// One coordinate made to follow another: q_joint.axis = ratio · q_reference.axis
+// (eq. 4.7: θ_DIP = ⅔ θ_PIP), held as a soft equality.
+struct JointCoupling {
+  std::string joint, axis;
+  std::string reference_joint, reference_axis;
+  double ratio = 2.0 / 3.0;
+};
+
+// A muscle locator moved onto its body's hull (eq. 4.13–4.16).
+struct MuscleLocator {
+  std::string body;
+  Eigen::Vector3d p_BL_B = Eigen::Vector3d::Zero();     // on the hull's surface
+  Eigen::Vector3d normal_B = Eigen::Vector3d::UnitY();  // outward unit normal (the locator's y axis)
+  double height = 0;  // m: the tendon runs at p_BL_B + height·normal_B (the moment arm's offset)
+
+  Eigen::Vector3d tendon_point_B() const { return p_BL_B + height * normal_B; }
+};
+
+// A muscle group (§4.3.4): one activation a ∈ [0, 1] drives it, with force magnitude F
+// (eq. 4.11). Each strand is an ordered locator path, origin first, insertion last; a group
+// of several strands shares its force equally between them.
+struct Muscle {
+  std::string name;
+  double max_force = 0;  // F, newtons
+  std::vector<std::vector<MuscleLocator>> strands;
+};
+
+// The end of the chain (the .end file): a point on the last body of the finger.
+struct EndEffector {
+  std::string name;
+  std::string body;
+  Eigen::Vector3d p_BE_B = Eigen::Vector3d::Zero();
+  std::string chain_start_joint;  // linkID: the joint the chain starts from
+};
+
+struct Rig {
+  std::string name;
+  // Root first, every parent before its children; body 0 is the root.
+  std::vector<Body> bodies;
+  // Ordered as their children are in `bodies`.
+  std::vector<Joint> joints;
+  std::vector<Muscle> muscles;
+  std::vector<JointCoupling> couplings;
+  std::optional<EndEffector> end_effector;
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, -9.81, 0);  // m/s², in W
+
+  const Body* find_body(const std::string& name) const;
+  const Joint* find_joint(const std::string& name) const;
+  const Muscle* find_muscle(const std::string& name) const;
+  int body_index(const std::string& name) const;  // −1 when absent
+  // The joint whose child is `body`, or null for the root.
+  const Joint* joint_to(const std::string& body) const;
+};
+
+}  // namespace sinew

@@ -1,0 +1,20 @@
+include(Catch)
+
+# Unit tests of lib/ and formats/: every tests/unit/*.cpp, in one Catch2 executable.
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(unit-tests ${unit_sources})
+target_link_libraries(unit-tests PRIVATE sinew_formats sinew mujoco::mujoco Catch2::Catch2WithMain)
+target_compile_definitions(unit-tests PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(unit-tests TEST_PREFIX "unit/")
+
+# Golden-file tests: every folder under tests/golden/ that holds a `cmd` file is one case,
+# run by run_golden.py against the executables in build/bin.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB_RECURSE golden_cmds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*/cmd)
+foreach(cmd ${golden_cmds})
+  get_filename_component(case_dir ${cmd} DIRECTORY)
+  file(RELATIVE_PATH case_name ${CMAKE_CURRENT_SOURCE_DIR}/golden ${case_dir})
+  add_test(NAME golden/${case_name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.py
+                   --bin ${CMAKE_BINARY_DIR}/bin --root ${PROJECT_SOURCE_DIR} ${case_dir})
+endforeach()

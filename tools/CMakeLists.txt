@@ -1,0 +1,12 @@
+# tools/: one thin main per executable. Each tools/<name>/ holds a main.cpp.
+configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sinew_version.h)
+file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${tool_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/main.cpp)
+    get_filename_component(tool ${dir} NAME)
+    file(GLOB tool_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+    add_executable(${tool} ${tool_sources})
+    target_include_directories(${tool} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+    target_link_libraries(${tool} PRIVATE sinew_formats sinew CLI11::CLI11)
+  endif()
+endforeach()
