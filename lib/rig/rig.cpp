@@ -11,7 +11,37 @@ const T* find_named(const std::vector<T>& items, const std::string& name) {
   return nullptr;
 }
 
+JointAxis unlimited_axis(const char* name, JointAxis::Kind kind, const Eigen::Vector3d& axis_J) {
+  JointAxis axis;
+  axis.name = name;
+  axis.kind = kind;
+  axis.axis_J = axis_J;
+  axis.limited = false;
+  return axis;
+}
+
 }  // namespace
+
+std::vector<JointAxis> joint_type_axes(JointType type) {
+  using Kind = JointAxis::Kind;
+  JointAxis twist = unlimited_axis("twist", Kind::Rotation, Eigen::Vector3d::UnitX());
+  JointAxis abduction = unlimited_axis("abduction", Kind::Rotation, Eigen::Vector3d::UnitY());
+  JointAxis flexion = unlimited_axis("flexion", Kind::Rotation, Eigen::Vector3d::UnitZ());
+  switch (type) {
+    case JointType::Revolute:
+      return {flexion};
+    case JointType::Spherical:
+      return {abduction, flexion};
+    case JointType::Fixed:
+      return {};
+    case JointType::SixDof:
+      break;
+  }
+  return {unlimited_axis("x", Kind::Translation, Eigen::Vector3d::UnitX()),
+          unlimited_axis("y", Kind::Translation, Eigen::Vector3d::UnitY()),
+          unlimited_axis("z", Kind::Translation, Eigen::Vector3d::UnitZ()),
+          twist, abduction, flexion};
+}
 
 const Body* Rig::find_body(const std::string& name) const { return find_named(bodies, name); }
 const Joint* Rig::find_joint(const std::string& name) const { return find_named(joints, name); }

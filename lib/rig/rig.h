@@ -43,6 +43,11 @@ struct JointAxis {
   double damping = 0;           // N·m·s/rad or N·s/m
 };
 
+// Every axis a joint of `type` can move along, in the order they compose (parent side
+// first), unlimited and without springs: revjnt flexion (z); sphjnt abduction (y), flexion
+// (z); fixjnt none; d6jnt x, y, z (translations), twist (x), abduction (y), flexion (z).
+std::vector<JointAxis> joint_type_axes(JointType type);
+
 struct Joint {
   std::string name;
   JointType type = JointType::Revolute;

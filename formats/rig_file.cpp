@@ -1,0 +1,396 @@
+#include "formats/rig_file.h"
+
+#include <cmath>
+#include <set>
+
+#include "formats/jnt.h"
+#include "formats/numbers.h"
+#include "formats/tagged_fields.h"
+#include "formats/text_file.h"
+
+namespace sinew {
+namespace {
+
+// ---- reading
+
+Eigen::Vector3d vector3(TaggedReader& reader, std::string_view key) {
+  std::vector<double> v = expect_numbers_field(reader, key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+std::string name_field(TaggedReader& reader, std::string_view key) {
+  const TaggedLine& line = reader.peek();
+  std::string value = reader.expect_field(key);
+  if (value.empty()) reader.fail(line, std::string(key) + "= is empty");
+  return value;
+}
+
+bool flag_field(TaggedReader& reader, std::string_view key) {
+  const TaggedLine& line = reader.peek();
+  std::string value = reader.expect_field(key);
+  if (value != "0" && value != "1") reader.fail(line, std::string(key) + ": '" + value + "' is not 0 or 1");
+  return value == "1";
+}
+
+double non_negative_field(TaggedReader& reader, std::string_view key) {
+  const TaggedLine& line = reader.peek();
+  double value = reader.expect_number_field(key);
+  if (value < 0) reader.fail(line, std::string(key) + " must not be negative");
+  return value;
+}
+
+// A <matrix> in appendix C's layout (rows are the frame's axes, the last row its
+// translation), read exactly: the rotation must be orthonormal to 1e-9, and is kept as
+// written so that the file round-trips.
+Eigen::Isometry3d pose(TaggedReader& reader) {
+  const TaggedLine& line = reader.peek();
+  std::array<double, 16> m = reader.expect_matrix();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int k = 0; k < 3; ++k) X.linear()(k, axis) = m[4 * axis + k];
+  }
+  X.translation() = Eigen::Vector3d(m[12], m[13], m[14]);
+  bool affine = m[3] == 0 && m[7] == 0 && m[11] == 0 && m[15] == 1;
+  Eigen::Matrix3d R = X.linear();
+  if (!affine || !(R.transpose() * R).isIdentity(1e-9) || R.determinant() < 0) {
+    reader.fail(line, "the <matrix> is not a rigid transform (rotation rows, translation in the last row)");
+  }
+  return X;
+}
+
+void read_hull(TaggedReader& reader, Body& body) {
+  body.mass.mass = non_negative_field(reader, "mass");
+  body.mass.volume = non_negative_field(reader, "volume");
+  body.mass.center_of_mass = vector3(reader, "centerofmass");
+  reader.expect_tag("inertia");
+  for (int row = 0; row < 3; ++row) {
+    std::vector<double> values = reader.expect_numbers(3);
+    for (int k = 0; k < 3; ++k) body.mass.inertia(row, k) = values[k];
+  }
+  reader.expect_end_tag("inertia");
+  for (const std::vector<double>& row : expect_counted_rows(reader, "vertices", 3)) {
+    body.hull.vertices.emplace_back(row[0], row[1], row[2]);
+  }
+  const TaggedLine& triangles_line = reader.peek();
+  for (const std::vector<double>& row : expect_counted_rows(reader, "triangles", 3)) {
+    std::array<int, 3> triangle{};
+    for (int k = 0; k < 3; ++k) {
+      triangle[k] = static_cast<int>(row[k]);
+      if (row[k] != triangle[k] || triangle[k] < 0 || triangle[k] >= static_cast<int>(body.hull.vertices.size())) {
+        reader.fail(triangles_line, "triangles: " + format_double(row[k]) + " is not a vertex index");
+      }
+    }
+    body.hull.triangles.push_back(triangle);
+  }
+}
+
+Body read_body(TaggedReader& reader) {
+  reader.expect_tag("body");
+  Body body;
+  body.name = name_field(reader, "name");
+  body.kinematic = flag_field(reader, "kinematic");
+  body.X_WB = pose(reader);
+  read_hull(reader, body);
+  reader.expect_end_tag("body");
+  return body;
+}
+
+JointAxis read_axis(TaggedReader& reader) {
+  reader.expect_tag("axis");
+  JointAxis axis;
+  axis.name = name_field(reader, "name");
+  const TaggedLine& motion = reader.peek();
+  std::string kind = reader.expect_field("motion");
+  if (kind != "rotation" && kind != "translation") {
+    reader.fail(motion, "motion: '" + kind + "' is not rotation or translation");
+  }
+  axis.kind = kind == "rotation" ? JointAxis::Kind::Rotation : JointAxis::Kind::Translation;
+  const TaggedLine& direction = reader.peek();
+  axis.axis_J = vector3(reader, "direction");
+  if (std::abs(axis.axis_J.norm() - 1) > 1e-9) reader.fail(direction, "direction: not a unit vector");
+  const TaggedLine& range = reader.peek();
+  if (reader.peek_is_field("range") && range.value == "free") {
+    reader.next();
+    axis.limited = false;
+  } else {
+    std::vector<double> limits = expect_numbers_field(reader, "range", 2);
+    if (limits[0] > limits[1]) reader.fail(range, "range: the lower limit is above the upper");
+    axis.lower = limits[0];
+    axis.upper = limits[1];
+  }
+  axis.stiffness = non_negative_field(reader, "stiffness");
+  axis.spring_rest = reader.expect_number_field("springrest");
+  axis.damping = non_negative_field(reader, "damping");
+  reader.expect_end_tag("axis");
+  return axis;
+}
+
+Joint read_joint(TaggedReader& reader) {
+  reader.expect_tag("joint");
+  Joint joint;
+  joint.name = name_field(reader, "name");
+  const TaggedLine& type_line = reader.peek();
+  std::optional<JointType> type = joint_type_from_name(reader.expect_field("type"));
+  if (!type) reader.fail(type_line, "unknown joint type '" + type_line.value + "'");
+  joint.type = *type;
+  joint.parent = name_field(reader, "parent");
+  joint.child = name_field(reader, "child");
+  joint.X_WJ = pose(reader);
+  while (reader.peek_is_tag("axis")) joint.axes.push_back(read_axis(reader));
+  if (joint.type == JointType::Fixed && !joint.axes.empty()) reader.fail(type_line, "a fixjnt has no axes");
+  reader.expect_end_tag("joint");
+  return joint;
+}
+
+void check_body(const TaggedReader& reader, const TaggedLine& line, const Rig& rig, const std::string& name) {
+  if (!rig.find_body(name)) reader.fail(line, "unknown body '" + name + "'");
+}
+
+MuscleLocator read_locator(TaggedReader& reader, const Rig& rig) {
+  reader.expect_tag("locator");
+  MuscleLocator locator;
+  const TaggedLine& body = reader.peek();
+  locator.body = name_field(reader, "body");
+  check_body(reader, body, rig, locator.body);
+  locator.p_BL_B = vector3(reader, "position");
+  const TaggedLine& normal = reader.peek();
+  locator.normal_B = vector3(reader, "normal");
+  if (std::abs(locator.normal_B.norm() - 1) > 1e-9) reader.fail(normal, "normal: not a unit vector");
+  locator.height = non_negative_field(reader, "height");
+  reader.expect_end_tag("locator");
+  return locator;
+}
+
+Muscle read_muscle(TaggedReader& reader, const Rig& rig) {
+  const TaggedLine& open = reader.expect_tag("muscle");
+  Muscle muscle;
+  muscle.name = name_field(reader, "name");
+  muscle.max_force = non_negative_field(reader, "force");
+  while (reader.peek_is_tag("strand")) {
+    const TaggedLine& strand_open = reader.expect_tag("strand");
+    std::vector<MuscleLocator> strand;
+    while (reader.peek_is_tag("locator")) strand.push_back(read_locator(reader, rig));
+    if (strand.size() < 2) reader.fail(strand_open, "a <strand> needs two <locator>s or more");
+    reader.expect_end_tag("strand");
+    muscle.strands.push_back(std::move(strand));
+  }
+  if (muscle.strands.empty()) reader.fail(open, "muscle '" + muscle.name + "' has no <strand>");
+  reader.expect_end_tag("muscle");
+  return muscle;
+}
+
+JointCoupling read_coupling(TaggedReader& reader) {
+  reader.expect_tag("coupling");
+  JointCoupling coupling;
+  coupling.joint = name_field(reader, "joint");
+  coupling.axis = name_field(reader, "axis");
+  coupling.reference_joint = name_field(reader, "referencejoint");
+  coupling.reference_axis = name_field(reader, "referenceaxis");
+  coupling.ratio = reader.expect_number_field("ratio");
+  reader.expect_end_tag("coupling");
+  return coupling;
+}
+
+EndEffector read_end_effector(TaggedReader& reader) {
+  reader.expect_tag("endeffector");
+  EndEffector end;
+  end.name = name_field(reader, "name");
+  end.body = name_field(reader, "body");
+  end.p_BE_B = vector3(reader, "position");
+  end.chain_start_joint = name_field(reader, "chainstart");
+  reader.expect_end_tag("endeffector");
+  return end;
+}
+
+const Joint& find_joint(const TaggedReader& reader, const TaggedLine& line, const Rig& rig, const std::string& name) {
+  const Joint* joint = rig.find_joint(name);
+  if (!joint) reader.fail(line, "unknown joint '" + name + "'");
+  return *joint;
+}
+
+void check_axis(const TaggedReader& reader, const TaggedLine& line, const Joint& joint, const std::string& name) {
+  for (const JointAxis& axis : joint.axes) {
+    if (axis.name == name) return;
+  }
+  reader.fail(line, "joint '" + joint.name + "' has no axis '" + name + "'");
+}
+
+}  // namespace
+
+Rig parse_rig(const std::string& file_name, const std::string& text) {
+  TaggedReader reader(file_name, text);
+  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  reader.expect_tag("rig");
+  Rig rig;
+  rig.name = name_field(reader, "name");
+  rig.gravity = vector3(reader, "gravity");
+  while (reader.peek_is_tag("body")) {
+    const TaggedLine& line = reader.peek();
+    Body body = read_body(reader);
+    if (rig.find_body(body.name)) reader.fail(line, "a second body named '" + body.name + "'");
+    rig.bodies.push_back(std::move(body));
+  }
+  if (rig.bodies.empty()) reader.fail_here("expected <body>, found " + reader.found());
+  // Joint i moves body i + 1 from a body before it.
+  while (reader.peek_is_tag("joint")) {
+    const TaggedLine& line = reader.peek();
+    Joint joint = read_joint(reader);
+    std::size_t child = rig.joints.size() + 1;
+    if (rig.find_joint(joint.name)) reader.fail(line, "a second joint named '" + joint.name + "'");
+    if (child >= rig.bodies.size() || joint.child != rig.bodies[child].name) {
+      reader.fail(line, "joint '" + joint.name + "': joint " + std::to_string(child) + " must move body " +
+                            std::to_string(child) + (child < rig.bodies.size() ? " '" + rig.bodies[child].name + "'" : "") +
+                            " (the bodies come parent first, the root first)");
+    }
+    int parent = rig.body_index(joint.parent);
+    if (parent < 0 || parent >= static_cast<int>(child)) {
+      reader.fail(line, "joint '" + joint.name + "': its parent '" + joint.parent + "' must be a body before its child");
+    }
+    rig.joints.push_back(std::move(joint));
+  }
+  if (rig.joints.size() + 1 != rig.bodies.size()) {
+    reader.fail_here("expected <joint> (every body but the root has one), found " + reader.found());
+  }
+  while (reader.peek_is_tag("muscle")) {
+    const TaggedLine& line = reader.peek();
+    Muscle muscle = read_muscle(reader, rig);
+    if (rig.find_muscle(muscle.name)) reader.fail(line, "a second muscle named '" + muscle.name + "'");
+    rig.muscles.push_back(std::move(muscle));
+  }
+  while (reader.peek_is_tag("coupling")) {
+    const TaggedLine& line = reader.peek();
+    JointCoupling coupling = read_coupling(reader);
+    check_axis(reader, line, find_joint(reader, line, rig, coupling.joint), coupling.axis);
+    check_axis(reader, line, find_joint(reader, line, rig, coupling.reference_joint), coupling.reference_axis);
+    rig.couplings.push_back(coupling);
+  }
+  if (reader.peek_is_tag("endeffector")) {
+    const TaggedLine& line = reader.peek();
+    EndEffector end = read_end_effector(reader);
+    check_body(reader, line, rig, end.body);
+    find_joint(reader, line, rig, end.chain_start_joint);
+    rig.end_effector = end;
+  }
+  reader.expect_end_tag("rig");
+  if (!reader.at_end()) reader.fail_here("text after </rig>");
+  return rig;
+}
+
+Rig read_rig_file(const std::string& path) { return parse_rig(path, read_text_file(path)); }
+
+namespace {
+
+// ---- writing
+
+std::string numbers_text(const Eigen::Vector3d& v) {
+  return format_double(v.x()) + " " + format_double(v.y()) + " " + format_double(v.z());
+}
+
+void write_pose(TaggedWriter& out, const Eigen::Isometry3d& X) {
+  std::array<double, 16> m{};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int k = 0; k < 3; ++k) m[4 * axis + k] = X.linear()(k, axis);
+  }
+  for (int k = 0; k < 3; ++k) m[12 + k] = X.translation()(k);
+  m[15] = 1;
+  out.matrix(m);
+}
+
+void write_body(TaggedWriter& out, const Body& body) {
+  out.tag("body");
+  out.field("name", body.name);
+  out.field("kinematic", body.kinematic ? "1" : "0");
+  write_pose(out, body.X_WB);
+  out.field("mass", body.mass.mass);
+  out.field("volume", body.mass.volume);
+  out.field("centerofmass", numbers_text(body.mass.center_of_mass));
+  out.tag("inertia");
+  for (int row = 0; row < 3; ++row) {
+    double values[3] = {body.mass.inertia(row, 0), body.mass.inertia(row, 1), body.mass.inertia(row, 2)};
+    out.numbers(values, 3);
+  }
+  out.end_tag("inertia");
+  out.tag("vertices", std::to_string(body.hull.vertices.size()));
+  for (const Eigen::Vector3d& v : body.hull.vertices) out.numbers(v.data(), 3);
+  out.end_tag("vertices");
+  out.tag("triangles", std::to_string(body.hull.triangles.size()));
+  for (const std::array<int, 3>& t : body.hull.triangles) {
+    out.line(std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]));
+  }
+  out.end_tag("triangles");
+  out.end_tag("body");
+}
+
+void write_joint(TaggedWriter& out, const Joint& joint) {
+  out.tag("joint");
+  out.field("name", joint.name);
+  out.field("type", joint_type_name(joint.type));
+  out.field("parent", joint.parent);
+  out.field("child", joint.child);
+  write_pose(out, joint.X_WJ);
+  for (const JointAxis& axis : joint.axes) {
+    out.tag("axis");
+    out.field("name", axis.name);
+    out.field("motion", axis.kind == JointAxis::Kind::Rotation ? "rotation" : "translation");
+    out.field("direction", numbers_text(axis.axis_J));
+    out.field("range", axis.limited ? format_double(axis.lower) + " " + format_double(axis.upper) : "free");
+    out.field("stiffness", axis.stiffness);
+    out.field("springrest", axis.spring_rest);
+    out.field("damping", axis.damping);
+    out.end_tag("axis");
+  }
+  out.end_tag("joint");
+}
+
+void write_muscle(TaggedWriter& out, const Muscle& muscle) {
+  out.tag("muscle");
+  out.field("name", muscle.name);
+  out.field("force", muscle.max_force);
+  for (const std::vector<MuscleLocator>& strand : muscle.strands) {
+    out.tag("strand");
+    for (const MuscleLocator& locator : strand) {
+      out.tag("locator");
+      out.field("body", locator.body);
+      out.field("position", numbers_text(locator.p_BL_B));
+      out.field("normal", numbers_text(locator.normal_B));
+      out.field("height", locator.height);
+      out.end_tag("locator");
+    }
+    out.end_tag("strand");
+  }
+  out.end_tag("muscle");
+}
+
+}  // namespace
+
+std::string format_rig(const Rig& rig) {
+  TaggedWriter out;
+  out.tag("rig");
+  out.field("name", rig.name);
+  out.field("gravity", numbers_text(rig.gravity));
+  for (const Body& body : rig.bodies) write_body(out, body);
+  for (const Joint& joint : rig.joints) write_joint(out, joint);
+  for (const Muscle& muscle : rig.muscles) write_muscle(out, muscle);
+  for (const JointCoupling& coupling : rig.couplings) {
+    out.tag("coupling");
+    out.field("joint", coupling.joint);
+    out.field("axis", coupling.axis);
+    out.field("referencejoint", coupling.reference_joint);
+    out.field("referenceaxis", coupling.reference_axis);
+    out.field("ratio", coupling.ratio);
+    out.end_tag("coupling");
+  }
+  if (rig.end_effector) {
+    const EndEffector& end = *rig.end_effector;
+    out.tag("endeffector");
+    out.field("name", end.name);
+    out.field("body", end.body);
+    out.field("position", numbers_text(end.p_BE_B));
+    out.field("chainstart", end.chain_start_joint);
+    out.end_tag("endeffector");
+  }
+  out.end_tag("rig");
+  return out.text();
+}
+
+}  // namespace sinew

@@ -1,0 +1,48 @@
+#pragma once
+// A rig as MuJoCo XML (MJCF, for MuJoCo 2.2.2): rig-import's --mjcf output and the model the
+// MuJoCo backend builds its world from. Plain text; no MuJoCo headers here.
+//
+// The contract (names are what the backend looks things up by):
+//   <compiler angle="radian">; <option gravity= timestep=>; lengths in metres, SI throughout.
+//   mesh      one asset per body, named as the body: the hull's vertices (in B) and
+//             triangles inline (vertex=, face=).
+//   body      one per rig body, named as it, nested as the rig's tree; its frame is B
+//             (pos/quat relative to the parent's B, or to the world for the root).
+//   inertial  explicit on every body: pos (centre of mass in B), mass, fullinertia
+//             (Ixx Iyy Izz Ixy Ixz Iyz about the centre of mass, B's axes).
+//   geom      one mesh geom per body (type="mesh", mesh= the body's name), named as the body.
+//   joint     one per JointAxis, named "JOINT.AXIS" (e.g. "MCPJnt.flexion"), in the order of
+//             the rig's axes: hinge (rotation) or slide (translation), pos = J's origin in
+//             the child's B, axis = the axis in B, limited/range (radians or metres),
+//             stiffness, springref, damping. A fixjnt gives no joint: the child is welded.
+//   root      kinematic: welded to the world, and mocap="true" when mocap_kinematic_root
+//             (so the simulation can move it by its animation); dynamic: a free joint
+//             named "ROOTBODY.free". A kinematic body below a moving joint keeps its
+//             joints (MJCF has no kinematic flag): the simulation must drive them.
+//   site      one per locator at its tendon point (p_BL_B + height·normal_B), named
+//             "MUSCLE.STRAND.LOCATOR" (0-based, origin 0), in the locator's body; and one
+//             for the end effector, named as it, in its body.
+//   tendon    one <spatial> per strand, named "MUSCLE.STRAND", through its sites from
+//             origin to insertion.
+//   equality  one <joint> per coupling: joint1 = "JOINT.AXIS" coupled, joint2 = the
+//             reference, polycoef = "0 ratio 0 0 0" (q1 = ratio·q2, a soft constraint).
+
+#include <string>
+
+#include "lib/rig/rig.h"
+
+namespace sinew {
+
+struct MjcfOptions {
+  double timestep = 0.002;           // s
+  bool mocap_kinematic_root = true;  // see above
+};
+
+std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options = {});
+
+// The MJCF names of a joint axis, a strand's tendon and a locator's site (see above).
+std::string mjcf_joint_name(const std::string& joint, const std::string& axis);
+std::string mjcf_tendon_name(const Muscle& muscle, std::size_t strand);
+std::string mjcf_site_name(const Muscle& muscle, std::size_t strand, std::size_t locator);
+
+}  // namespace sinew

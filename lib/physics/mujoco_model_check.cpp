@@ -1,0 +1,85 @@
+#include "lib/physics/mujoco_model_check.h"
+
+#include <cstring>
+#include <memory>
+
+#include <mujoco/mujoco.h>
+
+#include "lib/core/error.h"
+
+namespace sinew {
+namespace {
+
+struct ModelDeleter {
+  void operator()(mjModel* model) const { mj_deleteModel(model); }
+};
+struct DataDeleter {
+  void operator()(mjData* data) const { mj_deleteData(data); }
+};
+struct VfsDeleter {
+  void operator()(mjVFS* vfs) const {
+    mj_deleteVFS(vfs);
+    delete vfs;
+  }
+};
+
+std::unique_ptr<mjModel, ModelDeleter> load_model(const std::string& xml) {
+  const char* name = "model.xml";
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);  // about 2 MB: not on the stack
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
+    throw Error("MuJoCo: cannot make a virtual file for the model");
+  }
+  int file = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[file], xml.data(), xml.size());
+  char error[1000] = "";
+  std::unique_ptr<mjModel, ModelDeleter> model(mj_loadXML(name, vfs.get(), error, sizeof error));
+  if (!model) throw Error(std::string("MuJoCo: ") + error);
+  return model;
+}
+
+Eigen::Vector3d vector_at(const mjtNum* values, int index) {
+  return {values[3 * index], values[3 * index + 1], values[3 * index + 2]};
+}
+
+}  // namespace
+
+MjcfSummary inspect_mjcf(const std::string& xml, const std::map<std::string, double>& joint_positions) {
+  std::unique_ptr<mjModel, ModelDeleter> model = load_model(xml);
+  const mjModel* m = model.get();
+  std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
+  mjData* d = data.get();
+  for (const auto& [name, value] : joint_positions) {
+    int joint = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+    if (joint < 0 || (m->jnt_type[joint] != mjJNT_HINGE && m->jnt_type[joint] != mjJNT_SLIDE)) {
+      throw Error("MuJoCo: no hinge or slide joint named '" + name + "'");
+    }
+    d->qpos[m->jnt_qposadr[joint]] = value;
+  }
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_tendon(m, d);
+
+  MjcfSummary summary;
+  summary.bodies = m->nbody;
+  summary.joints = m->njnt;
+  summary.tendons = m->ntendon;
+  summary.sites = m->nsite;
+  summary.meshes = m->nmesh;
+  summary.equalities = m->neq;
+  for (int j = 0; j < m->njnt; ++j) {
+    const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+    if (!name) continue;
+    summary.joint_anchors[name] = vector_at(d->xanchor, j);
+    summary.joint_axes[name] = vector_at(d->xaxis, j);
+  }
+  for (int s = 0; s < m->nsite; ++s) {
+    if (const char* name = mj_id2name(m, mjOBJ_SITE, s)) summary.sites_at[name] = vector_at(d->site_xpos, s);
+  }
+  for (int t = 0; t < m->ntendon; ++t) {
+    if (const char* name = mj_id2name(m, mjOBJ_TENDON, t)) summary.tendon_lengths[name] = d->ten_length[t];
+  }
+  return summary;
+}
+
+}  // namespace sinew
