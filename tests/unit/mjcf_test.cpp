@@ -1,0 +1,89 @@
+#include <catch2/catch.hpp>
+
+#include "lib/physics/mjcf.h"
+#include "lib/physics/mujoco_model_check.h"
+#include "tests/unit/error_text.h"
+#include "tests/unit/forefinger_sample.h"
+
+using namespace sinew;
+using sinew::test::error_text;
+using sinew::test::forefinger_rig;
+
+namespace {
+
+Eigen::Vector3d fingertip(const std::string& xml, const std::map<std::string, double>& q) {
+  return inspect_mjcf(xml, q).sites_at.at("endEffectorPointLocator");
+}
+
+double tendon(const std::string& xml, const std::string& name, const std::map<std::string, double>& q) {
+  return inspect_mjcf(xml, q).tendon_lengths.at(name);
+}
+
+}  // namespace
+
+TEST_CASE("the sample rig's MJCF loads in MuJoCo with every body, joint axis, tendon and site") {
+  RigBuildOptions options;
+  options.couple_dip_pip = true;
+  Rig rig = forefinger_rig(options);
+  MjcfSummary model = inspect_mjcf(rig_to_mjcf(rig));
+  CHECK(model.bodies == 1 + 5);      // the world and the five bones
+  CHECK(model.joints == 2 + 1 + 1);  // MCP abduction and flexion, PIP, DIP; the wrist is welded
+  CHECK(model.meshes == 5);
+  CHECK(model.tendons == 8);
+  CHECK(model.sites == 2 * (7 + 5 + 3) + 2 * 3 + 1);  // every locator, and the end effector
+  CHECK(model.equalities == 1);
+}
+
+TEST_CASE("in MuJoCo the joints sit at the .jnt positions and the sites at the tendon points") {
+  Rig rig = forefinger_rig();
+  MjcfSummary model = inspect_mjcf(rig_to_mjcf(rig));
+  for (const JointRecord& record : sinew::test::forefinger_joints()) {
+    const Joint& joint = *rig.find_joint(record.name);
+    for (const JointAxis& axis : joint.axes) {
+      std::string name = mjcf_joint_name(joint.name, axis.name);
+      INFO(name);
+      CHECK((model.joint_anchors.at(name) - maya_translation(record.matrix) * 0.01).norm() < 1e-12);
+      CHECK((model.joint_axes.at(name) - joint.X_WJ.linear() * axis.axis_J).norm() < 1e-12);
+    }
+  }
+  for (const Muscle& muscle : rig.muscles) {
+    const std::vector<MuscleLocator>& strand = muscle.strands.at(0);
+    for (std::size_t l = 0; l < strand.size(); ++l) {
+      Eigen::Vector3d p_W = rig.find_body(strand[l].body)->X_WB * strand[l].tendon_point_B();
+      CHECK((model.sites_at.at(mjcf_site_name(muscle, 0, l)) - p_W).norm() < 1e-12);
+    }
+  }
+}
+
+TEST_CASE("positive flexion moves the fingertip to the palmar side, positive abduction to +z") {
+  std::string xml = rig_to_mjcf(forefinger_rig());
+  Eigen::Vector3d rest = fingertip(xml, {});
+  for (const char* joint : {"MCPJnt.flexion", "PIPJnt.flexion", "DIPJnt.flexion"}) {
+    INFO(joint);
+    CHECK(fingertip(xml, {{joint, 0.3}}).y() < rest.y() - 1e-3);
+    // Flexion stretches every extensor that crosses the joint and shortens its flexor.
+    CHECK(tendon(xml, "muscleGrp_distalEXT.0", {{joint, 0.3}}) > tendon(xml, "muscleGrp_distalEXT.0", {}));
+    CHECK(tendon(xml, "muscleGrp_distalFLEX.0", {{joint, 0.3}}) < tendon(xml, "muscleGrp_distalFLEX.0", {}));
+  }
+  CHECK(fingertip(xml, {{"MCPJnt.abduction", 0.2}}).z() > rest.z() + 1e-3);
+  CHECK(tendon(xml, "muscleGrp_ABD.0", {{"MCPJnt.abduction", 0.2}}) < tendon(xml, "muscleGrp_ABD.0", {}));
+  CHECK(tendon(xml, "muscleGrp_ADD.0", {{"MCPJnt.abduction", 0.2}}) > tendon(xml, "muscleGrp_ADD.0", {}));
+}
+
+TEST_CASE("a dynamic root floats on a free joint; a kinematic one is a mocap body") {
+  RigBuildOptions options;
+  options.kinematic = std::vector<std::string>{};
+  std::string xml = rig_to_mjcf(forefinger_rig(options));
+  CHECK(inspect_mjcf(xml).joints == 5);
+  CHECK(xml.find("<freejoint name=\"WristBox.free\"/>") != std::string::npos);
+  CHECK(rig_to_mjcf(forefinger_rig()).find("<body name=\"WristBox\" pos=") != std::string::npos);
+  CHECK(rig_to_mjcf(forefinger_rig()).find("mocap=\"true\"") != std::string::npos);
+}
+
+TEST_CASE("MuJoCo's refusal is an error carrying its message") {
+  std::string message = error_text([] { inspect_mjcf("<mujoco><worldbody><bogus/></worldbody></mujoco>"); });
+  CHECK(message.rfind("MuJoCo: ", 0) == 0);
+  CHECK(message.find("bogus") != std::string::npos);
+  CHECK(error_text([] { inspect_mjcf("<mujoco/>", {{"MCPJnt.flexion", 1}}); }) ==
+        "MuJoCo: no hinge or slide joint named 'MCPJnt.flexion'");
+}

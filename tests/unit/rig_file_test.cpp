@@ -1,0 +1,102 @@
+#include <catch2/catch.hpp>
+
+#include "formats/rig_file.h"
+#include "tests/unit/error_text.h"
+#include "tests/unit/forefinger_sample.h"
+
+using namespace sinew;
+using sinew::test::error_text;
+using sinew::test::forefinger_rig;
+
+namespace {
+
+std::string rig_error(const std::string& text) {
+  return error_text([&] { parse_rig("t.rig", text); });
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+// The 1-based number of the line where `what` first starts in `text`.
+int line_of(const std::string& text, const std::string& what) {
+  std::size_t at = text.find(what);
+  REQUIRE(at != std::string::npos);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
+Rig full_rig() {
+  RigBuildOptions options;
+  options.couple_dip_pip = true;
+  options.joint_settings.push_back({JointSetting::Kind::Free, "MCPJnt", "abduction", 0, 0, 0, {}});
+  Rig rig = forefinger_rig(options);
+  rig.joints[2].X_WJ.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  return rig;
+}
+
+}  // namespace
+
+TEST_CASE("a rig file round-trips exactly") {
+  Rig rig = full_rig();
+  std::string text = format_rig(rig);
+  Rig again = parse_rig("again.rig", text);
+  CHECK(format_rig(again) == text);
+  CHECK(again.name == rig.name);
+  CHECK(again.gravity == rig.gravity);
+  REQUIRE(again.bodies.size() == rig.bodies.size());
+  for (std::size_t i = 0; i < rig.bodies.size(); ++i) {
+    CHECK(again.bodies[i].name == rig.bodies[i].name);
+    CHECK(again.bodies[i].kinematic == rig.bodies[i].kinematic);
+    CHECK(again.bodies[i].X_WB.matrix() == rig.bodies[i].X_WB.matrix());
+    CHECK(again.bodies[i].hull.vertices == rig.bodies[i].hull.vertices);
+    CHECK(again.bodies[i].hull.triangles == rig.bodies[i].hull.triangles);
+    CHECK(again.bodies[i].mass.inertia == rig.bodies[i].mass.inertia);
+  }
+  CHECK(again.joints[2].X_WJ.matrix() == rig.joints[2].X_WJ.matrix());
+  CHECK_FALSE(again.find_joint("MCPJnt")->axes[0].limited);
+  CHECK(again.find_joint("PIPJnt")->axes[0].upper == rig.find_joint("PIPJnt")->axes[0].upper);
+  REQUIRE(again.muscles.size() == 8);
+  CHECK(again.muscles[7].strands[0][2].p_BL_B == rig.muscles[7].strands[0][2].p_BL_B);
+  CHECK(again.muscles[7].strands[0][2].height == rig.muscles[7].strands[0][2].height);
+  REQUIRE(again.couplings.size() == 1);
+  CHECK(again.couplings[0].ratio == 2.0 / 3.0);
+  REQUIRE(again.end_effector);
+  CHECK(again.end_effector->p_BE_B == rig.end_effector->p_BE_B);
+}
+
+TEST_CASE("a rig without muscles, couplings or end effector round-trips too") {
+  Rig rig = full_rig();
+  rig.muscles.clear();
+  rig.couplings.clear();
+  rig.end_effector.reset();
+  std::string text = format_rig(rig);
+  CHECK(format_rig(parse_rig("again.rig", text)) == text);
+}
+
+TEST_CASE("malformed rig files are errors at their line") {
+  std::string text = format_rig(full_rig());
+  int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  CHECK(rig_error("") == "t.rig: empty file");
+  std::string truncated = text.substr(0, text.find("</strand>"));
+  CHECK(rig_error(truncated) == "t.rig:" + std::to_string(std::count(truncated.begin(), truncated.end(), '\n')) +
+                                    ": expected </strand>, found end of file");
+  CHECK(rig_error(replaced(text, "body=ProximalPhalange", "body=Nail")) ==
+        "t.rig:" + std::to_string(line_of(text, "body=ProximalPhalange")) + ": unknown body 'Nail'");
+  CHECK(rig_error(replaced(text, "child=ProximalPhalange", "child=DistalPhalange")) ==
+        "t.rig:" + std::to_string(line_of(text, "<joint>\nname=MCPJnt") ) +
+            ": joint 'MCPJnt': joint 2 must move body 2 'ProximalPhalange' (the bodies come parent first, the root first)");
+  CHECK(rig_error(replaced(text, "parent=InterPhalange", "parent=DistalPhalange")) ==
+        "t.rig:" + std::to_string(line_of(text, "<joint>\nname=DIPJnt")) +
+            ": joint 'DIPJnt': its parent 'DistalPhalange' must be a body before its child");
+  CHECK(rig_error(replaced(text, "<matrix>\n1 0 0 0", "<matrix>\n2 0 0 0")) ==
+        "t.rig:7: the <matrix> is not a rigid transform (rotation rows, translation in the last row)");
+  CHECK(rig_error(replaced(text, "kinematic=1", "kinematic=yes")) == "t.rig:6: kinematic: 'yes' is not 0 or 1");
+  CHECK(rig_error(replaced(text, "motion=rotation", "motion=twist")).find("'twist' is not rotation or translation") !=
+        std::string::npos);
+  CHECK(rig_error(replaced(text, "gravity=0 -9.81 0", "gravity=0 nan 0")) == "t.rig:3: gravity: 'nan' is not a finite number");
+  CHECK(rig_error(replaced(text, "referencejoint=PIPJnt", "referencejoint=KnuckleJnt")) ==
+        "t.rig:" + std::to_string(line_of(text, "<coupling>")) + ": unknown joint 'KnuckleJnt'");
+  CHECK(rig_error(text + "<rig>\n") == "t.rig:" + std::to_string(lines + 1) + ": text after </rig>");
+}
