@@ -199,7 +199,7 @@ TEST_CASE("settings naming what the rig lacks are errors at the setting") {
         "0:0 locks it at rest");
 }
 
-TEST_CASE("--couple-dip-pip couples each DIP to its PIP (eq. 4.7)") {
+TEST_CASE("coupling (--couple-dip-pip) holds each DIP to its PIP (eq. 4.7)") {
   RigBuildOptions options;
   options.couple_dip_pip = true;
   Rig rig = forefinger_rig(options);
