@@ -107,7 +107,7 @@ def hull_planes(points):
             plane = (scale(n, -1.0), -d)
         else:
             continue
-        if not any(dot(plane[0], m) > 1 - 1e-9 and abs(plane[1] - e) < 1e-9 * size for m, e in planes):
+        if not any(dot(plane[0], m) > 1 - 1e-6 and abs(plane[1] - e) < 1e-6 * size for m, e in planes):
             planes.append(plane)
     return planes
 
