@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "formats/hull_block.h"
 #include "formats/jnt.h"
 #include "formats/numbers.h"
 #include "formats/tagged_fields.h"
@@ -62,26 +63,7 @@ void read_hull(TaggedReader& reader, Body& body) {
   body.mass.mass = non_negative_field(reader, "mass");
   body.mass.volume = non_negative_field(reader, "volume");
   body.mass.center_of_mass = vector3(reader, "centerofmass");
-  reader.expect_tag("inertia");
-  for (int row = 0; row < 3; ++row) {
-    std::vector<double> values = reader.expect_numbers(3);
-    for (int k = 0; k < 3; ++k) body.mass.inertia(row, k) = values[k];
-  }
-  reader.expect_end_tag("inertia");
-  for (const std::vector<double>& row : expect_counted_rows(reader, "vertices", 3)) {
-    body.hull.vertices.emplace_back(row[0], row[1], row[2]);
-  }
-  const TaggedLine& triangles_line = reader.peek();
-  for (const std::vector<double>& row : expect_counted_rows(reader, "triangles", 3)) {
-    std::array<int, 3> triangle{};
-    for (int k = 0; k < 3; ++k) {
-      triangle[k] = static_cast<int>(row[k]);
-      if (row[k] != triangle[k] || triangle[k] < 0 || triangle[k] >= static_cast<int>(body.hull.vertices.size())) {
-        reader.fail(triangles_line, "triangles: " + format_double(row[k]) + " is not a vertex index");
-      }
-    }
-    body.hull.triangles.push_back(triangle);
-  }
+  read_inertia_and_hull(reader, 1, body.mass.inertia, body.hull);
 }
 
 Body read_body(TaggedReader& reader) {
@@ -304,20 +286,7 @@ void write_body(TaggedWriter& out, const Body& body) {
   out.field("mass", body.mass.mass);
   out.field("volume", body.mass.volume);
   out.field("centerofmass", numbers_text(body.mass.center_of_mass));
-  out.tag("inertia");
-  for (int row = 0; row < 3; ++row) {
-    double values[3] = {body.mass.inertia(row, 0), body.mass.inertia(row, 1), body.mass.inertia(row, 2)};
-    out.numbers(values, 3);
-  }
-  out.end_tag("inertia");
-  out.tag("vertices", std::to_string(body.hull.vertices.size()));
-  for (const Eigen::Vector3d& v : body.hull.vertices) out.numbers(v.data(), 3);
-  out.end_tag("vertices");
-  out.tag("triangles", std::to_string(body.hull.triangles.size()));
-  for (const std::array<int, 3>& t : body.hull.triangles) {
-    out.line(std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]));
-  }
-  out.end_tag("triangles");
+  write_inertia_and_hull(out, body.mass.inertia, body.hull);
   out.end_tag("body");
 }
 
