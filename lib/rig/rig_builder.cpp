@@ -1,5 +1,6 @@
 #include "lib/rig/rig_builder.h"
 
+#include <cmath>
 #include <map>
 
 #include "lib/geometry/ray_hull.h"
@@ -24,8 +25,15 @@ Body make_body(const BoneHull& hull) {
   return body;
 }
 
-Eigen::Isometry3d pose_from_record(const MayaMatrix& matrix, double metres_per_unit) {
-  Eigen::Isometry3d X = isometry_from_maya(matrix);
+// X_WJ of a joint record: the nearest rotation to the matrix's axes, its origin in metres.
+Eigen::Isometry3d joint_frame(const JointRecord& record, double metres_per_unit) {
+  double scale = 0;
+  Eigen::Isometry3d X = isometry_from_maya(record.matrix, &scale);
+  Eigen::Matrix3d axes;
+  for (int axis = 0; axis < 3; ++axis) axes.col(axis) = maya_axis(record.matrix, axis);
+  if (!(std::abs(axes.determinant()) > 1e-6 * scale * scale * scale)) {
+    throw Error(record.source, "joint '" + record.name + "': the matrix's axes span no frame");
+  }
   X.translation() *= metres_per_unit;
   return X;
 }
@@ -215,7 +223,7 @@ Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>
     joint.type = record.type;
     joint.parent = hulls[tree.parent[j]].name;
     joint.child = hulls[tree.child[j]].name;
-    joint.X_WJ = pose_from_record(record.matrix, options.metres_per_unit);
+    joint.X_WJ = joint_frame(record, options.metres_per_unit);
     int depth = moving_depth[joint.parent] + (record.type == JointType::Fixed ? 0 : 1);
     moving_depth[joint.child] = depth;
     FingerJoint role = finger_joint_from_name(record.name);

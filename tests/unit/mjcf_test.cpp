@@ -87,3 +87,19 @@ TEST_CASE("MuJoCo's refusal is an error carrying its message") {
   CHECK(error_text([] { inspect_mjcf("<mujoco/>", {{"MCPJnt.flexion", 1}}); }) ==
         "MuJoCo: no hinge or slide joint named 'MCPJnt.flexion'");
 }
+
+TEST_CASE("a d6jnt becomes slide and hinge joints, its locked axes left out") {
+  std::vector<JointRecord> joints = sinew::test::forefinger_joints();
+  joints[2].type = JointType::SixDof;  // PIPJnt
+  RigBuildOptions options;
+  options.joint_settings = {{JointSetting::Kind::Range, "PIPJnt", "x", -0.001, 0.001, 0, {}}};
+  Rig rig = build_rig(sinew::test::forefinger_hulls(), joints, sinew::test::forefinger_muscles(),
+                      sinew::test::forefinger_end(), options);
+  std::string xml = rig_to_mjcf(rig);
+  MjcfSummary model = inspect_mjcf(xml);
+  CHECK(model.joints == 2 + 4 + 1);  // PIP: x, twist, abduction, flexion
+  CHECK(xml.find("<joint name=\"PIPJnt.x\" type=\"slide\"") != std::string::npos);
+  Eigen::Vector3d slid = inspect_mjcf(xml, {{"PIPJnt.x", 0.001}}).sites_at.at("endEffectorPointLocator");
+  Eigen::Vector3d rest = model.sites_at.at("endEffectorPointLocator");
+  CHECK(((slid - rest) - 0.001 * rig.find_joint("PIPJnt")->X_WJ.linear().col(0)).norm() < 1e-12);
+}

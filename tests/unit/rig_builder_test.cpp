@@ -244,6 +244,10 @@ TEST_CASE("a joint naming an unknown body, or joints that are no tree, are error
         sample_path("forefinger.jnt") + ":18: joint 'MCPJnt': unknown body 'Nail' (the hulls are: WristBox, "
                                         "MetacarpalPhalange, ProximalPhalange, InterPhalange, DistalPhalange)");
   joints = forefinger_joints();
+  for (int k : {0, 1, 2, 4, 5, 6}) joints[2].matrix[k] = 0;  // PIPJnt's x and y axes
+  CHECK(build_error(joints, forefinger_muscles(), forefinger_end()) ==
+        sample_path("forefinger.jnt") + ":26: joint 'PIPJnt': the matrix's axes span no frame");
+  joints = forefinger_joints();
   JointRecord loop = joints[0];
   loop.name = "LoopJnt";
   loop.actor2 = "WristBox";
