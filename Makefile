@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all build deps test demo bench goldens clean
+.PHONY: all build deps test demo bench goldens realdata clean
 
 all: build
 
@@ -33,6 +33,11 @@ bench: deps
 # Regenerate the expected outputs of every golden-file test; review the diff like code.
 goldens: build
 	python3 tests/golden/run_golden.py --bin $(BUILD)/bin --root . --update tests/golden
+
+# The real hand (MyoHand model, MyoDM clips) from PyPI into a cache outside the source tree
+# ($SINEW_DATA, default ~/.cache/sinew/myosuite-2.12.2), once; the clips as .mot tables.
+realdata: deps
+	@python3 scripts/realdata
 
 clean:
 	rm -rf $(BUILD) demo
