@@ -104,4 +104,68 @@ HullLocator project_locator_onto_hull(const ConvexHull& hull, const Eigen::Vecto
   return {foot + *t * direction, direction};  // eq. 4.16
 }
 
+namespace {
+
+// The point of triangle abc nearest to p (Ericson, Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3d nearest_triangle_point(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                       const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denominator = 1 / (va + vb + vc);
+  return a + ab * (vb * denominator) + ac * (vc * denominator);
+}
+
+}  // namespace
+
+Eigen::Vector3d nearest_surface_point(const ConvexHull& hull, const Eigen::Vector3d& p) {
+  Eigen::Vector3d nearest = hull.vertices.front();
+  double best = std::numeric_limits<double>::infinity();
+  for (const std::array<int, 3>& t : hull.triangles) {
+    Eigen::Vector3d q = nearest_triangle_point(p, hull.vertices[t[0]], hull.vertices[t[1]], hull.vertices[t[2]]);
+    double distance = (q - p).squaredNorm();
+    if (distance < best) {
+      best = distance;
+      nearest = q;
+    }
+  }
+  return nearest;
+}
+
+HullTendonLocator locator_for_tendon_point(const ConvexHull& hull, const Eigen::Vector3d& tendon_point,
+                                           double tolerance) {
+  HullTendonLocator locator;
+  locator.point = tendon_point;
+  // distance_outside() is a lower bound of the distance to the hull: beyond the tolerance,
+  // the nearest surface point is farther still.
+  if (distance_outside(hull, tendon_point) > tolerance) {
+    Eigen::Vector3d offset = tendon_point - nearest_surface_point(hull, tendon_point);
+    locator.height = offset.norm();
+    locator.normal = offset / locator.height;
+    locator.point = tendon_point - offset;
+    return locator;
+  }
+  double nearest = -std::numeric_limits<double>::infinity();
+  for (const FacePlane& plane : face_planes(hull)) {
+    double signed_distance = plane.normal.dot(tendon_point) - plane.offset;
+    if (signed_distance > nearest) {
+      nearest = signed_distance;
+      locator.normal = plane.normal;
+    }
+  }
+  return locator;
+}
+
 }  // namespace sinew

@@ -42,4 +42,22 @@ struct HullLocator {
 HullLocator project_locator_onto_hull(const ConvexHull& hull, const Eigen::Vector3d& foot,
                                       const Eigen::Vector3d& y_axis, double tolerance);
 
+// The point of the hull's surface nearest to p (3-vectors in the hull's frame), p outside
+// the hull or on it.
+Eigen::Vector3d nearest_surface_point(const ConvexHull& hull, const Eigen::Vector3d& p);
+
+// A locator for a tendon point given as such (an MJCF site: where the tendon runs, not a foot
+// on the bone), so that point + height·normal is the tendon point again:
+//   outside the hull: the nearest surface point, the unit direction from it to the tendon
+//   point, and their distance as the height;
+//   inside the hull or within `tolerance` (a length) of its surface: the tendon point itself,
+//   height 0, and the outward normal of the face plane nearest to it.
+struct HullTendonLocator {
+  Eigen::Vector3d point;   // in the hull's frame
+  Eigen::Vector3d normal;  // unit
+  double height = 0;       // ≥ 0
+};
+HullTendonLocator locator_for_tendon_point(const ConvexHull& hull, const Eigen::Vector3d& tendon_point,
+                                           double tolerance);
+
 }  // namespace sinew

@@ -12,19 +12,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// B: the world's axes, origin at the centre of mass.
-Body make_body(const BoneHull& hull) {
-  Body body;
-  body.name = hull.name;
-  const Eigen::Vector3d& p_WCm = hull.mass.center_of_mass;
-  body.X_WB.translation() = p_WCm;
-  body.hull.triangles = hull.hull.triangles;
-  for (const Eigen::Vector3d& v_W : hull.hull.vertices) body.hull.vertices.push_back(v_W - p_WCm);
-  body.mass = hull.mass;
-  body.mass.center_of_mass = Eigen::Vector3d::Zero();
-  return body;
-}
-
 // X_WJ of a joint record: the nearest rotation to the matrix's axes, its origin in metres.
 Eigen::Isometry3d joint_frame(const JointRecord& record, double metres_per_unit) {
   double scale = 0;
@@ -171,23 +158,6 @@ std::vector<Muscle> build_muscles(const Rig& rig, const std::vector<MuscleGroupR
   return muscles;
 }
 
-void mark_kinematic(Rig& rig, const RigBuildOptions& options) {
-  if (!options.kinematic) {
-    // The root, and every body welded to a kinematic body (parents come first).
-    rig.bodies.front().kinematic = true;
-    for (std::size_t i = 1; i < rig.bodies.size(); ++i) {
-      const Joint& joint = rig.joints[i - 1];
-      rig.bodies[i].kinematic = joint.type == JointType::Fixed && rig.find_body(joint.parent)->kinematic;
-    }
-    return;
-  }
-  for (const std::string& name : *options.kinematic) {
-    int index = rig.body_index(name);
-    if (index < 0) throw Error("--kinematic: unknown body '" + name + "'");
-    rig.bodies[index].kinematic = true;
-  }
-}
-
 }  // namespace
 
 Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>& joints,
@@ -211,7 +181,7 @@ Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>
   Rig rig;
   rig.name = options.name;
   rig.gravity = options.gravity;
-  for (int body : tree.bodies) rig.bodies.push_back(make_body(hulls[body]));
+  for (int body : tree.bodies) rig.bodies.push_back(body_from_hull(hulls[body]));
   // Joints in the order of their children; a joint's role by name, else by how many moving
   // joints lead to it from the root.
   std::map<std::string, int> moving_depth = {{hulls[root].name, 0}};
@@ -232,21 +202,7 @@ Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>
     joint.axes = default_axes(record.type, role, options);
     rig.joints.push_back(std::move(joint));
   }
-  for (const JointSetting& setting : options.joint_settings) {
-    int found = -1;
-    for (std::size_t j = 0; j < rig.joints.size(); ++j) {
-      if (rig.joints[j].name == setting.joint) found = static_cast<int>(j);
-    }
-    if (found < 0) throw Error(setting.source, "unknown joint '" + setting.joint + "' (the joints are: " + joint_list(rig) + ")");
-    apply_setting(rig.joints[found], setting);
-  }
-  for (Joint& joint : rig.joints) {
-    std::vector<JointAxis> moving;
-    for (const JointAxis& axis : joint.axes) {
-      if (!locked(axis)) moving.push_back(axis);
-    }
-    joint.axes = std::move(moving);
-  }
+  apply_joint_settings(rig, options.joint_settings);
   if (options.couple_dip_pip) rig.couplings = dip_pip_couplings(rig, roles);
 
   rig.muscles = build_muscles(rig, muscles, options);
@@ -264,8 +220,55 @@ Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>
     end.p_BE_B = body->X_WB.inverse() * (maya_translation(end_effector->matrix) * options.metres_per_unit);
     rig.end_effector = end;
   }
-  mark_kinematic(rig, options);
+  mark_kinematic_bodies(rig, options.kinematic);
   return rig;
+}
+
+Body body_from_hull(const BoneHull& hull) {
+  Body body;
+  body.name = hull.name;
+  const Eigen::Vector3d& p_WCm = hull.mass.center_of_mass;
+  body.X_WB.translation() = p_WCm;
+  body.hull.triangles = hull.hull.triangles;
+  for (const Eigen::Vector3d& v_W : hull.hull.vertices) body.hull.vertices.push_back(v_W - p_WCm);
+  body.mass = hull.mass;
+  body.mass.center_of_mass = Eigen::Vector3d::Zero();
+  return body;
+}
+
+void apply_joint_settings(Rig& rig, const std::vector<JointSetting>& settings) {
+  for (const JointSetting& setting : settings) {
+    int found = -1;
+    for (std::size_t j = 0; j < rig.joints.size(); ++j) {
+      if (rig.joints[j].name == setting.joint) found = static_cast<int>(j);
+    }
+    if (found < 0) throw Error(setting.source, "unknown joint '" + setting.joint + "' (the joints are: " + joint_list(rig) + ")");
+    apply_setting(rig.joints[found], setting);
+  }
+  for (Joint& joint : rig.joints) {
+    std::vector<JointAxis> moving;
+    for (const JointAxis& axis : joint.axes) {
+      if (!locked(axis)) moving.push_back(axis);
+    }
+    joint.axes = std::move(moving);
+  }
+}
+
+void mark_kinematic_bodies(Rig& rig, const std::optional<std::vector<std::string>>& kinematic) {
+  if (!kinematic) {
+    // The root, and every body welded to a kinematic body (parents come first).
+    rig.bodies.front().kinematic = true;
+    for (std::size_t i = 1; i < rig.bodies.size(); ++i) {
+      const Joint& joint = rig.joints[i - 1];
+      rig.bodies[i].kinematic = joint.type == JointType::Fixed && rig.find_body(joint.parent)->kinematic;
+    }
+    return;
+  }
+  for (const std::string& name : *kinematic) {
+    int index = rig.body_index(name);
+    if (index < 0) throw Error("--kinematic: unknown body '" + name + "'");
+    rig.bodies[index].kinematic = true;
+  }
 }
 
 }  // namespace sinew

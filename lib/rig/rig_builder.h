@@ -61,4 +61,18 @@ Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>
               const std::vector<MuscleGroupRecord>& muscles, const std::optional<EndEffectorRecord>& end_effector,
               const RigBuildOptions& options);
 
+// The steps build_rig shares with the MJCF import (lib/rig/mjcf_rig.h):
+
+// The body of a hull (in W): frame B with W's axes at the hull's centre of mass; hull and
+// mass properties moved into B.
+Body body_from_hull(const BoneHull& hull);
+
+// Applies `settings` in order (a later one wins), then leaves out every axis locked at 0…0.
+// A setting naming a joint or axis the rig lacks, or a fixjnt, is an Error at its source.
+void apply_joint_settings(Rig& rig, const std::vector<JointSetting>& settings);
+
+// Marks the `kinematic` bodies (an unknown name is an Error); nullopt: the root and every
+// body welded by a fixjnt to a kinematic body.
+void mark_kinematic_bodies(Rig& rig, const std::optional<std::vector<std::string>>& kinematic);
+
 }  // namespace sinew

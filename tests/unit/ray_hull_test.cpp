@@ -95,3 +95,34 @@ TEST_CASE("every projected locator of the sample lies on its hull") {
   CHECK(rig.muscles.size() == 8);
   CHECK(locators == 2 * (7 + 5 + 3) + 2 * 3);
 }
+
+TEST_CASE("the nearest surface point of a box, from outside and from a face") {
+  ConvexHull hull = box();
+  CHECK((nearest_surface_point(hull, {1, 3, 0.5}) - Eigen::Vector3d(1, 1, 0.5)).norm() < 1e-15);  // above a face
+  CHECK((nearest_surface_point(hull, {3, 2, 0.5}) - Eigen::Vector3d(2, 1, 0.5)).norm() < 1e-15);  // beside an edge
+  CHECK((nearest_surface_point(hull, {-1, -1, -1}) - Eigen::Vector3d(0, 0, 0)).norm() < 1e-15);  // off a corner
+  CHECK((nearest_surface_point(hull, {1.5, 0.5, 1}) - Eigen::Vector3d(1.5, 0.5, 1)).norm() < 1e-15);  // on a face
+}
+
+TEST_CASE("a tendon point becomes a locator whose tendon point it is again") {
+  ConvexHull hull = box();
+  // Outside beside an edge: foot on the edge, normal towards the point, height the distance.
+  HullTendonLocator edge = locator_for_tendon_point(hull, {3, 2, 0.5}, 1e-6);
+  CHECK((edge.point - Eigen::Vector3d(2, 1, 0.5)).norm() < 1e-15);
+  CHECK((edge.normal - Eigen::Vector3d(1, 1, 0).normalized()).norm() < 1e-15);
+  CHECK_THAT(edge.height, WithinAbs(std::sqrt(2.0), 1e-15));
+  // Inside: the point itself, height 0, the normal of the nearest face (z = 1, 0.1 away).
+  HullTendonLocator inside = locator_for_tendon_point(hull, {0.5, 0.5, 0.9}, 1e-6);
+  CHECK((inside.point - Eigen::Vector3d(0.5, 0.5, 0.9)).norm() == 0);
+  CHECK(inside.height == 0);
+  CHECK((inside.normal - Eigen::Vector3d(0, 0, 1)).norm() < 1e-15);
+  // Within the tolerance outside counts as on the surface.
+  HullTendonLocator near = locator_for_tendon_point(hull, {0.5, 1 + 1e-7, 0.5}, 1e-6);
+  CHECK(near.height == 0);
+  CHECK((near.normal - Eigen::Vector3d(0, 1, 0)).norm() < 1e-15);
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(3, 2, 0.5), Eigen::Vector3d(-0.3, 0.2, 1.7), Eigen::Vector3d(1, 0.5, 0.5)}) {
+    HullTendonLocator locator = locator_for_tendon_point(hull, p, 1e-6);
+    CHECK((locator.point + locator.height * locator.normal - p).norm() < 1e-15);
+    CHECK_THAT(locator.normal.norm(), WithinAbs(1, 1e-15));
+  }
+}

@@ -1,0 +1,100 @@
+#include "formats/mjcf_import_report.h"
+
+#include <cstdio>
+
+#include <Eigen/Eigenvalues>
+
+namespace sinew {
+namespace {
+
+std::string fixed(double value, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+std::string scientific(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+std::string list(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text.empty() ? "none" : text;
+}
+
+// The largest principal moment of inertia, kg·m².
+double largest_moment(const Eigen::Matrix3d& inertia) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues().maxCoeff();
+}
+
+const MjcfBody* model_body(const MjcfModel& model, const std::string& name) {
+  for (const MjcfBody& body : model.bodies) {
+    if (body.name == name) return &body;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig, const MjcfRigReport& report) {
+  constexpr double kDegrees = 180 / 3.14159265358979323846;
+  std::string out = "MJCF import of " + model.source + " (model " + model.name + ") into rig " + rig.name + "\n";
+  out += "root: " + report.root + "; the joints placing it (its animation, not in the rig): " + list(report.root_joints) + "\n";
+  out += "bodies left out (outside the root's subtree): " + std::to_string(report.left_out_bodies.size()) + ": " +
+         list(report.left_out_bodies) + "\n";
+  out += "\nbodies: " + std::to_string(rig.bodies.size()) + "\n";
+  out += "body\tkinematic\thull_vertices\tvolume_cm3\tmass_g\tmodel_mass_g\tlargest_moment_kgm2\tmodel_largest_moment_kgm2\n";
+  for (const Body& body : rig.bodies) {
+    const MjcfBody* mjcf = model_body(model, body.name);
+    out += body.name + "\t" + (body.kinematic ? "1" : "0") + "\t" + std::to_string(body.hull.vertices.size()) + "\t" +
+           fixed(body.mass.volume * 1e6, 3) + "\t" + fixed(body.mass.mass * 1e3, 3) + "\t" +
+           (mjcf ? fixed(mjcf->mass * 1e3, 3) : "-") + "\t" + scientific(largest_moment(body.mass.inertia)) + "\t" +
+           (mjcf ? scientific(largest_moment(mjcf->inertia_W)) : "-") + "\n";
+  }
+  out += "\ncoordinates: " + std::to_string(report.coordinates.size()) + "\n";
+  out += "joint.axis\tmujoco_joint\tlower_deg\tupper_deg\tstiffness\tdamping\tmodel_damping\tmodel_armature\n";
+  for (const MjcfRigReport::Coordinate& coordinate : report.coordinates) {
+    const JointAxis* axis = nullptr;
+    for (const JointAxis& a : rig.find_joint(coordinate.joint)->axes) {
+      if (a.name == coordinate.axis) axis = &a;
+    }
+    const MjcfJoint* mjcf = nullptr;
+    for (const MjcfJoint& j : model.joints) {
+      if (j.name == coordinate.mjcf_joint) mjcf = &j;
+    }
+    const double scale = axis->kind == JointAxis::Kind::Rotation ? kDegrees : 1;
+    out += coordinate.joint + "." + coordinate.axis + "\t" + coordinate.mjcf_joint + "\t" +
+           (axis->limited ? fixed(axis->lower * scale, 2) + "\t" + fixed(axis->upper * scale, 2) : "free\tfree") + "\t" +
+           scientific(axis->stiffness) + "\t" + scientific(axis->damping) + "\t" +
+           (mjcf ? scientific(mjcf->damping) + "\t" + scientific(mjcf->armature) : "-\t-") + "\n";
+  }
+  out += "\nmuscles: " + std::to_string(rig.muscles.size()) + "\n";
+  out += "muscle\ttendon\tforce_N\tlocators\tbodies\n";
+  for (std::size_t m = 0; m < rig.muscles.size(); ++m) {
+    const Muscle& muscle = rig.muscles[m];
+    std::vector<std::string> bodies;
+    for (const MuscleLocator& locator : muscle.strands.front()) {
+      if (bodies.empty() || bodies.back() != locator.body) bodies.push_back(locator.body);
+    }
+    out += muscle.name + "\t" + report.muscle_tendons[m] + "\t" + fixed(muscle.max_force, 3) + "\t" +
+           std::to_string(muscle.strands.front().size()) + "\t" + list(bodies) + "\n";
+  }
+  out += "muscles left out: " + std::to_string(report.left_out_muscles.size()) + "\n";
+  for (const std::string& why : report.left_out_muscles) out += "  " + why + "\n";
+  out += "\npath points moved onto the root (outside its subtree, as they lie at rest): " +
+         std::to_string(report.points_moved_to_root) + "\n";
+  out += "via points from wrapping geoms (where the path touched them at the reference pose): " +
+         std::to_string(report.wrap_points) + "\n";
+  out += "wrapping geoms the path did not touch at the reference pose (no via point): " +
+         std::to_string(report.wraps_untouched) + "\n";
+  if (rig.end_effector) {
+    out += "\nend effector: " + rig.end_effector->name + " on " + rig.end_effector->body + ", chain from " +
+           rig.end_effector->chain_start_joint + "\n";
+  }
+  return out;
+}
+
+}  // namespace sinew

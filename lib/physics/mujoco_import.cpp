@@ -1,0 +1,252 @@
+#include "lib/physics/mujoco_import.h"
+
+#include <memory>
+
+#include <mujoco/mujoco.h>
+
+#include "lib/core/error.h"
+
+namespace sinew {
+namespace {
+
+struct ModelDeleter {
+  void operator()(mjModel* model) const { mj_deleteModel(model); }
+};
+struct DataDeleter {
+  void operator()(mjData* data) const { mj_deleteData(data); }
+};
+using Model = std::unique_ptr<mjModel, ModelDeleter>;
+using Data = std::unique_ptr<mjData, DataDeleter>;
+
+// The model compiled from the file itself, so that its includes and mesh files resolve
+// relative to it.
+Model load_file(const std::string& path) {
+  char error[1000] = "";
+  Model model(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
+  if (!model) throw Error({path, 0}, std::string("MuJoCo: ") + error);
+  return model;
+}
+
+std::string name_of(const mjModel* m, mjtObj type, int id, const char* fallback) {
+  const char* name = mj_id2name(m, type, id);
+  return name ? name : std::string(fallback) + std::to_string(id);
+}
+
+Eigen::Vector3d vector_at(const mjtNum* values, int index) {
+  return {values[3 * index], values[3 * index + 1], values[3 * index + 2]};
+}
+
+// MuJoCo's 3×3 matrices are row-major.
+Eigen::Matrix3d matrix_at(const mjtNum* values, int index) {
+  Eigen::Matrix3d R;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) R(r, c) = values[9 * index + 3 * r + c];
+  }
+  return R;
+}
+
+Eigen::Isometry3d body_pose(const mjData* d, int body) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = matrix_at(d->xmat, body);
+  X.translation() = vector_at(d->xpos, body);
+  return X;
+}
+
+// Positions (and what follows from them) at the joint positions in d->qpos.
+void run_kinematics(const mjModel* m, mjData* d) {
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_tendon(m, d);
+}
+
+MjcfJoint::Kind joint_kind(int type) {
+  switch (type) {
+    case mjJNT_FREE: return MjcfJoint::Kind::Free;
+    case mjJNT_BALL: return MjcfJoint::Kind::Ball;
+    case mjJNT_SLIDE: return MjcfJoint::Kind::Slide;
+    default: return MjcfJoint::Kind::Hinge;
+  }
+}
+
+std::vector<MjcfBody> read_bodies(const mjModel* m, const mjData* d) {
+  std::vector<MjcfBody> bodies(m->nbody);
+  for (int b = 0; b < m->nbody; ++b) {
+    MjcfBody& body = bodies[b];
+    body.name = name_of(m, mjOBJ_BODY, b, "body");
+    body.parent = b == 0 ? -1 : m->body_parentid[b];
+    body.X_WM = body_pose(d, b);
+    body.mass = m->body_mass[b];
+    body.p_WCm = vector_at(d->xipos, b);
+    Eigen::Matrix3d R_WI = matrix_at(d->ximat, b);  // the principal axes of inertia in W
+    body.inertia_W = R_WI * vector_at(m->body_inertia, b).asDiagonal() * R_WI.transpose();
+  }
+  // MuJoCo stores a mesh's vertices re-centred and turned to the mesh's principal axes; the
+  // geom's pose holds the offset, so the geom frame takes them back to where the file put them.
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_type[g] != mjGEOM_MESH) continue;
+    const int mesh = m->geom_dataid[g];
+    const Eigen::Matrix3d R_WG = matrix_at(d->geom_xmat, g);
+    const Eigen::Vector3d p_WG = vector_at(d->geom_xpos, g);
+    const float* vertices = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
+    for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+      Eigen::Vector3d p_G(vertices[3 * v], vertices[3 * v + 1], vertices[3 * v + 2]);
+      bodies[m->geom_bodyid[g]].mesh_points_W.push_back(p_WG + R_WG * p_G);
+    }
+  }
+  return bodies;
+}
+
+std::vector<MjcfJoint> read_joints(const mjModel* m) {
+  std::vector<MjcfJoint> joints(m->njnt);
+  for (int j = 0; j < m->njnt; ++j) {
+    MjcfJoint& joint = joints[j];
+    joint.name = name_of(m, mjOBJ_JOINT, j, "joint");
+    joint.kind = joint_kind(m->jnt_type[j]);
+    joint.body = m->jnt_bodyid[j];
+    joint.axis_M = vector_at(m->jnt_axis, j);
+    joint.p_MA_M = vector_at(m->jnt_pos, j);
+    joint.limited = m->jnt_limited[j];
+    joint.lower = m->jnt_range[2 * j];
+    joint.upper = m->jnt_range[2 * j + 1];
+    joint.qpos0 = m->qpos0[m->jnt_qposadr[j]];
+    joint.damping = m->dof_damping[m->jnt_dofadr[j]];
+    joint.armature = m->dof_armature[m->jnt_dofadr[j]];
+    joint.stiffness = m->jnt_stiffness[j];
+  }
+  return joints;
+}
+
+// The reference pose of the wrapped paths, in d->qpos.
+void set_reference_pose(const mjModel* m, mjData* d, WrapReference reference) {
+  mju_copy(d->qpos, m->qpos0, m->nq);
+  if (reference != WrapReference::MidRange) return;
+  for (int j = 0; j < m->njnt; ++j) {
+    if ((m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) && m->jnt_limited[j]) {
+      d->qpos[m->jnt_qposadr[j]] = (m->jnt_range[2 * j] + m->jnt_range[2 * j + 1]) / 2;
+    }
+  }
+}
+
+// The spatial tendons' paths: their sites where they lie at rest (`rest`), and the points
+// where MuJoCo's path touches a wrapping geom at the reference pose (`reference`), carried
+// to rest with the geom's body.
+std::vector<MjcfTendon> read_tendons(const mjModel* m, const mjData* rest, const mjData* reference) {
+  std::vector<MjcfTendon> tendons;
+  for (int t = 0; t < m->ntendon; ++t) {
+    MjcfTendon tendon;
+    tendon.name = name_of(m, mjOBJ_TENDON, t, "tendon");
+    std::vector<int> sites;  // the sites of its definition, in order
+    bool spatial = true;
+    for (int w = m->tendon_adr[t]; w < m->tendon_adr[t] + m->tendon_num[t]; ++w) {
+      switch (m->wrap_type[w]) {
+        case mjWRAP_JOINT: spatial = false; break;
+        case mjWRAP_PULLEY: tendon.has_pulley = true; break;
+        case mjWRAP_SITE: sites.push_back(m->wrap_objid[w]); break;
+        case mjWRAP_SPHERE:
+        case mjWRAP_CYLINDER: ++tendon.wraps; break;
+        default: break;
+      }
+    }
+    if (!spatial) continue;  // a fixed tendon couples joints: no path to import
+    tendon.length_at_reference = reference->ten_length[t];
+    std::size_t next_site = 0;
+    int previous_geom = -1;
+    for (int p = reference->ten_wrapadr[t]; p < reference->ten_wrapadr[t] + reference->ten_wrapnum[t]; ++p) {
+      const int object = reference->wrap_obj[p];
+      MjcfPathPoint point;
+      if (object == -1 && next_site < sites.size()) {
+        const int site = sites[next_site++];
+        point.name = name_of(m, mjOBJ_SITE, site, "site");
+        point.body = m->site_bodyid[site];
+        point.p_W = vector_at(rest->site_xpos, site);
+      } else if (object >= 0) {
+        point.name = name_of(m, mjOBJ_GEOM, object, "geom");
+        point.on_wrap = true;
+        point.body = m->geom_bodyid[object];
+        const Eigen::Vector3d p_M = body_pose(reference, point.body).inverse() * vector_at(reference->wrap_xpos, p);
+        point.p_W = body_pose(rest, point.body) * p_M;
+        if (object != previous_geom) ++tendon.wraps_touched;  // a touched geom gives two points in a row
+      } else {
+        continue;  // a pulley's marker
+      }
+      previous_geom = object;
+      tendon.path.push_back(point);
+    }
+    tendons.push_back(std::move(tendon));
+  }
+  return tendons;
+}
+
+// The tendon index of each model tendon in `tendons` (fixed tendons are left out there).
+std::vector<MjcfActuator> read_actuators(const mjModel* m, const std::vector<MjcfTendon>& tendons) {
+  std::vector<MjcfActuator> actuators;
+  for (int u = 0; u < m->nu; ++u) {
+    MjcfActuator actuator;
+    actuator.name = name_of(m, mjOBJ_ACTUATOR, u, "actuator");
+    if (m->actuator_trntype[u] == mjTRN_TENDON) {
+      const std::string tendon = name_of(m, mjOBJ_TENDON, m->actuator_trnid[2 * u], "tendon");
+      for (std::size_t t = 0; t < tendons.size(); ++t) {
+        if (tendons[t].name == tendon) actuator.tendon = static_cast<int>(t);
+      }
+    }
+    const mjtNum* gain = m->actuator_gainprm + mjNGAIN * u;
+    if (m->actuator_gaintype[u] == mjGAIN_MUSCLE && gain[2] > 0) {
+      actuator.force = gain[2];  // the muscle's peak active force (MuJoCo's compiler fills in force=-1)
+    } else if (m->actuator_forcelimited[u]) {
+      actuator.force = std::max(std::abs(m->actuator_forcerange[2 * u]), std::abs(m->actuator_forcerange[2 * u + 1]));
+    }
+    actuators.push_back(actuator);
+  }
+  return actuators;
+}
+
+}  // namespace
+
+MjcfModel load_mjcf_model(const std::string& path, const MjcfLoadOptions& options) {
+  Model model = load_file(path);
+  const mjModel* m = model.get();
+  Data rest(mj_makeData(m)), reference(mj_makeData(m));
+  mju_copy(rest->qpos, m->qpos0, m->nq);
+  run_kinematics(m, rest.get());
+  set_reference_pose(m, reference.get(), options.wrap_reference);
+  run_kinematics(m, reference.get());
+
+  MjcfModel out;
+  out.source = path;
+  out.name = m->names;  // the model's name comes first in MuJoCo's name buffer
+  out.gravity = vector_at(m->opt.gravity, 0);
+  out.bodies = read_bodies(m, rest.get());
+  out.joints = read_joints(m);
+  out.tendons = read_tendons(m, rest.get(), reference.get());
+  out.actuators = read_actuators(m, out.tendons);
+  return out;
+}
+
+TendonLengths mjcf_tendon_lengths(const std::string& path, const std::vector<std::string>& joints,
+                                  const std::vector<std::vector<double>>& rows) {
+  Model model = load_file(path);
+  const mjModel* m = model.get();
+  Data data(mj_makeData(m));
+  mjData* d = data.get();
+  std::vector<int> address;
+  for (const std::string& name : joints) {
+    const int joint = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+    if (joint < 0 || (m->jnt_type[joint] != mjJNT_HINGE && m->jnt_type[joint] != mjJNT_SLIDE)) {
+      throw Error({path, 0}, "MuJoCo: no hinge or slide joint named '" + name + "'");
+    }
+    address.push_back(m->jnt_qposadr[joint]);
+  }
+  TendonLengths out;
+  for (int t = 0; t < m->ntendon; ++t) out.tendons.push_back(name_of(m, mjOBJ_TENDON, t, "tendon"));
+  for (const std::vector<double>& row : rows) {
+    if (row.size() != address.size()) throw Error("a pose of " + std::to_string(row.size()) + " values for " +
+                                                  std::to_string(address.size()) + " joints");
+    mju_copy(d->qpos, m->qpos0, m->nq);
+    for (std::size_t c = 0; c < row.size(); ++c) d->qpos[address[c]] = row[c];
+    run_kinematics(m, d);
+    out.lengths.emplace_back(d->ten_length, d->ten_length + m->ntendon);
+  }
+  return out;
+}
+
+}  // namespace sinew

@@ -1,0 +1,314 @@
+#include "lib/rig/mjcf_rig.h"
+
+#include <cmath>
+#include <map>
+
+#include "lib/core/error.h"
+#include "lib/geometry/bone_hull.h"
+#include "lib/geometry/ray_hull.h"
+
+namespace sinew {
+namespace {
+
+// The MuJoCo bodies' tree, and which body holds which joints.
+struct BodyTree {
+  std::vector<std::vector<int>> children;
+  std::vector<std::vector<int>> joints;  // per body, its MuJoCo joints in order
+};
+
+BodyTree body_tree(const MjcfModel& model) {
+  BodyTree tree;
+  tree.children.resize(model.bodies.size());
+  tree.joints.resize(model.bodies.size());
+  for (std::size_t b = 1; b < model.bodies.size(); ++b) tree.children[model.bodies[b].parent].push_back(static_cast<int>(b));
+  for (std::size_t j = 0; j < model.joints.size(); ++j) tree.joints[model.joints[j].body].push_back(static_cast<int>(j));
+  return tree;
+}
+
+std::vector<int> ancestors_of(const MjcfModel& model, int body) {  // body first, the world last
+  std::vector<int> path;
+  for (int b = body; b >= 0; b = model.bodies[b].parent) path.push_back(b);
+  return path;
+}
+
+// The hand's base (see mjcf_rig.h).
+int default_root(const MjcfModel& model, const BodyTree& tree) {
+  const int n = static_cast<int>(model.bodies.size());
+  std::vector<bool> unbranched(n), jointed(n);  // of each body's subtree
+  for (int b = n - 1; b >= 0; --b) {  // children come after their parents
+    unbranched[b] = tree.children[b].size() <= 1;
+    jointed[b] = !tree.joints[b].empty();
+    for (int child : tree.children[b]) {
+      unbranched[b] = unbranched[b] && unbranched[child];
+      jointed[b] = jointed[b] || jointed[child];
+    }
+  }
+  std::vector<int> fingers;
+  for (int b = 1; b < n; ++b) {
+    const int parent = model.bodies[b].parent;
+    if (unbranched[b] && jointed[b] && (parent == 0 || !unbranched[parent])) fingers.push_back(b);
+  }
+  if (fingers.empty()) throw Error({model.source, 0}, "the model has no joints to import");
+  // Their nearest common ancestor: the deepest body on every finger's way to the world.
+  std::vector<int> common = ancestors_of(model, fingers.front());
+  for (int finger : fingers) {
+    std::vector<int> path = ancestors_of(model, finger);
+    std::vector<int> kept;
+    for (int b : common) {
+      for (int a : path) {
+        if (a == b) kept.push_back(b);
+      }
+    }
+    common = kept;
+  }
+  int root = common.front();
+  if (root == 0) throw Error({model.source, 0}, "the model's fingers meet only at the world body: give --root");
+  while (tree.joints[root].empty() && model.bodies[root].parent > 0) root = model.bodies[root].parent;
+  return root;
+}
+
+int find_body(const MjcfModel& model, const std::string& name) {
+  for (std::size_t b = 1; b < model.bodies.size(); ++b) {
+    if (model.bodies[b].name == name) return static_cast<int>(b);
+  }
+  return -1;
+}
+
+Body make_body(const MjcfModel& model, const MjcfBody& mjcf, const MjcfRigOptions& options) {
+  if (mjcf.mesh_points_W.empty()) {
+    throw Error({model.source, 0}, "body '" + mjcf.name + "' has no mesh geom: a rig body needs a hull (choose --root below it)");
+  }
+  BoneHull hull = make_bone_hull(mjcf.name, mjcf.mesh_points_W, options.density, {model.source, 0});
+  if (options.inertia == MjcfRigOptions::Inertia::Model) {
+    hull.mass.mass = mjcf.mass;
+    hull.mass.center_of_mass = mjcf.p_WCm;
+    hull.mass.inertia = mjcf.inertia_W;
+  }
+  return body_from_hull(hull);
+}
+
+// The axis name after a MuJoCo joint name's last '_', or the whole name.
+std::string axis_after_underscore(const std::string& name) {
+  std::size_t underscore = name.rfind('_');
+  return underscore == std::string::npos || underscore + 1 == name.size() ? name : name.substr(underscore + 1);
+}
+
+// The longest prefix ending in '_' that every name starts with and leaves something after
+// (without the '_'), or "".
+std::string shared_prefix(const std::vector<std::string>& names) {
+  const std::string& first = names.front();
+  for (std::size_t end = first.rfind('_'); end != std::string::npos && end > 0; end = first.rfind('_', end - 1)) {
+    bool shared = true;
+    for (const std::string& name : names) {
+      shared = shared && name.size() > end + 1 && name.compare(0, end + 1, first, 0, end + 1) == 0;
+    }
+    if (shared) return first.substr(0, end);
+  }
+  return "";
+}
+
+// `sources` receives, per "JOINT.AXIS", the MuJoCo joint it came from.
+Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints, const std::string& parent,
+                 const MjcfBody& body, const MjcfRigOptions& options, std::map<std::string, std::string>& sources) {
+  Joint joint;
+  joint.parent = parent;
+  joint.child = body.name;
+  joint.X_WJ = body.X_WM;
+  if (mjcf_joints.empty()) {
+    joint.name = body.name;
+    joint.type = JointType::Fixed;
+    return joint;
+  }
+  std::vector<std::string> names;
+  for (int j : mjcf_joints) names.push_back(model.joints[j].name);
+  const std::string prefix = names.size() > 1 ? shared_prefix(names) : "";
+  joint.name = names.size() == 1 ? names.front() : !prefix.empty() ? prefix : body.name;
+  const Eigen::Vector3d& anchor = model.joints[mjcf_joints.front()].p_MA_M;
+  joint.X_WJ.translation() = body.X_WM * anchor;
+  bool slide = false;
+  for (int j : mjcf_joints) {
+    const MjcfJoint& mjcf = model.joints[j];
+    if (mjcf.kind == MjcfJoint::Kind::Ball || mjcf.kind == MjcfJoint::Kind::Free) {
+      throw Error({model.source, 0}, "joint '" + mjcf.name + "' of body '" + body.name +
+                                         "' is a ball or free joint: the rig takes hinges and slides");
+    }
+    if ((mjcf.p_MA_M - anchor).norm() > 1e-9) {
+      throw Error({model.source, 0}, "the joints of body '" + body.name +
+                                         "' have different anchors: a rig joint turns about one point");
+    }
+    if (std::abs(mjcf.qpos0) > 1e-12) {
+      throw Error({model.source, 0}, "joint '" + mjcf.name + "' has a reference position (ref) of " +
+                                         std::to_string(mjcf.qpos0) + ": the rig's coordinates are 0 at qpos0 only when ref is 0");
+    }
+    JointAxis axis;
+    axis.name = names.size() == 1 ? axis_after_underscore(mjcf.name)
+                : !prefix.empty() ? mjcf.name.substr(prefix.size() + 1)
+                                  : mjcf.name;
+    axis.kind = mjcf.kind == MjcfJoint::Kind::Slide ? JointAxis::Kind::Translation : JointAxis::Kind::Rotation;
+    axis.axis_J = mjcf.axis_M.normalized();
+    axis.limited = mjcf.limited;
+    axis.lower = mjcf.limited ? mjcf.lower : 0;
+    axis.upper = mjcf.limited ? mjcf.upper : 0;
+    if (axis.kind == JointAxis::Kind::Rotation) {
+      axis.stiffness = options.stiffness;
+      axis.damping = options.damping;
+    }
+    slide = slide || axis.kind == JointAxis::Kind::Translation;
+    sources[joint.name + "." + axis.name] = mjcf.name;
+    joint.axes.push_back(axis);
+  }
+  joint.type = slide ? JointType::SixDof : joint.axes.size() == 1 ? JointType::Revolute : JointType::Spherical;
+  return joint;
+}
+
+// The muscle of actuator `actuator`, or nullopt with the reason in `why`.
+std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& actuator, const Rig& rig,
+                                  const std::vector<int>& rig_body, const MjcfRigOptions& options,
+                                  MjcfRigReport& report, std::string& why) {
+  const MjcfTendon& tendon = model.tendons[actuator.tendon];
+  if (tendon.has_pulley) {
+    why = "its tendon branches (pulleys)";
+    return std::nullopt;
+  }
+  std::vector<MuscleLocator> strand;
+  for (const MjcfPathPoint& point : tendon.path) {
+    int body = rig_body[point.body];
+    if (body < 0) {
+      body = 0;
+      ++report.points_moved_to_root;
+    }
+    report.wrap_points += point.on_wrap;
+    const Body& rig_body_ = rig.bodies[body];
+    const Eigen::Vector3d p_B = rig_body_.X_WB.inverse() * point.p_W;
+    HullTendonLocator placed =
+        locator_for_tendon_point(rig_body_.hull, p_B, options.locator_tolerance * hull_size(rig_body_.hull));
+    MuscleLocator locator;
+    locator.body = rig_body_.name;
+    locator.p_BL_B = placed.point;
+    locator.normal_B = placed.normal;
+    locator.height = placed.height;
+    // Two points in one place (a site on a wrap's side, a moved point) give a segment of no direction.
+    if (!strand.empty() && strand.back().body == locator.body &&
+        (strand.back().tendon_point_B() - locator.tendon_point_B()).norm() < 1e-9) {
+      continue;
+    }
+    strand.push_back(locator);
+  }
+  report.wraps_untouched += tendon.wraps - tendon.wraps_touched;
+  if (strand.size() < 2) {
+    why = "its path collapses to one point";
+    return std::nullopt;
+  }
+  bool moves = false;
+  for (const MuscleLocator& locator : strand) moves = moves || !rig.find_body(locator.body)->kinematic;
+  if (!moves) {
+    why = "it pulls only on kinematic bodies";
+    return std::nullopt;
+  }
+  Muscle muscle;
+  muscle.name = actuator.name;
+  std::optional<double> force;
+  if (actuator.force) force = *actuator.force * options.force_scale;
+  for (const MuscleForce& given : options.forces) {
+    if (given.group == actuator.name) force = given.newtons;
+  }
+  if (!force) {
+    throw Error({model.source, 0}, "actuator '" + actuator.name + "' is no muscle and has no force range: give --force " +
+                                       actuator.name + "=N");
+  }
+  muscle.max_force = *force;
+  muscle.strands.push_back(std::move(strand));
+  return muscle;
+}
+
+EndEffector make_end_effector(const MjcfModel& model, const Rig& rig, const std::string& name) {
+  const Body* body = rig.find_body(name);
+  if (!body) throw Error({model.source, 0}, "--end-effector: no body '" + name + "' in the rig");
+  const Joint* joint = rig.joint_to(name);
+  if (!joint) throw Error({model.source, 0}, "--end-effector: '" + name + "' is the root: it has no joint to a chain");
+  // The tip: the hull vertex farthest from the body's joint.
+  const Eigen::Vector3d p_BJ = body->X_WB.inverse() * joint->X_WJ.translation();
+  EndEffector end;
+  end.name = name + "_tip";
+  end.body = name;
+  double farthest = -1;
+  for (const Eigen::Vector3d& v : body->hull.vertices) {
+    if ((v - p_BJ).norm() > farthest) {
+      farthest = (v - p_BJ).norm();
+      end.p_BE_B = v;
+    }
+  }
+  // The chain starts at the moving joint nearest to the root on the way to the body.
+  for (const Joint* j = joint; j; j = rig.joint_to(j->parent)) {
+    if (!j->axes.empty()) end.chain_start_joint = j->name;
+  }
+  if (end.chain_start_joint.empty()) throw Error({model.source, 0}, "--end-effector: no joint moves '" + name + "'");
+  return end;
+}
+
+}  // namespace
+
+Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRigReport* report_out) {
+  MjcfRigReport report;
+  const BodyTree tree = body_tree(model);
+  int root = default_root(model, tree);
+  if (!options.root.empty()) {
+    root = find_body(model, options.root);
+    if (root < 0) throw Error({model.source, 0}, "--root: no body '" + options.root + "' in the model");
+  }
+  report.root = model.bodies[root].name;
+  for (int b : ancestors_of(model, root)) {  // the root first: its joints come last
+    std::vector<std::string> joints;
+    for (int j : tree.joints[b]) joints.push_back(model.joints[j].name);
+    report.root_joints.insert(report.root_joints.begin(), joints.begin(), joints.end());
+  }
+
+  Rig rig;
+  rig.name = options.name;
+  rig.gravity = model.gravity;
+  std::vector<int> rig_body(model.bodies.size(), -1);  // per MuJoCo body, its rig body or −1
+  std::map<std::string, std::string> sources;           // per "JOINT.AXIS", its MuJoCo joint
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const MjcfBody& mjcf = model.bodies[b];
+    const bool kept = static_cast<int>(b) == root || (mjcf.parent >= 0 && rig_body[mjcf.parent] >= 0);
+    if (!kept) {
+      if (b > 0) report.left_out_bodies.push_back(mjcf.name);
+      continue;
+    }
+    rig_body[b] = static_cast<int>(rig.bodies.size());
+    rig.bodies.push_back(make_body(model, mjcf, options));
+    if (static_cast<int>(b) != root) {
+      rig.joints.push_back(make_joint(model, tree.joints[b], model.bodies[mjcf.parent].name, mjcf, options, sources));
+    }
+  }
+  apply_joint_settings(rig, options.joint_settings);
+  for (const Joint& joint : rig.joints) {
+    for (const JointAxis& axis : joint.axes) report.coordinates.push_back({joint.name, axis.name, sources[joint.name + "." + axis.name]});
+  }
+  mark_kinematic_bodies(rig, options.kinematic);
+
+  for (const MuscleForce& given : options.forces) {
+    bool known = false;
+    for (const MjcfActuator& actuator : model.actuators) known = known || actuator.name == given.group;
+    if (!known) throw Error(given.source, "no actuator '" + given.group + "' in the model");
+    if (!(given.newtons >= 0)) throw Error(given.source, given.group + ": a force must not be negative");
+  }
+  for (const MjcfActuator& actuator : model.actuators) {
+    if (actuator.tendon < 0) {
+      report.left_out_muscles.push_back(actuator.name + ": it drives no spatial tendon");
+      continue;
+    }
+    std::string why;
+    if (std::optional<Muscle> muscle = make_muscle(model, actuator, rig, rig_body, options, report, why)) {
+      rig.muscles.push_back(std::move(*muscle));
+      report.muscle_tendons.push_back(model.tendons[actuator.tendon].name);
+    } else {
+      report.left_out_muscles.push_back(actuator.name + ": " + why);
+    }
+  }
+  if (!options.end_effector.empty()) rig.end_effector = make_end_effector(model, rig, options.end_effector);
+  if (report_out) *report_out = std::move(report);
+  return rig;
+}
+
+}  // namespace sinew

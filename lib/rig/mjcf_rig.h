@@ -1,0 +1,89 @@
+#pragma once
+// A rig from a MuJoCo model (rig-import --mjcf IN.xml; formats/rig.md, "MJCF import"):
+//
+//  - Root: the body given, else the hand's base: the nearest common ancestor of the
+//    model's fingers (the unbranched chains of bodies below a branching body that hold a
+//    joint), then up through bodies without joints to the first body that has joints of
+//    its own. On MyoHand: the lunate (carpals and metacarpals 2–5 are welded to it). Only
+//    the root's subtree is kept; the root's own joints and everything above it are left out:
+//    they place the root, whose animation they are.
+//  - Bodies: per kept body, the convex hull of its mesh geoms' vertices, with mass
+//    properties from the hull's volume at `density` (or the model's own inertial values);
+//    frame B has W's axes at the centre of mass, as every rig body (rig.h).
+//  - Joints: per kept body but the root, one rig joint holding all its MuJoCo hinges and
+//    slides as axes, in their MJCF order (MuJoCo composes a body's joints the same way), its
+//    frame J at their shared anchor with the MuJoCo body's axes, so an axis's direction in J
+//    is its MJCF axis; ranges from the model; springs and dampers from the options (not the
+//    model's: see DEPENDENCIES.md). No joints: a fixjnt (a weld). Names: one MuJoCo joint
+//    keeps its name, and its axis is named after the name's last '_' ("pm2_flexion",
+//    axis "flexion"); several whose names share a prefix ending in '_' are one joint named
+//    by the prefix, axes by the rest ("mcp2_flexion", "mcp2_abduction": joint "mcp2", axes
+//    "flexion", "abduction"); otherwise the joint is named as the body and the axes keep the
+//    MuJoCo names. So a motion table's column <joint>_<axis> (or <joint> for one axis) is
+//    the MuJoCo joint's name.
+//  - Muscles: per actuator that drives a spatial tendon, one muscle of one strand, named as
+//    the actuator, force F = the actuator's (a muscle's peak force) × force_scale. The path:
+//    the tendon's sites, and where it touches a wrapping geom at the reference pose (see
+//    lib/physics/mujoco_import.h), those points as via points on the geom's body. A point
+//    outside the kept subtree moves onto the root where it lies at rest. Each point becomes
+//    a locator whose tendon point is the point itself (ray_hull.h's
+//    locator_for_tendon_point). A muscle whose locators all end up on kinematic bodies
+//    could move nothing and is left out.
+//  - Kinematic: the given bodies, else the root and every body welded to it.
+//  - End effector (optional): on the named body, at its hull vertex farthest from its
+//    joint's origin (a fingertip); the chain starts at the first moving joint below the root
+//    on the way to it.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib/rig/mjcf_model.h"
+#include "lib/rig/rig.h"
+#include "lib/rig/rig_builder.h"
+
+namespace sinew {
+
+struct MjcfRigOptions {
+  std::string name = "rig";
+  std::string root;  // empty: the hand's base (see above)
+  std::optional<std::vector<std::string>> kinematic;  // nullopt: the root and the bodies welded to it
+  enum class Inertia { Mesh, Model };
+  Inertia inertia = Inertia::Mesh;
+  double density = 1900;  // kg/m³, of the hulls with Inertia::Mesh: cortical bone
+  double stiffness = RigBuildOptions().stiffness;  // N·m/rad, of every rotation axis
+  double damping = RigBuildOptions().damping;      // N·m·s/rad, of every rotation axis
+  std::vector<JointSetting> joint_settings;        // overrides, applied in order
+  double force_scale = 1;                          // on every actuator's force
+  std::vector<MuscleForce> forces;                 // per muscle, newtons: wins over the scaled force
+  std::string end_effector;                        // a body; empty: none
+  // How far outside its hull a point may lie and still count as on it, as a fraction of
+  // the hull's size (its bounding-box diagonal).
+  double locator_tolerance = 1e-3;
+};
+
+// What the import left out or moved, for the user and the tests.
+struct MjcfRigReport {
+  std::string root;
+  std::vector<std::string> left_out_bodies;   // outside the root's subtree, MuJoCo order
+  std::vector<std::string> root_joints;       // the joints at and above the root: its animation
+  // Per rig coordinate: the rig joint, its axis, and the MuJoCo joint it came from.
+  struct Coordinate {
+    std::string joint, axis, mjcf_joint;
+  };
+  std::vector<Coordinate> coordinates;
+  // Per rig muscle: the MuJoCo tendon it follows (muscle i of the rig, strand 0).
+  std::vector<std::string> muscle_tendons;
+  std::vector<std::string> left_out_muscles;  // "NAME: why"
+  int points_moved_to_root = 0;               // path points outside the kept subtree
+  int wrap_points = 0;                        // via points from wrapping geoms
+  int wraps_untouched = 0;                    // wrapping geoms the reference path did not touch
+};
+
+// The rig of `model`. Anything the rig cannot hold — a ball or free joint or a joint with a
+// non-zero rest position (ref) in the kept subtree, joints of one body with different
+// anchors, a kept body without a mesh, an unknown root, kinematic body, end-effector body,
+// joint setting or muscle force, a muscle without a force — is a sinew::Error at the file.
+Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRigReport* report = nullptr);
+
+}  // namespace sinew

@@ -1,0 +1,287 @@
+// The MJCF import: MuJoCo's compiled model read out (lib/physics/mujoco_import.h) and built
+// into a rig (lib/rig/mjcf_rig.h), on the small hand of tests/data/mjcf/finger.xml.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lib/physics/mjcf.h"
+#include "lib/physics/mujoco_import.h"
+#include "lib/physics/mujoco_model_check.h"
+#include "lib/rig/mjcf_rig.h"
+#include "tests/unit/error_text.h"
+
+using namespace sinew;
+using sinew::test::error_text;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+const std::string kFinger = std::string(SINEW_SOURCE_DIR) + "/tests/data/mjcf/finger.xml";
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The fixture with `from` replaced by `to`, written to a scratch file; its path.
+std::string edited_fixture(const std::string& from, const std::string& to) {
+  std::string text = file_text(kFinger);
+  std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  std::filesystem::path path = std::filesystem::temp_directory_path() / "sinew_mjcf_rig_test.xml";
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+Rig finger_rig(MjcfRigOptions options = {}, MjcfRigReport* report = nullptr, const std::string& path = kFinger,
+               WrapReference wrap = WrapReference::MidRange) {
+  MjcfLoadOptions load;
+  load.wrap_reference = wrap;
+  return rig_from_mjcf(load_mjcf_model(path, load), options, report);
+}
+
+const MjcfBody& model_body(const MjcfModel& model, const std::string& name) {
+  for (const MjcfBody& body : model.bodies) {
+    if (body.name == name) return body;
+  }
+  FAIL("no body " << name);
+  return model.bodies.front();
+}
+
+std::vector<Eigen::Vector3d> points(std::initializer_list<double> xyz) {
+  std::vector<Eigen::Vector3d> out;
+  for (auto it = xyz.begin(); it != xyz.end(); it += 3) out.emplace_back(it[0], it[1], it[2]);
+  return out;
+}
+
+// The smallest distance from p to any of `candidates`.
+double distance_to_nearest(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& candidates) {
+  double best = INFINITY;
+  for (const Eigen::Vector3d& q : candidates) best = std::min(best, (p - q).norm());
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("MuJoCo's re-centred meshes come back to where the file put them, in the world") {
+  MjcfModel model = load_mjcf_model(kFinger);
+  CHECK(model.name == "two_fingers");
+  CHECK(model.bodies.size() == 1 + 7);
+  CHECK(model.joints.size() == 6);
+  // The palm: at (0.005, 0.2, 1.005) turned 90° about z (x → y, y → −x). Its mesh vertices
+  // in W are that pose applied to the file's vertices; MuJoCo's own copy is re-centred and
+  // turned to the mesh's principal axes, so reading it without the geom's pose would miss.
+  const MjcfBody& palm = model_body(model, "palm");
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  X_WP.translation() = Eigen::Vector3d(0.005, 0.2, 1.005);
+  X_WP.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  CHECK((palm.X_WM.translation() - X_WP.translation()).norm() < 1e-12);
+  CHECK((palm.X_WM.linear() - X_WP.linear()).norm() < 1e-12);
+  const std::vector<Eigen::Vector3d> file_vertices =
+      points({0.01, 0.01, 0, 0.05, 0.01, 0, 0.01, 0.06, 0, 0.05, 0.07, 0, 0.01, 0.01, 0.02, 0.05, 0.01, 0.02, 0.01, 0.06,
+              0.02, 0.06, 0.07, 0.025});
+  REQUIRE(palm.mesh_points_W.size() == file_vertices.size());
+  for (const Eigen::Vector3d& v : file_vertices) CHECK(distance_to_nearest(X_WP * v, palm.mesh_points_W) < 1e-8);  // floats
+  // The finger bone f1a carries both MCP hinges, anchored at (0.001, 0.002, 0) in its frame.
+  int mcp_flexion = -1;
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    if (model.joints[j].name == "mcp1_flexion") mcp_flexion = static_cast<int>(j);
+  }
+  REQUIRE(mcp_flexion >= 0);
+  const MjcfJoint& joint = model.joints[mcp_flexion];
+  CHECK(model.bodies[joint.body].name == "f1a");
+  CHECK((joint.p_MA_M - Eigen::Vector3d(0.001, 0.002, 0)).norm() < 1e-12);
+  CHECK(joint.limited);
+  CHECK(joint.upper == 1.5);         // from the finger class
+  CHECK(joint.damping == 0.05);      // from the finger class
+  // Actuators: the muscles' peak forces, the general actuator's force range, none for the motor.
+  REQUIRE(model.actuators.size() == 4);
+  CHECK(model.actuators[0].name == "EXT2");
+  CHECK(*model.actuators[0].force == 20);
+  CHECK_FALSE(model.actuators[1].force);
+  CHECK(model.actuators[1].tendon == -1);
+  CHECK(*model.actuators[2].force == 50);
+}
+
+TEST_CASE("the default root is the hand's base; bodies, joints and names follow the MJCF") {
+  MjcfRigReport report;
+  Rig rig = finger_rig({}, &report);
+  CHECK(report.root == "palm");
+  CHECK(report.root_joints == std::vector<std::string>{"wrist_deviation", "wrist_flexion"});
+  CHECK(report.left_out_bodies == std::vector<std::string>{"arm"});
+  REQUIRE(rig.bodies.size() == 6);
+  std::vector<std::string> names;
+  for (const Body& body : rig.bodies) names.push_back(body.name + (body.kinematic ? "*" : ""));
+  CHECK(names == std::vector<std::string>{"palm*", "mc1*", "f1a", "f1b", "mc2*", "f2a"});
+  REQUIRE(rig.joints.size() == 5);
+  CHECK(rig.joints[0].name == "mc1");  // no joint: a weld named as its body
+  CHECK(rig.joints[0].type == JointType::Fixed);
+  const Joint& mcp = rig.joints[1];
+  CHECK(mcp.name == "mcp1");  // two joints sharing "mcp1_": one joint, axes named by the rest
+  CHECK(mcp.type == JointType::Spherical);
+  REQUIRE(mcp.axes.size() == 2);
+  CHECK(mcp.axes[0].name == "flexion");
+  CHECK(mcp.axes[1].name == "abduction");
+  CHECK(mcp.axes[1].lower == -0.3);
+  CHECK(mcp.axes[0].stiffness == RigBuildOptions().stiffness);
+  CHECK(mcp.axes[0].damping == RigBuildOptions().damping);  // the option's, not the model's 0.05
+  CHECK(rig.joints[2].name == "pip1_flexion");                 // one joint keeps its name
+  CHECK(rig.joints[2].axes.at(0).name == "flexion");
+  CHECK((rig.joints[2].axes.at(0).axis_J - Eigen::Vector3d(1, 0.1, 0).normalized()).norm() < 1e-15);
+  REQUIRE(report.coordinates.size() == 4);
+  CHECK(report.coordinates[1].mjcf_joint == "mcp1_abduction");
+  CHECK(rig.gravity == Eigen::Vector3d(0, 0, -9.81));
+  // Muscles: the motor drives no tendon; the tendon no actuator drives is not a muscle.
+  std::vector<std::string> muscles;
+  for (const Muscle& muscle : rig.muscles) muscles.push_back(muscle.name);
+  CHECK(muscles == std::vector<std::string>{"EXT2", "FLEX1", "EXT1"});
+  CHECK(rig.find_muscle("FLEX1")->max_force == 50);
+  CHECK(report.left_out_muscles == std::vector<std::string>{"WRIST: it drives no spatial tendon"});
+  CHECK(report.points_moved_to_root == 2);  // the two origins on the arm
+}
+
+TEST_CASE("an imported rig moves in MuJoCo as the model does: sites, joints and tendons") {
+  // Sites, exact; tendons without wrapping, exact. The rig's root (the palm) stays at rest,
+  // and so do the wrist joints of the model.
+  MjcfRigReport report;
+  Rig rig = finger_rig({}, &report);
+  const std::map<std::string, double> model_q = {
+      {"mcp1_flexion", 0.4}, {"mcp1_abduction", -0.2}, {"pip1_flexion", 0.7}, {"mcp2_flexion", 1.1}};
+  std::map<std::string, double> rig_q;
+  for (const MjcfRigReport::Coordinate& c : report.coordinates) {
+    rig_q[mjcf_joint_name(c.joint, c.axis)] = model_q.at(c.mjcf_joint);
+  }
+  MjcfSummary original = inspect_mjcf(file_text(kFinger), model_q);
+  MjcfSummary imported = inspect_mjcf(rig_to_mjcf(rig), rig_q);
+  const Muscle& extensor = *rig.find_muscle("EXT1");
+  const std::vector<std::string> extensor_sites = {"arm_origin", "f1a_back", "f1b_back"};
+  for (std::size_t l = 0; l < extensor_sites.size(); ++l) {
+    CHECK((imported.sites_at.at(mjcf_site_name(extensor, 0, l)) - original.sites_at.at(extensor_sites[l])).norm() < 1e-12);
+  }
+  CHECK((imported.joint_anchors.at("mcp1.flexion") - original.joint_anchors.at("mcp1_flexion")).norm() < 1e-12);
+  CHECK((imported.joint_axes.at("mcp1.abduction") - original.joint_axes.at("mcp1_abduction")).norm() < 1e-12);
+  CHECK((imported.joint_axes.at("pip1_flexion.flexion") - original.joint_axes.at("pip1_flexion")).norm() < 1e-12);
+  CHECK_THAT(imported.tendon_lengths.at("EXT1.0"), WithinAbs(original.tendon_lengths.at("extensor1"), 1e-12));
+  CHECK_THAT(imported.tendon_lengths.at("EXT2.0"), WithinAbs(original.tendon_lengths.at("extensor2"), 1e-12));
+  // The flexor wraps around the MCP cylinder: at mid-range (the reference pose) its two
+  // contact points became via points, and its length there is MuJoCo's wrapped length.
+  std::map<std::string, double> mid_model = {{"mcp1_flexion", 0.75}, {"mcp1_abduction", 0}, {"pip1_flexion", 0.75},
+                                             {"mcp2_flexion", 0.75}};
+  std::map<std::string, double> mid_rig;
+  for (const MjcfRigReport::Coordinate& c : report.coordinates) mid_rig[mjcf_joint_name(c.joint, c.axis)] = mid_model.at(c.mjcf_joint);
+  CHECK(rig.find_muscle("FLEX1")->strands[0].size() == 7);  // five sites, two contact points
+  CHECK(report.wrap_points == 2);
+  // MuJoCo's path runs along the cylinder between them (an arc: the tendon lies in a plane
+  // across the cylinder's axis), the rig's along the chord.
+  const double wrapped = inspect_mjcf(file_text(kFinger), mid_model).tendon_lengths.at("flexor1");
+  MjcfSummary mid = inspect_mjcf(rig_to_mjcf(rig), mid_rig);
+  const double chord = (mid.sites_at.at("FLEX1.0.3") - mid.sites_at.at("FLEX1.0.4")).norm();
+  const double radius = 0.004;
+  const double arc = 2 * radius * std::asin(chord / (2 * radius));
+  CHECK(chord > 0.0005);  // 0.88 mm: the wrap is engaged
+  CHECK_THAT(mid.tendon_lengths.at("FLEX1.0") + (arc - chord), WithinAbs(wrapped, 1e-9));
+}
+
+TEST_CASE("every locator's tendon point is its MJCF point, and the wrap reference pose matters") {
+  Rig at_rest = finger_rig({}, nullptr, kFinger, WrapReference::Rest);
+  Rig at_mid = finger_rig({}, nullptr, kFinger, WrapReference::MidRange);
+  // At rest the straight flexor misses the cylinder: no contact points.
+  CHECK(at_rest.find_muscle("FLEX1")->strands[0].size() == 5);
+  CHECK(at_mid.find_muscle("FLEX1")->strands[0].size() == 7);
+  MjcfLoadOptions rest;
+  rest.wrap_reference = WrapReference::Rest;
+  MjcfModel model = load_mjcf_model(kFinger, rest);
+  const MjcfTendon& flexor = model.tendons.front();
+  const Muscle& muscle = *at_rest.find_muscle("FLEX1");
+  for (std::size_t l = 0; l < muscle.strands[0].size(); ++l) {
+    const MuscleLocator& locator = muscle.strands[0][l];
+    const Body& body = *at_rest.find_body(locator.body);
+    CHECK((body.X_WB * locator.tendon_point_B() - flexor.path[l].p_W).norm() < 1e-15);
+    CHECK(locator.height >= 0);
+  }
+}
+
+TEST_CASE("mass properties from the hulls at bone density, or the model's own") {
+  Rig from_meshes = finger_rig();
+  // The fixture's tip mesh: hull volume 1.05333 cm³ (the hull of its eight corners, summed
+  // face by face by hand), 1900 kg/m³. MuJoCo keeps mesh vertices as floats (about 1e-9 m
+  // here), so the volume agrees to about 1e-7 of itself. (MuJoCo's own mass for this mesh
+  // at its default 1000 kg/m³ is 1.068 g, 1.4% off the hull's 1.0533 g.)
+  const Body& tip = *from_meshes.find_body("f1b");
+  CHECK_THAT(tip.mass.volume, WithinAbs(1.0533333333333332e-6, 1e-13));
+  CHECK_THAT(tip.mass.mass, WithinAbs(1900 * 1.0533333333333332e-6, 1e-9));
+  CHECK(tip.mass.center_of_mass.norm() == 0);  // B's origin is the centre of mass
+  MjcfRigOptions options;
+  options.inertia = MjcfRigOptions::Inertia::Model;
+  Rig from_model = finger_rig(options);
+  MjcfModel model = load_mjcf_model(kFinger);
+  const MjcfBody& f1b = model_body(model, "f1b");
+  const Body& body = *from_model.find_body("f1b");
+  CHECK(body.mass.mass == f1b.mass);
+  CHECK((body.X_WB.translation() - f1b.p_WCm).norm() < 1e-15);
+  CHECK((body.mass.inertia - f1b.inertia_W).norm() < 1e-18);
+}
+
+TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector") {
+  MjcfRigOptions options;
+  options.root = "mc1";
+  options.kinematic = std::vector<std::string>{"mc1", "f1a"};
+  options.force_scale = 0.1;
+  options.forces = {{"EXT1", 7, {"--force", 0}}};
+  options.joint_settings = {{JointSetting::Kind::Range, "pip1_flexion", "flexion", 0, 45, 0, {"--limit", 0}}};
+  options.end_effector = "f1b";
+  MjcfRigReport report;
+  Rig rig = finger_rig(options, &report);
+  REQUIRE(rig.bodies.size() == 3);
+  CHECK(rig.bodies[1].kinematic);
+  CHECK_FALSE(rig.bodies[2].kinematic);
+  CHECK(rig.find_muscle("FLEX1")->max_force == 5);
+  CHECK(rig.find_muscle("EXT1")->max_force == 7);
+  CHECK(rig.find_muscle("EXT2") == nullptr);  // on the other finger, left out
+  CHECK_THAT(rig.find_joint("pip1_flexion")->axes[0].upper, WithinAbs(M_PI / 4, 1e-15));
+  REQUIRE(rig.end_effector);
+  CHECK(rig.end_effector->chain_start_joint == "mcp1");
+  // The tip: the vertex of f1b's hull farthest from its joint (its mesh's (0.003, 0.024, 0.003)).
+  const Body& tip = *rig.find_body("f1b");
+  const Eigen::Vector3d p_BJ = tip.X_WB.inverse() * rig.find_joint("pip1_flexion")->X_WJ.translation();
+  for (const Eigen::Vector3d& v : tip.hull.vertices) CHECK((v - p_BJ).norm() <= (rig.end_effector->p_BE_B - p_BJ).norm());
+  MjcfModel model = load_mjcf_model(kFinger);
+  const MjcfBody& f1b = model_body(model, "f1b");
+  CHECK(distance_to_nearest(f1b.X_WM * Eigen::Vector3d(0.003, 0.024, 0.003), {tip.X_WB * rig.end_effector->p_BE_B}) < 1e-6);
+}
+
+TEST_CASE("what the rig cannot hold is an error naming it") {
+  CHECK(error_text([] { finger_rig({}, nullptr, edited_fixture("<joint name=\"pip1_flexion\" axis=\"1 0.1 0\"/>",
+                                                               "<joint name=\"pip1_flexion\" type=\"ball\"/>")); })
+            .find("joint 'pip1_flexion' of body 'f1b' is a ball or free joint") != std::string::npos);
+  CHECK(error_text([] {
+          finger_rig({}, nullptr,
+                     edited_fixture("name=\"mcp1_abduction\" pos=\"0.001 0.002 0\"", "name=\"mcp1_abduction\" pos=\"0 0 0\""));
+        }).find("the joints of body 'f1a' have different anchors") != std::string::npos);
+  CHECK(error_text([] {
+          finger_rig({}, nullptr, edited_fixture("<joint name=\"pip1_flexion\" axis=\"1 0.1 0\"/>",
+                                                 "<joint name=\"pip1_flexion\" axis=\"1 0.1 0\" ref=\"0.2\"/>"));
+        }).find("joint 'pip1_flexion' has a reference position (ref)") != std::string::npos);
+  CHECK(error_text([] {
+          finger_rig({}, nullptr, edited_fixture("<geom type=\"mesh\" mesh=\"tip\"/>\n              <site name=\"f1b_insertion\"",
+                                                 "<geom type=\"sphere\" size=\"0.004\"/>\n              <site name=\"f1b_insertion\""));
+        }).find("body 'f1b' has no mesh geom") != std::string::npos);
+  MjcfRigOptions unknown_root;
+  unknown_root.root = "hand";
+  CHECK(error_text([&] { finger_rig(unknown_root); }).find("--root: no body 'hand'") != std::string::npos);
+  MjcfRigOptions unknown_force;
+  unknown_force.forces = {{"FLEX9", 3, {"--force", 0}}};
+  CHECK(error_text([&] { finger_rig(unknown_force); }) == "--force: no actuator 'FLEX9' in the model");
+  MjcfRigOptions root_tip;
+  root_tip.end_effector = "palm";
+  CHECK(error_text([&] { finger_rig(root_tip); }).find("'palm' is the root") != std::string::npos);
+  CHECK(error_text([] { load_mjcf_model(edited_fixture("<worldbody>", "<worldbody><bogus/>")); }).find("MuJoCo: ") !=
+        std::string::npos);
+}
