@@ -39,7 +39,7 @@ BdyObject parse_object(TaggedReader& reader) {
 
 std::vector<BdyObject> parse_bdy(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error(reader.where_end(), "empty file");
   std::vector<BdyObject> objects;
   std::set<std::string> names;
   while (!reader.at_end()) {

@@ -1,7 +1,9 @@
 #include "formats/hulls_file.h"
 
+#include <cmath>
 #include <set>
 
+#include "formats/length_unit.h"
 #include "formats/numbers.h"
 #include "formats/tagged_text.h"
 #include "formats/text_file.h"
@@ -10,11 +12,10 @@ namespace sinew {
 namespace {
 
 // Metres per unit of the `unit=` field.
-double metres_per_unit(const TaggedReader& reader, const TaggedLine& line) {
-  if (line.value == "m") return 1;
-  if (line.value == "cm") return 0.01;
-  if (line.value == "mm") return 0.001;
-  reader.fail(line, "unit: '" + line.value + "' is not one of m, cm, mm");
+double unit_scale(const TaggedReader& reader, const TaggedLine& line) {
+  std::optional<double> scale = metres_per_unit(line.value);
+  if (!scale) reader.fail(line, "unit: '" + line.value + "' is not one of " + std::string(kLengthUnitNames));
+  return *scale;
 }
 
 std::vector<double> numbers_in(const TaggedReader& reader, const TaggedLine& line, std::size_t count) {
@@ -48,18 +49,24 @@ double positive_field(TaggedReader& reader, std::string_view key) {
   return value;
 }
 
+struct Row {
+  SourceLocation where;
+  std::vector<double> values;
+};
+
 // <name=N>, then N text lines of `columns` numbers each, then </name>.
-std::vector<std::vector<double>> counted_block(TaggedReader& reader, std::string_view name, std::size_t columns) {
+std::vector<Row> counted_block(TaggedReader& reader, std::string_view name, std::size_t columns) {
   const TaggedLine& open = reader.expect_tag(name);
   long long count = reader.integer(open, open.value, name);
   if (count < 0) reader.fail(open, std::string(name) + ": negative count");
-  std::vector<std::vector<double>> rows;
+  std::vector<Row> rows;
   for (long long i = 0; i < count; ++i) {
     if (reader.peek_is_end_tag(name)) {
       reader.fail_here(std::string(name) + ": the header says " + std::to_string(count) + ", found " +
                        std::to_string(i));
     }
-    rows.push_back(reader.expect_numbers(columns));
+    SourceLocation where = reader.at_end() ? reader.where_end() : reader.where(reader.peek());
+    rows.push_back({where, reader.expect_numbers(columns)});
   }
   if (!reader.peek_is_end_tag(name)) {
     reader.fail_here(std::string(name) + ": more than the " + std::to_string(count) + " the header says");
@@ -76,7 +83,12 @@ BoneHull parse_hull(TaggedReader& reader, double scale) {
   if (bone.name.empty()) reader.fail(open, "hull without a name");
   bone.density = positive_field(reader, "density");  // kg/m³ whatever the length unit
   bone.mass.volume = positive_field(reader, "volume") * scale * scale * scale;
+  const TaggedLine& mass_line = reader.peek();
   bone.mass.mass = positive_field(reader, "mass");
+  if (std::abs(bone.mass.mass - bone.density * bone.mass.volume) > 1e-9 * bone.mass.mass) {
+    reader.fail(mass_line, "mass: " + format_double(bone.mass.mass) + " is not density·volume = " +
+                               format_double(bone.density * bone.mass.volume));
+  }
   bone.mass.center_of_mass = vector_field(reader, "centerofmass") * scale;
   reader.expect_tag("inertia");
   for (int row = 0; row < 3; ++row) {
@@ -84,17 +96,22 @@ BoneHull parse_hull(TaggedReader& reader, double scale) {
     for (int k = 0; k < 3; ++k) bone.mass.inertia(row, k) = values[k] * scale * scale;
   }
   reader.expect_end_tag("inertia");
-  for (const std::vector<double>& row : counted_block(reader, "vertices", 3)) {
-    bone.hull.vertices.emplace_back(row[0] * scale, row[1] * scale, row[2] * scale);
+  for (const Row& row : counted_block(reader, "vertices", 3)) {
+    bone.hull.vertices.push_back(Eigen::Vector3d(row.values.data()) * scale);
   }
-  const TaggedLine& triangles_line = reader.peek();
-  for (const std::vector<double>& row : counted_block(reader, "triangles", 3)) {
+  for (const Row& row : counted_block(reader, "triangles", 3)) {
+    const std::vector<double>& index = row.values;
     std::array<int, 3> triangle{};
     for (int k = 0; k < 3; ++k) {
-      triangle[k] = static_cast<int>(row[k]);
-      if (row[k] != triangle[k] || triangle[k] < 0 || triangle[k] >= static_cast<int>(bone.hull.vertices.size())) {
-        reader.fail(triangles_line, "triangles: " + format_double(row[k]) + " is not a vertex index");
+      // Compare before converting: a double out of int's range must not reach the cast.
+      if (!(index[k] >= 0 && index[k] < static_cast<double>(bone.hull.vertices.size()) &&
+            index[k] == std::floor(index[k]))) {
+        throw Error(row.where, "triangles: " + format_double(index[k]) + " is not a vertex index");
       }
+      triangle[k] = static_cast<int>(index[k]);
+    }
+    if (triangle[0] == triangle[1] || triangle[1] == triangle[2] || triangle[0] == triangle[2]) {
+      throw Error(row.where, "triangles: a triangle names one vertex twice");
     }
     bone.hull.triangles.push_back(triangle);
   }
@@ -109,11 +126,11 @@ BoneHull parse_hull(TaggedReader& reader, double scale) {
 
 std::vector<BoneHull> parse_hulls(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error(reader.where_end(), "empty file");
   reader.expect_tag("hulls");
   const TaggedLine& unit_line = reader.peek();
   reader.expect_field("unit");
-  double scale = metres_per_unit(reader, unit_line);
+  double scale = unit_scale(reader, unit_line);
   std::vector<BoneHull> hulls;
   std::set<std::string> names;
   while (!reader.peek_is_end_tag("hulls")) {

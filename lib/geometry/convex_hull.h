@@ -25,13 +25,17 @@ struct MassProperties {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       // about the centre of mass, F's axes, kg·m²
 };
 
-}  // namespace sinew
-
-namespace sinew {
-
-// The convex hull of `points` (#P 3-vectors): every point lies inside or on it, its vertices
-// are input points, and its triangles are wound outward. Throws sinew::Error when the points
-// span no volume: fewer than four distinct points, or all of them on a line or a plane.
+// The convex hull of `points` (#P 3-vectors in F): every point lies inside or on it, its
+// vertices are input points, and its triangles are wound outward. The output is canonical:
+// vertices in the order they first appear in `points`, each triangle starting at its lowest
+// index, triangles sorted. Throws sinew::Error (without a location) when a point is not
+// finite or the points span no volume: fewer than four distinct points, or all of them on a
+// line or a plane (judged with exact predicates).
 ConvexHull convex_hull(const std::vector<Eigen::Vector3d>& points);
+
+// Whether every one of `points` lies inside `hull` or on its boundary, decided exactly (no
+// rounding) for the doubles as given. `hull` must be convex and wound outward, as
+// convex_hull() makes it.
+bool hull_contains_all(const ConvexHull& hull, const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace sinew
