@@ -1,0 +1,165 @@
+#!/usr/bin/env python3
+"""Writes the small mesh fixtures of the reader tests (tests/unit/*_test.cpp) into this folder.
+
+  python3 tests/data/meshes/make_fixtures.py
+
+Every file except the glTF ones holds the same box: x in [1, 3], y in [-1, 2], z in [0, 4]
+(volume 24), as 8 corners and 12 outward triangles (or 6 quads). Each format's file also
+exercises what a reader must get right there: comments and face syntax in OBJ, extra
+per-vertex values in OFF, extra properties, lists and both byte orders in PLY, both encodings
+of STL.
+
+nodes.gltf / nodes.glb: two nodes with meshes, named, with transforms, an embedded base64
+buffer (the .glb: a BIN chunk), an interleaved (strided) accessor and a sparse one:
+  node 0 "Carpal":  translation (0.1, 0, 0); mesh 0 = one primitive, the unit-cube corners
+                    (0 or 0.01 in each coordinate), tightly packed
+  node 1 "Phalanx": child of node 0; rotation 90 degrees about z, scale 2; mesh 1 =
+                    primitive A: the 4 points of TETRA through an interleaved buffer view
+                    (position + normal, byteStride 24), and primitive B: a sparse accessor
+                    of 4 zero points whose entries 1, 2, 3 are set to SPARSE (so B adds
+                    the origin and those three points)
+  node 2 "Empty":   no mesh (not a bone)
+"""
+
+import base64
+import json
+import os
+import struct
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+CORNERS = [(x, y, z) for z in (0, 4) for y in (-1, 2) for x in (1, 3)]
+# Quads of the box (indices into CORNERS), counter-clockwise seen from outside.
+QUADS = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+TRIANGLES = [t for q in QUADS for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))]
+
+TETRA = [(0.0, 0.0, 0.0), (0.01, 0.0, 0.0), (0.0, 0.02, 0.0), (0.0, 0.0, 0.03)]
+SPARSE = [(-0.01, 0.0, 0.0), (0.0, -0.01, 0.0), (0.0, 0.0, -0.01)]
+
+
+def write(name, data):
+    mode = "wb" if isinstance(data, bytes) else "w"
+    with open(os.path.join(HERE, name), mode) as f:
+        f.write(data)
+
+
+def obj():
+    lines = ["# the box, with the face syntaxes OBJ allows", "o box", "mtllib box.mtl"]
+    lines += [f"v {x} {y} {z}" for x, y, z in CORNERS]
+    lines += ["vt 0 0", "vn 0 0 1", "s off"]
+    forms = ["{}", "{}/1", "{}//1", "{}/1/1"]
+    for i, q in enumerate(QUADS[:-1]):
+        lines.append("f " + " ".join(forms[i % 4].format(v + 1) for v in q))
+    lines.append("f " + " ".join(str(v - 8) for v in QUADS[-1]))  # negative (relative) indices
+    write("box.obj", "\n".join(lines) + "\n")
+
+
+def off():
+    lines = ["COFF", "# a colour after each vertex", f"{len(CORNERS)} {len(QUADS)} 0"]
+    lines += [f"{x} {y} {z} 0.5 0.5 0.5 1" for x, y, z in CORNERS]
+    lines += ["4 " + " ".join(map(str, q)) for q in QUADS]
+    write("box.off", "\n".join(lines) + "\n")
+
+
+def ply_header(encoding, coordinate_type, faces_first):
+    vertex = [f"element vertex {len(CORNERS)}", f"property {coordinate_type} x", f"property {coordinate_type} y",
+              f"property {coordinate_type} z", "property uchar red"]
+    face = [f"element face {len(QUADS)}", "property list uchar int vertex_indices"]
+    body = face + vertex if faces_first else vertex + face
+    return "\n".join(["ply", f"format {encoding} 1.0", "comment the box"] + body + ["end_header"]) + "\n"
+
+
+def ply():
+    text = ply_header("ascii", "float", False)
+    text += "".join(f"{x} {y} {z} 200\n" for x, y, z in CORNERS)
+    text += "".join("4 " + " ".join(map(str, q)) + "\n" for q in QUADS)
+    write("box_ascii.ply", text)
+    data = ply_header("binary_little_endian", "float", False).encode()
+    data += b"".join(struct.pack("<fffB", *c, 200) for c in CORNERS)
+    data += b"".join(struct.pack("<B4i", 4, *q) for q in QUADS)
+    write("box_le.ply", data)
+    # Big-endian doubles, with the faces before the vertices: the reader must skip lists.
+    data = ply_header("binary_big_endian", "double", True).encode()
+    data += b"".join(struct.pack(">B4i", 4, *q) for q in QUADS)
+    data += b"".join(struct.pack(">dddB", *c, 200) for c in CORNERS)
+    write("box_be.ply", data)
+
+
+def stl():
+    lines = ["solid box"]
+    for t in TRIANGLES:
+        lines += ["  facet normal 0 0 0", "    outer loop"]
+        lines += ["      vertex {} {} {}".format(*CORNERS[v]) for v in t]
+        lines += ["    endloop", "  endfacet"]
+    lines.append("endsolid box")
+    write("box_ascii.stl", "\n".join(lines) + "\n")
+    data = b"binary box".ljust(80, b" ") + struct.pack("<I", len(TRIANGLES))
+    for t in TRIANGLES:
+        data += struct.pack("<3f", 0, 0, 0)
+        data += b"".join(struct.pack("<3f", *CORNERS[v]) for v in t)
+        data += struct.pack("<H", 0)
+    write("box_binary.stl", data)
+
+
+def gltf_model():
+    cube = [(x, y, z) for z in (0, 0.01) for y in (0, 0.01) for x in (0, 0.01)]
+    buffer = b"".join(struct.pack("<3f", *p) for p in cube)                         # view 0: 96 bytes
+    interleaved = b"".join(struct.pack("<3f3f", *p, 0, 0, 1) for p in TETRA)       # view 1: 96 bytes
+    sparse_indices = struct.pack("<3H", 1, 2, 3) + b"\0\0"                          # view 2: 8 bytes
+    sparse_values = b"".join(struct.pack("<3f", *p) for p in SPARSE)                # view 3: 36 bytes
+    views, offset = [], 0
+    for chunk, stride in ((buffer, None), (interleaved, 24), (sparse_indices, None), (sparse_values, None)):
+        view = {"buffer": 0, "byteOffset": offset, "byteLength": len(chunk)}
+        if stride:
+            view["byteStride"] = stride
+        views.append(view)
+        offset += len(chunk)
+    data = buffer + interleaved + sparse_indices + sparse_values
+    model = {
+        "asset": {"version": "2.0", "generator": "sinew tests/data/meshes/make_fixtures.py"},
+        "scene": 0,
+        "scenes": [{"nodes": [0, 2]}],
+        "nodes": [
+            {"name": "Carpal", "mesh": 0, "translation": [0.1, 0, 0], "children": [1]},
+            {"name": "Phalanx", "mesh": 1, "rotation": [0, 0, 0.7071067811865476, 0.7071067811865476],
+             "scale": [2, 2, 2]},
+            {"name": "Empty"},
+        ],
+        "meshes": [
+            {"primitives": [{"attributes": {"POSITION": 0}, "mode": 0}]},
+            {"primitives": [{"attributes": {"POSITION": 1}, "mode": 0},
+                            {"attributes": {"POSITION": 2}, "mode": 0}]},
+        ],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 8, "type": "VEC3",
+             "min": [0, 0, 0], "max": [0.01, 0.01, 0.01]},
+            {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3",
+             "min": [0, 0, 0], "max": [0.01, 0.02, 0.03]},
+            {"componentType": 5126, "count": 4, "type": "VEC3", "min": [-0.01, -0.01, -0.01], "max": [0, 0, 0],
+             "sparse": {"count": 3, "indices": {"bufferView": 2, "componentType": 5123},
+                        "values": {"bufferView": 3}}},
+        ],
+        "bufferViews": views,
+        "buffers": [{"byteLength": len(data)}],
+    }
+    return model, data
+
+
+def gltf():
+    model, data = gltf_model()
+    model["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64.b64encode(data).decode()
+    write("nodes.gltf", json.dumps(model, indent=1) + "\n")
+    model, data = gltf_model()
+    text = json.dumps(model, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    data += b"\0" * (-len(data) % 4)
+    chunks = struct.pack("<I4s", len(text), b"JSON") + text + struct.pack("<I4s", len(data), b"BIN\0") + data
+    write("nodes.glb", struct.pack("<4sII", b"glTF", 2, 12 + len(chunks)) + chunks)
+
+
+if __name__ == "__main__":
+    obj()
+    off()
+    ply()
+    stl()
+    gltf()

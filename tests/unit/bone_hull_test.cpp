@@ -1,0 +1,58 @@
+#include <catch2/catch.hpp>
+
+#include "lib/geometry/bone_hull.h"
+#include "lib/geometry/mass_properties.h"
+#include "tests/unit/test_shapes.h"
+
+using namespace sinew;
+
+TEST_CASE("a bone hull holds the hull and its mass properties at the density") {
+  BoneMesh mesh{"Box", test::cuboid_corners(0.1, 0.2, 0.3), {"box.obj", 0}};
+  HullOptions options;
+  options.density = 1000;
+  BoneHull bone = make_bone_hull(mesh, options);
+  CHECK(bone.name == "Box");
+  CHECK(bone.density == 1000);
+  CHECK(bone.hull.vertices.size() == 8);
+  CHECK(bone.mass.mass == Approx(1000 * 0.1 * 0.2 * 0.3).epsilon(1e-12));
+  CHECK(HullOptions().density == 1900);
+}
+
+TEST_CASE("with a vertex budget, the hull shrinks but the mass stays the exact hull's") {
+  BoneMesh mesh{"Ball", test::icosphere(0.01, 3), {"ball.obj", 0}};
+  HullOptions exact;
+  HullOptions budget;
+  budget.max_vertices = 20;
+  BoneHull a = make_bone_hull(mesh, exact);
+  BoneHull b = make_bone_hull(mesh, budget);
+  CHECK(a.hull.vertices.size() == mesh.points.size());
+  CHECK(b.hull.vertices.size() <= 20);
+  CHECK(hull_contains_all(b.hull, mesh.points));
+  CHECK(b.mass.volume == a.mass.volume);
+  CHECK(b.mass.inertia == a.mass.inertia);
+  CHECK(mass_properties(b.hull, 1).volume > a.mass.volume);
+}
+
+TEST_CASE("bone hull errors name the bone and its place") {
+  BoneMesh flat{"Flat", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {"bones.bdy", 12}};
+  try {
+    make_bone_hull(flat, HullOptions{});
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.describe() == "bones.bdy:12: 'Flat': the points span no volume: all 4 lie on one plane");
+  }
+}
+
+TEST_CASE("two bones of one name are an error at the second") {
+  std::vector<BoneMesh> meshes = {{"Box", test::cuboid_corners(1, 1, 1), {"a.bdy", 1}},
+                                  {"Other", test::cuboid_corners(1, 2, 1), {"a.bdy", 12}},
+                                  {"Box", test::cuboid_corners(2, 1, 1), {"Box.stl", 0}}};
+  try {
+    make_bone_hulls(meshes, HullOptions{});
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.describe() == "Box.stl: a second bone named 'Box' (the first is at a.bdy:1)");
+  }
+  meshes.pop_back();
+  CHECK(make_bone_hulls(meshes, HullOptions{}).size() == 2);
+}
