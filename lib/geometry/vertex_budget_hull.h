@@ -25,9 +25,8 @@ namespace sinew {
 //
 // Looseness (volume over that of `hull`, measured on 2000–20000-vertex hulls of spheres,
 // ellipsoids and cubes): about 1.9 at 8 vertices, 1.6 at 16, 1.2–1.35 at 32, 1.1 at 64,
-// 1.03 at 255;
-// 9 at 4–5 vertices (a tetrahedron around a box), 2 for a box cut to 6–7. Throws
-// sinew::Error when max_vertices < 4.
+// 1.03 at 255; 9 at 4–5 vertices (a tetrahedron around a box), 2 for a box cut to 6–7.
+// Throws sinew::Error when max_vertices < 4.
 ConvexHull hull_with_vertex_budget(const ConvexHull& hull, int max_vertices);
 
 }  // namespace sinew
