@@ -18,7 +18,11 @@ BdyObject parse_object(TaggedReader& reader) {
   long long count = reader.expect_integer_field("NUMVERTS");
   if (count < 0) reader.fail(count_line, "NUMVERTS: negative count");
   while (!reader.peek_is_end_tag("OBJECT")) {
-    if (reader.at_end() || reader.peek().kind != TaggedLine::Kind::Text) {
+    if (reader.at_end()) {
+      reader.fail_here("unexpected end of file: '" + object.name + "' has " + std::to_string(object.vertices.size()) +
+                       " of NUMVERTS=" + std::to_string(count) + " vertices and no </OBJECT>");
+    }
+    if (reader.peek().kind != TaggedLine::Kind::Text) {
       reader.fail_here("expected a vertex or </OBJECT> of '" + object.name + "', found " + reader.found());
     }
     if (static_cast<long long>(object.vertices.size()) == count) {

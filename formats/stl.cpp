@@ -43,7 +43,7 @@ std::vector<Eigen::Vector3d> read_ascii(const std::string& file_name, std::strin
   WordReader reader(file_name, text, '\0');
   std::vector<Eigen::Vector3d> points;
   // solid [name], facets, endsolid [name]; some files hold several solids.
-  while (!reader.at_end()) {
+  do {
     expect(reader, "solid");
     while (!same_name(reader.peek("'facet' or 'endsolid'").words.front(), "endsolid")) {
       const WordLine& facet = expect(reader, "facet", "normal");
@@ -60,7 +60,7 @@ std::vector<Eigen::Vector3d> read_ascii(const std::string& file_name, std::strin
       expect(reader, "endfacet");
     }
     reader.next("'endsolid'");
-  }
+  } while (!reader.at_end());
   if (points.empty()) reader.fail_at_end("no triangles");
   return points;
 }
@@ -79,7 +79,7 @@ std::vector<Eigen::Vector3d> parse_stl_points(const std::string& file_name, std:
     // Not binary by its size: ASCII, or a binary file cut short or padded.
     bool text = bytes.find('\0') == std::string_view::npos;
     std::size_t start = bytes.find_first_not_of(" \t\r\n");
-    if (!text || start == std::string_view::npos || bytes.substr(start, 5) != "solid") {
+    if (!text || start == std::string_view::npos || !same_name(bytes.substr(start, 5), "solid")) {
       throw Error({file_name, 0}, "a binary STL whose header declares " + std::to_string(triangles) + " triangles has " +
                                       std::to_string(size) + " bytes, the file " + std::to_string(bytes.size()) +
                                       " (truncated?)");
