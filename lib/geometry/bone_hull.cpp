@@ -1,5 +1,6 @@
 #include "lib/geometry/bone_hull.h"
 
+#include <cstdio>
 #include <map>
 
 #include "lib/geometry/mass_properties.h"
@@ -13,6 +14,29 @@ std::string place(const SourceLocation& where) {
   return where.line > 0 ? where.file + ":" + std::to_string(where.line) : where.file;
 }
 
+// A number for a message, to three digits.
+std::string format_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+// Points that are flat or straight in the file can come out of a unit conversion a few
+// roundings off their plane or line, and make a sliver of no use as a rigid body: reject a
+// hull whose volume is under 1e-12 of the cube of its size (a real bone is above 1e-4).
+void require_thickness(const ConvexHull& hull, double volume) {
+  Eigen::Vector3d lowest = hull.vertices.front(), highest = hull.vertices.front();
+  for (const Eigen::Vector3d& v : hull.vertices) {
+    lowest = lowest.cwiseMin(v);
+    highest = highest.cwiseMax(v);
+  }
+  double size = (highest - lowest).norm();
+  if (volume <= 1e-12 * size * size * size) {
+    throw Error("the points span no volume: they are flat or on a line to within rounding (hull volume " +
+                format_number(volume) + " m³, size " + format_number(size) + " m)");
+  }
+}
+
 }  // namespace
 
 BoneHull make_bone_hull(const BoneMesh& mesh, const HullOptions& options) {
@@ -23,6 +47,7 @@ BoneHull make_bone_hull(const BoneMesh& mesh, const HullOptions& options) {
   try {
     ConvexHull exact = convex_hull(mesh.points);
     bone.mass = mass_properties(exact, options.density);
+    require_thickness(exact, bone.mass.volume);
     bone.hull = options.max_vertices > 0 ? hull_with_vertex_budget(exact, options.max_vertices) : std::move(exact);
   } catch (const Error& e) {
     throw Error(mesh.source, "'" + mesh.name + "': " + e.what());

@@ -19,10 +19,14 @@ buffer (the .glb: a BIN chunk), an interleaved (strided) accessor and a sparse o
                     of 4 zero points whose entries 1, 2, 3 are set to SPARSE (so B adds
                     the origin and those three points)
   node 2 "Empty":   no mesh (not a bone)
+
+pebble.obj: 300 points on a bumpy, elongated closed surface (about 40 x 10 x 8, meant as mm),
+irregular enough that no two candidate planes of hull-gen --max-vertices tie.
 """
 
 import base64
 import json
+import math
 import os
 import struct
 
@@ -157,9 +161,29 @@ def gltf():
     write("nodes.glb", struct.pack("<4sII", b"glTF", 2, 12 + len(chunks)) + chunks)
 
 
+def pebble():
+    state = 12345
+
+    def uniform():  # a fixed linear congruential generator: the same file on every machine
+        nonlocal state
+        state = (1103515245 * state + 12345) % 2**31
+        return state / 2**31
+
+    lines = ["# a bumpy, elongated pebble (mm): tests/data/meshes/make_fixtures.py"]
+    for _ in range(300):
+        z = 2 * uniform() - 1
+        angle = 2 * math.pi * uniform()
+        s = math.sqrt(1 - z * z)
+        x, y = s * math.cos(angle), s * math.sin(angle)
+        r = 1 + 0.12 * math.sin(3 * angle) * z + 0.04 * uniform()
+        lines.append(f"v {20 * r * z:.4f} {5 * r * x:.4f} {4 * r * y:.4f}")
+    write("pebble.obj", "\n".join(lines) + "\n")
+
+
 if __name__ == "__main__":
     obj()
     off()
     ply()
     stl()
     gltf()
+    pebble()

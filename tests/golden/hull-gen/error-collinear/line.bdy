@@ -1,0 +1,8 @@
+<OBJECT>
+NAME=Line
+NUMVERTS=4
+0 5 5
+1 5 5
+2.5 5 5
+-3 5 5
+</OBJECT>

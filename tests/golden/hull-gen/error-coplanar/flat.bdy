@@ -1,0 +1,9 @@
+<OBJECT>
+NAME=Flat
+NUMVERTS=5
+0 0 2
+1 0 2
+0 1.5 2
+1 1.5 2
+0.5 0.25 2
+</OBJECT>

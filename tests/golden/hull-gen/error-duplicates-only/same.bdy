@@ -1,0 +1,8 @@
+<OBJECT>
+NAME=Same
+NUMVERTS=4
+1 2 3
+1 2 3
+1 2 3
+1 2 3
+</OBJECT>

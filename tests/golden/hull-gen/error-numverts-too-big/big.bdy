@@ -1,0 +1,8 @@
+<OBJECT>
+NAME=Bone
+NUMVERTS=5
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+</OBJECT>

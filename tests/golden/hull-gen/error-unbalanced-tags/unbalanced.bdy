@@ -1,0 +1,15 @@
+<OBJECT>
+NAME=Bone
+NUMVERTS=4
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+<OBJECT>
+NAME=Other
+NUMVERTS=4
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+</OBJECT>
