@@ -1,5 +1,6 @@
 #include "lib/geometry/bone_hull.h"
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -40,6 +41,9 @@ void require_thickness(const ConvexHull& hull, double volume) {
 }  // namespace
 
 BoneHull make_bone_hull(const BoneMesh& mesh, const HullOptions& options) {
+  if (!(options.density > 0 && std::isfinite(options.density))) {
+    throw Error("the density must be a positive finite number, not " + format_number(options.density));
+  }
   BoneHull bone;
   bone.name = mesh.name;
   bone.density = options.density;

@@ -69,3 +69,12 @@ TEST_CASE("points made slightly non-flat by a unit conversion are still no volum
   BoneMesh plate{"Plate", test::cuboid_corners(0.04, 0.01, 0.0001), {"plate.stl", 0}};
   CHECK(make_bone_hull(plate, HullOptions{}).mass.volume == Approx(4e-8));
 }
+
+TEST_CASE("a density that is not a positive finite number is an error") {
+  BoneMesh box{"Box", test::cuboid_corners(1, 1, 1), {"box.obj", 0}};
+  for (double density : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
+    HullOptions options;
+    options.density = density;
+    CHECK_THROWS_WITH(make_bone_hull(box, options), Catch::StartsWith("the density must be a positive finite number"));
+  }
+}

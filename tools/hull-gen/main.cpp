@@ -8,6 +8,7 @@
 #include "formats/bone_meshes.h"
 #include "formats/hulls_file.h"
 #include "formats/length_unit.h"
+#include "formats/numbers.h"
 #include "formats/text_file.h"
 #include "lib/geometry/bone_hull.h"
 #include "tools/common/tool_main.h"
@@ -22,6 +23,14 @@ struct Args {
   int max_vertices = 0;
 };
 
+// CLI11's PositiveNumber lets "nan" through and prints DBL_MAX in its message.
+const CLI::Validator kPositiveFinite(
+    [](std::string& text) -> std::string {
+      std::optional<double> value = sinew::parse_double(text);
+      return value && *value > 0 ? "" : "'" + text + "' is not a positive finite number";
+    },
+    "POSITIVE");
+
 void Configure(CLI::App& app, Args& args) {
   app.add_option("inputs", args.inputs,
                  std::string("bone meshes, by extension: ") + sinew::kMeshExtensions +
@@ -32,7 +41,7 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("-o,--output", args.output, "hulls file to write, lengths in metres ('-': standard output)")
       ->required();
   app.add_option("--density", args.density, "density of the bones, kg/m³ (bone: about 1900)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveFinite);
   app.add_option("--unit", args.unit,
                  "length unit of the inputs' numbers: m, cm or mm [default: cm for .bdy (Maya's unit), "
                  "m for the others (glTF's unit)]")

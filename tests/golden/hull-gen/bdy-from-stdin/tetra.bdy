@@ -1,0 +1,8 @@
+<OBJECT>
+NAME=Tetra
+NUMVERTS=4
+0 0 0
+10 0 0
+0 10 0
+0 0 10
+</OBJECT>

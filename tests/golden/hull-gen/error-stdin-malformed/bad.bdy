@@ -1,0 +1,6 @@
+<OBJECT>
+NAME=Tetra
+NUMVERTS=4
+0 0 0
+10 0 0
+</OBJECT>
