@@ -59,8 +59,8 @@ MeshFormat mesh_format_of(const std::string& path) {
   if (extension == ".stl") return MeshFormat::Stl;
   if (extension == ".gltf") return MeshFormat::Gltf;
   if (extension == ".glb") return MeshFormat::Glb;
-  throw Error({path, 0}, (extension.empty() ? std::string("no file extension") : "unknown extension '" + extension + "'") +
-                             ": hull-gen reads " + kMeshExtensions);
+  std::string what = extension.empty() ? std::string("no file extension") : "unknown extension '" + extension + "'";
+  throw Error({path, 0}, what + ": hull-gen reads " + kMeshExtensions);
 }
 
 double default_metres_per_unit(MeshFormat format) { return format == MeshFormat::Bdy ? 0.01 : 1.0; }

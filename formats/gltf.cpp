@@ -36,8 +36,12 @@ class GltfReader {
       mesh.name = node.name.empty() ? "node" + std::to_string(i) : node.name;
       mesh.source = {file_name_, 0};
       std::string what = "node " + std::to_string(i) + " '" + mesh.name + "'";
-      if (node.mesh >= static_cast<int>(model_.meshes.size())) fail(what + ": mesh " + std::to_string(node.mesh) + " does not exist");
-      Eigen::Affine3d X_WN = node.skin >= 0 ? Eigen::Affine3d::Identity() : world_transform(static_cast<int>(i), parents);
+      if (node.mesh >= static_cast<int>(model_.meshes.size())) {
+        fail(what + ": mesh " + std::to_string(node.mesh) + " does not exist");
+      }
+      // The specification ignores a skinned node's transform: its positions stay as given.
+      Eigen::Affine3d X_WN =
+          node.skin >= 0 ? Eigen::Affine3d::Identity() : world_transform(static_cast<int>(i), parents);
       for (const tinygltf::Primitive& primitive : model_.meshes[node.mesh].primitives) {
         auto position = primitive.attributes.find("POSITION");
         if (position == primitive.attributes.end()) continue;
@@ -73,15 +77,17 @@ class GltfReader {
   Eigen::Affine3d local_transform(const tinygltf::Node& node, const std::string& what) const {
     Eigen::Affine3d X = Eigen::Affine3d::Identity();
     auto sized = [&](const std::vector<double>& values, std::size_t size, const char* name) {
-      if (!values.empty() && values.size() != size) fail(what + ": " + name + " needs " + std::to_string(size) + " numbers");
+      if (!values.empty() && values.size() != size) {
+        fail(what + ": " + name + " needs " + std::to_string(size) + " numbers");
+      }
       for (double v : values) {
         if (!std::isfinite(v)) fail(what + ": " + name + " is not finite");
       }
       return !values.empty();
     };
     if (sized(node.matrix, 16, "matrix")) {
-      Eigen::Matrix4d matrix = Eigen::Map<const Eigen::Matrix4d>(node.matrix.data());  // column-major, as glTF
-      X.matrix() = matrix;
+      X.matrix() = Eigen::Map<const Eigen::Matrix4d>(node.matrix.data());  // column-major, as glTF
+      if (X.matrix().row(3) != Eigen::RowVector4d(0, 0, 0, 1)) fail(what + ": matrix's last row is not 0 0 0 1");
       return X;
     }
     if (sized(node.translation, 3, "translation")) X.translate(Eigen::Vector3d(node.translation.data()));
@@ -149,12 +155,15 @@ class GltfReader {
     if (accessor.bufferView >= 0) {
       const tinygltf::BufferView& view = buffer_view(accessor.bufferView, what);
       std::size_t stride = view.byteStride == 0 ? kPositionSize : view.byteStride;
-      if (stride < kPositionSize || stride % 4 != 0) fail(what + ": byte stride " + std::to_string(stride) + " is not valid");
+      if (stride < kPositionSize || stride % 4 != 0) {
+        fail(what + ": byte stride " + std::to_string(stride) + " is not valid");
+      }
       if (accessor.count > 0) {
         // Bytes from the first position's start to the last one's end (more than any view
         // holds when the count is absurd, without overflowing).
-        std::size_t span = accessor.count - 1 > view.byteLength / stride ? std::numeric_limits<std::size_t>::max()
-                                                                          : stride * (accessor.count - 1) + kPositionSize;
+        std::size_t span = accessor.count - 1 > view.byteLength / stride
+                               ? std::numeric_limits<std::size_t>::max()
+                               : stride * (accessor.count - 1) + kPositionSize;
         const unsigned char* bytes = view_bytes(accessor.bufferView, accessor.byteOffset, span, what);
         for (std::size_t i = 0; i < accessor.count; ++i) points.push_back(position_at(bytes + i * stride));
       }
@@ -184,8 +193,10 @@ class GltfReader {
                                                                                                       : 0;
     if (index_size == 0) fail(what + ": sparse indices must be unsigned byte, short or int");
     if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0) fail(what + ": negative sparse byte offset");
-    const unsigned char* indices = view_bytes(sparse.indices.bufferView, sparse.indices.byteOffset, count * index_size, what);
-    const unsigned char* values = view_bytes(sparse.values.bufferView, sparse.values.byteOffset, count * kPositionSize, what);
+    const unsigned char* indices =
+        view_bytes(sparse.indices.bufferView, sparse.indices.byteOffset, count * index_size, what);
+    const unsigned char* values =
+        view_bytes(sparse.values.bufferView, sparse.values.byteOffset, count * kPositionSize, what);
     bool replace = accessor.bufferView >= 0;
     for (std::size_t k = 0; k < count; ++k) {
       std::uint32_t i = 0;
@@ -212,14 +223,16 @@ bool skip_images(tinygltf::Image*, const int, std::string*, std::string*, int, i
 
 std::vector<BoneMesh> parse_gltf_meshes(const std::string& file_name, std::string_view bytes, bool binary,
                                         const std::string& base_dir) {
-  if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw Error({file_name, 0}, "file too large for tinygltf");
+  if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
+    throw Error({file_name, 0}, "file too large for tinygltf");
+  }
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_images, nullptr);  // hulls need no textures
   tinygltf::Model model;
   std::string error, warning;
   auto size = static_cast<unsigned int>(bytes.size());
-  bool loaded = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
-                                                     reinterpret_cast<const unsigned char*>(bytes.data()), size, base_dir)
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  bool loaded = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, data, size, base_dir)
                        : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(), size, base_dir);
   if (!loaded) {
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();

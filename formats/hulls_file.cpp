@@ -25,7 +25,9 @@ std::vector<double> numbers_in(const TaggedReader& reader, const TaggedLine& lin
   while (start < text.size()) {
     std::size_t end = text.find_first_of(" \t", start);
     if (end == std::string::npos) end = text.size();
-    if (end > start) values.push_back(reader.number(line, std::string_view(text).substr(start, end - start), line.name));
+    if (end > start) {
+      values.push_back(reader.number(line, std::string_view(text).substr(start, end - start), line.name));
+    }
     start = end + 1;
   }
   if (values.size() != count) {

@@ -48,7 +48,8 @@ std::vector<Eigen::Vector3d> parse_obj_points(const std::string& file_name, std:
   }
   if (points.empty()) reader.fail_at_end("no vertices (an OBJ mesh has 'v x y z' lines)");
   for (const CornerReference& corner : corners) {
-    long long resolved = corner.index > 0 ? corner.index : static_cast<long long>(corner.vertices_before) + corner.index + 1;
+    long long before = static_cast<long long>(corner.vertices_before);
+    long long resolved = corner.index > 0 ? corner.index : before + corner.index + 1;
     if (resolved < 1 || resolved > static_cast<long long>(points.size())) {
       reader.fail(*corner.line, "vertex index " + std::to_string(corner.index) + " names no vertex (the file has " +
                                     std::to_string(points.size()) + ")");

@@ -27,7 +27,8 @@ std::vector<Eigen::Vector3d> parse_off_points(const std::string& file_name, std:
   const WordLine& header = reader.next("the OFF header");
   std::string_view keyword = header.words.front();
   if (keyword.size() >= 3 && keyword.substr(keyword.size() - 3) == "OFF" && !is_off_keyword(keyword)) {
-    reader.fail(header, "'" + std::string(keyword) + "': only 3-D OFF (optionally ST, C, N) is supported, not 4OFF or nOFF");
+    reader.fail(header, "'" + std::string(keyword) +
+                            "': only 3-D OFF (optionally ST, C, N) is supported, not 4OFF or nOFF");
   }
   if (!is_off_keyword(keyword)) reader.fail(header, "expected the OFF header, found '" + std::string(keyword) + "'");
   if (header.words.size() > 1 && header.words[1] == "BINARY") reader.fail(header, "binary OFF is not supported");
@@ -45,9 +46,13 @@ std::vector<Eigen::Vector3d> parse_off_points(const std::string& file_name, std:
 
   std::vector<Eigen::Vector3d> points;
   for (long long i = 0; i < vertex_count; ++i) {
-    if (reader.at_end()) reader.fail_at_end("truncated: " + declared + ", the file ends after " + std::to_string(i) + " vertices");
+    if (reader.at_end()) {
+      reader.fail_at_end("truncated: " + declared + ", the file ends after " + std::to_string(i) + " vertices");
+    }
     const WordLine& line = reader.next("a vertex");
-    if (line.words.size() < 3) reader.fail(line, "a vertex needs x y z, found " + std::to_string(line.words.size()) + " values");
+    if (line.words.size() < 3) {
+      reader.fail(line, "a vertex needs x y z, found " + std::to_string(line.words.size()) + " values");
+    }
     double xyz[3] = {};
     for (std::size_t k = 0; k < line.words.size(); ++k) {
       double value = reader.number(line, line.words[k], "vertex");
@@ -56,7 +61,9 @@ std::vector<Eigen::Vector3d> parse_off_points(const std::string& file_name, std:
     points.emplace_back(xyz[0], xyz[1], xyz[2]);
   }
   for (long long i = 0; i < face_count; ++i) {
-    if (reader.at_end()) reader.fail_at_end("truncated: " + declared + ", the file ends after " + std::to_string(i) + " faces");
+    if (reader.at_end()) {
+      reader.fail_at_end("truncated: " + declared + ", the file ends after " + std::to_string(i) + " faces");
+    }
     const WordLine& line = reader.next("a face");
     long long corners = count(reader, line, line.words.front(), "face corner count");
     if (static_cast<long long>(line.words.size()) - 1 < corners) {

@@ -128,7 +128,9 @@ VertexLayout vertex_layout(const std::string& file_name, const Header& header) {
           found = true;
         }
       }
-      if (!found) throw Error({file_name, element.line}, std::string("the vertex element has no scalar property ") + names[axis]);
+      if (!found) {
+        throw Error({file_name, element.line}, std::string("the vertex element has no scalar property ") + names[axis]);
+      }
     }
     return layout;
   }
@@ -153,8 +155,8 @@ std::string instance_name(const Element& element, long long i) {
   return "element '" + element.name + "' " + std::to_string(i + 1) + " of " + std::to_string(element.count);
 }
 
-std::vector<Eigen::Vector3d> read_binary_body(const std::string& file_name, std::string_view bytes, const Header& header,
-                                              const VertexLayout& layout) {
+std::vector<Eigen::Vector3d> read_binary_body(const std::string& file_name, std::string_view bytes,
+                                              const Header& header, const VertexLayout& layout) {
   ByteReader reader(file_name, bytes, header.body_offset, header.encoding == Encoding::BinaryBigEndian);
   std::vector<Eigen::Vector3d> points;
   for (std::size_t e = 0; e < header.elements.size(); ++e) {

@@ -10,7 +10,8 @@ namespace {
 constexpr std::size_t kBinaryHeaderSize = 84;    // 80-byte comment, uint32 triangle count
 constexpr std::size_t kBinaryTriangleSize = 50;  // normal, 3 corners (12 float32), uint16 attribute
 
-std::vector<Eigen::Vector3d> read_binary(const std::string& file_name, std::string_view bytes, std::uint32_t triangles) {
+std::vector<Eigen::Vector3d> read_binary(const std::string& file_name, std::string_view bytes,
+                                         std::uint32_t triangles) {
   ByteReader reader(file_name, bytes, kBinaryHeaderSize, false);
   std::vector<Eigen::Vector3d> points;
   points.reserve(3 * static_cast<std::size_t>(triangles));
@@ -80,9 +81,9 @@ std::vector<Eigen::Vector3d> parse_stl_points(const std::string& file_name, std:
     bool text = bytes.find('\0') == std::string_view::npos;
     std::size_t start = bytes.find_first_not_of(" \t\r\n");
     if (!text || start == std::string_view::npos || !same_name(bytes.substr(start, 5), "solid")) {
-      throw Error({file_name, 0}, "a binary STL whose header declares " + std::to_string(triangles) + " triangles has " +
-                                      std::to_string(size) + " bytes, the file " + std::to_string(bytes.size()) +
-                                      " (truncated?)");
+      throw Error({file_name, 0}, "a binary STL whose header declares " + std::to_string(triangles) +
+                                      " triangles has " + std::to_string(size) + " bytes, the file " +
+                                      std::to_string(bytes.size()) + " (truncated?)");
     }
   }
   return read_ascii(file_name, bytes);

@@ -168,7 +168,8 @@ ConvexHull hull_with_vertex_budget(const ConvexHull& hull, int max_vertices) {
 
   // A polyhedron of F faces has at most 2F − 4 vertices (Euler, every vertex on ≥ 3 faces).
   std::size_t faces = static_cast<std::size_t>(max_vertices) / 2 + 2;
-  std::vector<HalfSpace> half_spaces = bounding_half_spaces(hull, center, static_cast<int>(std::min<std::size_t>(faces, 6)));
+  std::vector<HalfSpace> half_spaces =
+      bounding_half_spaces(hull, center, static_cast<int>(std::min<std::size_t>(faces, 6)));
   add_deepest_cuts(face_half_spaces(hull), center, faces, tolerance, half_spaces);
 
   // Rounding can split a corner where four planes meet into nearby ones: drop the latest

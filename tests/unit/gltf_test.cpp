@@ -95,6 +95,8 @@ TEST_CASE("glTF: malformed or unsupported input is a clear error") {
   CHECK(gltf_error(one_node("", R"(, "children": [2]}, {"children": [2]}, {"name": "C")")) ==
         "t.gltf: node 2 has two parents or is its own ancestor");
   CHECK(gltf_error(one_node("", ", \"children\": [9]")) == "t.gltf: node 0: child 9 does not exist");
+  CHECK(gltf_error(one_node("", R"(, "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,2])")) ==
+        "t.gltf: node 0: matrix's last row is not 0 0 0 1");
   CHECK(gltf_error(one_node("", ", \"rotation\": [0, 0, 0, 0]")) == "t.gltf: node 0: rotation is the zero quaternion");
   CHECK(gltf_error(one_node("", "", R"("extensionsUsed": ["KHR_draco_mesh_compression"], )")) ==
         "t.gltf: uses KHR_draco_mesh_compression, which hull-gen does not read");
