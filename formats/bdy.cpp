@@ -18,7 +18,11 @@ BdyObject parse_object(TaggedReader& reader) {
   long long count = reader.expect_integer_field("NUMVERTS");
   if (count < 0) reader.fail(count_line, "NUMVERTS: negative count");
   while (!reader.peek_is_end_tag("OBJECT")) {
-    if (reader.at_end() || reader.peek().kind != TaggedLine::Kind::Text) {
+    if (reader.at_end()) {
+      reader.fail_here("unexpected end of file: '" + object.name + "' has " + std::to_string(object.vertices.size()) +
+                       " of NUMVERTS=" + std::to_string(count) + " vertices and no </OBJECT>");
+    }
+    if (reader.peek().kind != TaggedLine::Kind::Text) {
       reader.fail_here("expected a vertex or </OBJECT> of '" + object.name + "', found " + reader.found());
     }
     if (static_cast<long long>(object.vertices.size()) == count) {
@@ -39,7 +43,7 @@ BdyObject parse_object(TaggedReader& reader) {
 
 std::vector<BdyObject> parse_bdy(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error(reader.where_end(), "empty file");
   std::vector<BdyObject> objects;
   std::set<std::string> names;
   while (!reader.at_end()) {
