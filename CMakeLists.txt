@@ -13,7 +13,6 @@ add_compile_options(-Wall -Wextra)
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(CGAL REQUIRED CONFIG)
-find_package(OpenMesh REQUIRED CONFIG)   # no version: Debian's OpenMesh ships no version file
 find_package(TinyGLTF REQUIRED CONFIG)
 find_package(mujoco REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)

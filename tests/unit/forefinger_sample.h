@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "formats/bdy.h"
+#include "formats/bone_meshes.h"
 #include "formats/end.h"
 #include "formats/jnt.h"
 #include "formats/mus.h"
@@ -20,13 +20,7 @@ inline std::string sample_path(const std::string& file) {
 
 // hull-gen's defaults: centimetres, 1900 kg/m³.
 inline std::vector<BoneHull> forefinger_hulls() {
-  std::vector<BoneHull> hulls;
-  for (const BdyObject& object : read_bdy_file(sample_path("forefinger.bdy"))) {
-    std::vector<Eigen::Vector3d> points;
-    for (const Eigen::Vector3d& v : object.vertices) points.push_back(v * 0.01);
-    hulls.push_back(make_bone_hull(object.name, points, 1900, object.source));
-  }
-  return hulls;
+  return make_bone_hulls(read_bone_meshes(sample_path("forefinger.bdy"), std::nullopt), HullOptions());
 }
 
 inline std::vector<JointRecord> forefinger_joints() { return read_jnt_file(sample_path("forefinger.jnt")); }
