@@ -1,0 +1,286 @@
+#include "formats/bvh.h"
+
+#include <cmath>
+#include <string_view>
+
+#include "formats/numbers.h"
+#include "formats/tagged_text.h"
+#include "formats/text_file.h"
+#include "lib/core/error.h"
+
+namespace sinew {
+namespace {
+
+struct Token {
+  std::string_view text;
+  int line = 0;
+};
+
+// One channel of a joint: a translation along, or a rotation (degrees) about, axis 0..2.
+struct Channel {
+  bool rotation = false;
+  int axis = 0;
+};
+
+struct BvhJoint {
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  std::vector<Channel> channels;
+};
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+// Splits the text into whitespace-separated tokens with their line numbers; braces are
+// tokens of their own even when written against a name ("Hips{").
+std::vector<Token> tokenize(std::string_view text, int* last_line) {
+  std::vector<Token> tokens;
+  int line = 1;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    char c = text[i];
+    if (c == '\n') {
+      ++line;
+      ++i;
+    } else if (is_space(c)) {
+      ++i;
+    } else if (c == '{' || c == '}') {
+      tokens.push_back({text.substr(i, 1), line});
+      ++i;
+    } else {
+      std::size_t start = i;
+      while (i < text.size() && !is_space(text[i]) && text[i] != '\n' && text[i] != '{' && text[i] != '}') ++i;
+      tokens.push_back({text.substr(start, i - start), line});
+    }
+  }
+  *last_line = (!text.empty() && text.back() == '\n') ? line - 1 : line;
+  return tokens;
+}
+
+class BvhParser {
+ public:
+  BvhParser(const std::string& file_name, std::string_view text) : file_(file_name) {
+    if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    tokens_ = tokenize(text, &last_line_);
+  }
+
+  SkeletonClip parse() {
+    if (tokens_.empty()) throw Error({file_, 0}, "empty file");
+    clip_.source = file_;
+    expect_keyword("HIERARCHY");
+    while (peek_is("ROOT")) {
+      next();
+      parse_joint(-1);
+    }
+    if (clip_.joints.empty()) fail_here("expected ROOT, found " + found());
+    expect_keyword("MOTION");
+    expect_keyword("Frames:");
+    const Token& count_token = next_on_line(-1, "the frame count");
+    std::optional<long long> count = parse_integer(count_token.text);
+    if (!count || *count < 0) fail(count_token, "Frames: '" + std::string(count_token.text) + "' is not a frame count");
+    expect_keyword("Frame");
+    expect_keyword("Time:");
+    const Token& time_token = next_on_line(-1, "the frame time");
+    double frame_time = number(time_token, "Frame Time");
+    if (!(frame_time > 0)) fail(time_token, "Frame Time must be positive, found " + std::string(time_token.text));
+    clip_.frame_time = frame_time;
+    parse_frames(*count, count_token);
+    return std::move(clip_);
+  }
+
+ private:
+  [[noreturn]] void fail(const Token& token, const std::string& message) const {
+    throw Error({file_, token.line}, message);
+  }
+  [[noreturn]] void fail_here(const std::string& message) const {
+    if (at_end()) throw Error({file_, last_line_}, message);
+    fail(tokens_[position_], message);
+  }
+  bool at_end() const { return position_ >= tokens_.size(); }
+  std::string found() const {
+    return at_end() ? "end of file" : "'" + std::string(tokens_[position_].text) + "'";
+  }
+  bool peek_is(std::string_view keyword) const {
+    return !at_end() && same_name(tokens_[position_].text, keyword);
+  }
+  const Token& next() {
+    if (at_end()) fail_here("unexpected end of file");
+    return tokens_[position_++];
+  }
+  void expect_keyword(std::string_view keyword) {
+    if (!peek_is(keyword)) fail_here("expected " + std::string(keyword) + ", found " + found());
+    next();
+  }
+  // The next token, which must be on `line` (−1: the line of the token before it).
+  const Token& next_on_line(int line, const std::string& what) {
+    if (line < 0) line = position_ > 0 ? tokens_[position_ - 1].line : 0;
+    if (at_end() || tokens_[position_].line != line) throw Error({file_, line}, "missing " + what);
+    return next();
+  }
+  double number(const Token& token, const std::string& what) const {
+    std::optional<double> value = parse_double(token.text);
+    if (!value) fail(token, what + ": '" + std::string(token.text) + "' is not a finite number");
+    return *value;
+  }
+
+  Eigen::Vector3d parse_offset() {
+    const Token& keyword = next();
+    Eigen::Vector3d offset;
+    for (int k = 0; k < 3; ++k) offset[k] = number(next_on_line(keyword.line, "a coordinate of OFFSET"), "OFFSET");
+    if (!at_end() && tokens_[position_].line == keyword.line && tokens_[position_].text != "}") {
+      fail(tokens_[position_], "OFFSET has more than three numbers");
+    }
+    return offset;
+  }
+
+  std::vector<Channel> parse_channels(const std::string& joint) {
+    const Token& keyword = next();
+    const Token& count_token = next_on_line(keyword.line, "the channel count of CHANNELS");
+    std::optional<long long> count = parse_integer(count_token.text);
+    if (!count || *count < 0 || *count > 6) {
+      fail(count_token, "CHANNELS of '" + joint + "': '" + std::string(count_token.text) +
+                            "' is not a channel count (0 to 6)");
+    }
+    std::vector<Channel> channels;
+    bool seen[2][3] = {};
+    for (long long i = 0; i < *count; ++i) {
+      if (at_end() || tokens_[position_].line != keyword.line) {
+        throw Error({file_, keyword.line}, "CHANNELS of '" + joint + "' says " + std::to_string(*count) +
+                                               " channels but lists " + std::to_string(i));
+      }
+      const Token& name = next();
+      Channel channel;
+      std::string_view kind = name.text.size() > 1 ? name.text.substr(1) : std::string_view();
+      char axis = static_cast<char>(std::tolower(static_cast<unsigned char>(name.text.empty() ? ' ' : name.text[0])));
+      if (axis < 'x' || axis > 'z' || !(same_name(kind, "position") || same_name(kind, "rotation"))) {
+        fail(name, "unknown channel '" + std::string(name.text) + "' of '" + joint +
+                       "' (channels are Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation)");
+      }
+      channel.axis = axis - 'x';
+      channel.rotation = same_name(kind, "rotation");
+      if (seen[channel.rotation][channel.axis]) fail(name, "channel '" + std::string(name.text) + "' of '" + joint + "' given twice");
+      seen[channel.rotation][channel.axis] = true;
+      channels.push_back(channel);
+    }
+    if (!at_end() && tokens_[position_].line == keyword.line && tokens_[position_].text != "}") {
+      fail(tokens_[position_], "CHANNELS of '" + joint + "' lists more than " + std::to_string(*count) + " channels");
+    }
+    return channels;
+  }
+
+  // After ROOT or JOINT: name { OFFSET CHANNELS (JOINT ... | End Site {...})* }
+  void parse_joint(int parent) {
+    const Token& start = tokens_[position_ - 1];
+    if (at_end() || tokens_[position_].text == "{") fail_here("missing the joint's name after " + std::string(start.text));
+    std::string name(next().text);
+    if (clip_.find_joint(name) >= 0) fail(start, "a second joint named '" + name + "'");
+    if (++depth_ > kMaxDepth) fail(start, "joints nested more than " + std::to_string(kMaxDepth) + " deep");
+    int index = static_cast<int>(clip_.joints.size());
+    clip_.joints.push_back({name, parent, false});
+    joints_.emplace_back();
+    expect_keyword("{");
+    bool have_offset = false, have_channels = false;
+    while (true) {
+      if (at_end()) fail_here("unexpected end of file in joint '" + name + "'");
+      if (peek_is("}")) {
+        next();
+        break;
+      }
+      if (peek_is("OFFSET")) {
+        if (have_offset) fail_here("a second OFFSET in joint '" + name + "'");
+        joints_[index].offset = parse_offset();
+        have_offset = true;
+      } else if (peek_is("CHANNELS")) {
+        if (have_channels) fail_here("a second CHANNELS in joint '" + name + "'");
+        joints_[index].channels = parse_channels(name);
+        have_channels = true;
+      } else if (peek_is("JOINT")) {
+        next();
+        parse_joint(index);
+      } else if (peek_is("End")) {
+        next();
+        expect_keyword("Site");
+        parse_end_site(index);
+      } else {
+        fail_here("expected OFFSET, CHANNELS, JOINT, End Site or } in joint '" + name + "', found " + found());
+      }
+    }
+    --depth_;
+    if (!have_offset) throw Error({file_, start.line}, "joint '" + name + "' has no OFFSET");
+    if (!have_channels) throw Error({file_, start.line}, "joint '" + name + "' has no CHANNELS");
+  }
+
+  void parse_end_site(int parent) {
+    const std::string& parent_name = clip_.joints[parent].name;
+    expect_keyword("{");
+    if (!peek_is("OFFSET")) fail_here("expected OFFSET in the End Site of '" + parent_name + "', found " + found());
+    Eigen::Vector3d offset = parse_offset();
+    expect_keyword("}");
+    clip_.joints.push_back({parent_name + " End Site", parent, true});
+    joints_.push_back({offset, {}});
+  }
+
+  void parse_frames(long long count, const Token& count_token) {
+    std::size_t channel_count = 0;
+    for (const BvhJoint& joint : joints_) channel_count += joint.channels.size();
+    std::vector<double> values;
+    while (!at_end()) {
+      int line = tokens_[position_].line;
+      values.clear();
+      while (!at_end() && tokens_[position_].line == line) values.push_back(number(next(), "channel value"));
+      long long frame = static_cast<long long>(clip_.frames.size()) + 1;
+      if (frame > count) {
+        throw Error({file_, line}, "more frame lines than Frames: " + std::to_string(count));
+      }
+      if (values.size() != channel_count) {
+        throw Error({file_, line}, "frame " + std::to_string(frame) + " has " + std::to_string(values.size()) +
+                                       " values; the hierarchy has " + std::to_string(channel_count) + " channels");
+      }
+      clip_.frames.push_back(frame_poses(values));
+    }
+    if (static_cast<long long>(clip_.frames.size()) != count) {
+      fail(count_token, "Frames: " + std::to_string(count) + " but the file has " +
+                            std::to_string(clip_.frames.size()) + " frame lines");
+    }
+  }
+
+  // Each joint's pose in its parent: X_PJ = T(OFFSET + position channels) · R_1 · R_2 · ...,
+  // the rotations in the order the channels are written.
+  std::vector<JointPose> frame_poses(const std::vector<double>& values) const {
+    const double radians_per_degree = std::acos(-1.0) / 180;
+    std::vector<JointPose> poses(joints_.size());
+    std::size_t next_value = 0;
+    for (std::size_t j = 0; j < joints_.size(); ++j) {
+      poses[j].translation = joints_[j].offset;
+      for (const Channel& channel : joints_[j].channels) {
+        double value = values[next_value++];
+        if (channel.rotation) {
+          poses[j].rotation = poses[j].rotation *
+                              Eigen::AngleAxisd(value * radians_per_degree, Eigen::Vector3d::Unit(channel.axis));
+        } else {
+          poses[j].translation[channel.axis] += value;
+        }
+      }
+      poses[j].rotation.normalize();
+    }
+    return poses;
+  }
+
+  static constexpr int kMaxDepth = 1000;  // deeper is no skeleton, and would exhaust the stack
+
+  std::string file_;
+  int depth_ = 0;
+  std::vector<Token> tokens_;
+  std::size_t position_ = 0;
+  int last_line_ = 0;
+  SkeletonClip clip_;
+  std::vector<BvhJoint> joints_;  // parallel to clip_.joints
+};
+
+}  // namespace
+
+SkeletonClip parse_bvh(const std::string& file_name, const std::string& text) {
+  return BvhParser(file_name, text).parse();
+}
+
+SkeletonClip read_bvh_file(const std::string& path) { return parse_bvh(path, read_text_file(path)); }
+
+}  // namespace sinew

@@ -1,0 +1,75 @@
+#include "formats/motion_input.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "formats/bvh.h"
+#include "formats/length_unit.h"
+#include "lib/core/error.h"
+
+namespace sinew {
+
+MotionFormat motion_format(const std::string& path) {
+  std::size_t dot = path.find_last_of('.');
+  std::string extension = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == "bvh") return MotionFormat::Bvh;
+  if (extension == "gltf" || extension == "glb") return MotionFormat::Gltf;
+  if (extension == "fbx") return MotionFormat::Fbx;
+  if (extension == "vec" || extension == "trn") return MotionFormat::Vectors;
+  if (extension == "mot" || extension == "sto") return MotionFormat::Mot;
+  throw Error({path, 0}, "unknown motion format '." + extension +
+                             "' (sinew reads .bvh, .gltf, .glb, .fbx, .vec, .trn, .mot and .sto)");
+}
+
+std::string default_length_unit(MotionFormat format) {
+  switch (format) {
+    case MotionFormat::Gltf:
+    case MotionFormat::Mot:
+      return "m";
+    case MotionFormat::Bvh:
+    case MotionFormat::Fbx:
+    case MotionFormat::Vectors:
+      break;
+  }
+  return "cm";
+}
+
+SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request) {
+  (void)request;
+  switch (motion_format(path)) {
+    case MotionFormat::Bvh:
+      return read_bvh_file(path);
+    case MotionFormat::Gltf:
+    case MotionFormat::Fbx:
+    case MotionFormat::Vectors:
+    case MotionFormat::Mot:
+      break;
+  }
+  throw Error({path, 0}, "not skeletal motion");
+}
+
+VecFile read_motion_as_vectors(const std::string& path, MotionConversion conversion) {
+  MotionFormat format = motion_format(path);
+  std::string unit = conversion.unit.empty() ? default_length_unit(format) : conversion.unit;
+  std::optional<double> units = units_per_metre(unit);
+  if (!units) throw Error("unknown length unit '" + unit + "' (m, cm or mm)");
+  conversion.options.units_per_metre = *units;
+  if (format == MotionFormat::Vectors) {
+    VecFile file = read_vec_file(path, *units);
+    file.motion = rework_vectors(file.motion, conversion.options, path);
+    return file;
+  }
+  if (format == MotionFormat::Mot) {
+    throw Error({path, 0}, "OpenSim motion needs a rig to apply its coordinates to (--rig), not yet available");
+  }
+  ClipRequest request;
+  request.animation = conversion.animation;
+  if (conversion.options.frame_rate) request.sample_rate = *conversion.options.frame_rate;
+  VecFile result;
+  result.motion = mocap_to_vectors(read_skeleton_clip(path, request), conversion.options);
+  return result;
+}
+
+}  // namespace sinew

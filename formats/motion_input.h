@@ -1,0 +1,48 @@
+#pragma once
+// The motion files mocap-to-vectors reads, told apart by their extension.
+
+#include <string>
+
+#include "formats/vec.h"
+#include "lib/motion/mocap_to_vectors.h"
+#include "lib/motion/skeleton_clip.h"
+
+namespace sinew {
+
+enum class MotionFormat {
+  Bvh,      // .bvh
+  Gltf,     // .gltf, .glb
+  Fbx,      // .fbx (through assimp, where sinew was built with it)
+  Vectors,  // .vec, .trn: the thesis's motion format, already vector chains
+  Mot,      // .mot, .sto: OpenSim coordinate tables
+};
+
+// The format of `path` from its extension (case-insensitive); an unknown one is a
+// sinew::Error listing those sinew reads.
+MotionFormat motion_format(const std::string& path);
+
+// The length unit a format's files are written in when they do not say ("cm", "m").
+std::string default_length_unit(MotionFormat format);
+
+// Which animation of a file with several (glTF, FBX): its name, or its index as a number;
+// empty: the first.
+struct ClipRequest {
+  std::string animation;
+  double sample_rate = 30;  // frames per second at which key-framed curves are sampled
+};
+
+// The skeletal motion in `path` (BVH, glTF or FBX), in the file's length unit.
+SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request);
+
+// mocap-to-vectors in one call: reads `path` in any motion format and returns its vector
+// chains (in metres) with the warnings of the reading. `unit` is the input's length unit
+// ("m", "cm", "mm"; empty: the format's default, and for a .vec file its own <unit=...>).
+// options.units_per_metre is set from it.
+struct MotionConversion {
+  MocapOptions options;
+  std::string unit;
+  std::string animation;  // see ClipRequest
+};
+VecFile read_motion_as_vectors(const std::string& path, MotionConversion conversion);
+
+}  // namespace sinew

@@ -1,0 +1,129 @@
+#include "lib/motion/mocap_to_vectors.h"
+
+#include "lib/core/error.h"
+#include "lib/motion/pose_differential.h"
+
+namespace sinew {
+namespace {
+
+// A chain resolved to joint indices in the clip, the End Site appended where there is one.
+struct ResolvedChain {
+  std::vector<int> joints;
+  std::vector<std::string> names;
+};
+
+int end_site_of(const SkeletonClip& clip, int joint) {
+  for (std::size_t i = 0; i < clip.joints.size(); ++i) {
+    if (clip.joints[i].parent == joint && clip.joints[i].end_site) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+ResolvedChain resolve_chain(const SkeletonClip& clip, const std::vector<std::string>& names,
+                            const std::map<std::string, std::string>& joint_map, std::size_t number) {
+  std::string what = "chain " + std::to_string(number);
+  if (names.empty()) throw Error(what + ": no joints named");
+  ResolvedChain chain;
+  for (const std::string& name : names) {
+    auto mapped = joint_map.find(name);
+    const std::string& clip_name = mapped == joint_map.end() ? name : mapped->second;
+    int index = clip.find_joint(clip_name);
+    if (index < 0 || clip.joints[index].end_site) {
+      std::string shown = mapped == joint_map.end() ? "'" + name + "'" : "'" + clip_name + "' (mapped from '" + name + "')";
+      throw Error({clip.source, 0}, what + ": no joint " + shown + "; the joints are: " + clip.joint_names());
+    }
+    chain.joints.push_back(index);
+    chain.names.push_back(clip_name);
+  }
+  int end = end_site_of(clip, chain.joints.back());
+  if (end >= 0) {
+    chain.joints.push_back(end);
+    chain.names.push_back(clip.joints[end].name);
+  }
+  if (chain.joints.size() < 2) {
+    throw Error({clip.source, 0}, what + ": '" + names.front() + "' alone has no End Site: name at least two joints");
+  }
+  return chain;
+}
+
+}  // namespace
+
+std::pair<std::size_t, std::size_t> frame_range(std::size_t count, std::optional<long long> first,
+                                                std::optional<long long> last, const std::string& source) {
+  if (count == 0) throw Error({source, 0}, "the input has no frames");
+  long long begin = first.value_or(1), end = last.value_or(static_cast<long long>(count));
+  if (begin < 1 || end < begin || end > static_cast<long long>(count)) {
+    throw Error({source, 0}, "frames " + std::to_string(begin) + " to " + std::to_string(end) +
+                                 " are not within the input's frames 1 to " + std::to_string(count));
+  }
+  return {static_cast<std::size_t>(begin - 1), static_cast<std::size_t>(end)};
+}
+
+Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options) {
+  if (options.chains.empty()) throw Error("no chain to extract: name one with --chain");
+  std::vector<ResolvedChain> chains;
+  for (std::size_t c = 0; c < options.chains.size(); ++c) {
+    chains.push_back(resolve_chain(clip, options.chains[c], options.joint_map, c));
+  }
+  auto [begin, end] = frame_range(clip.frames.size(), options.first_frame, options.last_frame, clip.source);
+  SkeletonClip kept = clip;
+  kept.frames.assign(clip.frames.begin() + static_cast<std::ptrdiff_t>(begin),
+                     clip.frames.begin() + static_cast<std::ptrdiff_t>(end));
+  if (options.frame_rate) kept = resample(kept, 1 / *options.frame_rate);
+
+  Motion motion;
+  motion.frame_time = kept.frame_time;
+  for (std::size_t f = 0; f < kept.frames.size(); ++f) {
+    std::vector<Eigen::Affine3d> X_WJ = world_transforms(kept, f);
+    MotionFrame frame;
+    frame.number = static_cast<long long>(f) + 1;
+    for (std::size_t c = 0; c < chains.size(); ++c) {
+      std::vector<Eigen::Vector3d> points_W;
+      for (int joint : chains[c].joints) points_W.push_back(X_WJ[joint].translation() / options.units_per_metre);
+      std::string what = "frame " + std::to_string(frame.number) + ", chain " + std::to_string(c);
+      try {
+        VectorChain chain = make_vector_chain(static_cast<int>(c), points_W, chains[c].names, what);
+        chain.R_WR = X_WJ[chains[c].joints.front()].rotation();
+        frame.chains.push_back(std::move(chain));
+      } catch (const Error& e) {
+        throw Error({clip.source, 0}, e.what());
+      }
+    }
+    motion.frames.push_back(std::move(frame));
+  }
+  if (options.mirror_axis) mirror_motion(motion, *options.mirror_axis);
+  return motion;
+}
+
+Motion rework_vectors(const Motion& motion, const MocapOptions& options, const std::string& source) {
+  if (!options.chains.empty() || !options.joint_map.empty() || options.frame_rate) {
+    throw Error({source, 0}, "already vector chains: chains, joint maps and resampling need skeletal motion");
+  }
+  auto [begin, end] = frame_range(motion.frames.size(), options.first_frame, options.last_frame, source);
+  Motion out;
+  out.frame_time = motion.frame_time;
+  for (std::size_t f = begin; f < end; ++f) {
+    out.frames.push_back(motion.frames[f]);
+    out.frames.back().number = static_cast<long long>(f - begin) + 1;
+  }
+  if (options.mirror_axis) mirror_motion(out, *options.mirror_axis);
+  return out;
+}
+
+void mirror_motion(Motion& motion, int axis) {
+  Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
+  S(axis, axis) = -1;
+  for (MotionFrame& frame : motion.frames) {
+    for (VectorChain& chain : frame.chains) {
+      for (PoseVector& vector : chain.vectors) {
+        vector.pos = S * vector.pos;
+        vector.coords = S * vector.coords;
+        vector.angles = direction_angles(vector.coords);
+      }
+      chain.endnode = S * chain.endnode;
+      if (chain.R_WR) chain.R_WR = S * *chain.R_WR * S;
+    }
+  }
+}
+
+}  // namespace sinew

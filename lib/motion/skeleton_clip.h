@@ -1,0 +1,49 @@
+#pragma once
+// Skeletal animation as motion capture and key-framing give it (BVH, glTF, FBX): a tree of
+// joints, and per frame each joint's pose relative to its parent. Readers in formats/ build
+// it; forward kinematics turns a frame into world transforms; mocap_to_vectors.h turns it
+// into vector chains. Lengths are in the clip's own unit (BVH: usually cm; glTF: m).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace sinew {
+
+struct SkeletonJoint {
+  std::string name;
+  int parent = -1;        // index into SkeletonClip::joints, −1 for a root
+  bool end_site = false;  // a BVH End Site: a point at the end of a branch, never animated
+};
+
+// A joint's pose in its parent's frame P (for a root: in the world W): X_PJ = T·R·S.
+struct JointPose {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // clip unit, in P
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+};
+
+struct SkeletonClip {
+  std::string source;                 // the file it came from, for messages
+  std::vector<SkeletonJoint> joints;  // every parent before its children
+  double frame_time = 1.0 / 30;       // s
+  std::vector<std::vector<JointPose>> frames;  // frames[f][j]: joint j at frame f
+
+  int find_joint(const std::string& name) const;  // −1 when absent
+  // The names of the joints that are not End Sites, in file order, comma-separated.
+  std::string joint_names() const;
+};
+
+// Forward kinematics: X_WJ of every joint at frame `frame` (0-based), in the clip's unit.
+std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip, std::size_t frame);
+
+// Linear interpolation of translation and scale, slerp of the rotation; `t` in [0, 1].
+JointPose interpolate(const JointPose& a, const JointPose& b, double t);
+
+// The clip resampled to one frame every `frame_time` seconds, from its first frame to its
+// last (the last output frame at or before the clip's end), interpolating neighbouring
+// frames with interpolate().
+SkeletonClip resample(const SkeletonClip& clip, double frame_time);
+
+}  // namespace sinew

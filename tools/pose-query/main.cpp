@@ -1,0 +1,59 @@
+// pose-query: compare two poses of vector chains, or find a pose in a motion (thesis §5.7,
+// tables 5.3-5.5).
+
+#include <iostream>
+#include <string>
+
+#include "formats/pose_report.h"
+#include "tools/common/tool_main.h"
+
+namespace {
+
+struct Args {
+  std::string command;
+  sinew::CompareRequest compare;
+  sinew::FindRequest find;
+};
+
+void Configure(CLI::App& app, Args& args) {
+  app.require_subcommand(1);
+  CLI::App* compare = app.add_subcommand("compare", "RMS differential between a frame of A and a frame of B, and the verdict");
+  compare->add_option("a", args.compare.a, "vector file A (.vec/.trn)")->required();
+  compare->add_option("b", args.compare.b, "vector file B")->required();
+  compare->add_option("--frame-a", args.compare.frame_a, "frame number in A (0: its first frame)");
+  compare->add_option("--frame-b", args.compare.frame_b, "frame number in B (0: its first frame)");
+  compare->add_option("--threshold", args.compare.threshold, "δ: the same pose when the RMS differential is at most this (rad)")
+      ->check(CLI::NonNegativeNumber);
+  compare->add_flag("--local", args.compare.local,
+                    "compare in each chain's root frame (its <rootframe>, else the root-vector basis)");
+  compare->callback([&args] { args.command = "compare"; });
+
+  CLI::App* find = app.add_subcommand("find", "frames of DB within δ of a query pose, best first");
+  find->add_option("db", args.find.db, "vector file to search (.vec/.trn)")->required();
+  CLI::Option_group* pose = find->add_option_group("query pose", "exactly one of");
+  CLI::Option* query = pose->add_option("--query", args.find.query, "vector file holding the query pose");
+  pose->add_option("--frame", args.find.frame, "query with this frame of DB itself");
+  pose->require_option(1);
+  find->add_option("--query-frame", args.find.query_frame, "frame number of the query in --query (0: its first)")
+      ->needs(query);
+  find->add_option("--threshold", args.find.threshold, "δ: report frames whose RMS differential is at most this (rad)")
+      ->check(CLI::NonNegativeNumber);
+  find->add_option("--top", args.find.top, "report at most this many frames (0: all)")->check(CLI::NonNegativeNumber);
+  find->add_flag("--local", args.find.local, "compare in each chain's root frame (see compare)");
+  find->add_flag("--csv", args.find.csv, "write CSV (frame,rms_differential)");
+  find->callback([&args] { args.command = "find"; });
+}
+
+int Run(const Args& args) {
+  auto warn = [](const std::string& warning) { std::cerr << "pose-query: " << warning << "\n"; };
+  std::cout << (args.command == "compare" ? sinew::compare_report(args.compare, warn)
+                                          : sinew::find_report(args.find, warn));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return sinew::run_tool<Args>(argc, argv, "pose-query", "Compare poses of vector chains, or find a pose in a motion.",
+                               Configure, Run);
+}
