@@ -170,7 +170,7 @@ class VecParser {
       : in_(file_name, text), units_per_metre_(unitless_units_per_metre) {}
 
   VecFile parse() {
-    if (in_.at_end()) in_.fail("empty file");
+    if (in_.at_end()) in_.fail_at(0, "empty file");
     in_.expect_tag("motion");
     parse_header();
     while (!in_.is_end_tag("motion")) {
@@ -266,17 +266,16 @@ class VecParser {
   Eigen::Matrix3d parse_root_frame() {
     int line = in_.number();
     in_.advance();
-    MayaMatrix rows{};
+    MayaMatrix rows{};  // the axes as a Maya matrix's rows
     for (int axis = 0; axis < 3; ++axis) {
       Eigen::Vector3d v = in_.expect_triple("rootframe");
       for (int k = 0; k < 3; ++k) rows[4 * axis + k] = v[k];
     }
-    rows[15] = 1;
     in_.expect_end_tag("rootframe");
-    Eigen::Matrix3d axes;
-    for (int axis = 0; axis < 3; ++axis) axes.col(axis) = maya_axis(rows, axis);
-    Eigen::Matrix3d R = isometry_from_maya(rows).linear();
-    if ((axes - R).cwiseAbs().maxCoeff() > 1e-5) {
+    Eigen::Matrix3d R;
+    for (int axis = 0; axis < 3; ++axis) R.col(axis) = maya_axis(rows, axis);
+    // Taken as written, so that files round-trip; rounding to six digits is within 1e-5.
+    if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-5 || R.determinant() < 0) {
       in_.fail_at(line, "rootframe: the three axes are not an orthonormal right-handed frame");
     }
     return R;
