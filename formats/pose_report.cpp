@@ -55,7 +55,7 @@ void check_lengths(std::size_t a, std::size_t b, const std::string& path_a, cons
 
 std::string compare_report(const CompareRequest& request, const WarningSink& warn) {
   Motion a = read_motion(request.a, warn);
-  Motion b = read_motion(request.b, warn);
+  Motion b = request.b == request.a ? a : read_motion(request.b, warn);  // one file warns once
   const MotionFrame& frame_a = pick_frame(a, request.frame_a, request.a);
   const MotionFrame& frame_b = pick_frame(b, request.frame_b, request.b);
   PoseSpace space = request.local ? local_space(a, b) : PoseSpace::Global;
