@@ -2,10 +2,10 @@
 
 namespace sinew {
 
-std::optional<double> units_per_metre(const std::string& unit) {
-  if (unit == "m") return 1.0;
-  if (unit == "cm") return 100.0;
-  if (unit == "mm") return 1000.0;
+std::optional<double> metres_per_unit(std::string_view name) {
+  if (name == "m") return 1.0;
+  if (name == "cm") return 0.01;
+  if (name == "mm") return 0.001;
   return std::nullopt;
 }
 

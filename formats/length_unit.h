@@ -1,15 +1,15 @@
 #pragma once
-// Length units that inputs may be written in ("m", "cm", "mm"), and how many make a metre.
-// Conversions divide by (into metres) or multiply by (out of metres) that exact whole
-// number, so that 1.23 cm reads as 0.0123 m; multiplying by 0.01 would give
-// 0.012300000000000002.
+// The length units files may be written in: m, cm (Maya's default), mm.
 
 #include <optional>
-#include <string>
+#include <string_view>
 
 namespace sinew {
 
-// How many `unit` make a metre (1, 100, 1000), or nullopt for a unit sinew does not know.
-std::optional<double> units_per_metre(const std::string& unit);
+// Metres per one `name` ("m" → 1, "cm" → 0.01, "mm" → 0.001); nullopt for any other name.
+std::optional<double> metres_per_unit(std::string_view name);
+
+// The names metres_per_unit() knows, for messages: "m, cm, mm".
+inline constexpr std::string_view kLengthUnitNames = "m, cm, mm";
 
 }  // namespace sinew

@@ -53,11 +53,11 @@ SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& requ
 VecFile read_motion_as_vectors(const std::string& path, MotionConversion conversion) {
   MotionFormat format = motion_format(path);
   std::string unit = conversion.unit.empty() ? default_length_unit(format) : conversion.unit;
-  std::optional<double> units = units_per_metre(unit);
-  if (!units) throw Error("unknown length unit '" + unit + "' (m, cm or mm)");
-  conversion.options.units_per_metre = *units;
+  std::optional<double> metres = metres_per_unit(unit);
+  if (!metres) throw Error("unknown length unit '" + unit + "' (" + std::string(kLengthUnitNames) + ")");
+  conversion.options.units_per_metre = 1 / *metres;
   if (format == MotionFormat::Vectors) {
-    VecFile file = read_vec_file(path, *units);
+    VecFile file = read_vec_file(path, 1 / *metres);
     file.motion = rework_vectors(file.motion, conversion.options, path);
     return file;
   }

@@ -192,9 +192,9 @@ class VecParser {
     while (true) {
       if (std::optional<std::string_view> unit = in_.tag_value("unit")) {
         if (have_unit) in_.fail("a second <unit=...>");
-        std::optional<double> units = units_per_metre(std::string(*unit));
-        if (!units) in_.fail("unit: '" + std::string(*unit) + "' is not m, cm or mm");
-        units_per_metre_ = *units;
+        std::optional<double> metres = metres_per_unit(*unit);
+        if (!metres) in_.fail("unit: '" + std::string(*unit) + "' is not one of " + std::string(kLengthUnitNames));
+        units_per_metre_ = 1 / *metres;
         have_unit = true;
       } else if (std::optional<std::string_view> time = in_.tag_value("frametime")) {
         if (have_time) in_.fail("a second <frametime=...>");
@@ -366,9 +366,9 @@ VecFile read_vec_file(const std::string& path, double unitless_units_per_metre) 
 }
 
 std::string format_vec(const Motion& motion, const std::string& unit) {
-  std::optional<double> units = units_per_metre(unit);
-  if (!units) throw Error("unknown length unit '" + unit + "'");
-  const double scale = *units;
+  std::optional<double> metres = metres_per_unit(unit);
+  if (!metres) throw Error("unknown length unit '" + unit + "'");
+  const double scale = 1 / *metres;
   auto scaled = [scale](const Eigen::Vector3d& v) -> Eigen::Vector3d { return v * scale; };
   TaggedWriter out;
   out.tag("motion");

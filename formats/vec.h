@@ -18,7 +18,8 @@ struct VecFile {
 };
 
 // Parses motion text; `file_name` is used in messages. A file without <unit=...> is read in
-// the unit of which `unitless_units_per_metre` make a metre (100: the thesis wrote cm). Where a vector's coords, pos and
+// the unit of which `unitless_units_per_metre` make a metre (100: the thesis wrote cm; see
+// MocapOptions::units_per_metre for why not metres per unit). Where a vector's coords, pos and
 // dcosines disagree, the two that agree win (appendix C's sample repeats y in place of z in
 // its coords) and a warning says so; where no two agree, and for any malformed input, a
 // sinew::Error with file and line.

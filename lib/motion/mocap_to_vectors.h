@@ -23,7 +23,9 @@ struct MocapOptions {
   std::optional<long long> first_frame, last_frame;
   std::optional<double> frame_rate;  // resample to this many frames per second (slerp)
   std::optional<int> mirror_axis;    // 0, 1, 2: reflect x, y or z (capture of the other hand)
-  double units_per_metre = 100;      // the clip's length unit: 100 for cm
+  // The clip's length unit, as how many make a metre (100 for cm): dividing by that whole
+  // number reads 1.23 cm as 0.0123 m, where multiplying by 0.01 gives 0.012300000000000002.
+  double units_per_metre = 100;
 };
 
 // The vector chains of every kept frame of `clip`, in metres, frames numbered from 1. Each

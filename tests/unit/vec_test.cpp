@@ -93,7 +93,7 @@ TEST_CASE("motion format errors name the file and line") {
   CHECK(error_of(one_vector("0 0 0", "1 1 1", "1 1 1", "1 1 1")) == "t.vec:5: a zero-length vector");
   CHECK(error_of(one_vector("3 0 nan", "1 1 1", "1 1 1", "4 1 5")) == "t.vec:7: coords: 'nan' is not a finite number");
   CHECK(error_of(one_vector("3 0", "1 1 1", "1 1 1", "4 1 5")) == "t.vec:7: coords: expected three numbers, found 2");
-  CHECK(error_of(one_vector("3 0 4", "1 1 1", "1 1 1", "4 1 5", "<unit=ft>\n")) == "t.vec:2: unit: 'ft' is not m, cm or mm");
+  CHECK(error_of(one_vector("3 0 4", "1 1 1", "1 1 1", "4 1 5", "<unit=ft>\n")) == "t.vec:2: unit: 'ft' is not one of m, cm, mm");
   CHECK(error_of("<motion>\n<frame=1>\n<vectorchain>\n<vector>\n<coords>\n") ==
         "t.vec:5: expected the three numbers of coords, found end of file");
   std::string frame = one_vector("3 0 4", "0.927295218 1.570796327 0.643501109", "1 1 1", "4 1 5");
