@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "formats/bvh.h"
+#include "formats/gltf_animation.h"
 #include "formats/length_unit.h"
 #include "lib/core/error.h"
 
@@ -37,11 +38,11 @@ std::string default_length_unit(MotionFormat format) {
 }
 
 SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request) {
-  (void)request;
   switch (motion_format(path)) {
     case MotionFormat::Bvh:
       return read_bvh_file(path);
     case MotionFormat::Gltf:
+      return read_gltf_animation(path, request.animation, request.sample_rate);
     case MotionFormat::Fbx:
     case MotionFormat::Vectors:
     case MotionFormat::Mot:
@@ -66,7 +67,11 @@ VecFile read_motion_as_vectors(const std::string& path, MotionConversion convers
   }
   ClipRequest request;
   request.animation = conversion.animation;
-  if (conversion.options.frame_rate) request.sample_rate = *conversion.options.frame_rate;
+  if (format != MotionFormat::Bvh && conversion.options.frame_rate) {
+    // Key-framed curves are sampled at the rate asked for, not resampled afterwards.
+    request.sample_rate = *conversion.options.frame_rate;
+    conversion.options.frame_rate.reset();
+  }
   VecFile result;
   result.motion = mocap_to_vectors(read_skeleton_clip(path, request), conversion.options);
   return result;

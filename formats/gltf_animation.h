@@ -1,0 +1,20 @@
+#pragma once
+// glTF 2.0 skeletal animation (.gltf, .glb): the node tree and one animation's translation,
+// rotation and scale channels, sampled into frames. See formats/gltf-animation.md.
+
+#include <string>
+
+#include "lib/motion/skeleton_clip.h"
+
+namespace sinew {
+
+// The animation `animation` (its name, or its index as a number; empty: the first) of the
+// glTF file `path`, sampled every 1/`sample_rate` seconds from its first key to its last,
+// as a clip over every node of the file (named after the node, "node<i>" when it has no
+// name, "<name>#<i>" for a second node of the same name). LINEAR, STEP and CUBICSPLINE
+// samplers; LINEAR rotations slerp. Units as the file's: metres, by the specification.
+// Malformed input, sparse or out-of-bounds accessors and an unknown animation are a
+// sinew::Error naming the file.
+SkeletonClip read_gltf_animation(const std::string& path, const std::string& animation, double sample_rate);
+
+}  // namespace sinew
