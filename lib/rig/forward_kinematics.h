@@ -1,0 +1,41 @@
+#pragma once
+// Forward kinematics over a rig: joint coordinates in, the pose of every body and joint out.
+// What .mot joint-angle tables (OpenSim, MyoSuite) need to become vector chains.
+//
+// A joint J joins its parent body P and child body C. At the rest pose (all coordinates 0)
+// the rig gives X_WP, X_WC and X_WJ; J is fixed in P (X_PJ = X_WP⁻¹·X_WJ) and C is fixed in
+// the joint's moving frame J' (X_J'C = X_WJ⁻¹·X_WC). With coordinates q,
+//   X_WJ'(q) = X_WP(q) · X_PJ · M(q),   X_WC(q) = X_WJ'(q) · X_J'C,
+// where M(q) = M_1(q_1)·M_2(q_2)·... composes the joint's axes in their order, parent side
+// first: a rotation by q_i about, or a translation by q_i along, axis_J of axis i (so a later
+// axis turns with the earlier ones, as the MCP's flexion after its abduction).
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lib/rig/rig.h"
+
+namespace sinew {
+
+// q[j][i]: coordinate i (rad or m) of rig.joints[j], in the order of its axes.
+using JointCoordinates = std::vector<std::vector<double>>;
+
+// All coordinates 0: the rest pose.
+JointCoordinates rest_coordinates(const Rig& rig);
+
+struct RigPose {
+  std::vector<Eigen::Isometry3d> X_WB;  // per body, in rig.bodies order
+  std::vector<Eigen::Isometry3d> X_WJ;  // per joint, its moving frame J' (child side), in rig.joints order
+};
+
+// The pose of the rig at `q`, the root body at `X_W_root` (its animation; by default its rest
+// pose). A `q` of the wrong shape, a joint naming a body the rig lacks, or bodies not listed
+// parents first are a sinew::Error.
+RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q);
+RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q, const Eigen::Isometry3d& X_W_root);
+
+// M(q) of one joint (see above): its axes composed in order.
+Eigen::Isometry3d joint_motion(const Joint& joint, const std::vector<double>& q);
+
+}  // namespace sinew

@@ -1,0 +1,96 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "lib/core/error.h"
+#include "lib/rig/forward_kinematics.h"
+
+using namespace sinew;
+
+namespace {
+
+const double kPi = std::acos(-1.0);
+
+Eigen::Isometry3d pose(const Eigen::Vector3d& p, const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R;
+  X.translation() = p;
+  return X;
+}
+
+JointAxis rotation(const std::string& name, const Eigen::Vector3d& axis_J) {
+  JointAxis axis;
+  axis.name = name;
+  axis.axis_J = axis_J;
+  return axis;
+}
+
+// Base at the origin; Link at (2, 0, 0), hinged to Base at (1, 0, 0) about the joint frame's z,
+// the joint frame turned 90 degrees about world x (so its z is world −y).
+Rig hinge_rig() {
+  Rig rig;
+  rig.name = "hinge";
+  rig.bodies.push_back({"Base", pose({0, 0, 0}), {}, {}, true});
+  rig.bodies.push_back({"Link", pose({2, 0, 0}), {}, {}, false});
+  Joint joint;
+  joint.name = "Hinge";
+  joint.parent = "Base";
+  joint.child = "Link";
+  joint.X_WJ = pose({1, 0, 0}, Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX())));
+  joint.axes.push_back(rotation("flexion", Eigen::Vector3d::UnitZ()));
+  rig.joints.push_back(joint);
+  return rig;
+}
+
+}  // namespace
+
+TEST_CASE("forward kinematics turns a child about its joint frame's axis") {
+  Rig rig = hinge_rig();
+  RigPose rest = forward_kinematics(rig, rest_coordinates(rig));
+  CHECK(rest.X_WB[1].isApprox(rig.bodies[1].X_WB, 1e-15));
+  CHECK(rest.X_WJ[0].isApprox(rig.joints[0].X_WJ, 1e-15));
+  // +90 degrees about world −y takes the Link's offset (1, 0, 0) from the joint to (0, 0, 1).
+  RigPose bent = forward_kinematics(rig, {{kPi / 2}});
+  CHECK(bent.X_WB[1].translation().isApprox(Eigen::Vector3d(1, 0, 1), 1e-15));
+  CHECK(bent.X_WB[1].linear().isApprox(Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, -Eigen::Vector3d::UnitY())), 1e-15));
+  CHECK(bent.X_WJ[0].translation().isApprox(Eigen::Vector3d(1, 0, 0), 1e-15));
+  // The root's animation carries everything with it.
+  Eigen::Isometry3d X_W_root = pose({0, 5, 0}, Eigen::Matrix3d(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ())));
+  RigPose moved = forward_kinematics(rig, {{kPi / 2}}, X_W_root);
+  CHECK(moved.X_WB[1].isApprox(X_W_root * bent.X_WB[1], 1e-14));
+}
+
+TEST_CASE("a joint's axes compose parent side first, so later axes turn with earlier ones") {
+  Rig rig = hinge_rig();
+  rig.joints[0].X_WJ = pose({1, 0, 0});
+  rig.joints[0].axes = {rotation("abduction", Eigen::Vector3d::UnitY()), rotation("flexion", Eigen::Vector3d::UnitZ())};
+  // Abduct 90 degrees about y: the Link's offset (1, 0, 0) goes to −z and the flexion axis z
+  // to world x; flexing 90 degrees about world x then takes the offset from −z to +y.
+  RigPose both = forward_kinematics(rig, {{kPi / 2, kPi / 2}});
+  CHECK(both.X_WB[1].translation().isApprox(Eigen::Vector3d(1, 1, 0), 1e-15));
+  // Composed the other way (flexion about the fixed z first) it would end at (1, 0, −1).
+  CHECK(forward_kinematics(rig, {{kPi / 2, 0}}).X_WB[1].translation().isApprox(Eigen::Vector3d(1, 0, -1), 1e-15));
+  Eigen::Matrix3d expected = Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY())) *
+                             Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()));
+  CHECK(both.X_WB[1].linear().isApprox(expected, 1e-15));
+}
+
+TEST_CASE("translation axes slide the child along the joint frame's axis") {
+  Rig rig = hinge_rig();
+  rig.joints[0].axes = {rotation("slide", Eigen::Vector3d::UnitZ())};
+  rig.joints[0].axes[0].kind = JointAxis::Kind::Translation;
+  // The joint frame's z is world −y.
+  CHECK(forward_kinematics(rig, {{0.25}}).X_WB[1].translation().isApprox(Eigen::Vector3d(2, -0.25, 0), 1e-15));
+}
+
+TEST_CASE("forward kinematics refuses coordinates of the wrong shape and joints out of order") {
+  Rig rig = hinge_rig();
+  CHECK_THROWS_WITH(forward_kinematics(rig, {}), "rig 'hinge' has 1 joints, given coordinates for 0");
+  CHECK_THROWS_WITH(forward_kinematics(rig, {{1, 2}}), "joint 'Hinge' has 1 coordinates, given 2");
+  Rig reversed = rig;
+  std::swap(reversed.joints[0].parent, reversed.joints[0].child);
+  CHECK_THROWS_WITH(forward_kinematics(reversed, {{0}}), Catch::Contains("parents first"));
+  Rig missing = rig;
+  missing.joints[0].child = "Nail";
+  CHECK_THROWS_WITH(forward_kinematics(missing, {{0}}), Catch::Contains("not both bodies"));
+}
