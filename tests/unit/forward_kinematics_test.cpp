@@ -68,7 +68,7 @@ TEST_CASE("a joint's axes compose parent side first, so later axes turn with ear
   // to world x; flexing 90 degrees about world x then takes the offset from −z to +y.
   RigPose both = forward_kinematics(rig, {{kPi / 2, kPi / 2}});
   CHECK(both.X_WB[1].translation().isApprox(Eigen::Vector3d(1, 1, 0), 1e-15));
-  // Composed the other way (flexion about the fixed z first) it would end at (1, 0, −1).
+  // Abduction alone takes it to (1, 0, −1), where the other composition (Rz·Ry) would leave it.
   CHECK(forward_kinematics(rig, {{kPi / 2, 0}}).X_WB[1].translation().isApprox(Eigen::Vector3d(1, 0, -1), 1e-15));
   Eigen::Matrix3d expected = Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY())) *
                              Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()));
