@@ -80,19 +80,25 @@ Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options) {
     for (std::size_t c = 0; c < chains.size(); ++c) {
       std::vector<Eigen::Vector3d> points_W;
       for (int joint : chains[c].joints) points_W.push_back(X_WJ[joint].translation() / options.units_per_metre);
-      std::string what = "frame " + std::to_string(frame.number) + ", chain " + std::to_string(c);
-      try {
-        VectorChain chain = make_vector_chain(static_cast<int>(c), points_W, chains[c].names, what);
-        chain.R_WR = X_WJ[chains[c].joints.front()].rotation();
-        frame.chains.push_back(std::move(chain));
-      } catch (const Error& e) {
-        throw Error({clip.source, 0}, e.what());
-      }
+      frame.chains.push_back(frame_chain(static_cast<int>(c), frame.number, points_W, chains[c].names,
+                                         X_WJ[chains[c].joints.front()].rotation(), clip.source));
     }
     motion.frames.push_back(std::move(frame));
   }
   if (options.mirror_axis) mirror_motion(motion, *options.mirror_axis);
   return motion;
+}
+
+VectorChain frame_chain(int id, long long number, const std::vector<Eigen::Vector3d>& points_W,
+                        const std::vector<std::string>& names, const Eigen::Matrix3d& R_WR, const std::string& source) {
+  std::string what = "frame " + std::to_string(number) + ", chain " + std::to_string(id);
+  try {
+    VectorChain chain = make_vector_chain(id, points_W, names, what);
+    chain.R_WR = R_WR;
+    return chain;
+  } catch (const Error& e) {
+    throw Error({source, 0}, e.what());
+  }
 }
 
 Motion rework_vectors(const Motion& motion, const MocapOptions& options, const std::string& source) {

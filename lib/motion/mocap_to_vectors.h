@@ -34,6 +34,11 @@ struct MocapOptions {
 // the clip and a zero-length vector (naming the frame and the two joints).
 Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options);
 
+// Chain `id` of frame `number` through `points_W` (m, in W; named by `names`), with root frame
+// R_WR; a zero-length vector is a sinew::Error naming `source`, the frame and the two points.
+VectorChain frame_chain(int id, long long number, const std::vector<Eigen::Vector3d>& points_W,
+                        const std::vector<std::string>& names, const Eigen::Matrix3d& R_WR, const std::string& source);
+
 // What mocap-to-vectors does to motion that is already vector chains (a .vec file): keeps
 // the frames of the range, renumbered from 1, and mirrors. Chains, a joint map and
 // resampling need skeletal motion and are a sinew::Error here.

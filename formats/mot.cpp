@@ -1,0 +1,152 @@
+#include "formats/mot.h"
+
+#include <optional>
+#include <string_view>
+
+#include "formats/numbers.h"
+#include "formats/tagged_text.h"
+#include "formats/text_file.h"
+#include "lib/core/error.h"
+
+namespace sinew {
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+std::vector<std::string_view> words(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && is_space(line[i])) ++i;
+    std::size_t start = i;
+    while (i < line.size() && !is_space(line[i])) ++i;
+    if (i > start) out.push_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+struct Line {
+  std::string_view text;
+  int number = 0;
+};
+
+std::vector<Line> split_lines(std::string_view text) {
+  std::vector<Line> lines;
+  int number = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    ++number;
+    std::string_view line = text.substr(start, end - start);
+    while (!line.empty() && is_space(line.back())) line.remove_suffix(1);
+    while (!line.empty() && is_space(line.front())) line.remove_prefix(1);
+    lines.push_back({line, number});
+    start = end + 1;
+  }
+  return lines;
+}
+
+// A count from the header ("nRows=308" or "datarows 308").
+std::optional<long long> header_count(std::string_view value, const std::string& file, int line, const std::string& key) {
+  std::optional<long long> count = parse_integer(value);
+  if (!count || *count < 0) throw Error({file, line}, key + ": '" + std::string(value) + "' is not a count");
+  return count;
+}
+
+}  // namespace
+
+MotFile parse_mot(const std::string& file_name, const std::string& text) {
+  std::vector<Line> lines = split_lines(text);
+  MotFile result;
+  CoordinateTable& table = result.table;
+  table.source = file_name;
+  std::optional<long long> rows, columns;
+  std::optional<bool> in_degrees;
+  std::size_t i = 0;
+  bool ended = false, any = false;
+  for (; i < lines.size(); ++i) {
+    std::string_view line = lines[i].text;
+    if (line.empty()) continue;
+    any = true;
+    const int number = lines[i].number;
+    if (same_name(line, "endheader")) {
+      ended = true;
+      ++i;
+      break;
+    }
+    std::size_t equals = line.find('=');
+    std::vector<std::string_view> fields = words(line);
+    std::string_view key = equals != std::string_view::npos ? line.substr(0, equals) : fields.front();
+    std::string_view value = equals != std::string_view::npos ? line.substr(equals + 1)
+                             : fields.size() > 1                ? fields[1]
+                                                                : std::string_view();
+    if (same_name(key, "nRows") || same_name(key, "datarows")) {
+      rows = header_count(value, file_name, number, std::string(key));
+    } else if (same_name(key, "nColumns") || same_name(key, "datacolumns")) {
+      columns = header_count(value, file_name, number, std::string(key));
+    } else if (same_name(key, "inDegrees")) {
+      if (same_name(value, "yes")) {
+        in_degrees = true;
+      } else if (same_name(value, "no")) {
+        in_degrees = false;
+      } else {
+        throw Error({file_name, number}, "inDegrees: '" + std::string(value) + "' is neither yes nor no");
+      }
+    }
+  }
+  if (!any) throw Error({file_name, 0}, "empty file");
+  if (!ended) throw Error({file_name, lines.empty() ? 0 : lines.back().number}, "no endheader line");
+  if (!in_degrees) {
+    result.warnings.push_back(Error({file_name, 0}, "warning: no inDegrees in the header; angles read as radians").describe());
+  }
+  table.in_degrees = in_degrees.value_or(false);
+
+  while (i < lines.size() && lines[i].text.empty()) ++i;
+  if (i == lines.size()) throw Error({file_name, lines.back().number}, "no column labels after endheader");
+  const int label_line = lines[i].number;
+  std::vector<std::string_view> labels = words(lines[i].text);
+  if (!same_name(labels.front(), "time")) {
+    throw Error({file_name, label_line}, "the first column must be time, found '" + std::string(labels.front()) + "'");
+  }
+  if (columns && static_cast<long long>(labels.size()) != *columns) {
+    throw Error({file_name, label_line}, std::to_string(labels.size()) + " column labels, but the header says " +
+                                             std::to_string(*columns) + " columns");
+  }
+  for (std::size_t c = 1; c < labels.size(); ++c) {
+    for (std::size_t d = 1; d < c; ++d) {
+      if (labels[d] == labels[c]) throw Error({file_name, label_line}, "column '" + std::string(labels[c]) + "' appears twice");
+    }
+    table.columns.emplace_back(labels[c]);
+  }
+  for (++i; i < lines.size(); ++i) {
+    if (lines[i].text.empty()) continue;
+    const int number = lines[i].number;
+    std::vector<std::string_view> values = words(lines[i].text);
+    if (values.size() != labels.size()) {
+      throw Error({file_name, number}, "a row of " + std::to_string(values.size()) + " values under " +
+                                           std::to_string(labels.size()) + " column labels");
+    }
+    std::vector<double> row;
+    for (std::string_view word : values) {
+      std::optional<double> value = parse_double(word);
+      if (!value) throw Error({file_name, number}, "'" + std::string(word) + "' is not a finite number");
+      row.push_back(*value);
+    }
+    if (!table.times.empty() && !(row.front() > table.times.back())) {
+      throw Error({file_name, number}, "time " + format_double(row.front()) + " does not come after " +
+                                           format_double(table.times.back()));
+    }
+    table.times.push_back(row.front());
+    table.rows.emplace_back(row.begin() + 1, row.end());
+  }
+  if (rows && static_cast<long long>(table.rows.size()) != *rows) {
+    throw Error({file_name, 0}, "the header says " + std::to_string(*rows) + " rows, the file has " +
+                                    std::to_string(table.rows.size()));
+  }
+  return result;
+}
+
+MotFile read_mot_file(const std::string& path) { return parse_mot(path, read_text_file(path)); }
+
+}  // namespace sinew

@@ -1,0 +1,149 @@
+#include "lib/motion/rig_motion.h"
+
+#include <cmath>
+
+#include "lib/core/error.h"
+
+namespace sinew {
+
+CoordinateColumns match_coordinate_columns(const Rig& rig, const std::vector<std::string>& columns) {
+  CoordinateColumns result;
+  std::vector<std::string> driven_by;  // per "joint/axis", the column already driving it
+  for (const std::string& column : columns) {
+    std::pair<int, int> match{-1, -1};
+    for (std::size_t j = 0; j < rig.joints.size() && match.first < 0; ++j) {
+      const Joint& joint = rig.joints[j];
+      for (std::size_t a = 0; a < joint.axes.size(); ++a) {
+        bool named = column == joint.name + "_" + joint.axes[a].name || (joint.axes.size() == 1 && column == joint.name);
+        if (named) match = {static_cast<int>(j), static_cast<int>(a)};
+      }
+    }
+    if (match.first < 0) {
+      result.unused.push_back(column);
+    } else {
+      for (std::size_t c = 0; c < result.coordinate.size(); ++c) {
+        if (result.coordinate[c] == match) {
+          throw Error("columns '" + columns[c] + "' and '" + column + "' drive the same coordinate");
+        }
+      }
+    }
+    result.coordinate.push_back(match);
+  }
+  return result;
+}
+
+JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table, const CoordinateColumns& columns,
+                                std::size_t k) {
+  const double radians_per_degree = std::acos(-1.0) / 180;
+  JointCoordinates q = rest_coordinates(rig);
+  for (std::size_t c = 0; c < columns.coordinate.size(); ++c) {
+    auto [joint, axis] = columns.coordinate[c];
+    if (joint < 0) continue;
+    bool rotation = rig.joints[joint].axes[axis].kind == JointAxis::Kind::Rotation;
+    q[joint][axis] = table.rows[k][c] * (rotation && table.in_degrees ? radians_per_degree : 1.0);
+  }
+  return q;
+}
+
+namespace {
+
+// The table at times first + k / rate, each coordinate interpolated linearly.
+CoordinateTable resample_table(const CoordinateTable& table, double rate) {
+  CoordinateTable out = table;
+  out.times.clear();
+  out.rows.clear();
+  const double start = table.times.front(), end = table.times.back();
+  const auto count = static_cast<std::size_t>(std::floor((end - start) * rate + 1e-9)) + 1;
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    double t = std::min(start + static_cast<double>(k) / rate, end);
+    while (i + 2 < table.times.size() && table.times[i + 1] <= t) ++i;
+    std::vector<double> row = table.rows[i];
+    if (i + 1 < table.times.size()) {
+      double u = std::clamp((t - table.times[i]) / (table.times[i + 1] - table.times[i]), 0.0, 1.0);
+      for (std::size_t c = 0; c < row.size(); ++c) row[c] += u * (table.rows[i + 1][c] - row[c]);
+    }
+    out.times.push_back(t);
+    out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+// Per chain: its joints' indices, and whether it ends at the end effector.
+struct RigChain {
+  std::vector<int> joints;
+  std::vector<std::string> names;
+  bool to_end_effector = false;
+};
+
+RigChain resolve_rig_chain(const Rig& rig, const std::vector<std::string>& names, std::size_t number,
+                           const std::string& source) {
+  RigChain chain;
+  std::string what = "chain " + std::to_string(number);
+  for (const std::string& name : names) {
+    const Joint* joint = rig.find_joint(name);
+    if (!joint) {
+      std::string joints;
+      for (const Joint& j : rig.joints) joints += (joints.empty() ? "" : ", ") + j.name;
+      throw Error({source, 0}, what + ": rig '" + rig.name + "' has no joint '" + name + "'; its joints are: " + joints);
+    }
+    chain.joints.push_back(static_cast<int>(joint - rig.joints.data()));
+    chain.names.push_back(name);
+  }
+  const Joint& last = rig.joints[chain.joints.back()];
+  chain.to_end_effector = rig.end_effector && rig.end_effector->body == last.child;
+  if (chain.to_end_effector) chain.names.push_back(rig.end_effector->name);
+  if (chain.names.size() < 2) {
+    throw Error({source, 0}, what + ": '" + names.front() + "' alone does not carry the end effector: name at least two joints");
+  }
+  return chain;
+}
+
+}  // namespace
+
+Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const MocapOptions& options,
+                             std::vector<std::string>* unused_columns) {
+  if (options.chains.empty()) throw Error("no chain to extract: name one with --chain");
+  std::vector<RigChain> chains;
+  for (std::size_t c = 0; c < options.chains.size(); ++c) chains.push_back(resolve_rig_chain(rig, options.chains[c], c, table.source));
+  CoordinateColumns columns = match_coordinate_columns(rig, table.columns);
+  if (unused_columns) *unused_columns = columns.unused;
+  if (columns.unused.size() == table.columns.size()) {
+    throw Error({table.source, 0}, "no column names a coordinate of rig '" + rig.name + "' (<joint>_<axis>, or <joint>)");
+  }
+  auto [begin, end] = frame_range(table.rows.size(), options.first_frame, options.last_frame, table.source);
+  CoordinateTable kept = table;
+  kept.times.assign(table.times.begin() + static_cast<std::ptrdiff_t>(begin), table.times.begin() + static_cast<std::ptrdiff_t>(end));
+  kept.rows.assign(table.rows.begin() + static_cast<std::ptrdiff_t>(begin), table.rows.begin() + static_cast<std::ptrdiff_t>(end));
+  if (options.frame_rate) kept = resample_table(kept, *options.frame_rate);
+
+  Motion motion;
+  if (options.frame_rate) {
+    motion.frame_time = 1 / *options.frame_rate;
+  } else if (kept.times.size() > 1) {
+    double step = (kept.times.back() - kept.times.front()) / static_cast<double>(kept.times.size() - 1);
+    bool uniform = true;
+    for (std::size_t k = 1; k < kept.times.size(); ++k) uniform = uniform && std::abs(kept.times[k] - kept.times[k - 1] - step) <= 1e-6 * step;
+    if (uniform) motion.frame_time = step;
+  }
+  for (std::size_t k = 0; k < kept.rows.size(); ++k) {
+    RigPose pose = forward_kinematics(rig, coordinates_at(rig, kept, columns, k));
+    MotionFrame frame;
+    frame.number = static_cast<long long>(k) + 1;
+    for (std::size_t c = 0; c < chains.size(); ++c) {
+      std::vector<Eigen::Vector3d> points_W;
+      for (int joint : chains[c].joints) points_W.push_back(pose.X_WJ[joint].translation());
+      if (chains[c].to_end_effector) {
+        const EndEffector& end_effector = *rig.end_effector;
+        points_W.push_back(pose.X_WB[rig.body_index(end_effector.body)] * end_effector.p_BE_B);
+      }
+      frame.chains.push_back(frame_chain(static_cast<int>(c), frame.number, points_W, chains[c].names,
+                                         pose.X_WJ[chains[c].joints.front()].linear(), table.source));
+    }
+    motion.frames.push_back(std::move(frame));
+  }
+  if (options.mirror_axis) mirror_motion(motion, *options.mirror_axis);
+  return motion;
+}
+
+}  // namespace sinew

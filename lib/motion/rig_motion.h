@@ -1,0 +1,45 @@
+#pragma once
+// Joint-angle motion applied to a rig (OpenSim .mot/.sto tables, as biomechanics users and
+// MyoSuite keep motion): per frame the rig's coordinates, forward kinematics, and the vector
+// chains through the rig's joints (thesis §5.4.3.2).
+
+#include <string>
+#include <vector>
+
+#include "lib/motion/mocap_to_vectors.h"
+#include "lib/rig/forward_kinematics.h"
+
+namespace sinew {
+
+// A table of coordinates over time: formats/mot.h reads it.
+struct CoordinateTable {
+  std::string source;                     // the file, for messages
+  std::vector<std::string> columns;       // coordinate names, without the time column
+  std::vector<double> times;              // s, increasing
+  std::vector<std::vector<double>> rows;  // rows[k][c]: column c at times[k]
+  bool in_degrees = false;                // rotational coordinates in degrees (translations in m)
+};
+
+// Which rig coordinate each column drives: the column named "<joint>_<axis>" drives that
+// axis of that joint, and one named "<joint>" the only axis of a one-axis joint.
+struct CoordinateColumns {
+  std::vector<std::pair<int, int>> coordinate;  // per column: (joint, axis), or (−1, −1)
+  std::vector<std::string> unused;              // columns that drive nothing, in file order
+};
+CoordinateColumns match_coordinate_columns(const Rig& rig, const std::vector<std::string>& columns);
+
+// The rig's coordinates at row `k` of `table` (rad, m); coordinates no column drives stay 0.
+JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table, const CoordinateColumns& columns,
+                                std::size_t k);
+
+// The vector chains of the rig moved by `table`, in metres, frames numbered from 1: per
+// chain (options.chains, names of rig joints) the points are the joints' origins, and, where
+// the last joint's child carries the rig's end effector, the end effector; each chain's root
+// frame is its first joint's moving frame. options.frame_rate resamples the table (linear in
+// the coordinates); otherwise each row is a frame. Columns that drive nothing are listed in
+// `unused_columns`. Unknown joints, a table without rows, or nothing the table drives are a
+// sinew::Error.
+Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const MocapOptions& options,
+                             std::vector<std::string>* unused_columns = nullptr);
+
+}  // namespace sinew

@@ -1,0 +1,94 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "formats/mot.h"
+#include "lib/core/error.h"
+#include "lib/motion/rig_motion.h"
+
+using namespace sinew;
+
+namespace {
+
+Eigen::Isometry3d at(const Eigen::Vector3d& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = p;
+  return X;
+}
+
+Joint hinge(const std::string& name, const std::string& parent, const std::string& child, const Eigen::Vector3d& p) {
+  Joint joint;
+  joint.name = name;
+  joint.parent = parent;
+  joint.child = child;
+  joint.X_WJ = at(p);
+  JointAxis flexion;
+  flexion.name = "flexion";
+  flexion.axis_J = Eigen::Vector3d::UnitZ();
+  joint.axes.push_back(flexion);
+  return joint;
+}
+
+// Base, Prox (hinged at x = 1) and Dist (hinged at x = 2), the end effector at x = 3.
+Rig finger_rig() {
+  Rig rig;
+  rig.name = "finger";
+  rig.bodies = {{"Base", at({0, 0, 0}), {}, {}, true}, {"Prox", at({1.5, 0, 0}), {}, {}, false},
+                {"Dist", at({2.5, 0, 0}), {}, {}, false}};
+  rig.joints = {hinge("Knuckle", "Base", "Prox", {1, 0, 0}), hinge("Tip", "Prox", "Dist", {2, 0, 0})};
+  rig.end_effector = EndEffector{"fingertip", "Dist", {0.5, 0, 0}, "Knuckle"};
+  return rig;
+}
+
+const char* kTable =
+    "inDegrees=yes\nendheader\ntime\tKnuckle_flexion\tTip\tpelvis_tilt\n0\t0\t0\t5\n0.1\t90\t0\t5\n0.2\t90\t90\t5\n";
+
+MocapOptions chain(std::vector<std::string> joints) {
+  MocapOptions options;
+  options.chains.push_back(std::move(joints));
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("table columns drive rig coordinates by <joint>_<axis> or a one-axis joint's name") {
+  Rig rig = finger_rig();
+  CoordinateColumns columns = match_coordinate_columns(rig, {"Knuckle_flexion", "Tip", "pelvis_tilt"});
+  CHECK(columns.coordinate == std::vector<std::pair<int, int>>{{0, 0}, {1, 0}, {-1, -1}});
+  CHECK(columns.unused == std::vector<std::string>{"pelvis_tilt"});
+  CHECK_THROWS_WITH(match_coordinate_columns(rig, {"Tip", "Tip_flexion"}), "columns 'Tip' and 'Tip_flexion' drive the same coordinate");
+}
+
+TEST_CASE("joint angles applied to a rig give its vector chains, ending at the end effector") {
+  Rig rig = finger_rig();
+  std::vector<std::string> unused;
+  Motion motion = rig_motion_to_vectors(rig, parse_mot("t.mot", kTable).table, chain({"Knuckle", "Tip"}), &unused);
+  CHECK(unused == std::vector<std::string>{"pelvis_tilt"});
+  REQUIRE(motion.frames.size() == 3);
+  CHECK(motion.frame_time == Approx(0.1));
+  const VectorChain& rest = motion.frames[0].chains[0];
+  REQUIRE(rest.vectors.size() == 2);
+  CHECK(rest.vectors[0].coords.isApprox(Eigen::Vector3d(1, 0, 0), 1e-15));
+  CHECK(rest.endnode.isApprox(Eigen::Vector3d(3, 0, 0), 1e-15));
+  // Knuckle at 90 degrees, then the Tip too: the last vector turns back along −x.
+  const VectorChain& curled = motion.frames[2].chains[0];
+  CHECK(curled.vectors[0].coords.isApprox(Eigen::Vector3d(0, 1, 0), 1e-15));
+  CHECK(curled.vectors[1].coords.isApprox(Eigen::Vector3d(-1, 0, 0), 1e-15));
+  CHECK(curled.endnode.isApprox(Eigen::Vector3d(0, 1, 0), 1e-15));
+  CHECK(curled.R_WR->isApprox(Eigen::Matrix3d(Eigen::AngleAxisd(std::acos(-1.0) / 2, Eigen::Vector3d::UnitZ())), 1e-15));
+  // Resampled at 20 frames per second, halfway between the first two rows the knuckle is at 45 degrees.
+  MocapOptions resampled = chain({"Knuckle", "Tip"});
+  resampled.frame_rate = 20;
+  Motion fine = rig_motion_to_vectors(rig, parse_mot("t.mot", kTable).table, resampled);
+  REQUIRE(fine.frames.size() == 5);
+  CHECK(fine.frames[1].chains[0].vectors[0].coords.isApprox(Eigen::Vector3d(1, 1, 0).normalized(), 1e-12));
+}
+
+TEST_CASE("rig motion errors name the joints and the columns") {
+  Rig rig = finger_rig();
+  CoordinateTable table = parse_mot("t.mot", kTable).table;
+  CHECK_THROWS_WITH(rig_motion_to_vectors(rig, table, chain({"Knuckle", "Nail"})),
+                    "chain 0: rig 'finger' has no joint 'Nail'; its joints are: Knuckle, Tip");
+  CoordinateTable other = parse_mot("o.mot", "inDegrees=no\nendheader\ntime hip\n0 1\n").table;
+  CHECK_THROWS_WITH(rig_motion_to_vectors(rig, other, chain({"Knuckle", "Tip"})), Catch::Contains("no column names a coordinate"));
+}
