@@ -7,24 +7,15 @@
 #include <tiny_gltf.h>  // Debian ships tinygltf compiled: no TINYGLTF_IMPLEMENTATION here
 
 #include "formats/numbers.h"
+#include "lib/motion/keyframe_curves.h"
 #include "lib/core/error.h"
 
 namespace sinew {
 namespace {
 
-enum class Path { Translation, Rotation, Scale };
-enum class Interpolation { Linear, Step, CubicSpline };
-
-// One animated property of one node: key times (s) and values (3 or 4 per key; with
-// CUBICSPLINE, in-tangent, value, out-tangent per key).
-struct Curve {
-  int node = 0;
-  Path path = Path::Translation;
-  Interpolation interpolation = Interpolation::Linear;
-  std::vector<double> times;
-  std::vector<double> values;
-  int width = 3;
-};
+using Curve = KeyframeCurve;
+using Path = KeyframeCurve::Path;
+using Interpolation = KeyframeCurve::Interpolation;
 
 class AnimationReader {
  public:
@@ -44,20 +35,9 @@ class AnimationReader {
       rest[j] = rest_pose(order[j]);
     }
     std::vector<Curve> curves = read_curves(chosen);
-    if (curves.empty()) fail("animation '" + chosen.name + "' moves no node");
-    double start = curves.front().times.front(), end = curves.front().times.back();
-    for (const Curve& curve : curves) {
-      start = std::min(start, curve.times.front());
-      end = std::max(end, curve.times.back());
-    }
-    auto count = static_cast<std::size_t>(std::floor((end - start) * sample_rate + 1e-9)) + 1;
-    if (count > 10000000) fail("the animation is too long to sample at " + format_double(sample_rate) + " frames per second");
-    for (std::size_t k = 0; k < count; ++k) {
-      double t = start + static_cast<double>(k) / sample_rate;
-      std::vector<JointPose> poses = rest;
-      for (const Curve& curve : curves) apply(curve, t, poses[position_of[curve.node]]);
-      clip.frames.push_back(std::move(poses));
-    }
+    for (Curve& curve : curves) curve.joint = position_of[curve.joint];
+    clip.frames.push_back(rest);
+    sample_curves(clip, curves);
     return clip;
   }
 
@@ -167,7 +147,7 @@ class AnimationReader {
       if (channel.target_node < 0 || channel.target_node >= static_cast<int>(model_.nodes.size())) {
         fail(what + ": its target node " + std::to_string(channel.target_node) + " does not exist");
       }
-      curve.node = channel.target_node;
+      curve.joint = channel.target_node;  // a node index until read() maps it
       if (channel.sampler < 0 || channel.sampler >= static_cast<int>(animation.samplers.size())) {
         fail(what + ": sampler " + std::to_string(channel.sampler) + " does not exist");
       }
@@ -192,6 +172,11 @@ class AnimationReader {
       if (curve.values.size() != per_key * curve.times.size()) {
         fail(what + ": " + std::to_string(curve.values.size() / curve.width) + " output values for " +
              std::to_string(curve.times.size()) + " keys");
+      }
+      if (curve.path == Path::Rotation) {
+        for (std::size_t k = 0; k < curve.times.size(); ++k) {
+          quaternion(curve.values.data() + (per_key / 4 == 3 ? 3 * k + 1 : k) * 4, what + ", key " + std::to_string(k));
+        }
       }
       curves.push_back(std::move(curve));
     }
@@ -261,56 +246,6 @@ class AnimationReader {
         std::memcpy(&v, bytes, sizeof v);
         return v / 65535.0;
       }
-    }
-  }
-
-  // The curve's value at time `t` (s), set into `pose`. Before the first key and after the
-  // last the curve holds its end values.
-  void apply(const Curve& curve, double t, JointPose& pose) const {
-    const std::vector<double>& T = curve.times;
-    const int w = curve.width;
-    const bool cubic = curve.interpolation == Interpolation::CubicSpline;
-    // The value of key k: with CUBICSPLINE, the middle of its three elements.
-    auto value = [&](std::size_t k, int part = 1) { return curve.values.data() + (cubic ? (3 * k + part) * w : k * w); };
-    std::vector<double> out(value(0), value(0) + w);
-    if (t >= T.back()) {
-      out.assign(value(T.size() - 1), value(T.size() - 1) + w);
-    } else if (t > T.front()) {
-      std::size_t k = static_cast<std::size_t>(std::upper_bound(T.begin(), T.end(), t) - T.begin()) - 1;
-      double d = T[k + 1] - T[k], u = (t - T[k]) / d;
-      switch (curve.interpolation) {
-        case Interpolation::Step:
-          out.assign(value(k), value(k) + w);
-          break;
-        case Interpolation::Linear:
-          if (curve.path == Path::Rotation) {
-            Eigen::Quaterniond q = quaternion(value(k), "a key").slerp(u, quaternion(value(k + 1), "a key"));
-            out = {q.x(), q.y(), q.z(), q.w()};
-          } else {
-            for (int i = 0; i < w; ++i) out[i] = (1 - u) * value(k)[i] + u * value(k + 1)[i];
-          }
-          break;
-        case Interpolation::CubicSpline: {
-          // glTF's Hermite spline: p = h00·v_k + h10·d·b_k + h01·v_(k+1) + h11·d·a_(k+1).
-          double u2 = u * u, u3 = u2 * u;
-          double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-          for (int i = 0; i < w; ++i) {
-            out[i] = h00 * value(k)[i] + h10 * d * value(k, 2)[i] + h01 * value(k + 1)[i] + h11 * d * value(k + 1, 0)[i];
-          }
-          break;
-        }
-      }
-    }
-    switch (curve.path) {
-      case Path::Translation:
-        pose.translation = Eigen::Vector3d(out.data());
-        break;
-      case Path::Rotation:
-        pose.rotation = quaternion(out.data(), "node " + std::to_string(curve.node));
-        break;
-      case Path::Scale:
-        pose.scale = Eigen::Vector3d(out.data());
-        break;
     }
   }
 
