@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "formats/bvh.h"
+#include "formats/fbx_animation.h"
 #include "formats/gltf_animation.h"
 #include "formats/length_unit.h"
 #include "lib/core/error.h"
@@ -44,6 +45,7 @@ SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& requ
     case MotionFormat::Gltf:
       return read_gltf_animation(path, request.animation, request.sample_rate);
     case MotionFormat::Fbx:
+      return read_fbx_animation(path, request.animation, request.sample_rate);
     case MotionFormat::Vectors:
     case MotionFormat::Mot:
       break;
@@ -72,8 +74,10 @@ VecFile read_motion_as_vectors(const std::string& path, MotionConversion convers
     request.sample_rate = *conversion.options.frame_rate;
     conversion.options.frame_rate.reset();
   }
+  SkeletonClip clip = read_skeleton_clip(path, request);
+  if (conversion.unit.empty() && clip.units_per_metre) conversion.options.units_per_metre = *clip.units_per_metre;
   VecFile result;
-  result.motion = mocap_to_vectors(read_skeleton_clip(path, request), conversion.options);
+  result.motion = mocap_to_vectors(clip, conversion.options);
   return result;
 }
 

@@ -36,7 +36,8 @@ SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& requ
 
 // mocap-to-vectors in one call: reads `path` in any motion format and returns its vector
 // chains (in metres) with the warnings of the reading. `unit` is the input's length unit
-// ("m", "cm", "mm"; empty: the format's default, and for a .vec file its own <unit=...>).
+// ("m", "cm", "mm"; empty: the unit the file declares (a .vec file's <unit=...>, an FBX
+// file's UnitScaleFactor), else the format's default).
 // options.units_per_metre is set from it.
 struct MotionConversion {
   MocapOptions options;

@@ -4,6 +4,7 @@
 // it; forward kinematics turns a frame into world transforms; mocap_to_vectors.h turns it
 // into vector chains. Lengths are in the clip's own unit (BVH: usually cm; glTF: m).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct JointPose {
 
 struct SkeletonClip {
   std::string source;                 // the file it came from, for messages
+  // The length unit the file declares, as how many make a metre (FBX's UnitScaleFactor);
+  // unset where the format has none of its own.
+  std::optional<double> units_per_metre;
   std::vector<SkeletonJoint> joints;  // every parent before its children
   double frame_time = 1.0 / 30;       // s
   std::vector<std::vector<JointPose>> frames;  // frames[f][j]: joint j at frame f
