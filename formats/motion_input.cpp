@@ -7,6 +7,8 @@
 #include "formats/fbx_animation.h"
 #include "formats/gltf_animation.h"
 #include "formats/length_unit.h"
+#include "formats/mot.h"
+#include "formats/rig_file.h"
 #include "lib/core/error.h"
 
 namespace sinew {
@@ -53,6 +55,30 @@ SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& requ
   throw Error({path, 0}, "not skeletal motion");
 }
 
+namespace {
+
+VecFile read_rig_motion(const std::string& path, const MotionConversion& conversion) {
+  if (conversion.rig.empty()) throw Error({path, 0}, "joint angles need a rig to drive (--rig RIG)");
+  if (!conversion.unit.empty() || !conversion.options.joint_map.empty()) {
+    throw Error({path, 0}, "joint angles drive the rig in its own units and names: no --unit or --map");
+  }
+  MotFile table = read_mot_file(path);
+  Rig rig = read_rig_file(conversion.rig);
+  VecFile result;
+  result.warnings = table.warnings;
+  std::vector<std::string> unused;
+  result.motion = rig_motion_to_vectors(rig, table.table, conversion.options, &unused);
+  if (!unused.empty()) {
+    std::string names;
+    for (const std::string& name : unused) names += (names.empty() ? "" : ", ") + name;
+    result.warnings.push_back(Error({path, 0}, "warning: columns that drive no coordinate of rig '" + rig.name +
+                                                   "' (ignored): " + names).describe());
+  }
+  return result;
+}
+
+}  // namespace
+
 VecFile read_motion_as_vectors(const std::string& path, MotionConversion conversion) {
   MotionFormat format = motion_format(path);
   std::string unit = conversion.unit.empty() ? default_length_unit(format) : conversion.unit;
@@ -64,9 +90,8 @@ VecFile read_motion_as_vectors(const std::string& path, MotionConversion convers
     file.motion = rework_vectors(file.motion, conversion.options, path);
     return file;
   }
-  if (format == MotionFormat::Mot) {
-    throw Error({path, 0}, "OpenSim motion needs a rig to apply its coordinates to (--rig), not yet available");
-  }
+  if (format == MotionFormat::Mot) return read_rig_motion(path, conversion);
+  if (!conversion.rig.empty()) throw Error({path, 0}, "a rig (--rig) drives only joint-angle tables (.mot, .sto)");
   ClipRequest request;
   request.animation = conversion.animation;
   if (format != MotionFormat::Bvh && conversion.options.frame_rate) {

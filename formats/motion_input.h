@@ -35,7 +35,8 @@ struct ClipRequest {
 SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request);
 
 // mocap-to-vectors in one call: reads `path` in any motion format and returns its vector
-// chains (in metres) with the warnings of the reading. `unit` is the input's length unit
+// chains (in metres) with the warnings of the reading. An OpenSim table needs a rig (its
+// chains name the rig's joints); the other formats take none. `unit` is the input's length unit
 // ("m", "cm", "mm"; empty: the unit the file declares (a .vec file's <unit=...>, an FBX
 // file's UnitScaleFactor), else the format's default).
 // options.units_per_metre is set from it.
@@ -43,6 +44,7 @@ struct MotionConversion {
   MocapOptions options;
   std::string unit;
   std::string animation;  // see ClipRequest
+  std::string rig;        // .rig file that .mot/.sto joint angles drive (formats/rig.md)
 };
 VecFile read_motion_as_vectors(const std::string& path, MotionConversion conversion);
 

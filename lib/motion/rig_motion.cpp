@@ -14,7 +14,8 @@ CoordinateColumns match_coordinate_columns(const Rig& rig, const std::vector<std
     for (std::size_t j = 0; j < rig.joints.size() && match.first < 0; ++j) {
       const Joint& joint = rig.joints[j];
       for (std::size_t a = 0; a < joint.axes.size(); ++a) {
-        bool named = column == joint.name + "_" + joint.axes[a].name || (joint.axes.size() == 1 && column == joint.name);
+        bool named = column == joint.name + "_" + joint.axes[a].name || column == joint.name + "." + joint.axes[a].name ||
+                     (joint.axes.size() == 1 && column == joint.name);
         if (named) match = {static_cast<int>(j), static_cast<int>(a)};
       }
     }
@@ -109,7 +110,7 @@ Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const
   CoordinateColumns columns = match_coordinate_columns(rig, table.columns);
   if (unused_columns) *unused_columns = columns.unused;
   if (columns.unused.size() == table.columns.size()) {
-    throw Error({table.source, 0}, "no column names a coordinate of rig '" + rig.name + "' (<joint>_<axis>, or <joint>)");
+    throw Error({table.source, 0}, "no column names a coordinate of rig '" + rig.name + "' (<joint>_<axis>, <joint>.<axis>, or <joint>)");
   }
   auto [begin, end] = frame_range(table.rows.size(), options.first_frame, options.last_frame, table.source);
   CoordinateTable kept = table;
@@ -123,7 +124,8 @@ Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const
   } else if (kept.times.size() > 1) {
     double step = (kept.times.back() - kept.times.front()) / static_cast<double>(kept.times.size() - 1);
     bool uniform = true;
-    for (std::size_t k = 1; k < kept.times.size(); ++k) uniform = uniform && std::abs(kept.times[k] - kept.times[k - 1] - step) <= 1e-6 * step;
+    // Tables often write times to six decimals: uniform within 1e-4 of a step.
+    for (std::size_t k = 1; k < kept.times.size(); ++k) uniform = uniform && std::abs(kept.times[k] - kept.times[k - 1] - step) <= 1e-4 * step;
     if (uniform) motion.frame_time = step;
   }
   for (std::size_t k = 0; k < kept.rows.size(); ++k) {

@@ -20,8 +20,9 @@ struct CoordinateTable {
   bool in_degrees = false;                // rotational coordinates in degrees (translations in m)
 };
 
-// Which rig coordinate each column drives: the column named "<joint>_<axis>" drives that
-// axis of that joint, and one named "<joint>" the only axis of a one-axis joint.
+// Which rig coordinate each column drives: the column named "<joint>_<axis>" or
+// "<joint>.<axis>" (rig-import's spelling) drives that axis of that joint, and one named
+// "<joint>" the only axis of a one-axis joint.
 struct CoordinateColumns {
   std::vector<std::pair<int, int>> coordinate;  // per column: (joint, axis), or (−1, −1)
   std::vector<std::string> unused;              // columns that drive nothing, in file order

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""Writes forefinger.bvh: a key-framed motion of the sample forefinger (plain Python 3).
+"""Writes forefinger.bvh and forefinger.mot: a key-framed motion of the sample forefinger
+(plain Python 3).
 
-  python3 samples/forefinger/make_motion.py [--jnt forefinger.jnt] [--end forefinger.end] [-o forefinger.bvh]
+  python3 samples/forefinger/make_motion.py [--jnt forefinger.jnt] [--end forefinger.end]
+                                            [-o forefinger.bvh] [--mot forefinger.mot]
 
 The hierarchy is WristJnt (root) -> MCPJnt -> PIPJnt -> DIPJnt -> End Site at the end
 effector, with offsets from the joint positions of the .jnt file (cm), so that the BVH's rest
@@ -18,6 +20,10 @@ cycles of 77 frames, each from the rest pose and back, of differing depth; the P
 MCP within each cycle; DIP = 2/3 PIP exactly at every frame (eq. 4.7); MCP abduction swings
 +-12 degrees over two slower cycles. All angles stay within eq. 4.1-4.4: MCP 0-90, PIP 0-110,
 DIP 0-90, abduction +-15 degrees.
+
+forefinger.mot holds the same motion as joint angles, an OpenSim motion table (degrees) with
+one column per rig coordinate (MCPJnt_abduction, MCPJnt_flexion, PIPJnt_flexion,
+DIPJnt_flexion), for `mocap-to-vectors forefinger.mot --rig forefinger.rig`.
 """
 
 import argparse
@@ -185,12 +191,24 @@ def bvh_text(positions, end, R):
     return text
 
 
+def mot_text():
+    columns = ["MCPJnt_abduction", "MCPJnt_flexion", "PIPJnt_flexion", "DIPJnt_flexion"]
+    text = "forefinger\nversion=1\nnRows=%d\nnColumns=%d\ninDegrees=yes\nendheader\n" % (FRAMES, len(columns) + 1)
+    text += "\t".join(["time"] + columns) + "\n"
+    for frame in range(FRAMES):
+        a = angles_at(frame)
+        values = [frame * FRAME_TIME, a["ABD"], a["MCP"], a["PIP"], a["DIP"]]
+        text += "%.9f\t" % values[0] + "\t".join("%.6f" % v for v in values[1:]) + "\n"
+    return text
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--jnt", default=os.path.join(here, "forefinger.jnt"))
     parser.add_argument("--end", default=os.path.join(here, "forefinger.end"))
     parser.add_argument("-o", "--output", default=os.path.join(here, "forefinger.bvh"))
+    parser.add_argument("--mot", default=os.path.join(here, "forefinger.mot"))
     args = parser.parse_args()
     joints = read_tagged_matrices(args.jnt, "jnt")
     end = read_tagged_matrices(args.end, "endeffectorpoint")
@@ -200,6 +218,8 @@ def main():
     check(positions, end_point, R)
     with open(args.output, "w", newline="\n") as out:
         out.write(bvh_text(positions, end_point, R))
+    with open(args.mot, "w", newline="\n") as out:
+        out.write(mot_text())
 
 
 if __name__ == "__main__":

@@ -25,10 +25,12 @@ struct Args {
   std::string output_unit = "m";
   std::string map;
   std::string animation;
+  std::string rig;
 };
 
 void Configure(CLI::App& app, Args& args) {
-  app.add_option("input", args.input, "motion: .bvh, .gltf/.glb, .fbx, or .vec/.trn (thesis motion format)")
+  app.add_option("input", args.input,
+                 "motion: .bvh, .gltf/.glb, .fbx, .vec/.trn (thesis motion format), or .mot/.sto joint angles (with --rig)")
       ->required();
   app.add_option("--chain", args.chains,
                  "joints of one chain, root first, comma-separated (repeat for more chains); the last "
@@ -48,6 +50,7 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--output-unit", args.output_unit, "length unit to write")->check(CLI::IsMember({"m", "cm", "mm"}));
   app.add_option("--map", args.map, "joint-name map file: chain names to the input's joint names");
   app.add_option("--animation", args.animation, "glTF or FBX animation to read: its name or index (default: the first)");
+  app.add_option("--rig", args.rig, "rig (.rig) that .mot/.sto joint angles drive; chains then name the rig's joints");
 }
 
 int Run(const Args& args) {
@@ -62,6 +65,7 @@ int Run(const Args& args) {
   if (!args.mirror.empty()) conversion.options.mirror_axis = args.mirror[0] - 'x';
   conversion.unit = args.unit;
   conversion.animation = args.animation;
+  conversion.rig = args.rig;
   sinew::VecFile vectors = sinew::read_motion_as_vectors(args.input, conversion);
   for (const std::string& warning : vectors.warnings) std::cerr << "mocap-to-vectors: " << warning << "\n";
   sinew::write_file_atomically(args.output, sinew::format_vec(vectors.motion, args.output_unit));
