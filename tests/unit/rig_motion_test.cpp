@@ -56,6 +56,7 @@ TEST_CASE("table columns drive rig coordinates by <joint>_<axis> or a one-axis j
   CoordinateColumns columns = match_coordinate_columns(rig, {"Knuckle_flexion", "Tip", "pelvis_tilt"});
   CHECK(columns.coordinate == std::vector<std::pair<int, int>>{{0, 0}, {1, 0}, {-1, -1}});
   CHECK(columns.unused == std::vector<std::string>{"pelvis_tilt"});
+  CHECK(match_coordinate_columns(rig, {"Tip.flexion"}).coordinate == std::vector<std::pair<int, int>>{{1, 0}});
   CHECK_THROWS_WITH(match_coordinate_columns(rig, {"Tip", "Tip_flexion"}), "columns 'Tip' and 'Tip_flexion' drive the same coordinate");
 }
 
