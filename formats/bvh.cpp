@@ -6,6 +6,7 @@
 #include "formats/numbers.h"
 #include "formats/tagged_text.h"
 #include "formats/text_file.h"
+#include "formats/text_words.h"
 #include "lib/core/error.h"
 
 namespace sinew {
@@ -27,8 +28,6 @@ struct BvhJoint {
   std::vector<Channel> channels;
 };
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
-
 // Splits the text into whitespace-separated tokens with their line numbers; braces are
 // tokens of their own even when written against a name ("Hips{").
 std::vector<Token> tokenize(std::string_view text, int* last_line) {
@@ -40,14 +39,14 @@ std::vector<Token> tokenize(std::string_view text, int* last_line) {
     if (c == '\n') {
       ++line;
       ++i;
-    } else if (is_space(c)) {
+    } else if (is_blank(c)) {
       ++i;
     } else if (c == '{' || c == '}') {
       tokens.push_back({text.substr(i, 1), line});
       ++i;
     } else {
       std::size_t start = i;
-      while (i < text.size() && !is_space(text[i]) && text[i] != '\n' && text[i] != '{' && text[i] != '}') ++i;
+      while (i < text.size() && !is_blank(text[i]) && text[i] != '\n' && text[i] != '{' && text[i] != '}') ++i;
       tokens.push_back({text.substr(start, i - start), line});
     }
   }

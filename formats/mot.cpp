@@ -6,24 +6,11 @@
 #include "formats/numbers.h"
 #include "formats/tagged_text.h"
 #include "formats/text_file.h"
+#include "formats/text_words.h"
 #include "lib/core/error.h"
 
 namespace sinew {
 namespace {
-
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
-
-std::vector<std::string_view> words(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && is_space(line[i])) ++i;
-    std::size_t start = i;
-    while (i < line.size() && !is_space(line[i])) ++i;
-    if (i > start) out.push_back(line.substr(start, i - start));
-  }
-  return out;
-}
 
 struct Line {
   std::string_view text;
@@ -38,10 +25,7 @@ std::vector<Line> split_lines(std::string_view text) {
     std::size_t end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();
     ++number;
-    std::string_view line = text.substr(start, end - start);
-    while (!line.empty() && is_space(line.back())) line.remove_suffix(1);
-    while (!line.empty() && is_space(line.front())) line.remove_prefix(1);
-    lines.push_back({line, number});
+    lines.push_back({trim_blanks(text.substr(start, end - start)), number});
     start = end + 1;
   }
   return lines;
@@ -76,7 +60,7 @@ MotFile parse_mot(const std::string& file_name, const std::string& text) {
       break;
     }
     std::size_t equals = line.find('=');
-    std::vector<std::string_view> fields = words(line);
+    std::vector<std::string_view> fields = split_words(line);
     std::string_view key = equals != std::string_view::npos ? line.substr(0, equals) : fields.front();
     std::string_view value = equals != std::string_view::npos ? line.substr(equals + 1)
                              : fields.size() > 1                ? fields[1]
@@ -105,7 +89,7 @@ MotFile parse_mot(const std::string& file_name, const std::string& text) {
   while (i < lines.size() && lines[i].text.empty()) ++i;
   if (i == lines.size()) throw Error({file_name, lines.back().number}, "no column labels after endheader");
   const int label_line = lines[i].number;
-  std::vector<std::string_view> labels = words(lines[i].text);
+  std::vector<std::string_view> labels = split_words(lines[i].text);
   if (!same_name(labels.front(), "time")) {
     throw Error({file_name, label_line}, "the first column must be time, found '" + std::string(labels.front()) + "'");
   }
@@ -122,7 +106,7 @@ MotFile parse_mot(const std::string& file_name, const std::string& text) {
   for (++i; i < lines.size(); ++i) {
     if (lines[i].text.empty()) continue;
     const int number = lines[i].number;
-    std::vector<std::string_view> values = words(lines[i].text);
+    std::vector<std::string_view> values = split_words(lines[i].text);
     if (values.size() != labels.size()) {
       throw Error({file_name, number}, "a row of " + std::to_string(values.size()) + " values under " +
                                            std::to_string(labels.size()) + " column labels");

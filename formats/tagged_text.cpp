@@ -5,39 +5,20 @@
 
 #include "formats/numbers.h"
 #include "formats/text_file.h"
+#include "formats/text_words.h"
 
 namespace sinew {
 namespace {
-
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
-
-std::string_view trim(std::string_view text) {
-  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
-  while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
-  return text;
-}
-
-std::vector<std::string_view> split_words(std::string_view text) {
-  std::vector<std::string_view> words;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() && is_space(text[i])) ++i;
-    std::size_t start = i;
-    while (i < text.size() && !is_space(text[i])) ++i;
-    if (i > start) words.push_back(text.substr(start, i - start));
-  }
-  return words;
-}
 
 TaggedLine classify(std::string_view text, int number) {
   TaggedLine line;
   line.line = number;
   line.text = std::string(text);
   if (text.size() >= 2 && text.front() == '<' && text.back() == '>') {
-    std::string_view inside = trim(text.substr(1, text.size() - 2));
+    std::string_view inside = trim_blanks(text.substr(1, text.size() - 2));
     if (!inside.empty() && inside.front() == '/') {
       line.kind = TaggedLine::Kind::EndTag;
-      line.name = std::string(trim(inside.substr(1)));
+      line.name = std::string(trim_blanks(inside.substr(1)));
       return line;
     }
     line.kind = TaggedLine::Kind::Tag;
@@ -45,8 +26,8 @@ TaggedLine classify(std::string_view text, int number) {
     std::size_t space = inside.find_first_of(" \t");
     if (equals != std::string_view::npos && (space == std::string_view::npos || equals < space)) {
       // <name=value>: the value is the rest, spaces and all.
-      line.name = std::string(trim(inside.substr(0, equals)));
-      line.value = std::string(trim(inside.substr(equals + 1)));
+      line.name = std::string(trim_blanks(inside.substr(0, equals)));
+      line.value = std::string(trim_blanks(inside.substr(equals + 1)));
       return line;
     }
     std::vector<std::string_view> words = split_words(inside);
@@ -65,8 +46,8 @@ TaggedLine classify(std::string_view text, int number) {
   std::size_t equals = text.find('=');
   if (equals != std::string_view::npos && text.front() != '<') {
     line.kind = TaggedLine::Kind::Field;
-    line.name = std::string(trim(text.substr(0, equals)));
-    line.value = std::string(trim(text.substr(equals + 1)));
+    line.name = std::string(trim_blanks(text.substr(0, equals)));
+    line.value = std::string(trim_blanks(text.substr(equals + 1)));
     return line;
   }
   line.kind = TaggedLine::Kind::Text;
@@ -102,7 +83,7 @@ TaggedReader::TaggedReader(std::string file_name, std::string_view contents)
     std::size_t end = contents.find('\n', start);
     if (end == std::string_view::npos) end = contents.size();
     ++number;
-    std::string_view text = trim(contents.substr(start, end - start));
+    std::string_view text = trim_blanks(contents.substr(start, end - start));
     if (!text.empty()) lines_.push_back(classify(text, number));
     if (end == contents.size()) break;
     start = end + 1;

@@ -7,20 +7,13 @@
 #include "formats/numbers.h"
 #include "formats/tagged_text.h"
 #include "formats/text_file.h"
+#include "formats/text_words.h"
 #include "lib/core/error.h"
 #include "lib/geometry/maya_matrix.h"
 #include "lib/motion/pose_differential.h"
 
 namespace sinew {
 namespace {
-
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
-
-std::string_view trim(std::string_view text) {
-  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
-  while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
-  return text;
-}
 
 // The lines of a motion file, walked in place. Motion files are large (a million frames of
 // one chain is about a gigabyte) and fixed in shape, so this reader matches the lines it
@@ -46,7 +39,7 @@ class LineCursor {
         end = text_.size();
         consumed_end_ = true;
       }
-      std::string_view text = trim(text_.substr(next_, end - next_));
+      std::string_view text = trim_blanks(text_.substr(next_, end - next_));
       next_ = end + 1;
       ++counted_;
       if (!text.empty()) {
@@ -68,7 +61,7 @@ class LineCursor {
   // What is inside the brackets of a tag line, trimmed, or nullopt for another line.
   std::optional<std::string_view> inside() const {
     if (at_end_ || line_.size() < 2 || line_.front() != '<' || line_.back() != '>') return std::nullopt;
-    return trim(line_.substr(1, line_.size() - 2));
+    return trim_blanks(line_.substr(1, line_.size() - 2));
   }
   bool is_tag(std::string_view name) const {
     std::optional<std::string_view> in = inside();
@@ -76,15 +69,15 @@ class LineCursor {
   }
   bool is_end_tag(std::string_view name) const {
     std::optional<std::string_view> in = inside();
-    return in && !in->empty() && in->front() == '/' && same_name(trim(in->substr(1)), name);
+    return in && !in->empty() && in->front() == '/' && same_name(trim_blanks(in->substr(1)), name);
   }
   // The value of <name=value>, or nullopt for another line.
   std::optional<std::string_view> tag_value(std::string_view name) const {
     std::optional<std::string_view> in = inside();
     if (!in) return std::nullopt;
     std::size_t equals = in->find('=');
-    if (equals == std::string_view::npos || !same_name(trim(in->substr(0, equals)), name)) return std::nullopt;
-    return trim(in->substr(equals + 1));
+    if (equals == std::string_view::npos || !same_name(trim_blanks(in->substr(0, equals)), name)) return std::nullopt;
+    return trim_blanks(in->substr(equals + 1));
   }
 
   void expect_tag(std::string_view name) {
@@ -102,10 +95,10 @@ class LineCursor {
     std::string_view rest = line_;
     int count = 0;
     while (true) {
-      while (!rest.empty() && is_space(rest.front())) rest.remove_prefix(1);
+      while (!rest.empty() && is_blank(rest.front())) rest.remove_prefix(1);
       if (rest.empty()) break;
       std::size_t length = 0;
-      while (length < rest.size() && !is_space(rest[length])) ++length;
+      while (length < rest.size() && !is_blank(rest[length])) ++length;
       std::string_view word = rest.substr(0, length);
       rest.remove_prefix(length);
       if (count == 3) fail(std::string(what) + ": more than three numbers");

@@ -2,6 +2,7 @@
 
 #include "formats/bvh.h"
 #include "lib/core/error.h"
+#include "tests/unit/test_support.h"
 #include "lib/geometry/maya_matrix.h"
 #include "lib/motion/skeleton_clip.h"
 
@@ -22,12 +23,7 @@ Eigen::Vector3d position(const SkeletonClip& clip, const std::string& joint, std
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_bvh("t.bvh", text);
-  } catch (const Error& e) {
-    return e.describe();
-  }
-  return "no error";
+  return error_text([&] { parse_bvh("t.bvh", text); });
 }
 
 }  // namespace

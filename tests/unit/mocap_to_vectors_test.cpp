@@ -5,6 +5,7 @@
 #include "lib/core/error.h"
 #include "lib/motion/mocap_to_vectors.h"
 #include "lib/motion/pose_differential.h"
+#include "tests/unit/test_support.h"
 
 using namespace sinew;
 
@@ -30,16 +31,10 @@ SkeletonClip bend_clip(int frames) {
   return clip;
 }
 
-MocapOptions chain_options(std::vector<std::string> joints) {
-  MocapOptions options;
-  options.chains.push_back(std::move(joints));
-  return options;
-}
-
 }  // namespace
 
 TEST_CASE("mocap-to-vectors runs from joint to joint, then to the End Site, in metres") {
-  Motion motion = mocap_to_vectors(bend_clip(4), chain_options({"Base", "Mid", "Tip"}));
+  Motion motion = mocap_to_vectors(bend_clip(4), one_chain({"Base", "Mid", "Tip"}));
   REQUIRE(motion.frames.size() == 4);
   CHECK(motion.frame_time == 0.1);
   CHECK(motion.frames[3].number == 4);
@@ -52,12 +47,12 @@ TEST_CASE("mocap-to-vectors runs from joint to joint, then to the End Site, in m
   CHECK(chain.endnode.isApprox(Eigen::Vector3d(0.1, 0.07, 0), 1e-15));
   CHECK(chain.R_WR->isIdentity());
   // Without the End Site's joint, the chain ends at the last joint named.
-  MocapOptions two = chain_options({"Mid", "Base"});
+  MocapOptions two = one_chain({"Mid", "Base"});
   CHECK(mocap_to_vectors(bend_clip(1), two).frames[0].chains[0].vectors.size() == 1);
 }
 
 TEST_CASE("mocap-to-vectors keeps a frame range, resamples with slerp, maps names and mirrors") {
-  MocapOptions options = chain_options({"root", "Mid", "Tip"});
+  MocapOptions options = one_chain({"root", "Mid", "Tip"});
   options.joint_map = {{"root", "Base"}};
   options.first_frame = 2;
   options.last_frame = 3;
@@ -76,7 +71,7 @@ TEST_CASE("mocap-to-vectors keeps a frame range, resamples with slerp, maps name
 }
 
 TEST_CASE("mirroring keeps a root frame a rotation, the mirror image of the bone's") {
-  Motion motion = mocap_to_vectors(bend_clip(3), chain_options({"Mid", "Tip"}));
+  Motion motion = mocap_to_vectors(bend_clip(3), one_chain({"Mid", "Tip"}));
   mirror_motion(motion, 1);
   const Eigen::Matrix3d& R = *motion.frames[2].chains[0].R_WR;  // 60 degrees about z, mirrored in y
   CHECK(R.determinant() == Approx(1));
@@ -84,19 +79,19 @@ TEST_CASE("mirroring keeps a root frame a rotation, the mirror image of the bone
 }
 
 TEST_CASE("mocap-to-vectors errors name the joints, the frames and the zero-length vector") {
-  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), chain_options({"Base", "Knee"})),
+  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), one_chain({"Base", "Knee"})),
                     "chain 0: no joint 'Knee'; the joints are: Base, Mid, Tip");
-  MocapOptions mapped = chain_options({"Base", "MCP"});
+  MocapOptions mapped = one_chain({"Base", "MCP"});
   mapped.joint_map = {{"MCP", "Index1"}};
   CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), mapped),
                     "chain 0: no joint 'Index1' (mapped from 'MCP'); the joints are: Base, Mid, Tip");
-  MocapOptions range = chain_options({"Base", "Mid"});
+  MocapOptions range = one_chain({"Base", "Mid"});
   range.last_frame = 3;
   CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), range), "frames 1 to 3 are not within the input's frames 1 to 2");
-  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), chain_options({"Mid", "Mid"})),
+  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), one_chain({"Mid", "Mid"})),
                     "frame 1, chain 0: vector 0 (Mid to Mid) has zero length");
-  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), chain_options({"Base"})), Catch::Contains("name at least two joints"));
-  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(0), chain_options({"Base", "Mid"})), "the input has no frames");
+  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), one_chain({"Base"})), Catch::Contains("name at least two joints"));
+  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(0), one_chain({"Base", "Mid"})), "the input has no frames");
 }
 
 TEST_CASE("resampling interpolates between neighbouring frames and ends at or before the clip's end") {
@@ -115,7 +110,7 @@ TEST_CASE("resampling interpolates between neighbouring frames and ends at or be
 }
 
 TEST_CASE("reworking vectors keeps a frame range renumbered from 1 and refuses what needs a skeleton") {
-  Motion motion = mocap_to_vectors(bend_clip(4), chain_options({"Base", "Mid", "Tip"}));
+  Motion motion = mocap_to_vectors(bend_clip(4), one_chain({"Base", "Mid", "Tip"}));
   MocapOptions options;
   options.first_frame = 3;
   Motion kept = rework_vectors(motion, options, "in.vec");

@@ -2,6 +2,7 @@
 
 #include "formats/mot.h"
 #include "lib/core/error.h"
+#include "tests/unit/test_support.h"
 
 using namespace sinew;
 
@@ -13,12 +14,7 @@ const char* kTable =
     "0\t0\t0\n0.1\t90\t0\n0.2\t90\t45\n";
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_mot("t.mot", text);
-  } catch (const Error& e) {
-    return e.describe();
-  }
-  return "no error";
+  return error_text([&] { parse_mot("t.mot", text); });
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "formats/mot.h"
 #include "lib/core/error.h"
 #include "lib/motion/rig_motion.h"
+#include "tests/unit/test_support.h"
 
 using namespace sinew;
 
@@ -43,12 +44,6 @@ Rig finger_rig() {
 const char* kTable =
     "inDegrees=yes\nendheader\ntime\tKnuckle_flexion\tTip\tpelvis_tilt\n0\t0\t0\t5\n0.1\t90\t0\t5\n0.2\t90\t90\t5\n";
 
-MocapOptions chain(std::vector<std::string> joints) {
-  MocapOptions options;
-  options.chains.push_back(std::move(joints));
-  return options;
-}
-
 }  // namespace
 
 TEST_CASE("table columns drive rig coordinates by <joint>_<axis> or a one-axis joint's name") {
@@ -63,7 +58,7 @@ TEST_CASE("table columns drive rig coordinates by <joint>_<axis> or a one-axis j
 TEST_CASE("joint angles applied to a rig give its vector chains, ending at the end effector") {
   Rig rig = finger_rig();
   std::vector<std::string> unused;
-  Motion motion = rig_motion_to_vectors(rig, parse_mot("t.mot", kTable).table, chain({"Knuckle", "Tip"}), &unused);
+  Motion motion = rig_motion_to_vectors(rig, parse_mot("t.mot", kTable).table, one_chain({"Knuckle", "Tip"}), &unused);
   CHECK(unused == std::vector<std::string>{"pelvis_tilt"});
   REQUIRE(motion.frames.size() == 3);
   CHECK(motion.frame_time == Approx(0.1));
@@ -78,7 +73,7 @@ TEST_CASE("joint angles applied to a rig give its vector chains, ending at the e
   CHECK(curled.endnode.isApprox(Eigen::Vector3d(0, 1, 0), 1e-15));
   CHECK(curled.R_WR->isApprox(Eigen::Matrix3d(Eigen::AngleAxisd(std::acos(-1.0) / 2, Eigen::Vector3d::UnitZ())), 1e-15));
   // Resampled at 20 frames per second, halfway between the first two rows the knuckle is at 45 degrees.
-  MocapOptions resampled = chain({"Knuckle", "Tip"});
+  MocapOptions resampled = one_chain({"Knuckle", "Tip"});
   resampled.frame_rate = 20;
   Motion fine = rig_motion_to_vectors(rig, parse_mot("t.mot", kTable).table, resampled);
   REQUIRE(fine.frames.size() == 5);
@@ -88,8 +83,8 @@ TEST_CASE("joint angles applied to a rig give its vector chains, ending at the e
 TEST_CASE("rig motion errors name the joints and the columns") {
   Rig rig = finger_rig();
   CoordinateTable table = parse_mot("t.mot", kTable).table;
-  CHECK_THROWS_WITH(rig_motion_to_vectors(rig, table, chain({"Knuckle", "Nail"})),
+  CHECK_THROWS_WITH(rig_motion_to_vectors(rig, table, one_chain({"Knuckle", "Nail"})),
                     "chain 0: rig 'finger' has no joint 'Nail'; its joints are: Knuckle, Tip");
   CoordinateTable other = parse_mot("o.mot", "inDegrees=no\nendheader\ntime hip\n0 1\n").table;
-  CHECK_THROWS_WITH(rig_motion_to_vectors(rig, other, chain({"Knuckle", "Tip"})), Catch::Contains("no column names a coordinate"));
+  CHECK_THROWS_WITH(rig_motion_to_vectors(rig, other, one_chain({"Knuckle", "Tip"})), Catch::Contains("no column names a coordinate"));
 }

@@ -5,6 +5,7 @@
 #include "formats/text_file.h"
 #include "formats/vec.h"
 #include "lib/core/error.h"
+#include "tests/unit/test_support.h"
 #include "lib/motion/pose_differential.h"
 
 using namespace sinew;
@@ -21,12 +22,7 @@ std::string one_vector(const std::string& coords, const std::string& dcosines, c
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_vec("t.vec", text);
-  } catch (const Error& e) {
-    return e.describe();
-  }
-  return "no error";
+  return error_text([&] { parse_vec("t.vec", text); });
 }
 
 }  // namespace
