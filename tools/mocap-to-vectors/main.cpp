@@ -45,7 +45,7 @@ void Configure(CLI::App& app, Args& args) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--mirror", args.mirror, "reflect the motion in the plane normal to this axis (a capture of the other hand)")
       ->check(CLI::IsMember({"x", "y", "z"}));
-  app.add_option("--unit", args.unit, "length unit of the input (default: the format's: BVH, FBX, .vec cm; glTF m)")
+  app.add_option("--unit", args.unit, "length unit of the input (default: what the file declares (.vec, FBX), else BVH, FBX, .vec cm; glTF m)")
       ->check(CLI::IsMember({"m", "cm", "mm"}));
   app.add_option("--output-unit", args.output_unit, "length unit to write")->check(CLI::IsMember({"m", "cm", "mm"}));
   app.add_option("--map", args.map, "joint-name map file: chain names to the input's joint names");
