@@ -1,5 +1,6 @@
 #include "formats/hull_block.h"
 
+#include <cmath>
 #include <string>
 
 #include "formats/numbers.h"
@@ -15,17 +16,21 @@ void read_inertia_and_hull(TaggedReader& reader, double metres_per_unit, Eigen::
   }
   reader.expect_end_tag("inertia");
   hull = ConvexHull();
-  for (const std::vector<double>& row : expect_counted_rows(reader, "vertices", 3)) {
-    hull.vertices.push_back(Eigen::Vector3d(row[0], row[1], row[2]) * metres_per_unit);
+  for (const CountedRow& row : expect_counted_rows(reader, "vertices", 3)) {
+    hull.vertices.push_back(Eigen::Vector3d(row.values.data()) * metres_per_unit);
   }
-  const TaggedLine& triangles_line = reader.peek();
-  for (const std::vector<double>& row : expect_counted_rows(reader, "triangles", 3)) {
+  for (const CountedRow& row : expect_counted_rows(reader, "triangles", 3)) {
     std::array<int, 3> triangle{};
     for (int k = 0; k < 3; ++k) {
-      triangle[k] = static_cast<int>(row[k]);
-      if (row[k] != triangle[k] || triangle[k] < 0 || triangle[k] >= static_cast<int>(hull.vertices.size())) {
-        reader.fail(triangles_line, "triangles: " + format_double(row[k]) + " is not a vertex index");
+      double index = row.values[k];
+      // Compare before converting: a double out of int's range must not reach the cast.
+      if (!(index >= 0 && index < static_cast<double>(hull.vertices.size()) && index == std::floor(index))) {
+        throw Error(row.where, "triangles: " + format_double(index) + " is not a vertex index");
       }
+      triangle[k] = static_cast<int>(index);
+    }
+    if (triangle[0] == triangle[1] || triangle[1] == triangle[2] || triangle[0] == triangle[2]) {
+      throw Error(row.where, "triangles: a triangle names one vertex twice");
     }
     hull.triangles.push_back(triangle);
   }

@@ -80,18 +80,18 @@ std::vector<double> expect_numbers_field(TaggedReader& reader, std::string_view 
   return field_numbers(reader, reader.next(), count);
 }
 
-std::vector<std::vector<double>> expect_counted_rows(TaggedReader& reader, std::string_view name,
-                                                     std::size_t columns) {
+std::vector<CountedRow> expect_counted_rows(TaggedReader& reader, std::string_view name, std::size_t columns) {
   const TaggedLine& open = reader.expect_tag(name);
   long long count = reader.integer(open, open.value, name);
   if (count < 0) reader.fail(open, std::string(name) + ": negative count");
-  std::vector<std::vector<double>> rows;
+  std::vector<CountedRow> rows;
   for (long long i = 0; i < count; ++i) {
     if (reader.peek_is_end_tag(name)) {
       reader.fail_here(std::string(name) + ": the header says " + std::to_string(count) + ", found " +
                        std::to_string(i));
     }
-    rows.push_back(reader.expect_numbers(columns));
+    SourceLocation where = reader.at_end() ? reader.where_end() : reader.where(reader.peek());
+    rows.push_back({where, reader.expect_numbers(columns)});
   }
   if (!reader.peek_is_end_tag(name)) {
     reader.fail_here("expected </" + std::string(name) + "> after the " + std::to_string(count) +

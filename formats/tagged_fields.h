@@ -42,8 +42,13 @@ std::vector<double> field_numbers(const TaggedReader& reader, const TaggedLine& 
 // Reads the field `key=` at the current line and returns its `count` numbers.
 std::vector<double> expect_numbers_field(TaggedReader& reader, std::string_view key, std::size_t count);
 
+// One text line of numbers in a counted block, with where it stands for messages.
+struct CountedRow {
+  SourceLocation where;
+  std::vector<double> values;
+};
+
 // Reads `<name=N>`, N text lines of `columns` numbers each, and `</name>`.
-std::vector<std::vector<double>> expect_counted_rows(TaggedReader& reader, std::string_view name,
-                                                     std::size_t columns);
+std::vector<CountedRow> expect_counted_rows(TaggedReader& reader, std::string_view name, std::size_t columns);
 
 }  // namespace sinew

@@ -88,6 +88,6 @@ TEST_CASE(".hulls: malformed input is an error at its line") {
   CHECK(hulls_error(cube_file(kMass, short_block)) == "t.hulls:25: triangles: the header says 5, found 4");
   std::string long_block = kTriangles;
   long_block.replace(long_block.find("<triangles=4>"), 13, "<triangles=3>");
-  CHECK(hulls_error(cube_file(kMass, long_block)) == "t.hulls:24: triangles: more than the 3 the header says");
+  CHECK(hulls_error(cube_file(kMass, long_block)) == "t.hulls:24: expected </triangles> after the 3 rows the header says, found '1 2 3'");
   CHECK(hulls_error(cube_file(kMass, kTriangles + "x\n")) == "t.hulls:28: text after </hulls>");
 }

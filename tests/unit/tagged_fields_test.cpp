@@ -21,7 +21,11 @@ TEST_CASE("a tagged record's fields come in any order, each once") {
 TEST_CASE("numbers fields and counted rows read what their header says") {
   TaggedReader reader("t.txt", "p=1 2.5  -3\n<rows=2>\n1 2\n3 4\n</rows>\n");
   CHECK(expect_numbers_field(reader, "p", 3) == std::vector<double>{1, 2.5, -3});
-  CHECK(expect_counted_rows(reader, "rows", 2) == std::vector<std::vector<double>>{{1, 2}, {3, 4}});
+  std::vector<CountedRow> rows = expect_counted_rows(reader, "rows", 2);
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0].values == std::vector<double>{1, 2});
+  CHECK(rows[1].values == std::vector<double>{3, 4});
+  CHECK(rows[1].where.line == rows[0].where.line + 1);
   CHECK(error_text([] {
           TaggedReader r("t.txt", "p=1 2\n");
           expect_numbers_field(r, "p", 3);
