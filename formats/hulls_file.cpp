@@ -1,8 +1,12 @@
 #include "formats/hulls_file.h"
 
+#include <cmath>
 #include <set>
 
+#include "formats/hull_block.h"
+#include "formats/length_unit.h"
 #include "formats/numbers.h"
+#include "formats/tagged_fields.h"
 #include "formats/tagged_text.h"
 #include "formats/text_file.h"
 
@@ -10,34 +14,14 @@ namespace sinew {
 namespace {
 
 // Metres per unit of the `unit=` field.
-double metres_per_unit(const TaggedReader& reader, const TaggedLine& line) {
-  if (line.value == "m") return 1;
-  if (line.value == "cm") return 0.01;
-  if (line.value == "mm") return 0.001;
-  reader.fail(line, "unit: '" + line.value + "' is not one of m, cm, mm");
-}
-
-std::vector<double> numbers_in(const TaggedReader& reader, const TaggedLine& line, std::size_t count) {
-  std::vector<double> values;
-  std::size_t start = 0;
-  const std::string& text = line.value;
-  while (start < text.size()) {
-    std::size_t end = text.find_first_of(" \t", start);
-    if (end == std::string::npos) end = text.size();
-    if (end > start) values.push_back(reader.number(line, std::string_view(text).substr(start, end - start), line.name));
-    start = end + 1;
-  }
-  if (values.size() != count) {
-    reader.fail(line, line.name + ": expected " + std::to_string(count) + " numbers, found " +
-                          std::to_string(values.size()));
-  }
-  return values;
+double unit_scale(const TaggedReader& reader, const TaggedLine& line) {
+  std::optional<double> scale = metres_per_unit(line.value);
+  if (!scale) reader.fail(line, "unit: '" + line.value + "' is not one of " + std::string(kLengthUnitNames));
+  return *scale;
 }
 
 Eigen::Vector3d vector_field(TaggedReader& reader, std::string_view key) {
-  if (!reader.peek_is_field(key)) reader.expect_field(key);
-  const TaggedLine& line = reader.next();
-  std::vector<double> v = numbers_in(reader, line, 3);
+  std::vector<double> v = expect_numbers_field(reader, key, 3);
   return {v[0], v[1], v[2]};
 }
 
@@ -48,26 +32,6 @@ double positive_field(TaggedReader& reader, std::string_view key) {
   return value;
 }
 
-// <name=N>, then N text lines of `columns` numbers each, then </name>.
-std::vector<std::vector<double>> counted_block(TaggedReader& reader, std::string_view name, std::size_t columns) {
-  const TaggedLine& open = reader.expect_tag(name);
-  long long count = reader.integer(open, open.value, name);
-  if (count < 0) reader.fail(open, std::string(name) + ": negative count");
-  std::vector<std::vector<double>> rows;
-  for (long long i = 0; i < count; ++i) {
-    if (reader.peek_is_end_tag(name)) {
-      reader.fail_here(std::string(name) + ": the header says " + std::to_string(count) + ", found " +
-                       std::to_string(i));
-    }
-    rows.push_back(reader.expect_numbers(columns));
-  }
-  if (!reader.peek_is_end_tag(name)) {
-    reader.fail_here(std::string(name) + ": more than the " + std::to_string(count) + " the header says");
-  }
-  reader.next();
-  return rows;
-}
-
 BoneHull parse_hull(TaggedReader& reader, double scale) {
   const TaggedLine& open = reader.expect_tag("hull");
   BoneHull bone;
@@ -76,28 +40,14 @@ BoneHull parse_hull(TaggedReader& reader, double scale) {
   if (bone.name.empty()) reader.fail(open, "hull without a name");
   bone.density = positive_field(reader, "density");  // kg/m³ whatever the length unit
   bone.mass.volume = positive_field(reader, "volume") * scale * scale * scale;
+  const TaggedLine& mass_line = reader.peek();
   bone.mass.mass = positive_field(reader, "mass");
+  if (std::abs(bone.mass.mass - bone.density * bone.mass.volume) > 1e-9 * bone.mass.mass) {
+    reader.fail(mass_line, "mass: " + format_double(bone.mass.mass) + " is not density·volume = " +
+                               format_double(bone.density * bone.mass.volume));
+  }
   bone.mass.center_of_mass = vector_field(reader, "centerofmass") * scale;
-  reader.expect_tag("inertia");
-  for (int row = 0; row < 3; ++row) {
-    std::vector<double> values = reader.expect_numbers(3);
-    for (int k = 0; k < 3; ++k) bone.mass.inertia(row, k) = values[k] * scale * scale;
-  }
-  reader.expect_end_tag("inertia");
-  for (const std::vector<double>& row : counted_block(reader, "vertices", 3)) {
-    bone.hull.vertices.emplace_back(row[0] * scale, row[1] * scale, row[2] * scale);
-  }
-  const TaggedLine& triangles_line = reader.peek();
-  for (const std::vector<double>& row : counted_block(reader, "triangles", 3)) {
-    std::array<int, 3> triangle{};
-    for (int k = 0; k < 3; ++k) {
-      triangle[k] = static_cast<int>(row[k]);
-      if (row[k] != triangle[k] || triangle[k] < 0 || triangle[k] >= static_cast<int>(bone.hull.vertices.size())) {
-        reader.fail(triangles_line, "triangles: " + format_double(row[k]) + " is not a vertex index");
-      }
-    }
-    bone.hull.triangles.push_back(triangle);
-  }
+  read_inertia_and_hull(reader, scale, bone.mass.inertia, bone.hull);
   if (bone.hull.vertices.size() < 4 || bone.hull.triangles.size() < 4) {
     reader.fail(open, "hull '" + bone.name + "' has fewer than 4 vertices or triangles");
   }
@@ -109,11 +59,11 @@ BoneHull parse_hull(TaggedReader& reader, double scale) {
 
 std::vector<BoneHull> parse_hulls(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error(reader.where_end(), "empty file");
   reader.expect_tag("hulls");
   const TaggedLine& unit_line = reader.peek();
   reader.expect_field("unit");
-  double scale = metres_per_unit(reader, unit_line);
+  double scale = unit_scale(reader, unit_line);
   std::vector<BoneHull> hulls;
   std::set<std::string> names;
   while (!reader.peek_is_end_tag("hulls")) {
@@ -141,20 +91,7 @@ std::string format_hulls(const std::vector<BoneHull>& hulls) {
     out.field("mass", bone.mass.mass);
     const Eigen::Vector3d& c = bone.mass.center_of_mass;
     out.field("centerofmass", format_double(c.x()) + " " + format_double(c.y()) + " " + format_double(c.z()));
-    out.tag("inertia");
-    for (int row = 0; row < 3; ++row) {
-      double values[3] = {bone.mass.inertia(row, 0), bone.mass.inertia(row, 1), bone.mass.inertia(row, 2)};
-      out.numbers(values, 3);
-    }
-    out.end_tag("inertia");
-    out.tag("vertices", std::to_string(bone.hull.vertices.size()));
-    for (const Eigen::Vector3d& v : bone.hull.vertices) out.numbers(v.data(), 3);
-    out.end_tag("vertices");
-    out.tag("triangles", std::to_string(bone.hull.triangles.size()));
-    for (const std::array<int, 3>& t : bone.hull.triangles) {
-      out.line(std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]));
-    }
-    out.end_tag("triangles");
+    write_inertia_and_hull(out, bone.mass.inertia, bone.hull);
     out.end_tag("hull");
   }
   out.end_tag("hulls");
