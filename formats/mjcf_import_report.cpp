@@ -1,5 +1,6 @@
 #include "formats/mjcf_import_report.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <Eigen/Eigenvalues>
@@ -94,6 +95,25 @@ std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig, co
     out += "\nend effector: " + rig.end_effector->name + " on " + rig.end_effector->body + ", chain from " +
            rig.end_effector->chain_start_joint + "\n";
   }
+  return out;
+}
+
+std::string format_tendon_length_errors(const std::string& title, const std::vector<TendonLengthError>& errors) {
+  std::string out = "\n" + title + "\n";
+  out += "muscle\ttendon\tmean_length_mm\tmax_error_mm\trms_error_mm\tmax_error_%\trms_error_%\n";
+  double max_error = 0, max_relative = 0, mean_rms = 0, mean_rms_relative = 0;
+  std::string worst;
+  for (const TendonLengthError& e : errors) {
+    out += e.muscle + "\t" + e.tendon + "\t" + fixed(e.mean_length * 1e3, 2) + "\t" + fixed(e.max_error * 1e3, 3) + "\t" +
+           fixed(e.rms_error * 1e3, 3) + "\t" + fixed(e.max_relative * 100, 3) + "\t" + fixed(e.rms_relative * 100, 3) + "\n";
+    if (e.max_error > max_error) worst = e.muscle;
+    max_error = std::max(max_error, e.max_error);
+    max_relative = std::max(max_relative, e.max_relative);
+    mean_rms += e.rms_error / static_cast<double>(errors.size());
+    mean_rms_relative += e.rms_relative / static_cast<double>(errors.size());
+  }
+  out += "all muscles: max error " + fixed(max_error * 1e3, 3) + " mm (" + worst + "), max " + fixed(max_relative * 100, 3) +
+         " %; mean of the RMS errors " + fixed(mean_rms * 1e3, 3) + " mm, " + fixed(mean_rms_relative * 100, 3) + " %\n";
   return out;
 }
 

@@ -1,5 +1,8 @@
 #include "lib/physics/mujoco_import.h"
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <memory>
 
 #include <mujoco/mujoco.h>
@@ -18,12 +21,32 @@ struct DataDeleter {
 using Model = std::unique_ptr<mjModel, ModelDeleter>;
 using Data = std::unique_ptr<mjData, DataDeleter>;
 
+// MuJoCo's message on one line: its lines joined by "; ", blanks collapsed.
+std::string one_line(const std::string& message) {
+  std::string out;
+  bool gap = false, line_break = false;
+  for (char c : message) {
+    if (c == '\n' || c == '\r') {
+      line_break = true;
+    } else if (c == ' ' || c == '\t') {
+      gap = true;
+    } else {
+      if (!out.empty() && line_break) out += "; ";
+      else if (!out.empty() && gap) out += ' ';
+      out += c;
+      gap = line_break = false;
+    }
+  }
+  return out;
+}
+
 // The model compiled from the file itself, so that its includes and mesh files resolve
 // relative to it.
 Model load_file(const std::string& path) {
+  if (!std::ifstream(path)) throw Error({path, 0}, std::string("cannot open: ") + std::strerror(errno));
   char error[1000] = "";
   Model model(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
-  if (!model) throw Error({path, 0}, std::string("MuJoCo: ") + error);
+  if (!model) throw Error({path, 0}, "MuJoCo: " + one_line(error));
   return model;
 }
 

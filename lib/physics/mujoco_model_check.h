@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -23,5 +24,9 @@ struct MjcfSummary {
 // `joint_positions` (rad or m), and runs forward kinematics. MuJoCo's refusal is a
 // sinew::Error carrying MuJoCo's message; so is a name that is no hinge or slide joint.
 MjcfSummary inspect_mjcf(const std::string& xml, const std::map<std::string, double>& joint_positions = {});
+
+// inspect_mjcf at each of `poses` in turn, the model loaded once.
+std::vector<MjcfSummary> inspect_mjcf_poses(const std::string& xml,
+                                            const std::vector<std::map<std::string, double>>& poses);
 
 }  // namespace sinew

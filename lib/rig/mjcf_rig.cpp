@@ -78,7 +78,7 @@ Body make_body(const MjcfModel& model, const MjcfBody& mjcf, const MjcfRigOption
   if (mjcf.mesh_points_W.empty()) {
     throw Error({model.source, 0}, "body '" + mjcf.name + "' has no mesh geom: a rig body needs a hull (choose --root below it)");
   }
-  BoneHull hull = make_bone_hull(mjcf.name, mjcf.mesh_points_W, options.density, {model.source, 0});
+  BoneHull hull = make_bone_hull({mjcf.name, mjcf.mesh_points_W, {model.source, 0}}, options.hull);
   if (options.inertia == MjcfRigOptions::Inertia::Model) {
     hull.mass.mass = mjcf.mass;
     hull.mass.center_of_mass = mjcf.p_WCm;

@@ -7,8 +7,9 @@
 //    its own. On MyoHand: the lunate (carpals and metacarpals 2–5 are welded to it). Only
 //    the root's subtree is kept; the root's own joints and everything above it are left out:
 //    they place the root, whose animation they are.
-//  - Bodies: per kept body, the convex hull of its mesh geoms' vertices, with mass
-//    properties from the hull's volume at `density` (or the model's own inertial values);
+//  - Bodies: per kept body, the convex hull of its mesh geoms' vertices (cut to a vertex
+//    budget if asked), with mass properties from the exact hull's volume at the density (or
+//    the model's own inertial values);
 //    frame B has W's axes at the centre of mass, as every rig body (rig.h).
 //  - Joints: per kept body but the root, one rig joint holding all its MuJoCo hinges and
 //    slides as axes, in their MJCF order (MuJoCo composes a body's joints the same way), its
@@ -38,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/geometry/bone_hull.h"
 #include "lib/rig/mjcf_model.h"
 #include "lib/rig/rig.h"
 #include "lib/rig/rig_builder.h"
@@ -50,7 +52,7 @@ struct MjcfRigOptions {
   std::optional<std::vector<std::string>> kinematic;  // nullopt: the root and the bodies welded to it
   enum class Inertia { Mesh, Model };
   Inertia inertia = Inertia::Mesh;
-  double density = 1900;  // kg/m³, of the hulls with Inertia::Mesh: cortical bone
+  HullOptions hull;  // density (with Inertia::Mesh) and vertex budget of the bones' hulls
   double stiffness = RigBuildOptions().stiffness;  // N·m/rad, of every rotation axis
   double damping = RigBuildOptions().damping;      // N·m·s/rad, of every rotation axis
   std::vector<JointSetting> joint_settings;        // overrides, applied in order

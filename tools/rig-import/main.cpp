@@ -2,6 +2,7 @@
 // MuJoCo model (MJCF) in, one rig file out.
 
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "formats/rig_file.h"
 #include "formats/text_file.h"
 #include "formats/mjcf_import_report.h"
+#include "formats/mot.h"
 #include "lib/physics/mjcf.h"
 #include "lib/physics/mujoco_import.h"
 #include "lib/physics/mujoco_model_check.h"
@@ -42,11 +44,13 @@ struct Args {
   double locator_tolerance = sinew::RigBuildOptions().locator_tolerance;
   // MJCF import only
   double force_scale = 1;
-  double density = sinew::MjcfRigOptions().density;
+  double density = sinew::HullOptions().density;
+  int max_vertices = 0;
   std::string inertia = "mesh";
   std::string wrap_pose = "mid";
   std::string end_effector;
   std::string report;
+  std::string tendon_check;
 };
 
 bool importing(const Args& args) { return args.hulls.empty() && args.joints.empty() && args.muscles.empty(); }
@@ -103,6 +107,10 @@ void Configure(CLI::App& app, Args& args) {
           ->check(CLI::NonNegativeNumber),
       app.add_option("--density", args.density, "MJCF: density of the bones' hulls, kg/m³ (with --inertia mesh)")
           ->check(CLI::PositiveNumber),
+      app.add_option("--max-vertices", args.max_vertices,
+                     "MJCF: hulls of at most N vertices that still enclose every mesh vertex; mass properties "
+                     "stay those of the exact hull [0: no limit]")
+          ->check(CLI::Range(4, std::numeric_limits<int>::max()).description("N >= 4")),
       app.add_option("--inertia", args.inertia,
                      "MJCF: mass properties from the meshes' hulls at --density, or the model's own inertials")
           ->check(CLI::IsMember({"mesh", "model"})),
@@ -113,7 +121,10 @@ void Configure(CLI::App& app, Args& args) {
       app.add_option("--end-effector", args.end_effector,
                      "MJCF: body carrying the end effector, at its hull vertex farthest from its joint (a fingertip)"),
       app.add_option("--report", args.report,
-                     "MJCF: also write what the import kept, left out and moved (a text file)")};
+                     "MJCF: also write what the import kept, left out and moved (a text file)"),
+      app.add_option("--tendon-check", args.tendon_check,
+                     "MJCF: a joint-angle table (.mot, MuJoCo joint names) over which --report compares each "
+                     "muscle's length with MuJoCo's own tendon's")};
   app.callback([&args, hulls, joints, muscles, mjcf, thesis_only, mjcf_only]() {
     auto given = [](const CLI::Option* option) { return option->count() > 0; };
     if (!importing(args)) {
@@ -126,6 +137,7 @@ void Configure(CLI::App& app, Args& args) {
       return;
     }
     if (!given(mjcf)) throw CLI::RequiredError("--mjcf IN.xml (or --hulls, --joints and --muscles)");
+    if (!args.tendon_check.empty() && args.report.empty()) throw CLI::RequiredError("--report (for --tendon-check)");
     for (const CLI::Option* option : thesis_only) {
       if (given(option)) throw CLI::ValidationError(option->get_name(), "not for an MJCF import");
     }
@@ -191,7 +203,8 @@ sinew::MjcfRigOptions import_options(const Args& args) {
   options.root = args.root;
   options.kinematic = kinematic_bodies(args);
   options.inertia = args.inertia == "model" ? sinew::MjcfRigOptions::Inertia::Model : sinew::MjcfRigOptions::Inertia::Mesh;
-  options.density = args.density;
+  options.hull.density = args.density;
+  options.hull.max_vertices = args.max_vertices;
   options.stiffness = args.stiffness;
   options.damping = args.damping;
   options.joint_settings = joint_settings(args);
@@ -210,8 +223,23 @@ int Import(const Args& args) {
   sinew::MjcfRigReport report;
   sinew::Rig rig = sinew::rig_from_mjcf(model, options, &report);
   sinew::inspect_mjcf(sinew::rig_to_mjcf(rig));  // the rig must make a model MuJoCo accepts
+  std::string text = sinew::format_mjcf_import_report(model, rig, report);
+  if (!args.tendon_check.empty()) {
+    sinew::CoordinateTable clip = sinew::read_mot_file(args.tendon_check).table;
+    if (clip.in_degrees) {
+      throw sinew::Error({args.tendon_check, 0}, "--tendon-check: give the angles in radians (inDegrees=no), as MuJoCo's qpos");
+    }
+    for (bool hold : {true, false}) {
+      text += sinew::format_tendon_length_errors(
+          std::string("tendon lengths over ") + args.tendon_check + " (" + std::to_string(clip.rows.size()) +
+              " frames), rig against MuJoCo, " +
+              (hold ? "the root's joints held at rest (the wrapping approximation alone)"
+                    : "the root's joints moved by the table in MuJoCo (the rig's root cannot follow)"),
+          sinew::compare_tendon_lengths(args.mjcf, model, rig, report, clip.columns, clip.rows, hold));
+    }
+  }
   sinew::write_file_atomically(args.output, sinew::format_rig(rig));
-  if (!args.report.empty()) sinew::write_file_atomically(args.report, sinew::format_mjcf_import_report(model, rig, report));
+  if (!args.report.empty()) sinew::write_file_atomically(args.report, text);
   return 0;
 }
 

@@ -1,0 +1,5 @@
+<mujoco>
+  <worldbody>
+    <body name="b"><bogus/></body>
+  </worldbody>
+</mujoco>
