@@ -107,8 +107,9 @@ JointAxis read_axis(TaggedReader& reader) {
   return axis;
 }
 
-Joint read_joint(TaggedReader& reader) {
-  reader.expect_tag("joint");
+// A <joint>, or with `tag` "basejoint" a base joint (the same fields).
+Joint read_joint(TaggedReader& reader, const char* tag = "joint") {
+  reader.expect_tag(tag);
   Joint joint;
   joint.name = name_field(reader, "name");
   const TaggedLine& type_line = reader.peek();
@@ -120,7 +121,7 @@ Joint read_joint(TaggedReader& reader) {
   joint.X_WJ = pose(reader);
   while (reader.peek_is_tag("axis")) joint.axes.push_back(read_axis(reader));
   if (joint.type == JointType::Fixed && !joint.axes.empty()) reader.fail(type_line, "a fixjnt has no axes");
-  reader.expect_end_tag("joint");
+  reader.expect_end_tag(tag);
   return joint;
 }
 
@@ -233,6 +234,16 @@ Rig parse_rig(const std::string& file_name, const std::string& text) {
   if (rig.joints.size() + 1 != rig.bodies.size()) {
     reader.fail_here("expected <joint> (every body but the root has one), found " + reader.found());
   }
+  while (reader.peek_is_tag("basejoint")) {
+    const TaggedLine& line = reader.peek();
+    Joint joint = read_joint(reader, "basejoint");
+    if (joint.axes.empty()) reader.fail(line, "base joint '" + joint.name + "' has no axis: it would place nothing");
+    if (rig.find_joint(joint.name)) reader.fail(line, "base joint '" + joint.name + "' is named as a joint");
+    for (const Joint& other : rig.base_joints) {
+      if (other.name == joint.name) reader.fail(line, "a second base joint named '" + joint.name + "'");
+    }
+    rig.base_joints.push_back(std::move(joint));
+  }
   while (reader.peek_is_tag("muscle")) {
     const TaggedLine& line = reader.peek();
     Muscle muscle = read_muscle(reader, rig);
@@ -290,8 +301,8 @@ void write_body(TaggedWriter& out, const Body& body) {
   out.end_tag("body");
 }
 
-void write_joint(TaggedWriter& out, const Joint& joint) {
-  out.tag("joint");
+void write_joint(TaggedWriter& out, const Joint& joint, const char* tag = "joint") {
+  out.tag(tag);
   out.field("name", joint.name);
   out.field("type", joint_type_name(joint.type));
   out.field("parent", joint.parent);
@@ -308,7 +319,7 @@ void write_joint(TaggedWriter& out, const Joint& joint) {
     out.field("damping", axis.damping);
     out.end_tag("axis");
   }
-  out.end_tag("joint");
+  out.end_tag(tag);
 }
 
 void write_muscle(TaggedWriter& out, const Muscle& muscle) {
@@ -339,6 +350,7 @@ std::string format_rig(const Rig& rig) {
   out.field("gravity", numbers_text(rig.gravity));
   for (const Body& body : rig.bodies) write_body(out, body);
   for (const Joint& joint : rig.joints) write_joint(out, joint);
+  for (const Joint& joint : rig.base_joints) write_joint(out, joint, "basejoint");
   for (const Muscle& muscle : rig.muscles) write_muscle(out, muscle);
   for (const JointCoupling& coupling : rig.couplings) {
     out.tag("coupling");

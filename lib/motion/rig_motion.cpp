@@ -6,44 +6,68 @@
 
 namespace sinew {
 
-CoordinateColumns match_coordinate_columns(const Rig& rig, const std::vector<std::string>& columns) {
-  CoordinateColumns result;
-  std::vector<std::string> driven_by;  // per "joint/axis", the column already driving it
+namespace {
+
+// Per column, the (joint, axis) of `joints` it names, or (−1, −1); two columns naming one
+// coordinate are an Error.
+std::vector<std::pair<int, int>> match_columns(const std::vector<Joint>& joints, const std::vector<std::string>& columns) {
+  std::vector<std::pair<int, int>> matches;
   for (const std::string& column : columns) {
     std::pair<int, int> match{-1, -1};
-    for (std::size_t j = 0; j < rig.joints.size() && match.first < 0; ++j) {
-      const Joint& joint = rig.joints[j];
+    for (std::size_t j = 0; j < joints.size() && match.first < 0; ++j) {
+      const Joint& joint = joints[j];
       for (std::size_t a = 0; a < joint.axes.size(); ++a) {
         bool named = column == joint.name + "_" + joint.axes[a].name || column == joint.name + "." + joint.axes[a].name ||
                      (joint.axes.size() == 1 && column == joint.name);
         if (named) match = {static_cast<int>(j), static_cast<int>(a)};
       }
     }
-    if (match.first < 0) {
-      result.unused.push_back(column);
-    } else {
-      for (std::size_t c = 0; c < result.coordinate.size(); ++c) {
-        if (result.coordinate[c] == match) {
-          throw Error("columns '" + columns[c] + "' and '" + column + "' drive the same coordinate");
-        }
+    if (match.first >= 0) {
+      for (std::size_t c = 0; c < matches.size(); ++c) {
+        if (matches[c] == match) throw Error("columns '" + columns[c] + "' and '" + column + "' drive the same coordinate");
       }
     }
-    result.coordinate.push_back(match);
+    matches.push_back(match);
+  }
+  return matches;
+}
+
+// The values of `matches`' coordinates at row `k`, in q (shaped as the joints' axes).
+void set_coordinates(const std::vector<Joint>& joints, const CoordinateTable& table,
+                     const std::vector<std::pair<int, int>>& matches, std::size_t k, JointCoordinates& q) {
+  const double radians_per_degree = std::acos(-1.0) / 180;
+  for (std::size_t c = 0; c < matches.size(); ++c) {
+    auto [joint, axis] = matches[c];
+    if (joint < 0) continue;
+    bool rotation = joints[joint].axes[axis].kind == JointAxis::Kind::Rotation;
+    q[joint][axis] = table.rows[k][c] * (rotation && table.in_degrees ? radians_per_degree : 1.0);
+  }
+}
+
+}  // namespace
+
+CoordinateColumns match_coordinate_columns(const Rig& rig, const std::vector<std::string>& columns) {
+  CoordinateColumns result;
+  result.coordinate = match_columns(rig.joints, columns);
+  result.base_coordinate = match_columns(rig.base_joints, columns);
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (result.coordinate[c].first < 0 && result.base_coordinate[c].first < 0) result.unused.push_back(columns[c]);
   }
   return result;
 }
 
 JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table, const CoordinateColumns& columns,
                                 std::size_t k) {
-  const double radians_per_degree = std::acos(-1.0) / 180;
   JointCoordinates q = rest_coordinates(rig);
-  for (std::size_t c = 0; c < columns.coordinate.size(); ++c) {
-    auto [joint, axis] = columns.coordinate[c];
-    if (joint < 0) continue;
-    bool rotation = rig.joints[joint].axes[axis].kind == JointAxis::Kind::Rotation;
-    q[joint][axis] = table.rows[k][c] * (rotation && table.in_degrees ? radians_per_degree : 1.0);
-  }
+  set_coordinates(rig.joints, table, columns.coordinate, k, q);
   return q;
+}
+
+Eigen::Isometry3d root_pose_at(const Rig& rig, const CoordinateTable& table, const CoordinateColumns& columns,
+                               std::size_t k) {
+  JointCoordinates q = rest_base_coordinates(rig);
+  set_coordinates(rig.base_joints, table, columns.base_coordinate, k, q);
+  return root_pose(rig, q);
 }
 
 namespace {
@@ -129,7 +153,7 @@ Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const
     if (uniform) motion.frame_time = step;
   }
   for (std::size_t k = 0; k < kept.rows.size(); ++k) {
-    RigPose pose = forward_kinematics(rig, coordinates_at(rig, kept, columns, k));
+    RigPose pose = forward_kinematics(rig, coordinates_at(rig, kept, columns, k), root_pose_at(rig, kept, columns, k));
     MotionFrame frame;
     frame.number = static_cast<long long>(k) + 1;
     for (std::size_t c = 0; c < chains.size(); ++c) {

@@ -23,9 +23,11 @@ struct CoordinateTable {
 // Which rig coordinate each column drives: the column named "<joint>_<axis>" or
 // "<joint>.<axis>" (rig-import's spelling) drives that axis of that joint, and one named
 // "<joint>" the only axis of a one-axis joint.
+// Columns name the rig's base joints (Rig::base_joints, which place its root) the same way.
 struct CoordinateColumns {
-  std::vector<std::pair<int, int>> coordinate;  // per column: (joint, axis), or (−1, −1)
-  std::vector<std::string> unused;              // columns that drive nothing, in file order
+  std::vector<std::pair<int, int>> coordinate;       // per column: (joint, axis), or (−1, −1)
+  std::vector<std::pair<int, int>> base_coordinate;  // per column: (base joint, axis), or (−1, −1)
+  std::vector<std::string> unused;                   // columns that drive nothing, in file order
 };
 CoordinateColumns match_coordinate_columns(const Rig& rig, const std::vector<std::string>& columns);
 
@@ -33,10 +35,16 @@ CoordinateColumns match_coordinate_columns(const Rig& rig, const std::vector<std
 JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table, const CoordinateColumns& columns,
                                 std::size_t k);
 
+// The root's pose at row `k`: its base joints at the row's values (0 where no column drives
+// them), through root_pose(); the rest pose for a rig without base joints.
+Eigen::Isometry3d root_pose_at(const Rig& rig, const CoordinateTable& table, const CoordinateColumns& columns,
+                               std::size_t k);
+
 // The vector chains of the rig moved by `table`, in metres, frames numbered from 1: per
 // chain (options.chains, names of rig joints) the points are the joints' origins, and, where
 // the last joint's child carries the rig's end effector, the end effector; each chain's root
-// frame is its first joint's moving frame. options.frame_rate resamples the table (linear in
+// frame is its first joint's moving frame; the root moves with the base joints' columns
+// (root_pose_at). options.frame_rate resamples the table (linear in
 // the coordinates); otherwise each row is a frame. Columns that drive nothing are listed in
 // `unused_columns`. Unknown joints, a table without rows, or nothing the table drives are a
 // sinew::Error.

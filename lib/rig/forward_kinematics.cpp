@@ -61,4 +61,24 @@ RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q, const Eige
   return pose;
 }
 
+JointCoordinates rest_base_coordinates(const Rig& rig) {
+  JointCoordinates q;
+  for (const Joint& joint : rig.base_joints) q.emplace_back(joint.axes.size(), 0.0);
+  return q;
+}
+
+Eigen::Isometry3d root_pose(const Rig& rig, const JointCoordinates& q_base) {
+  if (rig.bodies.empty()) throw Error("rig '" + rig.name + "' has no bodies");
+  if (q_base.size() != rig.base_joints.size()) {
+    throw Error("rig '" + rig.name + "' has " + std::to_string(rig.base_joints.size()) +
+                " base joints, given coordinates for " + std::to_string(q_base.size()));
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (std::size_t k = 0; k < rig.base_joints.size(); ++k) {
+    const Joint& joint = rig.base_joints[k];
+    T = T * joint.X_WJ * joint_motion(joint, q_base[k]) * joint.X_WJ.inverse();
+  }
+  return T * rig.bodies.front().X_WB;
+}
+
 }  // namespace sinew

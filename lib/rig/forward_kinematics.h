@@ -38,4 +38,13 @@ RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q, const Eige
 // M(q) of one joint (see above): its axes composed in order.
 Eigen::Isometry3d joint_motion(const Joint& joint, const std::vector<double>& q);
 
+// All of rig.base_joints' coordinates 0.
+JointCoordinates rest_base_coordinates(const Rig& rig);
+
+// The root's pose when its base joints (rig.base_joints, outermost first) are at `q_base`:
+//   X_W_root = T_1(q_1) · T_2(q_2) ··· X_W_root(rest),  T_k(q) = X_WJk · M_k(q) · X_WJk⁻¹,
+// each base joint turning everything below it about its frame at rest (X_WJk). A `q_base` of
+// the wrong shape is an Error.
+Eigen::Isometry3d root_pose(const Rig& rig, const JointCoordinates& q_base);
+
 }  // namespace sinew

@@ -98,6 +98,11 @@ struct Rig {
   std::vector<Body> bodies;
   // Ordered as their children are in `bodies`.
   std::vector<Joint> joints;
+  // The joints that place the root, outermost first (an MJCF import's: the wrist and forearm
+  // joints above the hand's base, lib/rig/mjcf_rig.h): not simulated, they turn the whole rig
+  // about their frames at rest, so a motion's columns for them move the kinematic root.
+  // parent and child name the model's bodies they joined; those need not be in the rig.
+  std::vector<Joint> base_joints;
   std::vector<Muscle> muscles;
   std::vector<JointCoupling> couplings;
   std::optional<EndEffector> end_effector;

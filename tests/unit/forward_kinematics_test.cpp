@@ -94,3 +94,28 @@ TEST_CASE("forward kinematics refuses coordinates of the wrong shape and joints 
   missing.joints[0].child = "Nail";
   CHECK_THROWS_WITH(forward_kinematics(missing, {{0}}), Catch::Contains("not both bodies"));
 }
+
+TEST_CASE("base joints turn the whole rig about their frames at rest, outermost first") {
+  Rig rig = hinge_rig();
+  // A turn about world z through (0, 1, 0), then a slide along world x of the inner one.
+  Joint turn;
+  turn.name = "turn";
+  turn.X_WJ = pose({0, 1, 0});
+  turn.axes.push_back(rotation("yaw", Eigen::Vector3d::UnitZ()));
+  Joint slide;
+  slide.name = "slide";
+  slide.X_WJ = pose({5, 5, 5});
+  JointAxis x;
+  x.name = "x";
+  x.kind = JointAxis::Kind::Translation;
+  x.axis_J = Eigen::Vector3d::UnitX();
+  slide.axes.push_back(x);
+  rig.base_joints = {turn, slide};
+  CHECK(root_pose(rig, rest_base_coordinates(rig)).isApprox(rig.bodies[0].X_WB, 1e-15));
+  // The slide first moves the root (at the origin) to (0.5, 0, 0); the turn by 90° about z
+  // through (0, 1, 0) takes that to (1, 1.5, 0), turned 90°.
+  Eigen::Isometry3d X = root_pose(rig, {{kPi / 2}, {0.5}});
+  CHECK(X.translation().isApprox(Eigen::Vector3d(1, 1.5, 0), 1e-15));
+  CHECK(X.linear().isApprox(Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ())), 1e-15));
+  CHECK_THROWS_WITH(root_pose(rig, {{0}}), "rig 'hinge' has 2 base joints, given coordinates for 1");
+}

@@ -75,6 +75,28 @@ TEST_CASE("a rig without muscles, couplings or end effector round-trips too") {
   CHECK(format_rig(parse_rig("again.rig", text)) == text);
 }
 
+TEST_CASE("base joints round-trip, and must each move something") {
+  Rig rig = full_rig();
+  Joint wrist = rig.joints[1];
+  wrist.name = "wrist_flexion";
+  wrist.parent = "radius";
+  wrist.child = rig.bodies[0].name;
+  rig.base_joints = {wrist};
+  std::string text = format_rig(rig);
+  Rig again = parse_rig("again.rig", text);
+  CHECK(format_rig(again) == text);
+  REQUIRE(again.base_joints.size() == 1);
+  CHECK(again.base_joints[0].parent == "radius");  // need not be a body of the rig
+  CHECK(again.base_joints[0].X_WJ.matrix() == wrist.X_WJ.matrix());
+  const std::string block = text.substr(text.find("<basejoint>"));
+  std::string bare = text;
+  bare.replace(bare.find("<basejoint>"), block.find("</basejoint>") + 13,
+               "<basejoint>\nname=w\ntype=revjnt\nparent=a\nchild=b\n<matrix>\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n</matrix>\n</basejoint>\n");
+  CHECK(rig_error(bare) == "t.rig:" + std::to_string(line_of(text, "<basejoint>")) + ": base joint 'w' has no axis: it would place nothing");
+  CHECK(rig_error(replaced(text, "name=wrist_flexion", "name=PIPJnt")).find("base joint 'PIPJnt' is named as a joint") !=
+        std::string::npos);
+}
+
 TEST_CASE("malformed rig files are errors at their line") {
   std::string text = format_rig(full_rig());
   int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));

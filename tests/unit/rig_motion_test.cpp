@@ -88,3 +88,21 @@ TEST_CASE("rig motion errors name the joints and the columns") {
   CoordinateTable other = parse_mot("o.mot", "inDegrees=no\nendheader\ntime hip\n0 1\n").table;
   CHECK_THROWS_WITH(rig_motion_to_vectors(rig, other, one_chain({"Knuckle", "Tip"})), Catch::Contains("no column names a coordinate"));
 }
+
+TEST_CASE("columns of the rig's base joints move its root, and are not unused") {
+  Rig rig = finger_rig();
+  Joint wrist = hinge("Wrist", "Arm", "Base", {0, 0, 0});  // about z through the origin
+  rig.base_joints.push_back(wrist);
+  const char* table = "inDegrees=yes\nendheader\ntime\tWrist\tKnuckle_flexion\n0\t90\t0\n";
+  std::vector<std::string> unused;
+  Motion motion = rig_motion_to_vectors(rig, parse_mot("t.mot", table).table, one_chain({"Knuckle", "Tip"}), &unused);
+  CHECK(unused.empty());
+  // The whole finger turned 90° about z: the chain runs along +y from (0, 1, 0).
+  const VectorChain& chain = motion.frames[0].chains[0];
+  CHECK(chain.vectors[0].coords.isApprox(Eigen::Vector3d(0, 1, 0), 1e-15));
+  CHECK(chain.vectors[0].pos.isApprox(Eigen::Vector3d(0, 1, 0), 1e-15));
+  CHECK(chain.endnode.isApprox(Eigen::Vector3d(0, 3, 0), 1e-15));
+  CoordinateColumns columns = match_coordinate_columns(rig, {"Wrist", "Tip"});
+  CHECK(columns.base_coordinate == std::vector<std::pair<int, int>>{{0, 0}, {-1, -1}});
+  CHECK(columns.coordinate == std::vector<std::pair<int, int>>{{-1, -1}, {1, 0}});
+}
