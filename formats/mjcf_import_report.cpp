@@ -43,7 +43,7 @@ const MjcfBody* model_body(const MjcfModel& model, const std::string& name) {
 std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig, const MjcfRigReport& report) {
   constexpr double kDegrees = 180 / 3.14159265358979323846;
   std::string out = "MJCF import of " + model.source + " (model " + model.name + ") into rig " + rig.name + "\n";
-  out += "root: " + report.root + "; the joints placing it (its animation, not in the rig): " + list(report.root_joints) + "\n";
+  out += "root: " + report.root + "; its base joints (not simulated: they place the root): " + list(report.root_joints) + "\n";
   out += "bodies left out (outside the root's subtree): " + std::to_string(report.left_out_bodies.size()) + ": " +
          list(report.left_out_bodies) + "\n";
   out += "\nbodies: " + std::to_string(rig.bodies.size()) + "\n";

@@ -107,6 +107,51 @@ std::string shared_prefix(const std::vector<std::string>& names) {
   return "";
 }
 
+// The axis of MuJoCo joint `mjcf` of `body`: its direction in the body's frame, its range;
+// no spring. A ball or free joint, or one with a ref, is an Error.
+JointAxis joint_axis(const MjcfModel& model, const MjcfJoint& mjcf, const MjcfBody& body) {
+  if (mjcf.kind == MjcfJoint::Kind::Ball || mjcf.kind == MjcfJoint::Kind::Free) {
+    throw Error({model.source, 0}, "joint '" + mjcf.name + "' of body '" + body.name +
+                                       "' is a ball or free joint: the rig takes hinges and slides");
+  }
+  if (std::abs(mjcf.qpos0) > 1e-12) {
+    throw Error({model.source, 0}, "joint '" + mjcf.name + "' has a reference position (ref) of " +
+                                       std::to_string(mjcf.qpos0) + ": the rig's coordinates are 0 at qpos0 only when ref is 0");
+  }
+  JointAxis axis;
+  axis.name = axis_after_underscore(mjcf.name);
+  axis.kind = mjcf.kind == MjcfJoint::Kind::Slide ? JointAxis::Kind::Translation : JointAxis::Kind::Rotation;
+  axis.axis_J = mjcf.axis_M.normalized();
+  axis.limited = mjcf.limited;
+  axis.lower = mjcf.limited ? mjcf.lower : 0;
+  axis.upper = mjcf.limited ? mjcf.upper : 0;
+  return axis;
+}
+
+// The base joints (Rig::base_joints) of `root`: one per MuJoCo joint of the root and of the
+// bodies above it, outermost first, named as the MuJoCo joint, in the frame of its body at
+// rest moved to its anchor.
+std::vector<Joint> base_joints(const MjcfModel& model, const BodyTree& tree, int root) {
+  std::vector<int> path = ancestors_of(model, root);
+  std::vector<Joint> joints;
+  for (auto b = path.rbegin(); b != path.rend(); ++b) {
+    const MjcfBody& body = model.bodies[*b];
+    for (int j : tree.joints[*b]) {
+      const MjcfJoint& mjcf = model.joints[j];
+      Joint joint;
+      joint.name = mjcf.name;
+      joint.parent = model.bodies[body.parent].name;
+      joint.child = body.name;
+      joint.X_WJ = body.X_WM;
+      joint.X_WJ.translation() = body.X_WM * mjcf.p_MA_M;
+      joint.axes.push_back(joint_axis(model, mjcf, body));
+      joint.type = joint.axes.front().kind == JointAxis::Kind::Rotation ? JointType::Revolute : JointType::SixDof;
+      joints.push_back(joint);
+    }
+  }
+  return joints;
+}
+
 // `sources` receives, per "JOINT.AXIS", the MuJoCo joint it came from.
 Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints, const std::string& parent,
                  const MjcfBody& body, const MjcfRigOptions& options, std::map<std::string, std::string>& sources) {
@@ -128,27 +173,14 @@ Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints, co
   bool slide = false;
   for (int j : mjcf_joints) {
     const MjcfJoint& mjcf = model.joints[j];
-    if (mjcf.kind == MjcfJoint::Kind::Ball || mjcf.kind == MjcfJoint::Kind::Free) {
-      throw Error({model.source, 0}, "joint '" + mjcf.name + "' of body '" + body.name +
-                                         "' is a ball or free joint: the rig takes hinges and slides");
-    }
     if ((mjcf.p_MA_M - anchor).norm() > 1e-9) {
       throw Error({model.source, 0}, "the joints of body '" + body.name +
                                          "' have different anchors: a rig joint turns about one point");
     }
-    if (std::abs(mjcf.qpos0) > 1e-12) {
-      throw Error({model.source, 0}, "joint '" + mjcf.name + "' has a reference position (ref) of " +
-                                         std::to_string(mjcf.qpos0) + ": the rig's coordinates are 0 at qpos0 only when ref is 0");
-    }
-    JointAxis axis;
+    JointAxis axis = joint_axis(model, mjcf, body);
     axis.name = names.size() == 1 ? axis_after_underscore(mjcf.name)
                 : !prefix.empty() ? mjcf.name.substr(prefix.size() + 1)
                                   : mjcf.name;
-    axis.kind = mjcf.kind == MjcfJoint::Kind::Slide ? JointAxis::Kind::Translation : JointAxis::Kind::Rotation;
-    axis.axis_J = mjcf.axis_M.normalized();
-    axis.limited = mjcf.limited;
-    axis.lower = mjcf.limited ? mjcf.lower : 0;
-    axis.upper = mjcf.limited ? mjcf.upper : 0;
     if (axis.kind == JointAxis::Kind::Rotation) {
       axis.stiffness = options.stiffness;
       axis.damping = options.damping;
@@ -238,11 +270,21 @@ EndEffector make_end_effector(const MjcfModel& model, const Rig& rig, const std:
       end.p_BE_B = v;
     }
   }
-  // The chain starts at the moving joint nearest to the root on the way to the body.
-  for (const Joint* j = joint; j; j = rig.joint_to(j->parent)) {
-    if (!j->axes.empty()) end.chain_start_joint = j->name;
+  // The chain starts at the joint into the finger's first body: up from the body while the
+  // parent carries only this branch and is not the root.
+  auto children = [&rig](const std::string& body) {
+    int count = 0;
+    for (const Joint& j : rig.joints) count += j.parent == body;
+    return count;
+  };
+  const Joint* start = joint;
+  bool moving = !joint->axes.empty();
+  while (start->parent != rig.bodies.front().name && children(start->parent) == 1) {
+    start = rig.joint_to(start->parent);
+    moving = moving || !start->axes.empty();
   }
-  if (end.chain_start_joint.empty()) throw Error({model.source, 0}, "--end-effector: no joint moves '" + name + "'");
+  if (!moving) throw Error({model.source, 0}, "--end-effector: no joint moves '" + name + "'");
+  end.chain_start_joint = start->name;
   return end;
 }
 
@@ -257,12 +299,6 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
     if (root < 0) throw Error({model.source, 0}, "--root: no body '" + options.root + "' in the model");
   }
   report.root = model.bodies[root].name;
-  for (int b : ancestors_of(model, root)) {  // the root first: its joints come last
-    std::vector<std::string> joints;
-    for (int j : tree.joints[b]) joints.push_back(model.joints[j].name);
-    report.root_joints.insert(report.root_joints.begin(), joints.begin(), joints.end());
-  }
-
   Rig rig;
   rig.name = options.name;
   rig.gravity = model.gravity;
@@ -281,6 +317,8 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
       rig.joints.push_back(make_joint(model, tree.joints[b], model.bodies[mjcf.parent].name, mjcf, options, sources));
     }
   }
+  rig.base_joints = base_joints(model, tree, root);
+  for (const Joint& joint : rig.base_joints) report.root_joints.push_back(joint.name);
   apply_joint_settings(rig, options.joint_settings);
   for (const Joint& joint : rig.joints) {
     for (const JointAxis& axis : joint.axes) report.coordinates.push_back({joint.name, axis.name, sources[joint.name + "." + axis.name]});

@@ -32,8 +32,11 @@
 //    could move nothing and is left out.
 //  - Kinematic: the given bodies, else the root and every body welded to it.
 //  - End effector (optional): on the named body, at its hull vertex farthest from its
-//    joint's origin (a fingertip); the chain starts at the first moving joint below the root
-//    on the way to it.
+//    joint's origin (a fingertip); its chain starts at the joint into the finger's first
+//    body (the top of the unbranched chain that holds the body): on MyoHand's index finger
+//    the weld of the metacarpal, so that the chain's first vector is the metacarpal, which
+//    moves with the kinematic base, as the thesis's forefinger chain starts at its wrist
+//    joint.
 
 #include <optional>
 #include <string>
@@ -68,7 +71,7 @@ struct MjcfRigOptions {
 struct MjcfRigReport {
   std::string root;
   std::vector<std::string> left_out_bodies;   // outside the root's subtree, MuJoCo order
-  std::vector<std::string> root_joints;       // the joints at and above the root: its animation
+  std::vector<std::string> root_joints;       // the joints at and above the root: the rig's base joints
   // Per rig coordinate: the rig joint, its axis, and the MuJoCo joint it came from.
   struct Coordinate {
     std::string joint, axis, mjcf_joint;

@@ -11,6 +11,7 @@
 #include "lib/physics/mjcf.h"
 #include "lib/physics/mujoco_import.h"
 #include "lib/physics/mujoco_model_check.h"
+#include "lib/rig/forward_kinematics.h"
 #include "lib/rig/mjcf_rig.h"
 #include "tests/unit/error_text.h"
 
@@ -284,4 +285,29 @@ TEST_CASE("what the rig cannot hold is an error naming it") {
   CHECK(error_text([&] { finger_rig(root_tip); }).find("'palm' is the root") != std::string::npos);
   CHECK(error_text([] { load_mjcf_model(edited_fixture("<worldbody>", "<worldbody><bogus/>")); }).find("MuJoCo: ") !=
         std::string::npos);
+}
+
+TEST_CASE("the joints above the root become base joints that place the root as MuJoCo does") {
+  Rig rig = finger_rig();
+  REQUIRE(rig.base_joints.size() == 2);
+  CHECK(rig.base_joints[0].name == "wrist_deviation");
+  CHECK(rig.base_joints[0].parent == "arm");
+  CHECK(rig.base_joints[0].child == "palm");
+  CHECK(rig.base_joints[1].axes.at(0).name == "flexion");
+  // The palm's site, on the rig's root, where MuJoCo puts it with the wrist turned.
+  const double deviation = 0.3, flexion = -0.5;
+  MjcfSummary original = inspect_mjcf(file_text(kFinger), {{"wrist_deviation", deviation}, {"wrist_flexion", flexion}});
+  const Eigen::Isometry3d X_W_root = root_pose(rig, {{deviation}, {flexion}});
+  const MuscleLocator& palm_via = rig.find_muscle("FLEX1")->strands[0][1];
+  REQUIRE(palm_via.body == "palm");
+  CHECK((X_W_root * palm_via.tendon_point_B() - original.sites_at.at("palm_via")).norm() < 1e-12);
+}
+
+TEST_CASE("an end effector's chain starts at the joint into its finger's first body") {
+  MjcfRigOptions options;
+  options.end_effector = "f1b";
+  Rig rig = finger_rig(options);
+  CHECK(rig.end_effector->chain_start_joint == "mc1");  // the weld of the metacarpal to the palm
+  options.end_effector = "f2a";
+  CHECK(finger_rig(options).end_effector->chain_start_joint == "mc2");
 }
