@@ -1,0 +1,55 @@
+#include "lib/muscle/muscle_drive.h"
+
+#include <algorithm>
+
+#include "lib/muscle/activation_source.h"
+#include "lib/muscle/force_scaling.h"
+
+namespace sinew {
+
+MuscleDrive::MuscleDrive(const Rig& rig, const MuscleDriveSettings& settings)
+    : force_(static_cast<Eigen::Index>(rig.muscles.size())),
+      curves_(rig.muscles.size()),
+      disabled_(rig.muscles.size(), false),
+      noise_(settings.noise),
+      seed_(settings.seed),
+      random_(settings.seed) {
+  if (settings.force && !(*settings.force > 0)) throw Error("the muscle force magnitude F must be positive");
+  if (!(noise_ >= 0)) throw Error("the activation noise must not be negative");
+  for (std::size_t m = 0; m < rig.muscles.size(); ++m) force_[m] = settings.force.value_or(rig.muscles[m].max_force);
+  for (const auto& [name, scale] : settings.force_scales) {
+    if (!(scale >= 0)) throw Error("muscle " + name + ": a force scale must not be negative");
+    force_[muscle_index(rig, name)] *= scale;
+  }
+  for (const auto& [name, curve] : settings.force_scale_curves) {
+    for (double value : curve.values()) {
+      if (!(value >= 0)) throw Error("muscle " + name + ": a force scale curve must not be negative");
+    }
+    curves_[muscle_index(rig, name)] = curve;
+  }
+  for (const std::string& name : settings.disabled) disabled_[muscle_index(rig, name)] = true;
+  for (std::size_t m = 0; m < rig.muscles.size(); ++m) {
+    if (!disabled_[m] && !(rig.muscles[m].max_force > 0) && !settings.force) {
+      throw Error("muscle " + rig.muscles[m].name + " has no force magnitude F: give it in the rig or as an option");
+    }
+  }
+}
+
+void MuscleDrive::shape(Eigen::VectorXd& a) {
+  for (Eigen::Index m = 0; m < a.size(); ++m) {
+    if (noise_ > 0) a[m] = std::clamp(a[m] + noise_ * random_.normal(), 0.0, 1.0);
+    if (disabled_[m]) a[m] = 0;
+  }
+}
+
+void MuscleDrive::tensions(const Eigen::VectorXd& a, double time, Eigen::VectorXd& tension) const {
+  tension.resize(a.size());
+  for (Eigen::Index m = 0; m < a.size(); ++m) {
+    const double scale = curves_[m] ? curves_[m]->at(time) : 1.0;
+    tension[m] = muscle_tension(a[m], scale * force_[m]);
+  }
+}
+
+void MuscleDrive::restart_noise() { random_ = Random(seed_); }
+
+}  // namespace sinew

@@ -1,0 +1,62 @@
+#include "lib/muscle/muscle_forces.h"
+
+#include "lib/muscle/force_scaling.h"
+
+namespace sinew {
+namespace {
+
+// The thesis model's forces along one strand carrying `tension` (fig. 4.13).
+void thesis_strand_forces(const TendonPath& path, const std::vector<Eigen::Isometry3d>& X_WB, double tension,
+                          std::vector<PointForce>& forces) {
+  Eigen::Vector3d p_preceding_W = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < path.points.size(); ++k) {
+    const TendonPoint& point = path.points[k];
+    const Eigen::Isometry3d& X = X_WB[point.body];
+    const Eigen::Vector3d p_W = X * point.p_BT_B;
+    const Eigen::Vector3d normal_W = X.linear() * point.normal_B;
+    const Eigen::Vector3d tangent_W = k == 0 ? Eigen::Vector3d::Zero() : tangent_to_preceding(p_W, p_preceding_W);
+    forces.push_back({point.body, thesis_locator_force(tension, normal_W, tangent_W), p_W});
+    p_preceding_W = p_W;
+  }
+}
+
+// The via-point model's forces along one strand carrying `tension`.
+void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Isometry3d>& X_WB, double tension,
+                             std::vector<PointForce>& forces) {
+  for (std::size_t k = 1; k < path.points.size(); ++k) {
+    const TendonPoint& from = path.points[k - 1];
+    const TendonPoint& to = path.points[k];
+    if (from.body == to.body) continue;
+    const Eigen::Vector3d p_from_W = X_WB[from.body] * from.p_BT_B;
+    const Eigen::Vector3d p_to_W = X_WB[to.body] * to.p_BT_B;
+    const Eigen::Vector3d pull_W = via_point_pull(tension, p_from_W, p_to_W);
+    forces.push_back({to.body, pull_W, p_to_W});
+    forces.push_back({from.body, -pull_W, p_from_W});
+  }
+}
+
+}  // namespace
+
+std::string muscle_model_name(MuscleModel model) { return model == MuscleModel::Thesis ? "thesis" : "via-point"; }
+
+std::optional<MuscleModel> parse_muscle_model(const std::string& name) {
+  if (name == "thesis") return MuscleModel::Thesis;
+  if (name == "via-point") return MuscleModel::ViaPoint;
+  return std::nullopt;
+}
+
+void muscle_forces(const MusclePaths& paths, MuscleModel model, const std::vector<Eigen::Isometry3d>& X_WB,
+                   const Eigen::VectorXd& tension, std::vector<PointForce>& forces) {
+  forces.clear();
+  for (const TendonPath& path : paths.strands) {
+    const double t = strand_tension(tension[path.muscle], path.strand_count);
+    if (!(t > 0)) continue;  // muscles only pull; also skips NaN
+    if (model == MuscleModel::Thesis) {
+      thesis_strand_forces(path, X_WB, t, forces);
+    } else {
+      via_point_strand_forces(path, X_WB, t, forces);
+    }
+  }
+}
+
+}  // namespace sinew

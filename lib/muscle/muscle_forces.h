@@ -1,0 +1,45 @@
+#pragma once
+// The two locator muscle models: from the bodies' poses and each muscle's tension, the point
+// forces the muscles exert on the bodies. Pure functions: the caller hands the forces to
+// PhysicsWorld::apply_force.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lib/muscle/muscle_paths.h"
+
+namespace sinew {
+
+enum class MuscleModel {
+  // The thesis (§4.3.4, fig. 4.13, eq. 4.12): at every locator a force tension·(n̂ + t̂), n̂ its
+  // outward normal, t̂ towards the preceding locator (none at the origin).
+  Thesis,
+  // Via points: the tendon's tension along each path segment, pulling its two ends towards
+  // each other, equal and opposite on the two bodies it joins. Conserves momentum.
+  ViaPoint,
+};
+
+// "thesis" or "via-point"; parse_muscle_model is its inverse (nullopt for other text).
+std::string muscle_model_name(MuscleModel model);
+std::optional<MuscleModel> parse_muscle_model(const std::string& name);
+
+// A force on a body at a point.
+struct PointForce {
+  int body = 0;            // Rig::bodies index
+  Eigen::Vector3d force_W;  // N, in W
+  Eigen::Vector3d p_W;      // point of application, m, in W
+};
+
+// The muscles' forces on the bodies, appended to `forces` (cleared first).
+//   paths    the rig's tendon paths (muscle_paths)
+//   X_WB     #bodies poses, in Rig::bodies order
+//   tension  #muscles tensions a·F (eq. 5.40), N, ≥ 0; a muscle at 0 gives no force
+// Muscles only pull: a negative tension is treated as 0. The via-point model skips segments
+// whose ends lie on one body (their forces cancel on it).
+void muscle_forces(const MusclePaths& paths, MuscleModel model, const std::vector<Eigen::Isometry3d>& X_WB,
+                   const Eigen::VectorXd& tension, std::vector<PointForce>& forces);
+
+}  // namespace sinew

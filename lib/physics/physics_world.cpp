@@ -1,0 +1,26 @@
+#include "lib/physics/physics_world.h"
+
+namespace sinew {
+
+void check_physics_options(const PhysicsOptions& options) {
+  if (!(options.frame_rate > 0)) throw Error("the frame rate must be positive");
+  if (options.substeps < 1) throw Error("the substeps per frame must be at least 1");
+  if (!(options.armature >= 0)) throw Error("the armature must not be negative");
+}
+
+std::vector<JointCoordinate> joint_coordinates(const Rig& rig) {
+  std::vector<JointCoordinate> coordinates;
+  for (std::size_t j = 0; j < rig.joints.size(); ++j) {
+    for (std::size_t a = 0; a < rig.joints[j].axes.size(); ++a) {
+      coordinates.push_back({static_cast<int>(j), static_cast<int>(a)});
+    }
+  }
+  return coordinates;
+}
+
+std::string coordinate_name(const Rig& rig, const JointCoordinate& coordinate) {
+  const Joint& joint = rig.joints[coordinate.joint];
+  return joint.name + "." + joint.axes[coordinate.axis].name;
+}
+
+}  // namespace sinew

@@ -1,0 +1,119 @@
+#pragma once
+// The physics engine as the muscle model, the simulation loop and the trainer see it: the
+// few high-level calls the thesis used of PhysX (§4.2): build a world from a rig, read body
+// poses and joint coordinates, move kinematic bodies, apply a force at a point, step, cast a
+// ray. One backend implements it (MuJoCo, lib/physics/mujoco_world.cpp); nothing outside the
+// backend's files sees the engine, so a second engine can be added behind this interface.
+//
+// Frames and units: SI (m, kg, s, rad, N). W is the rig's world frame (the frame of its rest
+// pose); X_WB is the pose of body B in W. Bodies are numbered as in Rig::bodies.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lib/rig/rig.h"
+
+namespace sinew {
+
+enum class Integrator {
+  Euler,     // semi-implicit Euler; joint damping integrated implicitly
+  Implicit,  // implicit in velocity (damping and velocity-dependent forces)
+};
+
+struct PhysicsOptions {
+  double frame_rate = 30;  // motion frames per second
+  int substeps = 4;        // physics steps per motion frame
+  bool gravity = true;     // Rig::gravity, or none
+  // Contacts between the bones of a finger that are not joined to each other (a distal
+  // phalanx folding onto the metacarpal, fig. 6.21). Bones joined by a joint never collide.
+  bool collisions = false;
+  Integrator integrator = Integrator::Euler;
+  // Added to the inertia of every joint coordinate, kg·m² (rotations) or kg (translations):
+  // a numerical regulariser that lets a large time step stay stable for light phalanges.
+  double armature = 0;
+
+  double time_step() const { return 1.0 / (frame_rate * substeps); }  // s
+};
+
+// The options a world may be built with: a non-positive frame rate or substep count, or a
+// negative armature, is an Error naming the option.
+void check_physics_options(const PhysicsOptions& options);
+
+// One degree of freedom of the rig, in the order joint_positions() lists them: the rig's
+// joints in order, each joint's axes in order, fixed joints contributing none.
+struct JointCoordinate {
+  int joint = 0;  // index into Rig::joints
+  int axis = 0;   // index into Joint::axes
+};
+std::vector<JointCoordinate> joint_coordinates(const Rig& rig);
+// "MCPJnt.flexion": the joint's name, a dot, the axis's name.
+std::string coordinate_name(const Rig& rig, const JointCoordinate& coordinate);
+
+struct RayHit {
+  int body = -1;             // the body hit, Rig::bodies index
+  double distance = 0;       // m along the (unit) direction
+  Eigen::Vector3d point_W;   // where, in W
+};
+
+// The full dynamic state of a world, to return to it later (the trainer starts every
+// individual from the same state). Opaque: only the world that saved it reads it.
+struct WorldState {
+  std::vector<double> values;
+};
+
+class PhysicsWorld {
+ public:
+  virtual ~PhysicsWorld() = default;
+
+  const Rig& rig() const { return rig_; }
+  const PhysicsOptions& options() const { return options_; }
+
+  // Time since the world was built (or of the restored state), s.
+  virtual double time() const = 0;
+
+  // X_WB of body `body` at the current state.
+  virtual Eigen::Isometry3d body_pose(int body) const = 0;
+  // Joint coordinates (rad or m, 0 at the rest pose) and their rates (rad/s or m/s), one per
+  // joint_coordinates(rig()) entry, in that order.
+  virtual Eigen::VectorXd joint_positions() const = 0;
+  virtual Eigen::VectorXd joint_velocities() const = 0;
+  // Kinetic energy plus the potential energy of gravity and of the joint springs, J.
+  virtual double mechanical_energy() const = 0;
+
+  // Moves the kinematic base: the root body, when kinematic, to X_WB (the bodies welded to
+  // it follow), at once: body_pose() sees it, and so does the next step. A root that is not
+  // kinematic is an Error.
+  virtual void set_base_pose(const Eigen::Isometry3d& X_WB) = 0;
+
+  // Applies `force_W` (N, in W) at the point `p_W` (m, in W) of body `body` during the next
+  // step only; forces on one body add up. Kinematic bodies ignore forces.
+  virtual void apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) = 0;
+
+  // Advances time by options().time_step(), then forgets the applied forces.
+  virtual void step() = 0;
+
+  // The nearest body surface along the ray from `origin_W` in the unit direction
+  // `direction_W`, ignoring body `exclude_body` (−1: none); nullopt when nothing is hit.
+  virtual std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                                         int exclude_body = -1) const = 0;
+
+  virtual WorldState save_state() const = 0;
+  virtual void restore_state(const WorldState& state) = 0;
+
+ protected:
+  PhysicsWorld(const Rig& rig, const PhysicsOptions& options) : rig_(rig), options_(options) {}
+
+ private:
+  Rig rig_;
+  PhysicsOptions options_;
+};
+
+// A world for `rig` on the default (and at present only) backend, MuJoCo, at the rig's rest
+// pose and at rest. Throws Error when the engine rejects the rig or the options are invalid.
+std::unique_ptr<PhysicsWorld> make_physics_world(const Rig& rig, const PhysicsOptions& options);
+
+}  // namespace sinew

@@ -1,0 +1,121 @@
+#include "lib/simulation/replay.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace sinew {
+namespace {
+
+// X_WB at fraction s ∈ [0, 1] from a to b: translations linearly, rotations by slerp.
+Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
+  const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = qa.slerp(s, qb).toRotationMatrix();
+  X.translation() = (1 - s) * a.translation() + s * b.translation();
+  return X;
+}
+
+[[noreturn]] void blew_up(const PhysicsWorld& world, int frame, const std::string& what) {
+  std::ostringstream text;
+  text << "the simulation blew up at frame " << frame << " (t = " << world.time() << " s): " << what;
+  throw Error(text.str());
+}
+
+void read_poses(const PhysicsWorld& world, std::vector<Eigen::Isometry3d>& X_WB) {
+  for (std::size_t b = 0; b < X_WB.size(); ++b) X_WB[b] = world.body_pose(static_cast<int>(b));
+}
+
+}  // namespace
+
+void check_blow_up(const PhysicsWorld& world, const BlowUpLimits& limits, int frame) {
+  const Rig& rig = world.rig();
+  const Eigen::VectorXd q = world.joint_positions();
+  const Eigen::VectorXd v = world.joint_velocities();
+  Eigen::Index i = 0;
+  for (int j = 0; j < static_cast<int>(rig.joints.size()); ++j) {
+    for (int k = 0; k < static_cast<int>(rig.joints[j].axes.size()); ++k) {
+      const JointAxis& axis = rig.joints[j].axes[k];
+      const double past = axis.limited ? std::max(axis.lower - q[i], q[i] - axis.upper) : 0.0;
+      const bool finite = std::isfinite(q[i]) && std::isfinite(v[i]);
+      if (finite && std::abs(v[i]) <= limits.max_speed && past <= limits.max_limit_violation) {
+        ++i;
+        continue;
+      }
+      std::ostringstream what;
+      what << coordinate_name(rig, {j, k});
+      if (!finite) {
+        what << " is not a number";
+      } else if (std::abs(v[i]) > limits.max_speed) {
+        what << " moves at " << std::abs(v[i]) << " per second, beyond the bound " << limits.max_speed;
+      } else {
+        what << " is " << past << " past its limit [" << axis.lower << ", " << axis.upper << "], beyond the bound "
+             << limits.max_limit_violation;
+      }
+      blew_up(world, frame, what.str());
+    }
+  }
+}
+
+Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive, const ReplayOptions& options) {
+  const Rig& rig = world.rig();
+  if (options.frames < 1) throw Error("a replay needs at least one frame");
+  if (!options.base_poses.empty() && static_cast<int>(options.base_poses.size()) != options.frames) {
+    throw Error("the base motion has " + std::to_string(options.base_poses.size()) + " frames, the replay " +
+                std::to_string(options.frames));
+  }
+  const MusclePaths paths = muscle_paths(rig);
+  const int body_count = static_cast<int>(rig.bodies.size());
+  const int tip_body = rig.end_effector ? rig.body_index(rig.end_effector->body) : -1;
+  if (rig.end_effector && tip_body < 0) throw Error("the end effector lies on body " + rig.end_effector->body + ", which the rig lacks");
+  const int substeps = world.options().substeps;
+  const double dt = world.options().time_step();
+
+  Replay out;
+  out.frame_rate = world.options().frame_rate;
+  std::vector<Eigen::Isometry3d> X_WB(body_count);
+  std::vector<PointForce> forces;
+  Eigen::VectorXd a(static_cast<Eigen::Index>(rig.muscles.size()));
+  Eigen::VectorXd tension;
+  if (!options.base_poses.empty()) world.set_base_pose(options.base_poses[0]);
+
+  for (int frame = 0; frame < options.frames; ++frame) {
+    const double t = world.time();
+    read_poses(world, X_WB);
+    out.times.push_back(t);
+    out.X_WB.push_back(X_WB);
+    out.joint_positions.push_back(world.joint_positions());
+    if (tip_body >= 0) out.tip_W.push_back(X_WB[tip_body] * rig.end_effector->p_BE_B);
+
+    a.setZero();
+    source.activations(frame, t, X_WB, a);
+    for (Eigen::Index m = 0; m < a.size(); ++m) {
+      if (!(a[m] >= 0 && a[m] <= 1)) {
+        std::ostringstream text;
+        text << "frame " << frame << ": the activation of muscle " << rig.muscles[m].name << " is " << a[m]
+             << ", outside [0, 1]";
+        throw Error(text.str());
+      }
+    }
+    drive.shape(a);
+    drive.tensions(a, t, tension);
+    out.activations.push_back(a);
+    out.tensions.push_back(tension);
+    if (frame + 1 == options.frames) break;
+
+    for (int step = 0; step < substeps; ++step) {
+      if (!options.base_poses.empty()) {
+        const double s = static_cast<double>(step + 1) / substeps;
+        world.set_base_pose(interpolate_pose(options.base_poses[frame], options.base_poses[frame + 1], s));
+      }
+      if (step > 0 || !options.base_poses.empty()) read_poses(world, X_WB);
+      drive.tensions(a, t + step * dt, tension);
+      muscle_forces(paths, options.model, X_WB, tension, forces);
+      for (const PointForce& force : forces) world.apply_force(force.body, force.force_W, force.p_W);
+      world.step();
+      check_blow_up(world, options.limits, frame);
+    }
+  }
+  return out;
+}
+
+}  // namespace sinew

@@ -1,0 +1,55 @@
+#pragma once
+// The simulation loop: a rig's world driven by muscles over the frames of a clip. Per frame
+// it records the state, asks the activation source for the frame's activations, and steps
+// the world options().substeps times with the muscle forces recomputed at every step.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lib/muscle/activation_source.h"
+#include "lib/muscle/muscle_drive.h"
+#include "lib/muscle/muscle_forces.h"
+#include "lib/physics/physics_world.h"
+
+namespace sinew {
+
+// When a simulation has blown up (numerically): beyond these, or at a NaN, the loop stops
+// with an Error naming the frame.
+struct BlowUpLimits {
+  double max_speed = 1000;           // rad/s (m/s) of any joint coordinate
+  double max_limit_violation = 0.35;  // rad (m) past a joint limit, about 20°
+};
+
+struct ReplayOptions {
+  int frames = 1;  // frames to record, ≥ 1: frame 0 is the start state, then one per 1/frame_rate s
+  MuscleModel model = MuscleModel::ViaPoint;
+  // X_WB of the kinematic root at every frame (interpolated between frames at each step);
+  // empty: the base stays where it is.
+  std::vector<Eigen::Isometry3d> base_poses;
+  BlowUpLimits limits;
+};
+
+// What a replay recorded, frame by frame (frame f at time `times[f]`).
+struct Replay {
+  double frame_rate = 30;
+  std::vector<double> times;                           // s, from the world's time at the start
+  std::vector<std::vector<Eigen::Isometry3d>> X_WB;    // [frame][body]
+  std::vector<Eigen::VectorXd> joint_positions;        // [frame], joint_coordinates() order
+  std::vector<Eigen::Vector3d> tip_W;                  // [frame] end effector in W; empty without one
+  std::vector<Eigen::VectorXd> activations;            // [frame] what the muscles got (after noise, disabling)
+  std::vector<Eigen::VectorXd> tensions;               // [frame] N, at the frame's start
+};
+
+// Runs the world from its current state. The source's activations are shaped by `drive`
+// (noise, disabled muscles) and held over each frame; tensions follow at every step (force
+// scale curves). A non-finite state, a joint faster than the limit or past its limit by more
+// than the bound is an Error naming the frame; nothing of such a run is returned.
+Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive, const ReplayOptions& options);
+
+// The check replay() makes after every step, for callers that step a world themselves: an
+// Error naming `frame` when the world's state is not finite or beyond `limits`.
+void check_blow_up(const PhysicsWorld& world, const BlowUpLimits& limits, int frame);
+
+}  // namespace sinew
