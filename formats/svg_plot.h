@@ -1,0 +1,27 @@
+#pragma once
+// Line graphs over time as SVG, written by hand: the activation–time graphs of the thesis
+// (fig. 6.12–6.15), one panel per series, stacked, on a shared time axis. See
+// formats/svg-plot.md.
+
+#include <string>
+#include <vector>
+
+namespace sinew {
+
+struct PlotSeries {
+  std::string name;
+  std::vector<double> values;  // one per time
+};
+
+struct TimePlot {
+  std::string title;
+  std::string y_label = "activation";
+  double y_min = 0, y_max = 1;  // every panel's vertical range; values outside are clipped
+  std::vector<double> times;    // s, increasing
+  std::vector<PlotSeries> series;
+};
+
+// The SVG text of `plot`. A series whose length differs from the times is an Error.
+std::string format_svg_plot(const TimePlot& plot);
+
+}  // namespace sinew

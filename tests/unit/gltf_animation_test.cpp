@@ -1,0 +1,61 @@
+#include <catch2/catch.hpp>
+
+#include <tiny_gltf.h>
+
+#include "formats/gltf_animation.h"
+#include "lib/core/error.h"
+
+using namespace sinew;
+
+namespace {
+
+AnimatedMesh tetrahedron(const std::string& name, std::vector<Eigen::Isometry3d> poses) {
+  AnimatedMesh mesh;
+  mesh.name = name;
+  mesh.vertices = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)};
+  mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  mesh.X_WN = std::move(poses);
+  return mesh;
+}
+
+}  // namespace
+
+TEST_CASE("a glb holds a node per mesh with a translation and a rotation channel each") {
+  Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+  moved.translate(Eigen::Vector3d(0.5, 0, 0));
+  moved.rotate(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()));
+  MeshAnimation animation;
+  animation.name = "replay";
+  animation.times = {0, 1.0 / 30};
+  animation.meshes = {tetrahedron("a", {Eigen::Isometry3d::Identity(), moved}),
+                      tetrahedron("b", {moved, Eigen::Isometry3d::Identity()})};
+  const std::string glb = format_glb(animation);
+  REQUIRE(glb.substr(0, 4) == "glTF");
+
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string error, warning;
+  REQUIRE(loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(glb.data()),
+                                      static_cast<unsigned int>(glb.size())));
+  REQUIRE(model.nodes.size() == 2);
+  CHECK(model.nodes[1].name == "b");
+  CHECK(model.nodes[1].translation[0] == Approx(0.5));
+  REQUIRE(model.animations.size() == 1);
+  CHECK(model.animations[0].channels.size() == 4);
+  const tinygltf::Accessor& times = model.accessors[model.animations[0].samplers[0].input];
+  CHECK(times.count == 2);
+  CHECK(times.maxValues[0] == Approx(1.0 / 30));
+  // The second rotation of node a: 0.5 rad about z, as x y z w.
+  const tinygltf::Accessor& rotation = model.accessors[model.animations[0].samplers[1].output];
+  const tinygltf::BufferView& view = model.bufferViews[rotation.bufferView];
+  const float* q = reinterpret_cast<const float*>(model.buffers[0].data.data() + view.byteOffset) + 4;
+  CHECK(q[2] == Approx(std::sin(0.25)));
+  CHECK(q[3] == Approx(std::cos(0.25)));
+}
+
+TEST_CASE("a glb refuses meshes whose poses do not match the times") {
+  MeshAnimation animation;
+  animation.times = {0, 1};
+  animation.meshes = {tetrahedron("a", {Eigen::Isometry3d::Identity()})};
+  CHECK_THROWS_AS(format_glb(animation), Error);
+}

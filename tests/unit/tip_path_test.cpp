@@ -1,0 +1,12 @@
+#include <catch2/catch.hpp>
+
+#include "formats/tip_path.h"
+#include "lib/core/error.h"
+
+using namespace sinew;
+
+TEST_CASE("a tip path is CSV with a row per frame, numbered from 1") {
+  CHECK(format_tip_path({0, 0.5}, {Eigen::Vector3d(0.1, -0.2, 0), Eigen::Vector3d(1, 2, 3)}) ==
+        "frame,time,x,y,z\n1,0,0.1,-0.2,0\n2,0.5,1,2,3\n");
+  CHECK_THROWS_AS(format_tip_path({0}, {}), Error);
+}
