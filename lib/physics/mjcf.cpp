@@ -126,7 +126,7 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
         if (root && !body.kinematic) xml += inner + "<freejoint name=" + quoted(body.name + ".free") + "/>\n";
         if (joint) write_joint_axes(xml, inner, body, *joint);
         xml += inner + "<geom name=" + quoted(body.name) + " type=\"mesh\" mesh=" + quoted(body.name) + "/>\n";
-        write_sites(xml, inner, rig, body);
+        if (options.muscle_paths) write_sites(xml, inner, rig, body);
         for (const Joint& child_joint : rig.joints) {
           if (child_joint.parent == body.name) write_body(*rig.find_body(child_joint.child), body.X_WB, inner);
         }
@@ -134,7 +134,14 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
       };
   if (!rig.bodies.empty()) write_body(rig.bodies.front(), Eigen::Isometry3d::Identity(), "    ");
   xml += "  </worldbody>\n";
-  if (!rig.muscles.empty()) {
+  if (!rig.joints.empty()) {
+    xml += "  <contact>\n";
+    for (const Joint& joint : rig.joints) {
+      xml += "    <exclude body1=" + quoted(joint.parent) + " body2=" + quoted(joint.child) + "/>\n";
+    }
+    xml += "  </contact>\n";
+  }
+  if (!rig.muscles.empty() && options.muscle_paths) {
     xml += "  <tendon>\n";
     for (const Muscle& muscle : rig.muscles) {
       for (std::size_t s = 0; s < muscle.strands.size(); ++s) {

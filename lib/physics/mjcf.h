@@ -21,9 +21,11 @@
 //             joints (MJCF has no kinematic flag): the simulation must drive them.
 //   site      one per locator at its tendon point (p_BL_B + height·normal_B), named
 //             "MUSCLE.STRAND.LOCATOR" (0-based, origin 0), in the locator's body; and one
-//             for the end effector, named as it, in its body.
+//             for the end effector, named as it, in its body (with muscle_paths only).
 //   tendon    one <spatial> per strand, named "MUSCLE.STRAND", through its sites from
-//             origin to insertion.
+//             origin to insertion (with muscle_paths only).
+//   contact   one <exclude> per joint: two bones joined by a joint never collide (MuJoCo
+//             filters parent and child only where neither is welded to the world).
 //   equality  one <joint> per coupling: joint1 = "JOINT.AXIS" coupled, joint2 = the
 //             reference, polycoef = "0 ratio 0 0 0" (q1 = ratio·q2, a soft constraint).
 
@@ -36,6 +38,10 @@ namespace sinew {
 struct MjcfOptions {
   double timestep = 0.002;           // s
   bool mocap_kinematic_root = true;  // see above
+  // Sites and tendons along the muscle paths, to look at the rig in MuJoCo's viewer. The
+  // physics backend computes the muscles itself and leaves them out: MuJoCo would update
+  // them at every step (about half the cost of a step of the forefinger).
+  bool muscle_paths = true;
 };
 
 std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options = {});

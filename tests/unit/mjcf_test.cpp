@@ -87,3 +87,18 @@ TEST_CASE("MuJoCo's refusal is an error carrying its message") {
   CHECK(error_text([] { inspect_mjcf("<mujoco/>", {{"MCPJnt.flexion", 1}}); }) ==
         "MuJoCo: no hinge or slide joint named 'MCPJnt.flexion'");
 }
+
+TEST_CASE("without muscle paths the MJCF has no sites or tendons; joined bones never collide") {
+  MjcfOptions options;
+  options.muscle_paths = false;
+  const std::string xml = rig_to_mjcf(forefinger_rig(), options);
+  MjcfSummary model = inspect_mjcf(xml);
+  CHECK(model.tendons == 0);
+  CHECK(model.sites == 0);
+  CHECK(model.joints == 4);
+  for (const char* pair : {"body1=\"WristBox\" body2=\"MetacarpalPhalange\"",
+                           "body1=\"MetacarpalPhalange\" body2=\"ProximalPhalange\"",
+                           "body1=\"InterPhalange\" body2=\"DistalPhalange\""}) {
+    CHECK(xml.find(std::string("<exclude ") + pair + "/>") != std::string::npos);
+  }
+}

@@ -71,6 +71,12 @@
       </body>
     </body>
   </worldbody>
+  <contact>
+    <exclude body1="WristBox" body2="MetacarpalPhalange"/>
+    <exclude body1="MetacarpalPhalange" body2="ProximalPhalange"/>
+    <exclude body1="ProximalPhalange" body2="InterPhalange"/>
+    <exclude body1="InterPhalange" body2="DistalPhalange"/>
+  </contact>
   <tendon>
     <spatial name="muscleGrp_distalEXT.0" width="0.0005">
       <site site="muscleGrp_distalEXT.0.0"/>
