@@ -40,7 +40,9 @@ struct RigBuildOptions {
   // The kinematic bodies; nullopt: the root and every body welded to it by fixjnt.
   std::optional<std::vector<std::string>> kinematic;
   double stiffness = 0.02;   // N·m/rad, spring of every rotation axis, towards the rest pose
-  double damping = 0.002;    // N·m·s/rad, of every rotation axis
+  // N·m·s/rad, of every rotation axis. Passive finger joints are damping-dominated; 0.02
+  // also keeps the physics backend's joint limits within 1° at its default 4 ms step (README.md).
+  double damping = 0.02;
   std::vector<JointSetting> joint_settings;  // overrides, applied in order
   bool couple_dip_pip = false;               // eq. 4.7 for every DIP below a PIP
   double default_height = 0.002;             // m, of locators without a height

@@ -139,7 +139,7 @@ TEST_CASE("joint axes by type, with eq. 4.1-4.4 and the springs as defaults") {
   CHECK_THAT(axis_of(rig, "DIPJnt", "flexion").upper, Catch::Matchers::WithinAbs(90 * kDegree, 1e-15));
   CHECK(axis_of(rig, "DIPJnt", "flexion").axis_J == Eigen::Vector3d::UnitZ());
   CHECK(axis_of(rig, "DIPJnt", "flexion").stiffness == 0.02);
-  CHECK(axis_of(rig, "DIPJnt", "flexion").damping == 0.002);
+  CHECK(axis_of(rig, "DIPJnt", "flexion").damping == 0.02);
   CHECK(rig.couplings.empty());
 }
 
