@@ -1,42 +1,10 @@
 #include "lib/physics/mujoco_model_check.h"
 
-#include <cstring>
-#include <memory>
-
-#include <mujoco/mujoco.h>
-
 #include "lib/core/error.h"
+#include "lib/physics/mujoco_model.h"
 
 namespace sinew {
 namespace {
-
-struct ModelDeleter {
-  void operator()(mjModel* model) const { mj_deleteModel(model); }
-};
-struct DataDeleter {
-  void operator()(mjData* data) const { mj_deleteData(data); }
-};
-struct VfsDeleter {
-  void operator()(mjVFS* vfs) const {
-    mj_deleteVFS(vfs);
-    delete vfs;
-  }
-};
-
-std::unique_ptr<mjModel, ModelDeleter> load_model(const std::string& xml) {
-  const char* name = "model.xml";
-  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);  // about 2 MB: not on the stack
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
-    throw Error("MuJoCo: cannot make a virtual file for the model");
-  }
-  int file = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[file], xml.data(), xml.size());
-  char error[1000] = "";
-  std::unique_ptr<mjModel, ModelDeleter> model(mj_loadXML(name, vfs.get(), error, sizeof error));
-  if (!model) throw Error(std::string("MuJoCo: ") + error);
-  return model;
-}
 
 Eigen::Vector3d vector_at(const mjtNum* values, int index) {
   return {values[3 * index], values[3 * index + 1], values[3 * index + 2]};
@@ -45,9 +13,9 @@ Eigen::Vector3d vector_at(const mjtNum* values, int index) {
 }  // namespace
 
 MjcfSummary inspect_mjcf(const std::string& xml, const std::map<std::string, double>& joint_positions) {
-  std::unique_ptr<mjModel, ModelDeleter> model = load_model(xml);
+  MujocoModel model = load_mujoco_model(xml);
   const mjModel* m = model.get();
-  std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
+  MujocoData data(mj_makeData(m));
   mjData* d = data.get();
   for (const auto& [name, value] : joint_positions) {
     int joint = mj_name2id(m, mjOBJ_JOINT, name.c_str());

@@ -24,17 +24,23 @@ enum class Integrator {
   Implicit,  // implicit in velocity (damping and velocity-dependent forces)
 };
 
+// The defaults are tuned on the forefinger sample (see the physics section of README.md):
+// 8 steps of 4.2 ms per frame of a 30 fps clip hold the joint limits within 1° under full
+// muscle force at over 2000 times real time.
 struct PhysicsOptions {
   double frame_rate = 30;  // motion frames per second
-  int substeps = 4;        // physics steps per motion frame
+  int substeps = 8;        // physics steps per motion frame
   bool gravity = true;     // Rig::gravity, or none
   // Contacts between the bones of a finger that are not joined to each other (a distal
   // phalanx folding onto the metacarpal, fig. 6.21). Bones joined by a joint never collide.
   bool collisions = false;
   Integrator integrator = Integrator::Euler;
-  // Added to the inertia of every joint coordinate, kg·m² (rotations) or kg (translations):
-  // a numerical regulariser that lets a large time step stay stable for light phalanges.
-  double armature = 0;
+  // Added to the inertia of every joint coordinate, kg·m² (rotations) or kg (translations).
+  // A phalanx weighs a few grams (about 4e-7 kg·m² about the DIP); at a 4 ms step its joint
+  // damping, which the engine integrates implicitly, would otherwise swamp the limit
+  // constraints (they hold only while damping·step ≪ inertia). Motion stays damping-
+  // dominated: the added inertial lag, armature/damping, is 5 ms at the rig defaults.
+  double armature = 1e-4;
 
   double time_step() const { return 1.0 / (frame_rate * substeps); }  // s
 };

@@ -1,0 +1,49 @@
+#include "lib/physics/mujoco_model.h"
+
+#include <cstring>
+#include <mutex>
+
+#include "lib/core/error.h"
+
+namespace sinew {
+namespace {
+
+struct VfsDeleter {
+  void operator()(mjVFS* vfs) const {
+    mj_deleteVFS(vfs);
+    delete vfs;
+  }
+};
+
+// MuJoCo's default error handler writes MUJOCO_LOG.TXT, waits for Enter and exits; its
+// default warning handler writes the log file and prints. Every warning sinew cares about
+// is also counted in mjData::warning, which the backend reads.
+[[noreturn]] void throw_mujoco_error(const char* message) { throw Error(std::string("MuJoCo: ") + message); }
+void ignore_mujoco_warning(const char*) {}
+
+void install_mujoco_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = throw_mujoco_error;
+    mju_user_warning = ignore_mujoco_warning;
+  });
+}
+
+}  // namespace
+
+MujocoModel load_mujoco_model(const std::string& xml) {
+  install_mujoco_handlers();
+  const char* name = "model.xml";
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);  // about 2 MB: not on the stack
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
+    throw Error("MuJoCo: cannot make a virtual file for the model");
+  }
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], xml.data(), xml.size());
+  char error[1000] = "";
+  MujocoModel model(mj_loadXML(name, vfs.get(), error, sizeof error));
+  if (!model) throw Error(std::string("MuJoCo: ") + error);
+  return model;
+}
+
+}  // namespace sinew

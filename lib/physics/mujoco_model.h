@@ -1,0 +1,27 @@
+#pragma once
+// Loading MuJoCo models from MJCF text held in memory (MuJoCo 2.2.2's virtual file system).
+// Part of the MuJoCo backend: only lib/physics/mujoco_* files include this header.
+
+#include <memory>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+namespace sinew {
+
+struct MujocoModelDeleter {
+  void operator()(mjModel* model) const { mj_deleteModel(model); }
+};
+struct MujocoDataDeleter {
+  void operator()(mjData* data) const { mj_deleteData(data); }
+};
+using MujocoModel = std::unique_ptr<mjModel, MujocoModelDeleter>;
+using MujocoData = std::unique_ptr<mjData, MujocoDataDeleter>;
+
+// Compiles `xml` (MJCF) through a virtual file, never the disk. MuJoCo's refusal is a
+// sinew::Error carrying its message. Also routes MuJoCo's own errors and warnings away from
+// its defaults (a log file in the working folder, a prompt on the terminal): its errors
+// become sinew::Errors, its warnings are left to the counters in mjData::warning.
+MujocoModel load_mujoco_model(const std::string& xml);
+
+}  // namespace sinew

@@ -1,0 +1,296 @@
+// The MuJoCo backend of PhysicsWorld. The model comes from rig_to_mjcf (the one Rig → MJCF
+// path), compiled from memory; the run-time options (time step, gravity, integrator,
+// contacts) are then set on the compiled model.
+//
+// The kinematic base: a kinematic root is a mocap body (rig_to_mjcf's mocap_kinematic_root),
+// so its pose is set directly and the bodies welded to it follow; the finger hangs from it by
+// its joints. Only such a base is kinematic: a kinematic body below a moving joint is refused.
+//
+// Each step is mj_step1 (positions, velocities: the state the muscle model reads) and
+// mj_step2 (forces, constraints, integration), with the accumulated point forces put into
+// qfrc_applied by mj_applyFT in between. MuJoCo resets a simulation whose numbers go bad
+// (NaN or beyond 1e10); that reset is reported as an Error, never passed on as a state.
+
+#include <algorithm>
+#include <array>
+
+#include "lib/physics/mjcf.h"
+#include "lib/physics/mujoco_model.h"
+#include "lib/physics/physics_world.h"
+
+namespace sinew {
+namespace {
+
+// The bodies welded to the root by fixed joints: the kinematic base a mocap root carries.
+std::vector<bool> welded_to_root(const Rig& rig) {
+  std::vector<bool> welded(rig.bodies.size(), false);
+  if (!rig.bodies.empty()) welded[0] = true;
+  for (std::size_t b = 1; b < rig.bodies.size(); ++b) {
+    const Joint* joint = rig.joint_to(rig.bodies[b].name);
+    const int parent = joint ? rig.body_index(joint->parent) : -1;
+    welded[b] = joint && joint->axes.empty() && parent >= 0 && welded[parent];
+  }
+  return welded;
+}
+
+void check_kinematic_bodies(const Rig& rig) {
+  const std::vector<bool> base = welded_to_root(rig);
+  for (std::size_t b = 0; b < rig.bodies.size(); ++b) {
+    if (rig.bodies[b].kinematic && !(base[b] && rig.bodies[0].kinematic)) {
+      throw Error("body " + rig.bodies[b].name +
+                  " is kinematic but not part of a kinematic base (a kinematic root and the bodies welded to it): "
+                  "the MuJoCo backend moves only such a base");
+    }
+  }
+}
+
+// Joint limits nearly hard. MuJoCo's default soft limits (time constant 20 ms, impedance
+// 0.9–0.95) let a light phalanx pulled by a 10 N tendon sink tens of degrees past its limit:
+// the violation at rest is about (1 − d)/d · a/k, a the acceleration the muscle alone would
+// give, k the limit's stiffness. Here d = 0.9999 and the time constant is the least MuJoCo
+// keeps stable, two steps, with critical damping.
+void set_limit_softness(mjModel* m) {
+  for (int j = 0; j < m->njnt; ++j) {
+    mjtNum* solref = m->jnt_solref + mjNREF * j;
+    mjtNum* solimp = m->jnt_solimp + mjNIMP * j;
+    solref[0] = 2 * m->opt.timestep;
+    solref[1] = 1;
+    solimp[0] = 0.99;
+    solimp[1] = 0.9999;
+    solimp[2] = 0.001;  // rad (m): the impedance reaches 0.9999 this far past the limit
+  }
+}
+
+int find_id(const mjModel* m, int type, const std::string& name, const char* what) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw Error("MuJoCo model: no " + std::string(what) + " named '" + name + "'");
+  return id;
+}
+
+class MujocoWorld final : public PhysicsWorld {
+ public:
+  MujocoWorld(const Rig& rig, const PhysicsOptions& options);
+
+  double time() const override { return data_->time; }
+  Eigen::Isometry3d body_pose(int body) const override;
+  Eigen::VectorXd joint_positions() const override;
+  Eigen::VectorXd joint_velocities() const override;
+  double mechanical_energy() const override;
+  void set_base_pose(const Eigen::Isometry3d& X_WB) override;
+  void apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) override;
+  void step() override;
+  std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                                 int exclude_body) const override;
+  WorldState save_state() const override;
+  void restore_state(const WorldState& state) override;
+
+ private:
+  // Brings positions and velocities (kinematics, mass matrix, passive forces) up to date
+  // with the state: mj_step1, once per state change.
+  void ensure_forward() const;
+  // An Error when MuJoCo has found (and reset) a bad state since the world was made or
+  // last restored.
+  void check_engine_warnings() const;
+
+  MujocoModel model_;
+  MujocoData data_;
+  std::vector<int> body_id_;     // rig body → MuJoCo body
+  std::vector<bool> movable_;    // rig body has degrees of freedom
+  std::vector<int> qpos_, dof_;  // per joint coordinate: MuJoCo qpos and qvel address
+  int mocap_ = -1;               // the kinematic root's mocap index, or −1
+  // Point forces gathered for the next step, per rig body: their sum and their moment about
+  // the body's centre of mass (N, N·m, in W).
+  std::vector<Eigen::Vector3d> force_, torque_;
+  std::vector<int> pushed_;      // rig bodies with forces gathered
+  mutable bool forward_ = false;
+};
+
+MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options) : PhysicsWorld(rig, options) {
+  check_physics_options(options);
+  check_kinematic_bodies(rig);
+  MjcfOptions mjcf;
+  mjcf.timestep = options.time_step();
+  mjcf.mocap_kinematic_root = true;
+  mjcf.muscle_paths = false;
+  model_ = load_mujoco_model(rig_to_mjcf(rig, mjcf));
+  mjModel* m = model_.get();
+  m->opt.timestep = options.time_step();
+  m->opt.integrator = options.integrator == Integrator::Implicit ? mjINT_IMPLICIT : mjINT_EULER;
+  const Eigen::Vector3d gravity = options.gravity ? rig.gravity : Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i) m->opt.gravity[i] = gravity[i];
+  if (!options.collisions) m->opt.disableflags |= mjDSBL_CONTACT;
+  data_.reset(mj_makeData(m));
+  if (!data_) throw Error("MuJoCo: cannot allocate the simulation data");
+
+  for (const Body& body : rig.bodies) {
+    const int id = find_id(m, mjOBJ_BODY, body.name, "body");
+    body_id_.push_back(id);
+    movable_.push_back(m->body_weldid[id] != 0 && !body.kinematic);
+  }
+  for (const JointCoordinate& c : joint_coordinates(rig)) {
+    const Joint& joint = rig.joints[c.joint];
+    const int id = find_id(m, mjOBJ_JOINT, mjcf_joint_name(joint.name, joint.axes[c.axis].name), "joint");
+    qpos_.push_back(m->jnt_qposadr[id]);
+    dof_.push_back(m->jnt_dofadr[id]);
+    m->dof_armature[m->jnt_dofadr[id]] += options.armature;
+  }
+  set_limit_softness(m);
+  if (!rig.bodies.empty() && rig.bodies[0].kinematic) mocap_ = m->body_mocapid[body_id_[0]];
+  // The armature changes the mass matrix at qpos0, from which MuJoCo derives the constraint
+  // solver's scaling: recompute what depends on it.
+  mj_setConst(m, data_.get());
+  force_.assign(rig.bodies.size(), Eigen::Vector3d::Zero());
+  torque_.assign(rig.bodies.size(), Eigen::Vector3d::Zero());
+}
+
+void MujocoWorld::ensure_forward() const {
+  if (forward_) return;
+  mj_step1(model_.get(), data_.get());
+  check_engine_warnings();
+  forward_ = true;
+}
+
+void MujocoWorld::check_engine_warnings() const {
+  static constexpr std::array<std::pair<int, const char*>, 3> bad = {{
+      {mjWARN_BADQPOS, "positions"}, {mjWARN_BADQVEL, "velocities"}, {mjWARN_BADQACC, "accelerations"}}};
+  for (const auto& [warning, what] : bad) {
+    if (data_->warning[warning].number > 0) {
+      throw Error(std::string("MuJoCo found a bad number (NaN or beyond 1e10) in the ") + what);
+    }
+  }
+}
+
+Eigen::Isometry3d MujocoWorld::body_pose(int body) const {
+  ensure_forward();
+  const int id = body_id_[body];
+  const mjtNum* x = data_->xpos + 3 * id;
+  const mjtNum* R = data_->xmat + 9 * id;  // row-major
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
+  X.translation() << x[0], x[1], x[2];
+  return X;
+}
+
+Eigen::VectorXd MujocoWorld::joint_positions() const {
+  Eigen::VectorXd q(static_cast<Eigen::Index>(qpos_.size()));
+  for (std::size_t i = 0; i < qpos_.size(); ++i) q[i] = data_->qpos[qpos_[i]];
+  return q;
+}
+
+Eigen::VectorXd MujocoWorld::joint_velocities() const {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(dof_.size()));
+  for (std::size_t i = 0; i < dof_.size(); ++i) v[i] = data_->qvel[dof_[i]];
+  return v;
+}
+
+double MujocoWorld::mechanical_energy() const {
+  ensure_forward();
+  // MuJoCo computes energy only while its flag is on; on only here, steps skip the work.
+  mjModel* m = model_.get();
+  m->opt.enableflags |= mjENBL_ENERGY;
+  mj_energyPos(m, data_.get());
+  mj_energyVel(m, data_.get());
+  m->opt.enableflags &= ~mjENBL_ENERGY;
+  return data_->energy[0] + data_->energy[1];
+}
+
+void MujocoWorld::set_base_pose(const Eigen::Isometry3d& X_WB) {
+  if (mocap_ < 0) throw Error("the rig's root " + rig().bodies.front().name + " is not kinematic: it has no base to move");
+  const Eigen::Quaterniond q(X_WB.linear());
+  mjtNum* pos = data_->mocap_pos + 3 * mocap_;
+  mjtNum* quat = data_->mocap_quat + 4 * mocap_;
+  for (int i = 0; i < 3; ++i) pos[i] = X_WB.translation()[i];
+  quat[0] = q.w();
+  quat[1] = q.x();
+  quat[2] = q.y();
+  quat[3] = q.z();
+  forward_ = false;
+}
+
+void MujocoWorld::apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) {
+  if (!movable_[body]) return;
+  ensure_forward();
+  const mjtNum* c = data_->xipos + 3 * body_id_[body];
+  if (force_[body].isZero(0) && torque_[body].isZero(0)) pushed_.push_back(body);
+  force_[body] += force_W;
+  torque_[body] += (p_W - Eigen::Vector3d(c[0], c[1], c[2])).cross(force_W);
+}
+
+void MujocoWorld::step() {
+  ensure_forward();
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  for (int body : pushed_) {
+    const int id = body_id_[body];
+    mj_applyFT(m, d, force_[body].data(), torque_[body].data(), d->xipos + 3 * id, id, d->qfrc_applied);
+    force_[body].setZero();
+    torque_[body].setZero();
+  }
+  pushed_.clear();
+  mj_step2(m, d);
+  mju_zero(d->qfrc_applied, m->nv);
+  forward_ = false;
+  check_engine_warnings();
+}
+
+std::optional<RayHit> MujocoWorld::cast_ray(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                                            int exclude_body) const {
+  ensure_forward();
+  const mjModel* m = model_.get();
+  int geom = -1;
+  const mjtNum distance = mj_ray(m, data_.get(), origin_W.data(), direction_W.data(), nullptr, 1,
+                                 exclude_body >= 0 ? body_id_[exclude_body] : -1, &geom);
+  if (geom < 0 || distance < 0) return std::nullopt;
+  const int id = m->geom_bodyid[geom];
+  const auto found = std::find(body_id_.begin(), body_id_.end(), id);
+  if (found == body_id_.end()) return std::nullopt;
+  return RayHit{static_cast<int>(found - body_id_.begin()), distance, origin_W + distance * direction_W};
+}
+
+WorldState MujocoWorld::save_state() const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  WorldState state;
+  std::vector<double>& v = state.values;
+  v.push_back(d->time);
+  v.insert(v.end(), d->qpos, d->qpos + m->nq);
+  v.insert(v.end(), d->qvel, d->qvel + m->nv);
+  v.insert(v.end(), d->qacc_warmstart, d->qacc_warmstart + m->nv);
+  v.insert(v.end(), d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
+  v.insert(v.end(), d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
+  return state;
+}
+
+void MujocoWorld::restore_state(const WorldState& state) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  const std::size_t size = 1 + m->nq + 2 * m->nv + 7 * m->nmocap;
+  if (state.values.size() != size) throw Error("a saved state of another world cannot be restored here");
+  const double* v = state.values.data();
+  d->time = *v++;
+  auto take = [&v](mjtNum* target, int count) {
+    std::copy(v, v + count, target);
+    v += count;
+  };
+  take(d->qpos, m->nq);
+  take(d->qvel, m->nv);
+  take(d->qacc_warmstart, m->nv);
+  take(d->mocap_pos, 3 * m->nmocap);
+  take(d->mocap_quat, 4 * m->nmocap);
+  for (int body : pushed_) {
+    force_[body].setZero();
+    torque_[body].setZero();
+  }
+  pushed_.clear();
+  mju_zero(d->qfrc_applied, m->nv);
+  for (mjWarningStat& warning : d->warning) warning = mjWarningStat{};  // a blown-up world may start again
+  forward_ = false;
+}
+
+}  // namespace
+
+std::unique_ptr<PhysicsWorld> make_physics_world(const Rig& rig, const PhysicsOptions& options) {
+  return std::make_unique<MujocoWorld>(rig, options);
+}
+
+}  // namespace sinew
