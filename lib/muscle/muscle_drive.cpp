@@ -50,6 +50,10 @@ void MuscleDrive::tensions(const Eigen::VectorXd& a, double time, Eigen::VectorX
   }
 }
 
+bool MuscleDrive::varies_in_time() const {
+  return std::any_of(curves_.begin(), curves_.end(), [](const auto& curve) { return curve.has_value(); });
+}
+
 void MuscleDrive::restart_noise() { random_ = Random(seed_); }
 
 }  // namespace sinew

@@ -45,6 +45,9 @@ class MuscleDrive {
   void shape(Eigen::VectorXd& a);
   // Tension a·K·K(t)·F of every muscle at `time` (s), N (eq. 5.40).
   void tensions(const Eigen::VectorXd& a, double time, Eigen::VectorXd& tension) const;
+  // Whether tensions change within a frame: force scale curves (else they follow the
+  // activations alone).
+  bool varies_in_time() const;
   // Starts the noise sequence again, as at construction.
   void restart_noise();
 

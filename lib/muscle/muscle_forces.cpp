@@ -13,9 +13,11 @@ void thesis_strand_forces(const TendonPath& path, const std::vector<Eigen::Isome
     const TendonPoint& point = path.points[k];
     const Eigen::Isometry3d& X = X_WB[point.body];
     const Eigen::Vector3d p_W = X * point.p_BT_B;
-    const Eigen::Vector3d normal_W = X.linear() * point.normal_B;
-    const Eigen::Vector3d tangent_W = k == 0 ? Eigen::Vector3d::Zero() : tangent_to_preceding(p_W, p_preceding_W);
-    forces.push_back({point.body, thesis_locator_force(tension, normal_W, tangent_W), p_W});
+    if (!point.kinematic) {
+      const Eigen::Vector3d tangent_W = k == 0 ? Eigen::Vector3d::Zero() : tangent_to_preceding(p_W, p_preceding_W);
+      const Eigen::Vector3d normal_W = X.linear() * point.normal_B;
+      forces.push_back({point.body, thesis_locator_force(tension, normal_W, tangent_W), p_W});
+    }
     p_preceding_W = p_W;
   }
 }
@@ -23,15 +25,14 @@ void thesis_strand_forces(const TendonPath& path, const std::vector<Eigen::Isome
 // The via-point model's forces along one strand carrying `tension`.
 void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Isometry3d>& X_WB, double tension,
                              std::vector<PointForce>& forces) {
-  for (std::size_t k = 1; k < path.points.size(); ++k) {
+  for (int k : path.crossings) {
     const TendonPoint& from = path.points[k - 1];
     const TendonPoint& to = path.points[k];
-    if (from.body == to.body) continue;
     const Eigen::Vector3d p_from_W = X_WB[from.body] * from.p_BT_B;
     const Eigen::Vector3d p_to_W = X_WB[to.body] * to.p_BT_B;
     const Eigen::Vector3d pull_W = via_point_pull(tension, p_from_W, p_to_W);
-    forces.push_back({to.body, pull_W, p_to_W});
-    forces.push_back({from.body, -pull_W, p_from_W});
+    if (!to.kinematic) forces.push_back({to.body, pull_W, p_to_W});
+    if (!from.kinematic) forces.push_back({from.body, -pull_W, p_from_W});
   }
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The two locator muscle models: from the bodies' poses and each muscle's tension, the point
 // forces the muscles exert on the bodies. Pure functions: the caller hands the forces to
-// PhysicsWorld::apply_force.
+// PhysicsWorld::apply_forces.
 
 #include <optional>
 #include <string>
@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "lib/muscle/muscle_paths.h"
+#include "lib/physics/point_force.h"
 
 namespace sinew {
 
@@ -26,19 +27,13 @@ enum class MuscleModel {
 std::string muscle_model_name(MuscleModel model);
 std::optional<MuscleModel> parse_muscle_model(const std::string& name);
 
-// A force on a body at a point.
-struct PointForce {
-  int body = 0;            // Rig::bodies index
-  Eigen::Vector3d force_W;  // N, in W
-  Eigen::Vector3d p_W;      // point of application, m, in W
-};
-
 // The muscles' forces on the bodies, appended to `forces` (cleared first).
 //   paths    the rig's tendon paths (muscle_paths)
 //   X_WB     #bodies poses, in Rig::bodies order
 //   tension  #muscles tensions a·F (eq. 5.40), N, ≥ 0; a muscle at 0 gives no force
 // Muscles only pull: a negative tension is treated as 0. The via-point model skips segments
-// whose ends lie on one body (their forces cancel on it).
+// whose ends lie on one body (their forces cancel on it). Forces on kinematic bodies, which
+// nothing but their animation moves, are left out.
 void muscle_forces(const MusclePaths& paths, MuscleModel model, const std::vector<Eigen::Isometry3d>& X_WB,
                    const Eigen::VectorXd& tension, std::vector<PointForce>& forces);
 

@@ -19,7 +19,10 @@ MusclePaths muscle_paths(const Rig& rig) {
       for (const MuscleLocator& locator : strand) {
         const int body = rig.body_index(locator.body);
         if (body < 0) throw Error("muscle " + muscle.name + ": a locator lies on body " + locator.body + ", which the rig lacks");
-        path.points.push_back({body, locator.tendon_point_B(), locator.normal_B.normalized()});
+        path.points.push_back(
+            {body, rig.bodies[body].kinematic, locator.tendon_point_B(), locator.normal_B.normalized()});
+        const std::size_t k = path.points.size() - 1;
+        if (k > 0 && path.points[k - 1].body != body) path.crossings.push_back(static_cast<int>(k));
       }
       paths.strands.push_back(std::move(path));
     }

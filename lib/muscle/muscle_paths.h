@@ -14,6 +14,7 @@ namespace sinew {
 // the hull point lifted by the locator's height), and the locator's outward surface normal.
 struct TendonPoint {
   int body = 0;                 // Rig::bodies index
+  bool kinematic = false;       // the body is kinematic: forces on it move nothing
   Eigen::Vector3d p_BT_B;       // m, in the body frame B
   Eigen::Vector3d normal_B;     // unit, in B
 };
@@ -24,6 +25,9 @@ struct TendonPath {
   int muscle = 0;         // Rig::muscles index
   int strand_count = 1;   // how many strands its muscle has
   std::vector<TendonPoint> points;
+  // The k ≥ 1 whose segment from points[k − 1] to points[k] joins two bodies: the segments
+  // whose pull moves the bones (one within a body pulls the body on itself).
+  std::vector<int> crossings;
 };
 
 struct MusclePaths {

@@ -8,13 +8,14 @@
 //
 // Each step is mj_step1 (positions, velocities: the state the muscle model reads) and
 // mj_step2 (forces, constraints, integration), with the accumulated point forces put into
-// qfrc_applied by mj_applyFT in between. MuJoCo resets a simulation whose numbers go bad
+// qfrc_applied in between (as mj_applyFT would, mujoco_forces.h). MuJoCo resets a simulation whose numbers go bad
 // (NaN or beyond 1e10); that reset is reported as an Error, never passed on as a state.
 
 #include <algorithm>
 #include <array>
 
 #include "lib/physics/mjcf.h"
+#include "lib/physics/mujoco_forces.h"
 #include "lib/physics/mujoco_model.h"
 #include "lib/physics/physics_world.h"
 
@@ -73,11 +74,13 @@ class MujocoWorld final : public PhysicsWorld {
 
   double time() const override { return data_->time; }
   Eigen::Isometry3d body_pose(int body) const override;
+  void body_poses(std::vector<Eigen::Isometry3d>& X_WB) const override;
   Eigen::VectorXd joint_positions() const override;
   Eigen::VectorXd joint_velocities() const override;
   double mechanical_energy() const override;
   void set_base_pose(const Eigen::Isometry3d& X_WB) override;
   void apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) override;
+  void apply_forces(const std::vector<PointForce>& forces) override;
   void step() override;
   std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
                                  int exclude_body) const override;
@@ -88,20 +91,23 @@ class MujocoWorld final : public PhysicsWorld {
   // Brings positions and velocities (kinematics, mass matrix, passive forces) up to date
   // with the state: mj_step1, once per state change.
   void ensure_forward() const;
+  // X_WB of MuJoCo body `id`, from the kinematics.
+  void pose_of(int id, Eigen::Isometry3d& X) const;
   // An Error when MuJoCo has found (and reset) a bad state since the world was made or
   // last restored.
   void check_engine_warnings() const;
 
   MujocoModel model_;
   MujocoData data_;
+  std::unique_ptr<WrenchToJoints> wrench_to_joints_;
   std::vector<int> body_id_;     // rig body → MuJoCo body
-  std::vector<bool> movable_;    // rig body has degrees of freedom
+  std::vector<char> movable_;    // rig body has degrees of freedom
   std::vector<int> qpos_, dof_;  // per joint coordinate: MuJoCo qpos and qvel address
   int mocap_ = -1;               // the kinematic root's mocap index, or −1
-  // Point forces gathered for the next step, per rig body: their sum and their moment about
-  // the body's centre of mass (N, N·m, in W).
-  std::vector<Eigen::Vector3d> force_, torque_;
-  std::vector<int> pushed_;      // rig bodies with forces gathered
+  // Point forces gathered for the next step, per MuJoCo body (nbody × 3): their sum and
+  // their moment about the world origin (N, N·m, in W).
+  std::vector<mjtNum> force_, moment_;
+  bool pushed_ = false;          // any force gathered
   mutable bool forward_ = false;
 };
 
@@ -139,8 +145,9 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options) : Physic
   // The armature changes the mass matrix at qpos0, from which MuJoCo derives the constraint
   // solver's scaling: recompute what depends on it.
   mj_setConst(m, data_.get());
-  force_.assign(rig.bodies.size(), Eigen::Vector3d::Zero());
-  torque_.assign(rig.bodies.size(), Eigen::Vector3d::Zero());
+  wrench_to_joints_ = std::make_unique<WrenchToJoints>(m);
+  force_.assign(3 * m->nbody, 0);
+  moment_.assign(3 * m->nbody, 0);
 }
 
 void MujocoWorld::ensure_forward() const {
@@ -162,13 +169,21 @@ void MujocoWorld::check_engine_warnings() const {
 
 Eigen::Isometry3d MujocoWorld::body_pose(int body) const {
   ensure_forward();
-  const int id = body_id_[body];
+  Eigen::Isometry3d X;
+  pose_of(body_id_[body], X);
+  return X;
+}
+
+void MujocoWorld::body_poses(std::vector<Eigen::Isometry3d>& X_WB) const {
+  ensure_forward();
+  X_WB.resize(body_id_.size());
+  for (std::size_t b = 0; b < body_id_.size(); ++b) pose_of(body_id_[b], X_WB[b]);
+}
+
+void MujocoWorld::pose_of(int id, Eigen::Isometry3d& X) const {
   const mjtNum* x = data_->xpos + 3 * id;
   const mjtNum* R = data_->xmat + 9 * id;  // row-major
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
-  X.translation() << x[0], x[1], x[2];
-  return X;
+  X.matrix() << R[0], R[1], R[2], x[0], R[3], R[4], R[5], x[1], R[6], R[7], R[8], x[2], 0, 0, 0, 1;
 }
 
 Eigen::VectorXd MujocoWorld::joint_positions() const {
@@ -208,25 +223,36 @@ void MujocoWorld::set_base_pose(const Eigen::Isometry3d& X_WB) {
 }
 
 void MujocoWorld::apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) {
-  if (!movable_[body]) return;
-  ensure_forward();
-  const mjtNum* c = data_->xipos + 3 * body_id_[body];
-  if (force_[body].isZero(0) && torque_[body].isZero(0)) pushed_.push_back(body);
-  force_[body] += force_W;
-  torque_[body] += (p_W - Eigen::Vector3d(c[0], c[1], c[2])).cross(force_W);
+  apply_forces({PointForce{body, force_W, p_W}});
+}
+
+void MujocoWorld::apply_forces(const std::vector<PointForce>& forces) {
+  for (const PointForce& f : forces) {
+    if (!movable_[f.body]) continue;
+    mjtNum* F = force_.data() + 3 * body_id_[f.body];
+    mjtNum* M = moment_.data() + 3 * body_id_[f.body];
+    const Eigen::Vector3d& p = f.p_W;
+    const Eigen::Vector3d& v = f.force_W;
+    F[0] += v[0];
+    F[1] += v[1];
+    F[2] += v[2];
+    M[0] += p[1] * v[2] - p[2] * v[1];
+    M[1] += p[2] * v[0] - p[0] * v[2];
+    M[2] += p[0] * v[1] - p[1] * v[0];
+    pushed_ = true;
+  }
 }
 
 void MujocoWorld::step() {
   ensure_forward();
   const mjModel* m = model_.get();
   mjData* d = data_.get();
-  for (int body : pushed_) {
-    const int id = body_id_[body];
-    mj_applyFT(m, d, force_[body].data(), torque_[body].data(), d->xipos + 3 * id, id, d->qfrc_applied);
-    force_[body].setZero();
-    torque_[body].setZero();
+  if (pushed_) {
+    wrench_to_joints_->add(m, d, force_.data(), moment_.data(), d->qfrc_applied);
+    std::fill(force_.begin(), force_.end(), 0);
+    std::fill(moment_.begin(), moment_.end(), 0);
+    pushed_ = false;
   }
-  pushed_.clear();
   mj_step2(m, d);
   mju_zero(d->qfrc_applied, m->nv);
   forward_ = false;
@@ -277,11 +303,9 @@ void MujocoWorld::restore_state(const WorldState& state) {
   take(d->qacc_warmstart, m->nv);
   take(d->mocap_pos, 3 * m->nmocap);
   take(d->mocap_quat, 4 * m->nmocap);
-  for (int body : pushed_) {
-    force_[body].setZero();
-    torque_[body].setZero();
-  }
-  pushed_.clear();
+  std::fill(force_.begin(), force_.end(), 0);
+  std::fill(moment_.begin(), moment_.end(), 0);
+  pushed_ = false;
   mju_zero(d->qfrc_applied, m->nv);
   for (mjWarningStat& warning : d->warning) warning = mjWarningStat{};  // a blown-up world may start again
   forward_ = false;

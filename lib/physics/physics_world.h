@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 
+#include "lib/physics/point_force.h"
 #include "lib/rig/rig.h"
 
 namespace sinew {
@@ -83,6 +84,8 @@ class PhysicsWorld {
 
   // X_WB of body `body` at the current state.
   virtual Eigen::Isometry3d body_pose(int body) const = 0;
+  // X_WB of every body, in Rig::bodies order, into `X_WB` (sized to the body count).
+  virtual void body_poses(std::vector<Eigen::Isometry3d>& X_WB) const = 0;
   // Joint coordinates (rad or m, 0 at the rest pose) and their rates (rad/s or m/s), one per
   // joint_coordinates(rig()) entry, in that order.
   virtual Eigen::VectorXd joint_positions() const = 0;
@@ -98,6 +101,8 @@ class PhysicsWorld {
   // Applies `force_W` (N, in W) at the point `p_W` (m, in W) of body `body` during the next
   // step only; forces on one body add up. Kinematic bodies ignore forces.
   virtual void apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) = 0;
+  // apply_force for each of `forces`, in one call (the muscle models give dozens per step).
+  virtual void apply_forces(const std::vector<PointForce>& forces) = 0;
 
   // Advances time by options().time_step(), then forgets the applied forces.
   virtual void step() = 0;

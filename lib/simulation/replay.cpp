@@ -15,14 +15,10 @@ Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d& a, const Eigen::Isom
   return X;
 }
 
-[[noreturn]] void blew_up(const PhysicsWorld& world, int frame, const std::string& what) {
+[[noreturn]] void blew_up(int frame, double time, const std::string& what) {
   std::ostringstream text;
-  text << "the simulation blew up at frame " << frame << " (t = " << world.time() << " s): " << what;
+  text << "the simulation blew up at frame " << frame << " (t = " << time << " s): " << what;
   throw Error(text.str());
-}
-
-void read_poses(const PhysicsWorld& world, std::vector<Eigen::Isometry3d>& X_WB) {
-  for (std::size_t b = 0; b < X_WB.size(); ++b) X_WB[b] = world.body_pose(static_cast<int>(b));
 }
 
 }  // namespace
@@ -51,7 +47,7 @@ void check_blow_up(const PhysicsWorld& world, const BlowUpLimits& limits, int fr
         what << " is " << past << " past its limit [" << axis.lower << ", " << axis.upper << "], beyond the bound "
              << limits.max_limit_violation;
       }
-      blew_up(world, frame, what.str());
+      blew_up(frame, world.time(), what.str());
     }
   }
 }
@@ -80,7 +76,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
 
   for (int frame = 0; frame < options.frames; ++frame) {
     const double t = world.time();
-    read_poses(world, X_WB);
+    world.body_poses(X_WB);
     out.times.push_back(t);
     out.X_WB.push_back(X_WB);
     out.joint_positions.push_back(world.joint_positions());
@@ -91,7 +87,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
     for (Eigen::Index m = 0; m < a.size(); ++m) {
       if (!(a[m] >= 0 && a[m] <= 1)) {
         std::ostringstream text;
-        text << "frame " << frame << ": the activation of muscle " << rig.muscles[m].name << " is " << a[m]
+        text << "frame " << frame + 1 << ": the activation of muscle " << rig.muscles[m].name << " is " << a[m]
              << ", outside [0, 1]";
         throw Error(text.str());
       }
@@ -107,13 +103,19 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
         const double s = static_cast<double>(step + 1) / substeps;
         world.set_base_pose(interpolate_pose(options.base_poses[frame], options.base_poses[frame + 1], s));
       }
-      if (step > 0 || !options.base_poses.empty()) read_poses(world, X_WB);
-      drive.tensions(a, t + step * dt, tension);
+      if (step > 0 || !options.base_poses.empty()) world.body_poses(X_WB);
+      if (drive.varies_in_time()) drive.tensions(a, t + step * dt, tension);
       muscle_forces(paths, options.model, X_WB, tension, forces);
-      for (const PointForce& force : forces) world.apply_force(force.body, force.force_W, force.p_W);
-      world.step();
-      check_blow_up(world, options.limits, frame);
+      world.apply_forces(forces);
+      try {
+        world.step();
+      } catch (const Error& e) {  // the engine's own check (MuJoCo resets such a state)
+        blew_up(frame + 2, t + (step + 1) * dt, e.what());
+      }
     }
+    // Once a frame: a blown-up state stays blown up (and MuJoCo's own check of bad numbers
+    // runs at every step).
+    check_blow_up(world, options.limits, frame + 2);
   }
   return out;
 }

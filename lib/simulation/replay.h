@@ -45,11 +45,12 @@ struct Replay {
 // Runs the world from its current state. The source's activations are shaped by `drive`
 // (noise, disabled muscles) and held over each frame; tensions follow at every step (force
 // scale curves). A non-finite state, a joint faster than the limit or past its limit by more
-// than the bound is an Error naming the frame; nothing of such a run is returned.
+// than the bound is an Error naming the frame (from 1); nothing of such a run is returned.
 Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive, const ReplayOptions& options);
 
-// The check replay() makes after every step, for callers that step a world themselves: an
-// Error naming `frame` when the world's state is not finite or beyond `limits`.
+// The check replay() makes at every frame, for callers that step a world themselves: an
+// Error naming `frame` (numbered from 1, as the outputs number frames) when the world's
+// state is not finite or beyond `limits`.
 void check_blow_up(const PhysicsWorld& world, const BlowUpLimits& limits, int frame);
 
 }  // namespace sinew
