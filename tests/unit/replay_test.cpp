@@ -1,0 +1,132 @@
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "lib/simulation/replay.h"
+#include "tests/unit/error_text.h"
+#include "tests/unit/test_rigs.h"
+
+using namespace sinew;
+using sinew::test::error_text;
+
+namespace {
+
+Replay run(const Rig& rig, const std::vector<std::pair<std::string, double>>& activations, int frames,
+           MuscleDriveSettings settings = {}, PhysicsOptions physics = {}, ReplayOptions options = {}) {
+  const auto world = make_physics_world(rig, physics);
+  ConstantActivations source(rig, activations);
+  MuscleDrive drive(rig, settings);
+  options.frames = frames;
+  return replay(*world, source, drive, options);
+}
+
+// A source that gives what it is told, to test the loop's checks.
+class FixedSource final : public ActivationSource {
+ public:
+  explicit FixedSource(Eigen::VectorXd a) : a_(std::move(a)) {}
+  void activations(int, double, const std::vector<Eigen::Isometry3d>&, Eigen::VectorXd& a) override { a = a_; }
+
+ private:
+  Eigen::VectorXd a_;
+};
+
+}  // namespace
+
+TEST_CASE("a replay records every frame: times, poses, joints, tip, activations, tensions") {
+  const Rig rig = test::box_finger();
+  const Replay replay = run(rig, {{"flexor", 0.5}}, 10);
+  REQUIRE(replay.times.size() == 10);
+  CHECK(replay.frame_rate == 30);
+  CHECK(replay.times[0] == 0);
+  CHECK(replay.times[9] == Approx(9.0 / 30));
+  REQUIRE(replay.X_WB.size() == 10);
+  CHECK(replay.X_WB[0][3].isApprox(rig.bodies[3].X_WB));
+  CHECK(replay.joint_positions[9][0] > 0.05);  // the flexor flexes the MCP
+  REQUIRE(replay.tip_W.size() == 10);
+  CHECK(replay.tip_W[9].isApprox(replay.X_WB[9][3] * rig.end_effector->p_BE_B));
+  CHECK(replay.activations[4] == Eigen::Vector2d(0.5, 0));
+  CHECK(replay.tensions[4] == Eigen::Vector2d(5, 0));  // a·F, F = 10 N
+}
+
+TEST_CASE("the same inputs replay to the same numbers") {
+  const Rig rig = test::box_finger();
+  MuscleDriveSettings noisy;
+  noisy.noise = 0.2;
+  noisy.seed = 11;
+  const Replay a = run(rig, {{"flexor", 0.5}, {"extensor", 0.2}}, 30, noisy);
+  const Replay b = run(rig, {{"flexor", 0.5}, {"extensor", 0.2}}, 30, noisy);
+  CHECK(a.joint_positions == b.joint_positions);
+  CHECK(a.activations == b.activations);
+  CHECK(a.activations[3] != a.activations[4]);  // noise changes them frame by frame
+}
+
+TEST_CASE("a disabled muscle records and exerts nothing") {
+  const Rig rig = test::box_finger();
+  MuscleDriveSettings settings;
+  settings.disabled = {"flexor"};
+  const Replay replay = run(rig, {{"flexor", 1}}, 15, settings);
+  const Replay idle = run(rig, {}, 15);
+  CHECK(replay.activations[14] == Eigen::Vector2d::Zero());
+  CHECK(replay.joint_positions[14] == idle.joint_positions[14]);
+}
+
+TEST_CASE("a moving base carries the finger") {
+  const Rig rig = test::box_finger();
+  ReplayOptions options;
+  for (int f = 0; f < 10; ++f) {
+    Eigen::Isometry3d X = rig.bodies[0].X_WB;
+    X.translation() += Eigen::Vector3d(0, 0, 0.01 * f);
+    options.base_poses.push_back(X);
+  }
+  PhysicsOptions physics;
+  physics.gravity = false;
+  const Replay replay = run(rig, {}, 10, {}, physics, options);
+  CHECK(replay.X_WB[9][0].translation().z() == Approx(0.09));
+  CHECK(replay.tip_W[9].z() == Approx(0.09).margin(1e-6));
+  options.base_poses.pop_back();
+  CHECK_THROWS_WITH(run(rig, {}, 10, {}, physics, options), Catch::Contains("9 frames"));
+}
+
+TEST_CASE("a blow-up is an Error naming the frame") {
+  const Rig rig = test::box_finger();
+  MuscleDriveSettings settings;
+  settings.force = 1e20;
+  const std::string message = error_text([&] { run(rig, {{"flexor", 1}}, 10, settings); });
+  CHECK(message.rfind("the simulation blew up at frame ", 0) == 0);
+}
+
+TEST_CASE("a runaway joint is a blow-up, by the bounds asked for") {
+  const Rig rig = test::box_finger();
+  ReplayOptions options;
+  options.limits.max_speed = 0.5;  // rad/s: a full flexor is far faster
+  CHECK_THAT(error_text([&] { run(rig, {{"flexor", 1}}, 10, {}, {}, options); }),
+             Catch::Contains("at frame 2 (t = 0.0333") && Catch::Contains("per second, beyond the bound 0.5"));
+}
+
+TEST_CASE("a source giving activations outside [0, 1] stops the replay, naming frame and muscle") {
+  const Rig rig = test::box_finger();
+  const auto world = make_physics_world(rig, PhysicsOptions{});
+  FixedSource source(Eigen::Vector2d(0.5, 1.5));
+  MuscleDrive drive(rig, {});
+  ReplayOptions options;
+  options.frames = 3;
+  CHECK(error_text([&] { replay(*world, source, drive, options); }) ==
+        "frame 1: the activation of muscle extensor is 1.5, outside [0, 1]");
+}
+
+TEST_CASE("with collisions, a curling finger stops on its own base") {
+  Rig rig = test::box_finger();
+  for (Joint& joint : rig.joints) joint.axes[0].upper = M_PI;  // room to curl through the base
+  PhysicsOptions free, colliding;
+  colliding.collisions = true;
+  ReplayOptions thesis;  // its normal forces curl the finger as far as the joints let it
+  thesis.model = MuscleModel::Thesis;
+  MuscleDriveSettings settings;
+  settings.force = 1;
+  const Replay through = run(rig, {{"flexor", 1}}, 60, settings, free, thesis);
+  const Replay stopped = run(rig, {{"flexor", 1}}, 60, settings, colliding, thesis);
+  const double curl_through = through.joint_positions.back().sum();
+  const double curl_stopped = stopped.joint_positions.back().sum();
+  INFO(curl_through << " " << curl_stopped);
+  CHECK(curl_through > curl_stopped + 0.3);
+}
