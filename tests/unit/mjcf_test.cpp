@@ -102,3 +102,19 @@ TEST_CASE("without muscle paths the MJCF has no sites or tendons; joined bones n
     CHECK(xml.find(std::string("<exclude ") + pair + "/>") != std::string::npos);
   }
 }
+
+TEST_CASE("a d6jnt becomes slide and hinge joints, its locked axes left out") {
+  std::vector<JointRecord> joints = sinew::test::forefinger_joints();
+  joints[2].type = JointType::SixDof;  // PIPJnt
+  RigBuildOptions options;
+  options.joint_settings = {{JointSetting::Kind::Range, "PIPJnt", "x", -0.001, 0.001, 0, {}}};
+  Rig rig = build_rig(sinew::test::forefinger_hulls(), joints, sinew::test::forefinger_muscles(),
+                      sinew::test::forefinger_end(), options);
+  std::string xml = rig_to_mjcf(rig);
+  MjcfSummary model = inspect_mjcf(xml);
+  CHECK(model.joints == 2 + 4 + 1);  // PIP: x, twist, abduction, flexion
+  CHECK(xml.find("<joint name=\"PIPJnt.x\" type=\"slide\"") != std::string::npos);
+  Eigen::Vector3d slid = inspect_mjcf(xml, {{"PIPJnt.x", 0.001}}).sites_at.at("endEffectorPointLocator");
+  Eigen::Vector3d rest = model.sites_at.at("endEffectorPointLocator");
+  CHECK(((slid - rest) - 0.001 * rig.find_joint("PIPJnt")->X_WJ.linear().col(0)).norm() < 1e-12);
+}
