@@ -1,4 +1,4 @@
-#include "formats/gltf_animation.h"
+#include "formats/gltf_replay.h"
 
 #include <cstring>
 #include <sstream>

@@ -2,7 +2,7 @@
 
 #include <tiny_gltf.h>
 
-#include "formats/gltf_animation.h"
+#include "formats/gltf_replay.h"
 #include "lib/core/error.h"
 
 using namespace sinew;
