@@ -105,8 +105,7 @@ RigChain resolve_rig_chain(const Rig& rig, const std::vector<std::string>& names
 Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const MocapOptions& options,
                              std::vector<std::string>* unused_columns) {
   if (options.chains.empty()) throw Error("no chain to extract: name one with --chain");
-  std::vector<RigChain> chains;
-  for (std::size_t c = 0; c < options.chains.size(); ++c) chains.push_back(resolve_rig_chain(rig, options.chains[c], c, table.source));
+  for (std::size_t c = 0; c < options.chains.size(); ++c) resolve_rig_chain(rig, options.chains[c], c, table.source);
   CoordinateColumns columns = match_coordinate_columns(rig, table.columns);
   if (unused_columns) *unused_columns = columns.unused;
   if (columns.unused.size() == table.columns.size()) {
@@ -128,8 +127,21 @@ Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const
     for (std::size_t k = 1; k < kept.times.size(); ++k) uniform = uniform && std::abs(kept.times[k] - kept.times[k - 1] - step) <= 1e-4 * step;
     if (uniform) motion.frame_time = step;
   }
-  for (std::size_t k = 0; k < kept.rows.size(); ++k) {
-    RigPose pose = forward_kinematics(rig, coordinates_at(rig, kept, columns, k));
+  std::vector<RigPose> poses;
+  for (std::size_t k = 0; k < kept.rows.size(); ++k) poses.push_back(forward_kinematics(rig, coordinates_at(rig, kept, columns, k)));
+  motion.frames = rig_poses_to_vectors(rig, poses, motion.frame_time, options.chains, table.source).frames;
+  if (options.mirror_axis) mirror_motion(motion, *options.mirror_axis);
+  return motion;
+}
+
+Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, std::optional<double> frame_time,
+                            const std::vector<std::vector<std::string>>& chain_names, const std::string& source) {
+  std::vector<RigChain> chains;
+  for (std::size_t c = 0; c < chain_names.size(); ++c) chains.push_back(resolve_rig_chain(rig, chain_names[c], c, source));
+  Motion motion;
+  motion.frame_time = frame_time;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const RigPose& pose = poses[k];
     MotionFrame frame;
     frame.number = static_cast<long long>(k) + 1;
     for (std::size_t c = 0; c < chains.size(); ++c) {
@@ -140,12 +152,24 @@ Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const
         points_W.push_back(pose.X_WB[rig.body_index(end_effector.body)] * end_effector.p_BE_B);
       }
       frame.chains.push_back(frame_chain(static_cast<int>(c), frame.number, points_W, chains[c].names,
-                                         pose.X_WJ[chains[c].joints.front()].linear(), table.source));
+                                         pose.X_WJ[chains[c].joints.front()].linear(), source));
     }
     motion.frames.push_back(std::move(frame));
   }
-  if (options.mirror_axis) mirror_motion(motion, *options.mirror_axis);
   return motion;
+}
+
+std::vector<std::string> end_effector_chain(const Rig& rig) {
+  if (!rig.end_effector) throw Error("rig '" + rig.name + "' has no end effector to end a chain at: name the chain's joints");
+  const EndEffector& end = *rig.end_effector;
+  // Up from the end effector's body to the linkID joint, then reversed.
+  std::vector<std::string> chain;
+  for (const Joint* joint = rig.joint_to(end.body); joint; joint = rig.joint_to(joint->parent)) {
+    chain.push_back(joint->name);
+    if (joint->name == end.chain_start_joint) return {chain.rbegin(), chain.rend()};
+  }
+  throw Error("rig '" + rig.name + "': the end effector's linkID joint '" + end.chain_start_joint +
+              "' is not on the way from the root to its body " + end.body + ": name the chain's joints");
 }
 
 }  // namespace sinew

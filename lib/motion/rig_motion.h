@@ -3,6 +3,7 @@
 // MyoSuite keep motion): per frame the rig's coordinates, forward kinematics, and the vector
 // chains through the rig's joints (thesis §5.4.3.2).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,5 +43,17 @@ JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table, co
 // sinew::Error.
 Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const MocapOptions& options,
                              std::vector<std::string>* unused_columns = nullptr);
+
+// The vector chains of the rig at `poses` (one per frame, numbered from 1), built as
+// rig_motion_to_vectors builds them: per chain (names of rig joints) the joints' origins and,
+// where the last joint's child carries the end effector, the end effector; the root frame is
+// the first joint's moving frame. `source` names the poses' origin in messages.
+Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, std::optional<double> frame_time,
+                            const std::vector<std::vector<std::string>>& chains, const std::string& source);
+
+// The rig's own chain: from the end effector's linkID joint (EndEffector::chain_start_joint)
+// down through the joints to the end effector's body (the sample's WristJnt, MCPJnt, PIPJnt,
+// DIPJnt). A rig without an end effector, or whose linkID joint is not above it, is an Error.
+std::vector<std::string> end_effector_chain(const Rig& rig);
 
 }  // namespace sinew

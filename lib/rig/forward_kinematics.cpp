@@ -61,4 +61,20 @@ RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q, const Eige
   return pose;
 }
 
+RigPose rig_pose_of_bodies(const Rig& rig, std::vector<Eigen::Isometry3d> X_WB) {
+  if (X_WB.size() != rig.bodies.size()) {
+    throw Error("rig '" + rig.name + "' has " + std::to_string(rig.bodies.size()) + " bodies, given poses for " +
+                std::to_string(X_WB.size()));
+  }
+  RigPose pose;
+  pose.X_WB = std::move(X_WB);
+  for (const Joint& joint : rig.joints) {
+    const int child = rig.body_index(joint.child);
+    if (child < 0) throw Error("joint '" + joint.name + "' moves '" + joint.child + "', which is not a body of the rig");
+    const Eigen::Isometry3d X_JC = joint.X_WJ.inverse() * rig.bodies[child].X_WB;
+    pose.X_WJ.push_back(pose.X_WB[child] * X_JC.inverse());
+  }
+  return pose;
+}
+
 }  // namespace sinew

@@ -35,6 +35,10 @@ struct RigPose {
 RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q);
 RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q, const Eigen::Isometry3d& X_W_root);
 
+// The pose of the rig with its bodies at `X_WB` (rig.bodies order; a simulation's), each
+// joint's moving frame J' carried by its child: X_WJ' = X_WC · X_J'C.
+RigPose rig_pose_of_bodies(const Rig& rig, std::vector<Eigen::Isometry3d> X_WB);
+
 // M(q) of one joint (see above): its axes composed in order.
 Eigen::Isometry3d joint_motion(const Joint& joint, const std::vector<double>& q);
 

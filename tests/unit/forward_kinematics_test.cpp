@@ -94,3 +94,11 @@ TEST_CASE("forward kinematics refuses coordinates of the wrong shape and joints 
   missing.joints[0].child = "Nail";
   CHECK_THROWS_WITH(forward_kinematics(missing, {{0}}), Catch::Contains("not both bodies"));
 }
+
+TEST_CASE("bodies' poses give the joints' moving frames, as forward kinematics does") {
+  const Rig rig = hinge_rig();
+  const RigPose moved = forward_kinematics(rig, {{0.7}}, pose({0.1, 0.2, 0.3}));
+  const RigPose again = rig_pose_of_bodies(rig, moved.X_WB);
+  CHECK(again.X_WJ[0].isApprox(moved.X_WJ[0], 1e-12));
+  CHECK_THROWS_AS(rig_pose_of_bodies(rig, {pose({0, 0, 0})}), Error);
+}

@@ -88,3 +88,34 @@ TEST_CASE("rig motion errors name the joints and the columns") {
   CoordinateTable other = parse_mot("o.mot", "inDegrees=no\nendheader\ntime hip\n0 1\n").table;
   CHECK_THROWS_WITH(rig_motion_to_vectors(rig, other, one_chain({"Knuckle", "Tip"})), Catch::Contains("no column names a coordinate"));
 }
+
+TEST_CASE("bodies' poses give the same vector chains as the joint angles that put them there") {
+  Rig rig = finger_rig();
+  const CoordinateTable table = parse_mot("t.mot", kTable).table;
+  const Motion from_angles = rig_motion_to_vectors(rig, table, one_chain({"Knuckle", "Tip"}));
+  std::vector<RigPose> poses;
+  const CoordinateColumns columns = match_coordinate_columns(rig, table.columns);
+  for (std::size_t k = 0; k < table.rows.size(); ++k) {
+    poses.push_back(rig_pose_of_bodies(rig, forward_kinematics(rig, coordinates_at(rig, table, columns, k)).X_WB));
+  }
+  const Motion from_poses = rig_poses_to_vectors(rig, poses, 0.1, {{"Knuckle", "Tip"}}, "replay");
+  REQUIRE(from_poses.frames.size() == 3);
+  CHECK(from_poses.frame_time == 0.1);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const VectorChain& a = from_angles.frames[k].chains[0];
+    const VectorChain& b = from_poses.frames[k].chains[0];
+    CHECK(b.endnode.isApprox(a.endnode, 1e-12));
+    CHECK(b.vectors[1].coords.isApprox(a.vectors[1].coords, 1e-12));
+  }
+}
+
+TEST_CASE("a rig's own chain runs from the end effector's linkID joint to its body") {
+  Rig rig = finger_rig();
+  CHECK(end_effector_chain(rig) == std::vector<std::string>{"Knuckle", "Tip"});
+  rig.end_effector->chain_start_joint = "Tip";
+  CHECK(end_effector_chain(rig) == std::vector<std::string>{"Tip"});
+  rig.end_effector->chain_start_joint = "Wrist";
+  CHECK_THROWS_WITH(end_effector_chain(rig), Catch::Contains("linkID joint 'Wrist' is not on the way"));
+  rig.end_effector.reset();
+  CHECK_THROWS_AS(end_effector_chain(rig), Error);
+}
