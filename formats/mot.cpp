@@ -89,6 +89,7 @@ MotFile parse_mot(const std::string& file_name, const std::string& text) {
   while (i < lines.size() && lines[i].text.empty()) ++i;
   if (i == lines.size()) throw Error({file_name, lines.back().number}, "no column labels after endheader");
   const int label_line = lines[i].number;
+  table.label_line = label_line;
   std::vector<std::string_view> labels = split_words(lines[i].text);
   if (!same_name(labels.front(), "time")) {
     throw Error({file_name, label_line}, "the first column must be time, found '" + std::string(labels.front()) + "'");
@@ -123,6 +124,7 @@ MotFile parse_mot(const std::string& file_name, const std::string& text) {
     }
     table.times.push_back(row.front());
     table.rows.emplace_back(row.begin() + 1, row.end());
+    table.row_lines.push_back(number);
   }
   if (rows && static_cast<long long>(table.rows.size()) != *rows) {
     throw Error({file_name, 0}, "the header says " + std::to_string(*rows) + " rows, the file has " +
@@ -132,5 +134,19 @@ MotFile parse_mot(const std::string& file_name, const std::string& text) {
 }
 
 MotFile read_mot_file(const std::string& path) { return parse_mot(path, read_text_file(path)); }
+
+std::string format_mot(const CoordinateTable& table, const std::string& name) {
+  std::string text = name + "\nversion=1\nnRows=" + std::to_string(table.rows.size()) +
+                     "\nnColumns=" + std::to_string(table.columns.size() + 1) +
+                     "\ninDegrees=" + (table.in_degrees ? "yes" : "no") + "\nendheader\ntime";
+  for (const std::string& column : table.columns) text += "\t" + column;
+  text += "\n";
+  for (std::size_t k = 0; k < table.rows.size(); ++k) {
+    text += format_double(table.times[k]);
+    for (double value : table.rows[k]) text += "\t" + format_double(value);
+    text += "\n";
+  }
+  return text;
+}
 
 }  // namespace sinew

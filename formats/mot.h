@@ -19,4 +19,10 @@ struct MotFile {
 MotFile parse_mot(const std::string& file_name, const std::string& text);
 MotFile read_mot_file(const std::string& path);
 
+// The text of `table` as an OpenSim storage file: the title `name`, version=1, nRows,
+// nColumns (with time), inDegrees, endheader, tab-separated labels and rows, numbers in their
+// shortest round-trip form. parse_mot reads it back to the same table. Column names must be
+// single words (no blanks).
+std::string format_mot(const CoordinateTable& table, const std::string& name);
+
 }  // namespace sinew

@@ -19,6 +19,10 @@ struct CoordinateTable {
   std::vector<double> times;              // s, increasing
   std::vector<std::vector<double>> rows;  // rows[k][c]: column c at times[k]
   bool in_degrees = false;                // rotational coordinates in degrees (translations in m)
+  // Where the labels and each row were read (file lines), for messages; 0 and empty for a
+  // table made in memory.
+  int label_line = 0;
+  std::vector<int> row_lines;
 };
 
 // Which rig coordinate each column drives: the column named "<joint>_<axis>" or

@@ -45,3 +45,26 @@ TEST_CASE("OpenSim table errors name the file and line") {
   CHECK(error_of("nRows=3\nendheader\ntime a\n0 1\n") == "t.mot: the header says 3 rows, the file has 1");
   CHECK(error_of("endheader\ntime a a\n") == "t.mot:2: column 'a' appears twice");
 }
+
+TEST_CASE("OpenSim tables remember where their labels and rows were") {
+  const CoordinateTable table = parse_mot("t.mot", kTable).table;
+  CHECK(table.label_line == 7);
+  CHECK(table.row_lines == std::vector<int>{8, 9, 10});
+}
+
+TEST_CASE("a table written as a storage file reads back the same") {
+  CoordinateTable table;
+  table.columns = {"flexor.activation", "extensor.activation"};
+  table.times = {0, 1.0 / 30};
+  table.rows = {{0.25, 1}, {0.1, 0}};
+  const std::string text = format_mot(table, "activations");
+  CHECK(text ==
+        "activations\nversion=1\nnRows=2\nnColumns=3\ninDegrees=no\nendheader\n"
+        "time\tflexor.activation\textensor.activation\n0\t0.25\t1\n0.03333333333333333\t0.1\t0\n");
+  const MotFile back = parse_mot("a.sto", text);
+  CHECK(back.warnings.empty());
+  CHECK(back.table.columns == table.columns);
+  CHECK(back.table.times == table.times);
+  CHECK(back.table.rows == table.rows);
+  CHECK_FALSE(back.table.in_degrees);
+}
