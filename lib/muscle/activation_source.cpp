@@ -20,9 +20,13 @@ int muscle_index(const Rig& rig, const std::string& name, const SourceLocation& 
   for (std::size_t i = 0; i < rig.muscles.size(); ++i) {
     if (rig.muscles[i].name == name) return static_cast<int>(i);
   }
-  std::string known;
-  for (const Muscle& muscle : rig.muscles) known += (known.empty() ? "" : ", ") + muscle.name;
-  throw Error(where, "unknown muscle '" + name + "' (the rig's muscles: " + (known.empty() ? "none" : known) + ")");
+  throw Error(where, "unknown muscle '" + name + "' (the rig's muscles: " + muscle_names(rig) + ")");
+}
+
+std::string muscle_names(const Rig& rig) {
+  std::string names;
+  for (const Muscle& muscle : rig.muscles) names += (names.empty() ? "" : ", ") + muscle.name;
+  return names.empty() ? "none" : names;
 }
 
 ConstantActivations::ConstantActivations(Eigen::VectorXd a) : a_(std::move(a)) {

@@ -26,6 +26,8 @@ class ActivationSource {
 // The index of the muscle named `name` in `rig`, or an Error at `where` listing the rig's
 // muscles.
 int muscle_index(const Rig& rig, const std::string& name, const SourceLocation& where = {});
+// The rig's muscle names, comma-separated ("none" when it has none), for messages.
+std::string muscle_names(const Rig& rig);
 
 // The same activations at every frame.
 class ConstantActivations final : public ActivationSource {

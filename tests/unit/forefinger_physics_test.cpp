@@ -38,6 +38,12 @@ struct Run {
   std::vector<std::string> disabled;
 };
 
+Run with_model(MuscleModel model) {
+  Run run;
+  run.model = model;
+  return run;
+}
+
 double model_force(const Run& run) { return (run.model == MuscleModel::Thesis ? 0.5 : 10) * run.force_scale; }
 
 // `seconds` of the muscles `active` at activation 1, from `start` (the rest pose when empty).
@@ -107,7 +113,7 @@ TEST_CASE("forefinger: the sample's joint coordinates are MCP abduction and flex
 TEST_CASE("forefinger: the flexors flex MCP, PIP and DIP; then the extensors extend them") {
   for (MuscleModel model : kModels) {
     INFO(muscle_model_name(model));
-    const Run run{model};
+    const Run run = with_model(model);
     WorldState flexed;
     const Replay flexing = simulate(run, kFlexors, 1.0, nullptr, &flexed);
     const Eigen::VectorXd& q_flexed = flexing.joint_positions.back();
@@ -123,8 +129,8 @@ TEST_CASE("forefinger: the flexors flex MCP, PIP and DIP; then the extensors ext
 TEST_CASE("forefinger: the abductor and the adductor move the finger to opposite sides") {
   for (MuscleModel model : kModels) {
     INFO(muscle_model_name(model));
-    const Replay abducting = simulate({model}, {"muscleGrp_ABD"}, 1.0);
-    const Replay adducting = simulate({model}, {"muscleGrp_ADD"}, 1.0);
+    const Replay abducting = simulate(with_model(model), {"muscleGrp_ABD"}, 1.0);
+    const Replay adducting = simulate(with_model(model), {"muscleGrp_ADD"}, 1.0);
     CHECK(abducting.joint_positions.back()[kAbduction] > 5 * kDegree);
     CHECK(adducting.joint_positions.back()[kAbduction] < -5 * kDegree);
     CHECK(worst_limit_violation(abducting) < 2 * kDegree);
@@ -147,7 +153,7 @@ TEST_CASE("forefinger: without activation (and gravity) the finger stays at its 
 TEST_CASE("forefinger: doubling F reaches the same pose sooner") {
   for (MuscleModel model : kModels) {
     INFO(muscle_model_name(model));
-    Run single{model}, doubled{model};
+    Run single = with_model(model), doubled = with_model(model);
     doubled.force_scale = 2;
     const Replay with_f = simulate(single, kFlexors, 1.0);
     const Replay with_2f = simulate(doubled, kFlexors, 1.0);
@@ -164,10 +170,10 @@ TEST_CASE("forefinger: doubling F reaches the same pose sooner") {
 TEST_CASE("forefinger: disabled flexors cannot flex the finger") {
   for (MuscleModel model : kModels) {
     INFO(muscle_model_name(model));
-    Run disabled{model};
+    Run disabled = with_model(model);
     disabled.disabled = kFlexors;
     const Replay tried = simulate(disabled, kFlexors, 1.0);
-    const Replay idle = simulate({model}, {}, 1.0);
+    const Replay idle = simulate(with_model(model), {}, 1.0);
     CHECK(tried.joint_positions.back() == idle.joint_positions.back());
     CHECK(tried.activations.back().isZero());
   }
