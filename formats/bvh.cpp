@@ -1,6 +1,8 @@
 #include "formats/bvh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string_view>
 
 #include "formats/numbers.h"
@@ -281,5 +283,84 @@ SkeletonClip parse_bvh(const std::string& file_name, const std::string& text) {
 }
 
 SkeletonClip read_bvh_file(const std::string& path) { return parse_bvh(path, read_text_file(path)); }
+
+namespace {
+
+constexpr double kDegreesPerRadian = 180 / 3.14159265358979323846;
+
+// The angles (z, x, y) of R = Rz(z)·Rx(x)·Ry(y), degrees, x in [−90, 90]: the values of the
+// channels Zrotation Xrotation Yrotation.
+Eigen::Vector3d zxy_degrees(const Eigen::Quaterniond& rotation) {
+  const Eigen::Matrix3d R = rotation.normalized().toRotationMatrix();
+  const double x = std::asin(std::clamp(R(2, 1), -1.0, 1.0));
+  double z = std::atan2(-R(0, 1), R(1, 1));
+  double y = std::atan2(-R(2, 0), R(2, 2));
+  if (std::abs(R(2, 1)) > 1 - 1e-12) {  // gimbal lock: y folds into z
+    y = 0;
+    z = std::atan2(R(1, 0), R(0, 0));
+  }
+  return Eigen::Vector3d(z, x, y) * kDegreesPerRadian;
+}
+
+std::string triple(const Eigen::Vector3d& v) {
+  return format_double(v.x()) + " " + format_double(v.y()) + " " + format_double(v.z());
+}
+
+void check_rigid(const SkeletonClip& clip, std::size_t joint) {
+  const SkeletonJoint& j = clip.joints[joint];
+  for (const std::vector<JointPose>& frame : clip.frames) {
+    const JointPose& pose = frame[joint];
+    if (!pose.scale.isApprox(Eigen::Vector3d::Ones(), 1e-12)) throw Error("BVH: joint '" + j.name + "' is scaled");
+    if (j.parent >= 0 && !pose.translation.isApprox(clip.frames.front()[joint].translation, 1e-9)) {
+      throw Error("BVH: joint '" + j.name + "' moves in its parent other than by turning; BVH offsets are fixed");
+    }
+  }
+}
+
+void write_joint(std::string& text, const SkeletonClip& clip, std::size_t joint, const std::string& indent) {
+  const SkeletonJoint& j = clip.joints[joint];
+  const Eigen::Vector3d offset = j.parent < 0 || clip.frames.empty() ? Eigen::Vector3d::Zero()
+                                                                     : clip.frames.front()[joint].translation;
+  if (j.end_site) {
+    text += indent + "End Site\n" + indent + "{\n" + indent + "\tOFFSET " + triple(offset) + "\n" + indent + "}\n";
+    return;
+  }
+  text += indent + (j.parent < 0 ? "ROOT " : "JOINT ") + j.name + "\n" + indent + "{\n";
+  text += indent + "\tOFFSET " + triple(offset) + "\n";
+  text += indent + (j.parent < 0 ? "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                                 : "\tCHANNELS 3 Zrotation Xrotation Yrotation\n");
+  for (std::size_t child = joint + 1; child < clip.joints.size(); ++child) {
+    if (clip.joints[child].parent == static_cast<int>(joint)) write_joint(text, clip, child, indent + "\t");
+  }
+  text += indent + "}\n";
+}
+
+}  // namespace
+
+std::string format_bvh(const SkeletonClip& clip) {
+  for (std::size_t j = 0; j < clip.joints.size(); ++j) check_rigid(clip, j);
+  std::string text = "HIERARCHY\n";
+  for (std::size_t j = 0; j < clip.joints.size(); ++j) {
+    if (clip.joints[j].parent < 0) write_joint(text, clip, j, "");
+  }
+  text += "MOTION\nFrames: " + std::to_string(clip.frames.size()) + "\nFrame Time: " + format_double(clip.frame_time) + "\n";
+  for (const std::vector<JointPose>& frame : clip.frames) {
+    std::string line;
+    // Channel values in the order the hierarchy declares them: depth first, as written.
+    std::function<void(std::size_t)> values = [&](std::size_t joint) {
+      if (clip.joints[joint].end_site) return;
+      if (clip.joints[joint].parent < 0) line += (line.empty() ? "" : " ") + triple(frame[joint].translation);
+      line += (line.empty() ? "" : " ") + triple(zxy_degrees(frame[joint].rotation));
+      for (std::size_t child = joint + 1; child < clip.joints.size(); ++child) {
+        if (clip.joints[child].parent == static_cast<int>(joint)) values(child);
+      }
+    };
+    for (std::size_t j = 0; j < clip.joints.size(); ++j) {
+      if (clip.joints[j].parent < 0) values(j);
+    }
+    text += line + "\n";
+  }
+  return text;
+}
 
 }  // namespace sinew

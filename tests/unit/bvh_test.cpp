@@ -87,3 +87,36 @@ TEST_CASE("BVH errors name the file and line") {
         "t.bvh:5: unexpected end of file in joint 'A'");
   CHECK(error_of("HIERARCHY\nROOT A\n{\nOFFSET 0 0\nCHANNELS 1 Xrotation\n}\n") == "t.bvh:4: missing a coordinate of OFFSET");
 }
+
+TEST_CASE("a clip written as BVH reads back to the same poses") {
+  SkeletonClip clip;
+  clip.frame_time = 0.04;
+  clip.joints = {{"Base", -1, false}, {"Knuckle", 0, false}, {"Tip", 1, false}, {"Tip End Site", 2, true}};
+  auto pose = [](Eigen::Vector3d p, double angle, Eigen::Vector3d axis) {
+    JointPose joint;
+    joint.translation = p;
+    joint.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized()));
+    return joint;
+  };
+  for (int f = 0; f < 3; ++f) {
+    clip.frames.push_back({pose({1.0 + f, 2, 3}, 0.1 * f, {0, 0, 1}), pose({-4, 0, 0.5}, 0.4 * f, {0.2, 0.3, 1}),
+                           pose({-2, 0, 0}, -0.3 * f, {1, 0, 0}), pose({-1.5, 0, 0}, 0, {0, 0, 1})});
+  }
+  const std::string text = format_bvh(clip);
+  CHECK(text.find("ROOT Base") != std::string::npos);
+  CHECK(text.find("CHANNELS 3 Zrotation Xrotation Yrotation") != std::string::npos);
+  CHECK(text.find("End Site") != std::string::npos);
+  const SkeletonClip back = parse_bvh("replay.bvh", text);
+  REQUIRE(back.joints.size() == 4);
+  CHECK(back.joints[3].name == "Tip End Site");
+  CHECK(back.frame_time == 0.04);
+  REQUIRE(back.frames.size() == 3);
+  for (int f = 0; f < 3; ++f) {
+    for (std::size_t j = 0; j < 4; ++j) {
+      CHECK(back.frames[f][j].translation.isApprox(clip.frames[f][j].translation, 1e-12));
+      CHECK(back.frames[f][j].rotation.angularDistance(clip.frames[f][j].rotation) < 1e-12);
+    }
+  }
+  clip.frames[1][2].translation.x() += 0.1;  // a joint that slides
+  CHECK_THROWS_WITH(format_bvh(clip), Catch::Contains("'Tip' moves in its parent"));
+}
