@@ -173,4 +173,20 @@ std::string format_glb(const MeshAnimation& animation) {
   return out.str();
 }
 
+MeshAnimation rig_mesh_animation(const Rig& rig, const std::vector<double>& times,
+                                 const std::vector<std::vector<Eigen::Isometry3d>>& X_WB) {
+  MeshAnimation animation;
+  animation.name = rig.name;
+  animation.times = times;
+  for (std::size_t b = 0; b < rig.bodies.size(); ++b) {
+    AnimatedMesh mesh;
+    mesh.name = rig.bodies[b].name;
+    mesh.vertices = rig.bodies[b].hull.vertices;
+    mesh.triangles = rig.bodies[b].hull.triangles;
+    for (const std::vector<Eigen::Isometry3d>& frame : X_WB) mesh.X_WN.push_back(frame.at(b));
+    animation.meshes.push_back(std::move(mesh));
+  }
+  return animation;
+}
+
 }  // namespace sinew

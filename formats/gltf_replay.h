@@ -8,6 +8,8 @@
 
 #include <Eigen/Geometry>
 
+#include "lib/rig/rig.h"
+
 namespace sinew {
 
 struct AnimatedMesh {
@@ -28,5 +30,10 @@ struct MeshAnimation {
 // (linear interpolation). A mesh with a pose count other than the time count, no vertices,
 // or a triangle index out of range is an Error.
 std::string format_glb(const MeshAnimation& animation);
+
+// The rig's bodies as meshes (each its hull, in its body frame) posed at X_WB[frame][body]
+// at `times` (s): a replay's animation, named after the rig.
+MeshAnimation rig_mesh_animation(const Rig& rig, const std::vector<double>& times,
+                                 const std::vector<std::vector<Eigen::Isometry3d>>& X_WB);
 
 }  // namespace sinew

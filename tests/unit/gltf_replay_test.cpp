@@ -59,3 +59,24 @@ TEST_CASE("a glb refuses meshes whose poses do not match the times") {
   animation.meshes = {tetrahedron("a", {Eigen::Isometry3d::Identity()})};
   CHECK_THROWS_AS(format_glb(animation), Error);
 }
+
+TEST_CASE("a rig's replay animates one mesh per body, its hull") {
+  Rig rig;
+  rig.name = "two";
+  for (const char* name : {"A", "B"}) {
+    Body body;
+    body.name = name;
+    body.hull.vertices = tetrahedron("", {}).vertices;
+    body.hull.triangles = tetrahedron("", {}).triangles;
+    rig.bodies.push_back(body);
+  }
+  Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+  moved.translate(Eigen::Vector3d(0, 0.1, 0));
+  const MeshAnimation animation = rig_mesh_animation(rig, {0, 0.5}, {{moved, moved}, {moved, Eigen::Isometry3d::Identity()}});
+  CHECK(animation.name == "two");
+  REQUIRE(animation.meshes.size() == 2);
+  CHECK(animation.meshes[1].name == "B");
+  CHECK(animation.meshes[1].X_WN[1].isApprox(Eigen::Isometry3d::Identity()));
+  CHECK(animation.meshes[0].triangles.size() == 4);
+  CHECK_FALSE(format_glb(animation).empty());
+}
