@@ -55,6 +55,19 @@ double tick_step(double span, int count) {
 
 }  // namespace
 
+TimePlot plot_of_columns(const std::string& title, const std::vector<std::string>& names,
+                         const std::vector<double>& times, const std::vector<Eigen::VectorXd>& values) {
+  TimePlot plot;
+  plot.title = title;
+  plot.times = times;
+  for (const std::string& name : names) plot.series.push_back({name, {}});
+  for (const Eigen::VectorXd& row : values) {
+    if (row.size() != static_cast<Eigen::Index>(names.size())) throw Error("a plot row does not have one value per series");
+    for (std::size_t i = 0; i < names.size(); ++i) plot.series[i].values.push_back(row[static_cast<Eigen::Index>(i)]);
+  }
+  return plot;
+}
+
 std::string format_svg_plot(const TimePlot& plot) {
   for (const PlotSeries& series : plot.series) {
     if (series.values.size() != plot.times.size()) {

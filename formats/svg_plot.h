@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace sinew {
 
 struct PlotSeries {
@@ -20,6 +22,11 @@ struct TimePlot {
   std::vector<double> times;    // s, increasing
   std::vector<PlotSeries> series;
 };
+
+// A plot of `values` (one vector per time, one value per name): series i is component i,
+// named names[i]. A vector of another length is an Error.
+TimePlot plot_of_columns(const std::string& title, const std::vector<std::string>& names,
+                         const std::vector<double>& times, const std::vector<Eigen::VectorXd>& values);
 
 // The SVG text of `plot`. A series whose length differs from the times is an Error.
 std::string format_svg_plot(const TimePlot& plot);

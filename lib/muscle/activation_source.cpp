@@ -35,11 +35,12 @@ ConstantActivations::ConstantActivations(Eigen::VectorXd a) : a_(std::move(a)) {
   }
 }
 
-ConstantActivations::ConstantActivations(const Rig& rig, const std::vector<std::pair<std::string, double>>& named)
+ConstantActivations::ConstantActivations(const Rig& rig, const std::vector<std::pair<std::string, double>>& named,
+                                         const SourceLocation& where)
     : a_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rig.muscles.size()))) {
   for (const auto& [name, value] : named) {
-    const int m = muscle_index(rig, name);
-    if (!is_activation(value)) throw Error("muscle " + name + ": " + outside_range(value));
+    const int m = muscle_index(rig, name, where);
+    if (!is_activation(value)) throw Error(where, "muscle " + name + ": " + outside_range(value));
     a_[m] = value;
   }
 }

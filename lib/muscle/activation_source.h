@@ -35,8 +35,9 @@ class ConstantActivations final : public ActivationSource {
   // `a`: one per muscle of the rig, each in [0, 1] (else an Error).
   explicit ConstantActivations(Eigen::VectorXd a);
   // NAME=a pairs for some of the rig's muscles; the others are 0. An unknown name, or a
-  // value outside [0, 1], is an Error naming it.
-  ConstantActivations(const Rig& rig, const std::vector<std::pair<std::string, double>>& named);
+  // value outside [0, 1], is an Error at `where` (the option or file that gave them).
+  ConstantActivations(const Rig& rig, const std::vector<std::pair<std::string, double>>& named,
+                      const SourceLocation& where = {});
   void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB, Eigen::VectorXd& a) override;
 
  private:

@@ -18,16 +18,18 @@ MuscleDrive::MuscleDrive(const Rig& rig, const MuscleDriveSettings& settings)
   if (!(noise_ >= 0)) throw Error("the activation noise must not be negative");
   for (std::size_t m = 0; m < rig.muscles.size(); ++m) force_[m] = settings.force.value_or(rig.muscles[m].max_force);
   for (const auto& [name, scale] : settings.force_scales) {
-    if (!(scale >= 0)) throw Error("muscle " + name + ": a force scale must not be negative");
-    force_[muscle_index(rig, name)] *= scale;
+    if (!(scale >= 0)) throw Error(settings.force_scales_source, "muscle " + name + ": a force scale must not be negative");
+    force_[muscle_index(rig, name, settings.force_scales_source)] *= scale;
   }
   for (const auto& [name, curve] : settings.force_scale_curves) {
     for (double value : curve.values()) {
-      if (!(value >= 0)) throw Error("muscle " + name + ": a force scale curve must not be negative");
+      if (!(value >= 0)) {
+        throw Error(settings.force_scale_curves_source, "muscle " + name + ": a force scale curve must not be negative");
+      }
     }
-    curves_[muscle_index(rig, name)] = curve;
+    curves_[muscle_index(rig, name, settings.force_scale_curves_source)] = curve;
   }
-  for (const std::string& name : settings.disabled) disabled_[muscle_index(rig, name)] = true;
+  for (const std::string& name : settings.disabled) disabled_[muscle_index(rig, name, settings.disabled_source)] = true;
   for (std::size_t m = 0; m < rig.muscles.size(); ++m) {
     if (!disabled_[m] && !(rig.muscles[m].max_force > 0) && !settings.force) {
       throw Error("muscle " + rig.muscles[m].name + " has no force magnitude F: give it in the rig or as an option");

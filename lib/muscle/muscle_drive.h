@@ -31,12 +31,14 @@ struct MuscleDriveSettings {
   // clamped to [0, 1]; 0: none. The noise sequence is fixed by `seed`.
   double noise = 0;
   std::uint64_t seed = 1;
+  // Where the lists above came from (an option, a file), for messages.
+  SourceLocation force_scales_source, force_scale_curves_source, disabled_source;
 };
 
 class MuscleDrive {
  public:
   // Unknown muscle names, negative scales or noise, and an enabled muscle whose F is not
-  // positive are Errors naming the muscle.
+  // positive are Errors naming the muscle (at the list's source).
   MuscleDrive(const Rig& rig, const MuscleDriveSettings& settings);
 
   // The activations muscles really get, in place: noise added and clamped to [0, 1] (one

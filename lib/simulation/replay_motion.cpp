@@ -14,10 +14,11 @@ Eigen::Isometry3d translation(const Eigen::Vector3d& p) {
 
 }  // namespace
 
-Motion replay_vectors(const Rig& rig, const Replay& replay, const std::vector<std::vector<std::string>>& chains) {
+Motion replay_vectors(const Rig& rig, const Replay& replay, const std::vector<std::vector<std::string>>& chains,
+                      const std::string& source) {
   std::vector<RigPose> poses;
   for (const std::vector<Eigen::Isometry3d>& X_WB : replay.X_WB) poses.push_back(rig_pose_of_bodies(rig, X_WB));
-  return rig_poses_to_vectors(rig, poses, 1 / replay.frame_rate, chains, "the replay");
+  return rig_poses_to_vectors(rig, poses, 1 / replay.frame_rate, chains, source);
 }
 
 SkeletonClip replay_skeleton(const Rig& rig, const Replay& replay, double units_per_metre) {

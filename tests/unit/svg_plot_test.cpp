@@ -39,3 +39,11 @@ TEST_CASE("an SVG plot refuses a series that does not match the times") {
   plot.series = {{"flexor", {0}}};
   CHECK_THROWS_AS(format_svg_plot(plot), Error);
 }
+
+TEST_CASE("a plot of columns makes one series per name") {
+  const TimePlot plot = plot_of_columns("a", {"x", "y"}, {0, 1}, {Eigen::Vector2d(0.1, 0.2), Eigen::Vector2d(0.3, 0.4)});
+  REQUIRE(plot.series.size() == 2);
+  CHECK(plot.series[1].name == "y");
+  CHECK(plot.series[1].values == std::vector<double>{0.2, 0.4});
+  CHECK_THROWS_AS(plot_of_columns("a", {"x"}, {0}, {Eigen::Vector2d(0, 0)}), Error);
+}

@@ -1,0 +1,23 @@
+#include "lib/simulation/simulate.h"
+
+#include <cmath>
+
+namespace sinew {
+
+int frames_for(double seconds, double frame_rate) {
+  if (!(seconds >= 0) || !(frame_rate > 0)) throw Error("a duration needs a non-negative length and a positive frame rate");
+  return static_cast<int>(std::lround(seconds * frame_rate)) + 1;
+}
+
+Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings& settings) {
+  MuscleDrive drive(rig, settings.drive);
+  const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, settings.physics);
+  ReplayOptions options;
+  options.frames = settings.frames;
+  options.model = settings.model;
+  options.base_poses = settings.base_poses;
+  options.limits = settings.limits;
+  return replay(*world, source, drive, options);
+}
+
+}  // namespace sinew

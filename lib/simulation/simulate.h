@@ -1,0 +1,29 @@
+#pragma once
+// simulate as a library call: a rig, what drives its muscles, and the settings, in; the
+// replay out.
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lib/simulation/replay.h"
+
+namespace sinew {
+
+struct SimulateSettings {
+  PhysicsOptions physics;
+  MuscleDriveSettings drive;
+  MuscleModel model = MuscleModel::ViaPoint;
+  int frames = 31;  // 1 s at 30 frames per second
+  // The kinematic root's pose per frame (base_poses_from_motion); empty: it stays at rest.
+  std::vector<Eigen::Isometry3d> base_poses;
+  BlowUpLimits limits;
+};
+
+// The frames of a replay `seconds` long at `frame_rate`: the start, then one per frame time.
+int frames_for(double seconds, double frame_rate);
+
+// The rig from its rest pose, at rest, driven by `source` through the muscle drive.
+Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings& settings);
+
+}  // namespace sinew

@@ -1,0 +1,202 @@
+// simulate: a rig driven by muscle activations (a table, constants, or later a controller
+// network) in the physics engine; the replay as vector chains, BVH, glTF, an activation
+// table, an activation plot and the fingertip's path.
+
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "formats/bvh.h"
+#include "formats/gltf_replay.h"
+#include "formats/joint_map.h"
+#include "formats/mot.h"
+#include "formats/muscle_table.h"
+#include "formats/option_text.h"
+#include "formats/rig_file.h"
+#include "formats/svg_plot.h"
+#include "formats/text_file.h"
+#include "formats/tip_path.h"
+#include "formats/vec.h"
+#include "lib/motion/rig_motion.h"
+#include "lib/simulation/base_motion.h"
+#include "lib/simulation/replay_motion.h"
+#include "lib/simulation/simulate.h"
+#include "tools/common/tool_main.h"
+
+namespace {
+
+struct Args {
+  std::string rig;
+  std::string activations, network, motion;
+  std::vector<std::string> activate;
+  std::string output, bvh, gltf, activations_out, plot, tip_path;
+  double duration = 0;
+  double frame_rate = 0;
+  int substeps = sinew::PhysicsOptions().substeps;
+  std::string model = "via-point";
+  double force = 0;
+  std::vector<std::string> force_scales;
+  std::string force_scale_curves;
+  std::vector<std::string> disabled;
+  double noise = 0;
+  std::uint64_t seed = 1;
+  bool no_gravity = false;
+  bool collisions = false;
+  double armature = sinew::PhysicsOptions().armature;
+  std::vector<std::string> chains;
+  std::string unit = "m";
+};
+
+void Configure(CLI::App& app, Args& args) {
+  app.add_option("rig", args.rig, "rig file (.rig, rig-import's output)")->required();
+  auto* table = app.add_option("--activations", args.activations,
+                               "activation table (.sto: time, then a <muscle>.activation column per muscle; "
+                               "what --activations-out writes)");
+  auto* constant = app.add_option("--activate", args.activate, "NAME=a: a muscle held at activation a (repeatable)");
+  auto* network = app.add_option("--network", args.network, "controller network (.net; needs --motion)");
+  table->excludes(constant)->excludes(network);
+  constant->excludes(network);
+  app.add_option("--motion", args.motion,
+                 "motion (.vec): its frames and frame time, and its base, which moves the rig's kinematic root");
+  app.add_option("-o,--output", args.output, "replayed motion as vector chains (.vec) ('-': standard output)")->required();
+  app.add_option("--bvh", args.bvh, "also the replay on the rig's skeleton (.bvh, centimetres)");
+  app.add_option("--gltf", args.gltf, "also the rig's hulls animated (.glb, for any glTF viewer)");
+  app.add_option("--activations-out", args.activations_out, "also the activations per frame (.sto)");
+  app.add_option("--plot", args.plot, "also an activation-time graph per muscle (.svg)");
+  app.add_option("--tip-path", args.tip_path, "also the fingertip's position per frame (.csv)");
+  app.add_option("--duration", args.duration,
+                 "seconds to simulate (default: the motion's length, else the table's last time, else 1)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--frame-rate", args.frame_rate, "frames per second (default: the motion's, else 30)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--substeps", args.substeps, "physics steps per frame")->check(CLI::PositiveNumber);
+  app.add_option("--model", args.model,
+                 "muscle model: via-point (tension along the path, equal and opposite) or thesis (eq. 4.12)")
+      ->check(CLI::IsMember({"via-point", "thesis"}));
+  app.add_option("--force", args.force, "force magnitude F of every muscle, N (default: each muscle's, from the rig)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--force-scale", args.force_scales, "NAME=K: scale one muscle's F by K (repeatable)");
+  app.add_option("--force-scale-curves", args.force_scale_curves,
+                 "table (.sto) of force scales over time, a <muscle> column per muscle scaled (retiming)");
+  app.add_option("--disable", args.disabled, "a disconnected muscle: its activation is 0 (repeatable)");
+  app.add_option("--noise", args.noise, "standard deviation of Gaussian noise on every activation, each frame")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", args.seed, "seed of the noise");
+  app.add_flag("--no-gravity", args.no_gravity, "simulate without gravity");
+  app.add_flag("--collisions", args.collisions, "let the bones of the finger collide (those not joined to each other)");
+  app.add_option("--armature", args.armature, "inertia added to every joint coordinate, kg·m²")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--chain", args.chains,
+                 "rig joints of one output chain, root first, comma-separated (repeatable; default: from the end "
+                 "effector's linkID joint to the end effector)");
+  app.add_option("--unit", args.unit, "length unit of the .vec written")->check(CLI::IsMember({"m", "cm", "mm"}));
+}
+
+std::vector<std::pair<std::string, double>> named_numbers(const std::vector<std::string>& texts, const std::string& option) {
+  std::vector<std::pair<std::string, double>> named;
+  for (const std::string& text : texts) {
+    const sinew::NamedNumber number = sinew::parse_named_number(text, {option, 0});
+    named.emplace_back(number.name, number.value);
+  }
+  return named;
+}
+
+int Run(const Args& args) {
+  if (!args.network.empty()) {
+    throw sinew::Error({"--network", 0}, "controller networks come with train-controller, which sinew does not have yet; "
+                                         "drive the muscles with --activations or --activate");
+  }
+  if (args.activations.empty() && args.activate.empty()) throw sinew::Error("give --activations TABLE or --activate NAME=a");
+  const sinew::Rig rig = sinew::read_rig_file(args.rig);
+  if (!args.tip_path.empty() && !rig.end_effector) {
+    throw sinew::Error({args.rig, 0}, "the rig has no end effector: no tip path to write");
+  }
+
+  sinew::Motion motion;
+  if (!args.motion.empty()) {
+    sinew::VecFile file = sinew::read_vec_file(args.motion);
+    for (const std::string& warning : file.warnings) std::cerr << "simulate: " << warning << "\n";
+    motion = std::move(file.motion);
+  }
+  sinew::SimulateSettings settings;
+  settings.physics.frame_rate = args.frame_rate > 0 ? args.frame_rate : motion.frame_time ? 1 / *motion.frame_time : 30;
+  settings.physics.substeps = args.substeps;
+  settings.physics.gravity = !args.no_gravity;
+  settings.physics.collisions = args.collisions;
+  settings.physics.armature = args.armature;
+  settings.model = *sinew::parse_muscle_model(args.model);
+  if (args.force > 0) settings.drive.force = args.force;
+  settings.drive.force_scales = named_numbers(args.force_scales, "--force-scale");
+  settings.drive.force_scales_source = {"--force-scale", 0};
+  settings.drive.force_scale_curves_source = {args.force_scale_curves, 0};
+  settings.drive.disabled_source = {"--disable", 0};
+  if (!args.force_scale_curves.empty()) {
+    for (auto& [muscle, curve] : sinew::read_muscle_curves(args.force_scale_curves, rig, sinew::MuscleTableKind::ForceScale)) {
+      settings.drive.force_scale_curves.emplace_back(rig.muscles[muscle].name, std::move(curve));
+    }
+  }
+  settings.drive.disabled = args.disabled;
+  settings.drive.noise = args.noise;
+  settings.drive.seed = args.seed;
+
+  std::unique_ptr<sinew::ActivationSource> source;
+  double default_seconds = 1;
+  if (!args.activations.empty()) {
+    auto table = std::make_unique<sinew::TableActivations>(
+        static_cast<int>(rig.muscles.size()), sinew::read_muscle_curves(args.activations, rig, sinew::MuscleTableKind::Activation));
+    default_seconds = table->end_time();
+    source = std::move(table);
+  } else {
+    source = std::make_unique<sinew::ConstantActivations>(rig, named_numbers(args.activate, "--activate"),
+                                                          sinew::SourceLocation{"--activate", 0});
+  }
+  const double rate = settings.physics.frame_rate;
+  settings.frames = args.duration > 0       ? sinew::frames_for(args.duration, rate)
+                    : !motion.frames.empty() ? static_cast<int>(motion.frames.size())
+                                             : sinew::frames_for(default_seconds, rate);
+  if (!motion.frames.empty()) {
+    settings.base_poses = sinew::base_poses_from_motion(rig, motion);
+    if (static_cast<int>(settings.base_poses.size()) < settings.frames) {
+      throw sinew::Error({args.motion, 0}, "the motion has " + std::to_string(settings.base_poses.size()) +
+                                               " frames, fewer than the " + std::to_string(settings.frames) + " asked for");
+    }
+    settings.base_poses.resize(settings.frames);
+  }
+
+  const sinew::Replay replay = sinew::simulate(rig, *source, settings);
+
+  // Every output is made before any is written: a failure leaves none behind.
+  std::vector<std::vector<std::string>> chains;
+  for (const std::string& chain : args.chains) chains.push_back(sinew::parse_joint_list(chain, "--chain"));
+  if (chains.empty()) chains.push_back(sinew::end_effector_chain(rig));
+  std::vector<std::pair<std::string, std::string>> outputs;
+  outputs.emplace_back(args.output, sinew::format_vec(sinew::replay_vectors(rig, replay, chains, "--chain"), args.unit));
+  if (!args.bvh.empty()) outputs.emplace_back(args.bvh, sinew::format_bvh(sinew::replay_skeleton(rig, replay)));
+  if (!args.gltf.empty()) {
+    outputs.emplace_back(args.gltf, sinew::format_glb(sinew::rig_mesh_animation(rig, replay.times, replay.X_WB)));
+  }
+  if (!args.activations_out.empty()) {
+    const sinew::CoordinateTable table =
+        sinew::muscle_table(rig, replay.times, replay.activations, sinew::MuscleTableKind::Activation);
+    outputs.emplace_back(args.activations_out, sinew::format_mot(table, rig.name + "_activations"));
+  }
+  if (!args.plot.empty()) {
+    std::vector<std::string> names;
+    for (const sinew::Muscle& muscle : rig.muscles) names.push_back(muscle.name);
+    const sinew::TimePlot plot =
+        sinew::plot_of_columns("Muscle activations of " + rig.name, names, replay.times, replay.activations);
+    outputs.emplace_back(args.plot, sinew::format_svg_plot(plot));
+  }
+  if (!args.tip_path.empty()) outputs.emplace_back(args.tip_path, sinew::format_tip_path(replay.times, replay.tip_W));
+  for (const auto& [path, contents] : outputs) sinew::write_file_atomically(path, contents);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return sinew::run_tool<Args>(argc, argv, "simulate",
+                               "Replay a rig driven by its muscles in the physics engine (MuJoCo).", Configure, Run);
+}
