@@ -74,8 +74,9 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
   Eigen::VectorXd tension;
   if (!options.base_poses.empty()) world.set_base_pose(options.base_poses[0]);
 
+  const double start = world.time();
   for (int frame = 0; frame < options.frames; ++frame) {
-    const double t = world.time();
+    const double t = start + frame / out.frame_rate;  // exact, not the sum of the steps
     world.body_poses(X_WB);
     out.times.push_back(t);
     out.X_WB.push_back(X_WB);

@@ -34,7 +34,7 @@ struct ReplayOptions {
 // What a replay recorded, frame by frame (frame f at time `times[f]`).
 struct Replay {
   double frame_rate = 30;
-  std::vector<double> times;                           // s, from the world's time at the start
+  std::vector<double> times;                           // s: the world's time at the start + frame/frame_rate
   std::vector<std::vector<Eigen::Isometry3d>> X_WB;    // [frame][body]
   std::vector<Eigen::VectorXd> joint_positions;        // [frame], joint_coordinates() order
   std::vector<Eigen::Vector3d> tip_W;                  // [frame] end effector in W; empty without one

@@ -51,13 +51,13 @@ struct Args {
 
 void Configure(CLI::App& app, Args& args) {
   app.add_option("rig", args.rig, "rig file (.rig, rig-import's output)")->required();
-  auto* table = app.add_option("--activations", args.activations,
-                               "activation table (.sto: time, then a <muscle>.activation column per muscle; "
-                               "what --activations-out writes)");
-  auto* constant = app.add_option("--activate", args.activate, "NAME=a: a muscle held at activation a (repeatable)");
-  auto* network = app.add_option("--network", args.network, "controller network (.net; needs --motion)");
-  table->excludes(constant)->excludes(network);
-  constant->excludes(network);
+  CLI::Option_group* drive = app.add_option_group("Muscle drive", "what activates the muscles: exactly one of");
+  drive->add_option("--activations", args.activations,
+                    "activation table (.sto: time, then a <muscle>.activation column per muscle; "
+                    "what --activations-out writes)");
+  drive->add_option("--activate", args.activate, "NAME=a: a muscle held at activation a (repeatable)");
+  drive->add_option("--network", args.network, "controller network (.net; needs --motion)");
+  drive->require_option(1);
   app.add_option("--motion", args.motion,
                  "motion (.vec): its frames and frame time, and its base, which moves the rig's kinematic root");
   app.add_option("-o,--output", args.output, "replayed motion as vector chains (.vec) ('-': standard output)")->required();
@@ -108,7 +108,6 @@ int Run(const Args& args) {
     throw sinew::Error({"--network", 0}, "controller networks come with train-controller, which sinew does not have yet; "
                                          "drive the muscles with --activations or --activate");
   }
-  if (args.activations.empty() && args.activate.empty()) throw sinew::Error("give --activations TABLE or --activate NAME=a");
   const sinew::Rig rig = sinew::read_rig_file(args.rig);
   if (!args.tip_path.empty() && !rig.end_effector) {
     throw sinew::Error({args.rig, 0}, "the rig has no end effector: no tip path to write");
