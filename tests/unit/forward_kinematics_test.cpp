@@ -119,3 +119,11 @@ TEST_CASE("base joints turn the whole rig about their frames at rest, outermost 
   CHECK(X.linear().isApprox(Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ())), 1e-15));
   CHECK_THROWS_WITH(root_pose(rig, {{0}}), "rig 'hinge' has 2 base joints, given coordinates for 1");
 }
+
+TEST_CASE("bodies' poses give the joints' moving frames, as forward kinematics does") {
+  const Rig rig = hinge_rig();
+  const RigPose moved = forward_kinematics(rig, {{0.7}}, pose({0.1, 0.2, 0.3}));
+  const RigPose again = rig_pose_of_bodies(rig, moved.X_WB);
+  CHECK(again.X_WJ[0].isApprox(moved.X_WJ[0], 1e-12));
+  CHECK_THROWS_AS(rig_pose_of_bodies(rig, {pose({0, 0, 0})}), Error);
+}

@@ -33,8 +33,8 @@
         <site name="muscleGrp_ADD.0.1" pos="-0.043754192144125355 -0.006593400842854016 -0.004107640154333573" size="0.001"/>
         <body name="ProximalPhalange" pos="-0.07346677017588837 -0.014861322796255252 0.0040486040945395055">
           <inertial pos="0 0 0" mass="0.007708344352610365" fullinertia="2.5399048171709413e-07 1.5432464003451853e-06 1.6106973338505708e-06 -4.315857767485831e-07 4.892158736668146e-24 4.604410999626992e-24"/>
-          <joint name="MCPJnt.abduction" type="hinge" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" axis="-0.2372867725976128 0.9714396468902269 0" limited="true" range="-0.2617993877991494 0.2617993877991494" stiffness="0.02" springref="0" damping="0.002"/>
-          <joint name="MCPJnt.flexion" type="hinge" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" axis="0 0 1" limited="true" range="0 1.5707963267948966" stiffness="0.02" springref="0" damping="0.002"/>
+          <joint name="MCPJnt.abduction" type="hinge" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" axis="-0.2372867725976128 0.9714396468902269 0" limited="true" range="-0.2617993877991494 0.2617993877991494" stiffness="0.02" springref="0" damping="0.02"/>
+          <joint name="MCPJnt.flexion" type="hinge" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" axis="0 0 1" limited="true" range="0 1.5707963267948966" stiffness="0.02" springref="0" damping="0.02"/>
           <geom name="ProximalPhalange" type="mesh" mesh="ProximalPhalange"/>
           <site name="muscleGrp_distalEXT.0.2" pos="0.02006365343934592 0.011732962689095747 0.00044890238500000165" size="0.001"/>
           <site name="muscleGrp_distalEXT.0.3" pos="-0.02395642571048238 -0.0016425129803884903 -0.0003007185149999994" size="0.001"/>
@@ -50,7 +50,7 @@
           <site name="muscleGrp_ADD.0.2" pos="-0.0011910236713435218 -0.00036189192875438203 -0.008024909614999999" size="0.001"/>
           <body name="InterPhalange" pos="-0.037695412010906204 -0.01196537461816316 -0.0006100796534887695">
             <inertial pos="0 0 0" mass="0.003091782460385874" fullinertia="6.070881398180627e-08 1.2836008006916314e-07 1.1353291254625843e-07 -2.9527817642935203e-08 -4.490176559961767e-09 -1.6841442395751412e-09"/>
-            <joint name="PIPJnt.flexion" type="hinge" pos="0.011696447029562684 0.004364750759408786 0.0008529067584887688" axis="-0.044061315970285314 -9.729612948650157e-13 0.9990288286305684" limited="true" range="0 1.9198621771937625" stiffness="0.02" springref="0" damping="0.002"/>
+            <joint name="PIPJnt.flexion" type="hinge" pos="0.011696447029562684 0.004364750759408786 0.0008529067584887688" axis="-0.044061315970285314 -9.729612948650157e-13 0.9990288286305684" limited="true" range="0 1.9198621771937625" stiffness="0.02" springref="0" damping="0.02"/>
             <geom name="InterPhalange" type="mesh" mesh="InterPhalange"/>
             <site name="muscleGrp_distalEXT.0.4" pos="0.006157026676549362 0.008069350882644578 -0.0001609250015112279" size="0.001"/>
             <site name="muscleGrp_distalEXT.0.5" pos="-0.01015247953303427 0.0019521502414009708 -0.0012139277026500448" size="0.001"/>
@@ -60,7 +60,7 @@
             <site name="muscleGrp_interFLEX.0.4" pos="0.003634321131867643 -0.004396915149146183 0.0010521716584887715" size="0.001"/>
             <body name="DistalPhalange" pos="-0.018974032360039472 -0.01266008224156441 -0.0032819167614230576">
               <inertial pos="0 0 0" mass="0.002477009542773568" fullinertia="6.859944544554994e-08 6.683656531273425e-08 8.691679059142461e-08 -3.483583912618638e-08 -7.529831109014865e-09 -7.722759133167036e-09"/>
-              <joint name="DIPJnt.flexion" type="hinge" pos="0.00771807844960215 0.0079396622409732 0.0029177745899118274" axis="-0.16812186618969643 -0.05293052805937684 0.9843441457682623" limited="true" range="0 1.5707963267948966" stiffness="0.02" springref="0" damping="0.002"/>
+              <joint name="DIPJnt.flexion" type="hinge" pos="0.00771807844960215 0.0079396622409732 0.0029177745899118274" axis="-0.16812186618969643 -0.05293052805937684 0.9843441457682623" limited="true" range="0 1.5707963267948966" stiffness="0.02" springref="0" damping="0.02"/>
               <geom name="DistalPhalange" type="mesh" mesh="DistalPhalange"/>
               <site name="muscleGrp_distalEXT.0.6" pos="-0.004002697660725665 0.003374196740173657 -1.520975126683372e-06" size="0.001"/>
               <site name="muscleGrp_distalFLEX.0.6" pos="0.00360525996135924 -0.0037848328721175745 3.4097330147546694e-05" size="0.001"/>
@@ -71,6 +71,12 @@
       </body>
     </body>
   </worldbody>
+  <contact>
+    <exclude body1="WristBox" body2="MetacarpalPhalange"/>
+    <exclude body1="MetacarpalPhalange" body2="ProximalPhalange"/>
+    <exclude body1="ProximalPhalange" body2="InterPhalange"/>
+    <exclude body1="InterPhalange" body2="DistalPhalange"/>
+  </contact>
   <tendon>
     <spatial name="muscleGrp_distalEXT.0" width="0.0005">
       <site site="muscleGrp_distalEXT.0.0"/>
