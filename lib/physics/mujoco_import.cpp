@@ -1,54 +1,10 @@
 #include "lib/physics/mujoco_import.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <memory>
-
-#include <mujoco/mujoco.h>
-
 #include "lib/core/error.h"
+#include "lib/physics/mujoco_model.h"
 
 namespace sinew {
 namespace {
-
-struct ModelDeleter {
-  void operator()(mjModel* model) const { mj_deleteModel(model); }
-};
-struct DataDeleter {
-  void operator()(mjData* data) const { mj_deleteData(data); }
-};
-using Model = std::unique_ptr<mjModel, ModelDeleter>;
-using Data = std::unique_ptr<mjData, DataDeleter>;
-
-// MuJoCo's message on one line: its lines joined by "; ", blanks collapsed.
-std::string one_line(const std::string& message) {
-  std::string out;
-  bool gap = false, line_break = false;
-  for (char c : message) {
-    if (c == '\n' || c == '\r') {
-      line_break = true;
-    } else if (c == ' ' || c == '\t') {
-      gap = true;
-    } else {
-      if (!out.empty() && line_break) out += "; ";
-      else if (!out.empty() && gap) out += ' ';
-      out += c;
-      gap = line_break = false;
-    }
-  }
-  return out;
-}
-
-// The model compiled from the file itself, so that its includes and mesh files resolve
-// relative to it.
-Model load_file(const std::string& path) {
-  if (!std::ifstream(path)) throw Error({path, 0}, std::string("cannot open: ") + std::strerror(errno));
-  char error[1000] = "";
-  Model model(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
-  if (!model) throw Error({path, 0}, "MuJoCo: " + one_line(error));
-  return model;
-}
 
 std::string name_of(const mjModel* m, mjtObj type, int id, const char* fallback) {
   const char* name = mj_id2name(m, type, id);
@@ -226,9 +182,9 @@ std::vector<MjcfActuator> read_actuators(const mjModel* m, const std::vector<Mjc
 }  // namespace
 
 MjcfModel load_mjcf_model(const std::string& path, const MjcfLoadOptions& options) {
-  Model model = load_file(path);
+  MujocoModel model = load_mujoco_model_file(path);
   const mjModel* m = model.get();
-  Data rest(mj_makeData(m)), reference(mj_makeData(m));
+  MujocoData rest(mj_makeData(m)), reference(mj_makeData(m));
   mju_copy(rest->qpos, m->qpos0, m->nq);
   run_kinematics(m, rest.get());
   set_reference_pose(m, reference.get(), options.wrap_reference);
@@ -247,9 +203,9 @@ MjcfModel load_mjcf_model(const std::string& path, const MjcfLoadOptions& option
 
 TendonLengths mjcf_tendon_lengths(const std::string& path, const std::vector<std::string>& joints,
                                   const std::vector<std::vector<double>>& rows) {
-  Model model = load_file(path);
+  MujocoModel model = load_mujoco_model_file(path);
   const mjModel* m = model.get();
-  Data data(mj_makeData(m));
+  MujocoData data(mj_makeData(m));
   mjData* d = data.get();
   std::vector<int> address;
   for (const std::string& name : joints) {

@@ -1,6 +1,8 @@
 #include "lib/physics/mujoco_model.h"
 
+#include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <mutex>
 
 #include "lib/core/error.h"
@@ -29,6 +31,28 @@ void install_mujoco_handlers() {
   });
 }
 
+// MuJoCo's message on one line: its lines joined by "; ", blanks collapsed.
+std::string one_line(const std::string& message) {
+  std::string out;
+  bool gap = false, line_break = false;
+  for (char c : message) {
+    if (c == '\n' || c == '\r') {
+      line_break = true;
+    } else if (c == ' ' || c == '\t') {
+      gap = true;
+    } else {
+      if (!out.empty() && line_break) {
+        out += "; ";
+      } else if (!out.empty() && gap) {
+        out += ' ';
+      }
+      out += c;
+      gap = line_break = false;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 MujocoModel load_mujoco_model(const std::string& xml) {
@@ -43,6 +67,15 @@ MujocoModel load_mujoco_model(const std::string& xml) {
   char error[1000] = "";
   MujocoModel model(mj_loadXML(name, vfs.get(), error, sizeof error));
   if (!model) throw Error(std::string("MuJoCo: ") + error);
+  return model;
+}
+
+MujocoModel load_mujoco_model_file(const std::string& path) {
+  install_mujoco_handlers();
+  if (!std::ifstream(path)) throw Error({path, 0}, std::string("cannot open: ") + std::strerror(errno));
+  char error[1000] = "";
+  MujocoModel model(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
+  if (!model) throw Error({path, 0}, "MuJoCo: " + one_line(error));
   return model;
 }
 
