@@ -38,9 +38,6 @@ Eigen::Matrix3d root_vector_basis(const Eigen::Vector3d& v_R) {
   return M_b;
 }
 
-namespace {
-
-// The basis matrix of `space` for `chain` (identity in W).
 Eigen::Matrix3d chain_basis(const VectorChain& chain, PoseSpace space) {
   switch (space) {
     case PoseSpace::Global:
@@ -56,8 +53,6 @@ Eigen::Matrix3d chain_basis(const VectorChain& chain, PoseSpace space) {
   }
   return Eigen::Matrix3d::Identity();
 }
-
-}  // namespace
 
 std::vector<Eigen::Vector3d> chain_angles(const VectorChain& chain, PoseSpace space) {
   Eigen::Matrix3d M_b = chain_basis(chain, space);

@@ -71,6 +71,11 @@ enum class PoseSpace {
   LocalRootFrame,   // in the root bone's frame R_WR (a sinew::Error where a chain has none)
 };
 
+// The basis matrix M_b of `space` for `chain`, its columns the local axes in W: identity
+// (Global), root_vector_basis of the first vector (LocalRootVector), or R_WR (LocalRootFrame,
+// an Error where the chain has none).
+Eigen::Matrix3d chain_basis(const VectorChain& chain, PoseSpace space);
+
 // The angles of every vector of `chain`, measured in `space`.
 std::vector<Eigen::Vector3d> chain_angles(const VectorChain& chain, PoseSpace space);
 
