@@ -1,0 +1,83 @@
+#pragma once
+// The controller: one network per finger (the thesis's choice, §6.4, table 6.2) or one for
+// the whole rig, each reading its chains through an input model and driving its muscles;
+// and the activation source that runs it over a clip (§5.3 steps (i)–(iii)).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "lib/control/input_model.h"
+#include "lib/control/network.h"
+#include "lib/control/rig_chain.h"
+#include "lib/motion/vector_chain.h"
+#include "lib/muscle/activation_source.h"
+#include "lib/rig/rig.h"
+
+namespace sinew {
+
+// One network and what it is wired to.
+struct ControllerPart {
+  std::vector<int> chains;            // the chains it reads (indices into the motion's and the rig's chains)
+  std::vector<std::string> muscles;   // the muscles it drives, one per output, in output order
+  InputModel input;
+  Network network{std::vector<int>{1, 1}};
+};
+
+struct Controller {
+  std::vector<ControllerPart> parts;
+  bool threshold_genes = false;  // whether the thresholds are genes too (network.h)
+
+  // The chromosome: every part's genes, part after part.
+  int gene_count() const;
+  void set_genes(const std::vector<double>& genes);  // #gene_count, else an Error
+  std::vector<double> genes() const;
+};
+
+// How train-controller lays a controller out.
+struct ControllerDesign {
+  InputModel input;
+  std::vector<int> hidden = {30};  // neurons per hidden layer (the thesis: one layer of 30)
+  bool per_finger = true;          // one network per chain, or one for the whole rig
+  bool threshold_genes = false;
+};
+
+// The controller `design` gives for `rig`, whose chains have `vectors` vectors each (those of
+// the motion it will read; #rig_chains(rig)). Per finger, each chain's network drives
+// chain_muscles of it; for the whole rig, one network reads every chain and drives every
+// muscle. A chain whose vector count differs from the rig's, or a finger without muscles, is
+// an Error. Weights start at 0.
+Controller design_controller(const Rig& rig, const std::vector<int>& vectors, const ControllerDesign& design);
+
+// The captured inputs of every part for every frame of a motion, computed once per clip:
+// [part][frame] the chain features of the part's chains, chain after chain.
+struct ControllerFeatures {
+  std::vector<std::vector<Eigen::VectorXd>> captured;
+  int frames = 0;
+};
+// A controller reading a chain the motion lacks, or a motion whose chains' vectors differ
+// from what the networks take, is an Error.
+ControllerFeatures controller_features(const Controller& controller, const Motion& motion);
+
+// The controller driving a rig over a clip. Each frame, each part's network reads the window
+// of captured inputs, the simulated pose (state feedback) and its previous outputs
+// (recurrent), and its outputs become its muscles' activations; muscles no part drives stay
+// at 0. Frames past the clip's end read its last frame.
+class ControllerActivations final : public ActivationSource {
+ public:
+  // `controller`, `features` (of this controller) and `rig` must outlive the source. A muscle
+  // name the rig lacks is an Error.
+  ControllerActivations(const Controller& controller, const ControllerFeatures& features, const Rig& rig);
+  void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB, Eigen::VectorXd& a) override;
+
+ private:
+  const Controller& controller_;
+  const ControllerFeatures& features_;
+  std::vector<RigChain> chains_;
+  std::vector<std::vector<int>> muscles_;     // [part] Rig::muscles indices
+  std::vector<Eigen::VectorXd> inputs_, outputs_;
+  std::vector<std::vector<Eigen::VectorXd>> work_;
+};
+
+}  // namespace sinew

@@ -1,0 +1,68 @@
+#pragma once
+// What the controller network reads (§5.5.2, table 6.4): the input models of the thesis.
+//   time-series predictor  the captured pose at t−(w−1)s, …, t−s, t (sliding window, eq. 5.37;
+//                          the thesis: w = 3, s = 1; s = 15 failed to converge, §6.4)
+//   state feedback         also the simulated pose at t (the thesis: "successful in single
+//                          pose retention" only)
+//   recurrent              also the network's own outputs at t−1, into the hidden layer (the
+//                          discrete-time recurrent network of fig. 5.9)
+//   end effector           the end effector instead of the whole pose (§6.4.2, eq. 6.23–6.24)
+// A window of w = 1 without feedback is the thesis's plain feed-forward model.
+//
+// A pose enters as the unit directions of the chain's vectors after the root one, in the
+// chain's local frame (chain_basis: the root vector's, by default), so that the controller
+// does not depend on the wrist's orientation, and lengths do not matter (§5.4.3.2: hands of
+// other proportions match). The root vector only sets the frame. An end effector enters as
+// V = V_end − V_root (eq. 6.24: the vector from the chain's second point, the MCP, to its
+// end), in the local frame, divided by the chain's length from that point (the sum of its
+// vectors after the root), so that it is dimensionless and at most 1 long.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lib/motion/pose_differential.h"
+#include "lib/motion/vector_chain.h"
+
+namespace sinew {
+
+enum class InputKind { PoseVectors, EndEffector };
+
+// "pose" / "end-effector" and back (nullopt-like: false for other text).
+std::string input_kind_name(InputKind kind);
+bool parse_input_kind(const std::string& text, InputKind& kind);
+// "global" / "root-vector" / "root-frame" and back.
+std::string pose_space_name(PoseSpace space);
+bool parse_pose_space(const std::string& text, PoseSpace& space);
+
+struct InputModel {
+  InputKind kind = InputKind::PoseVectors;
+  int window = 3;   // w ≥ 1: frames in the window
+  int spacing = 1;  // s ≥ 1: frames between consecutive window frames
+  bool state_feedback = false;
+  bool recurrent = false;
+  PoseSpace space = PoseSpace::LocalRootVector;
+};
+
+// A window below 1 or a spacing below 1 is an Error naming the option.
+void check_input_model(const InputModel& model);
+
+// How many numbers one chain of `vectors` vectors gives per frame: 3·(vectors − 1) for a
+// pose, 3 for an end effector. A chain of fewer than two vectors is an Error.
+int chain_feature_count(InputKind kind, int vectors);
+
+// The numbers one chain gives for one frame (#chain_feature_count), written to `out`.
+void chain_features(const VectorChain& chain, InputKind kind, PoseSpace space, double* out);
+
+// The clip frame (0-based) of window slot k (0: the oldest, w − 1: frame t itself):
+// t − (w − 1 − k)·s, held at the first frame before the clip starts.
+int window_frame(const InputModel& model, int t, int k);
+
+// The network's input count for a model reading chains with `vectors` vectors each
+// (#chains) and driving `outputs` muscles: the window's, plus the simulated pose's with
+// state feedback, plus the outputs with recurrence. For the forefinger's 4-vector chain,
+// the time series with w = 3: 3 · 9 = 27.
+int input_count(const InputModel& model, const std::vector<int>& vectors, int outputs);
+
+}  // namespace sinew

@@ -1,0 +1,98 @@
+#include "lib/control/controller.h"
+
+#include <catch2/catch.hpp>
+
+#include "error_text.h"
+#include "formats/motion_input.h"
+#include "forefinger_sample.h"
+
+using namespace sinew;
+
+namespace {
+
+Motion sample_motion() {
+  MotionConversion conversion;
+  conversion.options.chains = {{"WristJnt", "MCPJnt", "PIPJnt", "DIPJnt"}};
+  return read_motion_as_vectors(test::sample_path("forefinger.bvh"), conversion).motion;
+}
+
+}  // namespace
+
+TEST_CASE("the forefinger's controller is 27-30-8: 1050 genes", "[controller]") {
+  const Rig rig = test::forefinger_rig();
+  Controller controller = design_controller(rig, {4}, ControllerDesign());
+  REQUIRE(controller.parts.size() == 1);
+  CHECK(controller.parts[0].network.sizes() == std::vector<int>{27, 30, 8});
+  CHECK(controller.gene_count() == 1050);
+  CHECK(controller.parts[0].muscles.front() == rig.muscles.front().name);
+  CHECK(controller.parts[0].chains == std::vector<int>{0});
+
+  ControllerDesign whole;
+  whole.per_finger = false;
+  whole.threshold_genes = true;
+  whole.hidden = {47};
+  CHECK(design_controller(rig, {4}, whole).gene_count() == 27 * 47 + 47 * 8 + 47 + 8);
+
+  std::vector<double> genes(1050);
+  for (std::size_t i = 0; i < genes.size(); ++i) genes[i] = static_cast<double>(i);
+  controller.set_genes(genes);
+  CHECK(controller.genes() == genes);
+  CHECK(controller.parts[0].network.layers()[1].weights(0, 1) == 27 * 30 + 1);
+  CHECK(test::error_text([&] { controller.set_genes({1, 2}); }) == "the controller has 1050 genes, the chromosome 2");
+  CHECK(test::error_text([&] { design_controller(rig, {3}, ControllerDesign()); }) ==
+        "chain 0 of the motion has 3 vectors, the rig's 4 (WristJnt to endEffectorPointLocator)");
+}
+
+TEST_CASE("the controller reads the window of captured poses and drives its muscles", "[controller]") {
+  const Rig rig = test::forefinger_rig();
+  const Motion motion = sample_motion();
+  ControllerDesign design;
+  design.hidden = {};  // inputs straight to the outputs
+  design.input.recurrent = true;
+  Controller controller = design_controller(rig, {4}, design);
+  Network& net = controller.parts[0].network;
+  REQUIRE(net.sizes() == std::vector<int>{35, 8});
+  net.layers()[0].weights(0, 18) = 1;  // muscle 0 reads the first number of frame t
+  net.layers()[0].weights(1, 0) = 1;   // muscle 1 that of frame t − 2
+  net.layers()[0].weights(2, 27) = 1;  // muscle 2 muscle 0's previous output
+
+  const ControllerFeatures features = controller_features(controller, motion);
+  ControllerActivations source(controller, features, rig);
+  std::vector<Eigen::Isometry3d> X_WB;
+  for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
+  Eigen::VectorXd a(8), previous(8);
+  double f[9];
+  for (int t : {0, 1, 100, 101}) {
+    source.activations(t, 0, X_WB, a);
+    chain_features(motion.frames[t].chains[0], InputKind::PoseVectors, PoseSpace::LocalRootVector, f);
+    CHECK(a[0] == Approx(sigmoid(f[0])));
+    chain_features(motion.frames[std::max(0, t - 2)].chains[0], InputKind::PoseVectors, PoseSpace::LocalRootVector, f);
+    CHECK(a[1] == Approx(sigmoid(f[0])));
+    CHECK(a[2] == Approx(sigmoid(t == 0 ? 0.0 : previous[0])));
+    CHECK(a[7] == 0.5);  // no weights
+    previous = a;
+  }
+}
+
+TEST_CASE("state feedback reads the simulated pose", "[controller]") {
+  const Rig rig = test::forefinger_rig();
+  const Motion motion = sample_motion();
+  ControllerDesign design;
+  design.hidden = {};
+  design.input.window = 1;
+  design.input.state_feedback = true;
+  Controller controller = design_controller(rig, {4}, design);
+  REQUIRE(controller.parts[0].network.input_size() == 18);
+  controller.parts[0].network.layers()[0].weights(0, 10) = 5;  // the simulated proximal's local y
+  const ControllerFeatures features = controller_features(controller, motion);
+  ControllerActivations source(controller, features, rig);
+  std::vector<Eigen::Isometry3d> X_WB;
+  for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
+  Eigen::VectorXd a(8);
+  source.activations(0, 0, X_WB, a);
+  double f[9];
+  chain_features(rig_vector_chain(end_effector_chain(rig), X_WB, 0), InputKind::PoseVectors,
+                 PoseSpace::LocalRootVector, f);
+  CHECK(a[0] == Approx(sigmoid(5 * f[1])));
+  CHECK(std::abs(f[1]) > 0.01);  // the test reads something
+}
