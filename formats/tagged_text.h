@@ -27,6 +27,9 @@ struct TaggedLine {
   std::string text;    // the whole line, trimmed
 };
 
+// The words of `text`, split at spaces and tabs.
+std::vector<std::string_view> split_words(std::string_view text);
+
 // Case-insensitive comparison of tag and key names.
 bool same_name(std::string_view a, std::string_view b);
 
