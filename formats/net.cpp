@@ -47,13 +47,7 @@ bool parse_flag(const TaggedReader& reader, const TaggedLine& line) {
 
 std::vector<std::string> words(const std::string& text) {
   std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find(' ', start);
-    if (end == std::string::npos) end = text.size();
-    if (end > start) out.push_back(text.substr(start, end - start));
-    start = end + 1;
-  }
+  for (std::string_view word : split_words(text)) out.emplace_back(word);
   return out;
 }
 
