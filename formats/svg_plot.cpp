@@ -110,7 +110,7 @@ std::string format_svg_plot(const TimePlot& plot) {
     svg += line_element(x, axis_y, x, axis_y + 4, "stroke=\"#666\"");
     svg += text_element(x, axis_y + 16, "middle", format_double(t));
   }
-  svg += text_element(kLeft + plot_width / 2, height - 8, "middle", "time (s)");
+  svg += text_element(kLeft + plot_width / 2, height - 8, "middle", plot.x_label);
   svg += text_element(14, kTop + (height - kTop - kBottom) / 2, "middle", plot.y_label,
                       " transform=\"rotate(-90 14 " + coordinate(kTop + (height - kTop - kBottom) / 2) + ")\"");
   svg += "</svg>\n";

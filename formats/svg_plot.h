@@ -15,9 +15,10 @@ struct PlotSeries {
 
 struct TimePlot {
   std::string title;
+  std::string x_label = "time (s)";
   std::string y_label = "activation";
   double y_min = 0, y_max = 1;  // every panel's vertical range; values outside are clipped
-  std::vector<double> times;    // s, increasing
+  std::vector<double> times;    // increasing: s, or whatever x_label says
   std::vector<PlotSeries> series;
 };
 
