@@ -53,7 +53,7 @@ std::vector<std::string> words(const std::string& text) {
 
 void parse_input_model(TaggedReader& reader, ControllerPart& part) {
   TaggedRecord record = read_tagged_record(
-      reader, "inputmodel", {"kind", "window", "spacing", "statefeedback", "recurrent", "space", "chains", "muscles"},
+      reader, "inputmodel", {"kind", "window", "spacing", "lead", "statefeedback", "recurrent", "space", "chains", "muscles"},
       false);
   const TaggedLine& kind = required_field(reader, record, "kind");
   if (!parse_input_kind(kind.value, part.input.kind)) reader.fail(kind, "kind: '" + kind.value + "' is not pose or end-effector");
@@ -62,6 +62,11 @@ void parse_input_model(TaggedReader& reader, ControllerPart& part) {
     long long value = reader.integer(line, line.value, key);
     if (value < 1 || value > 1000000) reader.fail(line, std::string(key) + " must be a positive number of frames");
     *target = static_cast<int>(value);
+  }
+  if (const TaggedLine* lead = record.find("lead")) {
+    const long long value = reader.integer(*lead, lead->value, "lead");
+    if (value < 0 || value > 1000000) reader.fail(*lead, "lead must be a number of frames, 0 or more");
+    part.input.lead = static_cast<int>(value);
   }
   part.input.state_feedback = parse_flag(reader, required_field(reader, record, "statefeedback"));
   part.input.recurrent = parse_flag(reader, required_field(reader, record, "recurrent"));
@@ -188,6 +193,7 @@ std::string format_net(const Controller& controller, bool wired) {
       out.field("kind", input_kind_name(input.kind));
       out.field("window", std::to_string(input.window));
       out.field("spacing", std::to_string(input.spacing));
+      out.field("lead", std::to_string(input.lead));
       out.field("statefeedback", input.state_feedback ? "true" : "false");
       out.field("recurrent", input.recurrent ? "true" : "false");
       out.field("space", pose_space_name(input.space));

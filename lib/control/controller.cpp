@@ -155,7 +155,7 @@ void ControllerActivations::activations(int frame, double, const std::vector<Eig
     const int t = std::min(frame, features_.frames - 1);
     Eigen::Index at = 0;
     for (int k = 0; k < part.input.window; ++k, at += per_frame) {
-      x.segment(at, per_frame) = captured[window_frame(part.input, t, k)];
+      x.segment(at, per_frame) = captured[window_frame(part.input, t, k, features_.frames)];
     }
     if (part.input.state_feedback) {
       if (simulated.empty()) {

@@ -44,6 +44,7 @@ bool parse_pose_space(const std::string& text, PoseSpace& space) {
 void check_input_model(const InputModel& model) {
   if (model.window < 1) throw Error("the input window must hold at least one frame, not " + std::to_string(model.window));
   if (model.spacing < 1) throw Error("the input spacing must be at least one frame, not " + std::to_string(model.spacing));
+  if (model.lead < 0) throw Error("the input lead must not be negative, not " + std::to_string(model.lead));
 }
 
 int chain_feature_count(InputKind kind, int vectors) {
@@ -71,8 +72,8 @@ void chain_features(const VectorChain& chain, InputKind kind, PoseSpace space, d
   for (int c = 0; c < 3; ++c) out[c] = V[c];
 }
 
-int window_frame(const InputModel& model, int t, int k) {
-  return std::max(0, t - (model.window - 1 - k) * model.spacing);
+int window_frame(const InputModel& model, int t, int k, int frames) {
+  return std::clamp(t + model.lead - (model.window - 1 - k) * model.spacing, 0, frames - 1);
 }
 
 int input_count(const InputModel& model, const std::vector<int>& vectors, int outputs) {

@@ -40,12 +40,16 @@ struct InputModel {
   InputKind kind = InputKind::PoseVectors;
   int window = 3;   // w ≥ 1: frames in the window
   int spacing = 1;  // s ≥ 1: frames between consecutive window frames
+  // d − 1 of eq. 5.37 (x(t + d) predicted from the window): how many frames past t the window
+  // ends, ≥ 0. The thesis's window ends at t (0); 1 shows the controller the pose it is to
+  // reach at the end of the frame.
+  int lead = 0;
   bool state_feedback = false;
   bool recurrent = false;
   PoseSpace space = PoseSpace::LocalRootVector;
 };
 
-// A window below 1 or a spacing below 1 is an Error naming the option.
+// A window below 1, a spacing below 1 or a negative lead is an Error naming the option.
 void check_input_model(const InputModel& model);
 
 // How many numbers one chain of `vectors` vectors gives per frame: 3·(vectors − 1) for a
@@ -55,9 +59,10 @@ int chain_feature_count(InputKind kind, int vectors);
 // The numbers one chain gives for one frame (#chain_feature_count), written to `out`.
 void chain_features(const VectorChain& chain, InputKind kind, PoseSpace space, double* out);
 
-// The clip frame (0-based) of window slot k (0: the oldest, w − 1: frame t itself):
-// t − (w − 1 − k)·s, held at the first frame before the clip starts.
-int window_frame(const InputModel& model, int t, int k);
+// The clip frame (0-based) of window slot k (0: the oldest, w − 1: the newest) at frame t of
+// a clip of `frames` frames: t + lead − (w − 1 − k)·s, held at the clip's first and last
+// frames.
+int window_frame(const InputModel& model, int t, int k, int frames);
 
 // The network's input count for a model reading chains with `vectors` vectors each
 // (#chains) and driving `outputs` muscles: the window's, plus the simulated pose's with

@@ -20,16 +20,20 @@ TEST_CASE("per frame, a chain of n vectors gives 3(n − 1) pose numbers or 3 en
         "a chain of 1 vector(s) gives no input: the first vector only sets the local frame");
 }
 
-TEST_CASE("the window is t − (w − 1 − k)s, held at the first frame", "[input_model]") {
-  InputModel model;  // w = 3, s = 1
-  CHECK(window_frame(model, 5, 0) == 3);
-  CHECK(window_frame(model, 5, 1) == 4);
-  CHECK(window_frame(model, 5, 2) == 5);
-  CHECK(window_frame(model, 0, 0) == 0);
+TEST_CASE("the window is t + lead − (w − 1 − k)s, held at the clip's ends", "[input_model]") {
+  InputModel model;  // w = 3, s = 1, lead 0
+  CHECK(window_frame(model, 5, 0, 100) == 3);
+  CHECK(window_frame(model, 5, 1, 100) == 4);
+  CHECK(window_frame(model, 5, 2, 100) == 5);
+  CHECK(window_frame(model, 0, 0, 100) == 0);
+  CHECK(window_frame(model, 120, 2, 100) == 99);
   model.spacing = 15;
-  CHECK(window_frame(model, 20, 0) == 0);
-  CHECK(window_frame(model, 20, 1) == 5);
-  CHECK(window_frame(model, 40, 0) == 10);
+  CHECK(window_frame(model, 20, 0, 100) == 0);
+  CHECK(window_frame(model, 20, 1, 100) == 5);
+  CHECK(window_frame(model, 40, 0, 100) == 10);
+  model.lead = 1;
+  CHECK(window_frame(model, 40, 2, 100) == 41);
+  CHECK(window_frame(model, 99, 2, 100) == 99);
 }
 
 TEST_CASE("input counts: 27 for the thesis's forefinger predictor", "[input_model]") {

@@ -40,6 +40,7 @@ TEST_CASE("a wired controller round-trips with its input model", "[net]") {
   part.input.kind = sinew::InputKind::EndEffector;
   part.input.window = 3;
   part.input.spacing = 2;
+  part.input.lead = 1;
   part.input.recurrent = true;
   part.input.space = sinew::PoseSpace::LocalRootFrame;
   part.network = sinew::Network({11, 4, 2});
@@ -59,6 +60,7 @@ TEST_CASE("a wired controller round-trips with its input model", "[net]") {
   CHECK(read.muscles == part.muscles);
   CHECK(read.input.kind == sinew::InputKind::EndEffector);
   CHECK(read.input.spacing == 2);
+  CHECK(read.input.lead == 1);
   CHECK(read.input.recurrent);
   CHECK_FALSE(read.input.state_feedback);
   CHECK(read.input.space == sinew::PoseSpace::LocalRootFrame);
