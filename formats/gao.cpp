@@ -41,7 +41,8 @@ void parse_sinew_block(TaggedReader& reader, GaoFile& file) {
     reader.fail(covariance, "CMA COVARIANCE: '" + covariance.value + "' is not full or diagonal");
   }
   settings.cma_eigen_interval = static_cast<int>(expect_count_field(reader, "CMA EIGEN INTERVAL", 0));
-  for (std::string_view name : split_words(reader.expect_field("TERM NAMES"))) file.term_names.emplace_back(name);
+  const std::string names = reader.expect_field("TERM NAMES");
+  for (std::string_view name : split_words(names)) file.term_names.emplace_back(name);
 
   reader.expect_tag("HISTORY");
   while (!reader.peek_is_end_tag("HISTORY")) {

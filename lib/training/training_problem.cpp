@@ -1,0 +1,159 @@
+#include "lib/training/training_problem.h"
+
+#include <cmath>
+
+#include "lib/control/rig_chain.h"
+#include "lib/core/error.h"
+
+namespace sinew {
+
+struct TrainingProblem::Worker {
+  std::unique_ptr<PhysicsWorld> world;
+  WorldState start;
+  Controller controller;
+  MuscleDrive drive;
+};
+
+PoseSpace supported_pose_space(const std::vector<Motion>& clips) {
+  for (const Motion& clip : clips) {
+    for (const MotionFrame& frame : clip.frames) {
+      for (const VectorChain& chain : frame.chains) {
+        if (!chain.R_WR) return PoseSpace::LocalRootVector;
+      }
+    }
+  }
+  return PoseSpace::LocalRootFrame;
+}
+
+std::vector<int> chain_vector_counts(const std::vector<Motion>& clips) {
+  std::vector<int> counts;
+  for (std::size_t c = 0; c < clips.size(); ++c) {
+    if (clips[c].frames.empty()) throw Error("training clip " + std::to_string(c + 1) + " has no frames");
+    std::vector<int> these;
+    for (const VectorChain& chain : clips[c].frames.front().chains) these.push_back(static_cast<int>(chain.vectors.size()));
+    if (c > 0 && these != counts) {
+      throw Error("training clip " + std::to_string(c + 1) + " has other chains than the first (chains and vectors differ)");
+    }
+    counts = these;
+  }
+  if (counts.empty()) throw Error("training needs at least one clip");
+  return counts;
+}
+
+std::vector<std::vector<VectorChain>> simulated_chains(const Rig& rig, const Replay& replay) {
+  const std::vector<RigChain> chains = rig_chains(rig);
+  std::vector<std::vector<VectorChain>> out;
+  out.reserve(replay.X_WB.size());
+  for (const std::vector<Eigen::Isometry3d>& X_WB : replay.X_WB) {
+    std::vector<VectorChain> frame;
+    for (std::size_t c = 0; c < chains.size(); ++c) frame.push_back(rig_vector_chain(chains[c], X_WB, static_cast<int>(c)));
+    out.push_back(std::move(frame));
+  }
+  return out;
+}
+
+namespace {
+
+// The clips' common frame rate, or `fallback` where none says.
+double clip_frame_rate(const std::vector<Motion>& clips, double fallback) {
+  std::optional<double> frame_time;
+  for (std::size_t c = 0; c < clips.size(); ++c) {
+    if (!clips[c].frame_time) continue;
+    if (frame_time && std::abs(*frame_time - *clips[c].frame_time) > 1e-9 * *frame_time) {
+      throw Error("training clip " + std::to_string(c + 1) + " has a frame time of " + std::to_string(*clips[c].frame_time) +
+                  " s, the first " + std::to_string(*frame_time) + " s: resample them to one frame rate");
+    }
+    frame_time = clips[c].frame_time;
+  }
+  return frame_time ? 1 / *frame_time : fallback;
+}
+
+}  // namespace
+
+TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vector<Motion> clips,
+                                 const TrainingOptions& options, int workers)
+    : rig_(rig), controller_(std::move(controller)), clips_(std::move(clips)), options_(options) {
+  if (clips_.empty()) throw Error("training needs at least one clip");
+  if (workers < 1) throw Error("training needs at least one worker");
+  options_.physics.frame_rate = clip_frame_rate(clips_, options.physics.frame_rate);
+  for (const Motion& clip : clips_) {
+    features_.push_back(controller_features(controller_, clip));
+    objectives_.emplace_back(clip, options_.objective, 1 / options_.physics.frame_rate);
+  }
+  for (int w = 0; w < workers; ++w) {
+    auto worker = std::make_unique<Worker>(Worker{make_physics_world(rig_, options_.physics), {}, controller_,
+                                                  MuscleDrive(rig_, options_.drive)});
+    worker->start = worker->world->save_state();
+    workers_.push_back(std::move(worker));
+  }
+}
+
+TrainingProblem::~TrainingProblem() = default;
+
+long long TrainingProblem::steps_per_evaluation() const {
+  long long steps = 0;
+  for (const Motion& clip : clips_) steps += static_cast<long long>(clip.frames.size() - 1) * options_.physics.substeps;
+  return steps;
+}
+
+ClipOutcome TrainingProblem::run(ActivationSource& source, int c, int worker) {
+  Worker& w = *workers_.at(worker);
+  w.world->restore_state(w.start);
+  w.drive.restart_noise();
+  ReplayOptions replay_options;
+  replay_options.frames = static_cast<int>(clips_[c].frames.size());
+  replay_options.model = options_.muscle_model;
+  ClipOutcome outcome;
+  try {
+    outcome.replay = replay(*w.world, source, w.drive, replay_options);
+  } catch (const Error& e) {
+    outcome.blew_up = true;
+    outcome.failure = e.what();
+    outcome.terms = objectives_[c].failure_terms();
+    return outcome;
+  }
+  outcome.chains = simulated_chains(rig_, outcome.replay);
+  outcome.terms = objectives_[c].terms(outcome.chains);
+  return outcome;
+}
+
+ClipOutcome TrainingProblem::run(const std::vector<double>& genes, int c, int worker) {
+  Worker& w = *workers_.at(worker);
+  w.controller.set_genes(genes);
+  ControllerActivations source(w.controller, features_[c], rig_);
+  return run(source, c, worker);
+}
+
+Evaluation TrainingProblem::combine(const std::vector<ObjectiveTerms>& per_clip) const {
+  Evaluation evaluation;
+  std::vector<double> terms(objective_term_names().size(), 0.0);
+  double error = 0;
+  for (std::size_t c = 0; c < per_clip.size(); ++c) {
+    error += objectives_[c].error(per_clip[c]);
+    const std::vector<double> values = per_clip[c].values();
+    for (std::size_t t = 0; t < terms.size(); ++t) terms[t] += values[t];
+  }
+  const double clips = static_cast<double>(per_clip.size());
+  for (double& term : terms) term /= clips;
+  evaluation.fitness = -error / clips;
+  evaluation.terms = std::move(terms);
+  return evaluation;
+}
+
+Evaluation TrainingProblem::evaluate(const std::vector<double>& genes, int worker) {
+  std::vector<ObjectiveTerms> per_clip;
+  for (int c = 0; c < clip_count(); ++c) per_clip.push_back(run(genes, c, worker).terms);
+  return combine(per_clip);
+}
+
+Evaluation TrainingProblem::evaluate_source(const std::function<std::unique_ptr<ActivationSource>(int)>& source_for,
+                                            int worker) {
+  std::vector<ObjectiveTerms> per_clip;
+  for (int c = 0; c < clip_count(); ++c) {
+    std::unique_ptr<ActivationSource> source = source_for(c);
+    per_clip.push_back(run(*source, c, worker).terms);
+  }
+  return combine(per_clip);
+}
+
+}  // namespace sinew

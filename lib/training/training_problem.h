@@ -1,0 +1,95 @@
+#pragma once
+// Training as an optimisation problem (§5.3): a chromosome is set into the controller's
+// networks, the controller drives the rig's muscles over every training clip from the rig's
+// rest state, and the objectives score the simulated motion against the captured one. Each
+// worker thread has its own physics world, so evaluations run in parallel and give the same
+// result on any worker.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <optional>
+#include <vector>
+
+#include "lib/control/controller.h"
+#include "lib/evolution/individual.h"
+#include "lib/muscle/activation_source.h"
+#include "lib/muscle/muscle_drive.h"
+#include "lib/objectives/motion_objective.h"
+#include "lib/physics/physics_world.h"
+#include "lib/simulation/replay.h"
+
+namespace sinew {
+
+struct TrainingOptions {
+  PhysicsOptions physics;  // its frame rate is the clips' (1 / frame time) where they give one
+  MuscleModel muscle_model = MuscleModel::ViaPoint;
+  MuscleDriveSettings drive;
+  ObjectiveSettings objective;
+};
+
+// One clip simulated: what the replay recorded (empty when it blew up), its vector chains
+// frame by frame, and the objective's terms.
+struct ClipOutcome {
+  bool blew_up = false;
+  std::string failure;  // the blow-up's message
+  Replay replay;
+  std::vector<std::vector<VectorChain>> chains;  // [frame][chain]
+  ObjectiveTerms terms;
+};
+
+// The local frame the clips allow: root-frame where every chain of every frame carries its
+// root frame (R_WR), else root-vector.
+PoseSpace supported_pose_space(const std::vector<Motion>& clips);
+
+// The vector count of each chain of the clips (at least one clip, each with a frame); clips
+// whose chains differ are an Error.
+std::vector<int> chain_vector_counts(const std::vector<Motion>& clips);
+
+// The rig's simulated chains at every frame of `replay`.
+std::vector<std::vector<VectorChain>> simulated_chains(const Rig& rig, const Replay& replay);
+
+class TrainingProblem {
+ public:
+  // `controller` lays out the networks (its weights do not matter); `clips` are the
+  // captured motions, each with the rig's chains (at least one clip). Clips of different
+  // frame rates, or chains that do not fit the rig or the controller, are an Error.
+  TrainingProblem(const Rig& rig, Controller controller, std::vector<Motion> clips, const TrainingOptions& options,
+                  int workers);
+  ~TrainingProblem();
+
+  const Rig& rig() const { return rig_; }
+  const Controller& controller() const { return controller_; }
+  int gene_count() const { return controller_.gene_count(); }
+  int clip_count() const { return static_cast<int>(clips_.size()); }
+  const Motion& clip(int c) const { return clips_[c]; }
+  const MotionObjective& objective(int c) const { return objectives_[c]; }
+  const TrainingOptions& options() const { return options_; }
+  // Physics steps one evaluation takes (every clip's frames − 1, times the substeps).
+  long long steps_per_evaluation() const;
+
+  // The fitness of a chromosome: −(mean over clips of the objective's error E), with the
+  // terms averaged over the clips. Safe to call from several threads at once with different
+  // workers (0 ≤ worker < workers).
+  Evaluation evaluate(const std::vector<double>& genes, int worker);
+
+  // Clip `c` driven by `genes` through the controller, or by any activation source.
+  ClipOutcome run(const std::vector<double>& genes, int c, int worker = 0);
+  ClipOutcome run(ActivationSource& source, int c, int worker = 0);
+  // The fitness of activations from `source_for(c)` on every clip (the constant baseline).
+  Evaluation evaluate_source(const std::function<std::unique_ptr<ActivationSource>(int)>& source_for, int worker);
+
+ private:
+  struct Worker;
+  Evaluation combine(const std::vector<ObjectiveTerms>& per_clip) const;
+
+  Rig rig_;
+  Controller controller_;
+  std::vector<Motion> clips_;
+  TrainingOptions options_;
+  std::vector<ControllerFeatures> features_;
+  std::vector<MotionObjective> objectives_;
+  std::vector<std::unique_ptr<Worker>> workers_;
+};
+
+}  // namespace sinew
