@@ -174,4 +174,29 @@ void ControllerActivations::activations(int frame, double, const std::vector<Eig
   }
 }
 
+ControllerSource::ControllerSource(Controller controller, const Motion& motion, const Rig& rig)
+    : controller_(std::move(controller)),
+      features_(controller_features(controller_, motion)),
+      source_(controller_, features_, rig) {}
+
+void wire_controller(Controller& controller, const Rig& rig) {
+  const std::vector<RigChain> chains = rig_chains(rig);
+  for (std::size_t p = 0; p < controller.parts.size(); ++p) {
+    ControllerPart& part = controller.parts[p];
+    part.chains = {static_cast<int>(p)};
+    part.input = InputModel();
+    part.muscles.clear();
+    if (controller.parts.size() == 1) {
+      for (const Muscle& muscle : rig.muscles) part.muscles.push_back(muscle.name);
+    } else if (p < chains.size()) {
+      for (int m : chain_muscles(rig, chains[p])) part.muscles.push_back(rig.muscles[m].name);
+    }
+    if (static_cast<int>(part.muscles.size()) != part.network.output_size()) {
+      throw Error("network " + std::to_string(p + 1) + " has " + std::to_string(part.network.output_size()) +
+                  " outputs, and the file does not say which muscles they drive (no <inputmodel>); the rig offers " +
+                  std::to_string(part.muscles.size()));
+    }
+  }
+}
+
 }  // namespace sinew

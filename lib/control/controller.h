@@ -80,4 +80,25 @@ class ControllerActivations final : public ActivationSource {
   std::vector<std::vector<Eigen::VectorXd>> work_;
 };
 
+// A controller with the features of the clip it replays, owned together: the activation
+// source simulate --network drives a rig with.
+class ControllerSource final : public ActivationSource {
+ public:
+  // Errors as for controller_features and ControllerActivations.
+  ControllerSource(Controller controller, const Motion& motion, const Rig& rig);
+  void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB, Eigen::VectorXd& a) override {
+    source_.activations(frame, time, X_WB, a);
+  }
+
+ private:
+  Controller controller_;
+  ControllerFeatures features_;
+  ControllerActivations source_;
+};
+
+// Wires a controller read from a file that did not say what its networks read and drive
+// (the thesis's .net): network p reads chain p with the default input model and drives that
+// chain's muscles (chain_muscles), or, for a single network, every muscle of the rig.
+void wire_controller(Controller& controller, const Rig& rig);
+
 }  // namespace sinew

@@ -1,0 +1,47 @@
+#include "lib/training/tracking_error.h"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "lib/core/error.h"
+
+namespace sinew {
+
+std::vector<double> chain_bends(const VectorChain& chain) {
+  std::vector<double> bends;
+  for (std::size_t i = 1; i < chain.vectors.size(); ++i) {
+    const Eigen::Vector3d& a = chain.vectors[i - 1].coords;
+    const Eigen::Vector3d& b = chain.vectors[i].coords;
+    bends.push_back(std::atan2(a.cross(b).norm(), a.dot(b)));
+  }
+  return bends;
+}
+
+TrackingError tracking_error(const Motion& captured, const std::vector<std::vector<VectorChain>>& simulated) {
+  if (simulated.size() != captured.frames.size() || captured.frames.size() < 2) {
+    throw Error("a tracking error needs the captured and simulated motions to have the same frames, at least two");
+  }
+  const double degrees = 180 / std::acos(-1.0);
+  TrackingError error;
+  std::vector<double> joint_sums;
+  double tip_sum = 0;
+  for (std::size_t f = 1; f < simulated.size(); ++f) {
+    std::vector<double> a, b;
+    for (std::size_t c = 0; c < simulated[f].size(); ++c) {
+      const std::vector<double> bend_a = chain_bends(captured.frames[f].chains[c]);
+      const std::vector<double> bend_b = chain_bends(simulated[f][c]);
+      a.insert(a.end(), bend_a.begin(), bend_a.end());
+      b.insert(b.end(), bend_b.begin(), bend_b.end());
+      tip_sum += (simulated[f][c].endnode - captured.frames[f].chains[c].endnode).squaredNorm();
+    }
+    joint_sums.resize(a.size(), 0.0);
+    for (std::size_t j = 0; j < a.size(); ++j) joint_sums[j] += (b[j] - a[j]) * (b[j] - a[j]);
+  }
+  const double frames = static_cast<double>(simulated.size() - 1);
+  for (double sum : joint_sums) error.joint_rms_degrees.push_back(std::sqrt(sum / frames) * degrees);
+  error.fingertip_rms_mm = std::sqrt(tip_sum / (frames * static_cast<double>(simulated.front().size()))) * 1000;
+  return error;
+}
+
+}  // namespace sinew

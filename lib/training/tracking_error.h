@@ -1,0 +1,27 @@
+#pragma once
+// How closely a replay tracks the captured clip, in the units people read: per joint the RMS
+// difference of the joint's bend in degrees, and the fingertip's RMS distance in mm. A
+// joint's bend is the angle between the two bone vectors that meet at it (the chain's vectors
+// i − 1 and i), which the capture and the rig both have whatever their joints' axes; the
+// fingertip is the chain's end point, in the world frame the rig and the capture share.
+
+#include <string>
+#include <vector>
+
+#include "lib/motion/vector_chain.h"
+
+namespace sinew {
+
+struct TrackingError {
+  std::vector<double> joint_rms_degrees;  // per chain point between two vectors (MCP, PIP, DIP), chains in order
+  double fingertip_rms_mm = 0;            // over every chain's end
+};
+
+// The bend at every inner point of `chain`, rad: the angle between vectors i − 1 and i.
+std::vector<double> chain_bends(const VectorChain& chain);
+
+// The tracking error of `simulated` ([frame][chain]) against `captured` (the same frames and
+// chains), over the frames after the first (their common start).
+TrackingError tracking_error(const Motion& captured, const std::vector<std::vector<VectorChain>>& simulated);
+
+}  // namespace sinew
