@@ -37,7 +37,10 @@ struct Controller {
 
 // How train-controller lays a controller out.
 struct ControllerDesign {
-  InputModel input;
+  // The thesis's time-series predictor (window 3, spacing 1), its window ending 2 frames past
+  // t: the damped finger lags its activations, and on the sample a lead of 2 tracks better
+  // than the thesis's 0 (README, train-controller).
+  InputModel input = {InputKind::PoseVectors, 3, 1, 2};
   std::vector<int> hidden = {30};  // neurons per hidden layer (the thesis: one layer of 30)
   bool per_finger = true;          // one network per chain, or one for the whole rig
   bool threshold_genes = false;

@@ -30,8 +30,8 @@ struct EvolutionSettings {
   OptimizerKind optimizer = OptimizerKind::GeneticAlgorithm;
   int population = 50;        // the GA's population, CMA-ES's λ
   std::uint64_t seed = 1;
-  double init_range = 0.5;    // genes start uniform in ±init_range (GA: every individual; CMA-ES: the mean)
-  double init_sigma = 0.1;    // the GA's initial step sizes; CMA-ES's σ^(0)
+  double init_range = 1;      // genes start uniform in ±init_range (GA: every individual; CMA-ES: the mean)
+  double init_sigma = 0.5;    // the GA's initial step sizes; CMA-ES's σ^(0)
   GaSettings ga;
   CmaCovariance cma_covariance = CmaCovariance::Full;
   int cma_eigen_interval = 0;  // see CmaSettings

@@ -48,6 +48,7 @@ TEST_CASE("the controller reads the window of captured poses and drives its musc
   const Motion motion = sample_motion();
   ControllerDesign design;
   design.hidden = {};  // inputs straight to the outputs
+  design.input.lead = 0;
   design.input.recurrent = true;
   Controller controller = design_controller(rig, {4}, design);
   Network& net = controller.parts[0].network;

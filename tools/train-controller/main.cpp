@@ -39,7 +39,7 @@ struct Args {
   // network
   std::vector<int> hidden = sinew::ControllerDesign().hidden;
   std::string inputs = "pose";
-  sinew::InputModel input;
+  sinew::InputModel input = sinew::ControllerDesign().input;
   std::string pose_space = "auto";
   bool whole_rig = false;
   bool threshold_genes = false;
