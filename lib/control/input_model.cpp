@@ -2,44 +2,23 @@
 
 #include <algorithm>
 
+#include "lib/core/enum_names.h"
 #include "lib/core/error.h"
 
 namespace sinew {
 
-std::string input_kind_name(InputKind kind) { return kind == InputKind::PoseVectors ? "pose" : "end-effector"; }
+namespace {
 
-bool parse_input_kind(const std::string& text, InputKind& kind) {
-  if (text == "pose") {
-    kind = InputKind::PoseVectors;
-  } else if (text == "end-effector") {
-    kind = InputKind::EndEffector;
-  } else {
-    return false;
-  }
-  return true;
-}
+const EnumName<InputKind> kInputKinds[] = {{InputKind::PoseVectors, "pose"}, {InputKind::EndEffector, "end-effector"}};
+const EnumName<PoseSpace> kPoseSpaces[] = {
+    {PoseSpace::Global, "global"}, {PoseSpace::LocalRootVector, "root-vector"}, {PoseSpace::LocalRootFrame, "root-frame"}};
 
-std::string pose_space_name(PoseSpace space) {
-  switch (space) {
-    case PoseSpace::Global:
-      return "global";
-    case PoseSpace::LocalRootVector:
-      return "root-vector";
-    case PoseSpace::LocalRootFrame:
-      break;
-  }
-  return "root-frame";
-}
+}  // namespace
 
-bool parse_pose_space(const std::string& text, PoseSpace& space) {
-  for (PoseSpace candidate : {PoseSpace::Global, PoseSpace::LocalRootVector, PoseSpace::LocalRootFrame}) {
-    if (text == pose_space_name(candidate)) {
-      space = candidate;
-      return true;
-    }
-  }
-  return false;
-}
+std::string input_kind_name(InputKind kind) { return enum_name(kInputKinds, kind); }
+bool parse_input_kind(const std::string& text, InputKind& kind) { return parse_enum_name(kInputKinds, text, kind); }
+std::string pose_space_name(PoseSpace space) { return enum_name(kPoseSpaces, space); }
+bool parse_pose_space(const std::string& text, PoseSpace& space) { return parse_enum_name(kPoseSpaces, text, space); }
 
 void check_input_model(const InputModel& model) {
   if (model.window < 1) throw Error("the input window must hold at least one frame, not " + std::to_string(model.window));

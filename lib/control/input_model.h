@@ -29,7 +29,7 @@ namespace sinew {
 
 enum class InputKind { PoseVectors, EndEffector };
 
-// "pose" / "end-effector" and back (nullopt-like: false for other text).
+// "pose" / "end-effector" and back (false for other text).
 std::string input_kind_name(InputKind kind);
 bool parse_input_kind(const std::string& text, InputKind& kind);
 // "global" / "root-vector" / "root-frame" and back.

@@ -3,35 +3,24 @@
 #include <algorithm>
 #include <chrono>
 
+#include "lib/core/enum_names.h"
 #include "lib/core/error.h"
 #include "lib/evolution/random_streams.h"
 
 namespace sinew {
 
-std::string optimizer_name(OptimizerKind kind) { return kind == OptimizerKind::GeneticAlgorithm ? "ga" : "cmaes"; }
+namespace {
 
-bool parse_optimizer(const std::string& text, OptimizerKind& kind) {
-  if (text == "ga") {
-    kind = OptimizerKind::GeneticAlgorithm;
-  } else if (text == "cmaes") {
-    kind = OptimizerKind::CmaEs;
-  } else {
-    return false;
-  }
-  return true;
-}
+const EnumName<OptimizerKind> kOptimizers[] = {{OptimizerKind::GeneticAlgorithm, "ga"}, {OptimizerKind::CmaEs, "cmaes"}};
+const EnumName<CmaCovariance> kCovariances[] = {{CmaCovariance::Full, "full"}, {CmaCovariance::Diagonal, "diagonal"}};
 
-std::string covariance_name(CmaCovariance covariance) { return covariance == CmaCovariance::Full ? "full" : "diagonal"; }
+}  // namespace
 
+std::string optimizer_name(OptimizerKind kind) { return enum_name(kOptimizers, kind); }
+bool parse_optimizer(const std::string& text, OptimizerKind& kind) { return parse_enum_name(kOptimizers, text, kind); }
+std::string covariance_name(CmaCovariance covariance) { return enum_name(kCovariances, covariance); }
 bool parse_covariance(const std::string& text, CmaCovariance& covariance) {
-  if (text == "full") {
-    covariance = CmaCovariance::Full;
-  } else if (text == "diagonal") {
-    covariance = CmaCovariance::Diagonal;
-  } else {
-    return false;
-  }
-  return true;
+  return parse_enum_name(kCovariances, text, covariance);
 }
 
 std::string exit_reason_text(ExitReason reason) {
