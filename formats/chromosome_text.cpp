@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "formats/numbers.h"
+#include "formats/text_words.h"
 
 namespace sinew {
 namespace {

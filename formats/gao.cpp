@@ -3,6 +3,7 @@
 #include "formats/chromosome_text.h"
 #include "formats/numbers.h"
 #include "formats/tagged_text.h"
+#include "formats/text_words.h"
 #include "formats/text_file.h"
 
 namespace sinew {

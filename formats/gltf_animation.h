@@ -1,32 +1,20 @@
 #pragma once
-// Rigid meshes moving over time as a binary glTF 2.0 file (.glb) that any glTF viewer plays:
-// simulate's replay of a rig's hulls. See formats/gltf-replay.md.
+// glTF 2.0 skeletal animation (.gltf, .glb): the node tree and one animation's translation,
+// rotation and scale channels, sampled into frames. See formats/gltf-animation.md.
 
-#include <array>
 #include <string>
-#include <vector>
 
-#include <Eigen/Geometry>
+#include "lib/motion/skeleton_clip.h"
 
 namespace sinew {
 
-struct AnimatedMesh {
-  std::string name;
-  std::vector<Eigen::Vector3d> vertices;         // m, in the mesh's own frame N
-  std::vector<std::array<int, 3>> triangles;     // counter-clockwise seen from outside
-  std::vector<Eigen::Isometry3d> X_WN;           // the mesh's pose at every time, in W
-};
-
-struct MeshAnimation {
-  std::string name;
-  std::vector<double> times;        // s, increasing
-  std::vector<AnimatedMesh> meshes;
-};
-
-// The .glb bytes of `animation`: one node per mesh, in the scene's root (W is glTF's world:
-// y up, metres), each with one translation and one rotation channel sampled at `times`
-// (linear interpolation). A mesh with a pose count other than the time count, no vertices,
-// or a triangle index out of range is an Error.
-std::string format_glb(const MeshAnimation& animation);
+// The animation `animation` (its name, or its index as a number; empty: the first) of the
+// glTF file `path`, sampled every 1/`sample_rate` seconds from its first key to its last,
+// as a clip over every node of the file (named after the node, "node<i>" when it has no
+// name, "<name>#<i>" for a second node of the same name). LINEAR, STEP and CUBICSPLINE
+// samplers; LINEAR rotations slerp. Units as the file's: metres, by the specification.
+// Malformed input, sparse or out-of-bounds accessors and an unknown animation are a
+// sinew::Error naming the file.
+SkeletonClip read_gltf_animation(const std::string& path, const std::string& animation, double sample_rate);
 
 }  // namespace sinew

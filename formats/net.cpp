@@ -5,6 +5,7 @@
 #include "formats/numbers.h"
 #include "formats/tagged_fields.h"
 #include "formats/tagged_text.h"
+#include "formats/text_words.h"
 #include "formats/text_file.h"
 
 namespace sinew {

@@ -23,7 +23,9 @@ struct MocapOptions {
   std::optional<long long> first_frame, last_frame;
   std::optional<double> frame_rate;  // resample to this many frames per second (slerp)
   std::optional<int> mirror_axis;    // 0, 1, 2: reflect x, y or z (capture of the other hand)
-  double units_per_metre = 100;      // the clip's length unit: 100 for cm
+  // The clip's length unit, as how many make a metre (100 for cm): dividing by that whole
+  // number reads 1.23 cm as 0.0123 m, where multiplying by 0.01 gives 0.012300000000000002.
+  double units_per_metre = 100;
 };
 
 // The vector chains of every kept frame of `clip`, in metres, frames numbered from 1. Each
@@ -31,6 +33,11 @@ struct MocapOptions {
 // unknown joint is a sinew::Error that lists the clip's joints; so are a frame range outside
 // the clip and a zero-length vector (naming the frame and the two joints).
 Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options);
+
+// Chain `id` of frame `number` through `points_W` (m, in W; named by `names`), with root frame
+// R_WR; a zero-length vector is a sinew::Error naming `source`, the frame and the two points.
+VectorChain frame_chain(int id, long long number, const std::vector<Eigen::Vector3d>& points_W,
+                        const std::vector<std::string>& names, const Eigen::Matrix3d& R_WR, const std::string& source);
 
 // What mocap-to-vectors does to motion that is already vector chains (a .vec file): keeps
 // the frames of the range, renumbered from 1, and mirrors. Chains, a joint map and

@@ -20,9 +20,13 @@ int muscle_index(const Rig& rig, const std::string& name, const SourceLocation& 
   for (std::size_t i = 0; i < rig.muscles.size(); ++i) {
     if (rig.muscles[i].name == name) return static_cast<int>(i);
   }
-  std::string known;
-  for (const Muscle& muscle : rig.muscles) known += (known.empty() ? "" : ", ") + muscle.name;
-  throw Error(where, "unknown muscle '" + name + "' (the rig's muscles: " + (known.empty() ? "none" : known) + ")");
+  throw Error(where, "unknown muscle '" + name + "' (the rig's muscles: " + muscle_names(rig) + ")");
+}
+
+std::string muscle_names(const Rig& rig) {
+  std::string names;
+  for (const Muscle& muscle : rig.muscles) names += (names.empty() ? "" : ", ") + muscle.name;
+  return names.empty() ? "none" : names;
 }
 
 ConstantActivations::ConstantActivations(Eigen::VectorXd a) : a_(std::move(a)) {
@@ -31,11 +35,12 @@ ConstantActivations::ConstantActivations(Eigen::VectorXd a) : a_(std::move(a)) {
   }
 }
 
-ConstantActivations::ConstantActivations(const Rig& rig, const std::vector<std::pair<std::string, double>>& named)
+ConstantActivations::ConstantActivations(const Rig& rig, const std::vector<std::pair<std::string, double>>& named,
+                                         const SourceLocation& where)
     : a_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rig.muscles.size()))) {
   for (const auto& [name, value] : named) {
-    const int m = muscle_index(rig, name);
-    if (!is_activation(value)) throw Error("muscle " + name + ": " + outside_range(value));
+    const int m = muscle_index(rig, name, where);
+    if (!is_activation(value)) throw Error(where, "muscle " + name + ": " + outside_range(value));
     a_[m] = value;
   }
 }

@@ -26,6 +26,8 @@ class ActivationSource {
 // The index of the muscle named `name` in `rig`, or an Error at `where` listing the rig's
 // muscles.
 int muscle_index(const Rig& rig, const std::string& name, const SourceLocation& where = {});
+// The rig's muscle names, comma-separated ("none" when it has none), for messages.
+std::string muscle_names(const Rig& rig);
 
 // The same activations at every frame.
 class ConstantActivations final : public ActivationSource {
@@ -33,8 +35,9 @@ class ConstantActivations final : public ActivationSource {
   // `a`: one per muscle of the rig, each in [0, 1] (else an Error).
   explicit ConstantActivations(Eigen::VectorXd a);
   // NAME=a pairs for some of the rig's muscles; the others are 0. An unknown name, or a
-  // value outside [0, 1], is an Error naming it.
-  ConstantActivations(const Rig& rig, const std::vector<std::pair<std::string, double>>& named);
+  // value outside [0, 1], is an Error at `where` (the option or file that gave them).
+  ConstantActivations(const Rig& rig, const std::vector<std::pair<std::string, double>>& named,
+                      const SourceLocation& where = {});
   void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB, Eigen::VectorXd& a) override;
 
  private:

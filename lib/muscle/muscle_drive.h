@@ -31,12 +31,14 @@ struct MuscleDriveSettings {
   // clamped to [0, 1]; 0: none. The noise sequence is fixed by `seed`.
   double noise = 0;
   std::uint64_t seed = 1;
+  // Where the lists above came from (an option, a file), for messages.
+  SourceLocation force_scales_source, force_scale_curves_source, disabled_source;
 };
 
 class MuscleDrive {
  public:
   // Unknown muscle names, negative scales or noise, and an enabled muscle whose F is not
-  // positive are Errors naming the muscle.
+  // positive are Errors naming the muscle (at the list's source).
   MuscleDrive(const Rig& rig, const MuscleDriveSettings& settings);
 
   // The activations muscles really get, in place: noise added and clamped to [0, 1] (one
@@ -45,6 +47,9 @@ class MuscleDrive {
   void shape(Eigen::VectorXd& a);
   // Tension a·K·K(t)·F of every muscle at `time` (s), N (eq. 5.40).
   void tensions(const Eigen::VectorXd& a, double time, Eigen::VectorXd& tension) const;
+  // Whether tensions change within a frame: force scale curves (else they follow the
+  // activations alone).
+  bool varies_in_time() const;
   // Starts the noise sequence again, as at construction.
   void restart_noise();
 

@@ -5,6 +5,7 @@
 #include "formats/text_file.h"
 #include "formats/vec.h"
 #include "lib/core/error.h"
+#include "tests/unit/test_support.h"
 #include "lib/motion/pose_differential.h"
 
 using namespace sinew;
@@ -21,12 +22,7 @@ std::string one_vector(const std::string& coords, const std::string& dcosines, c
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_vec("t.vec", text);
-  } catch (const Error& e) {
-    return e.describe();
-  }
-  return "no error";
+  return error_text([&] { parse_vec("t.vec", text); });
 }
 
 }  // namespace
@@ -93,7 +89,7 @@ TEST_CASE("motion format errors name the file and line") {
   CHECK(error_of(one_vector("0 0 0", "1 1 1", "1 1 1", "1 1 1")) == "t.vec:5: a zero-length vector");
   CHECK(error_of(one_vector("3 0 nan", "1 1 1", "1 1 1", "4 1 5")) == "t.vec:7: coords: 'nan' is not a finite number");
   CHECK(error_of(one_vector("3 0", "1 1 1", "1 1 1", "4 1 5")) == "t.vec:7: coords: expected three numbers, found 2");
-  CHECK(error_of(one_vector("3 0 4", "1 1 1", "1 1 1", "4 1 5", "<unit=ft>\n")) == "t.vec:2: unit: 'ft' is not m, cm or mm");
+  CHECK(error_of(one_vector("3 0 4", "1 1 1", "1 1 1", "4 1 5", "<unit=ft>\n")) == "t.vec:2: unit: 'ft' is not one of m, cm, mm");
   CHECK(error_of("<motion>\n<frame=1>\n<vectorchain>\n<vector>\n<coords>\n") ==
         "t.vec:5: expected the three numbers of coords, found end of file");
   std::string frame = one_vector("3 0 4", "0.927295218 1.570796327 0.643501109", "1 1 1", "4 1 5");
