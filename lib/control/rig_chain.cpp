@@ -3,38 +3,31 @@
 #include <algorithm>
 
 #include "lib/core/error.h"
+#include "lib/motion/rig_motion.h"
 
 namespace sinew {
 
-RigChain end_effector_chain(const Rig& rig) {
-  if (!rig.end_effector) throw Error("rig " + rig.name + " has no end effector: it offers no chain to train");
-  const EndEffector& end = *rig.end_effector;
-  const int end_body = rig.body_index(end.body);
-  if (end_body < 0) throw Error("the end effector lies on body " + end.body + ", which the rig lacks");
-  // Up from the end effector's body to the linkID joint.
-  std::vector<const Joint*> path;
-  for (const Joint* joint = rig.joint_to(end.body);; joint = rig.joint_to(joint->parent)) {
-    if (!joint) {
-      throw Error("the end effector's linkID joint " + end.chain_start_joint + " is not between the root and " +
-                  end.body);
-    }
-    path.push_back(joint);
-    if (joint->name == end.chain_start_joint) break;
-  }
-  std::reverse(path.begin(), path.end());
+RigChain rig_chain(const Rig& rig, const std::vector<std::string>& joints) {
+  if (joints.empty()) throw Error("a rig chain needs at least one joint");
   RigChain chain;
-  for (const Joint* joint : path) {
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const Joint* joint = rig.find_joint(joints[i]);
+    if (!joint) throw Error("rig " + rig.name + " has no joint named " + joints[i]);
+    if (i > 0 && joint->parent != rig.find_joint(joints[i - 1])->child) {
+      throw Error("joint " + joints[i] + " does not follow " + joints[i - 1] + " in rig " + rig.name);
+    }
     const int child = rig.body_index(joint->child);
-    const Body& body = rig.bodies[child];
-    chain.points.push_back({joint->name, child, body.X_WB.inverse() * joint->X_WJ.translation()});
+    chain.points.push_back({joint->name, child, rig.bodies[child].X_WB.inverse() * joint->X_WJ.translation()});
     chain.bodies.push_back(child);
   }
-  chain.points.push_back({end.name, end_body, end.p_BE_B});
+  if (rig.end_effector && rig.end_effector->body == rig.bodies[chain.bodies.back()].name) {
+    chain.points.push_back({rig.end_effector->name, chain.bodies.back(), rig.end_effector->p_BE_B});
+  }
   chain.root_body = chain.bodies.front();
   return chain;
 }
 
-std::vector<RigChain> rig_chains(const Rig& rig) { return {end_effector_chain(rig)}; }
+std::vector<RigChain> rig_chains(const Rig& rig) { return {rig_chain(rig, end_effector_chain(rig))}; }
 
 VectorChain rig_vector_chain(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB, int id) {
   std::vector<Eigen::Vector3d> points_W;

@@ -27,12 +27,13 @@ struct RigChain {
   std::vector<int> bodies;  // every body the chain's vectors lie on, root first
 };
 
-// The chain of the rig's end effector. A rig without one, or whose end effector's linkID
-// joint is not on the path from the root to its body, is an Error.
-RigChain end_effector_chain(const Rig& rig);
+// The chain through the rig joints named `joints` (root first, each the child of the one
+// before), ending at the end effector when the last joint's child carries it. Unknown joints,
+// or joints that do not follow each other, are an Error.
+RigChain rig_chain(const Rig& rig, const std::vector<std::string>& joints);
 
-// The chains a rig offers to be matched, in order, with a captured motion's chains (at
-// present its end effector's: one finger).
+// The chains a rig offers to be matched, in order, with a captured motion's chains: at
+// present its end effector's (end_effector_chain of lib/motion/rig_motion.h: one finger).
 std::vector<RigChain> rig_chains(const Rig& rig);
 
 // The vector chain of `chain` with the bodies at X_WB (Rig::bodies order, m, in W); R_WR is

@@ -4,6 +4,7 @@
 
 #include "lib/control/rig_chain.h"
 #include "lib/core/error.h"
+#include "lib/simulation/base_motion.h"
 
 namespace sinew {
 
@@ -79,6 +80,8 @@ TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vec
   for (const Motion& clip : clips_) {
     features_.push_back(controller_features(controller_, clip));
     objectives_.emplace_back(clip, options_.objective, 1 / options_.physics.frame_rate);
+    base_poses_.push_back(rig_.bodies.front().kinematic ? base_poses_from_motion(rig_, clip)
+                                                        : std::vector<Eigen::Isometry3d>{});
   }
   for (int w = 0; w < workers; ++w) {
     auto worker = std::make_unique<Worker>(Worker{make_physics_world(rig_, options_.physics), {}, controller_,
@@ -103,6 +106,7 @@ ClipOutcome TrainingProblem::run(ActivationSource& source, int c, int worker) {
   ReplayOptions replay_options;
   replay_options.frames = static_cast<int>(clips_[c].frames.size());
   replay_options.model = options_.muscle_model;
+  replay_options.base_poses = base_poses_[c];
   ClipOutcome outcome;
   try {
     outcome.replay = replay(*w.world, source, w.drive, replay_options);

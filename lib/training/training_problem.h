@@ -1,7 +1,8 @@
 #pragma once
 // Training as an optimisation problem (§5.3): a chromosome is set into the controller's
 // networks, the controller drives the rig's muscles over every training clip from the rig's
-// rest state, and the objectives score the simulated motion against the captured one. Each
+// rest state (a kinematic root moved by the clip's base, as simulate --motion moves it), and
+// the objectives score the simulated motion against the captured one. Each
 // worker thread has its own physics world, so evaluations run in parallel and give the same
 // result on any worker.
 
@@ -89,6 +90,7 @@ class TrainingProblem {
   TrainingOptions options_;
   std::vector<ControllerFeatures> features_;
   std::vector<MotionObjective> objectives_;
+  std::vector<std::vector<Eigen::Isometry3d>> base_poses_;  // [clip][frame], as simulate --motion moves the base
   std::vector<std::unique_ptr<Worker>> workers_;
 };
 

@@ -92,7 +92,7 @@ TEST_CASE("state feedback reads the simulated pose", "[controller]") {
   Eigen::VectorXd a(8);
   source.activations(0, 0, X_WB, a);
   double f[9];
-  chain_features(rig_vector_chain(end_effector_chain(rig), X_WB, 0), InputKind::PoseVectors,
+  chain_features(rig_vector_chain(rig_chains(rig).front(), X_WB, 0), InputKind::PoseVectors,
                  PoseSpace::LocalRootVector, f);
   CHECK(a[0] == Approx(sigmoid(5 * f[1])));
   CHECK(std::abs(f[1]) > 0.01);  // the test reads something

@@ -20,7 +20,7 @@ std::vector<Eigen::Isometry3d> rest_poses(const sinew::Rig& rig) {
 
 TEST_CASE("the forefinger's chain runs WristJnt, MCP, PIP, DIP, fingertip", "[rig_chain]") {
   const sinew::Rig rig = sinew::test::forefinger_rig();
-  const sinew::RigChain chain = sinew::end_effector_chain(rig);
+  const sinew::RigChain chain = sinew::rig_chains(rig).front();
   REQUIRE(chain.points.size() == 5);
   CHECK(chain.points[0].name == "WristJnt");
   CHECK(chain.points[1].name == "MCPJnt");
@@ -29,6 +29,8 @@ TEST_CASE("the forefinger's chain runs WristJnt, MCP, PIP, DIP, fingertip", "[ri
   CHECK(chain.points[4].name == rig.end_effector->name);
   CHECK(rig.bodies[chain.root_body].name == "MetacarpalPhalange");
   CHECK(chain.bodies.size() == 4);
+  CHECK(sinew::rig_chain(rig, {"MCPJnt", "PIPJnt"}).points.size() == 2);  // not to the end effector
+  CHECK_THROWS_WITH(sinew::rig_chain(rig, {"MCPJnt", "DIPJnt"}), "joint DIPJnt does not follow MCPJnt in rig " + rig.name);
   // every muscle of the sample inserts on the finger
   CHECK(sinew::chain_muscles(rig, chain).size() == 8);
 
@@ -44,7 +46,7 @@ TEST_CASE("at rest the rig's chain is the captured sample's first pose", "[rig_c
   sinew::MotionConversion conversion;
   conversion.options.chains = {{"WristJnt", "MCPJnt", "PIPJnt", "DIPJnt"}};
   const sinew::Motion motion = sinew::read_motion_as_vectors(sample_path("forefinger.bvh"), conversion).motion;
-  const sinew::VectorChain rest = sinew::rig_vector_chain(sinew::end_effector_chain(rig), rest_poses(rig), 0);
+  const sinew::VectorChain rest = sinew::rig_vector_chain(sinew::rig_chains(rig).front(), rest_poses(rig), 0);
   const sinew::VectorChain& captured = motion.frames.front().chains.front();
   for (sinew::PoseSpace space :
        {sinew::PoseSpace::Global, sinew::PoseSpace::LocalRootVector, sinew::PoseSpace::LocalRootFrame}) {

@@ -7,6 +7,8 @@
 #include "forefinger_sample.h"
 #include "lib/evolution/genetic_algorithm.h"
 #include "lib/training/constant_baseline.h"
+#include "lib/simulation/base_motion.h"
+#include "lib/simulation/simulate.h"
 #include "lib/training/tracking_error.h"
 
 using namespace sinew;
@@ -105,4 +107,26 @@ TEST_CASE("tracking error: bends in degrees and the fingertip in mm", "[training
   CHECK(error.joint_rms_degrees[0] == Approx(90 / std::sqrt(2.0)));  // 90° in one of the two frames after the first
   // the tip 1.414 m off in one frame of two
   CHECK(error.fingertip_rms_mm == Approx(1000 * std::sqrt(2.0 / 2)));
+}
+
+TEST_CASE("simulate with the trained controller replays exactly what training scored", "[training_problem]") {
+  const Rig rig = test::forefinger_rig();
+  const Motion clip = sample_clip(25);
+  Controller controller = design_controller(rig, {4}, ControllerDesign());
+  TrainingProblem problem(rig, controller, {clip}, TrainingOptions(), 1);
+  const std::vector<double> genes = initial_population(1, 1050, 1, 0.5, 9).front().genes;
+  const ClipOutcome trained = problem.run(genes, 0);
+
+  controller.set_genes(genes);
+  ControllerSource source(controller, clip, rig);
+  SimulateSettings settings;
+  settings.physics = problem.options().physics;
+  settings.frames = static_cast<int>(clip.frames.size());
+  settings.base_poses = base_poses_from_motion(rig, clip);
+  const Replay replayed = simulate(rig, source, settings);
+  REQUIRE(replayed.X_WB.size() == trained.replay.X_WB.size());
+  for (std::size_t f = 0; f < replayed.X_WB.size(); ++f) {
+    CHECK(replayed.activations[f] == trained.replay.activations[f]);
+    CHECK(replayed.X_WB[f].back().matrix() == trained.replay.X_WB[f].back().matrix());
+  }
 }
