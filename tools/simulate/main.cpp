@@ -1,5 +1,5 @@
-// simulate: a rig driven by muscle activations (a table, constants, or later a controller
-// network) in the physics engine; the replay as vector chains, BVH, glTF, an activation
+// simulate: a rig driven by muscle activations (a table, constants, or a controller network
+// replaying a motion) in the physics engine; the replay as vector chains, BVH, glTF, an activation
 // table, an activation plot and the fingertip's path.
 
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include "formats/gltf_replay.h"
 #include "formats/joint_map.h"
 #include "formats/mot.h"
+#include "formats/net.h"
 #include "formats/muscle_table.h"
 #include "formats/option_text.h"
 #include "formats/rig_file.h"
@@ -104,10 +105,6 @@ std::vector<std::pair<std::string, double>> named_numbers(const std::vector<std:
 }
 
 int Run(const Args& args) {
-  if (!args.network.empty()) {
-    throw sinew::Error({"--network", 0}, "controller networks come with train-controller, which sinew does not have yet; "
-                                         "drive the muscles with --activations or --activate");
-  }
   const sinew::Rig rig = sinew::read_rig_file(args.rig);
   if (!args.tip_path.empty() && !rig.end_effector) {
     throw sinew::Error({args.rig, 0}, "the rig has no end effector: no tip path to write");
@@ -142,7 +139,13 @@ int Run(const Args& args) {
 
   std::unique_ptr<sinew::ActivationSource> source;
   double default_seconds = 1;
-  if (!args.activations.empty()) {
+  if (!args.network.empty()) {
+    // The controller reads the captured clip frame by frame (train-controller's input model).
+    if (motion.frames.empty()) throw sinew::Error({"--network", 0}, "a controller network replays a motion: give --motion CLIP.vec");
+    sinew::NetFile net = sinew::read_net_file(args.network);
+    if (!net.wired) sinew::wire_controller(net.controller, rig);
+    source = std::make_unique<sinew::ControllerSource>(std::move(net.controller), motion, rig);
+  } else if (!args.activations.empty()) {
     auto table = std::make_unique<sinew::TableActivations>(
         static_cast<int>(rig.muscles.size()), sinew::read_muscle_curves(args.activations, rig, sinew::MuscleTableKind::Activation));
     default_seconds = table->end_time();
