@@ -1,9 +1,14 @@
 #include "lib/simulation/base_motion.h"
 
+#include "lib/core/enum_names.h"
 #include "lib/core/error.h"
+#include "lib/motion/rig_motion.h"
 
 namespace sinew {
 namespace {
+
+const EnumName<BaseReference> kBaseReferences[] = {{BaseReference::FirstFrame, "first-frame"},
+                                                   {BaseReference::RigRest, "rig-rest"}};
 
 // X_WR of the first chain of `frame`: its root frame (identity when unknown) at its start.
 Eigen::Isometry3d root_pose(const MotionFrame& frame) {
@@ -16,18 +21,30 @@ Eigen::Isometry3d root_pose(const MotionFrame& frame) {
 
 }  // namespace
 
-std::vector<Eigen::Isometry3d> base_poses_from_motion(const Rig& rig, const Motion& motion) {
+std::vector<Eigen::Isometry3d> base_poses_from_motion(const Rig& rig, const Motion& motion, BaseReference reference) {
   if (rig.bodies.empty() || !rig.bodies.front().kinematic) {
     throw Error("the rig's root is not kinematic: a motion cannot move its base");
   }
   if (motion.frames.empty() || motion.frames.front().chains.empty()) throw Error("the motion has no frames or no chains");
-  const Eigen::Isometry3d X_WR0_inverse = root_pose(motion.frames.front()).inverse();
+  Eigen::Isometry3d X_WR0 = root_pose(motion.frames.front());
+  if (reference == BaseReference::RigRest) {
+    const std::vector<std::string> chain = end_effector_chain(rig);  // an Error without an end effector
+    X_WR0 = rig.find_joint(chain.front())->X_WJ;
+    if (!motion.frames.front().chains.front().R_WR) X_WR0.linear().setIdentity();
+  }
+  const Eigen::Isometry3d X_WR0_inverse = X_WR0.inverse();
   std::vector<Eigen::Isometry3d> poses;
   for (const MotionFrame& frame : motion.frames) {
     if (frame.chains.empty()) throw Error("frame " + std::to_string(frame.number) + " of the motion has no chains");
     poses.push_back(root_pose(frame) * X_WR0_inverse * rig.bodies.front().X_WB);
   }
   return poses;
+}
+
+std::string base_reference_name(BaseReference reference) { return enum_name(kBaseReferences, reference); }
+
+bool parse_base_reference(const std::string& text, BaseReference& reference) {
+  return parse_enum_name(kBaseReferences, text, reference);
 }
 
 }  // namespace sinew

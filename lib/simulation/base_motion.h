@@ -2,6 +2,7 @@
 // The kinematic base moved by a motion's base (§6.4: the metacarpal and wrist move only by
 // their animation).
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -11,13 +12,30 @@
 
 namespace sinew {
 
+// What the motion's first chain is measured from.
+enum class BaseReference {
+  // The motion's first frame: a capture of another skeleton, standing anywhere. The base
+  // starts at its rest pose and follows the capture's changes.
+  FirstFrame,
+  // The rig's own chain at rest: a capture made from this rig (mocap-to-vectors --rig on its
+  // joint angles, base joints included), whose first chain is the rig's end-effector chain.
+  // The base goes where the capture has it.
+  RigRest,
+};
+
 // The pose of the rig's root at every frame of `motion`, following the motion's first chain:
 // its start point (its first vector's pos) and, where the file carries it, its root frame
-// R_WR, both relative to the motion's first frame, so the base starts at its rest pose
-// wherever the capture stood:
-//   X_W_root(f) = ΔX(f) · X_W_root(rest),  ΔX(f) = X_WR(f) · X_WR(0)⁻¹.
-// A chain without a root frame moves the base without turning it. A motion without frames
-// or chains, or a rig whose root is not kinematic, is an Error.
-std::vector<Eigen::Isometry3d> base_poses_from_motion(const Rig& rig, const Motion& motion);
+// R_WR:
+//   X_W_root(f) = ΔX(f) · X_W_root(rest),  ΔX(f) = X_WR(f) · X_WR(ref)⁻¹,
+// X_WR(ref) the chain's frame in the motion's first frame (FirstFrame), or the rig's chain's
+// first joint frame at rest (RigRest). A chain without a root frame moves the base without
+// turning it. A motion without frames or chains, a rig whose root is not kinematic, or
+// RigRest for a rig without an end effector, is an Error.
+std::vector<Eigen::Isometry3d> base_poses_from_motion(const Rig& rig, const Motion& motion,
+                                                      BaseReference reference = BaseReference::FirstFrame);
+
+// "first-frame" or "rig-rest", as options spell them, and back (false for another name).
+std::string base_reference_name(BaseReference reference);
+bool parse_base_reference(const std::string& text, BaseReference& reference);
 
 }  // namespace sinew

@@ -80,7 +80,7 @@ TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vec
   for (const Motion& clip : clips_) {
     features_.push_back(controller_features(controller_, clip));
     objectives_.emplace_back(clip, options_.objective, 1 / options_.physics.frame_rate);
-    base_poses_.push_back(rig_.bodies.front().kinematic ? base_poses_from_motion(rig_, clip)
+    base_poses_.push_back(rig_.bodies.front().kinematic ? base_poses_from_motion(rig_, clip, options_.base)
                                                         : std::vector<Eigen::Isometry3d>{});
   }
   for (int w = 0; w < workers; ++w) {

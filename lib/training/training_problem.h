@@ -18,12 +18,14 @@
 #include "lib/muscle/muscle_drive.h"
 #include "lib/objectives/motion_objective.h"
 #include "lib/physics/physics_world.h"
+#include "lib/simulation/base_motion.h"
 #include "lib/simulation/replay.h"
 
 namespace sinew {
 
 struct TrainingOptions {
   PhysicsOptions physics;  // its frame rate is the clips' (1 / frame time) where they give one
+  BaseReference base = BaseReference::FirstFrame;  // how a clip's first chain moves a kinematic base
   MuscleModel muscle_model = MuscleModel::ViaPoint;
   MuscleDriveSettings drive;
   ObjectiveSettings objective;

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "lib/core/error.h"
+#include "lib/motion/rig_motion.h"
 #include "lib/simulation/base_motion.h"
 #include "tests/unit/test_rigs.h"
 
@@ -45,4 +46,32 @@ TEST_CASE("only a kinematic root follows a motion") {
   Motion motion;
   motion.frames = {frame_at({0, 0, 0}, Eigen::Matrix3d::Identity())};
   CHECK_THROWS_WITH(base_poses_from_motion(rig, motion), Catch::Contains("not kinematic"));
+}
+
+TEST_CASE("a capture of the rig itself places the base where the capture has it") {
+  const Rig rig = test::box_finger();
+  REQUIRE(rig.end_effector);
+  const Eigen::Isometry3d& X_WJ = rig.find_joint(end_effector_chain(rig).front())->X_WJ;
+  const Eigen::Isometry3d& rest = rig.bodies[0].X_WB;
+  // The chain's first joint frame at rest: the base at rest, whatever the first frame says.
+  const Eigen::Matrix3d turn(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+  Motion motion;
+  motion.frames = {frame_at(X_WJ.translation(), X_WJ.linear()),
+                   frame_at(X_WJ.translation() + Eigen::Vector3d(0, 0, 1), turn * X_WJ.linear())};
+  const std::vector<Eigen::Isometry3d> poses = base_poses_from_motion(rig, motion, BaseReference::RigRest);
+  CHECK(poses[0].isApprox(rest, 1e-12));
+  // Moved by 1 along z and turned about the joint's origin.
+  CHECK(poses[1].translation().isApprox(X_WJ.translation() + Eigen::Vector3d(0, 0, 1) +
+                                            turn * (rest.translation() - X_WJ.translation()), 1e-12));
+  CHECK(poses[1].linear().isApprox(turn * rest.linear(), 1e-12));
+  // Relative to the first frame instead, a motion starting elsewhere still starts the base at rest.
+  Motion elsewhere;
+  elsewhere.frames = {frame_at({9, 9, 9}, turn)};
+  CHECK(base_poses_from_motion(rig, elsewhere, BaseReference::FirstFrame)[0].isApprox(rest, 1e-12));
+  CHECK_FALSE(base_poses_from_motion(rig, elsewhere, BaseReference::RigRest)[0].isApprox(rest, 1e-6));
+  BaseReference parsed = BaseReference::FirstFrame;
+  CHECK(parse_base_reference("rig-rest", parsed));
+  CHECK(parsed == BaseReference::RigRest);
+  CHECK(base_reference_name(BaseReference::FirstFrame) == "first-frame");
+  CHECK_FALSE(parse_base_reference("absolute", parsed));
 }

@@ -46,6 +46,7 @@ struct Args {
   bool no_gravity = false;
   bool collisions = false;
   double armature = sinew::PhysicsOptions().armature;
+  std::string base = sinew::base_reference_name(sinew::BaseReference::FirstFrame);
   std::vector<std::string> chains;
   std::string unit = "m";
 };
@@ -62,6 +63,8 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--motion", args.motion,
                  "motion (.vec): its frames and frame time, and its base, which moves the rig's kinematic root");
   app.add_option("-o,--output", args.output, "replayed motion as vector chains (.vec) ('-': standard output)")->required();
+  app.add_option("--base", args.base, "how the motion's first chain moves the kinematic base: first-frame (it starts at rest and follows the capture's changes: a capture of another skeleton) or rig-rest (the capture is this rig's own, mocap-to-vectors --rig on its joint angles: the base goes where the capture has it)")
+      ->check(CLI::IsMember({"first-frame", "rig-rest"}));
   app.add_option("--bvh", args.bvh, "also the replay on the rig's skeleton (.bvh, centimetres)");
   app.add_option("--gltf", args.gltf, "also the rig's hulls animated (.glb, for any glTF viewer)");
   app.add_option("--activations-out", args.activations_out, "also the activations per frame (.sto)");
@@ -159,7 +162,9 @@ int Run(const Args& args) {
                     : !motion.frames.empty() ? static_cast<int>(motion.frames.size())
                                              : sinew::frames_for(default_seconds, rate);
   if (!motion.frames.empty()) {
-    settings.base_poses = sinew::base_poses_from_motion(rig, motion);
+    sinew::BaseReference base = sinew::BaseReference::FirstFrame;
+    sinew::parse_base_reference(args.base, base);
+    settings.base_poses = sinew::base_poses_from_motion(rig, motion, base);
     if (static_cast<int>(settings.base_poses.size()) < settings.frames) {
       throw sinew::Error({args.motion, 0}, "the motion has " + std::to_string(settings.base_poses.size()) +
                                                " frames, fewer than the " + std::to_string(settings.frames) + " asked for");

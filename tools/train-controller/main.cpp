@@ -46,6 +46,7 @@ struct Args {
   // objective and physics
   sinew::ObjectiveSettings objective;
   int substeps = sinew::PhysicsOptions().substeps;
+  std::string base = sinew::base_reference_name(sinew::BaseReference::FirstFrame);
   std::string muscle_model = sinew::muscle_model_name(sinew::TrainingOptions().muscle_model);
   double force = 0;
   // files
@@ -121,6 +122,8 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--variety-offset", args.objective.variety_offset, "frame offset d of the variety penalty (eq. 5.34)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--substeps", args.substeps, "physics steps per motion frame")->check(CLI::Range(1, 1000));
+  app.add_option("--base", args.base, "how the motion's first chain moves the kinematic base: first-frame (it starts at rest and follows the capture's changes: a capture of another skeleton) or rig-rest (the capture is this rig's own, mocap-to-vectors --rig on its joint angles: the base goes where the capture has it)")
+      ->check(CLI::IsMember({"first-frame", "rig-rest"}));
   app.add_option("--muscle-model", args.muscle_model, "muscle force model")->check(CLI::IsMember({"via-point", "thesis"}));
   app.add_option("--force", args.force, "force magnitude F of every muscle, newtons (0: each muscle's own)")
       ->check(CLI::NonNegativeNumber);
@@ -197,6 +200,7 @@ int Run(const Args& args) {
 
   sinew::TrainingOptions options;
   options.physics.substeps = args.substeps;
+  sinew::parse_base_reference(args.base, options.base);
   options.muscle_model = *sinew::parse_muscle_model(args.muscle_model);
   if (args.force > 0) options.drive.force = args.force;
   options.objective = args.objective;
