@@ -31,8 +31,9 @@ std::vector<int> ancestors_of(const MjcfModel& model, int body) {  // body first
   return path;
 }
 
-// The hand's base (see mjcf_rig.h).
-int default_root(const MjcfModel& model, const BodyTree& tree) {
+// The fingers: the top bodies of the unbranched chains, below a branching body, that hold a
+// joint (MyoHand: trapezium, secondmc ... fifthmc).
+std::vector<int> finger_tops(const MjcfModel& model, const BodyTree& tree) {
   const int n = static_cast<int>(model.bodies.size());
   std::vector<bool> unbranched(n), jointed(n);  // of each body's subtree
   for (int b = n - 1; b >= 0; --b) {  // children come after their parents
@@ -48,6 +49,19 @@ int default_root(const MjcfModel& model, const BodyTree& tree) {
     const int parent = model.bodies[b].parent;
     if (unbranched[b] && jointed[b] && (parent == 0 || !unbranched[parent])) fingers.push_back(b);
   }
+  return fingers;
+}
+
+bool is_below(const MjcfModel& model, int body, int ancestor) {
+  for (int b = body; b >= 0; b = model.bodies[b].parent) {
+    if (b == ancestor) return true;
+  }
+  return false;
+}
+
+// The hand's base (see mjcf_rig.h).
+int default_root(const MjcfModel& model, const BodyTree& tree) {
+  const std::vector<int> fingers = finger_tops(model, tree);
   if (fingers.empty()) throw Error({model.source, 0}, "the model has no joints to import");
   // Their nearest common ancestor: the deepest body on every finger's way to the world.
   std::vector<int> common = ancestors_of(model, fingers.front());
@@ -195,7 +209,7 @@ Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints, co
 
 // The muscle of actuator `actuator`, or nullopt with the reason in `why`.
 std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& actuator, const Rig& rig,
-                                  const std::vector<int>& rig_body, const MjcfRigOptions& options,
+                                  const std::vector<int>& rig_body, int root, const MjcfRigOptions& options,
                                   MjcfRigReport& report, std::string& why) {
   const MjcfTendon& tendon = model.tendons[actuator.tendon];
   if (tendon.has_pulley) {
@@ -205,6 +219,10 @@ std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& ac
   std::vector<MuscleLocator> strand;
   for (const MjcfPathPoint& point : tendon.path) {
     int body = rig_body[point.body];
+    if (body < 0 && !is_below(model, root, point.body)) {
+      why = "its path runs over '" + model.bodies[point.body].name + "', which the rig leaves out";
+      return std::nullopt;
+    }
     if (body < 0) {
       body = 0;
       ++report.points_moved_to_root;
@@ -288,6 +306,29 @@ EndEffector make_end_effector(const MjcfModel& model, const Rig& rig, const std:
   return end;
 }
 
+// Per body, whether it lies in a finger below `root` that holds none of `keep` (bodies'
+// names; empty: every finger is kept). A name the model lacks is an Error.
+std::vector<bool> dropped_fingers(const MjcfModel& model, const BodyTree& tree, int root,
+                                  const std::vector<std::string>& keep) {
+  std::vector<bool> dropped(model.bodies.size(), false);
+  if (keep.empty()) return dropped;
+  std::vector<int> kept;
+  for (const std::string& name : keep) {
+    const int body = find_body(model, name);
+    if (body < 0) throw Error({model.source, 0}, "--fingers: no body '" + name + "' in the model");
+    kept.push_back(body);
+  }
+  for (int top : finger_tops(model, tree)) {
+    if (!is_below(model, top, root)) continue;
+    bool wanted = false;
+    for (int body : kept) wanted = wanted || is_below(model, body, top);
+    for (std::size_t b = 0; b < model.bodies.size() && !wanted; ++b) {
+      if (is_below(model, static_cast<int>(b), top)) dropped[b] = true;
+    }
+  }
+  return dropped;
+}
+
 }  // namespace
 
 Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRigReport* report_out) {
@@ -304,9 +345,10 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
   rig.gravity = model.gravity;
   std::vector<int> rig_body(model.bodies.size(), -1);  // per MuJoCo body, its rig body or −1
   std::map<std::string, std::string> sources;           // per "JOINT.AXIS", its MuJoCo joint
+  const std::vector<bool> dropped = dropped_fingers(model, tree, root, options.fingers);
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const MjcfBody& mjcf = model.bodies[b];
-    const bool kept = static_cast<int>(b) == root || (mjcf.parent >= 0 && rig_body[mjcf.parent] >= 0);
+    const bool kept = !dropped[b] && (static_cast<int>(b) == root || (mjcf.parent >= 0 && rig_body[mjcf.parent] >= 0));
     if (!kept) {
       if (b > 0) report.left_out_bodies.push_back(mjcf.name);
       continue;
@@ -337,7 +379,7 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
       continue;
     }
     std::string why;
-    if (std::optional<Muscle> muscle = make_muscle(model, actuator, rig, rig_body, options, report, why)) {
+    if (std::optional<Muscle> muscle = make_muscle(model, actuator, rig, rig_body, root, options, report, why)) {
       rig.muscles.push_back(std::move(*muscle));
       report.muscle_tendons.push_back(model.tendons[actuator.tendon].name);
     } else {

@@ -5,8 +5,10 @@
 //    model's fingers (the unbranched chains of bodies below a branching body that hold a
 //    joint), then up through bodies without joints to the first body that has joints of
 //    its own. On MyoHand: the lunate (carpals and metacarpals 2–5 are welded to it). Only
-//    the root's subtree is kept; the root's own joints and everything above it are left out:
-//    they place the root, whose animation they are.
+//    the root's subtree is kept, and with `fingers` only the fingers holding those bodies.
+//    The root's own joints and those above it become the rig's base joints
+//    (Rig::base_joints): not simulated, they place the root, so that a motion's wrist
+//    columns move the kinematic base.
 //  - Bodies: per kept body, the convex hull of its mesh geoms' vertices (cut to a vertex
 //    budget if asked), with mass properties from the exact hull's volume at the density (or
 //    the model's own inertial values);
@@ -26,7 +28,8 @@
 //    the actuator, force F = the actuator's (a muscle's peak force) × force_scale. The path:
 //    the tendon's sites, and where it touches a wrapping geom at the reference pose (see
 //    lib/physics/mujoco_import.h), those points as via points on the geom's body. A point
-//    outside the kept subtree moves onto the root where it lies at rest. Each point becomes
+//    on a body above the root moves onto the root where it lies at rest; a muscle that
+//    runs over another body the rig leaves out (a finger left out) is left out. Each point becomes
 //    a locator whose tendon point is the point itself (ray_hull.h's
 //    locator_for_tendon_point). A muscle whose locators all end up on kinematic bodies
 //    could move nothing and is left out.
@@ -52,6 +55,9 @@ namespace sinew {
 struct MjcfRigOptions {
   std::string name = "rig";
   std::string root;  // empty: the hand's base (see above)
+  // Bodies whose fingers to keep (one finger, or a few, for a network of its own); empty:
+  // every finger. The others are left out, and so are the muscles that run over them.
+  std::vector<std::string> fingers;
   std::optional<std::vector<std::string>> kinematic;  // nullopt: the root and the bodies welded to it
   enum class Inertia { Mesh, Model };
   Inertia inertia = Inertia::Mesh;

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -310,4 +311,21 @@ TEST_CASE("an end effector's chain starts at the joint into its finger's first b
   CHECK(rig.end_effector->chain_start_joint == "mc1");  // the weld of the metacarpal to the palm
   options.end_effector = "f2a";
   CHECK(finger_rig(options).end_effector->chain_start_joint == "mc2");
+}
+
+TEST_CASE("only the fingers holding the bodies asked for are kept, with the base") {
+  MjcfRigOptions options;
+  options.fingers = {"f2a"};
+  MjcfRigReport report;
+  Rig rig = finger_rig(options, &report);
+  std::vector<std::string> names;
+  for (const Body& body : rig.bodies) names.push_back(body.name);
+  CHECK(names == std::vector<std::string>{"palm", "mc2", "f2a"});
+  std::vector<std::string> muscles;
+  for (const Muscle& muscle : rig.muscles) muscles.push_back(muscle.name);
+  CHECK(muscles == std::vector<std::string>{"EXT2"});
+  CHECK(std::find(report.left_out_muscles.begin(), report.left_out_muscles.end(),
+                  "FLEX1: its path runs over 'mc1', which the rig leaves out") != report.left_out_muscles.end());
+  options.fingers = {"thumb"};
+  CHECK(error_text([&] { finger_rig(options); }).find("--fingers: no body 'thumb'") != std::string::npos);
 }

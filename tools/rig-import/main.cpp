@@ -49,6 +49,7 @@ struct Args {
   std::string inertia = "mesh";
   std::string wrap_pose = "mid";
   std::string end_effector;
+  std::vector<std::string> fingers;
   std::string report;
   std::string tendon_check;
 };
@@ -118,6 +119,10 @@ void Configure(CLI::App& app, Args& args) {
                      "MJCF: pose at which a tendon's contact points with wrapping geoms become via points: rest "
                      "(qpos0) or mid (every limited joint at mid-range)")
           ->check(CLI::IsMember({"rest", "mid"})),
+      app.add_option("--fingers", args.fingers,
+                     "MJCF: BODY,BODY...: keep only the fingers holding these bodies (and the base); the muscles "
+                     "over the others are left out (default: every finger)")
+          ->delimiter(','),
       app.add_option("--end-effector", args.end_effector,
                      "MJCF: body carrying the end effector, at its hull vertex farthest from its joint (a fingertip)"),
       app.add_option("--report", args.report,
@@ -211,6 +216,7 @@ sinew::MjcfRigOptions import_options(const Args& args) {
   options.force_scale = args.force_scale;
   options.forces = muscle_forces(args);
   options.end_effector = args.end_effector;
+  options.fingers = args.fingers;
   options.locator_tolerance = args.locator_tolerance;
   return options;
 }
