@@ -121,8 +121,17 @@ std::string shared_prefix(const std::vector<std::string>& names) {
   return "";
 }
 
-// The axis of MuJoCo joint `mjcf` of `body`: its direction in the body's frame, its range;
-// no spring. A ball or free joint, or one with a ref, is an Error.
+// A joint frame J at the point p_MA_M of `body` (in its MuJoCo frame M) with W's axes at
+// rest, as every rig body's frame has (so the chain's root frame is the same whether taken
+// from a body or from the joint into it).
+Eigen::Isometry3d joint_frame(const MjcfBody& body, const Eigen::Vector3d& p_MA_M) {
+  Eigen::Isometry3d X_WJ = Eigen::Isometry3d::Identity();
+  X_WJ.translation() = body.X_WM * p_MA_M;
+  return X_WJ;
+}
+
+// The axis of MuJoCo joint `mjcf` of `body`: its direction turned into W (J's axes), its
+// range; no spring. A ball or free joint, or one with a ref, is an Error.
 JointAxis joint_axis(const MjcfModel& model, const MjcfJoint& mjcf, const MjcfBody& body) {
   if (mjcf.kind == MjcfJoint::Kind::Ball || mjcf.kind == MjcfJoint::Kind::Free) {
     throw Error({model.source, 0}, "joint '" + mjcf.name + "' of body '" + body.name +
@@ -135,7 +144,7 @@ JointAxis joint_axis(const MjcfModel& model, const MjcfJoint& mjcf, const MjcfBo
   JointAxis axis;
   axis.name = axis_after_underscore(mjcf.name);
   axis.kind = mjcf.kind == MjcfJoint::Kind::Slide ? JointAxis::Kind::Translation : JointAxis::Kind::Rotation;
-  axis.axis_J = mjcf.axis_M.normalized();
+  axis.axis_J = (body.X_WM.linear() * mjcf.axis_M).normalized();
   axis.limited = mjcf.limited;
   axis.lower = mjcf.limited ? mjcf.lower : 0;
   axis.upper = mjcf.limited ? mjcf.upper : 0;
@@ -156,8 +165,7 @@ std::vector<Joint> base_joints(const MjcfModel& model, const BodyTree& tree, int
       joint.name = mjcf.name;
       joint.parent = model.bodies[body.parent].name;
       joint.child = body.name;
-      joint.X_WJ = body.X_WM;
-      joint.X_WJ.translation() = body.X_WM * mjcf.p_MA_M;
+      joint.X_WJ = joint_frame(body, mjcf.p_MA_M);
       joint.axes.push_back(joint_axis(model, mjcf, body));
       joint.type = joint.axes.front().kind == JointAxis::Kind::Rotation ? JointType::Revolute : JointType::SixDof;
       joints.push_back(joint);
@@ -166,13 +174,23 @@ std::vector<Joint> base_joints(const MjcfModel& model, const BodyTree& tree, int
   return joints;
 }
 
-// `sources` receives, per "JOINT.AXIS", the MuJoCo joint it came from.
+// The place of body `b`'s joints along its finger: how many bodies with joints lie from it up
+// to the nearest branching body (or the root), itself included.
+int place_along_finger(const MjcfModel& model, const BodyTree& tree, int b, int root) {
+  int place = 0;
+  for (; b > 0 && b != root && tree.children[b].size() <= 1; b = model.bodies[b].parent) place += !tree.joints[b].empty();
+  return place;
+}
+
+// `sources` receives, per "JOINT.AXIS", the MuJoCo joint it came from; `place` is the joint's
+// place along its finger (place_along_finger).
 Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints, const std::string& parent,
-                 const MjcfBody& body, const MjcfRigOptions& options, std::map<std::string, std::string>& sources) {
+                 const MjcfBody& body, int place, const MjcfRigOptions& options,
+                 std::map<std::string, std::string>& sources) {
   Joint joint;
   joint.parent = parent;
   joint.child = body.name;
-  joint.X_WJ = body.X_WM;
+  joint.X_WJ = joint_frame(body, Eigen::Vector3d::Zero());
   if (mjcf_joints.empty()) {
     joint.name = body.name;
     joint.type = JointType::Fixed;
@@ -183,7 +201,7 @@ Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints, co
   const std::string prefix = names.size() > 1 ? shared_prefix(names) : "";
   joint.name = names.size() == 1 ? names.front() : !prefix.empty() ? prefix : body.name;
   const Eigen::Vector3d& anchor = model.joints[mjcf_joints.front()].p_MA_M;
-  joint.X_WJ.translation() = body.X_WM * anchor;
+  joint.X_WJ = joint_frame(body, anchor);
   bool slide = false;
   for (int j : mjcf_joints) {
     const MjcfJoint& mjcf = model.joints[j];
@@ -196,7 +214,7 @@ Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints, co
                 : !prefix.empty() ? mjcf.name.substr(prefix.size() + 1)
                                   : mjcf.name;
     if (axis.kind == JointAxis::Kind::Rotation) {
-      axis.stiffness = options.stiffness;
+      axis.stiffness = options.stiffness ? *options.stiffness : finger_stiffness(place);
       axis.damping = options.damping;
     }
     slide = slide || axis.kind == JointAxis::Kind::Translation;
@@ -331,6 +349,8 @@ std::vector<bool> dropped_fingers(const MjcfModel& model, const BodyTree& tree, 
 
 }  // namespace
 
+double finger_stiffness(int place) { return place <= 1 ? 0.1 : place == 2 ? 0.05 : 0.02; }
+
 Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRigReport* report_out) {
   MjcfRigReport report;
   const BodyTree tree = body_tree(model);
@@ -356,7 +376,8 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
     rig_body[b] = static_cast<int>(rig.bodies.size());
     rig.bodies.push_back(make_body(model, mjcf, options));
     if (static_cast<int>(b) != root) {
-      rig.joints.push_back(make_joint(model, tree.joints[b], model.bodies[mjcf.parent].name, mjcf, options, sources));
+      rig.joints.push_back(make_joint(model, tree.joints[b], model.bodies[mjcf.parent].name, mjcf,
+                                      place_along_finger(model, tree, static_cast<int>(b), root), options, sources));
     }
   }
   rig.base_joints = base_joints(model, tree, root);

@@ -15,9 +15,11 @@
 //    frame B has W's axes at the centre of mass, as every rig body (rig.h).
 //  - Joints: per kept body but the root, one rig joint holding all its MuJoCo hinges and
 //    slides as axes, in their MJCF order (MuJoCo composes a body's joints the same way), its
-//    frame J at their shared anchor with the MuJoCo body's axes, so an axis's direction in J
-//    is its MJCF axis; ranges from the model; springs and dampers from the options (not the
-//    model's: see DEPENDENCIES.md). No joints: a fixjnt (a weld). Names: one MuJoCo joint
+//    frame J at their shared anchor with W's axes at rest, like the bodies' frames (so a
+//    chain's root frame is the same taken from its first joint or from that joint's body),
+//    an axis's direction the MJCF axis turned into W; ranges from the model; springs (by
+//    default by the joint's place along its finger, finger_stiffness()) and dampers from
+//    the options, not the model's (see DEPENDENCIES.md). No joints: a fixjnt (a weld). Names: one MuJoCo joint
 //    keeps its name, and its axis is named after the name's last '_' ("pm2_flexion",
 //    axis "flexion"); several whose names share a prefix ending in '_' are one joint named
 //    by the prefix, axes by the rest ("mcp2_flexion", "mcp2_abduction": joint "mcp2", axes
@@ -62,7 +64,9 @@ struct MjcfRigOptions {
   enum class Inertia { Mesh, Model };
   Inertia inertia = Inertia::Mesh;
   HullOptions hull;  // density (with Inertia::Mesh) and vertex budget of the bones' hulls
-  double stiffness = RigBuildOptions().stiffness;  // N·m/rad, of every rotation axis
+  // N·m/rad, of every rotation axis; nullopt: by the joint's place along its finger
+  // (finger_stiffness()).
+  std::optional<double> stiffness;
   double damping = RigBuildOptions().damping;      // N·m·s/rad, of every rotation axis
   std::vector<JointSetting> joint_settings;        // overrides, applied in order
   double force_scale = 1;                          // on every actuator's force
@@ -72,6 +76,14 @@ struct MjcfRigOptions {
   // the hull's size (its bounding-box diagonal).
   double locator_tolerance = 1e-3;
 };
+
+// The default spring of a rotation axis of the `place`-th moving joint along a finger, from
+// its base (1: the MCP, or the thumb's CMC; 2: the PIP, the thumb's MP; 3 and on: the DIP,
+// IP): 0.1, 0.05, 0.02 N·m/rad. Stiffer towards the palm, as passive finger joints are: with
+// one spring for all, every flexor (moment arms about 9 : 6 : 4 mm at MCP : PIP : DIP on
+// MyoHand's index finger) bends the MCP first, and a capture's PIP-led grasps are out of
+// reach (formats/rig.md, "MJCF import").
+double finger_stiffness(int place);
 
 // What the import left out or moved, for the user and the tests.
 struct MjcfRigReport {

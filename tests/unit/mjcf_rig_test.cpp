@@ -132,11 +132,17 @@ TEST_CASE("the default root is the hand's base; bodies, joints and names follow 
   CHECK(mcp.axes[0].name == "flexion");
   CHECK(mcp.axes[1].name == "abduction");
   CHECK(mcp.axes[1].lower == -0.3);
-  CHECK(mcp.axes[0].stiffness == RigBuildOptions().stiffness);
+  CHECK(mcp.axes[0].stiffness == 0.1);  // the first joint along the finger: finger_stiffness(1)
+  CHECK(mcp.axes[1].stiffness == 0.1);
   CHECK(mcp.axes[0].damping == RigBuildOptions().damping);  // the option's, not the model's 0.05
+  CHECK(rig.joints[2].axes.at(0).stiffness == 0.05);            // the second
+  CHECK(rig.joints[4].axes.at(0).stiffness == 0.1);             // the other finger's first
   CHECK(rig.joints[2].name == "pip1_flexion");                 // one joint keeps its name
   CHECK(rig.joints[2].axes.at(0).name == "flexion");
-  CHECK((rig.joints[2].axes.at(0).axis_J - Eigen::Vector3d(1, 0.1, 0).normalized()).norm() < 1e-15);
+  // J has W's axes: the MJCF axis (1, 0.1, 0), in f1b's frame, turned into W.
+  const Eigen::Matrix3d R_WM = model_body(load_mjcf_model(kFinger), "f1b").X_WM.linear();
+  CHECK((rig.joints[2].axes.at(0).axis_J - R_WM * Eigen::Vector3d(1, 0.1, 0).normalized()).norm() < 1e-15);
+  CHECK(rig.joints[2].X_WJ.linear().isIdentity(0));
   REQUIRE(report.coordinates.size() == 4);
   CHECK(report.coordinates[1].mjcf_joint == "mcp1_abduction");
   CHECK(rig.gravity == Eigen::Vector3d(0, 0, -9.81));
@@ -239,9 +245,11 @@ TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector
   options.forces = {{"EXT1", 7, {"--force", 0}}};
   options.joint_settings = {{JointSetting::Kind::Range, "pip1_flexion", "flexion", 0, 45, 0, {"--limit", 0}}};
   options.end_effector = "f1b";
+  options.stiffness = 0.3;
   MjcfRigReport report;
   Rig rig = finger_rig(options, &report);
   REQUIRE(rig.bodies.size() == 3);
+  CHECK(rig.find_joint("mcp1")->axes[1].stiffness == 0.3);  // one spring for every axis, given
   CHECK(rig.bodies[1].kinematic);
   CHECK_FALSE(rig.bodies[2].kinematic);
   CHECK(rig.find_muscle("FLEX1")->max_force == 5);
@@ -328,4 +336,11 @@ TEST_CASE("only the fingers holding the bodies asked for are kept, with the base
                   "FLEX1: its path runs over 'mc1', which the rig leaves out") != report.left_out_muscles.end());
   options.fingers = {"thumb"};
   CHECK(error_text([&] { finger_rig(options); }).find("--fingers: no body 'thumb'") != std::string::npos);
+}
+
+TEST_CASE("finger joints are stiffer towards the palm") {
+  CHECK(finger_stiffness(1) == 0.1);
+  CHECK(finger_stiffness(2) == 0.05);
+  CHECK(finger_stiffness(3) == 0.02);
+  CHECK(finger_stiffness(4) == 0.02);
 }

@@ -35,6 +35,7 @@ struct Args {
   std::vector<std::string> limits;
   std::string limits_file;
   double stiffness = sinew::RigBuildOptions().stiffness;
+  bool stiffness_given = false;
   double damping = sinew::RigBuildOptions().damping;
   std::vector<std::string> joint_stiffness, joint_damping;
   bool couple_dip_pip = false;
@@ -84,8 +85,11 @@ void Configure(CLI::App& app, Args& args) {
                  "JOINT.AXIS=LO:HI (degrees; metres for translations) or JOINT.AXIS=free: overrides the "
                  "default limits (eq. 4.1-4.4, or the MJCF's ranges) (repeatable; wins over --limits)");
   app.add_option("--limits", args.limits_file, "limits file (formats/limits.md) of per-joint limits, stiffness, damping");
-  app.add_option("--stiffness", args.stiffness, "joint spring stiffness of every rotation axis, N·m/rad")
-      ->check(CLI::NonNegativeNumber);
+  CLI::Option* stiffness =
+      app.add_option("--stiffness", args.stiffness,
+                     "joint spring stiffness of every rotation axis, N·m/rad (an MJCF import: by default by the "
+                     "joint's place along its finger, 0.1, 0.05, 0.02)")
+          ->check(CLI::NonNegativeNumber);
   app.add_option("--damping", args.damping, "joint damping of every rotation axis, N·m·s/rad")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--joint-stiffness", args.joint_stiffness, "JOINT=K: one joint's stiffness, N·m/rad (repeatable)");
@@ -130,8 +134,9 @@ void Configure(CLI::App& app, Args& args) {
       app.add_option("--tendon-check", args.tendon_check,
                      "MJCF: a joint-angle table (.mot, MuJoCo joint names) over which --report compares each "
                      "muscle's length with MuJoCo's own tendon's")};
-  app.callback([&args, hulls, joints, muscles, mjcf, thesis_only, mjcf_only]() {
+  app.callback([&args, hulls, joints, muscles, mjcf, stiffness, thesis_only, mjcf_only]() {
     auto given = [](const CLI::Option* option) { return option->count() > 0; };
+    args.stiffness_given = given(stiffness);
     if (!importing(args)) {
       for (const CLI::Option* needed : {hulls, joints, muscles}) {
         if (!given(needed)) throw CLI::RequiredError(needed->get_name());
@@ -210,7 +215,7 @@ sinew::MjcfRigOptions import_options(const Args& args) {
   options.inertia = args.inertia == "model" ? sinew::MjcfRigOptions::Inertia::Model : sinew::MjcfRigOptions::Inertia::Mesh;
   options.hull.density = args.density;
   options.hull.max_vertices = args.max_vertices;
-  options.stiffness = args.stiffness;
+  if (args.stiffness_given) options.stiffness = args.stiffness;
   options.damping = args.damping;
   options.joint_settings = joint_settings(args);
   options.force_scale = args.force_scale;
