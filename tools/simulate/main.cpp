@@ -3,6 +3,7 @@
 // table, an activation plot and the fingertip's path.
 
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -19,11 +20,13 @@
 #include "formats/svg_plot.h"
 #include "formats/text_file.h"
 #include "formats/tip_path.h"
+#include "formats/tracking_report.h"
 #include "formats/vec.h"
 #include "lib/motion/rig_motion.h"
 #include "lib/simulation/base_motion.h"
 #include "lib/simulation/replay_motion.h"
 #include "lib/simulation/simulate.h"
+#include "lib/training/tracking_error.h"
 #include "tools/common/tool_main.h"
 
 namespace {
@@ -47,6 +50,7 @@ struct Args {
   bool collisions = false;
   double armature = sinew::PhysicsOptions().armature;
   std::string base = sinew::base_reference_name(sinew::BaseReference::FirstFrame);
+  std::string report;
   std::vector<std::string> chains;
   std::string unit = "m";
 };
@@ -63,6 +67,9 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--motion", args.motion,
                  "motion (.vec): its frames and frame time, and its base, which moves the rig's kinematic root");
   app.add_option("-o,--output", args.output, "replayed motion as vector chains (.vec) ('-': standard output)")->required();
+  app.add_option("--report", args.report,
+                 "also how closely the replay tracks --motion: per joint the RMS of its bend's difference (degrees), "
+                 "the fingertip's RMS distance (mm)");
   app.add_option("--base", args.base, "how the motion's first chain moves the kinematic base: first-frame (it starts at rest and follows the capture's changes: a capture of another skeleton) or rig-rest (the capture is this rig's own, mocap-to-vectors --rig on its joint angles: the base goes where the capture has it)")
       ->check(CLI::IsMember({"first-frame", "rig-rest"}));
   app.add_option("--bvh", args.bvh, "also the replay on the rig's skeleton (.bvh, centimetres)");
@@ -179,7 +186,19 @@ int Run(const Args& args) {
   for (const std::string& chain : args.chains) chains.push_back(sinew::parse_joint_list(chain, "--chain"));
   if (chains.empty()) chains.push_back(sinew::end_effector_chain(rig));
   std::vector<std::pair<std::string, std::string>> outputs;
-  outputs.emplace_back(args.output, sinew::format_vec(sinew::replay_vectors(rig, replay, chains, "--chain"), args.unit));
+  const sinew::Motion replayed = sinew::replay_vectors(rig, replay, chains, "--chain");
+  outputs.emplace_back(args.output, sinew::format_vec(replayed, args.unit));
+  if (!args.report.empty()) {
+    if (motion.frames.size() != replayed.frames.size()) {
+      throw sinew::Error({"--report", 0}, "the report compares the replay with --motion frame by frame: give --motion, "
+                                          "and no --duration or --frame-rate that change its frames");
+    }
+    std::vector<std::vector<sinew::VectorChain>> simulated;
+    for (const sinew::MotionFrame& frame : replayed.frames) simulated.push_back(frame.chains);
+    outputs.emplace_back(args.report, sinew::format_tracking_report(sinew::tracking_error(motion, simulated), chains,
+                                                                    static_cast<int>(replayed.frames.size()),
+                                                                    std::filesystem::path(args.motion).filename().string()));
+  }
   if (!args.bvh.empty()) outputs.emplace_back(args.bvh, sinew::format_bvh(sinew::replay_skeleton(rig, replay)));
   if (!args.gltf.empty()) {
     outputs.emplace_back(args.gltf, sinew::format_glb(sinew::rig_mesh_animation(rig, replay.times, replay.X_WB)));

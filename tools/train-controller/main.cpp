@@ -1,6 +1,7 @@
 // train-controller: evolve the controller network whose muscle activations make the rig
 // reproduce the captured motion (thesis §5.3–5.6), and write it as a .net file.
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <optional>
@@ -11,11 +12,14 @@
 #include "formats/fitness_log.h"
 #include "formats/gao.h"
 #include "formats/gas.h"
+#include "formats/mot.h"
+#include "formats/muscle_table.h"
 #include "formats/net.h"
 #include "formats/numbers.h"
 #include "formats/rig_file.h"
 #include "formats/text_file.h"
 #include "formats/vec.h"
+#include "lib/training/constant_baseline.h"
 #include "lib/training/training_problem.h"
 #include "tools/common/progress_bar.h"
 #include "tools/common/tool_main.h"
@@ -47,6 +51,7 @@ struct Args {
   sinew::ObjectiveSettings objective;
   int substeps = sinew::PhysicsOptions().substeps;
   std::string base = sinew::base_reference_name(sinew::BaseReference::FirstFrame);
+  std::string baseline;
   std::string muscle_model = sinew::muscle_model_name(sinew::TrainingOptions().muscle_model);
   double force = 0;
   // files
@@ -131,6 +136,9 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--population-file", args.population_file, "write the population here (.gao) after every generation");
   app.add_option("--resume", args.resume, "continue the run saved in this population file (.gao)");
   app.add_option("--export-best", args.export_best, "write the best chromosome here (.gas)");
+  app.add_option("--baseline", args.baseline,
+                 "also the best constant activations on the clips (the baseline a trained network must beat), as an "
+                 "activation table (.sto) for simulate --activations");
   app.add_option("--log", args.log, "write the fitness log here (CSV: best, mean, worst and terms per generation)");
   app.add_option("--plot", args.plot, "write the fitness plot here (SVG)");
   app.add_flag("-q,--quiet", args.quiet, "no progress line on the terminal and no summary");
@@ -246,13 +254,29 @@ int Run(const Args& args) {
     sinew::write_file_atomically(args.export_best,
                                  sinew::format_gas({state.settings.population, state.best->slot, *state.best}));
   }
+  std::string baseline_table;
+  std::optional<sinew::ConstantBaseline> baseline;
+  if (!args.baseline.empty()) {
+    baseline = sinew::best_constant_activations(problem, 40, 16, args.seed, threads);
+    const sinew::Motion& clip = problem.clip(0);
+    const double frame_time = 1 / problem.options().physics.frame_rate;
+    const std::vector<double> times = {0, frame_time * static_cast<double>(std::max<std::size_t>(clip.frames.size(), 2) - 1)};
+    baseline_table = sinew::format_mot(sinew::muscle_table(rig, times, {baseline->activations, baseline->activations},
+                                                           sinew::MuscleTableKind::Activation),
+                                       rig.name + "_constant_activations");
+  }
   sinew::write_file_atomically(args.output, sinew::format_net(best));
+  if (baseline) sinew::write_file_atomically(args.baseline, baseline_table);
   if (!args.quiet) {
     const std::vector<double>& terms = state.best->evaluation.terms;
     std::cout << "train-controller: generation " << state.epoch << ": best fitness " << sinew::format_double(state.best->fitness())
               << " (";
     for (std::size_t t = 0; t < terms.size(); ++t) std::cout << (t ? ", " : "") << term_names[t] << " " << sinew::format_double(terms[t]);
     std::cout << "); stopped because " << sinew::exit_reason_text(reason) << "\n";
+    if (baseline) {
+      std::cout << "train-controller: the best constant activations have fitness " << sinew::format_double(baseline->evaluation.fitness)
+                << "\n";
+    }
   }
   return 0;
 }

@@ -1,0 +1,34 @@
+#include "formats/tracking_report.h"
+
+#include <cstdio>
+
+#include "lib/core/error.h"
+
+namespace sinew {
+namespace {
+
+std::string fixed(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", value);
+  return text;
+}
+
+}  // namespace
+
+std::string format_tracking_report(const TrackingError& error, const std::vector<std::vector<std::string>>& chain_joints,
+                                   int frames, const std::string& motion) {
+  std::vector<std::string> names;
+  for (const std::vector<std::string>& chain : chain_joints) {
+    for (std::size_t j = 1; j < chain.size(); ++j) names.push_back(chain[j]);
+  }
+  if (names.size() < error.joint_rms_degrees.size()) throw Error("the tracking error has more bends than the chains have joints");
+  std::string out = "tracking error of the replay against " + motion + ", RMS over frames 2-" + std::to_string(frames) + "\n";
+  out += "joint\trms_degrees\n";
+  for (std::size_t j = 0; j < error.joint_rms_degrees.size(); ++j) {
+    out += names[j] + "\t" + fixed(error.joint_rms_degrees[j]) + "\n";
+  }
+  out += "fingertip\trms_mm\nall\t" + fixed(error.fingertip_rms_mm) + "\n";
+  return out;
+}
+
+}  // namespace sinew

@@ -1,0 +1,24 @@
+#pragma once
+// simulate's --report: how closely a replay tracks the motion it replayed (lib/training/
+// tracking_error.h), as a small tab-separated text for people and Makefiles:
+//
+//   tracking error of the replay against MOTION, RMS over frames 2-N
+//   joint	rms_degrees
+//   mcp2	14.9          one line per joint bend, named by the joint it lies at
+//   ...
+//   fingertip	rms_mm
+//   all	17.0
+
+#include <string>
+#include <vector>
+
+#include "lib/training/tracking_error.h"
+
+namespace sinew {
+
+// `chain_joints`: per chain, the rig joints it runs through, root first (the bends lie at
+// the second and later ones); `frames`: the frames compared; `motion`: the motion's name.
+std::string format_tracking_report(const TrackingError& error, const std::vector<std::vector<std::string>>& chain_joints,
+                                   int frames, const std::string& motion);
+
+}  // namespace sinew
