@@ -23,11 +23,11 @@ std::string format_tracking_report(const TrackingError& error, const std::vector
   }
   if (names.size() < error.joint_rms_degrees.size()) throw Error("the tracking error has more bends than the chains have joints");
   std::string out = "tracking error of the replay against " + motion + ", RMS over frames 2-" + std::to_string(frames) + "\n";
-  out += "joint\trms_degrees\n";
+  out += "what\trms\tunit\n";
   for (std::size_t j = 0; j < error.joint_rms_degrees.size(); ++j) {
-    out += names[j] + "\t" + fixed(error.joint_rms_degrees[j]) + "\n";
+    out += names[j] + "\t" + fixed(error.joint_rms_degrees[j]) + "\tdegrees\n";
   }
-  out += "fingertip\trms_mm\nall\t" + fixed(error.fingertip_rms_mm) + "\n";
+  out += "fingertip\t" + fixed(error.fingertip_rms_mm) + "\tmm\n";
   return out;
 }
 

@@ -3,11 +3,10 @@
 // tracking_error.h), as a small tab-separated text for people and Makefiles:
 //
 //   tracking error of the replay against MOTION, RMS over frames 2-N
-//   joint	rms_degrees
-//   mcp2	14.9          one line per joint bend, named by the joint it lies at
+//   what	rms	unit
+//   mcp2	14.900	degrees     one line per joint bend, named by the joint it lies at
 //   ...
-//   fingertip	rms_mm
-//   all	17.0
+//   fingertip	17.000	mm         the chains' ends
 
 #include <string>
 #include <vector>

@@ -18,3 +18,9 @@ foreach(cmd ${golden_cmds})
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.py
                    --bin ${CMAKE_BINARY_DIR}/bin --root ${PROJECT_SOURCE_DIR} ${case_dir})
 endforeach()
+
+# Integration test on the real hand (MyoHand and a MyoDM clip from `make realdata`): skipped,
+# saying why, when the data is not there (it never downloads).
+add_test(NAME integration/real-hand
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/real_hand.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(integration/real-hand PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

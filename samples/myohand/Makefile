@@ -1,0 +1,115 @@
+# The real hand in batch: MyoHand (rig-import --mjcf) and a folder of MyoDM clips (.mot, from
+# `make realdata`), a chain, a network and a rig per finger, and per clip and finger a replayed
+# clip, an activation table, a plot and a tracking report, with the constant-activation
+# baseline's report beside it. Runs in parallel under make -j; only what changed is rebuilt.
+#
+#   make -C samples/myohand -j2                       every clip, every finger
+#   make -C samples/myohand -j2 FINGERS=index CLIPS="phone_lift train_play1"
+#   make -C samples/myohand summary                   the reports as one table
+#
+# Everything made from the clips goes to OUT, outside the source tree (the clips derive from
+# the GRAB capture, research use only: never commit them or anything made from them).
+# See README.md here for the settings and why.
+
+DATA ?= $(or $(SINEW_DATA),$(HOME)/.cache/sinew/myosuite-2.12.2)
+OUT ?= $(DATA)/batch
+BIN ?= $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/../../build/bin)
+MODEL := $(DATA)/myo_sim/hand/myohand.xml
+MOT := $(DATA)/mot
+
+# The clips: every table in $(MOT), or the names given.
+CLIPS ?= $(basename $(notdir $(wildcard $(MOT)/*.mot)))
+FINGERS ?= index middle ring little thumb
+# The clip each finger's network learns from, chosen before training (README.md): the one
+# with the finger's joints inside their ranges and most motion; for the ring and little
+# fingers, which no clip keeps inside their ranges, the one least outside. TRAIN=CLIP sets
+# them all.
+train_index := cylindersmall_inspect1
+train_middle := spheresmall_pass1
+train_ring := pyramidmedium_pass1
+train_little := watch_pass1
+train_thumb := train_play1
+ifdef TRAIN
+$(foreach f,$(FINGERS),$(eval train_$(f) := $(TRAIN)))
+endif
+
+# Per finger: its fingertip body, and the rig joints of its chain (metacarpal first).
+tip_index := distph2
+tip_middle := distph3
+tip_ring := distph4
+tip_little := distph5
+tip_thumb := distal_thumb
+chain_index := secondmc,mcp2,pm2_flexion,md2_flexion
+chain_middle := thirdmc,mcp3,pm3_flexion,md3_flexion
+chain_ring := fourthmc,mcp4,pm4_flexion,md4_flexion
+chain_little := fifthmc,mcp5,pm5_flexion,md5_flexion
+chain_thumb := trapezium,cmc,mp_flexion,ip_flexion
+
+RIG_OPTIONS ?= --max-vertices 64 --force-scale 0.3
+TRAIN_OPTIONS ?= --optimizer cmaes --init-sigma 0.3 --threshold-genes --hidden 10 --state-feedback \
+  --generations 300 --population 16 --seed 1
+THREADS ?= 1
+BASE := --base rig-rest
+
+.PHONY: all rigs networks summary clean
+.DELETE_ON_ERROR:
+.SECONDEXPANSION:
+
+all: $(foreach f,$(FINGERS),$(foreach c,$(CLIPS),$(OUT)/$(f)/$(c).report $(OUT)/$(f)/$(c).constant.report))
+rigs: $(foreach f,$(FINGERS),$(OUT)/rigs/$(f).rig)
+networks: $(foreach f,$(FINGERS),$(OUT)/$(f)/network.net)
+
+$(MODEL):
+	@echo "myohand: no model at $(MODEL): run 'make realdata' first (or set DATA)" >&2; exit 1
+
+# One rig per finger: the kinematic base (wrist, carpals, metacarpals 2-5) and that finger.
+$(OUT)/rigs/%.rig: $(MODEL) $(BIN)/rig-import
+	@mkdir -p $(@D)
+	$(BIN)/rig-import --mjcf $(MODEL) -o $@ --fingers $(tip_$*) --end-effector $(tip_$*) $(RIG_OPTIONS) \
+	  --report $(OUT)/rigs/$*.report
+
+# The clip as the finger's chain, its wrist moving the base.
+$(OUT)/%.vec: $(BIN)/mocap-to-vectors
+	@mkdir -p $(@D)
+	$(BIN)/mocap-to-vectors $(MOT)/$(notdir $*).mot --rig $(OUT)/rigs/$(patsubst %/,%,$(dir $*)).rig \
+	  --chain $(chain_$(patsubst %/,%,$(dir $*))) -o $@ 2> $@.warnings
+
+# The finger's network, trained on its clip; the best constant activations beside it, and the
+# training's wall time.
+$(OUT)/%/network.net: $(OUT)/rigs/%.rig $(OUT)/%/$$(train_$$*).vec $(BIN)/train-controller
+	start=$$(date +%s.%N); \
+	$(BIN)/train-controller $(OUT)/rigs/$*.rig $(OUT)/$*/$(train_$*).vec $(BASE) $(TRAIN_OPTIONS) --threads $(THREADS) \
+	  -q -o $@.part --baseline $(OUT)/$*/constant.sto --log $(OUT)/$*/fitness.csv --plot $(OUT)/$*/fitness.svg && \
+	echo "$$(date +%s.%N) $$start" | awk '{ printf "%.1f\n", $$1 - $$2 }' > $(OUT)/$*/training.seconds && mv $@.part $@
+$(OUT)/%/constant.sto: $(OUT)/%/network.net ;
+
+# Per clip: the replay by the network (clip, activations, plot, report), and by the constant
+# baseline (report).
+$(OUT)/%.report: $(OUT)/%.vec $(BIN)/simulate
+	$(BIN)/simulate $(OUT)/rigs/$(patsubst %/,%,$(dir $*)).rig --network $(OUT)/$(dir $*)network.net --motion $< $(BASE) \
+	  -o $(OUT)/$*.replay.vec --activations-out $(OUT)/$*.activations.sto --plot $(OUT)/$*.activations.svg --report $@
+$(OUT)/%.constant.report: $(OUT)/%.vec $(BIN)/simulate
+	$(BIN)/simulate $(OUT)/rigs/$(patsubst %/,%,$(dir $*)).rig --activations $(OUT)/$(dir $*)constant.sto --motion $< $(BASE) \
+	  -o $(OUT)/$*.constant.vec --report $@
+
+# The dependencies pattern rules cannot spell: every .vec on its finger's rig and its clip,
+# every report on its finger's network.
+define finger_rules
+$(foreach c,$(sort $(CLIPS) $(train_$(1))),$(OUT)/$(1)/$(c).vec): $(OUT)/$(1)/%.vec: $(MOT)/%.mot $(OUT)/rigs/$(1).rig
+$(foreach c,$(CLIPS),$(OUT)/$(1)/$(c).report $(OUT)/$(1)/$(c).constant.report): $(OUT)/$(1)/network.net
+endef
+$(foreach f,$(FINGERS),$(eval $(call finger_rules,$(f))))
+
+# Per finger its training clip and wall time, then per clip the trained network's errors
+# (report) and the constant baseline's (constant.report).
+summary: all
+	@$(foreach f,$(FINGERS),\
+	  printf '%s: trained on %s in %s s\n' $(f) $(train_$(f)) "$$(cat $(OUT)/$(f)/training.seconds)"; \
+	  for c in $(CLIPS); do \
+	    for kind in report constant.report; do \
+	      printf '%s\t%s\t%s\t%s\n' $(f) $$c $$kind "$$(awk 'NR>2 { printf "%s %s %s  ", $$1, $$2, $$3 }' $(OUT)/$(f)/$$c.$$kind)"; \
+	    done; \
+	  done;)
+
+clean:
+	rm -rf $(OUT)
