@@ -85,7 +85,7 @@ std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig, co
   }
   out += "muscles left out: " + std::to_string(report.left_out_muscles.size()) + "\n";
   for (const std::string& why : report.left_out_muscles) out += "  " + why + "\n";
-  out += "\npath points moved onto the root (outside its subtree, as they lie at rest): " +
+  out += "\npath points moved onto the root (on bodies above it, as they lie at rest): " +
          std::to_string(report.points_moved_to_root) + "\n";
   out += "via points from wrapping geoms (where the path touched them at the reference pose): " +
          std::to_string(report.wrap_points) + "\n";

@@ -324,8 +324,11 @@ EndEffector make_end_effector(const MjcfModel& model, const Rig& rig, const std:
   return end;
 }
 
-// Per body, whether it lies in a finger below `root` that holds none of `keep` (bodies'
-// names; empty: every finger is kept). A name the model lacks is an Error.
+// Per body, whether it moves in a finger below `root` that holds none of `keep` (bodies'
+// names; empty: every finger is kept): the finger's bodies from its first joint on. Its
+// welded part (a metacarpal) stays, with the kinematic base: other fingers' tendons run over
+// it (MyoHand's ring finger flexors pass the third metacarpal). A name the model lacks is an
+// Error.
 std::vector<bool> dropped_fingers(const MjcfModel& model, const BodyTree& tree, int root,
                                   const std::vector<std::string>& keep) {
   std::vector<bool> dropped(model.bodies.size(), false);
@@ -340,8 +343,11 @@ std::vector<bool> dropped_fingers(const MjcfModel& model, const BodyTree& tree, 
     if (!is_below(model, top, root)) continue;
     bool wanted = false;
     for (int body : kept) wanted = wanted || is_below(model, body, top);
-    for (std::size_t b = 0; b < model.bodies.size() && !wanted; ++b) {
-      if (is_below(model, static_cast<int>(b), top)) dropped[b] = true;
+    if (wanted) continue;
+    int first_moving = top;  // an unbranched chain: one child each
+    while (tree.joints[first_moving].empty() && !tree.children[first_moving].empty()) first_moving = tree.children[first_moving].front();
+    for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+      if (is_below(model, static_cast<int>(b), first_moving)) dropped[b] = true;
     }
   }
   return dropped;

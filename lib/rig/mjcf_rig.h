@@ -5,7 +5,8 @@
 //    model's fingers (the unbranched chains of bodies below a branching body that hold a
 //    joint), then up through bodies without joints to the first body that has joints of
 //    its own. On MyoHand: the lunate (carpals and metacarpals 2–5 are welded to it). Only
-//    the root's subtree is kept, and with `fingers` only the fingers holding those bodies.
+//    the root's subtree is kept, and with `fingers` only the fingers holding those bodies
+//    move (the others keep their welded metacarpals in the base).
 //    The root's own joints and those above it become the rig's base joints
 //    (Rig::base_joints): not simulated, they place the root, so that a motion's wrist
 //    columns move the kinematic base.
@@ -58,7 +59,8 @@ struct MjcfRigOptions {
   std::string name = "rig";
   std::string root;  // empty: the hand's base (see above)
   // Bodies whose fingers to keep (one finger, or a few, for a network of its own); empty:
-  // every finger. The others are left out, and so are the muscles that run over them.
+  // every finger. The others' moving bodies (from their first joint on) are left out, and so
+  // are the muscles that run over them; their welded bodies (metacarpals) stay in the base.
   std::vector<std::string> fingers;
   std::optional<std::vector<std::string>> kinematic;  // nullopt: the root and the bodies welded to it
   enum class Inertia { Mesh, Model };

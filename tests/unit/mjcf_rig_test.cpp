@@ -328,12 +328,12 @@ TEST_CASE("only the fingers holding the bodies asked for are kept, with the base
   Rig rig = finger_rig(options, &report);
   std::vector<std::string> names;
   for (const Body& body : rig.bodies) names.push_back(body.name);
-  CHECK(names == std::vector<std::string>{"palm", "mc2", "f2a"});
+  CHECK(names == std::vector<std::string>{"palm", "mc1", "mc2", "f2a"});  // mc1 stays, welded to the base
   std::vector<std::string> muscles;
   for (const Muscle& muscle : rig.muscles) muscles.push_back(muscle.name);
   CHECK(muscles == std::vector<std::string>{"EXT2"});
   CHECK(std::find(report.left_out_muscles.begin(), report.left_out_muscles.end(),
-                  "FLEX1: its path runs over 'mc1', which the rig leaves out") != report.left_out_muscles.end());
+                  "FLEX1: its path runs over 'f1a', which the rig leaves out") != report.left_out_muscles.end());
   options.fingers = {"thumb"};
   CHECK(error_text([&] { finger_rig(options); }).find("--fingers: no body 'thumb'") != std::string::npos);
 }
