@@ -40,8 +40,8 @@ struct PhysicsOptions {
   // A phalanx weighs a few grams (about 4e-7 kg·m² about the DIP); at a 4 ms step its joint
   // damping, which the engine integrates implicitly, would otherwise swamp the limit
   // constraints (they hold only while damping·step ≪ inertia). Motion stays damping-
-  // dominated: the added inertial lag, armature/damping, is 5 ms at the rig defaults.
-  double armature = 1e-4;
+  // dominated: the added inertial lag, armature/damping, is 15 ms at the rig defaults.
+  double armature = 3e-4;
 
   double time_step() const { return 1.0 / (frame_rate * substeps); }  // s
 };
