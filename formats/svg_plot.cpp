@@ -5,6 +5,7 @@
 
 #include "formats/numbers.h"
 #include "lib/core/error.h"
+#include "lib/core/xml_text.h"
 
 namespace sinew {
 namespace {
@@ -18,24 +19,10 @@ constexpr double kPanelHeight = 70, kPanelGap = 12;
 // Coordinates rounded to 0.01: small files that diff cleanly.
 std::string coordinate(double value) { return format_double(std::round(value * 100) / 100); }
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string text_element(double x, double y, const std::string& anchor, const std::string& text,
                          const std::string& extra = "") {
   return "<text x=\"" + coordinate(x) + "\" y=\"" + coordinate(y) + "\" text-anchor=\"" + anchor + "\"" + extra + ">" +
-         escaped(text) + "</text>\n";
+         xml_escaped(text) + "</text>\n";
 }
 
 std::string line_element(double x1, double y1, double x2, double y2, const std::string& style) {

@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "lib/core/xml_text.h"
+
 namespace sinew {
 namespace {
 
@@ -25,19 +27,7 @@ std::string numbers(std::initializer_list<double> values) {
 std::string vector_text(const Eigen::Vector3d& v) { return numbers({v.x(), v.y(), v.z()}); }
 
 // Text for an attribute value in double quotes.
-std::string quoted(const std::string& text) {
-  std::string escaped = "\"";
-  for (char c : text) {
-    switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      default: escaped += c;
-    }
-  }
-  return escaped + "\"";
-}
+std::string quoted(const std::string& text) { return "\"" + xml_escaped(text) + "\""; }
 
 // pos= and, unless the rotation is the identity, quat= (w x y z) of a frame.
 std::string pose_attributes(const Eigen::Isometry3d& X) {

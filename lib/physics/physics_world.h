@@ -25,7 +25,7 @@ enum class Integrator {
   Implicit,  // implicit in velocity (damping and velocity-dependent forces)
 };
 
-// The defaults are tuned on the forefinger sample (see the physics section of README.md):
+// The defaults are tuned on the forefinger sample (README.md, simulate):
 // 8 steps of 4.2 ms per frame of a 30 fps clip hold the joint limits within 1° under full
 // muscle force at over 2000 times real time.
 struct PhysicsOptions {
