@@ -1,10 +1,12 @@
 // bench-simulate: the forefinger sample simulated with all eight muscles active, against the
 // same rig stepped by the physics backend alone, in one run. Their ratio is the cost of the
 // muscle model (and of the simulation loop around it). The runs are interleaved, so that a
-// machine busy with other work slows all of them alike.
+// machine busy with other work slows all of them alike; besides wall time, each run's CPU
+// time is measured too, which other work on a shared machine disturbs less.
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -36,10 +38,21 @@ Rig forefinger() {
                    read_end_file(sample("forefinger.end")), RigBuildOptions{});
 }
 
-double seconds(const std::function<void()>& work) {
+struct Timing {
+  double wall = 0, cpu = 0;  // s
+};
+
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+Timing seconds(const std::function<void()>& work) {
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_now();
   work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), cpu_now() - cpu_start};
 }
 
 double median(std::vector<double> values) {
@@ -80,19 +93,29 @@ int main() {
         for (int i = 0; i < steps; ++i) world->step();
       },
       with_muscles(MuscleModel::ViaPoint), with_muscles(MuscleModel::Thesis)};
-  std::vector<double> times[3];
+  std::vector<double> wall[3], cpu[3];
   for (int r = 0; r < repetitions; ++r) {
-    for (int i = 0; i < 3; ++i) times[i].push_back(seconds(runs[i]));
+    for (int i = 0; i < 3; ++i) {
+      const Timing timing = seconds(runs[i]);
+      wall[i].push_back(timing.wall);
+      cpu[i].push_back(timing.cpu);
+    }
   }
-  const double backend = median(times[0]), via_point = median(times[1]), thesis = median(times[2]);
 
-  std::printf("forefinger sample, %d muscles, %g s simulated at %g frames/s x %d steps (%.3g ms), median of %d:\n",
+  std::printf("forefinger sample, %d muscles, %g s simulated at %g frames/s x %d steps (%.3g ms), one thread, "
+              "median of %d:\n",
               static_cast<int>(rig.muscles.size()), simulated, physics.frame_rate, physics.substeps,
               1e3 * physics.time_step(), repetitions);
-  std::printf("  backend alone, no muscles:         %6.0f simulated s per wall s\n", simulated / backend);
-  std::printf("  via-point muscles, all 8 active:   %6.0f simulated s per wall s   muscle cost %+4.0f%%\n",
-              simulated / via_point, 100 * (via_point / backend - 1));
-  std::printf("  thesis muscles, all 8 active:      %6.0f simulated s per wall s   muscle cost %+4.0f%%\n",
-              simulated / thesis, 100 * (thesis / backend - 1));
+  std::printf("                                  simulated s per wall s (per CPU s)   muscle cost, wall (CPU)\n");
+  const char* names[3] = {"backend alone, no muscles:      ", "via-point muscles, all 8 active:",
+                          "thesis muscles, all 8 active:   "};
+  for (int i = 0; i < 3; ++i) {
+    std::printf("  %s  %6.0f (%6.0f)", names[i], simulated / median(wall[i]), simulated / median(cpu[i]));
+    if (i > 0) {
+      std::printf("                 %+4.0f%% (%+4.0f%%)", 100 * (median(wall[i]) / median(wall[0]) - 1),
+                  100 * (median(cpu[i]) / median(cpu[0]) - 1));
+    }
+    std::printf("\n");
+  }
   return 0;
 }
