@@ -192,3 +192,19 @@ TEST_CASE("forefinger: with no input, the mechanical energy does not grow") {
   CHECK(previous < start);
   CHECK(worst_rise <= 1e-12);
 }
+
+TEST_CASE("forefinger: with the DIP coupled to the PIP (eq. 4.7) the DIP flexes two thirds as far") {
+  RigBuildOptions coupled;
+  coupled.couple_dip_pip = true;
+  const Rig rig = test::forefinger_rig(coupled);
+  const auto world = make_physics_world(rig, PhysicsOptions{});
+  std::vector<std::pair<std::string, double>> flexors;
+  for (const std::string& muscle : kFlexors) flexors.push_back({muscle, 1.0});
+  ConstantActivations source(rig, flexors);
+  MuscleDrive drive(rig, {});
+  ReplayOptions options;
+  options.frames = 31;
+  const Eigen::VectorXd q = replay(*world, source, drive, options).joint_positions.back();
+  CHECK(q[kPip] > 30 * kDegree);
+  CHECK(q[kDip] == Approx(2.0 / 3.0 * q[kPip]).epsilon(0.02));
+}

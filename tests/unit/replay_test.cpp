@@ -130,3 +130,26 @@ TEST_CASE("with collisions, a curling finger stops on its own base") {
   INFO(curl_through << " " << curl_stopped);
   CHECK(curl_through > curl_stopped + 0.3);
 }
+
+TEST_CASE("the activations a replay recorded, replayed as a table, give the same motion") {
+  const Rig rig = test::box_finger();
+  MuscleDriveSettings noisy;
+  noisy.noise = 0.3;
+  noisy.seed = 5;
+  const Replay first = run(rig, {{"flexor", 0.6}, {"extensor", 0.1}}, 20, noisy);
+  // Per muscle, its recorded activation at every frame time: what a .sto table holds.
+  std::vector<std::pair<int, TimeCurve>> columns;
+  for (int m = 0; m < 2; ++m) {
+    std::vector<double> values;
+    for (const Eigen::VectorXd& a : first.activations) values.push_back(a[m]);
+    columns.emplace_back(m, TimeCurve(first.times, values));
+  }
+  TableActivations table(2, columns);
+  const auto world = make_physics_world(rig, PhysicsOptions{});
+  MuscleDrive plain(rig, {});
+  ReplayOptions options;
+  options.frames = 20;
+  const Replay second = replay(*world, table, plain, options);
+  CHECK(second.activations == first.activations);
+  CHECK(second.joint_positions == first.joint_positions);
+}
