@@ -65,6 +65,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
   if (rig.end_effector && tip_body < 0) throw Error("the end effector lies on body " + rig.end_effector->body + ", which the rig lacks");
   const int substeps = world.options().substeps;
   const double dt = world.options().time_step();
+  const bool scales_vary = drive.varies_in_time();
 
   Replay out;
   out.frame_rate = world.options().frame_rate;
@@ -105,7 +106,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
         world.set_base_pose(interpolate_pose(options.base_poses[frame], options.base_poses[frame + 1], s));
       }
       if (step > 0 || !options.base_poses.empty()) world.body_poses(X_WB);
-      if (drive.varies_in_time()) drive.tensions(a, t + step * dt, tension);
+      if (scales_vary) drive.tensions(a, t + step * dt, tension);
       muscle_forces(paths, options.model, X_WB, tension, forces);
       world.apply_forces(forces);
       try {
