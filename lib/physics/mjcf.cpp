@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "lib/core/xml_text.h"
+
 namespace sinew {
 namespace {
 
@@ -25,19 +27,7 @@ std::string numbers(std::initializer_list<double> values) {
 std::string vector_text(const Eigen::Vector3d& v) { return numbers({v.x(), v.y(), v.z()}); }
 
 // Text for an attribute value in double quotes.
-std::string quoted(const std::string& text) {
-  std::string escaped = "\"";
-  for (char c : text) {
-    switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      default: escaped += c;
-    }
-  }
-  return escaped + "\"";
-}
+std::string quoted(const std::string& text) { return "\"" + xml_escaped(text) + "\""; }
 
 // pos= and, unless the rotation is the identity, quat= (w x y z) of a frame.
 std::string pose_attributes(const Eigen::Isometry3d& X) {
@@ -126,7 +116,7 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
         if (root && !body.kinematic) xml += inner + "<freejoint name=" + quoted(body.name + ".free") + "/>\n";
         if (joint) write_joint_axes(xml, inner, body, *joint);
         xml += inner + "<geom name=" + quoted(body.name) + " type=\"mesh\" mesh=" + quoted(body.name) + "/>\n";
-        write_sites(xml, inner, rig, body);
+        if (options.muscle_paths) write_sites(xml, inner, rig, body);
         for (const Joint& child_joint : rig.joints) {
           if (child_joint.parent == body.name) write_body(*rig.find_body(child_joint.child), body.X_WB, inner);
         }
@@ -134,7 +124,14 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
       };
   if (!rig.bodies.empty()) write_body(rig.bodies.front(), Eigen::Isometry3d::Identity(), "    ");
   xml += "  </worldbody>\n";
-  if (!rig.muscles.empty()) {
+  if (!rig.joints.empty()) {
+    xml += "  <contact>\n";
+    for (const Joint& joint : rig.joints) {
+      xml += "    <exclude body1=" + quoted(joint.parent) + " body2=" + quoted(joint.child) + "/>\n";
+    }
+    xml += "  </contact>\n";
+  }
+  if (!rig.muscles.empty() && options.muscle_paths) {
     xml += "  <tendon>\n";
     for (const Muscle& muscle : rig.muscles) {
       for (std::size_t s = 0; s < muscle.strands.size(); ++s) {
