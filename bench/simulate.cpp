@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "formats/bdy.h"
+#include "formats/bone_meshes.h"
 #include "formats/end.h"
 #include "formats/jnt.h"
 #include "formats/mus.h"
@@ -28,12 +28,7 @@ std::string sample(const std::string& file) { return std::string(SINEW_SOURCE_DI
 
 // The sample rig as hull-gen and rig-import make it by default.
 Rig forefinger() {
-  std::vector<BoneHull> hulls;
-  for (const BdyObject& object : read_bdy_file(sample("forefinger.bdy"))) {
-    std::vector<Eigen::Vector3d> points;
-    for (const Eigen::Vector3d& v : object.vertices) points.push_back(v * 0.01);
-    hulls.push_back(make_bone_hull(object.name, points, 1900, object.source));
-  }
+  std::vector<BoneHull> hulls = make_bone_hulls(read_bone_meshes(sample("forefinger.bdy"), std::nullopt), HullOptions());
   return build_rig(hulls, read_jnt_file(sample("forefinger.jnt")), read_mus_file(sample("forefinger.mus")),
                    read_end_file(sample("forefinger.end")), RigBuildOptions{});
 }
