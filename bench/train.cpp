@@ -120,23 +120,31 @@ int main() {
               "%d physics steps per frame, %d threads\n",
               generations, clip.frames.size(), options.physics.substeps, threads);
 
-  // Speed: three runs of the GA, and the same number of bare steps after each.
-  std::vector<double> wall, cpu, bare;
-  Trained ga;
-  for (int repetition = 0; repetition < 3; ++repetition) {
-    ga = train(problem, EvolutionSettings(), generations, threads);
+  // Speed: the GA with seeds 1, 2, 3, and the same number of bare steps after each.
+  std::vector<double> wall, cpu, bare, bare_cpu;
+  std::vector<Trained> ga_runs;
+  for (int seed = 1; seed <= 3; ++seed) {
+    EvolutionSettings settings;
+    settings.seed = static_cast<std::uint64_t>(seed);
+    ga_runs.push_back(train(problem, settings, generations, threads));
+    const Trained& ga = ga_runs.back();
     wall.push_back(ga.seconds);
     cpu.push_back(ga.cpu);
+    const double cpu_start = cpu_seconds();
     bare.push_back(bare_steps_seconds(rig, problem.options().physics, ga.evaluations * problem.steps_per_evaluation(), threads));
+    bare_cpu.push_back(cpu_seconds() - cpu_start);
   }
+  const Trained& ga = ga_runs.front();
   const double steps = static_cast<double>(ga.evaluations * problem.steps_per_evaluation());
-  std::printf("\nspeed (median of 3)\n");
+  std::printf("\nspeed (median of 3 runs, seeds 1-3)\n");
   std::printf("  training wall time      %8.2f s   (the thesis: 6-7 hours; target: < 15 s)\n", median(wall));
   std::printf("  training CPU time       %8.2f s   all threads together (the machine is shared: wall time includes waiting)\n",
               median(cpu));
   std::printf("  evaluations             %8lld     %.0f per second\n", ga.evaluations, ga.evaluations / median(wall));
   std::printf("  bare physics steps      %8.2f s   for the same %.0f steps (%.0f per second); training / bare = %.2f\n",
               median(bare), steps, steps / median(bare), median(wall) / median(bare));
+  std::printf("  bare steps CPU time     %8.2f s   training CPU / bare CPU = %.2f\n", median(bare_cpu),
+              median(cpu) / median(bare_cpu));
 
   // Quality on the whole clip.
   EvolutionSettings cma_full;
@@ -156,7 +164,9 @@ int main() {
                                                         EvolutionSettings().init_sigma, 1).front().genes;
   std::printf("\ntracking the %zu-frame clip (RMS over frames; joint: the bend between the two bones)\n", clip.frames.size());
   print_header();
-  print_row("trained, GA", problem.run(ga.state.best->genes, 0), clip);
+  for (std::size_t r = 0; r < ga_runs.size(); ++r) {
+    print_row(("trained, GA, seed " + std::to_string(r + 1)).c_str(), problem.run(ga_runs[r].state.best->genes, 0), clip);
+  }
   print_row("trained, CMA-ES (full)", problem.run(full.state.best->genes, 0), clip);
   print_row("trained, CMA-ES (diagonal)", problem.run(diagonal.state.best->genes, 0), clip);
   print_row("trained, GA, state feedback", feedback_problem.run(feedback.state.best->genes, 0), clip);

@@ -97,3 +97,31 @@ TEST_CASE("state feedback reads the simulated pose", "[controller]") {
   CHECK(a[0] == Approx(sigmoid(5 * f[1])));
   CHECK(std::abs(f[1]) > 0.01);  // the test reads something
 }
+
+TEST_CASE("a network file that does not say its wiring gets the thesis's", "[controller]") {
+  const Rig rig = test::forefinger_rig();
+  Controller unwired = design_controller(rig, {4}, ControllerDesign());
+  for (ControllerPart& part : unwired.parts) {
+    part.chains.clear();
+    part.muscles.clear();
+  }
+  wire_controller(unwired, rig);
+  const ControllerPart& part = unwired.parts[0];
+  CHECK(part.chains == std::vector<int>{0});
+  CHECK(part.muscles.size() == 8);
+  CHECK(part.muscles[6] == "muscleGrp_ABD");
+  CHECK(part.input.lead == 0);
+  CHECK(part.input.space == PoseSpace::LocalRootVector);
+  // it replays the clip
+  ControllerSource source(unwired, sample_motion(), rig);
+  std::vector<Eigen::Isometry3d> X_WB;
+  for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
+  Eigen::VectorXd a(8);
+  source.activations(3, 0.1, X_WB, a);
+  CHECK(a == Eigen::VectorXd::Constant(8, 0.5));  // all weights 0
+
+  Controller small;
+  small.parts.push_back({{}, {}, InputModel(), Network({3, 5, 3})});
+  CHECK(test::error_text([&] { wire_controller(small, rig); }) ==
+        "network 1 has 3 outputs, and the file does not say which muscles they drive (no <inputmodel>); the rig offers 8");
+}

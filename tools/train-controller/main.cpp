@@ -2,6 +2,7 @@
 // reproduce the captured motion (thesis §5.3–5.6), and write it as a .net file.
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -222,10 +223,11 @@ int Run(const Args& args) {
     evaluations += report.evaluations;
     const int done = state.epoch - first;
     const sinew::GenerationRecord& last = state.history.back();
-    progress.show("generation " + std::to_string(state.epoch) + "/" + std::to_string(first + exit.generations) +
-                  "  best " + sinew::format_double(last.best) + "  mean " + sinew::format_double(last.mean) + "  " +
-                  std::to_string(static_cast<long>(evaluations / std::max(seconds, 1e-9))) + " evaluations/s  " +
-                  sinew::duration_text(seconds / done * (exit.generations - done)) + " left");
+    char line[160];
+    std::snprintf(line, sizeof line, "generation %d/%d  best %.4g  mean %.4g  %.0f evaluations/s  %s left", state.epoch,
+                  first + exit.generations, last.best, last.mean, evaluations / std::max(seconds, 1e-9),
+                  sinew::duration_text(seconds / done * (exit.generations - done)).c_str());
+    progress.show(line);
   };
   const sinew::ExitReason reason =
       evolution.run(exit, [&](const std::vector<double>& genes, int worker) { return problem.evaluate(genes, worker); },
