@@ -1,0 +1,58 @@
+#include "lib/control/rig_chain.h"
+
+#include <algorithm>
+
+#include "lib/core/error.h"
+#include "lib/motion/rig_motion.h"
+
+namespace sinew {
+
+RigChain rig_chain(const Rig& rig, const std::vector<std::string>& joints) {
+  if (joints.empty()) throw Error("a rig chain needs at least one joint");
+  RigChain chain;
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const Joint* joint = rig.find_joint(joints[i]);
+    if (!joint) throw Error("rig " + rig.name + " has no joint named " + joints[i]);
+    if (i > 0 && joint->parent != rig.find_joint(joints[i - 1])->child) {
+      throw Error("joint " + joints[i] + " does not follow " + joints[i - 1] + " in rig " + rig.name);
+    }
+    const int child = rig.body_index(joint->child);
+    chain.points.push_back({joint->name, child, rig.bodies[child].X_WB.inverse() * joint->X_WJ.translation()});
+    chain.bodies.push_back(child);
+  }
+  if (rig.end_effector && rig.end_effector->body == rig.bodies[chain.bodies.back()].name) {
+    chain.points.push_back({rig.end_effector->name, chain.bodies.back(), rig.end_effector->p_BE_B});
+  }
+  chain.root_body = chain.bodies.front();
+  return chain;
+}
+
+std::vector<RigChain> rig_chains(const Rig& rig) { return {rig_chain(rig, end_effector_chain(rig))}; }
+
+VectorChain rig_vector_chain(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB, int id) {
+  std::vector<Eigen::Vector3d> points_W;
+  std::vector<std::string> names;
+  points_W.reserve(chain.points.size());
+  for (const RigChainPoint& point : chain.points) {
+    points_W.push_back(X_WB[point.body] * point.p_BP_B);
+    names.push_back(point.name);
+  }
+  VectorChain vectors = make_vector_chain(id, points_W, names, "the rig's chain");
+  vectors.R_WR = X_WB[chain.root_body].linear();
+  return vectors;
+}
+
+std::vector<int> chain_muscles(const Rig& rig, const RigChain& chain) {
+  std::vector<int> muscles;
+  for (std::size_t m = 0; m < rig.muscles.size(); ++m) {
+    const Muscle& muscle = rig.muscles[m];
+    if (muscle.strands.empty() || muscle.strands.front().empty()) continue;
+    const int body = rig.body_index(muscle.strands.front().back().body);
+    if (std::find(chain.bodies.begin(), chain.bodies.end(), body) != chain.bodies.end()) {
+      muscles.push_back(static_cast<int>(m));
+    }
+  }
+  return muscles;
+}
+
+}  // namespace sinew
