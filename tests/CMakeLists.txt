@@ -1,6 +1,9 @@
 include(Catch)
 
 # Unit tests of lib/ and formats/: every tests/unit/*.cpp, in one Catch2 executable.
+# catch_discover_tests makes one ctest test per TEST_CASE. Its names pass through a CMake
+# list, where a '[' or ']' in a name swallows the names after it into one test that runs
+# nothing: write ranges in test names without brackets ("0..1").
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit-tests ${unit_sources})
 target_link_libraries(unit-tests PRIVATE sinew_formats sinew mujoco::mujoco Catch2::Catch2WithMain)

@@ -29,7 +29,7 @@ TEST_CASE("constant activations by name leave the other muscles at 0") {
   CHECK(a == Eigen::Vector3d(0, 0.5, 1));
 }
 
-TEST_CASE("constant activations reject unknown muscles and values outside [0, 1]") {
+TEST_CASE("constant activations reject unknown muscles and values outside 0..1") {
   const Rig rig = rig_with_muscles({"flex", "ext"});
   CHECK_THROWS_WITH(ConstantActivations(rig, {{"abd", 0.5}}),
                     "unknown muscle 'abd' (the rig's muscles: flex, ext)");

@@ -51,7 +51,7 @@ TEST_CASE("disabled muscles get no activation") {
   CHECK(a == Eigen::Vector2d(0, 0.7));
 }
 
-TEST_CASE("noise on activations is seeded, clamped to [0, 1] and restartable") {
+TEST_CASE("noise on activations is seeded, clamped to 0..1 and restartable") {
   const Rig rig = rig_with_forces({10, 10, 10});
   MuscleDriveSettings settings;
   settings.noise = 0.5;

@@ -15,7 +15,7 @@ TEST_CASE("seeded random numbers repeat and differ by seed") {
   }
 }
 
-TEST_CASE("uniform values lie in [0, 1) and normal values have mean 0 and deviation 1") {
+TEST_CASE("uniform values lie in 0..1 (1 excluded) and normal values have mean 0 and deviation 1") {
   Random random(42);
   double sum = 0, sum_squares = 0;
   const int n = 200000;

@@ -103,7 +103,7 @@ TEST_CASE("a runaway joint is a blow-up, by the bounds asked for") {
              Catch::Contains("at frame 2 (t = 0.0333") && Catch::Contains("per second, beyond the bound 0.5"));
 }
 
-TEST_CASE("a source giving activations outside [0, 1] stops the replay, naming frame and muscle") {
+TEST_CASE("a source giving activations outside 0..1 stops the replay, naming frame and muscle") {
   const Rig rig = test::box_finger();
   const auto world = make_physics_world(rig, PhysicsOptions{});
   FixedSource source(Eigen::Vector2d(0.5, 1.5));
