@@ -13,7 +13,7 @@ namespace sinew {
 // as a clip over every node of the file (named after the node, "node<i>" when it has no
 // name, "<name>#<i>" for a second node of the same name). LINEAR, STEP and CUBICSPLINE
 // samplers; LINEAR rotations slerp. Units as the file's: metres, by the specification.
-// Malformed input, sparse or out-of-bounds accessors and an unknown animation are a
+// Malformed input, out-of-bounds accessors and an unknown animation are a
 // sinew::Error naming the file.
 SkeletonClip read_gltf_animation(const std::string& path, const std::string& animation, double sample_rate);
 

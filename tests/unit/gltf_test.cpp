@@ -84,10 +84,10 @@ TEST_CASE("glTF: malformed or unsupported input is a clear error") {
   CHECK(gltf_error(one_node(", \"byteOffset\": 4")) ==
         "t.gltf: node 0 'Bone', POSITION accessor 0: the data reaches past the end of buffer view 0");
   CHECK(gltf_error(one_node(", \"componentType\": 5123")) ==
-        "t.gltf: node 0 'Bone', POSITION accessor 0: hull-gen reads positions of type VEC3 and component type FLOAT "
-        "(5126) only, found type 3, component type 5123");
+        "t.gltf: node 0 'Bone', POSITION accessor 0: expected type VEC3 of float components (5126), found type VEC3, "
+        "component type 5123");
   CHECK(gltf_error(one_node("", "", "", "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAMB/")) ==
-        "t.gltf: node 0 'Bone', POSITION accessor 0: a position is not finite");
+        "t.gltf: node 0 'Bone', POSITION accessor 0: a value is not finite");
   CHECK(gltf_error(one_node("", ", \"mesh\": 3")) == "t.gltf: node 0 'Bone': mesh 3 does not exist");
   CHECK(gltf_error(one_node("", ", \"children\": [0]")) == "t.gltf: node 0 has two parents or is its own ancestor");
   CHECK(gltf_error(one_node("", R"(, "children": [1]}, {"name": "B", "children": [0])")) ==
