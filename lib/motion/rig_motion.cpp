@@ -151,8 +151,11 @@ Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, s
         const EndEffector& end_effector = *rig.end_effector;
         points_W.push_back(pose.X_WB[rig.body_index(end_effector.body)] * end_effector.p_BE_B);
       }
+      // The root bone's frame: the body the chain's first vector lies on, the first joint's
+      // child (world axes at rest, as a BVH joint's; see formats/rig.md).
+      int root_body = rig.body_index(rig.joints[chains[c].joints.front()].child);
       frame.chains.push_back(frame_chain(static_cast<int>(c), frame.number, points_W, chains[c].names,
-                                         pose.X_WJ[chains[c].joints.front()].linear(), source));
+                                         pose.X_WB[root_body].linear(), source));
     }
     motion.frames.push_back(std::move(frame));
   }

@@ -41,7 +41,7 @@ JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table, co
 // The vector chains of the rig moved by `table`, in metres, frames numbered from 1: per
 // chain (options.chains, names of rig joints) the points are the joints' origins, and, where
 // the last joint's child carries the rig's end effector, the end effector; each chain's root
-// frame is its first joint's moving frame. options.frame_rate resamples the table (linear in
+// frame is that of the body its first vector lies on (the first joint's child). options.frame_rate resamples the table (linear in
 // the coordinates); otherwise each row is a frame. Columns that drive nothing are listed in
 // `unused_columns`. Unknown joints, a table without rows, or nothing the table drives are a
 // sinew::Error.
@@ -51,7 +51,7 @@ Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const
 // The vector chains of the rig at `poses` (one per frame, numbered from 1), built as
 // rig_motion_to_vectors builds them: per chain (names of rig joints) the joints' origins and,
 // where the last joint's child carries the end effector, the end effector; the root frame is
-// the first joint's moving frame. `source` names the poses' origin in messages.
+// that of the body the first vector lies on. `source` names the poses' origin in messages.
 Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, std::optional<double> frame_time,
                             const std::vector<std::vector<std::string>>& chains, const std::string& source);
 
