@@ -25,7 +25,7 @@ enum class Integrator {
   Implicit,  // implicit in velocity (damping and velocity-dependent forces)
 };
 
-// The defaults are tuned on the forefinger sample (see the physics section of README.md):
+// The defaults are tuned on the forefinger sample (README.md, simulate):
 // 8 steps of 4.2 ms per frame of a 30 fps clip hold the joint limits within 1° under full
 // muscle force at over 2000 times real time.
 struct PhysicsOptions {
@@ -40,8 +40,8 @@ struct PhysicsOptions {
   // A phalanx weighs a few grams (about 4e-7 kg·m² about the DIP); at a 4 ms step its joint
   // damping, which the engine integrates implicitly, would otherwise swamp the limit
   // constraints (they hold only while damping·step ≪ inertia). Motion stays damping-
-  // dominated: the added inertial lag, armature/damping, is 5 ms at the rig defaults.
-  double armature = 1e-4;
+  // dominated: the added inertial lag, armature/damping, is 15 ms at the rig defaults.
+  double armature = 3e-4;
 
   double time_step() const { return 1.0 / (frame_rate * substeps); }  // s
 };

@@ -27,8 +27,9 @@ enum class BaseReference {
 // its start point (its first vector's pos) and, where the file carries it, its root frame
 // R_WR:
 //   X_W_root(f) = ΔX(f) · X_W_root(rest),  ΔX(f) = X_WR(f) · X_WR(ref)⁻¹,
-// X_WR(ref) the chain's frame in the motion's first frame (FirstFrame), or the rig's chain's
-// first joint frame at rest (RigRest). A chain without a root frame moves the base without
+// X_WR(ref) the chain's frame in the motion's first frame (FirstFrame), or the rig's own
+// chain's at rest (RigRest): its first joint's origin, in the frame of the body the chain's
+// first vector lies on. A chain without a root frame moves the base without
 // turning it. A motion without frames or chains, a rig whose root is not kinematic, or
 // RigRest for a rig without an end effector, is an Error.
 std::vector<Eigen::Isometry3d> base_poses_from_motion(const Rig& rig, const Motion& motion,

@@ -51,7 +51,9 @@ TEST_CASE("only a kinematic root follows a motion") {
 TEST_CASE("a capture of the rig itself places the base where the capture has it") {
   const Rig rig = test::box_finger();
   REQUIRE(rig.end_effector);
-  const Eigen::Isometry3d& X_WJ = rig.find_joint(end_effector_chain(rig).front())->X_WJ;
+  const Joint& first = *rig.find_joint(end_effector_chain(rig).front());
+  Eigen::Isometry3d X_WJ = first.X_WJ;  // the chain's root frame at rest: the first vector's body's axes
+  X_WJ.linear() = rig.find_body(first.child)->X_WB.linear();
   const Eigen::Isometry3d& rest = rig.bodies[0].X_WB;
   // The chain's first joint frame at rest: the base at rest, whatever the first frame says.
   const Eigen::Matrix3d turn(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
