@@ -53,6 +53,7 @@ struct Args {
   int substeps = sinew::PhysicsOptions().substeps;
   std::string base = sinew::base_reference_name(sinew::BaseReference::FirstFrame);
   std::string baseline;
+  int baseline_generations = 150;
   std::string muscle_model = sinew::muscle_model_name(sinew::TrainingOptions().muscle_model);
   double force = 0;
   // files
@@ -140,6 +141,10 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--baseline", args.baseline,
                  "also the best constant activations on the clips (the baseline a trained network must beat), as an "
                  "activation table (.sto) for simulate --activations");
+  app.add_option("--baseline-generations", args.baseline_generations,
+                 "CMA-ES generations (population 16) of the --baseline search (on MyoHand's index finger, 40 left "
+                 "its fitness a third worse than 150, where three seeds agree)")
+      ->check(CLI::Range(1, 100000));
   app.add_option("--log", args.log, "write the fitness log here (CSV: best, mean, worst and terms per generation)");
   app.add_option("--plot", args.plot, "write the fitness plot here (SVG)");
   app.add_flag("-q,--quiet", args.quiet, "no progress line on the terminal and no summary");
@@ -259,7 +264,7 @@ int Run(const Args& args) {
   std::string baseline_table;
   std::optional<sinew::ConstantBaseline> baseline;
   if (!args.baseline.empty()) {
-    baseline = sinew::best_constant_activations(problem, 40, 16, args.seed, threads);
+    baseline = sinew::best_constant_activations(problem, args.baseline_generations, 16, args.seed, threads);
     const sinew::Motion& clip = problem.clip(0);
     const double frame_time = 1 / problem.options().physics.frame_rate;
     const std::vector<double> times = {0, frame_time * static_cast<double>(std::max<std::size_t>(clip.frames.size(), 2) - 1)};
