@@ -47,7 +47,8 @@ chain_thumb := trapezium,cmc,mp_flexion,ip_flexion
 
 RIG_OPTIONS ?= --max-vertices 64 --force-scale 0.3
 TRAIN_OPTIONS ?= --optimizer cmaes --init-sigma 0.3 --threshold-genes --hidden 10 --state-feedback \
-  --generations 300 --population 16 --seed 1
+  --population 16 --seed 1
+GENERATIONS ?= 300
 THREADS ?= 1
 BASE := --base rig-rest
 
@@ -74,14 +75,18 @@ $(OUT)/%.vec: $(BIN)/mocap-to-vectors
 	$(BIN)/mocap-to-vectors $(MOT)/$(notdir $*).mot --rig $(OUT)/rigs/$(patsubst %/,%,$(dir $*)).rig \
 	  --chain $(chain_$(patsubst %/,%,$(dir $*))) -o $@ 2> $@.warnings
 
-# The finger's network, trained on its clip; the best constant activations beside it, and the
-# training's wall time.
+# The finger's network, trained on its clip, with the training's wall time.
 $(OUT)/%/network.net: $(OUT)/rigs/%.rig $(OUT)/%/$$(train_$$*).vec $(BIN)/train-controller
 	start=$$(date +%s.%N); \
 	$(BIN)/train-controller $(OUT)/rigs/$*.rig $(OUT)/$*/$(train_$*).vec $(BASE) $(TRAIN_OPTIONS) --threads $(THREADS) \
-	  -q -o $@.part --baseline $(OUT)/$*/constant.sto --log $(OUT)/$*/fitness.csv --plot $(OUT)/$*/fitness.svg && \
+	  --generations $(GENERATIONS) -q -o $@.part --log $(OUT)/$*/fitness.csv --plot $(OUT)/$*/fitness.svg && \
 	echo "$$(date +%s.%N) $$start" | awk '{ printf "%.1f\n", $$1 - $$2 }' > $(OUT)/$*/training.seconds && mv $@.part $@
-$(OUT)/%/constant.sto: $(OUT)/%/network.net ;
+
+# The baseline: the best constant activations on the same clip (train-controller --baseline,
+# its one generation of training thrown away).
+$(OUT)/%/constant.sto: $(OUT)/rigs/%.rig $(OUT)/%/$$(train_$$*).vec $(BIN)/train-controller
+	$(BIN)/train-controller $(OUT)/rigs/$*.rig $(OUT)/$*/$(train_$*).vec $(BASE) $(TRAIN_OPTIONS) --threads $(THREADS) \
+	  --generations 1 -q -o $@.net --baseline $@ && rm $@.net
 
 # Per clip: the replay by the network (clip, activations, plot, report), and by the constant
 # baseline (report).
@@ -93,10 +98,11 @@ $(OUT)/%.constant.report: $(OUT)/%.vec $(BIN)/simulate
 	  -o $(OUT)/$*.constant.vec --report $@
 
 # The dependencies pattern rules cannot spell: every .vec on its finger's rig and its clip,
-# every report on its finger's network.
+# every report on its finger's network or baseline.
 define finger_rules
 $(foreach c,$(sort $(CLIPS) $(train_$(1))),$(OUT)/$(1)/$(c).vec): $(OUT)/$(1)/%.vec: $(MOT)/%.mot $(OUT)/rigs/$(1).rig
-$(foreach c,$(CLIPS),$(OUT)/$(1)/$(c).report $(OUT)/$(1)/$(c).constant.report): $(OUT)/$(1)/network.net
+$(foreach c,$(CLIPS),$(OUT)/$(1)/$(c).report): $(OUT)/$(1)/network.net
+$(foreach c,$(CLIPS),$(OUT)/$(1)/$(c).constant.report): $(OUT)/$(1)/constant.sto
 endef
 $(foreach f,$(FINGERS),$(eval $(call finger_rules,$(f))))
 
