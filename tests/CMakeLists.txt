@@ -23,7 +23,7 @@ foreach(cmd ${golden_cmds})
 endforeach()
 
 # Integration test on the real hand (MyoHand and a MyoDM clip from `make realdata`): skipped,
-# saying why, when the data is not there (it never downloads).
+# fetched by scripts/realdata when missing, skipped (saying why) when that fails.
 add_test(NAME integration/real-hand
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/real_hand.sh ${CMAKE_BINARY_DIR}/bin)
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/real_hand.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration/real-hand PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

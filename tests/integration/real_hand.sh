@@ -2,18 +2,23 @@
 # Integration test on the real hand (ctest: integration/real-hand): MyoHand's index finger
 # imported from its MJCF, one MyoDM clip as its chain, a network trained briefly on it, and
 # the replay's fingertip error checked to be below the best constant activations'.
-#   tests/integration/real_hand.sh BIN
-# The data comes from `make realdata` ($SINEW_DATA, default ~/.cache/sinew/myosuite-2.12.2).
-# This test never downloads it (90 MB: too slow and too fragile for every test run): without
-# it, it says so and exits 77, which ctest reports as skipped.
+#   tests/integration/real_hand.sh BIN ROOT
+# The data is `make realdata`'s ($SINEW_DATA, default ~/.cache/sinew/myosuite-2.12.2). When it
+# is not there yet, the test fetches it with scripts/realdata (a 90 MB download from PyPI, a
+# few seconds where PyPI answers); when that fails, it says why and exits 77, which ctest
+# reports as skipped.
 set -eu
 bin=$1
+root=$2
 data=${SINEW_DATA:-$HOME/.cache/sinew/myosuite-2.12.2}
 model=$data/myo_sim/hand/myohand.xml
 clip=$data/mot/phone_lift.mot
 if [ ! -f "$model" ] || [ ! -f "$clip" ]; then
-    echo "real-hand: skipped: no MyoHand data in $data (run 'make realdata' once; this test does not download)"
-    exit 77
+    if ! fetched=$(timeout 300 python3 "$root/scripts/realdata" --data "$data" 2>&1); then
+        echo "real-hand: skipped: the MyoHand data could not be fetched into $data:"
+        printf '%s\n' "$fetched" | tail -n 3
+        exit 77
+    fi
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
