@@ -1,5 +1,6 @@
 #include "lib/muscle/muscle_forces.h"
 
+#include "lib/core/enum_names.h"
 #include "lib/muscle/force_scaling.h"
 
 namespace sinew {
@@ -22,28 +23,43 @@ void thesis_strand_forces(const TendonPath& path, const std::vector<Eigen::Isome
   }
 }
 
-// The via-point model's forces along one strand carrying `tension`.
+// The via-point model's forces along one strand carrying `tension`: each segment across two
+// bodies pulls its ends together; with `wrap`, a segment wrapped at its joint pulls from
+// where it leaves the joint's cylinder, on the parent (joint_wrap.h).
 void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Isometry3d>& X_WB, double tension,
-                             std::vector<PointForce>& forces) {
-  for (int k : path.crossings) {
-    const TendonPoint& from = path.points[k - 1];
-    const TendonPoint& to = path.points[k];
-    const Eigen::Vector3d p_from_W = X_WB[from.body] * from.p_BT_B;
-    const Eigen::Vector3d p_to_W = X_WB[to.body] * to.p_BT_B;
+                             bool wrap, std::vector<PointForce>& forces) {
+  for (const TendonCrossing& crossing : path.crossings) {
+    const TendonPoint& from = path.points[crossing.k - 1];
+    const TendonPoint& to = path.points[crossing.k];
+    Eigen::Vector3d p_from_W = X_WB[from.body] * from.p_BT_B;
+    Eigen::Vector3d p_to_W = X_WB[to.body] * to.p_BT_B;
+    if (wrap && crossing.wrap) {
+      const JointWrap& w = *crossing.wrap;
+      const Eigen::Isometry3d& X = X_WB[w.frame_body];
+      Eigen::Vector3d& p_parent_W = crossing.parent_first ? p_from_W : p_to_W;
+      const Eigen::Vector3d& p_child_W = crossing.parent_first ? p_to_W : p_from_W;
+      if (const std::optional<Eigen::Vector3d> exit_W =
+              wrap_exit_point(p_parent_W, p_child_W, X * w.p_O, X.linear() * w.u, w.radius, w.side)) {
+        p_parent_W = *exit_W;
+      }
+    }
     const Eigen::Vector3d pull_W = via_point_pull(tension, p_from_W, p_to_W);
     if (!to.kinematic) forces.push_back({to.body, pull_W, p_to_W});
     if (!from.kinematic) forces.push_back({from.body, -pull_W, p_from_W});
   }
 }
 
+const EnumName<MuscleModel> kMuscleModels[] = {
+    {MuscleModel::ViaPoint, "via-point"}, {MuscleModel::Straight, "straight"}, {MuscleModel::Thesis, "thesis"}};
+
 }  // namespace
 
-std::string muscle_model_name(MuscleModel model) { return model == MuscleModel::Thesis ? "thesis" : "via-point"; }
+std::string muscle_model_name(MuscleModel model) { return enum_name(kMuscleModels, model); }
 
 std::optional<MuscleModel> parse_muscle_model(const std::string& name) {
-  if (name == "thesis") return MuscleModel::Thesis;
-  if (name == "via-point") return MuscleModel::ViaPoint;
-  return std::nullopt;
+  MuscleModel model;
+  if (!parse_enum_name(kMuscleModels, name, model)) return std::nullopt;
+  return model;
 }
 
 void muscle_forces(const MusclePaths& paths, MuscleModel model, const std::vector<Eigen::Isometry3d>& X_WB,
@@ -55,7 +71,7 @@ void muscle_forces(const MusclePaths& paths, MuscleModel model, const std::vecto
     if (model == MuscleModel::Thesis) {
       thesis_strand_forces(path, X_WB, t, forces);
     } else {
-      via_point_strand_forces(path, X_WB, t, forces);
+      via_point_strand_forces(path, X_WB, t, model == MuscleModel::ViaPoint, forces);
     }
   }
 }

@@ -19,11 +19,19 @@ enum class MuscleModel {
   // outward normal, t̂ towards the preceding locator (none at the origin).
   Thesis,
   // Via points: the tendon's tension along each path segment, pulling its two ends towards
-  // each other, equal and opposite on the two bodies it joins. Conserves momentum.
+  // each other, equal and opposite on the two bodies it joins. Conserves momentum. A segment
+  // that passes over the joint between its two bodies is held on the bone there (wrapped over
+  // a cylinder on the joint's axis, joint_wrap.h), so that it keeps its rest moment arm as the
+  // joint bends.
   ViaPoint,
+  // Via points joined by straight segments only, never wrapped: a segment across a joint
+  // loses its moment arm as the joint bends (and turns it back past about 74° on the
+  // sample's MCP).
+  Straight,
 };
 
-// "thesis" or "via-point"; parse_muscle_model is its inverse (nullopt for other text).
+// "via-point", "straight" or "thesis"; parse_muscle_model is its inverse (nullopt for other
+// text).
 std::string muscle_model_name(MuscleModel model);
 std::optional<MuscleModel> parse_muscle_model(const std::string& name);
 

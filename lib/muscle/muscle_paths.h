@@ -1,11 +1,14 @@
 #pragma once
 // The rig's muscles as the force models walk them every step: each strand's tendon points
-// with body indices resolved once, instead of names looked up per step.
+// with body indices resolved once, instead of names looked up per step, and the cylinders
+// its segments wrap around at the joints they cross (joint_wrap.h).
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "lib/muscle/joint_wrap.h"
 #include "lib/rig/rig.h"
 
 namespace sinew {
@@ -19,15 +22,23 @@ struct TendonPoint {
   Eigen::Vector3d normal_B;     // unit, in B
 };
 
+// A segment of a path that joins two bodies: the segments whose pull moves the bones (one
+// within a body pulls the body on itself).
+struct TendonCrossing {
+  int k = 1;  // the segment from points[k − 1] to points[k]
+  // Where the two bodies are a joint's parent and child and the segment passes over the
+  // joint at the rest pose: the cylinder it wraps around there (joint_wrap.h).
+  std::optional<JointWrap> wrap;
+  bool parent_first = true;  // points[k − 1] lies on the joint's parent (else points[k] does)
+};
+
 // One strand: its points origin first, insertion last (at least two). It carries an equal
 // share of its muscle's tension (eq. 4.11).
 struct TendonPath {
   int muscle = 0;         // Rig::muscles index
   int strand_count = 1;   // how many strands its muscle has
   std::vector<TendonPoint> points;
-  // The k ≥ 1 whose segment from points[k − 1] to points[k] joins two bodies: the segments
-  // whose pull moves the bones (one within a body pulls the body on itself).
-  std::vector<int> crossings;
+  std::vector<TendonCrossing> crossings;
 };
 
 struct MusclePaths {
@@ -38,5 +49,16 @@ struct MusclePaths {
 // The paths of every muscle of `rig`. A locator on a body the rig lacks, a muscle without
 // strands, or a strand of fewer than two locators is an Error naming the muscle.
 MusclePaths muscle_paths(const Rig& rig);
+
+// The cylinder a tendon segment between the tendon points p_parent_B (on body `parent`) and
+// p_child_B (on body `child`, each in its body's frame) wraps around, when `joint` joins the
+// two: about the joint's rotation axis, fixed in one of the bodies (the first axis, in the
+// parent, when no translation comes before it; the last, in the child), about which the
+// segment has the larger moment arm at the rest pose; the radius is that moment arm, the side
+// its sign. Nullopt when the joint has no such axis, or the segment has (almost) no moment
+// arm about it, or the point of the segment nearest the axis is not between its ends (it
+// does not pass over the joint).
+std::optional<JointWrap> joint_wrap(const Rig& rig, const Joint& joint, int parent, const Eigen::Vector3d& p_parent_B,
+                                    int child, const Eigen::Vector3d& p_child_B);
 
 }  // namespace sinew

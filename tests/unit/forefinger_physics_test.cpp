@@ -1,7 +1,7 @@
 // The physical checks of the simulation on the thesis's forefinger sample (issue: flexors
 // flex, extensors extend, abductor and adductor go to opposite sides, rest stays at rest,
-// doubling F is faster, disabled flexors cannot flex, limits hold, energy does not grow),
-// for both muscle models. The thesis model's forces are about twenty times the via-point
+// doubling F is faster, disabled flexors cannot flex, limits hold, energy does not grow, full
+// flexion reaches the clip's poses), for both muscle models. The thesis model's forces are about twenty times the via-point
 // model's at the same F (a normal force at every locator, far from the joints), so it runs
 // at F = 0.5 N where the via-point model runs at the rig's 10 N; and as its forces do not
 // fade as a joint nears its limit, it strikes the limits faster and runs at a 2 ms step (16
@@ -124,6 +124,37 @@ TEST_CASE("forefinger: the flexors flex MCP, PIP and DIP; then the extensors ext
     CHECK(worst_limit_violation(flexing) < 2 * kDegree);
     CHECK(worst_limit_violation(extending) < 2 * kDegree);
   }
+}
+
+TEST_CASE("forefinger: full flexion reaches the clip's poses only with tendons held on the bone") {
+  // The sample clip flexes the MCP to 80° and the PIP to 100°. Straight tendon segments
+  // lose their moment arm past about 60° and level off near 66°; held at each joint
+  // (joint_wrap.h) the flexors bend every joint to its limit, which holds within 2°, and the
+  // finger comes to rest there.
+  const Replay held = simulate(with_model(MuscleModel::ViaPoint), kFlexors, 3.0);
+  const Eigen::VectorXd& q = held.joint_positions.back();
+  CHECK(q[kMcp] > 85 * kDegree);
+  CHECK(q[kPip] > 100 * kDegree);
+  CHECK(q[kDip] > 80 * kDegree);
+  CHECK(worst_limit_violation(held) < 2 * kDegree);
+  const std::size_t n = held.joint_positions.size();
+  CHECK((held.joint_positions[n - 1] - held.joint_positions[n - 2]).norm() < 0.01 * kDegree);
+  const Eigen::VectorXd& q_straight = simulate(with_model(MuscleModel::Straight), kFlexors, 3.0).joint_positions.back();
+  CHECK(q_straight[kMcp] < 70 * kDegree);
+  CHECK(q_straight[kPip] < 70 * kDegree);
+}
+
+TEST_CASE("forefinger: held tendons grade the pose with the activation") {
+  // A quarter of the flexors' force (as at a quarter of their activation) bends the PIP and
+  // the DIP partway: the limits do not take over as soon as a tendon pulls.
+  Run run = with_model(MuscleModel::ViaPoint);
+  run.force_scale = 0.25;
+  const Eigen::VectorXd q_quarter = simulate(run, kFlexors, 2.0).joint_positions.back();
+  run.force_scale = 1;
+  const Eigen::VectorXd q_full = simulate(run, kFlexors, 2.0).joint_positions.back();
+  CHECK(q_quarter[kPip] > 20 * kDegree);
+  CHECK(q_quarter[kPip] < q_full[kPip] - 20 * kDegree);
+  CHECK(q_quarter[kDip] < q_full[kDip] - 20 * kDegree);
 }
 
 TEST_CASE("forefinger: the abductor and the adductor move the finger to opposite sides") {

@@ -136,8 +136,93 @@ TEST_CASE("a muscle of two strands gives each half its tension") {
 }
 
 TEST_CASE("muscle model names read back") {
-  for (MuscleModel model : {MuscleModel::Thesis, MuscleModel::ViaPoint}) {
+  for (MuscleModel model : {MuscleModel::Thesis, MuscleModel::ViaPoint, MuscleModel::Straight}) {
     CHECK(parse_muscle_model(muscle_model_name(model)) == model);
   }
   CHECK_FALSE(parse_muscle_model("hill"));
+}
+
+namespace {
+
+// Two bodies joined by a hinge about z through the origin: P (origin at (−3, 0, 0)) and C
+// (origin at (3, 0, 0)), both with the world's axes at rest. A flexor runs 1 below the axis
+// from (−2, −1) on P to (2, −1) on C: its rest moment arm, and the radius it is held at, is 1.
+struct Hinged {
+  Rig rig;
+  Hinged() {
+    rig.bodies.resize(2);
+    rig.bodies[0].name = "P";
+    rig.bodies[0].X_WB.translation() = Vector3d(-3, 0, 0);
+    rig.bodies[1].name = "C";
+    rig.bodies[1].X_WB.translation() = Vector3d(3, 0, 0);
+    Joint joint;
+    joint.name = "J";
+    joint.parent = "P";
+    joint.child = "C";
+    joint.axes = joint_type_axes(JointType::Revolute);
+    rig.joints.push_back(joint);
+    Muscle muscle;
+    muscle.name = "flexor";
+    muscle.max_force = 1;
+    muscle.strands.push_back({locator("P", Vector3d(1, -1, 0), -Vector3d::UnitY()),
+                              locator("C", Vector3d(-1, -1, 0), -Vector3d::UnitY())});
+    rig.muscles.push_back(muscle);
+  }
+  // The bodies with C flexed by `degrees` (clockwise about z, towards −y).
+  std::vector<Eigen::Isometry3d> bent(double degrees) const {
+    const Eigen::Isometry3d turn(Eigen::AngleAxisd(-degrees * M_PI / 180, Vector3d::UnitZ()));
+    return {rig.bodies[0].X_WB, turn * rig.bodies[1].X_WB};
+  }
+};
+
+// The moment about z through the origin (the hinge) of the forces on body `body`.
+double hinge_torque(const std::vector<PointForce>& forces, int body) {
+  double torque = 0;
+  for (const PointForce& f : forces) {
+    if (f.body == body) torque += f.p_W.cross(f.force_W).z();
+  }
+  return torque;
+}
+
+}  // namespace
+
+TEST_CASE("a segment over a hinge is held at its rest moment arm") {
+  Hinged s;
+  const MusclePaths paths = muscle_paths(s.rig);
+  REQUIRE(paths.strands[0].crossings.size() == 1);
+  const std::optional<JointWrap>& wrap = paths.strands[0].crossings[0].wrap;
+  REQUIRE(wrap);
+  CHECK(wrap->radius == Approx(1));
+  CHECK(wrap->side == 1);
+  const Eigen::VectorXd tension = Eigen::VectorXd::Constant(1, 2.0);
+  std::vector<PointForce> held, straight;
+  // At rest both models pull with 2 N at 1: −2 N·m on C (flexion turns it clockwise).
+  muscle_forces(paths, MuscleModel::ViaPoint, s.bent(0), tension, held);
+  CHECK(hinge_torque(held, 1) == Approx(-2));
+  // At 150° the straight segment's line has swung through the axis (at 126.87°, where the
+  // two points line up with it) and extends the joint; held, the tendon still flexes it with
+  // 2 N at 1, equal and opposite on the two bodies along one line.
+  muscle_forces(paths, MuscleModel::ViaPoint, s.bent(150), tension, held);
+  muscle_forces(paths, MuscleModel::Straight, s.bent(150), tension, straight);
+  CHECK(hinge_torque(held, 1) == Approx(-2));
+  CHECK(hinge_torque(straight, 1) > 0);
+  CHECK(total_force(held).norm() < 1e-12);
+  CHECK(total_torque_about_origin(held).norm() < 1e-12);
+  // At 30° the straight segment bowstrings (its line passes 1.48356 from the axis): both models
+  // pull along it.
+  muscle_forces(paths, MuscleModel::ViaPoint, s.bent(30), tension, held);
+  muscle_forces(paths, MuscleModel::Straight, s.bent(30), tension, straight);
+  CHECK(hinge_torque(held, 1) == Approx(hinge_torque(straight, 1)));
+  CHECK(hinge_torque(held, 1) == Approx(-2 * 1.4835639).epsilon(1e-6));
+}
+
+TEST_CASE("segments that do not pass over a joint are not held") {
+  // Both locators beyond the axis (the segment's nearest point to it lies past its start).
+  Hinged s;
+  s.rig.muscles[0].strands[0][0].p_BL_B = Vector3d(3.5, -1, 0);  // (0.5, −1) in W
+  CHECK_FALSE(muscle_paths(s.rig).strands[0].crossings[0].wrap);
+  // Bodies joined by no joint.
+  Hinged apart;
+  apart.rig.joints.clear();
+  CHECK_FALSE(muscle_paths(apart.rig).strands[0].crossings[0].wrap);
 }

@@ -75,7 +75,7 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--substeps", args.substeps, "physics steps per frame")->check(CLI::PositiveNumber);
   app.add_option("--model", args.model,
                  "muscle model: via-point (tension along the path, equal and opposite) or thesis (eq. 4.12)")
-      ->check(CLI::IsMember({"via-point", "thesis"}));
+      ->check(CLI::IsMember({"via-point", "straight", "thesis"}));
   app.add_option("--force", args.force, "force magnitude F of every muscle, N (default: each muscle's, from the rig)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--force-scale", args.force_scales, "NAME=K: scale one muscle's F by K (repeatable)");

@@ -122,7 +122,7 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--variety-offset", args.objective.variety_offset, "frame offset d of the variety penalty (eq. 5.34)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--substeps", args.substeps, "physics steps per motion frame")->check(CLI::Range(1, 1000));
-  app.add_option("--muscle-model", args.muscle_model, "muscle force model")->check(CLI::IsMember({"via-point", "thesis"}));
+  app.add_option("--muscle-model", args.muscle_model, "muscle force model")->check(CLI::IsMember({"via-point", "straight", "thesis"}));
   app.add_option("--force", args.force, "force magnitude F of every muscle, newtons (0: each muscle's own)")
       ->check(CLI::NonNegativeNumber);
 
