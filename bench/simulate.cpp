@@ -2,9 +2,13 @@
 // same rig stepped by the physics backend alone, in one run. Their ratio is the cost of the
 // muscle model (and of the simulation loop around it). The runs are interleaved, so that a
 // machine busy with other work slows all of them alike; besides wall time, each run's CPU
-// time is measured too, which other work on a shared machine disturbs less.
+// time is measured too, which other work on a shared machine disturbs less. Then the reach of
+// each muscle model: the pose full activation of each movement group holds after 3 s, and
+// how far any joint went past its limit on the way (the sample clip needs MCP 80°, PIP 100°,
+// DIP 67°, abduction ±12°).
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -53,6 +57,70 @@ Timing seconds(const std::function<void()>& work) {
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   return values[values.size() / 2];
+}
+
+// The most any joint of `rig` went past its limit over `replay`, rad.
+double worst_limit_violation(const Rig& rig, const Replay& replay) {
+  const std::vector<JointCoordinate> coordinates = joint_coordinates(rig);
+  double worst = 0;
+  for (const Eigen::VectorXd& q : replay.joint_positions) {
+    for (std::size_t i = 0; i < coordinates.size(); ++i) {
+      const JointAxis& axis = rig.joints[coordinates[i].joint].axes[coordinates[i].axis];
+      worst = std::max({worst, axis.lower - q[i], q[i] - axis.upper});
+    }
+  }
+  return worst;
+}
+
+// The joint coordinates after `seconds` of the muscles `active` at activation 1 with force F
+// from the world's current state, and the worst limit violation on the way (rad).
+std::pair<Eigen::VectorXd, double> hold(PhysicsWorld& world, MuscleModel model, double F,
+                                        const std::vector<std::string>& active, double seconds) {
+  std::vector<std::pair<std::string, double>> named;
+  for (const std::string& muscle : active) named.push_back({muscle, 1.0});
+  ConstantActivations source(world.rig(), named);
+  MuscleDriveSettings settings;
+  settings.force = F;
+  MuscleDrive drive(world.rig(), settings);
+  ReplayOptions options;
+  options.frames = static_cast<int>(seconds * world.options().frame_rate) + 1;
+  options.model = model;
+  const Replay replay = sinew::replay(world, source, drive, options);
+  return {replay.joint_positions.back(), worst_limit_violation(world.rig(), replay)};
+}
+
+void print_reach(const Rig& rig) {
+  const std::vector<std::string> flexors = {"muscleGrp_distalFLEX", "muscleGrp_interFLEX", "muscleGrp_proxiFLEX"};
+  const std::vector<std::string> extensors = {"muscleGrp_distalEXT", "muscleGrp_interEXT", "muscleGrp_proxiEXT"};
+  const double degrees = 180 / M_PI;
+  std::printf("\nreach: the pose each group holds at full activation after 3 s (degrees; extensors from the "
+              "flexors' pose), at the default 8 steps per frame\n");
+  std::printf("  %-30s %-10s %8s %8s %8s %8s %12s\n", "model", "muscles", "abd", "MCP", "PIP", "DIP", "past limit");
+  struct Model {
+    const char* name;
+    MuscleModel model;
+    double F;
+  };
+  // The thesis model's forces are about twenty times the via-point model's at one F.
+  for (const Model& m : {Model{"via-point (default), F = 10 N", MuscleModel::ViaPoint, 10},
+                         Model{"straight, F = 10 N", MuscleModel::Straight, 10},
+                         Model{"thesis, F = 0.5 N", MuscleModel::Thesis, 0.5},
+                         Model{"thesis, F = 1 N", MuscleModel::Thesis, 1}}) {
+    struct Group {
+      const char* name;
+      std::vector<std::string> muscles;
+      bool from_flexed;
+    };
+    for (const Group& g : {Group{"flexors", flexors, false}, Group{"extensors", extensors, true},
+                           Group{"abductor", {"muscleGrp_ABD"}, false}, Group{"adductor", {"muscleGrp_ADD"}, false}}) {
+      const auto world = make_physics_world(rig, PhysicsOptions{});
+      double worst = 0;
+      if (g.from_flexed) worst = hold(*world, m.model, m.F, flexors, 3).second;
+      const auto [q, violation] = hold(*world, m.model, m.F, g.muscles, 3);
+      std::printf("  %-30s %-10s %8.1f %8.1f %8.1f %8.1f %12.2f\n", m.name, g.name, q[0] * degrees, q[1] * degrees,
+                  q[2] * degrees, q[3] * degrees, std::max(worst, violation) * degrees);
+    }
+  }
 }
 
 }  // namespace
@@ -112,5 +180,6 @@ int main() {
     }
     std::printf("\n");
   }
+  print_reach(rig);
   return 0;
 }

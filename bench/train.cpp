@@ -1,12 +1,15 @@
-// bench-train: train-controller's thesis configuration (population 50, 30 hidden neurons,
-// 32 generations; §6.4: 6–7 hours in 2012) on the 308-frame sample clip. Prints the wall time,
-// evaluations per second and, timed in the same run, the same number of bare physics steps;
-// then how well the replays track the clip for the trained controllers (GA, CMA-ES), a random
-// one and the best constant activations; then generalisation: trained on part of the clip,
-// replayed on the rest.
+// bench-train: train-controller's defaults, the thesis configuration (population 50, 30
+// hidden neurons, 32 generations, the time-series predictor's 27 inputs; §6.4: 6–7 hours in
+// 2012) on the 308-frame sample clip. Prints the wall and CPU time of three runs (seeds 1–3)
+// and, timed in the same run, the same number of bare physics steps; then how well the
+// replays track the clip: the trained controllers (the defaults, sep-CMA-ES; the thesis's GA;
+// full CMA-ES; with state feedback), a random network and the best constant activations,
+// with the ratios of the baselines' errors to the trained ones; then generalisation: trained
+// on part of the clip, replayed on the rest.
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -16,6 +19,7 @@
 #include <sys/resource.h>
 
 #include "formats/motion_input.h"
+#include "lib/control/input_scaling.h"
 #include "lib/evolution/evolution.h"
 #include "lib/training/constant_baseline.h"
 #include "lib/training/tracking_error.h"
@@ -90,18 +94,63 @@ double bare_steps_seconds(const Rig& rig, const PhysicsOptions& options, long lo
   });
 }
 
-void print_row(const char* name, const ClipOutcome& outcome, const Motion& clip) {
+// One row of the tracking table: joint bends (°), fingertip (mm), pose differential (rad).
+struct Tracking {
+  double mcp = 0, pip = 0, dip = 0, tip = 0, pose = 0;
+};
+
+void print_tracking(const char* name, const Tracking& t) {
+  std::printf("  %-34s %7.1f %7.1f %7.1f %9.1f %9.3f\n", name, t.mcp, t.pip, t.dip, t.tip, t.pose);
+}
+
+// Prints the row of a replay and returns it (a blow-up scores the failure terms' pose and
+// infinite errors).
+Tracking print_row(const char* name, const ClipOutcome& outcome, const Motion& clip) {
   if (outcome.blew_up) {
-    std::printf("  %-28s blew up: %s\n", name, outcome.failure.c_str());
-    return;
+    std::printf("  %-34s blew up: %s\n", name, outcome.failure.c_str());
+    return {INFINITY, INFINITY, INFINITY, INFINITY, outcome.terms.pose};
   }
   const TrackingError error = tracking_error(clip, outcome.chains);
-  std::printf("  %-28s %7.1f %7.1f %7.1f %9.1f %9.3f\n", name, error.joint_rms_degrees[0], error.joint_rms_degrees[1],
-              error.joint_rms_degrees[2], error.fingertip_rms_mm, outcome.terms.pose);
+  const Tracking t{error.joint_rms_degrees[0], error.joint_rms_degrees[1], error.joint_rms_degrees[2],
+                   error.fingertip_rms_mm, outcome.terms.pose};
+  print_tracking(name, t);
+  return t;
+}
+
+// The median of each column, and the least and greatest.
+void print_spread(const std::vector<Tracking>& rows) {
+  const auto column = [&](double Tracking::*field) {
+    std::vector<double> values;
+    for (const Tracking& row : rows) values.push_back(row.*field);
+    return values;
+  };
+  Tracking med, low, high;
+  for (double Tracking::*field : {&Tracking::mcp, &Tracking::pip, &Tracking::dip, &Tracking::tip, &Tracking::pose}) {
+    const std::vector<double> values = column(field);
+    med.*field = median(values);
+    low.*field = *std::min_element(values.begin(), values.end());
+    high.*field = *std::max_element(values.begin(), values.end());
+  }
+  print_tracking("  median", med);
+  print_tracking("  least", low);
+  print_tracking("  greatest", high);
 }
 
 void print_header() {
-  std::printf("  %-28s %7s %7s %7s %9s %9s\n", "controller", "MCP °", "PIP °", "DIP °", "tip mm", "pose rad");
+  std::printf("  %-34s %7s %7s %7s %9s %9s\n", "controller", "MCP °", "PIP °", "DIP °", "tip mm", "pose rad");
+}
+
+// The clip's controller as train-controller lays it out: `design`, inputs standardised over
+// `clips`.
+Controller controller_for(const Rig& rig, const ControllerDesign& design, const std::vector<Motion>& clips) {
+  Controller controller = design_controller(rig, {4}, design);
+  standardize_inputs(controller, clips);
+  return controller;
+}
+
+EvolutionSettings seeded(EvolutionSettings settings, int seed) {
+  settings.seed = static_cast<std::uint64_t>(seed);
+  return settings;
 }
 
 }  // namespace
@@ -111,71 +160,92 @@ int main() {
   const int threads = thread_count(0);
   const Rig rig = test::forefinger_rig();
   const Motion clip = sample_motion();
-  const ControllerDesign design;
-  const TrainingOptions options;
-  const Controller controller = design_controller(rig, {4}, design);
+  ControllerDesign design;
+  design.input.space = supported_pose_space({clip});  // train-controller's --pose-space auto
+  TrainingOptions options;
+  options.objective.space = design.input.space;
+  const EvolutionSettings defaults = training_evolution_settings();
+  const Controller controller = controller_for(rig, design, {clip});
   TrainingProblem problem(rig, controller, {clip}, options, threads);
   const int generations = 32;
-  std::printf("train-controller, thesis configuration: population 50, 30 hidden, %d generations, %zu frames, "
-              "%d physics steps per frame, %d threads\n",
-              generations, clip.frames.size(), options.physics.substeps, threads);
+  std::printf("train-controller's defaults, the thesis configuration: population %d, 30 hidden, %d generations, "
+              "window %d frames %d apart ending %d past t, %s (%s), %zu frames, %d physics steps per frame, %d threads\n",
+              defaults.population, generations, design.input.window, design.input.spacing, design.input.lead,
+              optimizer_name(defaults.optimizer).c_str(), covariance_name(defaults.cma_covariance).c_str(),
+              clip.frames.size(), options.physics.substeps, threads);
 
-  // Speed: the GA with seeds 1, 2, 3, and the same number of bare steps after each.
+  // Speed: seeds 1, 2, 3, and the same number of bare steps after each.
   std::vector<double> wall, cpu, bare, bare_cpu;
-  std::vector<Trained> ga_runs;
+  std::vector<Trained> runs;
   for (int seed = 1; seed <= 3; ++seed) {
-    EvolutionSettings settings;
-    settings.seed = static_cast<std::uint64_t>(seed);
-    ga_runs.push_back(train(problem, settings, generations, threads));
-    const Trained& ga = ga_runs.back();
-    wall.push_back(ga.seconds);
-    cpu.push_back(ga.cpu);
+    runs.push_back(train(problem, seeded(defaults, seed), generations, threads));
+    const Trained& run = runs.back();
+    wall.push_back(run.seconds);
+    cpu.push_back(run.cpu);
     const double cpu_start = cpu_seconds();
-    bare.push_back(bare_steps_seconds(rig, problem.options().physics, ga.evaluations * problem.steps_per_evaluation(), threads));
+    bare.push_back(bare_steps_seconds(rig, problem.options().physics, run.evaluations * problem.steps_per_evaluation(), threads));
     bare_cpu.push_back(cpu_seconds() - cpu_start);
   }
-  const Trained& ga = ga_runs.front();
-  const double steps = static_cast<double>(ga.evaluations * problem.steps_per_evaluation());
+  const Trained& first = runs.front();
+  const double steps = static_cast<double>(first.evaluations * problem.steps_per_evaluation());
   std::printf("\nspeed (median of 3 runs, seeds 1-3)\n");
   std::printf("  training wall time      %8.2f s   (the thesis: 6-7 hours; target: < 15 s)\n", median(wall));
   std::printf("  training CPU time       %8.2f s   all threads together (the machine is shared: wall time includes waiting)\n",
               median(cpu));
-  std::printf("  evaluations             %8lld     %.0f per second\n", ga.evaluations, ga.evaluations / median(wall));
+  std::printf("  evaluations             %8lld     %.0f per second\n", first.evaluations, first.evaluations / median(wall));
   std::printf("  bare physics steps      %8.2f s   for the same %.0f steps (%.0f per second); training / bare = %.2f\n",
               median(bare), steps, steps / median(bare), median(wall) / median(bare));
   std::printf("  bare steps CPU time     %8.2f s   training CPU / bare CPU = %.2f\n", median(bare_cpu),
               median(cpu) / median(bare_cpu));
 
   // Quality on the whole clip.
-  EvolutionSettings cma_full;
-  cma_full.optimizer = OptimizerKind::CmaEs;
-  cma_full.init_sigma = 1;
-  EvolutionSettings cma_diagonal = cma_full;
-  cma_diagonal.cma_covariance = CmaCovariance::Diagonal;
-  const Trained full = train(problem, cma_full, generations, threads);
-  const Trained diagonal = train(problem, cma_diagonal, generations, threads);
-  ControllerDesign feedback_design = design;
-  feedback_design.input.state_feedback = true;
-  TrainingProblem feedback_problem(rig, design_controller(rig, {4}, feedback_design), {clip}, options, threads);
-  const Trained feedback = train(feedback_problem, EvolutionSettings(), generations, threads);
-  const ConstantBaseline constant = best_constant_activations(problem, 40, 16, 1, threads);
-  ConstantActivations constant_source(constant.activations);
-  const std::vector<double> random = initial_population(1, problem.gene_count(), EvolutionSettings().init_range,
-                                                        EvolutionSettings().init_sigma, 1).front().genes;
   std::printf("\ntracking the %zu-frame clip (RMS over frames; joint: the bend between the two bones)\n", clip.frames.size());
   print_header();
-  for (std::size_t r = 0; r < ga_runs.size(); ++r) {
-    print_row(("trained, GA, seed " + std::to_string(r + 1)).c_str(), problem.run(ga_runs[r].state.best->genes, 0), clip);
+  std::vector<Tracking> trained;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const std::string name = "trained, defaults, seed " + std::to_string(r + 1);
+    trained.push_back(print_row(name.c_str(), problem.run(runs[r].state.best->genes, 0), clip));
   }
-  print_row("trained, CMA-ES (full)", problem.run(full.state.best->genes, 0), clip);
-  print_row("trained, CMA-ES (diagonal)", problem.run(diagonal.state.best->genes, 0), clip);
-  print_row("trained, GA, state feedback", feedback_problem.run(feedback.state.best->genes, 0), clip);
-  print_row("random network", problem.run(random, 0), clip);
-  print_row("best constant activations", problem.run(constant_source, 0), clip);
-  std::printf("  (CMA-ES runs took %.1f s (full) and %.1f s (diagonal))\n", full.seconds, diagonal.seconds);
+  print_spread(trained);
+  // The thesis's GA with its own initial range and step size (EvolutionSettings' defaults).
+  std::vector<Tracking> ga_rows;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const Trained ga = train(problem, seeded(EvolutionSettings(), seed), generations, threads);
+    const std::string name = "trained, GA, seed " + std::to_string(seed);
+    ga_rows.push_back(print_row(name.c_str(), problem.run(ga.state.best->genes, 0), clip));
+  }
+  print_spread(ga_rows);
+  EvolutionSettings full = defaults;
+  full.cma_covariance = CmaCovariance::Full;
+  const Trained full_run = train(problem, full, generations, threads);
+  print_row("trained, CMA-ES (full covariance)", problem.run(full_run.state.best->genes, 0), clip);
+  ControllerDesign feedback_design = design;
+  feedback_design.input.state_feedback = true;
+  TrainingProblem feedback_problem(rig, controller_for(rig, feedback_design, {clip}), {clip}, options, threads);
+  const Trained feedback = train(feedback_problem, defaults, generations, threads);
+  print_row("trained, with state feedback", feedback_problem.run(feedback.state.best->genes, 0), clip);
+  const std::vector<double> random =
+      initial_population(1, problem.gene_count(), defaults.init_range, defaults.init_sigma, 1).front().genes;
+  const Tracking random_row = print_row("random network", problem.run(random, 0), clip);
+  const ConstantBaseline constant = best_constant_activations(problem, 40, 16, 1, threads);
+  ConstantActivations constant_source(constant.activations);
+  const Tracking constant_row = print_row("best constant activations", problem.run(constant_source, 0), clip);
+  std::printf("  (full CMA-ES took %.1f s, the state feedback run %.1f s)\n", full_run.seconds, feedback.seconds);
+  const auto ratio = [&](double Tracking::*field, const Tracking& baseline) {
+    std::vector<double> values;
+    for (const Tracking& row : trained) values.push_back(baseline.*field / row.*field);
+    return median(values);
+  };
+  std::printf("  baseline error / trained error (median over the seeds): ");
+  for (const auto& [name, baseline] : {std::pair<const char*, Tracking>{"random", random_row}, {"constant", constant_row}}) {
+    std::printf("%s: MCP %.1fx PIP %.1fx DIP %.1fx tip %.1fx pose %.1fx%s", name, ratio(&Tracking::mcp, baseline),
+                ratio(&Tracking::pip, baseline), ratio(&Tracking::dip, baseline), ratio(&Tracking::tip, baseline),
+                ratio(&Tracking::pose, baseline), name[0] == 'r' ? "; " : "\n");
+  }
 
   // Generalisation: train on the frames up to the one nearest the first pose in the clip's
-  // middle third (so that the test part starts from the rig's rest), test on the rest.
+  // middle third (so that the test part starts from the rig's rest), test on the rest. The
+  // inputs are standardised over the training part only.
   std::size_t split = clip.frames.size() / 2;
   double nearest = 1e300;
   for (std::size_t f = clip.frames.size() / 3; f < 2 * clip.frames.size() / 3; ++f) {
@@ -184,16 +254,25 @@ int main() {
   }
   const Motion head = sample_motion(1, static_cast<long long>(split));
   const Motion tail = sample_motion(static_cast<long long>(split) + 1, 0);
-  TrainingProblem train_part(rig, controller, {head}, options, threads);
-  TrainingProblem test_part(rig, controller, {tail}, options, threads);
-  const Trained part = train(train_part, EvolutionSettings(), generations, threads);
-  ConstantBaseline tail_constant = best_constant_activations(test_part, 40, 16, 1, threads);
-  ConstantActivations tail_constant_source(tail_constant.activations);
-  std::printf("\ngeneralisation: GA trained on frames 1-%zu, replayed on frames %zu-%zu (which starts %.3f rad from the rest pose)\n",
+  const Controller head_controller = controller_for(rig, design, {head});
+  TrainingProblem train_part(rig, head_controller, {head}, options, threads);
+  TrainingProblem test_part(rig, head_controller, {tail}, options, threads);
+  std::printf("\ngeneralisation: trained (defaults) on frames 1-%zu, replayed on frames %zu-%zu (which starts %.3f rad "
+              "from the rest pose)\n",
               split, split + 1, clip.frames.size(), nearest);
   print_header();
-  print_row("trained part (frames 1-)", train_part.run(part.state.best->genes, 0), head);
-  print_row("unseen part", test_part.run(part.state.best->genes, 0), tail);
+  std::vector<Tracking> seen, unseen;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const Trained part = train(train_part, seeded(defaults, seed), generations, threads);
+    const std::string seen_name = "trained part, seed " + std::to_string(seed);
+    const std::string unseen_name = "unseen part, seed " + std::to_string(seed);
+    seen.push_back(print_row(seen_name.c_str(), train_part.run(part.state.best->genes, 0), head));
+    unseen.push_back(print_row(unseen_name.c_str(), test_part.run(part.state.best->genes, 0), tail));
+  }
+  std::printf("  unseen part:\n");
+  print_spread(unseen);
+  ConstantBaseline tail_constant = best_constant_activations(test_part, 40, 16, 1, threads);
+  ConstantActivations tail_constant_source(tail_constant.activations);
   print_row("unseen, best constant", test_part.run(tail_constant_source, 0), tail);
   print_row("unseen, random network", test_part.run(random, 0), tail);
   return 0;

@@ -37,10 +37,15 @@ struct Controller {
 
 // How train-controller lays a controller out.
 struct ControllerDesign {
-  // The thesis's time-series predictor (window 3, spacing 1), its window ending 2 frames past
-  // t: the damped finger lags its activations, and on the sample a lead of 2 tracks better
-  // than the thesis's 0 (README, train-controller).
-  InputModel input = {InputKind::PoseVectors, 3, 1, 2};
+  // The thesis's time-series predictor, three frames ending at t (27 inputs for the
+  // forefinger), the frames 5 apart (t − 10, t − 5, t) where the thesis's were adjacent. The
+  // torque a damped finger needs follows its velocity as much as its pose, and one frame
+  // moves a unit direction by a few hundredths, lost beside the pose itself; five frames move
+  // it about as far as the pose varies over the clip. On the sample, adjacent frames leave
+  // about 1.7 times the pose error of frames 5 apart (and 2.3 times on a part of the clip
+  // it was not trained on); 3 apart falls between, 5 to 10 apart are alike; a window ending
+  // past t gains nothing (README, train-controller).
+  InputModel input = {InputKind::PoseVectors, 3, 5, 0};
   std::vector<int> hidden = {30};  // neurons per hidden layer (the thesis: one layer of 30)
   bool per_finger = true;          // one network per chain, or one for the whole rig
   bool threshold_genes = false;

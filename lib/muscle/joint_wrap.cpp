@@ -33,14 +33,19 @@ std::optional<Eigen::Vector3d> wrap_exit_point(const Eigen::Vector3d& p_parent, 
                                                const Eigen::Vector3d& O, const Eigen::Vector3d& u, double radius,
                                                int side) {
   const double R = radius;
-  if (side * signed_axis_distance(p_parent, p_child, O, u) >= R) return std::nullopt;
-  const Eigen::Vector3d a = in_plane(p_parent, O, u), b = in_plane(p_child, O, u);
-  if (!(a.squaredNorm() > R * R && b.squaredNorm() > R * R)) return std::nullopt;
+  const Eigen::Vector3d r_parent = p_parent - O, r_child = p_child - O;
+  const double h_parent = r_parent.dot(u), h_child = r_child.dot(u);
+  const Eigen::Vector3d a = r_parent - h_parent * u, b = r_child - h_child * u;  // in the plane normal to u
+  const Eigen::Vector3d d = b - a;
+  const double length = d.norm();
+  // The line clears the cylinder: signed_axis_distance(p_parent, p_child)·side ≥ R.
+  if (!(length > 1e-15) || side * a.cross(d).dot(u) >= R * length) return std::nullopt;
+  const double a2 = a.squaredNorm(), b2 = b.squaredNorm();
+  if (!(a2 > R * R && b2 > R * R)) return std::nullopt;
   // Travelling from the parent's point the tendon turns about u by `side` onto the cylinder,
   // and by `side` again off it to the child's point: (t2 × (b − t2))·u = (t2 × b)·u.
   const Eigen::Vector3d t2 = tangent_point(b, u, R, -side);
-  const double approach = std::sqrt(a.squaredNorm() - R * R), leave = std::sqrt(b.squaredNorm() - R * R);
-  const double h_parent = (p_parent - O).dot(u), h_child = (p_child - O).dot(u);
+  const double approach = std::sqrt(a2 - R * R), leave = std::sqrt(b2 - R * R);
   const double h_exit = h_child + (h_parent - h_child) * leave / (approach + leave);
   return O + t2 + h_exit * u;
 }

@@ -100,12 +100,15 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
     out.tensions.push_back(tension);
     if (frame + 1 == options.frames) break;
 
+    // A base that stands still over the frame stays where the frame began (no interpolation).
+    const bool base_moves = !options.base_poses.empty() &&
+                            options.base_poses[frame].matrix() != options.base_poses[frame + 1].matrix();
     for (int step = 0; step < substeps; ++step) {
-      if (!options.base_poses.empty()) {
+      if (base_moves) {
         const double s = static_cast<double>(step + 1) / substeps;
         world.set_base_pose(interpolate_pose(options.base_poses[frame], options.base_poses[frame + 1], s));
       }
-      if (step > 0 || !options.base_poses.empty()) world.body_poses(X_WB);
+      if (step > 0 || base_moves) world.body_poses(X_WB);
       if (scales_vary) drive.tensions(a, t + step * dt, tension);
       muscle_forces(paths, options.model, X_WB, tension, forces);
       world.apply_forces(forces);

@@ -15,6 +15,15 @@ struct TrainingProblem::Worker {
   MuscleDrive drive;
 };
 
+EvolutionSettings training_evolution_settings() {
+  EvolutionSettings settings;
+  settings.optimizer = OptimizerKind::CmaEs;
+  settings.cma_covariance = CmaCovariance::Diagonal;
+  settings.init_range = 0.3;
+  settings.init_sigma = 0.3;
+  return settings;
+}
+
 PoseSpace supported_pose_space(const std::vector<Motion>& clips) {
   for (const Motion& clip : clips) {
     for (const MotionFrame& frame : clip.frames) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "lib/control/controller.h"
+#include "lib/evolution/evolution.h"
 #include "lib/evolution/individual.h"
 #include "lib/muscle/activation_source.h"
 #include "lib/muscle/muscle_drive.h"
@@ -28,6 +29,16 @@ struct TrainingOptions {
   MuscleDriveSettings drive;
   ObjectiveSettings objective;
 };
+
+// The evolution train-controller runs unless told otherwise (README, train-controller; the
+// measurements are bench-train's): CMA-ES with a diagonal covariance (sep-CMA-ES), whose
+// 1050-weight forefinger network tracks the sample clip far better in the thesis's 32
+// generations of 50 than the thesis's GA (EvolutionSettings' own defaults, the thesis's
+// optimizer, which a .gao without sinew's block is read with). The mean starts uniform in
+// ±0.3 and the step size is 0.3: about √(3/fan-in) for the network's 27 and 30 inputs per
+// neuron (LeCun's uniform initialisation), so that with standardised inputs
+// (lib/control/input_scaling.h) every sigmoid starts in its graded range instead of at 0 or 1.
+EvolutionSettings training_evolution_settings();
 
 // One clip simulated: what the replay recorded (empty when it blew up), its vector chains
 // frame by frame, and the objective's terms.

@@ -1,6 +1,10 @@
 #include "lib/control/controller.h"
 
+#include <cmath>
+
 #include <catch2/catch.hpp>
+
+#include "lib/control/input_scaling.h"
 
 #include "error_text.h"
 #include "formats/motion_input.h"
@@ -54,7 +58,7 @@ TEST_CASE("the controller reads the window of captured poses and drives its musc
   Network& net = controller.parts[0].network;
   REQUIRE(net.sizes() == std::vector<int>{35, 8});
   net.layers()[0].weights(0, 18) = 1;  // muscle 0 reads the first number of frame t
-  net.layers()[0].weights(1, 0) = 1;   // muscle 1 that of frame t − 2
+  net.layers()[0].weights(1, 0) = 1;   // muscle 1 that of frame t − 2·spacing
   net.layers()[0].weights(2, 27) = 1;  // muscle 2 muscle 0's previous output
 
   const ControllerFeatures features = controller_features(controller, motion);
@@ -67,7 +71,7 @@ TEST_CASE("the controller reads the window of captured poses and drives its musc
     source.activations(t, 0, X_WB, a);
     chain_features(motion.frames[t].chains[0], InputKind::PoseVectors, PoseSpace::LocalRootVector, f);
     CHECK(a[0] == Approx(sigmoid(f[0])));
-    chain_features(motion.frames[std::max(0, t - 2)].chains[0], InputKind::PoseVectors, PoseSpace::LocalRootVector, f);
+    chain_features(motion.frames[std::max(0, t - 2 * design.input.spacing)].chains[0], InputKind::PoseVectors, PoseSpace::LocalRootVector, f);
     CHECK(a[1] == Approx(sigmoid(f[0])));
     CHECK(a[2] == Approx(sigmoid(t == 0 ? 0.0 : previous[0])));
     CHECK(a[7] == 0.5);  // no weights
@@ -124,4 +128,51 @@ TEST_CASE("a network file that does not say its wiring gets the thesis's", "[con
   small.parts.push_back({{}, {}, InputModel(), Network({3, 5, 3})});
   CHECK(test::error_text([&] { wire_controller(small, rig); }) ==
         "network 1 has 3 outputs, and the file does not say which muscles they drive (no <inputmodel>); the rig offers 8");
+}
+
+TEST_CASE("standardised inputs have mean 0 and deviation 1 over the training frames", "[controller]") {
+  const Rig rig = test::forefinger_rig();
+  const Motion motion = sample_motion();
+  ControllerDesign design;
+  design.input.state_feedback = true;
+  design.input.recurrent = true;
+  Controller controller = design_controller(rig, {4}, design);
+  standardize_inputs(controller, {motion});
+  const Network& net = controller.parts[0].network;
+  REQUIRE(net.input_size() == 4 * 9 + 8);
+  const ControllerFeatures features = controller_features(controller, motion);
+  const double frames = static_cast<double>(motion.frames.size());
+  for (int slot = 0; slot < 4; ++slot) {  // the window's three frames and the simulated pose
+    for (int i = 0; i < 9; ++i) {
+      const int j = slot * 9 + i;
+      double sum = 0, squares = 0;
+      for (const Eigen::VectorXd& x : features.captured[0]) {
+        const double scaled = net.input_weights()[j] * x[i] - net.input_thresholds()[j];
+        sum += scaled;
+        squares += scaled * scaled;
+      }
+      const double mean = sum / frames, deviation = std::sqrt(squares / frames - mean * mean);
+      CHECK(std::abs(mean) < 1e-9);
+      CHECK(deviation == Approx(1));  // every input of the sample moves by more than the floor
+    }
+  }
+  for (int j = 36; j < 44; ++j) {  // the previous outputs pass unscaled
+    CHECK(net.input_weights()[j] == 1);
+    CHECK(net.input_thresholds()[j] == 0);
+  }
+}
+
+TEST_CASE("an input that never moves is centred, and scaled by the floor", "[controller]") {
+  const Rig rig = test::forefinger_rig();
+  Motion still = sample_motion();
+  still.frames.resize(1);
+  still.frames.resize(5, still.frames.front());
+  Controller controller = design_controller(rig, {4}, ControllerDesign());
+  standardize_inputs(controller, {still});
+  const Network& net = controller.parts[0].network;
+  const Eigen::VectorXd x = controller_features(controller, still).captured[0].front();
+  for (int j = 0; j < 27; ++j) {
+    CHECK(net.input_weights()[j] == Approx(1 / kInputDeviationFloor));
+    CHECK(net.input_weights()[j] * x[j % 9] - net.input_thresholds()[j] == Approx(0).margin(1e-12));
+  }
 }

@@ -74,7 +74,9 @@ void Configure(CLI::App& app, Args& args) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--substeps", args.substeps, "physics steps per frame")->check(CLI::PositiveNumber);
   app.add_option("--model", args.model,
-                 "muscle model: via-point (tension along the path, equal and opposite) or thesis (eq. 4.12)")
+                 "muscle model: via-point (tension along the path, equal and opposite, each tendon held at its rest "
+                 "moment arm where it crosses a joint), straight (the same with straight segments only) or thesis "
+                 "(eq. 4.12)")
       ->check(CLI::IsMember({"via-point", "straight", "thesis"}));
   app.add_option("--force", args.force, "force magnitude F of every muscle, N (default: each muscle's, from the rig)")
       ->check(CLI::NonNegativeNumber);

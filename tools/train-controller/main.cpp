@@ -17,6 +17,7 @@
 #include "formats/rig_file.h"
 #include "formats/text_file.h"
 #include "formats/vec.h"
+#include "lib/control/input_scaling.h"
 #include "lib/training/training_problem.h"
 #include "tools/common/progress_bar.h"
 #include "tools/common/tool_main.h"
@@ -28,20 +29,21 @@ struct Args {
   std::vector<std::string> motions;
   std::string output;
   // evolution
-  std::string optimizer = "ga";
-  sinew::EvolutionSettings evolution;
+  sinew::EvolutionSettings evolution = sinew::training_evolution_settings();
+  std::string optimizer = sinew::optimizer_name(evolution.optimizer);
   long long seed = 1;
   int generations = sinew::ExitCriteria().generations;
   std::string target_fitness;
   int stagnation = 0;
   double stagnation_tolerance = 0;
   int threads = 0;
-  std::string cma_covariance = "full";
+  std::string cma_covariance = sinew::covariance_name(evolution.cma_covariance);
   // network
   std::vector<int> hidden = sinew::ControllerDesign().hidden;
   std::string inputs = "pose";
   sinew::InputModel input = sinew::ControllerDesign().input;
   std::string pose_space = "auto";
+  std::string input_scaling = "standardize";
   bool whole_rig = false;
   bool threshold_genes = false;
   // objective and physics
@@ -107,6 +109,10 @@ void Configure(CLI::App& app, Args& args) {
                  "frame of the inputs and the pose objective: the chain root's frame, its root vector's, or the "
                  "world (auto: root-frame where the motion carries root frames, else root-vector)")
       ->check(CLI::IsMember({"auto", "root-frame", "root-vector", "global"}));
+  app.add_option("--input-scaling", args.input_scaling,
+                 "the input layer: standardize each input over the training clips (mean 0, deviation 1), or "
+                 "none (inputs passed on as they are)")
+      ->check(CLI::IsMember({"standardize", "none"}));
   app.add_flag("--whole-rig", args.whole_rig, "one network for the whole rig instead of one per finger");
   app.add_flag("--threshold-genes", args.threshold_genes, "evolve the neurons' thresholds too (default: weights only)");
 
@@ -122,7 +128,8 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--variety-offset", args.objective.variety_offset, "frame offset d of the variety penalty (eq. 5.34)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--substeps", args.substeps, "physics steps per motion frame")->check(CLI::Range(1, 1000));
-  app.add_option("--muscle-model", args.muscle_model, "muscle force model")->check(CLI::IsMember({"via-point", "straight", "thesis"}));
+  app.add_option("--muscle-model", args.muscle_model, "muscle force model (simulate --model)")
+      ->check(CLI::IsMember({"via-point", "straight", "thesis"}));
   app.add_option("--force", args.force, "force magnitude F of every muscle, newtons (0: each muscle's own)")
       ->check(CLI::NonNegativeNumber);
 
@@ -185,7 +192,8 @@ int Run(const Args& args) {
     clips.push_back(std::move(file.motion));
   }
   const sinew::ControllerDesign design = controller_design(args, clips);
-  const sinew::Controller controller = sinew::design_controller(rig, sinew::chain_vector_counts(clips), design);
+  sinew::Controller controller = sinew::design_controller(rig, sinew::chain_vector_counts(clips), design);
+  if (args.input_scaling == "standardize") sinew::standardize_inputs(controller, clips);
   if (args.print_architecture) {
     std::cout << sinew::format_architecture(controller);
     return 0;
