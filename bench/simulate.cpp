@@ -59,19 +59,6 @@ double median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
-// The most any joint of `rig` went past its limit over `replay`, rad.
-double worst_limit_violation(const Rig& rig, const Replay& replay) {
-  const std::vector<JointCoordinate> coordinates = joint_coordinates(rig);
-  double worst = 0;
-  for (const Eigen::VectorXd& q : replay.joint_positions) {
-    for (std::size_t i = 0; i < coordinates.size(); ++i) {
-      const JointAxis& axis = rig.joints[coordinates[i].joint].axes[coordinates[i].axis];
-      worst = std::max({worst, axis.lower - q[i], q[i] - axis.upper});
-    }
-  }
-  return worst;
-}
-
 // The joint coordinates after `seconds` of the muscles `active` at activation 1 with force F
 // from the world's current state, and the worst limit violation on the way (rad).
 std::pair<Eigen::VectorXd, double> hold(PhysicsWorld& world, MuscleModel model, double F,

@@ -5,7 +5,7 @@
 // replays track the clip: the trained controllers (the defaults, sep-CMA-ES; the thesis's GA;
 // full CMA-ES; with state feedback), a random network and the best constant activations,
 // with the ratios of the baselines' errors to the trained ones; then generalisation: trained
-// on part of the clip, replayed on the rest.
+// on part of the clip, replayed on the rest; last, each default against its alternative.
 
 #include <algorithm>
 #include <chrono>
@@ -103,37 +103,42 @@ void print_tracking(const char* name, const Tracking& t) {
   std::printf("  %-34s %7.1f %7.1f %7.1f %9.1f %9.3f\n", name, t.mcp, t.pip, t.dip, t.tip, t.pose);
 }
 
-// Prints the row of a replay and returns it (a blow-up scores the failure terms' pose and
-// infinite errors).
-Tracking print_row(const char* name, const ClipOutcome& outcome, const Motion& clip) {
-  if (outcome.blew_up) {
-    std::printf("  %-34s blew up: %s\n", name, outcome.failure.c_str());
-    return {INFINITY, INFINITY, INFINITY, INFINITY, outcome.terms.pose};
-  }
+// The row of a replay (a blow-up scores the failure terms' pose and infinite errors).
+Tracking tracking_of(const ClipOutcome& outcome, const Motion& clip) {
+  if (outcome.blew_up) return {INFINITY, INFINITY, INFINITY, INFINITY, outcome.terms.pose};
   const TrackingError error = tracking_error(clip, outcome.chains);
-  const Tracking t{error.joint_rms_degrees[0], error.joint_rms_degrees[1], error.joint_rms_degrees[2],
-                   error.fingertip_rms_mm, outcome.terms.pose};
-  print_tracking(name, t);
+  return {error.joint_rms_degrees[0], error.joint_rms_degrees[1], error.joint_rms_degrees[2], error.fingertip_rms_mm,
+          outcome.terms.pose};
+}
+
+// Prints the row of a replay and returns it.
+Tracking print_row(const char* name, const ClipOutcome& outcome, const Motion& clip) {
+  if (outcome.blew_up) std::printf("  %-34s blew up: %s\n", name, outcome.failure.c_str());
+  const Tracking t = tracking_of(outcome, clip);
+  if (!outcome.blew_up) print_tracking(name, t);
   return t;
 }
 
-// The median of each column, and the least and greatest.
-void print_spread(const std::vector<Tracking>& rows) {
-  const auto column = [&](double Tracking::*field) {
+constexpr double Tracking::*kColumns[] = {&Tracking::mcp, &Tracking::pip, &Tracking::dip, &Tracking::tip, &Tracking::pose};
+
+// Each column's statistic over `rows`: `of` takes the column's values.
+Tracking column_wise(const std::vector<Tracking>& rows, const std::function<double(std::vector<double>)>& of) {
+  Tracking out;
+  for (double Tracking::*field : kColumns) {
     std::vector<double> values;
     for (const Tracking& row : rows) values.push_back(row.*field);
-    return values;
-  };
-  Tracking med, low, high;
-  for (double Tracking::*field : {&Tracking::mcp, &Tracking::pip, &Tracking::dip, &Tracking::tip, &Tracking::pose}) {
-    const std::vector<double> values = column(field);
-    med.*field = median(values);
-    low.*field = *std::min_element(values.begin(), values.end());
-    high.*field = *std::max_element(values.begin(), values.end());
+    out.*field = of(std::move(values));
   }
-  print_tracking("  median", med);
-  print_tracking("  least", low);
-  print_tracking("  greatest", high);
+  return out;
+}
+
+Tracking median_row(const std::vector<Tracking>& rows) { return column_wise(rows, median); }
+
+// The median of each column, and the least and greatest.
+void print_spread(const std::vector<Tracking>& rows) {
+  print_tracking("  median", median_row(rows));
+  print_tracking("  least", column_wise(rows, [](std::vector<double> v) { return *std::min_element(v.begin(), v.end()); }));
+  print_tracking("  greatest", column_wise(rows, [](std::vector<double> v) { return *std::max_element(v.begin(), v.end()); }));
 }
 
 void print_header() {
@@ -275,5 +280,48 @@ int main() {
   ConstantActivations tail_constant_source(tail_constant.activations);
   print_row("unseen, best constant", test_part.run(tail_constant_source, 0), tail);
   print_row("unseen, random network", test_part.run(random, 0), tail);
+
+  // Each default against its alternative: everything else at the defaults, seeds 1–3.
+  struct Variant {
+    const char* name;
+    std::function<void(ControllerDesign&, TrainingOptions&, EvolutionSettings&, bool&)> change;
+  };
+  const Variant variants[] = {
+      {"window frames adjacent (thesis)", [](auto& d, auto&, auto&, bool&) { d.input.spacing = 1; }},
+      {"window frames 3 apart", [](auto& d, auto&, auto&, bool&) { d.input.spacing = 3; }},
+      {"window frames 10 apart", [](auto& d, auto&, auto&, bool&) { d.input.spacing = 10; }},
+      {"window ending 2 frames past t", [](auto& d, auto&, auto&, bool&) { d.input.lead = 2; }},
+      {"inputs not standardised", [](auto&, auto&, auto&, bool& standardize) { standardize = false; }},
+      {"the GA, from ±1 with step 0.5", [](auto&, auto&, auto& e, bool&) { e = EvolutionSettings(); }},
+      {"straight tendons", [](auto&, auto& o, auto&, bool&) { o.muscle_model = MuscleModel::Straight; }},
+      {"thesis muscles, F 0.5 N, 16 steps", [](auto&, auto& o, auto&, bool&) {
+         o.muscle_model = MuscleModel::Thesis;
+         o.drive.force = 0.5;
+         o.physics.substeps = 16;
+       }},
+      {"4 physics steps per frame", [](auto&, auto& o, auto&, bool&) { o.physics.substeps = 4; }},
+      {"end-effector term weighted 1", [](auto&, auto& o, auto&, bool&) { o.objective.weights.end_effector = 1; }},
+      {"no variety term", [](auto&, auto& o, auto&, bool&) { o.objective.weights.variety = 0; }},
+  };
+  std::printf("\neach default against its alternative (median of seeds 1-3, the rest at the defaults; the "
+              "tracking table's rows for comparison)\n");
+  print_header();
+  print_tracking("defaults", median_row(trained));
+  for (const Variant& variant : variants) {
+    ControllerDesign d = design;
+    TrainingOptions o = options;
+    EvolutionSettings e = defaults;
+    bool standardize = true;
+    variant.change(d, o, e, standardize);
+    Controller c = design_controller(rig, {4}, d);
+    if (standardize) standardize_inputs(c, {clip});
+    TrainingProblem variant_problem(rig, c, {clip}, o, threads);
+    std::vector<Tracking> rows;
+    for (int seed = 1; seed <= 3; ++seed) {
+      const Trained run = train(variant_problem, seeded(e, seed), generations, threads);
+      rows.push_back(tracking_of(variant_problem.run(run.state.best->genes, 0), clip));
+    }
+    print_tracking(variant.name, median_row(rows));
+  }
   return 0;
 }

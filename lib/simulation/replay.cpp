@@ -1,5 +1,6 @@
 #include "lib/simulation/replay.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -22,6 +23,18 @@ Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d& a, const Eigen::Isom
 }
 
 }  // namespace
+
+double worst_limit_violation(const Rig& rig, const Replay& replay) {
+  const std::vector<JointCoordinate> coordinates = joint_coordinates(rig);
+  double worst = 0;
+  for (const Eigen::VectorXd& q : replay.joint_positions) {
+    for (std::size_t i = 0; i < coordinates.size(); ++i) {
+      const JointAxis& axis = rig.joints[coordinates[i].joint].axes[coordinates[i].axis];
+      if (axis.limited) worst = std::max({worst, axis.lower - q[i], q[i] - axis.upper});
+    }
+  }
+  return worst;
+}
 
 void check_blow_up(const PhysicsWorld& world, const BlowUpLimits& limits, int frame) {
   const Rig& rig = world.rig();

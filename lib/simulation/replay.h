@@ -48,6 +48,10 @@ struct Replay {
 // than the bound is an Error naming the frame (from 1); nothing of such a run is returned.
 Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive, const ReplayOptions& options);
 
+// How far any joint coordinate of `rig` went past its limit over `replay`, at worst (rad or
+// m; 0 when every coordinate stayed within its limits, or has none).
+double worst_limit_violation(const Rig& rig, const Replay& replay);
+
 // The check replay() makes at every frame, for callers that step a world themselves: an
 // Error naming `frame` (numbered from 1, as the outputs number frames) when the world's
 // state is not finite or beyond `limits`.

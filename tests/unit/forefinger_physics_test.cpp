@@ -69,20 +69,6 @@ Replay simulate(const Run& run, const std::vector<std::string>& active, double s
   return replay;
 }
 
-// The most any joint went past its limit over the replay, rad.
-double worst_limit_violation(const Replay& replay) {
-  const Rig& rig = forefinger();
-  const std::vector<JointCoordinate> coordinates = joint_coordinates(rig);
-  double worst = 0;
-  for (const Eigen::VectorXd& q : replay.joint_positions) {
-    for (std::size_t i = 0; i < coordinates.size(); ++i) {
-      const JointAxis& axis = rig.joints[coordinates[i].joint].axes[coordinates[i].axis];
-      worst = std::max({worst, axis.lower - q[i], q[i] - axis.upper});
-    }
-  }
-  return worst;
-}
-
 double mean_flexion(const Eigen::VectorXd& q) { return (q[kMcp] + q[kPip] + q[kDip]) / 3; }
 
 // The first time (s) the mean of the MCP, PIP and DIP flexions reaches `angle`, between
@@ -121,8 +107,8 @@ TEST_CASE("forefinger: the flexors flex MCP, PIP and DIP; then the extensors ext
     const Replay extending = simulate(run, kExtensors, 1.0, &flexed);
     const Eigen::VectorXd& q_extended = extending.joint_positions.back();
     for (int joint : {kMcp, kPip, kDip}) CHECK(q_extended[joint] < q_flexed[joint] - 10 * kDegree);
-    CHECK(worst_limit_violation(flexing) < 2 * kDegree);
-    CHECK(worst_limit_violation(extending) < 2 * kDegree);
+    CHECK(worst_limit_violation(forefinger(), flexing) < 2 * kDegree);
+    CHECK(worst_limit_violation(forefinger(), extending) < 2 * kDegree);
   }
 }
 
@@ -136,7 +122,7 @@ TEST_CASE("forefinger: full flexion reaches the clip's poses only with tendons h
   CHECK(q[kMcp] > 85 * kDegree);
   CHECK(q[kPip] > 100 * kDegree);
   CHECK(q[kDip] > 80 * kDegree);
-  CHECK(worst_limit_violation(held) < 2 * kDegree);
+  CHECK(worst_limit_violation(forefinger(), held) < 2 * kDegree);
   const std::size_t n = held.joint_positions.size();
   CHECK((held.joint_positions[n - 1] - held.joint_positions[n - 2]).norm() < 0.01 * kDegree);
   const Eigen::VectorXd& q_straight = simulate(with_model(MuscleModel::Straight), kFlexors, 3.0).joint_positions.back();
@@ -164,8 +150,8 @@ TEST_CASE("forefinger: the abductor and the adductor move the finger to opposite
     const Replay adducting = simulate(with_model(model), {"muscleGrp_ADD"}, 1.0);
     CHECK(abducting.joint_positions.back()[kAbduction] > 5 * kDegree);
     CHECK(adducting.joint_positions.back()[kAbduction] < -5 * kDegree);
-    CHECK(worst_limit_violation(abducting) < 2 * kDegree);
-    CHECK(worst_limit_violation(adducting) < 2 * kDegree);
+    CHECK(worst_limit_violation(forefinger(), abducting) < 2 * kDegree);
+    CHECK(worst_limit_violation(forefinger(), adducting) < 2 * kDegree);
   }
 }
 
@@ -194,7 +180,7 @@ TEST_CASE("forefinger: doubling F reaches the same pose sooner") {
     INFO("halfway at " << t1 << " s with F, at " << t2 << " s with 2F");
     CHECK(t1 < 1);
     CHECK(t2 < 0.75 * t1);
-    CHECK(worst_limit_violation(with_2f) < 2 * kDegree);
+    CHECK(worst_limit_violation(forefinger(), with_2f) < 2 * kDegree);
   }
 }
 

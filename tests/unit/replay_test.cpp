@@ -153,3 +153,15 @@ TEST_CASE("the activations a replay recorded, replayed as a table, give the same
   CHECK(second.activations == first.activations);
   CHECK(second.joint_positions == first.joint_positions);
 }
+
+TEST_CASE("the worst limit violation is the farthest any coordinate went past its range") {
+  const Rig rig = test::box_finger();  // MCP, PIP, DIP flexion: 0–90°, 0–110°, 0–90°
+  Replay replay;
+  replay.joint_positions = {Eigen::Vector3d(0.5, 1.0, 0.2), Eigen::Vector3d(-0.01, 1.0, 0.2),
+                            Eigen::Vector3d(0.5, 110 * M_PI / 180 + 0.03, 0.2)};
+  CHECK(worst_limit_violation(rig, replay) == Approx(0.03));
+  replay.joint_positions.pop_back();
+  CHECK(worst_limit_violation(rig, replay) == Approx(0.01));
+  replay.joint_positions.pop_back();
+  CHECK(worst_limit_violation(rig, replay) == 0);
+}
