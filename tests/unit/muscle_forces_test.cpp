@@ -216,6 +216,21 @@ TEST_CASE("a segment over a hinge is held at its rest moment arm") {
   CHECK(hinge_torque(held, 1) == Approx(-2 * 1.4835639).epsilon(1e-6));
 }
 
+TEST_CASE("a path that runs from the child to the parent is held the same") {
+  Hinged s;
+  std::vector<MuscleLocator>& strand = s.rig.muscles[0].strands[0];
+  std::swap(strand[0], strand[1]);
+  const MusclePaths paths = muscle_paths(s.rig);
+  REQUIRE(paths.strands[0].crossings[0].wrap);
+  CHECK_FALSE(paths.strands[0].crossings[0].parent_first);
+  CHECK(paths.strands[0].crossings[0].wrap->side == 1);  // measured from the parent's point
+  std::vector<PointForce> held;
+  muscle_forces(paths, MuscleModel::ViaPoint, s.bent(150), Eigen::VectorXd::Constant(1, 2.0), held);
+  CHECK(hinge_torque(held, 1) == Approx(-2));
+  CHECK(total_force(held).norm() < 1e-12);
+  CHECK(total_torque_about_origin(held).norm() < 1e-12);
+}
+
 TEST_CASE("segments that do not pass over a joint are not held") {
   // Both locators beyond the axis (the segment's nearest point to it lies past its start).
   Hinged s;
