@@ -54,8 +54,9 @@ MusclePaths muscle_paths(const Rig& rig);
 // p_child_B (on body `child`, each in its body's frame) wraps around, when `joint` joins the
 // two: about the joint's rotation axis, fixed in one of the bodies (the first axis, in the
 // parent, when no translation comes before it; the last, in the child), about which the
-// segment has the larger moment arm at the rest pose; the radius is that moment arm, the side
-// its sign. Nullopt when the joint has no such axis, or the segment has (almost) no moment
+// segment has the larger moment arm at the rest pose; the radius is the segment's distance
+// from that axis there (signed_axis_distance: its moment arm, measured in the plane normal
+// to the axis), the side its sign. Nullopt when the joint has no such axis, or the segment has (almost) no moment
 // arm about it, or the point of the segment nearest the axis is not between its ends (it
 // does not pass over the joint).
 std::optional<JointWrap> joint_wrap(const Rig& rig, const Joint& joint, int parent, const Eigen::Vector3d& p_parent_B,
