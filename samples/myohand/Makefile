@@ -46,7 +46,7 @@ chain_little := fifthmc,mcp5,pm5_flexion,md5_flexion
 chain_thumb := trapezium,cmc,mp_flexion,ip_flexion
 
 RIG_OPTIONS ?= --max-vertices 64 --force-scale 0.3
-TRAIN_OPTIONS ?= --optimizer cmaes --init-sigma 0.3 --threshold-genes --hidden 10 --state-feedback \
+TRAIN_OPTIONS ?= --optimizer cmaes --cma-covariance full --init-sigma 0.3 --threshold-genes --hidden 10 --state-feedback --spacing 1 \
   --population 16 --seed 1
 GENERATIONS ?= 300
 THREADS ?= 1

@@ -25,8 +25,8 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 "$bin/rig-import" --mjcf "$model" -o index.rig --fingers distph2 --end-effector distph2 --max-vertices 64 --force-scale 0.3
 "$bin/mocap-to-vectors" "$clip" --rig index.rig --chain secondmc,mcp2,pm2_flexion,md2_flexion -o clip.vec 2> /dev/null
-"$bin/train-controller" index.rig clip.vec --base rig-rest --optimizer cmaes --init-sigma 0.3 --threshold-genes \
-    --hidden 10 --state-feedback --generations 100 --population 16 --seed 1 -q -o index.net --baseline constant.sto
+"$bin/train-controller" index.rig clip.vec --base rig-rest --optimizer cmaes --cma-covariance full --init-sigma 0.3 --threshold-genes \
+    --hidden 10 --state-feedback --spacing 1 --generations 100 --population 16 --seed 1 -q -o index.net --baseline constant.sto
 "$bin/simulate" index.rig --network index.net --motion clip.vec --base rig-rest -o trained.vec --report trained.txt
 "$bin/simulate" index.rig --activations constant.sto --motion clip.vec --base rig-rest -o constant.vec --report constant.txt
 trained=$(awk '$1 == "fingertip" { print $2 }' trained.txt)
