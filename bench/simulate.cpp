@@ -1,6 +1,9 @@
 // bench-simulate: the forefinger sample simulated with all eight muscles active, against the
-// same rig stepped by the physics backend alone, in one run. Their ratio is the cost of the
-// muscle model (and of the simulation loop around it). The runs are interleaved, so that a
+// same rig stepped by the physics backend alone, in one run: at rest, and moved through the
+// same motion by the muscles' forces recorded beforehand. Muscles that move the finger make
+// the backend itself work harder (a joint at its limit brings in the constraint solver), so
+// the ratio to the second is the cost of the muscle model (and of the simulation loop around
+// it), the ratio to the first the cost of a muscle-driven finger. The runs are interleaved, so that a
 // machine busy with other work slows all of them alike; besides wall time, each run's CPU
 // time is measured too, which other work on a shared machine disturbs less. Then the reach of
 // each muscle model: the pose full activation of each movement group holds after 3 s, and
@@ -13,6 +16,9 @@
 #include <ctime>
 #include <cstdio>
 #include <functional>
+#include <iterator>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -110,6 +116,41 @@ void print_reach(const Rig& rig) {
   }
 }
 
+// F of every muscle: the rig's own (10 N), or 0.5 N for the thesis model, whose forces are
+// about twenty times the via-point model's at one F.
+std::optional<double> muscle_force(MuscleModel model) {
+  return model == MuscleModel::Thesis ? std::optional<double>(0.5) : std::nullopt;
+}
+
+Eigen::VectorXd half_active_tensions(const Rig& rig, MuscleModel model) {
+  MuscleDriveSettings settings;
+  settings.force = muscle_force(model);
+  const Eigen::VectorXd a = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rig.muscles.size()), 0.5);
+  Eigen::VectorXd tension;
+  MuscleDrive(rig, settings).tensions(a, 0, tension);
+  return tension;
+}
+
+// The forces a replay of `model` applies at every physics step, all eight muscles half active
+// from the world's state `start`: co-contraction, the flexors winning (abduction at its limit,
+// MCP 64°, PIP 46°, DIP 19° after 20 s).
+std::vector<std::vector<PointForce>> muscle_forces_per_step(PhysicsWorld& world, const WorldState& start,
+                                                            MuscleModel model, int steps) {
+  world.restore_state(start);
+  const Rig& rig = world.rig();
+  const MusclePaths paths = muscle_paths(rig);
+  const Eigen::VectorXd tension = half_active_tensions(rig, model);
+  std::vector<std::vector<PointForce>> per_step(steps);
+  std::vector<Eigen::Isometry3d> X_WB;
+  for (std::vector<PointForce>& forces : per_step) {
+    world.body_poses(X_WB);
+    muscle_forces(paths, model, X_WB, tension, forces);
+    world.apply_forces(forces);
+    world.step();
+  }
+  return per_step;
+}
+
 }  // namespace
 
 int main() {
@@ -126,10 +167,9 @@ int main() {
   auto with_muscles = [&](MuscleModel model) {
     return [&, model] {
       world->restore_state(start);
-      // All eight muscles at once, half active: co-contraction holds the finger near rest.
       ConstantActivations source(Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rig.muscles.size()), 0.5));
       MuscleDriveSettings settings;
-      if (model == MuscleModel::Thesis) settings.force = 0.5;  // its forces are about 20 times the via-point model's
+      settings.force = muscle_force(model);
       MuscleDrive drive(rig, settings);
       ReplayOptions options;
       options.frames = frames;
@@ -137,36 +177,61 @@ int main() {
       replay(*world, source, drive, options);
     };
   };
-  const std::function<void()> runs[] = {
-      [&] {
-        world->restore_state(start);
-        for (int i = 0; i < steps; ++i) world->step();
-      },
-      with_muscles(MuscleModel::ViaPoint), with_muscles(MuscleModel::Thesis)};
-  std::vector<double> wall[3], cpu[3];
+  // The backend moved through the same motion by the same forces, recorded beforehand: what
+  // the muscle model adds to the physics it drives.
+  auto with_recorded_forces = [&](MuscleModel model) {
+    auto recorded = std::make_shared<std::vector<std::vector<PointForce>>>(
+        muscle_forces_per_step(*world, start, model, steps));
+    return [&, recorded] {
+      world->restore_state(start);
+      for (const std::vector<PointForce>& forces : *recorded) {
+        world->apply_forces(forces);
+        world->step();
+      }
+    };
+  };
+  struct Run {
+    const char* name;
+    std::function<void()> work;
+    int baseline;  // the run whose time it is compared with, −1: none
+  };
+  const Run runs[] = {
+      {"backend alone, at rest", [&] {
+         world->restore_state(start);
+         for (int i = 0; i < steps; ++i) world->step();
+       }, -1},
+      {"backend, via-point run's forces", with_recorded_forces(MuscleModel::ViaPoint), 0},
+      {"via-point muscles, all 8 active", with_muscles(MuscleModel::ViaPoint), 1},
+      {"backend, thesis run's forces", with_recorded_forces(MuscleModel::Thesis), 0},
+      {"thesis muscles, all 8 active", with_muscles(MuscleModel::Thesis), 3}};
+  const int count = static_cast<int>(std::size(runs));
+  std::vector<std::vector<double>> wall(count), cpu(count);
   for (int r = 0; r < repetitions; ++r) {
-    for (int i = 0; i < 3; ++i) {
-      const Timing timing = seconds(runs[i]);
+    for (int i = 0; i < count; ++i) {
+      const Timing timing = seconds(runs[i].work);
       wall[i].push_back(timing.wall);
       cpu[i].push_back(timing.cpu);
     }
   }
 
-  std::printf("forefinger sample, %d muscles, %g s simulated at %g frames/s x %d steps (%.3g ms), one thread, "
-              "median of %d:\n",
+  std::printf("forefinger sample, %d muscles half active, %g s simulated at %g frames/s x %d steps (%.3g ms), one "
+              "thread, median of %d:\n",
               static_cast<int>(rig.muscles.size()), simulated, physics.frame_rate, physics.substeps,
               1e3 * physics.time_step(), repetitions);
-  std::printf("                                  simulated s per wall s (per CPU s)   muscle cost, wall (CPU)\n");
-  const char* names[3] = {"backend alone, no muscles:      ", "via-point muscles, all 8 active:",
-                          "thesis muscles, all 8 active:   "};
-  for (int i = 0; i < 3; ++i) {
-    std::printf("  %s  %6.0f (%6.0f)", names[i], simulated / median(wall[i]), simulated / median(cpu[i]));
-    if (i > 0) {
-      std::printf("                 %+4.0f%% (%+4.0f%%)", 100 * (median(wall[i]) / median(wall[0]) - 1),
-                  100 * (median(cpu[i]) / median(cpu[0]) - 1));
+  std::printf("  %-34s %24s   %s\n", "", "simulated s per wall s", "cost against the run above it, wall (CPU)");
+  std::printf("  %-34s %24s\n", "", "(per CPU s)");
+  for (int i = 0; i < count; ++i) {
+    std::printf("  %-34s %10.0f (%6.0f)", runs[i].name, simulated / median(wall[i]), simulated / median(cpu[i]));
+    if (const int b = runs[i].baseline; b >= 0) {
+      std::printf("      %+4.0f%% (%+4.0f%%) against %s", 100 * (median(wall[i]) / median(wall[b]) - 1),
+                  100 * (median(cpu[i]) / median(cpu[b]) - 1), runs[b].name);
     }
     std::printf("\n");
   }
+  std::printf("  the muscle models against the backend at rest, wall (CPU): via-point %+.0f%% (%+.0f%%), thesis "
+              "%+.0f%% (%+.0f%%)\n",
+              100 * (median(wall[2]) / median(wall[0]) - 1), 100 * (median(cpu[2]) / median(cpu[0]) - 1),
+              100 * (median(wall[4]) / median(wall[0]) - 1), 100 * (median(cpu[4]) / median(cpu[0]) - 1));
   print_reach(rig);
   return 0;
 }

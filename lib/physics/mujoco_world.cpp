@@ -125,6 +125,11 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options) : Physic
   const Eigen::Vector3d gravity = options.gravity ? rig.gravity : Eigen::Vector3d::Zero();
   for (int i = 0; i < 3; ++i) m->opt.gravity[i] = gravity[i];
   if (!options.collisions) m->opt.disableflags |= mjDSBL_CONTACT;
+  // Projected Gauss-Seidel: a finger has a handful of constraints (limits, the DIP/PIP
+  // coupling), where it reaches the same solution as the default Newton solver (the reach
+  // table of bench-simulate is the same to 0.01°) in less time: bench-simulate's finger held
+  // at a limit by its muscles steps 2770 times real time, against Newton's 2320.
+  m->opt.solver = mjSOL_PGS;
   data_.reset(mj_makeData(m));
   if (!data_) throw Error("MuJoCo: cannot allocate the simulation data");
 
