@@ -95,15 +95,15 @@ CoordinateTable resample_table(const CoordinateTable& table, double rate) {
 }
 
 // Per chain: its joints' indices, and whether it ends at the end effector.
-struct RigChain {
+struct ResolvedChain {
   std::vector<int> joints;
   std::vector<std::string> names;
   bool to_end_effector = false;
 };
 
-RigChain resolve_rig_chain(const Rig& rig, const std::vector<std::string>& names, std::size_t number,
+ResolvedChain resolve_rig_chain(const Rig& rig, const std::vector<std::string>& names, std::size_t number,
                            const std::string& source) {
-  RigChain chain;
+  ResolvedChain chain;
   std::string what = "chain " + std::to_string(number);
   for (const std::string& name : names) {
     const Joint* joint = rig.find_joint(name);
@@ -160,7 +160,7 @@ Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const
 
 Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, std::optional<double> frame_time,
                             const std::vector<std::vector<std::string>>& chain_names, const std::string& source) {
-  std::vector<RigChain> chains;
+  std::vector<ResolvedChain> chains;
   for (std::size_t c = 0; c < chain_names.size(); ++c) chains.push_back(resolve_rig_chain(rig, chain_names[c], c, source));
   Motion motion;
   motion.frame_time = frame_time;
