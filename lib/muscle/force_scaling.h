@@ -43,7 +43,11 @@ inline Eigen::Vector3d thesis_locator_force(double tension, const Eigen::Vector3
 // The via-point model's force on the segment's far end: `tension` (N) pulling the point p_to
 // towards p_from (m, any frame). The near end gets the opposite force. Coincident points: zero.
 inline Eigen::Vector3d via_point_pull(double tension, const Eigen::Vector3d& p_from, const Eigen::Vector3d& p_to) {
-  return tension * detail::unit_from_to(p_to, p_from);
+  // One division, not a unit vector's three and a product: this runs for every segment at
+  // every physics step.
+  const Eigen::Vector3d d = p_from - p_to;
+  const double length = d.norm();
+  return length > 1e-12 ? Eigen::Vector3d((tension / length) * d) : Eigen::Vector3d::Zero();
 }
 
 }  // namespace sinew
