@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 
 #include "formats/bvh.h"
 #include "formats/fbx_animation.h"
@@ -13,18 +14,37 @@
 
 namespace sinew {
 
-MotionFormat motion_format(const std::string& path) {
-  std::size_t dot = path.find_last_of('.');
-  std::string extension = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension == "bvh") return MotionFormat::Bvh;
-  if (extension == "gltf" || extension == "glb") return MotionFormat::Gltf;
-  if (extension == "fbx") return MotionFormat::Fbx;
-  if (extension == "vec" || extension == "trn") return MotionFormat::Vectors;
-  if (extension == "mot" || extension == "sto") return MotionFormat::Mot;
-  throw Error({path, 0}, "unknown motion format '." + extension +
-                             "' (sinew reads .bvh, .gltf, .glb, .fbx, .vec, .trn, .mot and .sto)");
+namespace {
+
+std::optional<MotionFormat> format_named(std::string name) {
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (name == "bvh") return MotionFormat::Bvh;
+  if (name == "gltf" || name == "glb") return MotionFormat::Gltf;
+  if (name == "fbx") return MotionFormat::Fbx;
+  if (name == "vec" || name == "trn") return MotionFormat::Vectors;
+  if (name == "mot" || name == "sto") return MotionFormat::Mot;
+  return std::nullopt;
+}
+
+const char* const kFormatList = "sinew reads .bvh, .gltf, .glb, .fbx, .vec, .trn, .mot and .sto";
+
+}  // namespace
+
+MotionFormat motion_format(const std::string& path, const std::string& declared) {
+  if (!declared.empty()) {
+    const std::optional<MotionFormat> format = format_named(declared);
+    if (!format) throw Error({"--format", 0}, "unknown motion format '" + declared + "' (" + kFormatList + ")");
+    if (path == "-" && (*format == MotionFormat::Gltf || *format == MotionFormat::Fbx)) {
+      throw Error({path, 0}, "glTF and FBX are read from a file, not from standard input");
+    }
+    return *format;
+  }
+  if (path == "-") throw Error({path, 0}, "standard input has no extension to tell its format: give --format");
+  const std::size_t dot = path.find_last_of('.');
+  const std::string extension = dot == std::string::npos ? "" : path.substr(dot + 1);
+  const std::optional<MotionFormat> format = format_named(extension);
+  if (!format) throw Error({path, 0}, "unknown motion format '." + extension + "' (" + kFormatList + ")");
+  return *format;
 }
 
 std::string default_length_unit(MotionFormat format) {
@@ -40,8 +60,8 @@ std::string default_length_unit(MotionFormat format) {
   return "cm";
 }
 
-SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request) {
-  switch (motion_format(path)) {
+SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request, MotionFormat format) {
+  switch (format) {
     case MotionFormat::Bvh:
       return read_bvh_file(path);
     case MotionFormat::Gltf:
@@ -80,7 +100,7 @@ VecFile read_rig_motion(const std::string& path, const MotionConversion& convers
 }  // namespace
 
 VecFile read_motion_as_vectors(const std::string& path, MotionConversion conversion) {
-  MotionFormat format = motion_format(path);
+  MotionFormat format = motion_format(path, conversion.format);
   std::string unit = conversion.unit.empty() ? default_length_unit(format) : conversion.unit;
   std::optional<double> metres = metres_per_unit(unit);
   if (!metres) throw Error("unknown length unit '" + unit + "' (" + std::string(kLengthUnitNames) + ")");
@@ -99,7 +119,7 @@ VecFile read_motion_as_vectors(const std::string& path, MotionConversion convers
     request.sample_rate = *conversion.options.frame_rate;
     conversion.options.frame_rate.reset();
   }
-  SkeletonClip clip = read_skeleton_clip(path, request);
+  SkeletonClip clip = read_skeleton_clip(path, request, format);
   if (conversion.unit.empty() && clip.units_per_metre) conversion.options.units_per_metre = *clip.units_per_metre;
   VecFile result;
   result.motion = mocap_to_vectors(clip, conversion.options);

@@ -17,9 +17,11 @@ enum class MotionFormat {
   Mot,      // .mot, .sto: OpenSim coordinate tables
 };
 
-// The format of `path` from its extension (case-insensitive); an unknown one is a
+// The format of `path`: `declared` where given (a format's extension without the dot, as
+// --format takes it: the only way to read standard input, "-", which glTF and FBX cannot
+// be read from), else from the path's extension (case-insensitive). An unknown one is a
 // sinew::Error listing those sinew reads.
-MotionFormat motion_format(const std::string& path);
+MotionFormat motion_format(const std::string& path, const std::string& declared = "");
 
 // The length unit a format's files are written in when they do not say ("cm", "m").
 std::string default_length_unit(MotionFormat format);
@@ -31,8 +33,8 @@ struct ClipRequest {
   double sample_rate = 30;  // frames per second at which key-framed curves are sampled
 };
 
-// The skeletal motion in `path` (BVH, glTF or FBX), in the file's length unit.
-SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request);
+// The skeletal motion in `path` (`format`: BVH, glTF or FBX), in the file's length unit.
+SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request, MotionFormat format);
 
 // mocap-to-vectors in one call: reads `path` in any motion format and returns its vector
 // chains (in metres) with the warnings of the reading. An OpenSim table needs a rig (its
@@ -45,6 +47,7 @@ struct MotionConversion {
   std::string unit;
   std::string animation;  // see ClipRequest
   std::string rig;        // .rig file that .mot/.sto joint angles drive (formats/rig.md)
+  std::string format;     // the input's format, as motion_format takes it; empty: its extension's
 };
 VecFile read_motion_as_vectors(const std::string& path, MotionConversion conversion);
 

@@ -26,12 +26,18 @@ struct Args {
   std::string map;
   std::string animation;
   std::string rig;
+  std::string format;
 };
 
 void Configure(CLI::App& app, Args& args) {
   app.add_option("input", args.input,
-                 "motion: .bvh, .gltf/.glb, .fbx, .vec/.trn (thesis motion format), or .mot/.sto joint angles (with --rig)")
+                 "motion: .bvh, .gltf/.glb, .fbx, .vec/.trn (thesis motion format), or .mot/.sto joint angles (with --rig); "
+                 "'-': standard input (with --format)")
       ->required();
+  app.add_option("--format", args.format,
+                 "the input's format, as its extension would say it (default: the extension's; standard input: "
+                 "bvh, vec, trn, mot or sto)")
+      ->check(CLI::IsMember({"bvh", "gltf", "glb", "fbx", "vec", "trn", "mot", "sto"}));
   app.add_option("--chain", args.chains,
                  "joints of one chain, root first, comma-separated (repeat for more chains); the last "
                  "vector ends at the last joint's End Site where it has one");
@@ -66,6 +72,7 @@ int Run(const Args& args) {
   conversion.unit = args.unit;
   conversion.animation = args.animation;
   conversion.rig = args.rig;
+  conversion.format = args.format;
   sinew::VecFile vectors = sinew::read_motion_as_vectors(args.input, conversion);
   for (const std::string& warning : vectors.warnings) std::cerr << "mocap-to-vectors: " << warning << "\n";
   sinew::write_file_atomically(args.output, sinew::format_vec(vectors.motion, args.output_unit));
