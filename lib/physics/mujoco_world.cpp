@@ -78,6 +78,7 @@ class MujocoWorld final : public PhysicsWorld {
   Eigen::VectorXd joint_positions() const override;
   Eigen::VectorXd joint_velocities() const override;
   double mechanical_energy() const override;
+  void set_joint_positions(const Eigen::VectorXd& q) override;
   void set_base_pose(const Eigen::Isometry3d& X_WB) override;
   void apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) override;
   void apply_forces(const std::vector<PointForce>& forces) override;
@@ -212,6 +213,16 @@ double MujocoWorld::mechanical_energy() const {
   mj_energyVel(m, data_.get());
   m->opt.enableflags &= ~mjENBL_ENERGY;
   return data_->energy[0] + data_->energy[1];
+}
+
+void MujocoWorld::set_joint_positions(const Eigen::VectorXd& q) {
+  if (q.size() != static_cast<Eigen::Index>(qpos_.size())) {
+    throw Error("the rig has " + std::to_string(qpos_.size()) + " joint coordinates, not " + std::to_string(q.size()));
+  }
+  for (std::size_t i = 0; i < qpos_.size(); ++i) data_->qpos[qpos_[i]] = q[static_cast<Eigen::Index>(i)];
+  mju_zero(data_->qvel, model_->nv);
+  mju_zero(data_->qacc_warmstart, model_->nv);
+  forward_ = false;
 }
 
 void MujocoWorld::set_base_pose(const Eigen::Isometry3d& X_WB) {

@@ -93,6 +93,10 @@ class PhysicsWorld {
   // Kinetic energy plus the potential energy of gravity and of the joint springs, J.
   virtual double mechanical_energy() const = 0;
 
+  // Puts the joint coordinates (joint_positions() order) at `q`, every rate at 0: the world
+  // at rest in that pose. A `q` of another size is an Error.
+  virtual void set_joint_positions(const Eigen::VectorXd& q) = 0;
+
   // Moves the kinematic base: the root body, when kinematic, to X_WB (the bodies welded to
   // it follow), at once: body_pose() sees it, and so does the next step. A root that is not
   // kinematic is an Error.

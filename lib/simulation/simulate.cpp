@@ -12,6 +12,7 @@ int frames_for(double seconds, double frame_rate) {
 Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings& settings) {
   MuscleDrive drive(rig, settings.drive);
   const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, settings.physics);
+  if (settings.start_positions.size() > 0) world->set_joint_positions(settings.start_positions);
   ReplayOptions options;
   options.frames = settings.frames;
   options.model = settings.model;

@@ -17,13 +17,16 @@ struct SimulateSettings {
   int frames = 31;  // 1 s at 30 frames per second
   // The kinematic root's pose per frame (base_poses_from_motion); empty: it stays at rest.
   std::vector<Eigen::Isometry3d> base_poses;
+  // The joint coordinates it starts at (joint_coordinates order), at rest; empty: the rest pose.
+  Eigen::VectorXd start_positions;
   BlowUpLimits limits;
 };
 
 // The frames of a replay `seconds` long at `frame_rate`: the start, then one per frame time.
 int frames_for(double seconds, double frame_rate);
 
-// The rig from its rest pose, at rest, driven by `source` through the muscle drive.
+// The rig from its start pose (settings.start_positions, else the rest pose), at rest, driven
+// by `source` through the muscle drive.
 Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings& settings);
 
 }  // namespace sinew

@@ -91,6 +91,8 @@ TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vec
     objectives_.emplace_back(clip, options_.objective, 1 / options_.physics.frame_rate);
     base_poses_.push_back(rig_.bodies.front().kinematic ? base_poses_from_motion(rig_, clip, options_.base)
                                                         : std::vector<Eigen::Isometry3d>{});
+    start_positions_.push_back(options_.start == StartPose::Captured ? matching_coordinates(rig_, clip.frames.front())
+                                                                     : Eigen::VectorXd());
   }
   for (int w = 0; w < workers; ++w) {
     auto worker = std::make_unique<Worker>(Worker{make_physics_world(rig_, options_.physics), {}, controller_,
@@ -111,6 +113,7 @@ long long TrainingProblem::steps_per_evaluation() const {
 ClipOutcome TrainingProblem::run(ActivationSource& source, int c, int worker) {
   Worker& w = *workers_.at(worker);
   w.world->restore_state(w.start);
+  if (start_positions_[c].size() > 0) w.world->set_joint_positions(start_positions_[c]);
   w.drive.restart_noise();
   ReplayOptions replay_options;
   replay_options.frames = static_cast<int>(clips_[c].frames.size());

@@ -1,7 +1,8 @@
 #pragma once
 // Training as an optimisation problem (§5.3): a chromosome is set into the controller's
-// networks, the controller drives the rig's muscles over every training clip from the rig's
-// rest state (a kinematic root moved by the clip's base, as simulate --motion moves it), and
+// networks, the controller drives the rig's muscles over every training clip from rest in
+// the clip's first pose or the rig's rest pose (options.start; a kinematic root moved by the
+// clip's base, as simulate --motion moves it), and
 // the objectives score the simulated motion against the captured one. Each
 // worker thread has its own physics world, so evaluations run in parallel and give the same
 // result on any worker.
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "lib/control/controller.h"
+#include "lib/control/start_pose.h"
 #include "lib/evolution/evolution.h"
 #include "lib/evolution/individual.h"
 #include "lib/muscle/activation_source.h"
@@ -27,6 +29,7 @@ namespace sinew {
 struct TrainingOptions {
   PhysicsOptions physics;  // its frame rate is the clips' (1 / frame time) where they give one
   BaseReference base = BaseReference::FirstFrame;  // how a clip's first chain moves a kinematic base
+  StartPose start = StartPose::Captured;           // where each clip's replay starts
   MuscleModel muscle_model = MuscleModel::ViaPoint;
   MuscleDriveSettings drive;
   ObjectiveSettings objective;
@@ -105,6 +108,7 @@ class TrainingProblem {
   std::vector<ControllerFeatures> features_;
   std::vector<MotionObjective> objectives_;
   std::vector<std::vector<Eigen::Isometry3d>> base_poses_;  // [clip][frame], as simulate --motion moves the base
+  std::vector<Eigen::VectorXd> start_positions_;             // [clip] joint coordinates; empty: the rest pose
   std::vector<std::unique_ptr<Worker>> workers_;
 };
 

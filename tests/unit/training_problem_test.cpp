@@ -130,3 +130,23 @@ TEST_CASE("simulate with the trained controller replays exactly what training sc
     CHECK(replayed.X_WB[f].back().matrix() == trained.replay.X_WB[f].back().matrix());
   }
 }
+
+TEST_CASE("a clip that starts bent is replayed from its first pose, or from rest", "[training_problem]") {
+  const Rig rig = test::forefinger_rig();
+  Motion clip = sample_clip(40);
+  clip.frames.erase(clip.frames.begin(), clip.frames.begin() + 25);  // the finger half flexed
+  const Controller controller = design_controller(rig, {4}, ControllerDesign());
+  const std::vector<double> genes = initial_population(1, 1050, 0.5, 0.1, 3).front().genes;
+  TrainingProblem captured(rig, controller, {clip}, TrainingOptions(), 1);
+  const ClipOutcome from_clip = captured.run(genes, 0);
+  REQUIRE_FALSE(from_clip.blew_up);
+  CHECK(chain_differential(from_clip.chains[0][0], clip.frames[0].chains[0], PoseSpace::LocalRootFrame) < 1e-6);
+
+  TrainingOptions options;
+  options.start = StartPose::Rest;
+  TrainingProblem rest(rig, controller, {clip}, options, 1);
+  const ClipOutcome from_rest = rest.run(genes, 0);
+  REQUIRE_FALSE(from_rest.blew_up);
+  CHECK(chain_differential(from_rest.chains[0][0], clip.frames[0].chains[0], PoseSpace::LocalRootFrame) > 0.1);
+  CHECK(from_clip.terms.pose < from_rest.terms.pose);
+}

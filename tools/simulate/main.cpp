@@ -22,6 +22,7 @@
 #include "formats/tip_path.h"
 #include "formats/tracking_report.h"
 #include "formats/vec.h"
+#include "lib/control/start_pose.h"
 #include "lib/motion/rig_motion.h"
 #include "lib/simulation/base_motion.h"
 #include "lib/simulation/replay_motion.h"
@@ -50,6 +51,7 @@ struct Args {
   bool collisions = false;
   double armature = sinew::PhysicsOptions().armature;
   std::string base = sinew::base_reference_name(sinew::BaseReference::FirstFrame);
+  std::string start = sinew::start_pose_name(sinew::StartPose::Captured);
   std::string report;
   std::vector<std::string> chains;
   std::string unit = "m";
@@ -72,6 +74,8 @@ void Configure(CLI::App& app, Args& args) {
                  "the fingertip's RMS distance (mm)");
   app.add_option("--base", args.base, "how the motion's first chain moves the kinematic base: first-frame (it starts at rest and follows the capture's changes: a capture of another skeleton) or rig-rest (the capture is this rig's own, mocap-to-vectors --rig on its joint angles: the base goes where the capture has it)")
       ->check(CLI::IsMember({"first-frame", "rig-rest"}));
+  app.add_option("--start", args.start, "where a replay of --motion starts: captured (at rest in the clip's first pose: the rig's joint angles whose chain points as the clip's first frame does) or rest (the rig's rest pose)")
+      ->check(CLI::IsMember({"captured", "rest"}));
   app.add_option("--bvh", args.bvh, "also the replay on the rig's skeleton (.bvh, centimetres)");
   app.add_option("--gltf", args.gltf, "also the rig's hulls animated (.glb, for any glTF viewer)");
   app.add_option("--activations-out", args.activations_out, "also the activations per frame (.sto)");
@@ -179,6 +183,9 @@ int Run(const Args& args) {
                                                " frames, fewer than the " + std::to_string(settings.frames) + " asked for");
     }
     settings.base_poses.resize(settings.frames);
+    sinew::StartPose start = sinew::StartPose::Captured;
+    sinew::parse_start_pose(args.start, start);
+    if (start == sinew::StartPose::Captured) settings.start_positions = sinew::matching_coordinates(rig, motion.frames.front());
   }
 
   const sinew::Replay replay = sinew::simulate(rig, *source, settings);

@@ -54,6 +54,7 @@ struct Args {
   sinew::ObjectiveSettings objective;
   int substeps = sinew::PhysicsOptions().substeps;
   std::string base = sinew::base_reference_name(sinew::BaseReference::FirstFrame);
+  std::string start = sinew::start_pose_name(sinew::StartPose::Captured);
   std::string baseline;
   int baseline_generations = 150;
   std::string muscle_model = sinew::muscle_model_name(sinew::TrainingOptions().muscle_model);
@@ -137,6 +138,8 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--substeps", args.substeps, "physics steps per motion frame")->check(CLI::Range(1, 1000));
   app.add_option("--base", args.base, "how the motion's first chain moves the kinematic base: first-frame (it starts at rest and follows the capture's changes: a capture of another skeleton) or rig-rest (the capture is this rig's own, mocap-to-vectors --rig on its joint angles: the base goes where the capture has it)")
       ->check(CLI::IsMember({"first-frame", "rig-rest"}));
+  app.add_option("--start", args.start, "where a replay of --motion starts: captured (at rest in the clip's first pose: the rig's joint angles whose chain points as the clip's first frame does) or rest (the rig's rest pose)")
+      ->check(CLI::IsMember({"captured", "rest"}));
   app.add_option("--muscle-model", args.muscle_model, "muscle force model (simulate --model)")
       ->check(CLI::IsMember({"via-point", "straight", "thesis"}));
   app.add_option("--force", args.force, "force magnitude F of every muscle, newtons (0: each muscle's own)")
@@ -223,6 +226,7 @@ int Run(const Args& args) {
   sinew::TrainingOptions options;
   options.physics.substeps = args.substeps;
   sinew::parse_base_reference(args.base, options.base);
+  sinew::parse_start_pose(args.start, options.start);
   options.muscle_model = *sinew::parse_muscle_model(args.muscle_model);
   if (args.force > 0) options.drive.force = args.force;
   options.objective = args.objective;

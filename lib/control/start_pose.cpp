@@ -1,0 +1,138 @@
+#include "lib/control/start_pose.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "lib/control/rig_chain.h"
+#include "lib/core/enum_names.h"
+#include "lib/core/error.h"
+#include "lib/motion/pose_differential.h"
+#include "lib/physics/physics_world.h"
+#include "lib/rig/forward_kinematics.h"
+
+namespace sinew {
+namespace {
+
+const EnumName<StartPose> kStartPoses[] = {{StartPose::Rest, "rest"}, {StartPose::Captured, "captured"}};
+
+// The unit directions of a chain's vectors after the root, in its local frame.
+void append_local_directions(const VectorChain& chain, PoseSpace space, Eigen::VectorXd& out, Eigen::Index& at) {
+  const Eigen::Matrix3d M_b = chain_basis(chain, space);
+  for (std::size_t k = 1; k < chain.vectors.size(); ++k) {
+    out.segment<3>(at) = to_local(M_b, chain.vectors[k].coords).normalized();
+    at += 3;
+  }
+}
+
+struct ChainMatch {
+  const Rig& rig;
+  std::vector<JointCoordinate> coordinates;
+  std::vector<RigChain> chains;
+  std::vector<PoseSpace> spaces;  // per chain
+  Eigen::VectorXd target;         // the frame's local directions, chain after chain
+
+  // The rig's local directions at coordinates q, less the target's.
+  Eigen::VectorXd residual(const Eigen::VectorXd& q) const {
+    JointCoordinates joint_q = rest_coordinates(rig);
+    for (std::size_t i = 0; i < coordinates.size(); ++i) {
+      joint_q[coordinates[i].joint][coordinates[i].axis] = q[static_cast<Eigen::Index>(i)];
+    }
+    const RigPose pose = forward_kinematics(rig, joint_q);
+    Eigen::VectorXd directions(target.size());
+    Eigen::Index at = 0;
+    for (std::size_t c = 0; c < chains.size(); ++c) {
+      append_local_directions(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)), spaces[c], directions, at);
+    }
+    return directions - target;
+  }
+
+  void clamp_to_limits(Eigen::VectorXd& q) const {
+    for (std::size_t i = 0; i < coordinates.size(); ++i) {
+      const JointAxis& axis = rig.joints[coordinates[i].joint].axes[coordinates[i].axis];
+      const auto k = static_cast<Eigen::Index>(i);
+      if (axis.limited) q[k] = std::clamp(q[k], axis.lower, axis.upper);
+    }
+  }
+};
+
+}  // namespace
+
+std::string start_pose_name(StartPose start) { return enum_name(kStartPoses, start); }
+
+bool parse_start_pose(const std::string& text, StartPose& start) { return parse_enum_name(kStartPoses, text, start); }
+
+Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
+  ChainMatch match{rig, joint_coordinates(rig), rig_chains(rig), {}, {}};
+  if (frame.chains.size() < match.chains.size()) {
+    throw Error("the motion's frame " + std::to_string(frame.number) + " has " + std::to_string(frame.chains.size()) +
+                " chain(s), the rig " + std::to_string(match.chains.size()));
+  }
+  // A chain of the frame with its root vector alone (a motion that moves only the base)
+  // says nothing of the rig's pose: its rig chain is left out of the match.
+  std::vector<RigChain> posed;
+  std::vector<const VectorChain*> captured_chains;
+  for (std::size_t c = 0; c < match.chains.size(); ++c) {
+    const VectorChain& captured = frame.chains[c];
+    if (captured.vectors.size() < 2) continue;
+    if (captured.vectors.size() + 1 != match.chains[c].points.size()) {
+      throw Error("chain " + std::to_string(c + 1) + " of the motion has " + std::to_string(captured.vectors.size()) +
+                  " vectors, the rig's " + std::to_string(match.chains[c].points.size() - 1) +
+                  ": it cannot give the rig's pose");
+    }
+    posed.push_back(match.chains[c]);
+    captured_chains.push_back(&captured);
+    match.spaces.push_back(captured.R_WR ? PoseSpace::LocalRootFrame : PoseSpace::LocalRootVector);
+  }
+  match.chains = std::move(posed);
+  Eigen::Index size = 0;
+  for (const VectorChain* captured : captured_chains) size += 3 * static_cast<Eigen::Index>(captured->vectors.size() - 1);
+  match.target.resize(size);
+  Eigen::Index at = 0;
+  for (std::size_t c = 0; c < captured_chains.size(); ++c) {
+    append_local_directions(*captured_chains[c], match.spaces[c], match.target, at);
+  }
+
+  const auto n = static_cast<Eigen::Index>(match.coordinates.size());
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd r = match.residual(q);
+  // A unit direction within 1e-6 (about as many radians) of the rest pose's is the rest pose:
+  // a BVH's angles, written to six decimals of a degree, miss it by a few 1e-8.
+  if (r.lpNorm<Eigen::Infinity>() < 1e-6) return q;
+  double lambda = 1e-3;
+  const double h = 1e-7;  // rad (m): the finite-difference step of the Jacobian
+  for (int iteration = 0; iteration < 100 && r.lpNorm<Eigen::Infinity>() > 1e-12; ++iteration) {
+    Eigen::MatrixXd J(r.size(), n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      Eigen::VectorXd plus = q, minus = q;
+      plus[i] += h;
+      minus[i] -= h;
+      J.col(i) = (match.residual(plus) - match.residual(minus)) / (2 * h);
+    }
+    const Eigen::MatrixXd JtJ = J.transpose() * J;
+    const Eigen::VectorXd gradient = J.transpose() * r;
+    bool improved = false;
+    for (int attempt = 0; attempt < 20 && !improved; ++attempt) {
+      Eigen::MatrixXd A = JtJ;
+      A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
+      Eigen::VectorXd candidate = q - A.ldlt().solve(gradient);
+      match.clamp_to_limits(candidate);
+      const Eigen::VectorXd candidate_r = match.residual(candidate);
+      if (candidate_r.squaredNorm() < r.squaredNorm()) {
+        improved = true;
+        const bool converged = (candidate - q).norm() < 1e-12;
+        q = candidate;
+        r = candidate_r;
+        lambda = std::max(lambda / 10, 1e-12);
+        if (converged) return q;
+      } else {
+        lambda *= 10;
+      }
+    }
+    if (!improved) break;  // at a limit, or as close as the directions allow
+  }
+  return q;
+}
+
+}  // namespace sinew
