@@ -20,18 +20,22 @@ MOT := $(DATA)/mot
 # The clips: every table in $(MOT), or the names given.
 CLIPS ?= $(basename $(notdir $(wildcard $(MOT)/*.mot)))
 FINGERS ?= index middle ring little thumb
-# The clip each finger's network learns from, chosen before training (README.md): the one
-# with the finger's joints inside their ranges and most motion; for the ring and little
-# fingers, which no clip keeps inside their ranges, the one least outside. TRAIN=CLIP sets
-# them all.
-train_index := cylindersmall_inspect1
-train_middle := spheresmall_pass1
-train_ring := pyramidmedium_pass1
-train_little := watch_pass1
-train_thumb := train_play1
+# The clips each finger's network learns from, chosen before training (README.md): first the
+# one with the finger's joints inside their ranges and most motion (for the ring and little
+# fingers, which no clip keeps inside their ranges, the one least outside), then the two next
+# by motion (path length of the finger's joint angles) among those inside the ranges without
+# jumps, or else the two without jumps with the fewest values past, leaving out the index
+# finger's five test clips. TRAIN="CLIP..." sets them all.
+train_index := cylindersmall_inspect1 cylindersmall_lift alarmclock_see1
+train_middle := spheresmall_pass1 spheresmall_inspect1 mug_drink3
+train_ring := pyramidmedium_pass1 cubelarge_pass1 watch_pass1
+train_little := watch_pass1 spheresmall_lift airplane_lift
+train_thumb := train_play1 stapler_staple1 stapler_staple2
 ifdef TRAIN
 $(foreach f,$(FINGERS),$(eval train_$(f) := $(TRAIN)))
 endif
+# A finger's training clips as its chains (.vec).
+training_vecs = $(foreach c,$(train_$(1)),$(OUT)/$(1)/$(c).vec)
 
 # Per finger: its fingertip body, and the rig joints of its chain (metacarpal first).
 tip_index := distph2
@@ -75,17 +79,17 @@ $(OUT)/%.vec: $(BIN)/mocap-to-vectors
 	$(BIN)/mocap-to-vectors $(MOT)/$(notdir $*).mot --rig $(OUT)/rigs/$(patsubst %/,%,$(dir $*)).rig \
 	  --chain $(chain_$(patsubst %/,%,$(dir $*))) -o $@ 2> $@.warnings
 
-# The finger's network, trained on its clip, with the training's wall time.
-$(OUT)/%/network.net: $(OUT)/rigs/%.rig $(OUT)/%/$$(train_$$*).vec $(BIN)/train-controller
+# The finger's network, trained on its clips, with the training's wall time.
+$(OUT)/%/network.net: $(OUT)/rigs/%.rig $$(call training_vecs,$$*) $(BIN)/train-controller
 	start=$$(date +%s.%N); \
-	$(BIN)/train-controller $(OUT)/rigs/$*.rig $(OUT)/$*/$(train_$*).vec $(BASE) $(TRAIN_OPTIONS) --threads $(THREADS) \
+	$(BIN)/train-controller $(OUT)/rigs/$*.rig $(call training_vecs,$*) $(BASE) $(TRAIN_OPTIONS) --threads $(THREADS) \
 	  --generations $(GENERATIONS) -q -o $@.part --log $(OUT)/$*/fitness.csv --plot $(OUT)/$*/fitness.svg && \
 	echo "$$(date +%s.%N) $$start" | awk '{ printf "%.1f\n", $$1 - $$2 }' > $(OUT)/$*/training.seconds && mv $@.part $@
 
-# The baseline: the best constant activations on the same clip (train-controller --baseline,
+# The baseline: the best constant activations on the same clips (train-controller --baseline,
 # its one generation of training thrown away).
-$(OUT)/%/constant.sto: $(OUT)/rigs/%.rig $(OUT)/%/$$(train_$$*).vec $(BIN)/train-controller
-	$(BIN)/train-controller $(OUT)/rigs/$*.rig $(OUT)/$*/$(train_$*).vec $(BASE) $(TRAIN_OPTIONS) --threads $(THREADS) \
+$(OUT)/%/constant.sto: $(OUT)/rigs/%.rig $$(call training_vecs,$$*) $(BIN)/train-controller
+	$(BIN)/train-controller $(OUT)/rigs/$*.rig $(call training_vecs,$*) $(BASE) $(TRAIN_OPTIONS) --threads $(THREADS) \
 	  --generations 1 -q -o $@.net --baseline $@ && rm $@.net
 
 # Per clip: the replay by the network (clip, activations, plot, report), and by the constant
@@ -110,7 +114,7 @@ $(foreach f,$(FINGERS),$(eval $(call finger_rules,$(f))))
 # (report) and the constant baseline's (constant.report).
 summary: all
 	@$(foreach f,$(FINGERS),\
-	  printf '%s: trained on %s in %s s\n' $(f) $(train_$(f)) "$$(cat $(OUT)/$(f)/training.seconds)"; \
+	  printf '%s: trained on %s in %s s\n' $(f) "$(train_$(f))" "$$(cat $(OUT)/$(f)/training.seconds)"; \
 	  for c in $(CLIPS); do \
 	    for kind in report constant.report; do \
 	      printf '%s\t%s\t%s\t%s\n' $(f) $$c $$kind "$$(awk 'NR>2 { printf "%s %s %s  ", $$1, $$2, $$3 }' $(OUT)/$(f)/$$c.$$kind)"; \
