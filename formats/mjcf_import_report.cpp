@@ -91,9 +91,9 @@ std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig, co
          std::to_string(report.wrap_points) + "\n";
   out += "wrapping geoms the path did not touch at the reference pose (no via point): " +
          std::to_string(report.wraps_untouched) + "\n";
-  if (rig.end_effector) {
-    out += "\nend effector: " + rig.end_effector->name + " on " + rig.end_effector->body + ", chain from " +
-           rig.end_effector->chain_start_joint + "\n";
+  if (!rig.end_effectors.empty()) out += "\n";
+  for (const EndEffector& end : rig.end_effectors) {
+    out += "end effector: " + end.name + " on " + end.body + ", chain from " + end.chain_start_joint + "\n";
   }
   return out;
 }

@@ -257,12 +257,15 @@ Rig parse_rig(const std::string& file_name, const std::string& text) {
     check_axis(reader, line, find_joint(reader, line, rig, coupling.reference_joint), coupling.reference_axis);
     rig.couplings.push_back(coupling);
   }
-  if (reader.peek_is_tag("endeffector")) {
+  while (reader.peek_is_tag("endeffector")) {
     const TaggedLine& line = reader.peek();
     EndEffector end = read_end_effector(reader);
     check_body(reader, line, rig, end.body);
     find_joint(reader, line, rig, end.chain_start_joint);
-    rig.end_effector = end;
+    for (const EndEffector& other : rig.end_effectors) {
+      if (other.name == end.name) reader.fail(line, "a second end effector named '" + end.name + "'");
+    }
+    rig.end_effectors.push_back(end);
   }
   reader.expect_end_tag("rig");
   if (!reader.at_end()) reader.fail_here("text after </rig>");
@@ -361,8 +364,7 @@ std::string format_rig(const Rig& rig) {
     out.field("ratio", coupling.ratio);
     out.end_tag("coupling");
   }
-  if (rig.end_effector) {
-    const EndEffector& end = *rig.end_effector;
+  for (const EndEffector& end : rig.end_effectors) {
     out.tag("endeffector");
     out.field("name", end.name);
     out.field("body", end.body);

@@ -16,7 +16,7 @@ std::string fixed(double value) {
 }  // namespace
 
 std::string format_tracking_report(const TrackingError& error, const std::vector<std::vector<std::string>>& chain_joints,
-                                   int frames, const std::string& motion) {
+                                   const std::vector<std::string>& chain_ends, int frames, const std::string& motion) {
   std::vector<std::string> names;
   for (const std::vector<std::string>& chain : chain_joints) {
     for (std::size_t j = 1; j < chain.size(); ++j) names.push_back(chain[j]);
@@ -26,6 +26,12 @@ std::string format_tracking_report(const TrackingError& error, const std::vector
   out += "what\trms\tunit\n";
   for (std::size_t j = 0; j < error.joint_rms_degrees.size(); ++j) {
     out += names[j] + "\t" + fixed(error.joint_rms_degrees[j]) + "\tdegrees\n";
+  }
+  if (chain_ends.size() != error.chain_fingertip_rms_mm.size()) throw Error("the tracking error's chains have no names");
+  if (chain_ends.size() > 1) {
+    for (std::size_t c = 0; c < chain_ends.size(); ++c) {
+      out += chain_ends[c] + "\t" + fixed(error.chain_fingertip_rms_mm[c]) + "\tmm\n";
+    }
   }
   out += "fingertip\t" + fixed(error.fingertip_rms_mm) + "\tmm\n";
   return out;

@@ -6,7 +6,8 @@
 //   what	rms	unit
 //   mcp2	14.900	degrees     one line per joint bend, named by the joint it lies at
 //   ...
-//   fingertip	17.000	mm         the chains' ends
+//   distph2_tip	17.000	mm       with several chains, one line per chain's end, named by it
+//   fingertip	17.000	mm         the chains' ends, together
 
 #include <string>
 #include <vector>
@@ -16,8 +17,9 @@
 namespace sinew {
 
 // `chain_joints`: per chain, the rig joints it runs through, root first (the bends lie at
-// the second and later ones); `frames`: the frames compared; `motion`: the motion's name.
+// the second and later ones); `chain_ends`: per chain, its end's name (an end effector's);
+// `frames`: the frames compared; `motion`: the motion's name.
 std::string format_tracking_report(const TrackingError& error, const std::vector<std::vector<std::string>>& chain_joints,
-                                   int frames, const std::string& motion);
+                                   const std::vector<std::string>& chain_ends, int frames, const std::string& motion);
 
 }  // namespace sinew

@@ -1,6 +1,7 @@
 #include "lib/control/controller.h"
 
 #include <algorithm>
+#include <map>
 
 #include "lib/core/error.h"
 
@@ -197,6 +198,33 @@ void wire_controller(Controller& controller, const Rig& rig) {
                   std::to_string(part.muscles.size()));
     }
   }
+}
+
+Controller merge_controllers(const std::vector<Controller>& controllers, const std::vector<SourceLocation>& sources) {
+  if (controllers.empty() || sources.size() != controllers.size()) throw Error("merging controllers needs one source each");
+  Controller merged;
+  merged.threshold_genes = controllers.front().threshold_genes;
+  std::map<std::string, std::size_t> driven_by;  // muscle -> controller
+  int offset = 0;
+  for (std::size_t k = 0; k < controllers.size(); ++k) {
+    int chains_read = 0;
+    for (ControllerPart part : controllers[k].parts) {
+      for (int& c : part.chains) {
+        chains_read = std::max(chains_read, c + 1);
+        c += offset;
+      }
+      for (const std::string& muscle : part.muscles) {
+        const auto [at, first] = driven_by.emplace(muscle, k);
+        if (!first && at->second != k) {
+          throw Error(sources[k], "muscle " + muscle + " is driven by " + sources[at->second].file +
+                                      " too: each muscle may be driven by one network file only");
+        }
+      }
+      merged.parts.push_back(std::move(part));
+    }
+    offset += chains_read;
+  }
+  return merged;
 }
 
 }  // namespace sinew

@@ -109,4 +109,11 @@ class ControllerSource final : public ActivationSource {
 // chain's muscles (chain_muscles), or, for a single network, every muscle of the rig.
 void wire_controller(Controller& controller, const Rig& rig);
 
+// Several controllers as one, driving one motion (simulate's repeated --network): each one's
+// chain indices offset by the chains those before it read (their highest index + 1), so that
+// networks trained each on a one-finger motion drive the chains of a whole-hand motion in the
+// order given; muscles stay as they are named. `sources` (one per controller) name them in
+// messages: a muscle two of them drive is an Error naming it and both.
+Controller merge_controllers(const std::vector<Controller>& controllers, const std::vector<SourceLocation>& sources);
+
 }  // namespace sinew

@@ -20,14 +20,18 @@ RigChain rig_chain(const Rig& rig, const std::vector<std::string>& joints) {
     chain.points.push_back({joint->name, child, rig.bodies[child].X_WB.inverse() * joint->X_WJ.translation()});
     chain.bodies.push_back(child);
   }
-  if (rig.end_effector && rig.end_effector->body == rig.bodies[chain.bodies.back()].name) {
-    chain.points.push_back({rig.end_effector->name, chain.bodies.back(), rig.end_effector->p_BE_B});
+  if (const EndEffector* end = rig.end_effector_on(rig.bodies[chain.bodies.back()].name)) {
+    chain.points.push_back({end->name, chain.bodies.back(), end->p_BE_B});
   }
   chain.root_body = chain.bodies.front();
   return chain;
 }
 
-std::vector<RigChain> rig_chains(const Rig& rig) { return {rig_chain(rig, end_effector_chain(rig))}; }
+std::vector<RigChain> rig_chains(const Rig& rig) {
+  std::vector<RigChain> chains;
+  for (const std::vector<std::string>& joints : end_effector_chains(rig)) chains.push_back(rig_chain(rig, joints));
+  return chains;
+}
 
 VectorChain rig_vector_chain(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB, int id) {
   std::vector<Eigen::Vector3d> points_W;

@@ -28,12 +28,13 @@ struct RigChain {
 };
 
 // The chain through the rig joints named `joints` (root first, each the child of the one
-// before), ending at the end effector when the last joint's child carries it. Unknown joints,
+// before), ending at an end effector when the last joint's child carries one. Unknown joints,
 // or joints that do not follow each other, are an Error.
 RigChain rig_chain(const Rig& rig, const std::vector<std::string>& joints);
 
-// The chains a rig offers to be matched, in order, with a captured motion's chains: at
-// present its end effector's (end_effector_chain of lib/motion/rig_motion.h: one finger).
+// The chains a rig offers to be matched, in order, with a captured motion's chains: one per
+// end effector, in Rig::end_effectors order (end_effector_chains of lib/motion/rig_motion.h:
+// a finger each).
 std::vector<RigChain> rig_chains(const Rig& rig);
 
 // The vector chain of `chain` with the bodies at X_WB (Rig::bodies order, m, in W); R_WR is

@@ -94,11 +94,11 @@ CoordinateTable resample_table(const CoordinateTable& table, double rate) {
   return out;
 }
 
-// Per chain: its joints' indices, and whether it ends at the end effector.
+// Per chain: its joints' indices, and the end effector it ends at (null: none).
 struct ResolvedChain {
   std::vector<int> joints;
   std::vector<std::string> names;
-  bool to_end_effector = false;
+  const EndEffector* end_effector = nullptr;
 };
 
 ResolvedChain resolve_rig_chain(const Rig& rig, const std::vector<std::string>& names, std::size_t number,
@@ -116,8 +116,8 @@ ResolvedChain resolve_rig_chain(const Rig& rig, const std::vector<std::string>& 
     chain.names.push_back(name);
   }
   const Joint& last = rig.joints[chain.joints.back()];
-  chain.to_end_effector = rig.end_effector && rig.end_effector->body == last.child;
-  if (chain.to_end_effector) chain.names.push_back(rig.end_effector->name);
+  chain.end_effector = rig.end_effector_on(last.child);
+  if (chain.end_effector) chain.names.push_back(chain.end_effector->name);
   if (chain.names.size() < 2) {
     throw Error({source, 0}, what + ": '" + names.front() + "' alone does not carry the end effector: name at least two joints");
   }
@@ -171,10 +171,7 @@ Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, s
     for (std::size_t c = 0; c < chains.size(); ++c) {
       std::vector<Eigen::Vector3d> points_W;
       for (int joint : chains[c].joints) points_W.push_back(pose.X_WJ[joint].translation());
-      if (chains[c].to_end_effector) {
-        const EndEffector& end_effector = *rig.end_effector;
-        points_W.push_back(pose.X_WB[rig.body_index(end_effector.body)] * end_effector.p_BE_B);
-      }
+      if (const EndEffector* end = chains[c].end_effector) points_W.push_back(pose.X_WB[rig.body_index(end->body)] * end->p_BE_B);
       // The root bone's frame: the body the chain's first vector lies on, the first joint's
       // child (world axes at rest, as a BVH joint's; see formats/rig.md).
       int root_body = rig.body_index(rig.joints[chains[c].joints.front()].child);
@@ -186,17 +183,30 @@ Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, s
   return motion;
 }
 
-std::vector<std::string> end_effector_chain(const Rig& rig) {
-  if (!rig.end_effector) throw Error("rig '" + rig.name + "' has no end effector to end a chain at: name the chain's joints");
-  const EndEffector& end = *rig.end_effector;
-  // Up from the end effector's body to the linkID joint, then reversed.
-  std::vector<std::string> chain;
-  for (const Joint* joint = rig.joint_to(end.body); joint; joint = rig.joint_to(joint->parent)) {
-    chain.push_back(joint->name);
-    if (joint->name == end.chain_start_joint) return {chain.rbegin(), chain.rend()};
+std::vector<std::vector<std::string>> end_effector_chains(const Rig& rig) {
+  if (rig.end_effectors.empty()) throw Error("rig '" + rig.name + "' has no end effector to end a chain at: name the chain's joints");
+  std::vector<std::vector<std::string>> chains;
+  for (const EndEffector& end : rig.end_effectors) {
+    // Up from the end effector's body to the linkID joint, then reversed.
+    std::vector<std::string> chain;
+    for (const Joint* joint = rig.joint_to(end.body); joint; joint = rig.joint_to(joint->parent)) {
+      chain.push_back(joint->name);
+      if (joint->name == end.chain_start_joint) break;
+    }
+    if (chain.empty() || chain.back() != end.chain_start_joint) {
+      throw Error("rig '" + rig.name + "': end effector " + end.name + "'s linkID joint '" + end.chain_start_joint +
+                  "' is not on the way from the root to its body " + end.body + ": name the chain's joints");
+    }
+    chains.emplace_back(chain.rbegin(), chain.rend());
   }
-  throw Error("rig '" + rig.name + "': the end effector's linkID joint '" + end.chain_start_joint +
-              "' is not on the way from the root to its body " + end.body + ": name the chain's joints");
+  return chains;
+}
+
+std::string chain_end_name(const Rig& rig, const std::vector<std::string>& joints) {
+  const Joint* last = joints.empty() ? nullptr : rig.find_joint(joints.back());
+  if (!last) throw Error("rig '" + rig.name + "': a chain needs a last joint the rig has");
+  const EndEffector* end = rig.end_effector_on(last->child);
+  return end ? end->name : last->name;
 }
 
 }  // namespace sinew

@@ -47,7 +47,7 @@ Eigen::Isometry3d root_pose_at(const Rig& rig, const CoordinateTable& table, con
 
 // The vector chains of the rig moved by `table`, in metres, frames numbered from 1: per
 // chain (options.chains, names of rig joints) the points are the joints' origins, and, where
-// the last joint's child carries the rig's end effector, the end effector; each chain's root
+// the last joint's child carries an end effector of the rig, that end effector; each chain's root
 // frame is that of the body its first vector lies on (the first joint's child); the root moves
 // with the base joints' columns (root_pose_at). options.frame_rate resamples the table (linear in
 // the coordinates); otherwise each row is a frame. Columns that drive nothing are listed in
@@ -58,14 +58,19 @@ Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const
 
 // The vector chains of the rig at `poses` (one per frame, numbered from 1), built as
 // rig_motion_to_vectors builds them: per chain (names of rig joints) the joints' origins and,
-// where the last joint's child carries the end effector, the end effector; the root frame is
+// where the last joint's child carries an end effector, that end effector; the root frame is
 // that of the body the first vector lies on. `source` names the poses' origin in messages.
 Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, std::optional<double> frame_time,
                             const std::vector<std::vector<std::string>>& chains, const std::string& source);
 
-// The rig's own chain: from the end effector's linkID joint (EndEffector::chain_start_joint)
-// down through the joints to the end effector's body (the sample's WristJnt, MCPJnt, PIPJnt,
-// DIPJnt). A rig without an end effector, or whose linkID joint is not above it, is an Error.
-std::vector<std::string> end_effector_chain(const Rig& rig);
+// The rig's own chains, one per end effector in Rig::end_effectors order: from the end
+// effector's linkID joint (EndEffector::chain_start_joint) down through the joints to its
+// body (the sample's WristJnt, MCPJnt, PIPJnt, DIPJnt). A rig without an end effector, or one
+// whose linkID joint is not above it, is an Error.
+std::vector<std::vector<std::string>> end_effector_chains(const Rig& rig);
+
+// The name of the last point of the chain through `joints` (rig joints, root first): the end
+// effector on the last joint's child, else that joint.
+std::string chain_end_name(const Rig& rig, const std::vector<std::string>& joints);
 
 }  // namespace sinew

@@ -73,9 +73,10 @@ void write_sites(std::string& xml, const std::string& indent, const Rig& rig, co
       }
     }
   }
-  if (rig.end_effector && rig.end_effector->body == body.name) {
-    xml += indent + "<site name=" + quoted(rig.end_effector->name) + " pos=" +
-           quoted(vector_text(rig.end_effector->p_BE_B)) + " size=\"0.0015\" rgba=\"1 0.5 0 1\"/>\n";
+  for (const EndEffector& end : rig.end_effectors) {
+    if (end.body != body.name) continue;
+    xml += indent + "<site name=" + quoted(end.name) + " pos=" + quoted(vector_text(end.p_BE_B)) +
+           " size=\"0.0015\" rgba=\"1 0.5 0 1\"/>\n";
   }
 }
 

@@ -413,7 +413,10 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
       report.left_out_muscles.push_back(actuator.name + ": " + why);
     }
   }
-  if (!options.end_effector.empty()) rig.end_effector = make_end_effector(model, rig, options.end_effector);
+  for (const std::string& body : options.end_effectors) {
+    if (rig.end_effector_on(body)) throw Error({model.source, 0}, "--end-effector: '" + body + "' is given twice");
+    rig.end_effectors.push_back(make_end_effector(model, rig, body));
+  }
   if (report_out) *report_out = std::move(report);
   return rig;
 }

@@ -73,7 +73,7 @@ struct MjcfRigOptions {
   std::vector<JointSetting> joint_settings;        // overrides, applied in order
   double force_scale = 1;                          // on every actuator's force
   std::vector<MuscleForce> forces;                 // per muscle, newtons: wins over the scaled force
-  std::string end_effector;                        // a body; empty: none
+  std::vector<std::string> end_effectors;          // bodies, one fingertip each, in order; empty: none
   // How far outside its hull a point may lie and still count as on it, as a fraction of
   // the hull's size (its bounding-box diagonal).
   double locator_tolerance = 1e-3;

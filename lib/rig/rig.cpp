@@ -47,6 +47,13 @@ const Body* Rig::find_body(const std::string& name) const { return find_named(bo
 const Joint* Rig::find_joint(const std::string& name) const { return find_named(joints, name); }
 const Muscle* Rig::find_muscle(const std::string& name) const { return find_named(muscles, name); }
 
+const EndEffector* Rig::end_effector_on(const std::string& body) const {
+  for (const EndEffector& end : end_effectors) {
+    if (end.body == body) return &end;
+  }
+  return nullptr;
+}
+
 int Rig::body_index(const std::string& name) const {
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (bodies[i].name == name) return static_cast<int>(i);

@@ -7,7 +7,6 @@
 // joint's frame. X_WB is the pose of B in W; p_BL_B is point L measured from B's origin,
 // expressed in B.
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,7 +83,7 @@ struct Muscle {
   std::vector<std::vector<MuscleLocator>> strands;
 };
 
-// The end of the chain (the .end file): a point on the last body of the finger.
+// The end of a chain (the .end file): a point on the last body of a finger.
 struct EndEffector {
   std::string name;
   std::string body;
@@ -105,12 +104,16 @@ struct Rig {
   std::vector<Joint> base_joints;
   std::vector<Muscle> muscles;
   std::vector<JointCoupling> couplings;
-  std::optional<EndEffector> end_effector;
+  // One per chain the rig offers, in order (a fingertip each: one for a finger, five for a
+  // whole hand); empty: none.
+  std::vector<EndEffector> end_effectors;
   Eigen::Vector3d gravity = Eigen::Vector3d(0, -9.81, 0);  // m/s², in W
 
   const Body* find_body(const std::string& name) const;
   const Joint* find_joint(const std::string& name) const;
   const Muscle* find_muscle(const std::string& name) const;
+  // The first end effector on `body`, or null: where a chain ending at that body ends.
+  const EndEffector* end_effector_on(const std::string& body) const;
   int body_index(const std::string& name) const;  // −1 when absent
   // The joint whose child is `body`, or null for the root.
   const Joint* joint_to(const std::string& body) const;

@@ -28,9 +28,10 @@ std::vector<Eigen::Isometry3d> base_poses_from_motion(const Rig& rig, const Moti
   if (motion.frames.empty() || motion.frames.front().chains.empty()) throw Error("the motion has no frames or no chains");
   Eigen::Isometry3d X_WR0 = root_pose(motion.frames.front());
   if (reference == BaseReference::RigRest) {
-    // The rig's chain at rest: its first joint's origin, in the frame of the body its first
-    // vector lies on (the joint's child), as mocap-to-vectors writes a rig's chain.
-    const Joint& first = *rig.find_joint(end_effector_chain(rig).front());  // an Error without an end effector
+    // The rig's first chain at rest (the motion's first chain, which moves the base): its
+    // first joint's origin, in the frame of the body its first vector lies on (the joint's
+    // child), as mocap-to-vectors writes a rig's chain.
+    const Joint& first = *rig.find_joint(end_effector_chains(rig).front().front());  // an Error without an end effector
     X_WR0 = Eigen::Isometry3d::Identity();
     if (motion.frames.front().chains.front().R_WR) X_WR0.linear() = rig.find_body(first.child)->X_WB.linear();
     X_WR0.translation() = first.X_WJ.translation();

@@ -74,8 +74,11 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
   }
   const MusclePaths paths = muscle_paths(rig);
   const int body_count = static_cast<int>(rig.bodies.size());
-  const int tip_body = rig.end_effector ? rig.body_index(rig.end_effector->body) : -1;
-  if (rig.end_effector && tip_body < 0) throw Error("the end effector lies on body " + rig.end_effector->body + ", which the rig lacks");
+  std::vector<int> tip_bodies;  // per end effector
+  for (const EndEffector& end : rig.end_effectors) {
+    tip_bodies.push_back(rig.body_index(end.body));
+    if (tip_bodies.back() < 0) throw Error("end effector " + end.name + " lies on body " + end.body + ", which the rig lacks");
+  }
   const int substeps = world.options().substeps;
   const double dt = world.options().time_step();
   const bool scales_vary = drive.varies_in_time();
@@ -95,7 +98,8 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
     out.times.push_back(t);
     out.X_WB.push_back(X_WB);
     out.joint_positions.push_back(world.joint_positions());
-    if (tip_body >= 0) out.tip_W.push_back(X_WB[tip_body] * rig.end_effector->p_BE_B);
+    std::vector<Eigen::Vector3d>& tips = out.tip_W.emplace_back();
+    for (std::size_t e = 0; e < tip_bodies.size(); ++e) tips.push_back(X_WB[tip_bodies[e]] * rig.end_effectors[e].p_BE_B);
 
     a.setZero();
     source.activations(frame, t, X_WB, a);

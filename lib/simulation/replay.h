@@ -37,7 +37,7 @@ struct Replay {
   std::vector<double> times;                           // s: the world's time at the start + frame/frame_rate
   std::vector<std::vector<Eigen::Isometry3d>> X_WB;    // [frame][body]
   std::vector<Eigen::VectorXd> joint_positions;        // [frame], joint_coordinates() order
-  std::vector<Eigen::Vector3d> tip_W;                  // [frame] end effector in W; empty without one
+  std::vector<std::vector<Eigen::Vector3d>> tip_W;     // [frame][end effector] in W, Rig::end_effectors order
   std::vector<Eigen::VectorXd> activations;            // [frame] what the muscles got (after noise, disabling)
   std::vector<Eigen::VectorXd> tensions;               // [frame] N, at the frame's start
 };

@@ -41,13 +41,12 @@ SkeletonClip replay_skeleton(const Rig& rig, const Replay& replay, double units_
     X_BN.push_back(rig.bodies[child].X_WB.inverse() * translation(joint.X_WJ.translation()));
     node_of_body[child] = static_cast<int>(clip.joints.size()) - 1;
   }
-  int end_site = -1;
-  if (rig.end_effector) {
-    const int body = rig.body_index(rig.end_effector->body);
+  const std::size_t end_sites = clip.joints.size();  // the end effectors' End Sites follow
+  for (const EndEffector& end : rig.end_effectors) {
+    const int body = rig.body_index(end.body);
     clip.joints.push_back({clip.joints[node_of_body[body]].name + " End Site", node_of_body[body], true});
     body_of.push_back(body);
-    X_BN.push_back(translation(rig.end_effector->p_BE_B));
-    end_site = static_cast<int>(clip.joints.size()) - 1;
+    X_BN.push_back(translation(end.p_BE_B));
   }
   for (const std::vector<Eigen::Isometry3d>& X_WB : replay.X_WB) {
     std::vector<Eigen::Isometry3d> X_WN;
@@ -59,7 +58,7 @@ SkeletonClip replay_skeleton(const Rig& rig, const Replay& replay, double units_
       JointPose pose;
       pose.translation = units_per_metre * X_PN.translation();
       // An End Site does not turn; it is where the tip is.
-      pose.rotation = static_cast<int>(n) == end_site ? Eigen::Quaterniond::Identity() : Eigen::Quaterniond(X_PN.linear());
+      pose.rotation = n >= end_sites ? Eigen::Quaterniond::Identity() : Eigen::Quaterniond(X_PN.linear());
       frame.push_back(pose);
     }
     clip.frames.push_back(std::move(frame));

@@ -20,7 +20,7 @@ Motion replay_vectors(const Rig& rig, const Replay& replay, const std::vector<st
 // The replay on the rig's skeleton, lengths times `units_per_metre` (100: centimetres, as
 // BVH files usually are). The root body, at its origin, is the root joint; every rig joint a
 // joint at the joint's origin, the child of the joint that moves its parent body (or of the
-// root); the end effector an End Site. Each joint's frame has the world's axes at the rest
+// root); each end effector an End Site. Each joint's frame has the world's axes at the rest
 // pose and turns with the body the joint moves.
 SkeletonClip replay_skeleton(const Rig& rig, const Replay& replay, double units_per_metre = 100);
 

@@ -26,14 +26,18 @@ TrackingError tracking_error(const Motion& captured, const std::vector<std::vect
   TrackingError error;
   std::vector<double> joint_sums;
   double tip_sum = 0;
+  std::vector<double> chain_tip_sums(simulated.front().size(), 0.0);
   for (std::size_t f = 1; f < simulated.size(); ++f) {
+    if (simulated[f].size() != chain_tip_sums.size()) throw Error("a tracking error needs the same chains in every frame");
     std::vector<double> a, b;
     for (std::size_t c = 0; c < simulated[f].size(); ++c) {
       const std::vector<double> bend_a = chain_bends(captured.frames[f].chains[c]);
       const std::vector<double> bend_b = chain_bends(simulated[f][c]);
       a.insert(a.end(), bend_a.begin(), bend_a.end());
       b.insert(b.end(), bend_b.begin(), bend_b.end());
-      tip_sum += (simulated[f][c].endnode - captured.frames[f].chains[c].endnode).squaredNorm();
+      const double tip_squared = (simulated[f][c].endnode - captured.frames[f].chains[c].endnode).squaredNorm();
+      tip_sum += tip_squared;
+      chain_tip_sums[c] += tip_squared;
     }
     joint_sums.resize(a.size(), 0.0);
     for (std::size_t j = 0; j < a.size(); ++j) joint_sums[j] += (b[j] - a[j]) * (b[j] - a[j]);
@@ -41,6 +45,7 @@ TrackingError tracking_error(const Motion& captured, const std::vector<std::vect
   const double frames = static_cast<double>(simulated.size() - 1);
   for (double sum : joint_sums) error.joint_rms_degrees.push_back(std::sqrt(sum / frames) * degrees);
   error.fingertip_rms_mm = std::sqrt(tip_sum / (frames * static_cast<double>(simulated.front().size()))) * 1000;
+  for (double sum : chain_tip_sums) error.chain_fingertip_rms_mm.push_back(std::sqrt(sum / frames) * 1000);
   return error;
 }
 

@@ -15,6 +15,7 @@ namespace sinew {
 struct TrackingError {
   std::vector<double> joint_rms_degrees;  // per chain point between two vectors (MCP, PIP, DIP), chains in order
   double fingertip_rms_mm = 0;            // over every chain's end
+  std::vector<double> chain_fingertip_rms_mm;  // per chain, its end's
 };
 
 // The bend at every inner point of `chain`, rad: the angle between vectors i − 1 and i.

@@ -50,8 +50,8 @@ TEST_CASE("only a kinematic root follows a motion") {
 
 TEST_CASE("a capture of the rig itself places the base where the capture has it") {
   const Rig rig = test::box_finger();
-  REQUIRE(rig.end_effector);
-  const Joint& first = *rig.find_joint(end_effector_chain(rig).front());
+  REQUIRE(rig.end_effectors.size() == 1);
+  const Joint& first = *rig.find_joint(end_effector_chains(rig).front().front());
   Eigen::Isometry3d X_WJ = first.X_WJ;  // the chain's root frame at rest: the first vector's body's axes
   X_WJ.linear() = rig.find_body(first.child)->X_WB.linear();
   const Eigen::Isometry3d& rest = rig.bodies[0].X_WB;

@@ -244,7 +244,7 @@ TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector
   options.force_scale = 0.1;
   options.forces = {{"EXT1", 7, {"--force", 0}}};
   options.joint_settings = {{JointSetting::Kind::Range, "pip1_flexion", "flexion", 0, 45, 0, {"--limit", 0}}};
-  options.end_effector = "f1b";
+  options.end_effectors = {"f1b"};
   options.stiffness = 0.3;
   MjcfRigReport report;
   Rig rig = finger_rig(options, &report);
@@ -256,15 +256,15 @@ TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector
   CHECK(rig.find_muscle("EXT1")->max_force == 7);
   CHECK(rig.find_muscle("EXT2") == nullptr);  // on the other finger, left out
   CHECK_THAT(rig.find_joint("pip1_flexion")->axes[0].upper, WithinAbs(M_PI / 4, 1e-15));
-  REQUIRE(rig.end_effector);
-  CHECK(rig.end_effector->chain_start_joint == "mcp1");
+  REQUIRE(rig.end_effectors.size() == 1);
+  CHECK(rig.end_effectors.front().chain_start_joint == "mcp1");
   // The tip: the vertex of f1b's hull farthest from its joint (its mesh's (0.003, 0.024, 0.003)).
   const Body& tip = *rig.find_body("f1b");
   const Eigen::Vector3d p_BJ = tip.X_WB.inverse() * rig.find_joint("pip1_flexion")->X_WJ.translation();
-  for (const Eigen::Vector3d& v : tip.hull.vertices) CHECK((v - p_BJ).norm() <= (rig.end_effector->p_BE_B - p_BJ).norm());
+  for (const Eigen::Vector3d& v : tip.hull.vertices) CHECK((v - p_BJ).norm() <= (rig.end_effectors.front().p_BE_B - p_BJ).norm());
   MjcfModel model = load_mjcf_model(kFinger);
   const MjcfBody& f1b = model_body(model, "f1b");
-  CHECK(distance_to_nearest(f1b.X_WM * Eigen::Vector3d(0.003, 0.024, 0.003), {tip.X_WB * rig.end_effector->p_BE_B}) < 1e-6);
+  CHECK(distance_to_nearest(f1b.X_WM * Eigen::Vector3d(0.003, 0.024, 0.003), {tip.X_WB * rig.end_effectors.front().p_BE_B}) < 1e-6);
 }
 
 TEST_CASE("what the rig cannot hold is an error naming it") {
@@ -290,7 +290,7 @@ TEST_CASE("what the rig cannot hold is an error naming it") {
   unknown_force.forces = {{"FLEX9", 3, {"--force", 0}}};
   CHECK(error_text([&] { finger_rig(unknown_force); }) == "--force: no actuator 'FLEX9' in the model");
   MjcfRigOptions root_tip;
-  root_tip.end_effector = "palm";
+  root_tip.end_effectors = {"palm"};
   CHECK(error_text([&] { finger_rig(root_tip); }).find("'palm' is the root") != std::string::npos);
   CHECK(error_text([] { load_mjcf_model(edited_fixture("<worldbody>", "<worldbody><bogus/>")); }).find("MuJoCo: ") !=
         std::string::npos);
@@ -314,11 +314,11 @@ TEST_CASE("the joints above the root become base joints that place the root as M
 
 TEST_CASE("an end effector's chain starts at the joint into its finger's first body") {
   MjcfRigOptions options;
-  options.end_effector = "f1b";
+  options.end_effectors = {"f1b"};
   Rig rig = finger_rig(options);
-  CHECK(rig.end_effector->chain_start_joint == "mc1");  // the weld of the metacarpal to the palm
-  options.end_effector = "f2a";
-  CHECK(finger_rig(options).end_effector->chain_start_joint == "mc2");
+  CHECK(rig.end_effectors.front().chain_start_joint == "mc1");  // the weld of the metacarpal to the palm
+  options.end_effectors = {"f2a"};
+  CHECK(finger_rig(options).end_effectors.front().chain_start_joint == "mc2");
 }
 
 TEST_CASE("only the fingers holding the bodies asked for are kept, with the base") {

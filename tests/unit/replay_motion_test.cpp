@@ -26,7 +26,7 @@ TEST_CASE("a replay's vector chains run through the joints to the fingertip") {
   CHECK(*motion.frame_time == Approx(1.0 / 30));
   const VectorChain& last = motion.frames.back().chains[0];
   CHECK(last.vectors.size() == 3);
-  CHECK(last.endnode.isApprox(replay.tip_W.back(), 1e-12));
+  CHECK(last.endnode.isApprox(replay.tip_W.back()[0], 1e-12));
   CHECK(last.vectors[0].pos.isApprox(rig.joints[0].X_WJ.translation(), 1e-9));  // the MCP stays put
 }
 
@@ -44,7 +44,7 @@ TEST_CASE("a replay on the rig's skeleton puts its End Site at the fingertip") {
   CHECK(clip.frames[0][2].translation.isApprox(Eigen::Vector3d(-4.1, 0, 0), 1e-9));
   for (std::size_t f : {std::size_t{0}, std::size_t{11}}) {
     const std::vector<Eigen::Affine3d> X_WJ = world_transforms(clip, f);
-    CHECK((X_WJ[4].translation() / 100).isApprox(replay.tip_W[f], 1e-9));
+    CHECK((X_WJ[4].translation() / 100).isApprox(replay.tip_W[f][0], 1e-9));
   }
   CHECK(clip.frames[11][1].rotation.angularDistance(Eigen::Quaterniond::Identity()) > 0.1);  // the MCP flexed
 }

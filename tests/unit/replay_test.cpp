@@ -43,7 +43,8 @@ TEST_CASE("a replay records every frame: times, poses, joints, tip, activations,
   CHECK(replay.X_WB[0][3].isApprox(rig.bodies[3].X_WB));
   CHECK(replay.joint_positions[9][0] > 0.05);  // the flexor flexes the MCP
   REQUIRE(replay.tip_W.size() == 10);
-  CHECK(replay.tip_W[9].isApprox(replay.X_WB[9][3] * rig.end_effector->p_BE_B));
+  REQUIRE(replay.tip_W[9].size() == 1);
+  CHECK(replay.tip_W[9][0].isApprox(replay.X_WB[9][3] * rig.end_effectors[0].p_BE_B));
   CHECK(replay.activations[4] == Eigen::Vector2d(0.5, 0));
   CHECK(replay.tensions[4] == Eigen::Vector2d(5, 0));  // a·F, F = 10 N
 }
@@ -82,7 +83,7 @@ TEST_CASE("a moving base carries the finger") {
   physics.gravity = false;
   const Replay replay = run(rig, {}, 10, {}, physics, options);
   CHECK(replay.X_WB[9][0].translation().z() == Approx(0.09));
-  CHECK(replay.tip_W[9].z() == Approx(0.09).margin(1e-6));
+  CHECK(replay.tip_W[9][0].z() == Approx(0.09).margin(1e-6));
   options.base_poses.pop_back();
   CHECK_THROWS_WITH(run(rig, {}, 10, {}, physics, options), Catch::Contains("9 frames"));
 }

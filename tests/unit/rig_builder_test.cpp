@@ -318,10 +318,10 @@ TEST_CASE("the extensors' locators lie on the dorsal faces, the flexors' on the 
 
 TEST_CASE("the end effector is the .end point, in its body's frame") {
   Rig rig = forefinger_rig();
-  REQUIRE(rig.end_effector);
-  CHECK(rig.end_effector->name == "endEffectorPointLocator");
-  CHECK(rig.end_effector->body == "DistalPhalange");
-  CHECK(rig.end_effector->chain_start_joint == "WristJnt");
-  Eigen::Vector3d p_WE = rig.find_body("DistalPhalange")->X_WB * rig.end_effector->p_BE_B;
+  REQUIRE(rig.end_effectors.size() == 1);
+  CHECK(rig.end_effectors[0].name == "endEffectorPointLocator");
+  CHECK(rig.end_effectors[0].body == "DistalPhalange");
+  CHECK(rig.end_effectors[0].chain_start_joint == "WristJnt");
+  Eigen::Vector3d p_WE = rig.find_body("DistalPhalange")->X_WB * rig.end_effectors[0].p_BE_B;
   CHECK((p_WE - Eigen::Vector3d(-12.88794707, 6.529908363, 1.065800936) * 0.01).norm() < 1e-15);
 }

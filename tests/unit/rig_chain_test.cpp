@@ -26,7 +26,7 @@ TEST_CASE("the forefinger's chain runs WristJnt, MCP, PIP, DIP, fingertip", "[ri
   CHECK(chain.points[1].name == "MCPJnt");
   CHECK(chain.points[2].name == "PIPJnt");
   CHECK(chain.points[3].name == "DIPJnt");
-  CHECK(chain.points[4].name == rig.end_effector->name);
+  CHECK(chain.points[4].name == rig.end_effectors[0].name);
   CHECK(rig.bodies[chain.root_body].name == "MetacarpalPhalange");
   CHECK(chain.bodies.size() == 4);
   CHECK(sinew::rig_chain(rig, {"MCPJnt", "PIPJnt"}).points.size() == 2);  // not to the end effector
@@ -37,7 +37,7 @@ TEST_CASE("the forefinger's chain runs WristJnt, MCP, PIP, DIP, fingertip", "[ri
   // at rest, the joints are where the .jnt puts them
   const sinew::VectorChain vectors = sinew::rig_vector_chain(chain, rest_poses(rig), 0);
   CHECK(vectors.vectors[1].pos.isApprox(rig.find_joint("MCPJnt")->X_WJ.translation(), 1e-12));
-  CHECK(vectors.endnode.isApprox(rig.bodies[rig.body_index("DistalPhalange")].X_WB * rig.end_effector->p_BE_B, 1e-12));
+  CHECK(vectors.endnode.isApprox(rig.bodies[rig.body_index("DistalPhalange")].X_WB * rig.end_effectors[0].p_BE_B, 1e-12));
   CHECK(vectors.R_WR->isApprox(Eigen::Matrix3d::Identity()));
 }
 

@@ -62,15 +62,15 @@ TEST_CASE("a rig file round-trips exactly") {
   CHECK(again.muscles[7].strands[0][2].height == rig.muscles[7].strands[0][2].height);
   REQUIRE(again.couplings.size() == 1);
   CHECK(again.couplings[0].ratio == 2.0 / 3.0);
-  REQUIRE(again.end_effector);
-  CHECK(again.end_effector->p_BE_B == rig.end_effector->p_BE_B);
+  REQUIRE(again.end_effectors.size() == 1);
+  CHECK(again.end_effectors[0].p_BE_B == rig.end_effectors[0].p_BE_B);
 }
 
 TEST_CASE("a rig without muscles, couplings or end effector round-trips too") {
   Rig rig = full_rig();
   rig.muscles.clear();
   rig.couplings.clear();
-  rig.end_effector.reset();
+  rig.end_effectors.clear();
   std::string text = format_rig(rig);
   CHECK(format_rig(parse_rig("again.rig", text)) == text);
 }

@@ -37,7 +37,7 @@ Rig finger_rig() {
   rig.bodies = {{"Base", at({0, 0, 0}), {}, {}, true}, {"Prox", at({1.5, 0, 0}), {}, {}, false},
                 {"Dist", at({2.5, 0, 0}), {}, {}, false}};
   rig.joints = {hinge("Knuckle", "Base", "Prox", {1, 0, 0}), hinge("Tip", "Prox", "Dist", {2, 0, 0})};
-  rig.end_effector = EndEffector{"fingertip", "Dist", {0.5, 0, 0}, "Knuckle"};
+  rig.end_effectors = {EndEffector{"fingertip", "Dist", {0.5, 0, 0}, "Knuckle"}};
   return rig;
 }
 
@@ -129,11 +129,11 @@ TEST_CASE("bodies' poses give the same vector chains as the joint angles that pu
 
 TEST_CASE("a rig's own chain runs from the end effector's linkID joint to its body") {
   Rig rig = finger_rig();
-  CHECK(end_effector_chain(rig) == std::vector<std::string>{"Knuckle", "Tip"});
-  rig.end_effector->chain_start_joint = "Tip";
-  CHECK(end_effector_chain(rig) == std::vector<std::string>{"Tip"});
-  rig.end_effector->chain_start_joint = "Wrist";
-  CHECK_THROWS_WITH(end_effector_chain(rig), Catch::Contains("linkID joint 'Wrist' is not on the way"));
-  rig.end_effector.reset();
-  CHECK_THROWS_AS(end_effector_chain(rig), Error);
+  CHECK(end_effector_chains(rig) == std::vector<std::vector<std::string>>{{"Knuckle", "Tip"}});
+  rig.end_effectors[0].chain_start_joint = "Tip";
+  CHECK(end_effector_chains(rig) == std::vector<std::vector<std::string>>{{"Tip"}});
+  rig.end_effectors[0].chain_start_joint = "Wrist";
+  CHECK_THROWS_WITH(end_effector_chains(rig), Catch::Contains("linkID joint 'Wrist' is not on the way"));
+  rig.end_effectors.clear();
+  CHECK_THROWS_AS(end_effector_chains(rig), Error);
 }

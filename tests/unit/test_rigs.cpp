@@ -81,7 +81,42 @@ Rig box_finger() {
   tip.body = "Distal";
   tip.p_BE_B = Eigen::Vector3d(-0.01, 0, 0);
   tip.chain_start_joint = "MCP";
-  rig.end_effector = tip;
+  rig.end_effectors = {tip};
+  return rig;
+}
+
+Rig two_box_fingers() {
+  Rig rig = box_finger();
+  rig.name = "two-box-fingers";
+  const Rig first = rig;
+  const Eigen::Vector3d offset(0, 0, 0.03);
+  auto second = [](const std::string& name) { return name == "Base" ? name : name + "2"; };
+  for (std::size_t b = 1; b < first.bodies.size(); ++b) {
+    Body body = first.bodies[b];
+    body.name = second(body.name);
+    body.X_WB.translation() += offset;
+    rig.bodies.push_back(body);
+  }
+  for (Joint joint : first.joints) {
+    joint.name = second(joint.name);
+    joint.parent = second(joint.parent);
+    joint.child = second(joint.child);
+    joint.X_WJ.translation() += offset;
+    rig.joints.push_back(joint);
+  }
+  for (Muscle muscle : first.muscles) {
+    muscle.name = second(muscle.name);
+    for (MuscleLocator& locator : muscle.strands.front()) {
+      if (locator.body == "Base") locator.p_BL_B += offset;
+      locator.body = second(locator.body);
+    }
+    rig.muscles.push_back(muscle);
+  }
+  EndEffector tip = first.end_effectors.front();
+  tip.name = "tip2";
+  tip.body = "Distal2";
+  tip.chain_start_joint = "MCP2";
+  rig.end_effectors.push_back(tip);
   return rig;
 }
 

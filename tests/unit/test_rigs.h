@@ -13,4 +13,9 @@ namespace sinew::test {
 // them, both from the base to the distal phalanx, locators 5 mm off the bone. Gravity −y.
 Rig box_finger();
 
+// Two box fingers on one base: box_finger's, then a copy 3 cm along +z whose bodies, joints
+// and muscles are named as the first's with a "2" ("Proximal2", "MCP2", "flexor2"; the base
+// is shared), with end effectors "tip" and "tip2", one chain each.
+Rig two_box_fingers();
+
 }  // namespace sinew::test

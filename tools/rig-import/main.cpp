@@ -49,7 +49,7 @@ struct Args {
   int max_vertices = 0;
   std::string inertia = "mesh";
   std::string wrap_pose = "mid";
-  std::string end_effector;
+  std::vector<std::string> end_effectors;
   std::vector<std::string> fingers;
   std::string report;
   std::string tendon_check;
@@ -127,8 +127,10 @@ void Configure(CLI::App& app, Args& args) {
                      "MJCF: BODY,BODY...: keep only the fingers holding these bodies (and the base); the muscles "
                      "over the others are left out (default: every finger)")
           ->delimiter(','),
-      app.add_option("--end-effector", args.end_effector,
-                     "MJCF: body carrying the end effector, at its hull vertex farthest from its joint (a fingertip)"),
+      app.add_option("--end-effector", args.end_effectors,
+                     "MJCF: BODY,BODY...: bodies carrying an end effector each, at the hull vertex farthest from its "
+                     "joint (a fingertip), one chain each in the order given (repeatable)")
+          ->delimiter(','),
       app.add_option("--report", args.report,
                      "MJCF: also write what the import kept, left out and moved (a text file)"),
       app.add_option("--tendon-check", args.tendon_check,
@@ -220,7 +222,7 @@ sinew::MjcfRigOptions import_options(const Args& args) {
   options.joint_settings = joint_settings(args);
   options.force_scale = args.force_scale;
   options.forces = muscle_forces(args);
-  options.end_effector = args.end_effector;
+  options.end_effectors = args.end_effectors;
   options.fingers = args.fingers;
   options.locator_tolerance = args.locator_tolerance;
   return options;

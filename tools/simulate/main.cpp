@@ -34,7 +34,8 @@ namespace {
 
 struct Args {
   std::string rig;
-  std::string activations, network, motion;
+  std::string activations, motion;
+  std::vector<std::string> networks;
   std::vector<std::string> activate;
   std::string output, bvh, gltf, activations_out, plot, tip_path;
   double duration = 0;
@@ -64,7 +65,10 @@ void Configure(CLI::App& app, Args& args) {
                     "activation table (.sto: time, then a <muscle>.activation column per muscle; "
                     "what --activations-out writes)");
   drive->add_option("--activate", args.activate, "NAME=a: a muscle held at activation a (repeatable)");
-  drive->add_option("--network", args.network, "controller network (.net; needs --motion)");
+  drive->add_option("--network", args.networks,
+                    "controller network (.net; needs --motion); repeatable: each file's chains follow those of the "
+                    "files before it (five one-finger networks drive a five-chain motion's chains 0-4 in order), "
+                    "its muscles by name");
   drive->require_option(1);
   app.add_option("--motion", args.motion,
                  "motion (.vec): its frames and frame time, and its base, which moves the rig's kinematic root");
@@ -80,7 +84,7 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--gltf", args.gltf, "also the rig's hulls animated (.glb, for any glTF viewer)");
   app.add_option("--activations-out", args.activations_out, "also the activations per frame (.sto)");
   app.add_option("--plot", args.plot, "also an activation-time graph per muscle (.svg)");
-  app.add_option("--tip-path", args.tip_path, "also the fingertip's position per frame (.csv)");
+  app.add_option("--tip-path", args.tip_path, "also every end effector's position per frame (.csv)");
   app.add_option("--duration", args.duration,
                  "seconds to simulate (default: the motion's length, else the table's last time, else 1)")
       ->check(CLI::NonNegativeNumber);
@@ -106,8 +110,8 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--armature", args.armature, "inertia added to every joint coordinate, kg·m²")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--chain", args.chains,
-                 "rig joints of one output chain, root first, comma-separated (repeatable; default: from the end "
-                 "effector's linkID joint to the end effector)");
+                 "rig joints of one output chain, root first, comma-separated (repeatable; default: per end effector "
+                 "the chain from its linkID joint to it)");
   app.add_option("--unit", args.unit, "length unit of the .vec written")->check(CLI::IsMember({"m", "cm", "mm"}));
 }
 
@@ -120,9 +124,29 @@ std::vector<std::pair<std::string, double>> named_numbers(const std::vector<std:
   return named;
 }
 
+// The controller of the --network files, merged in the order given. A file that does not say
+// what its networks read and drive (the thesis's .net) is wired to the rig, alone only.
+sinew::Controller read_controllers(const std::vector<std::string>& paths, const sinew::Rig& rig) {
+  std::vector<sinew::Controller> controllers;
+  std::vector<sinew::SourceLocation> sources;
+  for (const std::string& path : paths) {
+    sinew::NetFile net = sinew::read_net_file(path);
+    if (!net.wired) {
+      if (paths.size() > 1) {
+        throw sinew::Error({path, 0}, "the file does not say which chains and muscles its networks drive (no "
+                                      "<inputmodel>): it cannot be given with other --network files");
+      }
+      sinew::wire_controller(net.controller, rig);
+    }
+    controllers.push_back(std::move(net.controller));
+    sources.push_back({path, 0});
+  }
+  return sinew::merge_controllers(controllers, sources);
+}
+
 int Run(const Args& args) {
   const sinew::Rig rig = sinew::read_rig_file(args.rig);
-  if (!args.tip_path.empty() && !rig.end_effector) {
+  if (!args.tip_path.empty() && rig.end_effectors.empty()) {
     throw sinew::Error({args.rig, 0}, "the rig has no end effector: no tip path to write");
   }
 
@@ -155,12 +179,10 @@ int Run(const Args& args) {
 
   std::unique_ptr<sinew::ActivationSource> source;
   double default_seconds = 1;
-  if (!args.network.empty()) {
+  if (!args.networks.empty()) {
     // The controller reads the captured clip frame by frame (train-controller's input model).
     if (motion.frames.empty()) throw sinew::Error({"--network", 0}, "a controller network replays a motion: give --motion CLIP.vec");
-    sinew::NetFile net = sinew::read_net_file(args.network);
-    if (!net.wired) sinew::wire_controller(net.controller, rig);
-    source = std::make_unique<sinew::ControllerSource>(std::move(net.controller), motion, rig);
+    source = std::make_unique<sinew::ControllerSource>(read_controllers(args.networks, rig), motion, rig);
   } else if (!args.activations.empty()) {
     auto table = std::make_unique<sinew::TableActivations>(
         static_cast<int>(rig.muscles.size()), sinew::read_muscle_curves(args.activations, rig, sinew::MuscleTableKind::Activation));
@@ -193,7 +215,7 @@ int Run(const Args& args) {
   // Every output is made before any is written: a failure leaves none behind.
   std::vector<std::vector<std::string>> chains;
   for (const std::string& chain : args.chains) chains.push_back(sinew::parse_joint_list(chain, "--chain"));
-  if (chains.empty()) chains.push_back(sinew::end_effector_chain(rig));
+  if (chains.empty()) chains = sinew::end_effector_chains(rig);
   std::vector<std::pair<std::string, std::string>> outputs;
   const sinew::Motion replayed = sinew::replay_vectors(rig, replay, chains, "--chain");
   outputs.emplace_back(args.output, sinew::format_vec(replayed, args.unit));
@@ -204,7 +226,9 @@ int Run(const Args& args) {
     }
     std::vector<std::vector<sinew::VectorChain>> simulated;
     for (const sinew::MotionFrame& frame : replayed.frames) simulated.push_back(frame.chains);
-    outputs.emplace_back(args.report, sinew::format_tracking_report(sinew::tracking_error(motion, simulated), chains,
+    std::vector<std::string> ends;
+    for (const std::vector<std::string>& chain : chains) ends.push_back(sinew::chain_end_name(rig, chain));
+    outputs.emplace_back(args.report, sinew::format_tracking_report(sinew::tracking_error(motion, simulated), chains, ends,
                                                                     static_cast<int>(replayed.frames.size()),
                                                                     std::filesystem::path(args.motion).filename().string()));
   }
@@ -224,7 +248,11 @@ int Run(const Args& args) {
         sinew::plot_of_columns("Muscle activations of " + rig.name, names, replay.times, replay.activations);
     outputs.emplace_back(args.plot, sinew::format_svg_plot(plot));
   }
-  if (!args.tip_path.empty()) outputs.emplace_back(args.tip_path, sinew::format_tip_path(replay.times, replay.tip_W));
+  if (!args.tip_path.empty()) {
+    std::vector<std::string> names;
+    for (const sinew::EndEffector& end : rig.end_effectors) names.push_back(end.name);
+    outputs.emplace_back(args.tip_path, sinew::format_tip_path(replay.times, replay.tip_W, names));
+  }
   for (const auto& [path, contents] : outputs) sinew::write_file_atomically(path, contents);
   return 0;
 }
