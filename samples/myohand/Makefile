@@ -1,9 +1,12 @@
 # The real hand in batch: MyoHand (rig-import --mjcf) and a folder of MyoDM clips (.mot, from
 # `make realdata`), a chain, a network and a rig per finger, and per clip and finger a replayed
 # clip, an activation table, a plot and a tracking report, with the constant-activation
-# baseline's report beside it. Runs in parallel under make -j; only what changed is rebuilt.
+# baseline's report beside it; and the whole hand (every finger of FINGERS in one rig, a chain
+# each) replayed per clip by the fingers' networks together. Runs in parallel under make -j;
+# only what changed is rebuilt.
 #
-#   make -C samples/myohand -j2                       every clip, every finger
+#   make -C samples/myohand -j2                       every clip, every finger, the whole hand
+#   make -C samples/myohand -j2 hand                  the whole hand only (and the networks it needs)
 #   make -C samples/myohand -j2 FINGERS=index CLIPS="phone_lift train_play1"
 #   make -C samples/myohand summary                   the reports as one table
 #
@@ -48,6 +51,9 @@ chain_middle := thirdmc,mcp3,pm3_flexion,md3_flexion
 chain_ring := fourthmc,mcp4,pm4_flexion,md4_flexion
 chain_little := fifthmc,mcp5,pm5_flexion,md5_flexion
 chain_thumb := trapezium,cmc,mp_flexion,ip_flexion
+# The --chain options of a folder's clips: a finger's own chain, or the whole hand's, one per
+# finger in FINGERS order.
+chain_options = $(foreach f,$(if $(filter hand,$(1)),$(FINGERS),$(1)),--chain $(chain_$(f)))
 
 RIG_OPTIONS ?= --max-vertices 64 --force-scale 0.3
 TRAIN_OPTIONS ?= --optimizer cmaes --cma-covariance full --init-sigma 0.3 --threshold-genes --hidden 10 --state-feedback --spacing 1 \
@@ -56,12 +62,16 @@ GENERATIONS ?= 300
 THREADS ?= 1
 BASE := --base rig-rest
 
-.PHONY: all rigs networks summary clean
+.PHONY: all hand rigs networks summary clean
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
 
-all: $(foreach f,$(FINGERS),$(foreach c,$(CLIPS),$(OUT)/$(f)/$(c).report $(OUT)/$(f)/$(c).constant.report))
-rigs: $(foreach f,$(FINGERS),$(OUT)/rigs/$(f).rig)
+# The whole hand is part of `all` when FINGERS names several fingers (a hand of one finger is
+# that finger's rig again).
+all: $(foreach f,$(FINGERS),$(foreach c,$(CLIPS),$(OUT)/$(f)/$(c).report $(OUT)/$(f)/$(c).constant.report)) \
+  $(if $(word 2,$(FINGERS)),hand)
+hand: $(foreach c,$(CLIPS),$(OUT)/hand/$(c).report)
+rigs: $(foreach f,$(FINGERS),$(OUT)/rigs/$(f).rig) $(OUT)/rigs/hand.rig
 networks: $(foreach f,$(FINGERS),$(OUT)/$(f)/network.net)
 
 $(MODEL):
@@ -73,11 +83,18 @@ $(OUT)/rigs/%.rig: $(MODEL) $(BIN)/rig-import
 	$(BIN)/rig-import --mjcf $(MODEL) -o $@ --fingers $(tip_$*) --end-effector $(tip_$*) $(RIG_OPTIONS) \
 	  --report $(OUT)/rigs/$*.report
 
-# The clip as the finger's chain, its wrist moving the base.
+# The whole hand: the kinematic base and every finger of FINGERS, an end effector (a chain)
+# per finger, in FINGERS order.
+$(OUT)/rigs/hand.rig: $(MODEL) $(BIN)/rig-import
+	@mkdir -p $(@D)
+	$(BIN)/rig-import --mjcf $(MODEL) -o $@ $(foreach f,$(FINGERS),--fingers $(tip_$(f)) --end-effector $(tip_$(f))) \
+	  $(RIG_OPTIONS) --report $(OUT)/rigs/hand.report
+
+# The clip as the finger's chain (the whole hand's: a chain per finger), its wrist moving the base.
 $(OUT)/%.vec: $(BIN)/mocap-to-vectors
 	@mkdir -p $(@D)
 	$(BIN)/mocap-to-vectors $(MOT)/$(notdir $*).mot --rig $(OUT)/rigs/$(patsubst %/,%,$(dir $*)).rig \
-	  --chain $(chain_$(patsubst %/,%,$(dir $*))) -o $@ 2> $@.warnings
+	  $(call chain_options,$(patsubst %/,%,$(dir $*))) -o $@ 2> $@.warnings
 
 # The finger's network, trained on its clips, with the training's wall time.
 $(OUT)/%/network.net: $(OUT)/rigs/%.rig $$(call training_vecs,$$*) $(BIN)/train-controller
@@ -109,6 +126,14 @@ $(foreach c,$(CLIPS),$(OUT)/$(1)/$(c).report): $(OUT)/$(1)/network.net
 $(foreach c,$(CLIPS),$(OUT)/$(1)/$(c).constant.report): $(OUT)/$(1)/constant.sto
 endef
 $(foreach f,$(FINGERS),$(eval $(call finger_rules,$(f))))
+
+# Per clip the whole hand's replay by the fingers' networks together, each driving its own
+# chain (in FINGERS order) and muscles: clip, activations, plot, report.
+$(foreach c,$(CLIPS),$(OUT)/hand/$(c).vec): $(OUT)/hand/%.vec: $(MOT)/%.mot $(OUT)/rigs/hand.rig
+$(OUT)/hand/%.report: $(OUT)/hand/%.vec $(OUT)/rigs/hand.rig $(foreach f,$(FINGERS),$(OUT)/$(f)/network.net) $(BIN)/simulate
+	$(BIN)/simulate $(OUT)/rigs/hand.rig $(foreach f,$(FINGERS),--network $(OUT)/$(f)/network.net) --motion $< $(BASE) \
+	  -o $(OUT)/hand/$*.replay.vec --activations-out $(OUT)/hand/$*.activations.sto \
+	  --plot $(OUT)/hand/$*.activations.svg --report $@
 
 # Per finger its training clip and wall time, then per clip the trained network's errors
 # (report) and the constant baseline's (constant.report).

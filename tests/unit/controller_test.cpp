@@ -176,3 +176,27 @@ TEST_CASE("an input that never moves is centred, and scaled by the floor", "[con
     CHECK(net.input_weights()[j] * x[j % 9] - net.input_thresholds()[j] == Approx(0).margin(1e-12));
   }
 }
+
+TEST_CASE("controllers merged: each one's chains follow the chains of those before it, muscles by name", "[controller]") {
+  const Rig rig = test::forefinger_rig();
+  Controller first = design_controller(rig, {4}, ControllerDesign());
+  Controller second = first;
+  second.parts[0].muscles = {"a", "b", "c", "d", "e", "f", "g", "h"};
+  Controller third = second;
+  third.parts.push_back(third.parts[0]);
+  third.parts[0].muscles = {"i"};
+  third.parts[1].chains = {1};
+  third.parts[1].muscles = {"j"};
+  const Controller merged = merge_controllers({first, second, third}, {{"1.net", 0}, {"2.net", 0}, {"3.net", 0}});
+  REQUIRE(merged.parts.size() == 4);
+  CHECK(merged.parts[0].chains == std::vector<int>{0});
+  CHECK(merged.parts[1].chains == std::vector<int>{1});
+  CHECK(merged.parts[2].chains == std::vector<int>{2});  // the third file reads its chains 0 and 1 ...
+  CHECK(merged.parts[3].chains == std::vector<int>{3});  // ... as the motion's 2 and 3
+  CHECK(merged.parts[1].muscles == second.parts[0].muscles);
+  CHECK(merged.gene_count() == first.gene_count() + second.gene_count() + third.gene_count());
+  // One file alone is itself.
+  CHECK(merge_controllers({first}, {{"1.net", 0}}).genes() == first.genes());
+  CHECK(test::error_text([&] { merge_controllers({first, second, first}, {{"1.net", 0}, {"2.net", 0}, {"3.net", 0}}); }) ==
+        "3.net: muscle muscleGrp_distalEXT is driven by 1.net too: each muscle may be driven by one network file only");
+}

@@ -344,3 +344,18 @@ TEST_CASE("finger joints are stiffer towards the palm") {
   CHECK(finger_stiffness(3) == 0.02);
   CHECK(finger_stiffness(4) == 0.02);
 }
+
+TEST_CASE("several end effectors, one chain each in the order given: both fingers in one rig") {
+  MjcfRigOptions options;
+  options.fingers = {"f2a", "f1b"};
+  options.end_effectors = {"f2a", "f1b"};
+  const Rig rig = finger_rig(options);
+  REQUIRE(rig.end_effectors.size() == 2);
+  CHECK(rig.end_effectors[0].name == "f2a_tip");
+  CHECK(rig.end_effectors[0].chain_start_joint == "mc2");
+  CHECK(rig.end_effectors[1].name == "f1b_tip");
+  CHECK(rig.end_effectors[1].chain_start_joint == "mc1");
+  CHECK(rig.muscles.size() == finger_rig({}).muscles.size());  // both fingers' muscles
+  options.end_effectors = {"f1b", "f1b"};
+  CHECK(error_text([&] { finger_rig(options); }).find("--end-effector: 'f1b' is given twice") != std::string::npos);
+}

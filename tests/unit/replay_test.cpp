@@ -166,3 +166,18 @@ TEST_CASE("the worst limit violation is the farthest any coordinate went past it
   replay.joint_positions.pop_back();
   CHECK(worst_limit_violation(rig, replay) == 0);
 }
+
+TEST_CASE("a replay records every end effector's tip; two fingers on a kinematic base move as each alone") {
+  const Rig alone = test::box_finger();
+  const Rig both = test::two_box_fingers();
+  const Replay one = run(alone, {{"flexor", 0.5}}, 20);
+  const Replay two = run(both, {{"flexor", 0.5}, {"extensor2", 0.3}}, 20);
+  REQUIRE(two.tip_W.size() == 20);
+  REQUIRE(two.tip_W[19].size() == 2);
+  const int distal2 = both.body_index("Distal2");
+  CHECK(two.tip_W[19][1].isApprox(two.X_WB[19][distal2] * both.end_effectors[1].p_BE_B));
+  CHECK(two.X_WB[19][distal2].translation().y() > both.bodies[distal2].X_WB.translation().y());  // extended
+  // No contact, a base that does not move: the first finger moves as it does alone.
+  for (int b = 0; b < 4; ++b) CHECK((two.X_WB[19][b].matrix() - one.X_WB[19][b].matrix()).norm() < 1e-9);
+  CHECK((two.tip_W[19][0] - one.tip_W[19][0]).norm() < 1e-9);
+}

@@ -5,6 +5,7 @@
 #include "formats/motion_input.h"
 #include "forefinger_sample.h"
 #include "lib/motion/pose_differential.h"
+#include "test_rigs.h"
 
 using sinew::test::sample_path;
 
@@ -55,4 +56,19 @@ TEST_CASE("at rest the rig's chain is the captured sample's first pose", "[rig_c
   for (std::size_t i = 0; i < 4; ++i) {
     CHECK((rest.vectors[i].pos - captured.vectors[i].pos).norm() < 1e-6);
   }
+}
+
+TEST_CASE("a rig offers one chain per end effector, in order, each ending at its own", "[rig_chain]") {
+  const sinew::Rig rig = sinew::test::two_box_fingers();
+  const std::vector<sinew::RigChain> chains = sinew::rig_chains(rig);
+  REQUIRE(chains.size() == 2);
+  std::vector<std::string> second;
+  for (const sinew::RigChainPoint& point : chains[1].points) second.push_back(point.name);
+  CHECK(second == std::vector<std::string>{"MCP2", "PIP2", "DIP2", "tip2"});
+  CHECK(chains[0].points.back().name == "tip");
+  CHECK(rig.bodies[chains[1].root_body].name == "Proximal2");
+  CHECK(chains[1].points.back().p_BP_B == rig.end_effectors[1].p_BE_B);
+  // The second finger's muscles move the second chain, the first's the first.
+  CHECK(sinew::chain_muscles(rig, chains[0]) == std::vector<int>{0, 1});
+  CHECK(sinew::chain_muscles(rig, chains[1]) == std::vector<int>{2, 3});
 }

@@ -3,6 +3,7 @@
 #include "formats/rig_file.h"
 #include "tests/unit/error_text.h"
 #include "tests/unit/forefinger_sample.h"
+#include "tests/unit/test_rigs.h"
 
 using namespace sinew;
 using sinew::test::error_text;
@@ -121,4 +122,20 @@ TEST_CASE("malformed rig files are errors at their line") {
   CHECK(rig_error(replaced(text, "referencejoint=PIPJnt", "referencejoint=KnuckleJnt")) ==
         "t.rig:" + std::to_string(line_of(text, "<coupling>")) + ": unknown joint 'KnuckleJnt'");
   CHECK(rig_error(text + "<rig>\n") == "t.rig:" + std::to_string(lines + 1) + ": text after </rig>");
+}
+
+TEST_CASE("a rig with several end effectors writes them in order and reads them back") {
+  const Rig rig = test::two_box_fingers();
+  const std::string text = format_rig(rig);
+  const Rig again = parse_rig("hand.rig", text);
+  REQUIRE(again.end_effectors.size() == 2);
+  CHECK(again.end_effectors[0].name == "tip");
+  CHECK(again.end_effectors[1].name == "tip2");
+  CHECK(again.end_effectors[1].body == "Distal2");
+  CHECK(again.end_effectors[1].chain_start_joint == "MCP2");
+  CHECK(again.end_effectors[1].p_BE_B == rig.end_effectors[1].p_BE_B);
+  CHECK(format_rig(again) == text);
+  const std::string twice = replaced(text, "name=tip2", "name=tip");
+  CHECK(rig_error(twice) == "t.rig:" + std::to_string(line_of(twice, "<endeffector>\nname=tip\nbody=Distal2")) +
+                                ": a second end effector named 'tip'");
 }

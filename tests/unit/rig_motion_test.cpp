@@ -5,6 +5,7 @@
 #include "formats/mot.h"
 #include "lib/core/error.h"
 #include "lib/motion/rig_motion.h"
+#include "tests/unit/test_rigs.h"
 #include "tests/unit/test_support.h"
 
 using namespace sinew;
@@ -136,4 +137,16 @@ TEST_CASE("a rig's own chain runs from the end effector's linkID joint to its bo
   CHECK_THROWS_WITH(end_effector_chains(rig), Catch::Contains("linkID joint 'Wrist' is not on the way"));
   rig.end_effectors.clear();
   CHECK_THROWS_AS(end_effector_chains(rig), Error);
+}
+
+TEST_CASE("a rig's own chains: one per end effector, in order, each named by its end") {
+  const Rig rig = test::two_box_fingers();
+  CHECK(end_effector_chains(rig) == std::vector<std::vector<std::string>>{{"MCP", "PIP", "DIP"}, {"MCP2", "PIP2", "DIP2"}});
+  CHECK(chain_end_name(rig, {"MCP2", "PIP2", "DIP2"}) == "tip2");
+  CHECK(chain_end_name(rig, {"MCP", "PIP"}) == "PIP");  // no end effector on the middle phalanx
+  // The poses' chains end at each chain's own end effector.
+  const Motion motion = rig_poses_to_vectors(rig, {forward_kinematics(rig, rest_coordinates(rig))}, std::nullopt,
+                                             end_effector_chains(rig), "test");
+  REQUIRE(motion.frames.front().chains.size() == 2);
+  CHECK(motion.frames.front().chains[1].endnode.isApprox(rig.find_body("Distal2")->X_WB * rig.end_effectors[1].p_BE_B));
 }
