@@ -8,6 +8,7 @@
 #include "lib/motion/pose_differential.h"
 #include "lib/physics/physics_world.h"
 #include "lib/rig/forward_kinematics.h"
+#include "test_rigs.h"
 
 using namespace sinew;
 
@@ -94,4 +95,31 @@ TEST_CASE("a world set to joint coordinates stands there at rest", "[start_pose]
   CHECK(chain_differential(simulated, expected.chains[0], PoseSpace::LocalRootFrame) < 1e-9);
   CHECK(test::error_text([&] { world->set_joint_positions(Eigen::VectorXd::Zero(3)); }) ==
         "the rig has 4 joint coordinates, not 3");
+}
+
+TEST_CASE("fingers that share no joint start each as it would alone", "[start_pose]") {
+  const Rig alone = test::box_finger();
+  const Rig both = test::two_box_fingers();
+  // The first finger bent one way, the second another (the second past the DIP's 90° limit).
+  JointCoordinates q = rest_coordinates(both);
+  const std::vector<double> angles = {0.3, 0.5, 0.2, 0.6, 0.1, 2.0};
+  for (std::size_t j = 0; j < 6; ++j) q[j][0] = angles[j];
+  const RigPose pose = forward_kinematics(both, q);
+  const std::vector<RigChain> chains = rig_chains(both);
+  MotionFrame frame, first, second;
+  for (std::size_t c = 0; c < 2; ++c) frame.chains.push_back(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)));
+  first.chains = {frame.chains[0]};
+  second.chains = {frame.chains[1]};
+  const Eigen::VectorXd fitted = matching_coordinates(both, frame);
+  REQUIRE(fitted.size() == 6);
+  // Each finger's coordinates are exactly those its chain alone gives, in a rig of that finger.
+  CHECK(fitted.head(3) == matching_coordinates(alone, first));
+  // The chains start at the MCP, so in their root's frame only the PIP and DIP show.
+  CHECK(fitted[1] == Approx(0.5).margin(1e-6));
+  CHECK(fitted[2] == Approx(0.2).margin(1e-6));
+  Rig second_alone = both;  // the second finger's end effector alone
+  second_alone.end_effectors.erase(second_alone.end_effectors.begin());
+  const Eigen::VectorXd second_fit = matching_coordinates(second_alone, second);
+  CHECK(fitted.tail(3) == second_fit.tail(3));
+  CHECK(fitted[5] == Approx(M_PI / 2));  // held at its limit
 }
