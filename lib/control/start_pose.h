@@ -24,7 +24,8 @@ bool parse_start_pose(const std::string& text, StartPose& start);
 // (rig_chains, matched in order with `frame`'s) point as the frame's do: every vector after
 // the root, compared as a unit direction in its chain's local frame (the root frame where the
 // frame's chain carries one, else the root vector's), so that the base's own pose does not
-// matter. Levenberg–Marquardt from the rest pose, each coordinate kept within its limits;
+// matter. Levenberg–Marquardt from the rest pose, each coordinate kept within its limits,
+// chains that share no coordinate (a hand's fingers) each fitted alone over its own;
 // coordinates no chain depends on stay 0, and a frame within 1e-6 of the rest pose's
 // directions gives 0 exactly. A chain of the frame with its root vector alone (a motion that
 // moves only the base) matches nothing; fewer chains than the rig's, or a chain of another
