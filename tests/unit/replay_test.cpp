@@ -43,7 +43,8 @@ TEST_CASE("a replay records every frame: times, poses, joints, tip, activations,
   CHECK(replay.X_WB[0][3].isApprox(rig.bodies[3].X_WB));
   CHECK(replay.joint_positions[9][0] > 0.05);  // the flexor flexes the MCP
   REQUIRE(replay.tip_W.size() == 10);
-  CHECK(replay.tip_W[9].isApprox(replay.X_WB[9][3] * rig.end_effector->p_BE_B));
+  REQUIRE(replay.tip_W[9].size() == 1);
+  CHECK(replay.tip_W[9][0].isApprox(replay.X_WB[9][3] * rig.end_effectors[0].p_BE_B));
   CHECK(replay.activations[4] == Eigen::Vector2d(0.5, 0));
   CHECK(replay.tensions[4] == Eigen::Vector2d(5, 0));  // a·F, F = 10 N
 }
@@ -82,7 +83,7 @@ TEST_CASE("a moving base carries the finger") {
   physics.gravity = false;
   const Replay replay = run(rig, {}, 10, {}, physics, options);
   CHECK(replay.X_WB[9][0].translation().z() == Approx(0.09));
-  CHECK(replay.tip_W[9].z() == Approx(0.09).margin(1e-6));
+  CHECK(replay.tip_W[9][0].z() == Approx(0.09).margin(1e-6));
   options.base_poses.pop_back();
   CHECK_THROWS_WITH(run(rig, {}, 10, {}, physics, options), Catch::Contains("9 frames"));
 }
@@ -164,4 +165,19 @@ TEST_CASE("the worst limit violation is the farthest any coordinate went past it
   CHECK(worst_limit_violation(rig, replay) == Approx(0.01));
   replay.joint_positions.pop_back();
   CHECK(worst_limit_violation(rig, replay) == 0);
+}
+
+TEST_CASE("a replay records every end effector's tip; two fingers on a kinematic base move as each alone") {
+  const Rig alone = test::box_finger();
+  const Rig both = test::two_box_fingers();
+  const Replay one = run(alone, {{"flexor", 0.5}}, 20);
+  const Replay two = run(both, {{"flexor", 0.5}, {"extensor2", 0.3}}, 20);
+  REQUIRE(two.tip_W.size() == 20);
+  REQUIRE(two.tip_W[19].size() == 2);
+  const int distal2 = both.body_index("Distal2");
+  CHECK(two.tip_W[19][1].isApprox(two.X_WB[19][distal2] * both.end_effectors[1].p_BE_B));
+  CHECK(two.X_WB[19][distal2].translation().y() > both.bodies[distal2].X_WB.translation().y());  // extended
+  // No contact, a base that does not move: the first finger moves as it does alone.
+  for (int b = 0; b < 4; ++b) CHECK((two.X_WB[19][b].matrix() - one.X_WB[19][b].matrix()).norm() < 1e-9);
+  CHECK((two.tip_W[19][0] - one.tip_W[19][0]).norm() < 1e-9);
 }

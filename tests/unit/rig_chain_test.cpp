@@ -5,6 +5,7 @@
 #include "formats/motion_input.h"
 #include "forefinger_sample.h"
 #include "lib/motion/pose_differential.h"
+#include "test_rigs.h"
 
 using sinew::test::sample_path;
 
@@ -26,7 +27,7 @@ TEST_CASE("the forefinger's chain runs WristJnt, MCP, PIP, DIP, fingertip", "[ri
   CHECK(chain.points[1].name == "MCPJnt");
   CHECK(chain.points[2].name == "PIPJnt");
   CHECK(chain.points[3].name == "DIPJnt");
-  CHECK(chain.points[4].name == rig.end_effector->name);
+  CHECK(chain.points[4].name == rig.end_effectors[0].name);
   CHECK(rig.bodies[chain.root_body].name == "MetacarpalPhalange");
   CHECK(chain.bodies.size() == 4);
   CHECK(sinew::rig_chain(rig, {"MCPJnt", "PIPJnt"}).points.size() == 2);  // not to the end effector
@@ -37,7 +38,7 @@ TEST_CASE("the forefinger's chain runs WristJnt, MCP, PIP, DIP, fingertip", "[ri
   // at rest, the joints are where the .jnt puts them
   const sinew::VectorChain vectors = sinew::rig_vector_chain(chain, rest_poses(rig), 0);
   CHECK(vectors.vectors[1].pos.isApprox(rig.find_joint("MCPJnt")->X_WJ.translation(), 1e-12));
-  CHECK(vectors.endnode.isApprox(rig.bodies[rig.body_index("DistalPhalange")].X_WB * rig.end_effector->p_BE_B, 1e-12));
+  CHECK(vectors.endnode.isApprox(rig.bodies[rig.body_index("DistalPhalange")].X_WB * rig.end_effectors[0].p_BE_B, 1e-12));
   CHECK(vectors.R_WR->isApprox(Eigen::Matrix3d::Identity()));
 }
 
@@ -55,4 +56,19 @@ TEST_CASE("at rest the rig's chain is the captured sample's first pose", "[rig_c
   for (std::size_t i = 0; i < 4; ++i) {
     CHECK((rest.vectors[i].pos - captured.vectors[i].pos).norm() < 1e-6);
   }
+}
+
+TEST_CASE("a rig offers one chain per end effector, in order, each ending at its own", "[rig_chain]") {
+  const sinew::Rig rig = sinew::test::two_box_fingers();
+  const std::vector<sinew::RigChain> chains = sinew::rig_chains(rig);
+  REQUIRE(chains.size() == 2);
+  std::vector<std::string> second;
+  for (const sinew::RigChainPoint& point : chains[1].points) second.push_back(point.name);
+  CHECK(second == std::vector<std::string>{"MCP2", "PIP2", "DIP2", "tip2"});
+  CHECK(chains[0].points.back().name == "tip");
+  CHECK(rig.bodies[chains[1].root_body].name == "Proximal2");
+  CHECK(chains[1].points.back().p_BP_B == rig.end_effectors[1].p_BE_B);
+  // The second finger's muscles move the second chain, the first's the first.
+  CHECK(sinew::chain_muscles(rig, chains[0]) == std::vector<int>{0, 1});
+  CHECK(sinew::chain_muscles(rig, chains[1]) == std::vector<int>{2, 3});
 }
