@@ -145,6 +145,11 @@ summary: all
 	      printf '%s\t%s\t%s\t%s\n' $(f) $$c $$kind "$$(awk 'NR>2 { printf "%s %s %s  ", $$1, $$2, $$3 }' $(OUT)/$(f)/$$c.$$kind)"; \
 	    done; \
 	  done;)
+	@for c in $(CLIPS); do \
+	  if [ -f $(OUT)/hand/$$c.report ]; then \
+	    printf 'hand\t%s\treport\t%s\n' $$c "$$(awk 'NR>2 { printf "%s %s %s  ", $$1, $$2, $$3 }' $(OUT)/hand/$$c.report)"; \
+	  fi; \
+	done
 
 clean:
 	rm -rf $(OUT)
