@@ -115,6 +115,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
     drive.tensions(a, t, tension);
     out.activations.push_back(a);
     out.tensions.push_back(tension);
+    if (options.on_frame) options.on_frame(frame, options.frames);
     if (frame + 1 == options.frames) break;
 
     // A base that stands still over the frame stays where the frame began (no interpolation).

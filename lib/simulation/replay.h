@@ -3,6 +3,7 @@
 // it records the state, asks the activation source for the frame's activations, and steps
 // the world options().substeps times with the muscle forces recomputed at every step.
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct ReplayOptions {
   // empty: the base stays where it is.
   std::vector<Eigen::Isometry3d> base_poses;
   BlowUpLimits limits;
+  // Called after each frame is recorded with its index and the frame count (a tool's progress
+  // line); empty: nothing.
+  std::function<void(int frame, int frames)> on_frame;
 };
 
 // What a replay recorded, frame by frame (frame f at time `times[f]`).

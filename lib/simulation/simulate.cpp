@@ -18,6 +18,7 @@ Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings
   options.model = settings.model;
   options.base_poses = settings.base_poses;
   options.limits = settings.limits;
+  options.on_frame = settings.on_frame;
   return replay(*world, source, drive, options);
 }
 

@@ -2,6 +2,7 @@
 // simulate as a library call: a rig, what drives its muscles, and the settings, in; the
 // replay out.
 
+#include <functional>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -20,6 +21,7 @@ struct SimulateSettings {
   // The joint coordinates it starts at (joint_coordinates order), at rest; empty: the rest pose.
   Eigen::VectorXd start_positions;
   BlowUpLimits limits;
+  std::function<void(int frame, int frames)> on_frame;  // ReplayOptions::on_frame
 };
 
 // The frames of a replay `seconds` long at `frame_rate`: the start, then one per frame time.

@@ -2,6 +2,7 @@
 // replaying a motion) in the physics engine; the replay as vector chains, BVH, glTF, an activation
 // table, an activation plot and the fingertip's path.
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
@@ -28,6 +29,7 @@
 #include "lib/simulation/replay_motion.h"
 #include "lib/simulation/simulate.h"
 #include "lib/training/tracking_error.h"
+#include "tools/common/progress_bar.h"
 #include "tools/common/tool_main.h"
 
 namespace {
@@ -56,6 +58,7 @@ struct Args {
   std::string report;
   std::vector<std::string> chains;
   std::string unit = "m";
+  bool quiet = false;
 };
 
 void Configure(CLI::App& app, Args& args) {
@@ -107,6 +110,7 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--seed", args.seed, "seed of the noise");
   app.add_flag("--no-gravity", args.no_gravity, "simulate without gravity");
   app.add_flag("--collisions", args.collisions, "let the bones of the finger collide (those not joined to each other)");
+  app.add_flag("-q,--quiet", args.quiet, "no progress line on the terminal");
   app.add_option("--armature", args.armature, "inertia added to every joint coordinate, kg·m²")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--chain", args.chains,
@@ -216,7 +220,16 @@ int Run(const Args& args) {
     }
   }
 
+  // A progress line on a terminal, every simulated second of motion.
+  sinew::ProgressBar progress(args.quiet);
+  const int frames_per_second = std::max(1, static_cast<int>(rate));
+  settings.on_frame = [&progress, frames_per_second](int frame, int frames) {
+    if ((frame + 1) % frames_per_second == 0 || frame + 1 == frames) {
+      progress.show("frame " + std::to_string(frame + 1) + "/" + std::to_string(frames));
+    }
+  };
   const sinew::Replay replay = sinew::simulate(rig, *source, settings);
+  progress.finish();
 
   // Every output is made before any is written: a failure leaves none behind.
   std::vector<std::vector<std::string>> chains;
