@@ -1,7 +1,8 @@
 #!/bin/sh
 # Integration test on the real hand (ctest: integration/real-hand): MyoHand's index finger
 # imported from its MJCF, one MyoDM clip as its chain, a network trained briefly on it, and
-# the replay's fingertip error checked to be below the best constant activations'.
+# the replay's fingertip error checked to be below the best constant activations'; then the
+# whole hand as one rig, where that network must move the index finger as in its own rig.
 #   tests/integration/real_hand.sh BIN ROOT
 # The data is `make realdata`'s ($SINEW_DATA, default ~/.cache/sinew/myosuite-2.12.2). When it
 # is not there yet, the test fetches it with scripts/realdata (a 90 MB download from PyPI, a
@@ -37,3 +38,21 @@ awk -v a="$trained" -v b="$constant" 'BEGIN { exit !(a < b) }' || {
     echo "real-hand: the trained network does not track better than the constant baseline" >&2
     exit 1
 }
+
+# The whole hand as one rig, five chains, the index finger's network driving its chain: the
+# fingers are independent (a kinematic base, no finger contact), so the index finger moves as
+# it does in its own rig, and its report lines read the same.
+tips=distph2,distph3,distph4,distph5,distal_thumb
+"$bin/rig-import" --mjcf "$model" -o hand.rig --fingers $tips --end-effector $tips --max-vertices 64 --force-scale 0.3
+"$bin/mocap-to-vectors" "$clip" --rig hand.rig --chain secondmc,mcp2,pm2_flexion,md2_flexion \
+    --chain thirdmc,mcp3,pm3_flexion,md3_flexion --chain fourthmc,mcp4,pm4_flexion,md4_flexion \
+    --chain fifthmc,mcp5,pm5_flexion,md5_flexion --chain trapezium,cmc,mp_flexion,ip_flexion -o hand.vec 2> /dev/null
+"$bin/simulate" hand.rig --network index.net --motion hand.vec --base rig-rest -o hand-replay.vec --report hand.txt
+index_lines() { awk '$1 == "mcp2" || $1 == "pm2_flexion" || $1 == "md2_flexion"' "$1"; }
+if [ "$(index_lines trained.txt)" != "$(index_lines hand.txt)" ] ||
+   [ "$(awk '$1 == "distph2_tip" { print $2 }' hand.txt)" != "$trained" ]; then
+    echo "real-hand: the index finger in the whole-hand rig does not move as in its own rig" >&2
+    cat hand.txt >&2
+    exit 1
+fi
+echo "real-hand: the whole hand (five chains): the index finger replays as in its own rig"
