@@ -57,7 +57,7 @@ struct ChainMatch {
   }
 };
 
-// The coordinates (indices into `coordinates`) that move `chain`: those of the joints from the
+// Per coordinate (of `coordinates`), whether it moves `chain`: those of the joints from the
 // root down to its last body.
 std::vector<bool> coordinates_moving(const Rig& rig, const std::vector<JointCoordinate>& coordinates, const RigChain& chain) {
   std::vector<bool> moving(coordinates.size(), false);
@@ -66,6 +66,44 @@ std::vector<bool> coordinates_moving(const Rig& rig, const std::vector<JointCoor
     for (std::size_t i = 0; i < coordinates.size(); ++i) moving[i] = moving[i] || coordinates[i].joint == j;
   }
   return moving;
+}
+
+// A rig chain with the frame's chain it is matched to.
+struct PosedChain {
+  RigChain rig_chain;
+  const VectorChain* captured;
+  PoseSpace space;
+  std::vector<bool> moving;  // per coordinate: whether it moves the chain
+};
+
+// Chains that share a coordinate, fitted together: their chains in the rig's order.
+struct ChainGroup {
+  std::vector<std::size_t> members;  // indices into the posed chains, ascending
+  std::vector<bool> moving;          // per coordinate: whether it moves any member
+};
+
+// The groups of `posed` that share a coordinate, transitively (a union of the chains'
+// coordinate sets), each group's members in the rig's chain order.
+std::vector<ChainGroup> coordinate_sharing_groups(const std::vector<PosedChain>& posed) {
+  std::vector<ChainGroup> groups;
+  for (std::size_t c = 0; c < posed.size(); ++c) {
+    ChainGroup joined{{c}, posed[c].moving};
+    std::vector<ChainGroup> kept;
+    for (ChainGroup& group : groups) {
+      bool shared = false;
+      for (std::size_t i = 0; i < joined.moving.size(); ++i) shared = shared || (group.moving[i] && posed[c].moving[i]);
+      if (!shared) {
+        kept.push_back(std::move(group));
+        continue;
+      }
+      joined.members.insert(joined.members.end(), group.members.begin(), group.members.end());
+      for (std::size_t i = 0; i < joined.moving.size(); ++i) joined.moving[i] = joined.moving[i] || group.moving[i];
+    }
+    std::sort(joined.members.begin(), joined.members.end());
+    kept.push_back(std::move(joined));
+    groups = std::move(kept);
+  }
+  return groups;
 }
 
 // Levenberg–Marquardt on `match` from the rest pose, within the limits.
@@ -118,70 +156,49 @@ std::string start_pose_name(StartPose start) { return enum_name(kStartPoses, sta
 bool parse_start_pose(const std::string& text, StartPose& start) { return parse_enum_name(kStartPoses, text, start); }
 
 Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
-  ChainMatch match{rig, joint_coordinates(rig), rig_chains(rig), {}, {}};
-  if (frame.chains.size() < match.chains.size()) {
+  const std::vector<JointCoordinate> coordinates = joint_coordinates(rig);
+  const std::vector<RigChain> chains = rig_chains(rig);
+  if (frame.chains.size() < chains.size()) {
     throw Error("the motion's frame " + std::to_string(frame.number) + " has " + std::to_string(frame.chains.size()) +
-                " chain(s), the rig " + std::to_string(match.chains.size()));
+                " chain(s), the rig " + std::to_string(chains.size()));
   }
   // A chain of the frame with its root vector alone (a motion that moves only the base)
   // says nothing of the rig's pose: its rig chain is left out of the match.
-  std::vector<RigChain> posed;
-  std::vector<const VectorChain*> captured_chains;
-  for (std::size_t c = 0; c < match.chains.size(); ++c) {
+  std::vector<PosedChain> posed;
+  for (std::size_t c = 0; c < chains.size(); ++c) {
     const VectorChain& captured = frame.chains[c];
     if (captured.vectors.size() < 2) continue;
-    if (captured.vectors.size() + 1 != match.chains[c].points.size()) {
+    if (captured.vectors.size() + 1 != chains[c].points.size()) {
       throw Error("chain " + std::to_string(c + 1) + " of the motion has " + std::to_string(captured.vectors.size()) +
-                  " vectors, the rig's " + std::to_string(match.chains[c].points.size() - 1) +
+                  " vectors, the rig's " + std::to_string(chains[c].points.size() - 1) +
                   ": it cannot give the rig's pose");
     }
-    posed.push_back(match.chains[c]);
-    captured_chains.push_back(&captured);
-    match.spaces.push_back(captured.R_WR ? PoseSpace::LocalRootFrame : PoseSpace::LocalRootVector);
+    posed.push_back({chains[c], &captured, captured.R_WR ? PoseSpace::LocalRootFrame : PoseSpace::LocalRootVector,
+                     coordinates_moving(rig, coordinates, chains[c])});
   }
   // Chains that share no coordinate (the fingers of a hand on a kinematic base) are fitted
   // each on its own, over the coordinates that move it, so that a finger starts exactly where
   // it would in a rig of that finger alone (a fit over every coordinate of the hand rounds
   // differently, and where a clip leaves the limits the fit's path, and its end, follow the
   // rounding: up to 0.02 rad on MyoDM's clips); chains that share one are fitted together.
-  std::vector<std::vector<bool>> moving;
-  for (const RigChain& chain : posed) moving.push_back(coordinates_moving(rig, match.coordinates, chain));
-  std::vector<int> group(posed.size());
-  for (std::size_t c = 0; c < posed.size(); ++c) {
-    group[c] = static_cast<int>(c);
-    for (std::size_t d = 0; d < c; ++d) {
-      bool shared = false;
-      for (std::size_t i = 0; i < moving[c].size(); ++i) shared = shared || (moving[c][i] && moving[d][i]);
-      if (shared) {
-        const int merged = group[d], into = group[c];
-        for (int& g : group) g = g == merged ? into : g;
-      }
-    }
-  }
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(match.coordinates.size()));
-  for (std::size_t g = 0; g < posed.size(); ++g) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(coordinates.size()));
+  for (const ChainGroup& group : coordinate_sharing_groups(posed)) {
     ChainMatch part{rig, {}, {}, {}, {}};
-    std::vector<const VectorChain*> part_captured;
-    std::vector<bool> part_moving(match.coordinates.size(), false);
-    for (std::size_t c = 0; c < posed.size(); ++c) {
-      if (group[c] != static_cast<int>(g)) continue;
-      part.chains.push_back(posed[c]);
-      part.spaces.push_back(match.spaces[c]);
-      part_captured.push_back(captured_chains[c]);
-      for (std::size_t i = 0; i < part_moving.size(); ++i) part_moving[i] = part_moving[i] || moving[c][i];
-    }
-    if (part.chains.empty()) continue;
     std::vector<Eigen::Index> fitted_at;  // per coordinate of the part, its place in q
-    for (std::size_t i = 0; i < part_moving.size(); ++i) {
-      if (!part_moving[i]) continue;
-      part.coordinates.push_back(match.coordinates[i]);
+    for (std::size_t i = 0; i < coordinates.size(); ++i) {
+      if (!group.moving[i]) continue;
+      part.coordinates.push_back(coordinates[i]);
       fitted_at.push_back(static_cast<Eigen::Index>(i));
     }
     Eigen::Index size = 0;
-    for (const VectorChain* captured : part_captured) size += 3 * static_cast<Eigen::Index>(captured->vectors.size() - 1);
+    for (std::size_t c : group.members) {
+      part.chains.push_back(posed[c].rig_chain);
+      part.spaces.push_back(posed[c].space);
+      size += 3 * static_cast<Eigen::Index>(posed[c].captured->vectors.size() - 1);
+    }
     part.target.resize(size);
     Eigen::Index at = 0;
-    for (std::size_t c = 0; c < part_captured.size(); ++c) append_local_directions(*part_captured[c], part.spaces[c], part.target, at);
+    for (std::size_t c : group.members) append_local_directions(*posed[c].captured, posed[c].space, part.target, at);
     const Eigen::VectorXd fitted = fit_coordinates(part);
     for (std::size_t i = 0; i < fitted_at.size(); ++i) q[fitted_at[i]] = fitted[static_cast<Eigen::Index>(i)];
   }
