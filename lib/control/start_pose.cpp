@@ -205,4 +205,8 @@ Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
   return q;
 }
 
+Eigen::VectorXd start_coordinates(const Rig& rig, const MotionFrame& frame, StartPose start) {
+  return start == StartPose::Captured ? matching_coordinates(rig, frame) : Eigen::VectorXd();
+}
+
 }  // namespace sinew

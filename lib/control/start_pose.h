@@ -32,4 +32,8 @@ bool parse_start_pose(const std::string& text, StartPose& start);
 // vector count, is an Error.
 Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame);
 
+// The joint coordinates a replay of a clip whose first frame is `frame` starts at: `start`'s
+// (matching_coordinates for Captured), or empty for Rest (the world's rest pose).
+Eigen::VectorXd start_coordinates(const Rig& rig, const MotionFrame& frame, StartPose start);
+
 }  // namespace sinew

@@ -91,8 +91,7 @@ TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vec
     objectives_.emplace_back(clip, options_.objective, 1 / options_.physics.frame_rate);
     base_poses_.push_back(rig_.bodies.front().kinematic ? base_poses_from_motion(rig_, clip, options_.base)
                                                         : std::vector<Eigen::Isometry3d>{});
-    start_positions_.push_back(options_.start == StartPose::Captured ? matching_coordinates(rig_, clip.frames.front())
-                                                                     : Eigen::VectorXd());
+    start_positions_.push_back(start_coordinates(rig_, clip.frames.front(), options_.start));
   }
   for (int w = 0; w < workers; ++w) {
     auto worker = std::make_unique<Worker>(Worker{make_physics_world(rig_, options_.physics), {}, controller_,

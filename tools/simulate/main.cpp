@@ -211,12 +211,10 @@ int Run(const Args& args) {
     settings.base_poses.resize(settings.frames);
     sinew::StartPose start = sinew::StartPose::Captured;
     sinew::parse_start_pose(args.start, start);
-    if (start == sinew::StartPose::Captured) {
-      try {
-        settings.start_positions = sinew::matching_coordinates(rig, motion.frames.front());
-      } catch (const sinew::Error& e) {
-        throw sinew::Error({args.motion, 0}, std::string(e.what()) + " (--start rest replays it from the rest pose)");
-      }
+    try {
+      settings.start_positions = sinew::start_coordinates(rig, motion.frames.front(), start);
+    } catch (const sinew::Error& e) {
+      throw sinew::Error({args.motion, 0}, std::string(e.what()) + " (--start rest replays it from the rest pose)");
     }
   }
 
