@@ -3,9 +3,9 @@
 // same motion by the muscles' forces recorded beforehand. Muscles that move the finger make
 // the backend itself work harder (a joint at its limit brings in the constraint solver), so
 // the ratio to the second is the cost of the muscle model (and of the simulation loop around
-// it), the ratio to the first the cost of a muscle-driven finger. The runs are interleaved, so that a
-// machine busy with other work slows all of them alike; besides wall time, each run's CPU
-// time is measured too, which other work on a shared machine disturbs less. Then the reach of
+// it), the ratio to the first the cost of a muscle-driven finger. The runs are interleaved,
+// so that a machine busy with other work slows all of them alike; besides wall time, each
+// run's CPU time is measured too, which other work on a shared machine disturbs less. Then the reach of
 // each muscle model: the pose full activation of each movement group holds after 3 s, and
 // how far any joint went past its limit on the way (the sample clip needs MCP 80°, PIP 100°,
 // DIP 67°, abduction ±12°).
