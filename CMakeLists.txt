@@ -21,6 +21,7 @@ find_package(assimp CONFIG)
 
 add_subdirectory(lib)
 add_subdirectory(formats)
+add_subdirectory(app)
 add_subdirectory(tools)
 
 enable_testing()

@@ -1,6 +1,7 @@
 #include "formats/bvh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <string_view>
@@ -83,6 +84,8 @@ class BvhParser {
     double frame_time = number(time_token, "Frame Time");
     if (!(frame_time > 0)) fail(time_token, "Frame Time must be positive, found " + std::string(time_token.text));
     clip_.frame_time = frame_time;
+    // The rest pose: every channel 0, each joint at its OFFSET, unturned.
+    for (const BvhJoint& joint : joints_) clip_.rest.push_back({joint.offset, Eigen::Quaterniond::Identity(), Eigen::Vector3d::Ones()});
     parse_frames(*count, count_token);
     return std::move(clip_);
   }
@@ -288,18 +291,21 @@ namespace {
 
 constexpr double kDegreesPerRadian = 180 / 3.14159265358979323846;
 
-// The angles (z, x, y) of R = Rz(z)·Rx(x)·Ry(y), degrees, x in [−90, 90]: the values of the
-// channels Zrotation Xrotation Yrotation.
-Eigen::Vector3d zxy_degrees(const Eigen::Quaterniond& rotation) {
+// The angles (a, b, c) of R = R_i(a)·R_j(b)·R_k(c) for the axes `order` = (i, j, k), a
+// permutation of (0, 1, 2), in degrees with b in [−90, 90]: the values of the channels
+// written in that order (for ZXY, Zrotation Xrotation Yrotation).
+Eigen::Vector3d euler_degrees(const Eigen::Quaterniond& rotation, const std::array<int, 3>& order) {
   const Eigen::Matrix3d R = rotation.normalized().toRotationMatrix();
-  const double x = std::asin(std::clamp(R(2, 1), -1.0, 1.0));
-  double z = std::atan2(-R(0, 1), R(1, 1));
-  double y = std::atan2(-R(2, 0), R(2, 2));
-  if (std::abs(R(2, 1)) > 1 - 1e-12) {  // gimbal lock: y folds into z
-    y = 0;
-    z = std::atan2(R(1, 0), R(0, 0));
+  const auto [i, j, k] = order;
+  const double s = (j - i + 3) % 3 == 1 ? 1.0 : -1.0;  // +1 for the cyclic orders XYZ, YZX, ZXY
+  const double b = std::asin(std::clamp(s * R(i, k), -1.0, 1.0));
+  double a = std::atan2(-s * R(j, k), R(k, k));
+  double c = std::atan2(-s * R(i, j), R(i, i));
+  if (std::abs(R(i, k)) > 1 - 1e-12) {  // gimbal lock: c folds into a
+    c = 0;
+    a = std::atan2(s * R(k, j), R(j, j));
   }
-  return Eigen::Vector3d(z, x, y) * kDegreesPerRadian;
+  return Eigen::Vector3d(a, b, c) * kDegreesPerRadian;
 }
 
 std::string triple(const Eigen::Vector3d& v) {
@@ -317,7 +323,8 @@ void check_rigid(const SkeletonClip& clip, std::size_t joint) {
   }
 }
 
-void write_joint(std::string& text, const SkeletonClip& clip, std::size_t joint, const std::string& indent) {
+void write_joint(std::string& text, const SkeletonClip& clip, std::size_t joint, const std::string& channels,
+                 const std::string& indent) {
   const SkeletonJoint& j = clip.joints[joint];
   const Eigen::Vector3d offset = j.parent < 0 || clip.frames.empty() ? Eigen::Vector3d::Zero()
                                                                      : clip.frames.front()[joint].translation;
@@ -327,21 +334,30 @@ void write_joint(std::string& text, const SkeletonClip& clip, std::size_t joint,
   }
   text += indent + (j.parent < 0 ? "ROOT " : "JOINT ") + j.name + "\n" + indent + "{\n";
   text += indent + "\tOFFSET " + triple(offset) + "\n";
-  text += indent + (j.parent < 0 ? "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-                                 : "\tCHANNELS 3 Zrotation Xrotation Yrotation\n");
+  text += indent + (j.parent < 0 ? "\tCHANNELS 6 Xposition Yposition Zposition " + channels + "\n"
+                                 : "\tCHANNELS 3 " + channels + "\n");
   for (std::size_t child = joint + 1; child < clip.joints.size(); ++child) {
-    if (clip.joints[child].parent == static_cast<int>(joint)) write_joint(text, clip, child, indent + "\t");
+    if (clip.joints[child].parent == static_cast<int>(joint)) write_joint(text, clip, child, channels, indent + "\t");
   }
   text += indent + "}\n";
 }
 
 }  // namespace
 
-std::string format_bvh(const SkeletonClip& clip) {
+std::string format_bvh(const SkeletonClip& clip, const std::string& rotation_order) {
+  std::array<int, 3> order{};
+  std::string channels;
+  for (std::size_t n = 0; n < 3 && rotation_order.size() == 3; ++n) {
+    order[n] = rotation_order[n] - 'X';
+    channels += (n ? " " : "") + std::string(1, rotation_order[n]) + "rotation";
+  }
+  if (rotation_order.size() != 3 || std::is_permutation(order.begin(), order.end(), std::array<int, 3>{0, 1, 2}.begin()) == false) {
+    throw Error("BVH: rotation order '" + rotation_order + "' is not X, Y and Z in some order");
+  }
   for (std::size_t j = 0; j < clip.joints.size(); ++j) check_rigid(clip, j);
   std::string text = "HIERARCHY\n";
   for (std::size_t j = 0; j < clip.joints.size(); ++j) {
-    if (clip.joints[j].parent < 0) write_joint(text, clip, j, "");
+    if (clip.joints[j].parent < 0) write_joint(text, clip, j, channels, "");
   }
   text += "MOTION\nFrames: " + std::to_string(clip.frames.size()) + "\nFrame Time: " + format_double(clip.frame_time) + "\n";
   for (const std::vector<JointPose>& frame : clip.frames) {
@@ -350,7 +366,7 @@ std::string format_bvh(const SkeletonClip& clip) {
     std::function<void(std::size_t)> values = [&](std::size_t joint) {
       if (clip.joints[joint].end_site) return;
       if (clip.joints[joint].parent < 0) line += (line.empty() ? "" : " ") + triple(frame[joint].translation);
-      line += (line.empty() ? "" : " ") + triple(zxy_degrees(frame[joint].rotation));
+      line += (line.empty() ? "" : " ") + triple(euler_degrees(frame[joint].rotation, order));
       for (std::size_t child = joint + 1; child < clip.joints.size(); ++child) {
         if (clip.joints[child].parent == static_cast<int>(joint)) values(child);
       }

@@ -15,11 +15,12 @@ SkeletonClip parse_bvh(const std::string& file_name, const std::string& text);
 SkeletonClip read_bvh_file(const std::string& path);
 
 // The BVH text of `clip`, in the clip's length unit: roots with the six channels Xposition
-// Yposition Zposition Zrotation Xrotation Yrotation, other joints with Zrotation Xrotation
-// Yrotation and their translation in the parent as OFFSET, End Sites as End Site (the
+// Yposition Zposition and the three rotations in `rotation_order` (a permutation of "XYZ";
+// "ZXY": Zrotation Xrotation Yrotation), other joints with the three rotations and their
+// translation in the parent as OFFSET, End Sites as End Site (the
 // parent's name + " End Site" read back as the same name). A joint that moves relative to
 // its parent other than by turning, or a scale other than 1, is a sinew::Error: BVH offsets
 // are fixed. parse_bvh reads the text back to the same poses, up to rounding.
-std::string format_bvh(const SkeletonClip& clip);
+std::string format_bvh(const SkeletonClip& clip, const std::string& rotation_order = "ZXY");
 
 }  // namespace sinew

@@ -30,6 +30,7 @@ class FbxReader {
     clip.units_per_metre = declared_units_per_metre();
     std::vector<JointPose> rest;
     add_nodes(scene_.mRootNode, -1, clip, rest);
+    clip.rest = rest;
     clip.frames.push_back(rest);
     if (!(chosen.mTicksPerSecond > 0)) fail("animation '" + std::string(chosen.mName.C_Str()) + "' gives no ticks per second");
     std::vector<KeyframeCurve> curves;

@@ -36,6 +36,7 @@ class AnimationReader {
     }
     std::vector<Curve> curves = read_curves(chosen);
     for (Curve& curve : curves) curve.joint = position_of[curve.joint];
+    clip.rest = rest;
     clip.frames.push_back(rest);
     sample_curves(clip, curves);
     return clip;

@@ -34,6 +34,11 @@ std::string format_tracking_report(const TrackingError& error, const std::vector
     }
   }
   out += "fingertip\t" + fixed(error.fingertip_rms_mm) + "\tmm\n";
+  out += "fingertip_local\t" + fixed(error.fingertip_local_rms_mm) + "\tmm\n";
+  out += "start_fingertip\t" + fixed(error.start_fingertip_mm) + "\tmm\n";
+  out += "start_bend\t" + fixed(error.start_bend_max_degrees) + "\tdegrees\n";
+  out += "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge a capture of "
+         "another skeleton by it); start_*: frame 1, where the replay starts (start_bend: the largest)\n";
   return out;
 }
 

@@ -7,7 +7,11 @@
 //   mcp2	14.900	degrees     one line per joint bend, named by the joint it lies at
 //   ...
 //   distph2_tip	17.000	mm       with several chains, one line per chain's end, named by it
-//   fingertip	17.000	mm         the chains' ends, together
+//   fingertip	17.000	mm         the chains' ends, together, in the world
+//   fingertip_local	16.000	mm   the same from each chain's root, in its root frame
+//   start_fingertip	0.000	mm    frame 1 (where the replay starts): the ends, in the world
+//   start_bend	0.000	degrees      frame 1: the largest bend difference
+//   fingertip: in the world; ...   what the lines mean, in one line
 
 #include <string>
 #include <vector>

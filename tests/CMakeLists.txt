@@ -6,7 +6,7 @@ include(Catch)
 # nothing: write ranges in test names without brackets ("0..1").
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit-tests ${unit_sources})
-target_link_libraries(unit-tests PRIVATE sinew_formats sinew mujoco::mujoco Catch2::Catch2WithMain)
+target_link_libraries(unit-tests PRIVATE sinew_app sinew_formats sinew mujoco::mujoco Catch2::Catch2WithMain)
 target_compile_definitions(unit-tests PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(unit-tests TEST_PREFIX "unit/")
 
@@ -27,3 +27,7 @@ endforeach()
 add_test(NAME integration/real-hand
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/real_hand.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration/real-hand PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# Test helpers: executables the golden and integration tests run beside the tools (not installed).
+add_executable(rig-to-bvh tools/rig_to_bvh.cpp)
+target_link_libraries(rig-to-bvh PRIVATE sinew_formats sinew)

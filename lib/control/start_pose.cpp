@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Cholesky>
-
+#include "lib/control/bounded_least_squares.h"
+#include "lib/control/inverse_kinematics.h"
 #include "lib/control/rig_chain.h"
 #include "lib/core/enum_names.h"
 #include "lib/core/error.h"
@@ -47,26 +47,7 @@ struct ChainMatch {
     }
     return directions - target;
   }
-
-  void clamp_to_limits(Eigen::VectorXd& q) const {
-    for (std::size_t i = 0; i < coordinates.size(); ++i) {
-      const JointAxis& axis = rig.joints[coordinates[i].joint].axes[coordinates[i].axis];
-      const auto k = static_cast<Eigen::Index>(i);
-      if (axis.limited) q[k] = std::clamp(q[k], axis.lower, axis.upper);
-    }
-  }
 };
-
-// Per coordinate (of `coordinates`), whether it moves `chain`: those of the joints from the
-// root down to its last body.
-std::vector<bool> coordinates_moving(const Rig& rig, const std::vector<JointCoordinate>& coordinates, const RigChain& chain) {
-  std::vector<bool> moving(coordinates.size(), false);
-  for (const Joint* joint = rig.joint_to(rig.bodies[chain.bodies.back()].name); joint; joint = rig.joint_to(joint->parent)) {
-    const int j = static_cast<int>(joint - rig.joints.data());
-    for (std::size_t i = 0; i < coordinates.size(); ++i) moving[i] = moving[i] || coordinates[i].joint == j;
-  }
-  return moving;
-}
 
 // A rig chain with the frame's chain it is matched to.
 struct PosedChain {
@@ -110,43 +91,12 @@ std::vector<ChainGroup> coordinate_sharing_groups(const std::vector<PosedChain>&
 Eigen::VectorXd fit_coordinates(const ChainMatch& match) {
   const auto n = static_cast<Eigen::Index>(match.coordinates.size());
   Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
-  Eigen::VectorXd r = match.residual(q);
   // A unit direction within 1e-6 (about as many radians) of the rest pose's is the rest pose:
   // a BVH's angles, written to six decimals of a degree, miss it by a few 1e-8.
-  if (r.lpNorm<Eigen::Infinity>() < 1e-6) return q;
-  double lambda = 1e-3;
-  const double h = 1e-7;  // rad (m): the finite-difference step of the Jacobian
-  for (int iteration = 0; iteration < 100 && r.lpNorm<Eigen::Infinity>() > 1e-12; ++iteration) {
-    Eigen::MatrixXd J(r.size(), n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      Eigen::VectorXd plus = q, minus = q;
-      plus[i] += h;
-      minus[i] -= h;
-      J.col(i) = (match.residual(plus) - match.residual(minus)) / (2 * h);
-    }
-    const Eigen::MatrixXd JtJ = J.transpose() * J;
-    const Eigen::VectorXd gradient = J.transpose() * r;
-    bool improved = false;
-    for (int attempt = 0; attempt < 20 && !improved; ++attempt) {
-      Eigen::MatrixXd A = JtJ;
-      A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
-      Eigen::VectorXd candidate = q - A.ldlt().solve(gradient);
-      match.clamp_to_limits(candidate);
-      const Eigen::VectorXd candidate_r = match.residual(candidate);
-      if (candidate_r.squaredNorm() < r.squaredNorm()) {
-        improved = true;
-        const bool converged = (candidate - q).norm() < 1e-12;
-        q = candidate;
-        r = candidate_r;
-        lambda = std::max(lambda / 10, 1e-12);
-        if (converged) return q;
-      } else {
-        lambda *= 10;
-      }
-    }
-    if (!improved) break;  // at a limit, or as close as the directions allow
-  }
-  return q;
+  if (match.residual(q).lpNorm<Eigen::Infinity>() < 1e-6) return q;
+  Eigen::VectorXd lower(n), upper(n);
+  coordinate_bounds(match.rig, match.coordinates, lower, upper);
+  return bounded_least_squares([&match](const Eigen::VectorXd& x) { return match.residual(x); }, q, lower, upper);
 }
 
 }  // namespace
@@ -174,7 +124,7 @@ Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
                   ": it cannot give the rig's pose");
     }
     posed.push_back({chains[c], &captured, captured.R_WR ? PoseSpace::LocalRootFrame : PoseSpace::LocalRootVector,
-                     coordinates_moving(rig, coordinates, chains[c])});
+                     coordinates_moving(rig, coordinates, {chains[c]})});
   }
   // Chains that share no coordinate (the fingers of a hand on a kinematic base) are fitted
   // each on its own, over the coordinates that move it, so that a finger starts exactly where

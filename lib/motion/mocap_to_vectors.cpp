@@ -73,6 +73,7 @@ Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options) {
 
   Motion motion;
   motion.frame_time = kept.frame_time;
+  const std::vector<Eigen::Matrix3d> R_WJ_rest = rest_orientations(kept);
   for (std::size_t f = 0; f < kept.frames.size(); ++f) {
     std::vector<Eigen::Affine3d> X_WJ = world_transforms(kept, f);
     MotionFrame frame;
@@ -80,8 +81,10 @@ Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options) {
     for (std::size_t c = 0; c < chains.size(); ++c) {
       std::vector<Eigen::Vector3d> points_W;
       for (int joint : chains[c].joints) points_W.push_back(X_WJ[joint].translation() / options.units_per_metre);
+      // The root frame: the root joint's turn from the rest pose, in W (formats/vec.md).
+      const int root = chains[c].joints.front();
       frame.chains.push_back(frame_chain(static_cast<int>(c), frame.number, points_W, chains[c].names,
-                                         X_WJ[chains[c].joints.front()].rotation(), clip.source));
+                                         X_WJ[root].rotation() * R_WJ_rest[root].transpose(), clip.source));
     }
     motion.frames.push_back(std::move(frame));
   }

@@ -29,7 +29,8 @@ struct MocapOptions {
 };
 
 // The vector chains of every kept frame of `clip`, in metres, frames numbered from 1. Each
-// chain carries its root joint's orientation (R_WR) as its root frame. A chain naming an
+// chain carries its root joint's turn from the clip's rest pose (R_WR, formats/vec.md) as its
+// root frame. A chain naming an
 // unknown joint is a sinew::Error that lists the clip's joints; so are a frame range outside
 // the clip and a zero-length vector (naming the frame and the two joints).
 Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options);

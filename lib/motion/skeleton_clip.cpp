@@ -24,7 +24,10 @@ std::string SkeletonClip::joint_names() const {
 }
 
 std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip, std::size_t frame) {
-  const std::vector<JointPose>& poses = clip.frames.at(frame);
+  return world_transforms(clip, clip.frames.at(frame));
+}
+
+std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip, const std::vector<JointPose>& poses) {
   std::vector<Eigen::Affine3d> X_WJ(clip.joints.size());
   for (std::size_t j = 0; j < clip.joints.size(); ++j) {
     const JointPose& pose = poses[j];
@@ -33,6 +36,14 @@ std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip, std::siz
     X_WJ[j] = parent < 0 ? X_PJ : X_WJ[parent] * X_PJ;
   }
   return X_WJ;
+}
+
+std::vector<Eigen::Matrix3d> rest_orientations(const SkeletonClip& clip) {
+  std::vector<Eigen::Matrix3d> R_WJ(clip.joints.size(), Eigen::Matrix3d::Identity());
+  if (clip.rest.empty()) return R_WJ;
+  const std::vector<Eigen::Affine3d> X_WJ = world_transforms(clip, clip.rest);
+  for (std::size_t j = 0; j < clip.joints.size(); ++j) R_WJ[j] = X_WJ[j].rotation();
+  return R_WJ;
 }
 
 JointPose interpolate(const JointPose& a, const JointPose& b, double t) {

@@ -33,6 +33,10 @@ struct SkeletonClip {
   std::vector<SkeletonJoint> joints;  // every parent before its children
   double frame_time = 1.0 / 30;       // s
   std::vector<std::vector<JointPose>> frames;  // frames[f][j]: joint j at frame f
+  // Each joint's pose at the skeleton's rest pose, which root frames are measured from
+  // (formats/vec.md): a BVH's HIERARCHY (every channel 0), a glTF's or FBX's node transforms
+  // without the animation. Empty: every joint at its frame-0 translation, unturned.
+  std::vector<JointPose> rest;
 
   int find_joint(const std::string& name) const;  // −1 when absent
   // The names of the joints that are not End Sites, in file order, comma-separated.
@@ -41,6 +45,11 @@ struct SkeletonClip {
 
 // Forward kinematics: X_WJ of every joint at frame `frame` (0-based), in the clip's unit.
 std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip, std::size_t frame);
+// The same of the joints at `poses` (one per joint: a frame, or the rest pose).
+std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip, const std::vector<JointPose>& poses);
+
+// R_WJ(rest) of every joint: its world orientation at the rest pose (SkeletonClip::rest).
+std::vector<Eigen::Matrix3d> rest_orientations(const SkeletonClip& clip);
 
 // Linear interpolation of translation and scale, slerp of the rotation; `t` in [0, 1].
 JointPose interpolate(const JointPose& a, const JointPose& b, double t);

@@ -8,10 +8,12 @@ void check_physics_options(const PhysicsOptions& options) {
   if (!(options.armature >= 0)) throw Error("the armature must not be negative");
 }
 
-std::vector<JointCoordinate> joint_coordinates(const Rig& rig) {
+std::vector<JointCoordinate> joint_coordinates(const Rig& rig) { return axis_coordinates(rig.joints); }
+
+std::vector<JointCoordinate> axis_coordinates(const std::vector<Joint>& joints) {
   std::vector<JointCoordinate> coordinates;
-  for (std::size_t j = 0; j < rig.joints.size(); ++j) {
-    for (std::size_t a = 0; a < rig.joints[j].axes.size(); ++a) {
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    for (std::size_t a = 0; a < joints[j].axes.size(); ++a) {
       coordinates.push_back({static_cast<int>(j), static_cast<int>(a)});
     }
   }

@@ -57,6 +57,8 @@ struct JointCoordinate {
   int axis = 0;   // index into Joint::axes
 };
 std::vector<JointCoordinate> joint_coordinates(const Rig& rig);
+// The same over any list of joints (Rig::base_joints: `joint` indexes that list).
+std::vector<JointCoordinate> axis_coordinates(const std::vector<Joint>& joints);
 // "MCPJnt.flexion": the joint's name, a dot, the axis's name.
 std::string coordinate_name(const Rig& rig, const JointCoordinate& coordinate);
 

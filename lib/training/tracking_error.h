@@ -3,7 +3,10 @@
 // difference of the joint's bend in degrees, and the fingertip's RMS distance in mm. A
 // joint's bend is the angle between the two bone vectors that meet at it (the chain's vectors
 // i − 1 and i), which the capture and the rig both have whatever their joints' axes; the
-// fingertip is the chain's end point, in the world frame the rig and the capture share.
+// fingertip is the chain's end point, in the world frame the rig and the capture share, and
+// also measured from the chain's root point in its root frame (R_WR where both chains carry
+// one, else the root vector's basis), which a capture of another skeleton, standing
+// elsewhere in its world, is judged by.
 
 #include <string>
 #include <vector>
@@ -16,13 +19,18 @@ struct TrackingError {
   std::vector<double> joint_rms_degrees;  // per chain point between two vectors (MCP, PIP, DIP), chains in order
   double fingertip_rms_mm = 0;            // over every chain's end
   std::vector<double> chain_fingertip_rms_mm;  // per chain, its end's
+  double fingertip_local_rms_mm = 0;           // over every chain's end, from its root, in its root frame
+  // Frame 1, where the replay starts: the ends' RMS distance (in the world), and the largest
+  // difference of a bend.
+  double start_fingertip_mm = 0;
+  double start_bend_max_degrees = 0;
 };
 
 // The bend at every inner point of `chain`, rad: the angle between vectors i − 1 and i.
 std::vector<double> chain_bends(const VectorChain& chain);
 
 // The tracking error of `simulated` ([frame][chain]) against `captured` (the same frames and
-// chains), over the frames after the first (their common start).
+// chains), over the frames after the first (their common start), and at the first.
 TrackingError tracking_error(const Motion& captured, const std::vector<std::vector<VectorChain>>& simulated);
 
 }  // namespace sinew

@@ -25,3 +25,20 @@ TEST_CASE("tracking error: each chain's fingertip on its own, and all together",
   CHECK(error.joint_rms_degrees[1] == Approx(90 / std::sqrt(2.0)));
   CHECK_THROWS_AS(tracking_error(captured, {{straight, straight}, {straight}, {straight, straight}}), Error);
 }
+
+TEST_CASE("tracking error: the fingertip from the chain's root in its root frame, and the start", "[tracking_error]") {
+  // The replay stands 1 m to the side of the capture, else the same but in its first frame,
+  // where its tip is bent up by 90° at the second joint.
+  VectorChain captured_chain = make_vector_chain(0, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {}, "a");
+  VectorChain shifted = make_vector_chain(0, {{0, 1, 0}, {1, 1, 0}, {2, 1, 0}}, {}, "b");
+  VectorChain shifted_bent = make_vector_chain(0, {{0, 1, 0}, {1, 1, 0}, {1, 2, 0}}, {}, "c");
+  captured_chain.R_WR = shifted.R_WR = shifted_bent.R_WR = Eigen::Matrix3d::Identity();
+  Motion captured;
+  captured.frames.resize(3);
+  for (MotionFrame& frame : captured.frames) frame.chains = {captured_chain};
+  const TrackingError error = tracking_error(captured, {{shifted_bent}, {shifted}, {shifted}});
+  CHECK(error.fingertip_rms_mm == Approx(1000));
+  CHECK(error.fingertip_local_rms_mm == 0);
+  CHECK(error.start_fingertip_mm == Approx(1000 * std::sqrt(5.0)));  // (1, 2, 0) against (2, 0, 0)
+  CHECK(error.start_bend_max_degrees == Approx(90));
+}

@@ -5,8 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "app/convert.h"
 #include "formats/joint_map.h"
-#include "formats/motion_input.h"
+#include "formats/mot.h"
 #include "formats/text_file.h"
 #include "formats/vec.h"
 #include "tools/common/tool_main.h"
@@ -27,6 +28,8 @@ struct Args {
   std::string animation;
   std::string rig;
   std::string format;
+  std::string ik;
+  std::string ik_errors;
 };
 
 void Configure(CLI::App& app, Args& args) {
@@ -56,7 +59,16 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--output-unit", args.output_unit, "length unit to write")->check(CLI::IsMember({"m", "cm", "mm"}));
   app.add_option("--map", args.map, "joint-name map file: chain names to the input's joint names");
   app.add_option("--animation", args.animation, "glTF or FBX animation to read: its name or index (default: the first)");
-  app.add_option("--rig", args.rig, "rig (.rig) that .mot/.sto joint angles drive; chains then name the rig's joints");
+  app.add_option("--rig", args.rig,
+                 "rig (.rig): .mot/.sto joint angles drive it; any other motion is fitted onto it frame by frame "
+                 "(inverse kinematics), and the chains written are the rig's; --chain then names the rig's joints, "
+                 "found in a skeleton through --map");
+  app.add_option("--ik", args.ik,
+                 "with --rig and motion that is not joint angles: also write the fitted joint coordinates (.mot, "
+                 "degrees), which mocap-to-vectors --rig reads back");
+  app.add_option("--ik-errors", args.ik_errors,
+                 "with --rig and motion that is not joint angles: also write each frame's fit residual (.sto: "
+                 "direction_rms_deg, direction_max_deg, points_rms_mm)");
 }
 
 int Run(const Args& args) {
@@ -73,9 +85,15 @@ int Run(const Args& args) {
   conversion.animation = args.animation;
   conversion.rig = args.rig;
   conversion.format = args.format;
-  sinew::VecFile vectors = sinew::read_motion_as_vectors(args.input, conversion);
-  for (const std::string& warning : vectors.warnings) std::cerr << "mocap-to-vectors: " << warning << "\n";
-  sinew::write_file_atomically(args.output, sinew::format_vec(vectors.motion, args.output_unit));
+  const sinew::ConvertResult result = sinew::convert_motion({args.input, conversion});
+  if ((!args.ik.empty() || !args.ik_errors.empty()) && !result.coordinates) {
+    throw sinew::Error({args.input, 0}, "--ik and --ik-errors need --rig and motion that is not joint angles already");
+  }
+  for (const std::string& warning : result.warnings) std::cerr << "mocap-to-vectors: " << warning << "\n";
+  std::vector<std::pair<std::string, std::string>> outputs{{args.output, sinew::format_vec(result.motion, args.output_unit)}};
+  if (!args.ik.empty()) outputs.emplace_back(args.ik, sinew::format_mot(*result.coordinates, "inverse_kinematics"));
+  if (!args.ik_errors.empty()) outputs.emplace_back(args.ik_errors, sinew::format_mot(*result.residuals, "ik_errors"));
+  for (const auto& [path, contents] : outputs) sinew::write_file_atomically(path, contents);
   return 0;
 }
 

@@ -23,6 +23,7 @@
 #include "formats/tip_path.h"
 #include "formats/tracking_report.h"
 #include "formats/vec.h"
+#include "lib/control/capture_check.h"
 #include "lib/control/start_pose.h"
 #include "lib/motion/rig_motion.h"
 #include "lib/simulation/base_motion.h"
@@ -215,6 +216,9 @@ int Run(const Args& args) {
       settings.start_positions = sinew::start_coordinates(rig, motion.frames.front(), start);
     } catch (const sinew::Error& e) {
       throw sinew::Error({args.motion, 0}, std::string(e.what()) + " (--start rest replays it from the rest pose)");
+    }
+    for (const std::string& warning : sinew::check_capture_on_rig(rig, motion, start, args.motion)) {
+      std::cerr << "simulate: " << warning << "\n";
     }
   }
 

@@ -20,6 +20,7 @@
 #include "formats/rig_file.h"
 #include "formats/text_file.h"
 #include "formats/vec.h"
+#include "lib/control/capture_check.h"
 #include "lib/control/input_scaling.h"
 #include "lib/training/constant_baseline.h"
 #include "lib/training/training_problem.h"
@@ -227,6 +228,11 @@ int Run(const Args& args) {
   options.physics.substeps = args.substeps;
   sinew::parse_base_reference(args.base, options.base);
   sinew::parse_start_pose(args.start, options.start);
+  for (std::size_t c = 0; c < clips.size(); ++c) {
+    for (const std::string& warning : sinew::check_capture_on_rig(rig, clips[c], options.start, args.motions[c])) {
+      std::cerr << "train-controller: " << warning << "\n";
+    }
+  }
   options.muscle_model = *sinew::parse_muscle_model(args.muscle_model);
   if (args.force > 0) options.drive.force = args.force;
   options.objective = args.objective;

@@ -1,0 +1,191 @@
+#include "lib/control/inverse_kinematics.h"
+
+#include <cmath>
+#include <limits>
+
+#include "lib/control/bounded_least_squares.h"
+#include "lib/control/rig_chain.h"
+#include "lib/core/error.h"
+
+namespace sinew {
+
+void coordinate_bounds(const Rig& rig, const std::vector<JointCoordinate>& coordinates, Eigen::VectorXd& lower,
+                       Eigen::VectorXd& upper) {
+  const double infinity = std::numeric_limits<double>::infinity();
+  lower.setConstant(static_cast<Eigen::Index>(coordinates.size()), -infinity);
+  upper.setConstant(static_cast<Eigen::Index>(coordinates.size()), infinity);
+  for (std::size_t i = 0; i < coordinates.size(); ++i) {
+    const JointAxis& axis = rig.joints[coordinates[i].joint].axes[coordinates[i].axis];
+    if (!axis.limited) continue;
+    lower[static_cast<Eigen::Index>(i)] = axis.lower;
+    upper[static_cast<Eigen::Index>(i)] = axis.upper;
+  }
+}
+
+FitResidual fit_residual(const std::vector<VectorChain>& captured, const std::vector<VectorChain>& fitted) {
+  double angles_squared = 0, distances_squared = 0;
+  std::size_t vectors = 0, points = 0;
+  FitResidual residual;
+  for (std::size_t c = 0; c < captured.size(); ++c) {
+    const std::vector<Eigen::Vector3d> p = chain_points(captured[c]), q = chain_points(fitted[c]);
+    for (std::size_t k = 0; k < captured[c].vectors.size(); ++k) {
+      const Eigen::Vector3d& a = captured[c].vectors[k].coords;
+      const Eigen::Vector3d& b = fitted[c].vectors[k].coords;
+      const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
+      angles_squared += angle * angle;
+      residual.max_rad = std::max(residual.max_rad, angle);
+      distances_squared += ((p[k + 1] - p.front()) - (q[k + 1] - q.front())).squaredNorm();
+      ++vectors;
+      ++points;
+    }
+  }
+  if (vectors > 0) residual.rms_rad = std::sqrt(angles_squared / static_cast<double>(vectors));
+  if (points > 0) residual.points_rms_m = std::sqrt(distances_squared / static_cast<double>(points));
+  return residual;
+}
+
+std::vector<bool> coordinates_moving(const Rig& rig, const std::vector<JointCoordinate>& coordinates,
+                                     const std::vector<RigChain>& chains) {
+  std::vector<bool> moving(coordinates.size(), false);
+  for (const RigChain& chain : chains) {
+    for (const Joint* joint = rig.joint_to(rig.bodies[chain.bodies.back()].name); joint; joint = rig.joint_to(joint->parent)) {
+      const int j = static_cast<int>(joint - rig.joints.data());
+      for (std::size_t i = 0; i < coordinates.size(); ++i) moving[i] = moving[i] || coordinates[i].joint == j;
+    }
+  }
+  return moving;
+}
+
+namespace {
+
+// The fit of one frame: x holds the fitted joint coordinates, then the base's.
+struct CaptureFit {
+  const Rig& rig;
+  const std::vector<RigChain>& chains;
+  std::vector<JointCoordinate> joints;  // the fitted coordinates of rig.joints
+  std::vector<JointCoordinate> base;    // of rig.base_joints: all of them
+  std::vector<Eigen::Vector3d> target;  // the captured unit directions, chain after chain
+
+  IkFrame frame_at(const Eigen::VectorXd& x) const {
+    IkFrame frame{rest_coordinates(rig), rest_base_coordinates(rig), {}};
+    Eigen::Index at = 0;
+    for (const JointCoordinate& c : joints) frame.q[c.joint][c.axis] = x[at++];
+    for (const JointCoordinate& c : base) frame.q_base[c.joint][c.axis] = x[at++];
+    return frame;
+  }
+
+  std::vector<VectorChain> rig_chains_at(const IkFrame& frame) const {
+    const RigPose pose = fitted_pose(rig, frame);
+    std::vector<VectorChain> out;
+    for (std::size_t c = 0; c < chains.size(); ++c) out.push_back(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)));
+    return out;
+  }
+
+  Eigen::VectorXd residual(const Eigen::VectorXd& x) const {
+    Eigen::VectorXd r(3 * static_cast<Eigen::Index>(target.size()));
+    Eigen::Index at = 0;
+    for (const VectorChain& chain : rig_chains_at(frame_at(x))) {
+      for (const PoseVector& vector : chain.vectors) {
+        r.segment<3>(3 * at) = vector.coords.normalized() - target[static_cast<std::size_t>(at)];
+        ++at;
+      }
+    }
+    return r;
+  }
+};
+
+}  // namespace
+
+RigPose fitted_pose(const Rig& rig, const IkFrame& frame) {
+  return forward_kinematics(rig, frame.q, root_pose(rig, frame.q_base));
+}
+
+std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
+                                        const std::vector<std::vector<std::string>>& chain_names, const std::string& source) {
+  std::vector<RigChain> chains;
+  for (const std::vector<std::string>& names : chain_names) chains.push_back(rig_chain(rig, names));
+  const std::vector<JointCoordinate> all = joint_coordinates(rig);
+  const std::vector<bool> moving = coordinates_moving(rig, all, chains);
+  CaptureFit fit{rig, chains, {}, axis_coordinates(rig.base_joints), {}};
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (moving[i]) fit.joints.push_back(all[i]);
+  }
+  // The base joints are free: they place the kinematic root, which goes wherever a capture
+  // has it (as a .mot table's columns put it), past their limits too.
+  const auto n = static_cast<Eigen::Index>(fit.joints.size() + fit.base.size());
+  Eigen::VectorXd lower = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());
+  Eigen::VectorXd upper = -lower, joint_lower, joint_upper;
+  coordinate_bounds(rig, fit.joints, joint_lower, joint_upper);
+  lower.head(joint_lower.size()) = joint_lower;
+  upper.head(joint_upper.size()) = joint_upper;
+
+  std::vector<IkFrame> frames;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  for (const MotionFrame& frame : capture.frames) {
+    if (frame.chains.size() != chains.size()) {
+      throw Error({source, 0}, "frame " + std::to_string(frame.number) + " has " + std::to_string(frame.chains.size()) +
+                                   " chain(s), the rig's fit " + std::to_string(chains.size()));
+    }
+    fit.target.clear();
+    for (std::size_t c = 0; c < chains.size(); ++c) {
+      const std::size_t rig_vectors = chains[c].points.size() - 1;
+      if (frame.chains[c].vectors.size() != rig_vectors) {
+        throw Error({source, 0}, "chain " + std::to_string(c) + " has " + std::to_string(frame.chains[c].vectors.size()) +
+                                     " vectors, the rig's " + std::to_string(rig_vectors) +
+                                     ": name the capture's joints that match the rig's chain (--map)");
+      }
+      for (const PoseVector& vector : frame.chains[c].vectors) fit.target.push_back(vector.coords.normalized());
+    }
+    x = bounded_least_squares([&fit](const Eigen::VectorXd& v) { return fit.residual(v); }, x, lower, upper);
+    IkFrame fitted = fit.frame_at(x);
+    fitted.residual = fit_residual(frame.chains, fit.rig_chains_at(fitted));
+    frames.push_back(std::move(fitted));
+  }
+  return frames;
+}
+
+namespace {
+
+// A coordinate's column name (see ik_table).
+std::string column_name(const Joint& joint, const JointAxis& axis) {
+  const std::string suffix = "_" + axis.name;
+  const bool named_by_axis = joint.name == axis.name || (joint.name.size() > suffix.size() &&
+                                                          joint.name.compare(joint.name.size() - suffix.size(), suffix.size(), suffix) == 0);
+  return joint.axes.size() == 1 && named_by_axis ? joint.name : joint.name + suffix;
+}
+
+void append_columns(const std::vector<Joint>& joints, std::vector<std::string>& columns) {
+  for (const Joint& joint : joints) {
+    for (const JointAxis& axis : joint.axes) columns.push_back(column_name(joint, axis));
+  }
+}
+
+void append_values(const std::vector<Joint>& joints, const JointCoordinates& q, std::vector<double>& row) {
+  const double degrees_per_radian = 180 / std::acos(-1.0);
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    for (std::size_t a = 0; a < joints[j].axes.size(); ++a) {
+      const bool rotation = joints[j].axes[a].kind == JointAxis::Kind::Rotation;
+      row.push_back(q[j][a] * (rotation ? degrees_per_radian : 1.0));
+    }
+  }
+}
+
+}  // namespace
+
+CoordinateTable ik_table(const Rig& rig, const std::vector<IkFrame>& frames, double frame_time, const std::string& source) {
+  CoordinateTable table;
+  table.source = source;
+  table.in_degrees = true;
+  append_columns(rig.joints, table.columns);
+  append_columns(rig.base_joints, table.columns);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    table.times.push_back(static_cast<double>(k) * frame_time);
+    std::vector<double> row;
+    append_values(rig.joints, frames[k].q, row);
+    append_values(rig.base_joints, frames[k].q_base, row);
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+}  // namespace sinew
