@@ -28,6 +28,16 @@ add_test(NAME integration/real-hand
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/real_hand.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration/real-hand PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
+# The same capture by two routes (joint angles, and a BVH export fitted onto the rig) gives the
+# same chains, training and replay: on the sample forefinger, and on MyoHand's index finger
+# (its data fetched or skipped as above).
+foreach(subject forefinger myohand)
+  add_test(NAME integration/capture-routes-${subject}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/capture_routes.sh ${subject} ${CMAKE_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(integration/capture-routes-${subject} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()
+
 # Test helpers: executables the golden and integration tests run beside the tools (not installed).
 add_executable(rig-to-bvh tools/rig_to_bvh.cpp)
 target_link_libraries(rig-to-bvh PRIVATE sinew_formats sinew)

@@ -21,8 +21,18 @@ Eigen::VectorXd bounded_least_squares(const Residual& residual, Eigen::VectorXd 
       minus[i] -= h;
       J.col(i) = (residual(plus) - residual(minus)) / (2 * h);
     }
-    const Eigen::MatrixXd JtJ = J.transpose() * J;
-    const Eigen::VectorXd gradient = J.transpose() * r;
+    Eigen::MatrixXd JtJ = J.transpose() * J;
+    Eigen::VectorXd gradient = J.transpose() * r;
+    // A coordinate held at a bound by the descent (the gradient pushes it outward) stays
+    // there: the others take the step that is best with it fixed, not one that assumes it moves.
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if ((x[i] <= lower[i] && gradient[i] > 0) || (x[i] >= upper[i] && gradient[i] < 0)) {
+        JtJ.row(i).setZero();
+        JtJ.col(i).setZero();
+        JtJ(i, i) = 1;
+        gradient[i] = 0;
+      }
+    }
     bool improved = false;
     for (int attempt = 0; attempt < 20 && !improved; ++attempt) {
       Eigen::MatrixXd A = JtJ;

@@ -4,23 +4,12 @@
 # the replay's fingertip error checked to be below the best constant activations'; then the
 # whole hand as one rig, where that network must move the index finger as in its own rig.
 #   tests/integration/real_hand.sh BIN ROOT
-# The data is `make realdata`'s ($SINEW_DATA, default ~/.cache/sinew/myosuite-2.12.2). When it
-# is not there yet, the test fetches it with scripts/realdata (a 90 MB download from PyPI, a
-# few seconds where PyPI answers); when that fails, it says why and exits 77, which ctest
-# reports as skipped.
+# The data is `make realdata`'s, fetched when missing (tests/integration/myohand_data.sh).
 set -eu
 bin=$1
 root=$2
-data=${SINEW_DATA:-$HOME/.cache/sinew/myosuite-2.12.2}
-model=$data/myo_sim/hand/myohand.xml
-clip=$data/mot/phone_lift.mot
-if [ ! -f "$model" ] || [ ! -f "$clip" ]; then
-    if ! fetched=$(timeout 300 python3 "$root/scripts/realdata" --data "$data" 2>&1); then
-        echo "real-hand: skipped: the MyoHand data could not be fetched into $data:"
-        printf '%s\n' "$fetched" | tail -n 3
-        exit 77
-    fi
-fi
+. "$root/tests/integration/myohand_data.sh"
+clip=$mot/phone_lift.mot
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
