@@ -63,12 +63,14 @@ void Configure(CLI::App& app, Args& args) {
                  "rig (.rig): .mot/.sto joint angles drive it; any other motion is fitted onto it frame by frame "
                  "(inverse kinematics), and the chains written are the rig's; --chain then names the rig's joints, "
                  "found in a skeleton through --map");
-  app.add_option("--ik", args.ik,
+  CLI::Option* ik = app.add_option("--ik", args.ik,
                  "with --rig and motion that is not joint angles: also write the fitted joint coordinates (.mot, "
                  "degrees), which mocap-to-vectors --rig reads back");
-  app.add_option("--ik-errors", args.ik_errors,
+  CLI::Option* ik_errors = app.add_option("--ik-errors", args.ik_errors,
                  "with --rig and motion that is not joint angles: also write each frame's fit residual (.sto: "
                  "direction_rms_deg, direction_max_deg, points_rms_mm)");
+  ik->needs("--rig");
+  ik_errors->needs("--rig");
 }
 
 int Run(const Args& args) {
@@ -85,10 +87,10 @@ int Run(const Args& args) {
   conversion.animation = args.animation;
   conversion.rig = args.rig;
   conversion.format = args.format;
-  const sinew::ConvertResult result = sinew::convert_motion({args.input, conversion});
-  if ((!args.ik.empty() || !args.ik_errors.empty()) && !result.coordinates) {
-    throw sinew::Error({args.input, 0}, "--ik and --ik-errors need --rig and motion that is not joint angles already");
+  if ((!args.ik.empty() || !args.ik_errors.empty()) && sinew::motion_format(args.input, args.format) == sinew::MotionFormat::Mot) {
+    throw sinew::Error({args.input, 0}, "joint angles already: --ik and --ik-errors are for motion fitted onto the rig");
   }
+  const sinew::ConvertResult result = sinew::convert_motion({args.input, conversion});
   for (const std::string& warning : result.warnings) std::cerr << "mocap-to-vectors: " << warning << "\n";
   std::vector<std::pair<std::string, std::string>> outputs{{args.output, sinew::format_vec(result.motion, args.output_unit)}};
   if (!args.ik.empty()) outputs.emplace_back(args.ik, sinew::format_mot(*result.coordinates, "inverse_kinematics"));
