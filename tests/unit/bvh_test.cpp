@@ -120,3 +120,18 @@ TEST_CASE("a clip written as BVH reads back to the same poses") {
   clip.frames[1][2].translation.x() += 0.1;  // a joint that slides
   CHECK_THROWS_WITH(format_bvh(clip), Catch::Contains("'Tip' moves in its parent"));
 }
+
+TEST_CASE("BVH writes its rotations in any order, and reads back to the same poses; its rest pose is its HIERARCHY") {
+  SkeletonClip clip = parse_bvh("t.bvh", two_joints("Zrotation Xrotation", "1 2 3 30 -50 0 20 75"));
+  CHECK(clip.rest.size() == 3);
+  CHECK(clip.rest[1].translation == Eigen::Vector3d(0, 1, 0));
+  CHECK(clip.rest[1].rotation.isApprox(Eigen::Quaterniond::Identity()));
+  for (const std::string order : {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}) {
+    const SkeletonClip back = parse_bvh("back.bvh", format_bvh(clip, order));
+    CHECK(format_bvh(clip, order).find("CHANNELS 3 " + std::string(1, order[0]) + "rotation " + order[1] + "rotation " +
+                                       order[2] + "rotation") != std::string::npos);
+    const std::vector<Eigen::Affine3d> a = world_transforms(clip, 0), b = world_transforms(back, 0);
+    for (std::size_t j = 0; j < a.size(); ++j) CHECK(b[j].isApprox(a[j], 1e-12));
+  }
+  CHECK_THROWS_WITH(format_bvh(clip, "XXY"), "BVH: rotation order 'XXY' is not X, Y and Z in some order");
+}

@@ -120,3 +120,25 @@ TEST_CASE("reworking vectors keeps a frame range renumbered from 1 and refuses w
   options.frame_rate = 60;
   CHECK_THROWS_WITH(rework_vectors(motion, options, "in.vec"), Catch::Contains("need skeletal motion"));
 }
+
+TEST_CASE("a root frame is the root joint's turn from the clip's rest pose, whatever its joint frame", "[mocap_to_vectors]") {
+  // The same bend, its Mid joint's frame turned at rest by 40° about x (as a glTF node's own
+  // rotation, or an FBX joint orient, turns it) and its children's offsets written in that frame.
+  SkeletonClip plain = bend_clip(3);
+  SkeletonClip oriented = plain;
+  const Eigen::Quaterniond orient(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()));
+  for (std::vector<JointPose>& frame : oriented.frames) {
+    frame[1].rotation = frame[1].rotation * orient;
+    frame[2].translation = orient.conjugate() * frame[2].translation;
+    frame[2].rotation = orient.conjugate() * frame[2].rotation * orient;
+  }
+  oriented.rest = oriented.frames.front();
+  MocapOptions options;
+  options.chains = {{"Mid", "Tip"}};
+  const Motion a = mocap_to_vectors(plain, options), b = mocap_to_vectors(oriented, options);
+  for (std::size_t f = 0; f < 3; ++f) {
+    CHECK(b.frames[f].chains[0].R_WR->isApprox(*a.frames[f].chains[0].R_WR, 1e-12));
+    CHECK((b.frames[f].chains[0].endnode - a.frames[f].chains[0].endnode).norm() < 1e-15);
+  }
+  CHECK(b.frames[0].chains[0].R_WR->isApprox(Eigen::Matrix3d::Identity(), 1e-12));  // the rest pose
+}
