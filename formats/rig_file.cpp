@@ -180,6 +180,20 @@ EndEffector read_end_effector(TaggedReader& reader) {
   end.name = name_field(reader, "name");
   end.body = name_field(reader, "body");
   end.p_BE_B = vector3(reader, "position");
+  if (reader.peek_is_field("point")) {  // optional: rigs written before it was recorded lack it
+    const TaggedLine& line = reader.peek();
+    const std::string point = reader.expect_field("point");
+    if (point == "end-file") {
+      end.point = EndEffector::Point::EndFile;
+    } else if (point == "farthest-hull-vertex") {
+      end.point = EndEffector::Point::FarthestHullVertex;
+    } else if (point.rfind("site ", 0) == 0 && point.size() > 5) {
+      end.point = EndEffector::Point::Site;
+      end.site = point.substr(5);
+    } else {
+      reader.fail(line, "point: '" + point + "' is not end-file, farthest-hull-vertex or site NAME");
+    }
+  }
   end.chain_start_joint = name_field(reader, "chainstart");
   reader.expect_end_tag("endeffector");
   return end;
@@ -369,6 +383,12 @@ std::string format_rig(const Rig& rig) {
     out.field("name", end.name);
     out.field("body", end.body);
     out.field("position", numbers_text(end.p_BE_B));
+    switch (end.point) {
+      case EndEffector::Point::Unrecorded: break;  // as it was read
+      case EndEffector::Point::EndFile: out.field("point", "end-file"); break;
+      case EndEffector::Point::Site: out.field("point", "site " + end.site); break;
+      case EndEffector::Point::FarthestHullVertex: out.field("point", "farthest-hull-vertex"); break;
+    }
     out.field("chainstart", end.chain_start_joint);
     out.end_tag("endeffector");
   }

@@ -218,6 +218,7 @@ Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>
     end.body = body->name;
     end.chain_start_joint = end_effector->link_joint;
     end.p_BE_B = body->X_WB.inverse() * (maya_translation(end_effector->matrix) * options.metres_per_unit);
+    end.point = EndEffector::Point::EndFile;
     rig.end_effectors.push_back(end);
   }
   mark_kinematic_bodies(rig, options.kinematic);

@@ -139,3 +139,31 @@ TEST_CASE("a rig with several end effectors writes them in order and reads them 
   CHECK(rig_error(twice) == "t.rig:" + std::to_string(line_of(twice, "<endeffector>\nname=tip\nbody=Distal2")) +
                                 ": a second end effector named 'tip'");
 }
+
+TEST_CASE("an end effector's point round-trips; a rig that does not say reads and writes as before") {
+  CHECK(forefinger_rig().end_effectors.front().point == EndEffector::Point::EndFile);  // the thesis's route
+  CHECK(format_rig(forefinger_rig()).find("\npoint=end-file\nchainstart=WristJnt\n") != std::string::npos);
+  Rig rig = test::two_box_fingers();
+  rig.end_effectors[0].point = EndEffector::Point::Site;
+  rig.end_effectors[0].site = "IFtip";
+  rig.end_effectors[1].point = EndEffector::Point::FarthestHullVertex;
+  const std::string text = format_rig(rig);
+  CHECK(text.find("\npoint=site IFtip\nchainstart=") != std::string::npos);
+  CHECK(text.find("\npoint=farthest-hull-vertex\n") != std::string::npos);
+  const Rig again = parse_rig("hand.rig", text);
+  CHECK(again.end_effectors[0].point == EndEffector::Point::Site);
+  CHECK(again.end_effectors[0].site == "IFtip");
+  CHECK(again.end_effectors[1].point == EndEffector::Point::FarthestHullVertex);
+  CHECK(again.end_effectors[1].site.empty());
+  CHECK(format_rig(again) == text);
+  // An older rig, without point=.
+  const std::string old = replaced(replaced(text, "point=site IFtip\n", ""), "point=farthest-hull-vertex\n", "");
+  const Rig unrecorded = parse_rig("old.rig", old);
+  CHECK(unrecorded.end_effectors[0].point == EndEffector::Point::Unrecorded);
+  CHECK(unrecorded.end_effectors[0].p_BE_B == rig.end_effectors[0].p_BE_B);
+  CHECK(format_rig(unrecorded) == old);
+  CHECK(rig_error(replaced(text, "point=site IFtip", "point=nearest")) ==
+        "t.rig:" + std::to_string(line_of(text, "point=site IFtip")) +
+            ": point: 'nearest' is not end-file, farthest-hull-vertex or site NAME");
+  CHECK(rig_error(replaced(text, "point=site IFtip", "point=site")).find("'site' is not end-file") != std::string::npos);
+}
