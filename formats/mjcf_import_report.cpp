@@ -92,8 +92,20 @@ std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig, co
   out += "wrapping geoms the path did not touch at the reference pose (no via point): " +
          std::to_string(report.wraps_untouched) + "\n";
   if (!rig.end_effectors.empty()) out += "\n";
-  for (const EndEffector& end : rig.end_effectors) {
-    out += "end effector: " + end.name + " on " + end.body + ", chain from " + end.chain_start_joint + "\n";
+  for (std::size_t e = 0; e < rig.end_effectors.size(); ++e) {
+    const EndEffector& end = rig.end_effectors[e];
+    const MjcfRigReport::EndPoint& point = report.end_points[e];
+    out += "end effector: " + end.name + " on " + end.body + ", chain from " + end.chain_start_joint + ", at ";
+    if (end.point == EndEffector::Point::Site) {
+      out += "site " + end.site + ", " + fixed(point.from_farthest_vertex * 1e3, 3) +
+             " mm from the hull vertex farthest from its joint\n";
+    } else if (!point.candidate_sites.empty()) {
+      out += "the hull vertex farthest from its joint, not guessing among " + end.body + "'s " +
+             std::to_string(point.candidate_sites.size()) + " sites that no tendon uses (" + list(point.candidate_sites) +
+             "): take one with --end-effector " + end.body + ":SITE\n";
+    } else {
+      out += "the hull vertex farthest from its joint (no site on " + end.body + " is free of tendons)\n";
+    }
   }
   return out;
 }

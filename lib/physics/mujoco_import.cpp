@@ -95,6 +95,24 @@ std::vector<MjcfJoint> read_joints(const mjModel* m) {
   return joints;
 }
 
+std::vector<MjcfSite> read_sites(const mjModel* m, const mjData* rest) {
+  std::vector<MjcfSite> sites(m->nsite);
+  for (int s = 0; s < m->nsite; ++s) {
+    sites[s].name = name_of(m, mjOBJ_SITE, s, "site");
+    sites[s].body = m->site_bodyid[s];
+    sites[s].p_W = vector_at(rest->site_xpos, s);
+  }
+  // A wrapping geom's wrap_prm is its side site, or −1.
+  for (int w = 0; w < m->nwrap; ++w) {
+    const int type = m->wrap_type[w];
+    if (type == mjWRAP_SITE) sites[m->wrap_objid[w]].on_tendon = true;
+    if ((type == mjWRAP_SPHERE || type == mjWRAP_CYLINDER) && m->wrap_prm[w] >= 0) {
+      sites[static_cast<int>(m->wrap_prm[w])].on_tendon = true;
+    }
+  }
+  return sites;
+}
+
 // The reference pose of the wrapped paths, in d->qpos.
 void set_reference_pose(const mjModel* m, mjData* d, WrapReference reference) {
   mju_copy(d->qpos, m->qpos0, m->nq);
@@ -196,6 +214,7 @@ MjcfModel load_mjcf_model(const std::string& path, const MjcfLoadOptions& option
   out.gravity = vector_at(m->opt.gravity, 0);
   out.bodies = read_bodies(m, rest.get());
   out.joints = read_joints(m);
+  out.sites = read_sites(m, rest.get());
   out.tendons = read_tendons(m, rest.get(), reference.get());
   out.actuators = read_actuators(m, out.tendons);
   return out;

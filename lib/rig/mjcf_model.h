@@ -40,6 +40,16 @@ struct MjcfJoint {
   double damping = 0, stiffness = 0, armature = 0;  // the model's values, for the report
 };
 
+// One site: a named point fixed to a body.
+struct MjcfSite {
+  std::string name;
+  int body = 0;                                   // the body it is fixed to
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // in W at qpos0
+  // A spatial tendon uses it: its path passes through the site, or the site is the side
+  // site of one of its wrapping geoms.
+  bool on_tendon = false;
+};
+
 // One point of a spatial tendon's path: a site, or a point where the tendon touches a
 // wrapping geom (a tangent point of MuJoCo's wrapped path at the reference pose).
 struct MjcfPathPoint {
@@ -72,6 +82,7 @@ struct MjcfModel {
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  // m/s², in W
   std::vector<MjcfBody> bodies;  // MuJoCo's order: parents before children
   std::vector<MjcfJoint> joints;
+  std::vector<MjcfSite> sites;  // MuJoCo's order
   std::vector<MjcfTendon> tendons;
   std::vector<MjcfActuator> actuators;
 };

@@ -289,23 +289,74 @@ std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& ac
   return muscle;
 }
 
-EndEffector make_end_effector(const MjcfModel& model, const Rig& rig, const std::string& name) {
+// The top of the bodies welded together with `body` (each joined to its parent by no joint):
+// two bodies move as one when their tops are the same.
+int weld_top(const MjcfModel& model, const BodyTree& tree, int body) {
+  while (body > 0 && tree.joints[body].empty()) body = model.bodies[body].parent;
+  return body;
+}
+
+int find_site(const MjcfModel& model, const std::string& name) {
+  for (std::size_t s = 0; s < model.sites.size(); ++s) {
+    if (model.sites[s].name == name) return static_cast<int>(s);
+  }
+  return -1;
+}
+
+// The site at the end effector's point: the one asked for, else the body's one site that no
+// tendon uses (a fingertip site: MyoHand's IFtip), or −1 (the farthest hull vertex). Several
+// such sites go into `candidates`, unchosen: which one is the tip is the user's to say.
+int end_site(const MjcfModel& model, const BodyTree& tree, int body, const MjcfEndEffector& wanted,
+             std::vector<std::string>& candidates) {
+  const std::string option = "--end-effector " + wanted.body + ":" + wanted.site;
+  if (!wanted.site.empty()) {
+    const int site = find_site(model, wanted.site);
+    if (site < 0) throw Error({model.source, 0}, option + ": no site '" + wanted.site + "' in the model");
+    const int on = model.sites[site].body;
+    if (weld_top(model, tree, on) != weld_top(model, tree, body)) {
+      throw Error({model.source, 0}, option + ": site '" + wanted.site + "' is on body '" + model.bodies[on].name +
+                                         "', neither '" + wanted.body + "' nor a body welded to it");
+    }
+    return site;
+  }
+  std::vector<int> free;  // the body's sites that no tendon uses
+  for (std::size_t s = 0; s < model.sites.size(); ++s) {
+    if (model.sites[s].body == body && !model.sites[s].on_tendon) free.push_back(static_cast<int>(s));
+  }
+  if (free.size() == 1) return free.front();
+  for (int s : free) candidates.push_back(model.sites[s].name);
+  return -1;
+}
+
+EndEffector make_end_effector(const MjcfModel& model, const BodyTree& tree, const Rig& rig,
+                              const MjcfEndEffector& wanted, MjcfRigReport::EndPoint& point) {
+  const std::string& name = wanted.body;
   const Body* body = rig.find_body(name);
   if (!body) throw Error({model.source, 0}, "--end-effector: no body '" + name + "' in the rig");
   const Joint* joint = rig.joint_to(name);
   if (!joint) throw Error({model.source, 0}, "--end-effector: '" + name + "' is the root: it has no joint to a chain");
-  // The tip: the hull vertex farthest from the body's joint.
+  // The tip without a site: the hull vertex farthest from the body's joint.
   const Eigen::Vector3d p_BJ = body->X_WB.inverse() * joint->X_WJ.translation();
-  EndEffector end;
-  end.name = name + "_tip";
-  end.body = name;
+  Eigen::Vector3d p_BV_B = Eigen::Vector3d::Zero();
   double farthest = -1;
   for (const Eigen::Vector3d& v : body->hull.vertices) {
     if ((v - p_BJ).norm() > farthest) {
       farthest = (v - p_BJ).norm();
-      end.p_BE_B = v;
+      p_BV_B = v;
     }
   }
+  EndEffector end;
+  end.name = name + "_tip";
+  end.body = name;
+  end.p_BE_B = p_BV_B;
+  end.point = EndEffector::Point::FarthestHullVertex;
+  const int site = end_site(model, tree, find_body(model, name), wanted, point.candidate_sites);
+  if (site >= 0) {
+    end.p_BE_B = body->X_WB.inverse() * model.sites[site].p_W;
+    end.point = EndEffector::Point::Site;
+    end.site = model.sites[site].name;
+  }
+  point.from_farthest_vertex = (end.p_BE_B - p_BV_B).norm();
   // The chain starts at the joint into the finger's first body: up from the body while the
   // parent carries only this branch and is not the root.
   auto children = [&rig](const std::string& body) {
@@ -413,9 +464,9 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
       report.left_out_muscles.push_back(actuator.name + ": " + why);
     }
   }
-  for (const std::string& body : options.end_effectors) {
-    if (rig.end_effector_on(body)) throw Error({model.source, 0}, "--end-effector: '" + body + "' is given twice");
-    rig.end_effectors.push_back(make_end_effector(model, rig, body));
+  for (const MjcfEndEffector& end : options.end_effectors) {
+    if (rig.end_effector_on(end.body)) throw Error({model.source, 0}, "--end-effector: '" + end.body + "' is given twice");
+    rig.end_effectors.push_back(make_end_effector(model, tree, rig, end, report.end_points.emplace_back()));
   }
   if (report_out) *report_out = std::move(report);
   return rig;

@@ -37,10 +37,12 @@
 //    locator_for_tendon_point). A muscle whose locators all end up on kinematic bodies
 //    could move nothing and is left out.
 //  - Kinematic: the given bodies, else the root and every body welded to it.
-//  - End effector (optional): on the named body, at its hull vertex farthest from its
-//    joint's origin (a fingertip); its chain starts at the joint into the finger's first
-//    body (the top of the unbranched chain that holds the body): on MyoHand's index finger
-//    the weld of the metacarpal, so that the chain's first vector is the metacarpal, which
+//  - End effector (optional): on the named body, at the site given (on the body or on a
+//    body welded to it), else at the body's one site that no tendon uses, where it has
+//    exactly one (MyoHand's fingertip sites, IFtip ..., where MyoDM's captures end), else at
+//    its hull vertex farthest from its joint's origin (a fingertip); its chain starts at the
+//    joint into the finger's first body (the top of the unbranched chain that holds the
+//    body): on MyoHand's index finger the weld of the metacarpal, so that the chain's first vector is the metacarpal, which
 //    moves with the kinematic base, as the thesis's forefinger chain starts at its wrist
 //    joint.
 
@@ -54,6 +56,12 @@
 #include "lib/rig/rig_builder.h"
 
 namespace sinew {
+
+// An end effector to import: its body, and the model's site at its point.
+struct MjcfEndEffector {
+  std::string body;
+  std::string site = "";  // empty: the body's one site no tendon uses, if just one, else its farthest hull vertex
+};
 
 struct MjcfRigOptions {
   std::string name = "rig";
@@ -73,7 +81,7 @@ struct MjcfRigOptions {
   std::vector<JointSetting> joint_settings;        // overrides, applied in order
   double force_scale = 1;                          // on every actuator's force
   std::vector<MuscleForce> forces;                 // per muscle, newtons: wins over the scaled force
-  std::vector<std::string> end_effectors;          // bodies, one fingertip each, in order; empty: none
+  std::vector<MjcfEndEffector> end_effectors;      // one fingertip each, in order; empty: none
   // How far outside its hull a point may lie and still count as on it, as a fraction of
   // the hull's size (its bounding-box diagonal).
   double locator_tolerance = 1e-3;
@@ -103,12 +111,21 @@ struct MjcfRigReport {
   int points_moved_to_root = 0;               // path points outside the kept subtree
   int wrap_points = 0;                        // via points from wrapping geoms
   int wraps_untouched = 0;                    // wrapping geoms the reference path did not touch
+  // Per end effector, in order: how far its point lies from its body's hull vertex farthest
+  // from its joint (m; 0 at that vertex), and, when it lies at that vertex because the body
+  // has several sites that no tendon uses, those sites (the import does not guess).
+  struct EndPoint {
+    double from_farthest_vertex = 0;
+    std::vector<std::string> candidate_sites;
+  };
+  std::vector<EndPoint> end_points;
 };
 
 // The rig of `model`. Anything the rig cannot hold — a ball or free joint or a joint with a
 // non-zero rest position (ref) in the kept subtree, joints of one body with different
 // anchors, a kept body without a mesh, an unknown root, kinematic body, end-effector body,
-// joint setting or muscle force, a muscle without a force — is a sinew::Error at the file.
+// end-effector site (or one on another body), joint setting or muscle force, a muscle without
+// a force — is a sinew::Error at the file.
 Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRigReport* report = nullptr);
 
 }  // namespace sinew

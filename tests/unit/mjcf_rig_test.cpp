@@ -1,5 +1,6 @@
 // The MJCF import: MuJoCo's compiled model read out (lib/physics/mujoco_import.h) and built
-// into a rig (lib/rig/mjcf_rig.h), on the small hand of tests/data/mjcf/finger.xml.
+// into a rig (lib/rig/mjcf_rig.h), on the small hand of tests/data/mjcf/finger.xml, and the
+// end effectors' sites on that of tests/data/mjcf/tip_sites.xml.
 
 #include <catch2/catch.hpp>
 
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "formats/mjcf_import_report.h"
 #include "lib/physics/mjcf.h"
 #include "lib/physics/mujoco_import.h"
 #include "lib/physics/mujoco_model_check.h"
@@ -23,6 +25,7 @@ using Catch::Matchers::WithinAbs;
 namespace {
 
 const std::string kFinger = std::string(SINEW_SOURCE_DIR) + "/tests/data/mjcf/finger.xml";
+const std::string kTips = std::string(SINEW_SOURCE_DIR) + "/tests/data/mjcf/tip_sites.xml";
 
 std::string file_text(const std::string& path) {
   std::ifstream in(path);
@@ -47,6 +50,14 @@ Rig finger_rig(MjcfRigOptions options = {}, MjcfRigReport* report = nullptr, con
   MjcfLoadOptions load;
   load.wrap_reference = wrap;
   return rig_from_mjcf(load_mjcf_model(path, load), options, report);
+}
+
+const MjcfSite& model_site(const MjcfModel& model, const std::string& name) {
+  for (const MjcfSite& site : model.sites) {
+    if (site.name == name) return site;
+  }
+  FAIL("no site " << name);
+  return model.sites.front();
 }
 
 const MjcfBody& model_body(const MjcfModel& model, const std::string& name) {
@@ -244,7 +255,7 @@ TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector
   options.force_scale = 0.1;
   options.forces = {{"EXT1", 7, {"--force", 0}}};
   options.joint_settings = {{JointSetting::Kind::Range, "pip1_flexion", "flexion", 0, 45, 0, {"--limit", 0}}};
-  options.end_effectors = {"f1b"};
+  options.end_effectors = {{"f1b"}};
   options.stiffness = 0.3;
   MjcfRigReport report;
   Rig rig = finger_rig(options, &report);
@@ -258,7 +269,12 @@ TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector
   CHECK_THAT(rig.find_joint("pip1_flexion")->axes[0].upper, WithinAbs(M_PI / 4, 1e-15));
   REQUIRE(rig.end_effectors.size() == 1);
   CHECK(rig.end_effectors.front().chain_start_joint == "mcp1");
-  // The tip: the vertex of f1b's hull farthest from its joint (its mesh's (0.003, 0.024, 0.003)).
+  // The tip: the vertex of f1b's hull farthest from its joint (its mesh's (0.003, 0.024, 0.003)),
+  // for both of f1b's sites are tendons'.
+  CHECK(rig.end_effectors.front().point == EndEffector::Point::FarthestHullVertex);
+  REQUIRE(report.end_points.size() == 1);
+  CHECK(report.end_points.front().candidate_sites.empty());
+  CHECK(report.end_points.front().from_farthest_vertex == 0);
   const Body& tip = *rig.find_body("f1b");
   const Eigen::Vector3d p_BJ = tip.X_WB.inverse() * rig.find_joint("pip1_flexion")->X_WJ.translation();
   for (const Eigen::Vector3d& v : tip.hull.vertices) CHECK((v - p_BJ).norm() <= (rig.end_effectors.front().p_BE_B - p_BJ).norm());
@@ -290,7 +306,7 @@ TEST_CASE("what the rig cannot hold is an error naming it") {
   unknown_force.forces = {{"FLEX9", 3, {"--force", 0}}};
   CHECK(error_text([&] { finger_rig(unknown_force); }) == "--force: no actuator 'FLEX9' in the model");
   MjcfRigOptions root_tip;
-  root_tip.end_effectors = {"palm"};
+  root_tip.end_effectors = {{"palm"}};
   CHECK(error_text([&] { finger_rig(root_tip); }).find("'palm' is the root") != std::string::npos);
   CHECK(error_text([] { load_mjcf_model(edited_fixture("<worldbody>", "<worldbody><bogus/>")); }).find("MuJoCo: ") !=
         std::string::npos);
@@ -314,10 +330,10 @@ TEST_CASE("the joints above the root become base joints that place the root as M
 
 TEST_CASE("an end effector's chain starts at the joint into its finger's first body") {
   MjcfRigOptions options;
-  options.end_effectors = {"f1b"};
+  options.end_effectors = {{"f1b"}};
   Rig rig = finger_rig(options);
   CHECK(rig.end_effectors.front().chain_start_joint == "mc1");  // the weld of the metacarpal to the palm
-  options.end_effectors = {"f2a"};
+  options.end_effectors = {{"f2a"}};
   CHECK(finger_rig(options).end_effectors.front().chain_start_joint == "mc2");
 }
 
@@ -348,7 +364,7 @@ TEST_CASE("finger joints are stiffer towards the palm") {
 TEST_CASE("several end effectors, one chain each in the order given: both fingers in one rig") {
   MjcfRigOptions options;
   options.fingers = {"f2a", "f1b"};
-  options.end_effectors = {"f2a", "f1b"};
+  options.end_effectors = {{"f2a"}, {"f1b"}};
   const Rig rig = finger_rig(options);
   REQUIRE(rig.end_effectors.size() == 2);
   CHECK(rig.end_effectors[0].name == "f2a_tip");
@@ -356,6 +372,91 @@ TEST_CASE("several end effectors, one chain each in the order given: both finger
   CHECK(rig.end_effectors[1].name == "f1b_tip");
   CHECK(rig.end_effectors[1].chain_start_joint == "mc1");
   CHECK(rig.muscles.size() == finger_rig({}).muscles.size());  // both fingers' muscles
-  options.end_effectors = {"f1b", "f1b"};
+  options.end_effectors = {{"f1b"}, {"f1b"}};
   CHECK(error_text([&] { finger_rig(options); }).find("--end-effector: 'f1b' is given twice") != std::string::npos);
+}
+
+TEST_CASE("the sites a tendon uses: its path's, and its wrapping geoms' side sites") {
+  const MjcfModel model = load_mjcf_model(kFinger);
+  CHECK(model.sites.size() == 11);
+  CHECK(model_site(model, "f1b_back").on_tendon);
+  CHECK(model_site(model, "mcp1_side").on_tendon);  // the MCP cylinder's side site
+  CHECK(model.bodies[model_site(model, "f1b_back").body].name == "f1b");
+  const MjcfModel tips = load_mjcf_model(kTips);
+  CHECK_FALSE(model_site(tips, "tip1").on_tendon);
+  CHECK(model_site(tips, "b1_insertion").on_tendon);
+}
+
+TEST_CASE("an end effector lies at its body's one site that no tendon uses, or at the site given") {
+  const MjcfModel model = load_mjcf_model(kTips);
+  MjcfRigOptions options;
+  options.end_effectors = {{"b1"}};
+  MjcfRigReport report;
+  Rig rig = rig_from_mjcf(model, options, &report);
+  REQUIRE(rig.end_effectors.size() == 1);
+  const EndEffector& tip = rig.end_effectors.front();
+  CHECK(tip.name == "b1_tip");
+  CHECK(tip.point == EndEffector::Point::Site);
+  CHECK(tip.site == "tip1");
+  const Body& b1 = *rig.find_body("b1");
+  CHECK((b1.X_WB * tip.p_BE_B - model_site(model, "tip1").p_W).norm() < 1e-15);
+  // tip1 (0, 0.021, -0.002) from the farthest vertex (0.003, 0.024, 0.003), in b1's frame.
+  CHECK_THAT(report.end_points.front().from_farthest_vertex, WithinAbs(std::sqrt(43.0) * 1e-3, 1e-8));
+  CHECK(format_mjcf_import_report(model, rig, report)
+            .find("end effector: b1_tip on b1, chain from mcp1_flexion, at site tip1, 6.557 mm from the hull vertex farthest from "
+                  "its joint\n") != std::string::npos);
+
+  // The rig's MuJoCo export puts its end effector's site where the model has tip1, as b1 turns.
+  std::map<std::string, double> model_q = {{"mcp1_flexion", 0.5}, {"pip1_flexion", 0.9}}, rig_q;
+  for (const MjcfRigReport::Coordinate& c : report.coordinates) {
+    if (model_q.count(c.mjcf_joint)) rig_q[mjcf_joint_name(c.joint, c.axis)] = model_q.at(c.mjcf_joint);
+  }
+  CHECK((inspect_mjcf(rig_to_mjcf(rig), rig_q).sites_at.at("b1_tip") -
+         inspect_mjcf(file_text(kTips), model_q).sites_at.at("tip1")).norm() < 1e-12);
+
+  // Given: a site on the body (even a tendon's), or on a body welded to it (the nail).
+  for (const std::string site : {"b1_insertion", "nail1_top"}) {
+    options.end_effectors = {{"b1", site}};
+    rig = rig_from_mjcf(model, options);
+    CHECK(rig.end_effectors.front().point == EndEffector::Point::Site);
+    CHECK(rig.end_effectors.front().site == site);
+    CHECK((b1.X_WB * rig.end_effectors.front().p_BE_B - model_site(model, site).p_W).norm() < 1e-15);
+  }
+}
+
+TEST_CASE("with several sites that no tendon uses, the end effector takes the farthest hull vertex and says so") {
+  const MjcfModel model = load_mjcf_model(kTips);
+  MjcfRigOptions options;
+  options.end_effectors = {{"b2"}, {"b1"}};
+  MjcfRigReport report;
+  const Rig rig = rig_from_mjcf(model, options, &report);
+  const EndEffector& tip = rig.end_effectors.front();
+  CHECK(tip.point == EndEffector::Point::FarthestHullVertex);
+  REQUIRE(report.end_points.size() == 2);
+  CHECK(report.end_points[0].candidate_sites == std::vector<std::string>{"pad2", "nail2"});
+  CHECK(report.end_points[0].from_farthest_vertex == 0);
+  const Body& b2 = *rig.find_body("b2");
+  const MjcfBody& mjcf = model_body(model, "b2");
+  CHECK(distance_to_nearest(mjcf.X_WM * Eigen::Vector3d(0.003, 0.024, 0.003), {b2.X_WB * tip.p_BE_B}) < 1e-6);
+  CHECK(rig.end_effectors[1].site == "tip1");  // each end effector by its own body's sites
+  CHECK(format_mjcf_import_report(model, rig, report)
+            .find("end effector: b2_tip on b2, chain from mcp2_flexion, at the hull vertex farthest from its joint, not "
+                  "guessing among b2's 2 sites that no tendon uses (pad2, nail2): take one with --end-effector b2:SITE\n") !=
+        std::string::npos);
+  options.end_effectors = {{"b2", "nail2"}};
+  CHECK(rig_from_mjcf(model, options).end_effectors.front().site == "nail2");
+}
+
+TEST_CASE("an end-effector site the model lacks, or on another body, is an error naming both") {
+  const MjcfModel model = load_mjcf_model(kTips);
+  MjcfRigOptions options;
+  options.end_effectors = {{"b1", "tip9"}};
+  CHECK(error_text([&] { rig_from_mjcf(model, options); }) ==
+        kTips + ": --end-effector b1:tip9: no site 'tip9' in the model");
+  options.end_effectors = {{"b1", "a1_via"}};  // on the bone before, across a joint
+  CHECK(error_text([&] { rig_from_mjcf(model, options); }) ==
+        kTips + ": --end-effector b1:a1_via: site 'a1_via' is on body 'a1', neither 'b1' nor a body welded to it");
+  options.end_effectors = {{"b2", "tip1"}};
+  CHECK(error_text([&] { rig_from_mjcf(model, options); }).find("site 'tip1' is on body 'b1', neither 'b2'") !=
+        std::string::npos);
 }

@@ -128,8 +128,9 @@ void Configure(CLI::App& app, Args& args) {
                      "over the others are left out (default: every finger)")
           ->delimiter(','),
       app.add_option("--end-effector", args.end_effectors,
-                     "MJCF: BODY,BODY...: bodies carrying an end effector each, at the hull vertex farthest from its "
-                     "joint (a fingertip), one chain each in the order given (repeatable)")
+                     "MJCF: BODY[:SITE],...: bodies carrying an end effector each, one chain each in the order given "
+                     "(repeatable), at SITE (on BODY or a body welded to it), else at BODY's one site that no tendon "
+                     "uses (a fingertip site), else at its hull vertex farthest from its joint")
           ->delimiter(','),
       app.add_option("--report", args.report,
                      "MJCF: also write what the import kept, left out and moved (a text file)"),
@@ -150,6 +151,12 @@ void Configure(CLI::App& app, Args& args) {
     }
     if (!given(mjcf)) throw CLI::RequiredError("--mjcf IN.xml (or --hulls, --joints and --muscles)");
     if (!args.tendon_check.empty() && args.report.empty()) throw CLI::RequiredError("--report (for --tendon-check)");
+    for (const std::string& end : args.end_effectors) {
+      const std::size_t colon = end.find(':');
+      if (end.empty() || colon == 0 || colon + 1 == end.size()) {
+        throw CLI::ValidationError("--end-effector", "'" + end + "' is not BODY or BODY:SITE");
+      }
+    }
     for (const CLI::Option* option : thesis_only) {
       if (given(option)) throw CLI::ValidationError(option->get_name(), "not for an MJCF import");
     }
@@ -222,7 +229,10 @@ sinew::MjcfRigOptions import_options(const Args& args) {
   options.joint_settings = joint_settings(args);
   options.force_scale = args.force_scale;
   options.forces = muscle_forces(args);
-  options.end_effectors = args.end_effectors;
+  for (const std::string& end : args.end_effectors) {
+    const std::size_t colon = end.find(':');
+    options.end_effectors.push_back({end.substr(0, colon), colon == std::string::npos ? "" : end.substr(colon + 1)});
+  }
   options.fingers = args.fingers;
   options.locator_tolerance = args.locator_tolerance;
   return options;
