@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all build deps test demo bench goldens realdata clean
+.PHONY: all build deps test demo bench goldens fixtures realdata clean
 
 all: build
 
@@ -33,6 +33,11 @@ bench: deps
 # Regenerate the expected outputs of every golden-file test; review the diff like code.
 goldens: build
 	python3 tests/golden/run_golden.py --bin $(BUILD)/bin --root . --update tests/golden
+
+# Remake the golden cases' shared inputs (tests/data/fixtures/) with the tools: on purpose
+# only, then review `git diff tests/data/fixtures` and run `make goldens`.
+fixtures: build
+	sh tests/data/fixtures/make_fixtures.sh $(BUILD)/bin
 
 # The real hand (MyoHand model, MyoDM clips) from PyPI into a cache outside the source tree
 # ($SINEW_DATA, default ~/.cache/sinew/myosuite-2.12.2), once; the clips as .mot tables.
