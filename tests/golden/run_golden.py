@@ -17,6 +17,18 @@ Text is compared exactly, except numbers, which match within the tolerance:
 |a - b| <= abs + rel * max(|a|, |b|).  A failing command must leave no output file:
 its expected/files/ is empty.
 
+A case reads only its own folder, $SAMPLES, and tests/data: never another case's folder or
+expected/ (a cmd naming tests/golden/ fails, and --update refuses it), so that every case
+can be run and refreshed alone and in any order.  Inputs that one tool's cases take from
+another tool (the sample rig, a short clip, a trained network) are the shared fixtures in
+tests/data/fixtures/, read as $ROOT/tests/data/fixtures/NAME (where the file's path would
+reach an output, the cmd copies it into the scratch folder and removes it at the end, as
+rig-import/mjcf-two-end-effectors does with tests/data's finger.xml).  `make fixtures`
+(tests/data/fixtures/make_fixtures.sh BIN) remakes them with the tools; its header says how
+each is made and which are kept by hand.  They change only when someone runs it on
+purpose: review `git diff tests/data/fixtures`, then `make goldens` refreshes the cases
+that read them.
+
   run_golden.py --bin build/bin --root . CASE...          run cases (folders, searched for cmd)
   run_golden.py --bin build/bin --root . --update DIR...  rewrite expected/ from real runs
 """
@@ -30,6 +42,7 @@ import subprocess
 import sys
 import tempfile
 
+OTHER_CASES = re.compile(r"tests/golden\b")
 NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf)\b")
 TIMEOUT_SECONDS = 300
 
@@ -43,6 +56,14 @@ def find_cases(paths):
                 cases.append(folder)
                 dirs[:] = []
     return sorted(cases)
+
+
+def foreign_read(case):
+    """Says why the case's cmd reads another case's folder, or None when it does not."""
+    if OTHER_CASES.search(open(os.path.join(case, "cmd")).read()):
+        return ("cmd names tests/golden/: a case reads its own folder, $SAMPLES and tests/data "
+                "(shared inputs in tests/data/fixtures/), never another case's folder")
+    return None
 
 
 def read_tolerance(case):
@@ -126,6 +147,9 @@ def compare_text(expected, actual, rel, tol_abs):
 
 
 def check_case(case, bin_dir, root):
+    problem = foreign_read(case)
+    if problem:
+        return [problem]
     status, stdout, stderr, outputs = run_case(case, bin_dir, root)
     expected_dir = os.path.join(case, "expected")
     rel, tol_abs = read_tolerance(case)
@@ -188,6 +212,11 @@ def main():
     failed = 0
     for case in cases:
         if args.update:
+            problem = foreign_read(case)
+            if problem:
+                failed += 1
+                print(f"NOT UPDATED {case}: {problem}")
+                continue
             status = update_case(case, args.bin, args.root)
             print(f"updated {case} (exit status {status})")
             continue
