@@ -31,8 +31,10 @@ bench: deps
 	@sh scripts/bench $(BUILD)/bin
 
 # Regenerate the expected outputs of every golden-file test; review the diff like code.
+# GOLDEN_ORDER=reverse or shuffle rewrites them in another order (each case stands alone).
+GOLDEN_ORDER ?= sorted
 goldens: build
-	python3 tests/golden/run_golden.py --bin $(BUILD)/bin --root . --update tests/golden
+	python3 tests/golden/run_golden.py --bin $(BUILD)/bin --root . --update --order $(GOLDEN_ORDER) tests/golden
 
 # Remake the golden cases' shared inputs (tests/data/fixtures/) with the tools: on purpose
 # only, then review `git diff tests/data/fixtures` and run `make goldens`.

@@ -31,11 +31,13 @@ that read them.
 
   run_golden.py --bin build/bin --root . CASE...          run cases (folders, searched for cmd)
   run_golden.py --bin build/bin --root . --update DIR...  rewrite expected/ from real runs
+  --order reverse, --order shuffle [--seed N]             run or rewrite them in another order
 """
 
 import argparse
 import math
 import os
+import random
 import re
 import shutil
 import subprocess
@@ -204,11 +206,20 @@ def main():
     parser.add_argument("--bin", required=True, help="folder of the executables (build/bin)")
     parser.add_argument("--root", required=True, help="the repository")
     parser.add_argument("--update", action="store_true", help="rewrite expected/ from real runs")
+    parser.add_argument("--order", choices=("sorted", "reverse", "shuffle"), default="sorted",
+                        help="the order the cases run in (default sorted)")
+    parser.add_argument("--seed", type=int, help="--order shuffle: the shuffle's seed (default: a random one, printed)")
     parser.add_argument("paths", nargs="+", help="case folders, or folders to search for cases")
     args = parser.parse_args()
     cases = find_cases(args.paths)
     if not cases:
         raise SystemExit("run_golden.py: no cases found")
+    if args.order == "reverse":
+        cases.reverse()
+    elif args.order == "shuffle":
+        seed = args.seed if args.seed is not None else random.randrange(2**32)
+        print(f"order: shuffled with --seed {seed}")
+        random.Random(seed).shuffle(cases)
     failed = 0
     for case in cases:
         if args.update:
