@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "formats/mot.h"
 #include "formats/rig_file.h"
+#include "formats/vec.h"
 #include "lib/control/inverse_kinematics.h"
 #include "lib/core/error.h"
 
@@ -103,11 +105,21 @@ ConvertResult fit_onto_rig(const ConvertRequest& request, MotionFormat format) {
 
 ConvertResult convert_motion(const ConvertRequest& request) {
   const MotionFormat format = motion_format(request.input, request.conversion.format);
-  if (!request.conversion.rig.empty() && format != MotionFormat::Mot) return fit_onto_rig(request, format);
-  VecFile file = read_motion_as_vectors(request.input, request.conversion);
+  const bool fitting = !request.conversion.rig.empty() && format != MotionFormat::Mot;
+  if ((!request.ik.empty() || !request.ik_errors.empty()) && !fitting) {
+    throw Error({request.input, 0}, "joint angles already: --ik and --ik-errors are for motion fitted onto the rig");
+  }
   ConvertResult result;
-  result.motion = std::move(file.motion);
-  result.warnings = std::move(file.warnings);
+  if (fitting) {
+    result = fit_onto_rig(request, format);
+  } else {
+    VecFile file = read_motion_as_vectors(request.input, request.conversion);
+    result.motion = std::move(file.motion);
+    result.warnings = std::move(file.warnings);
+  }
+  result.files.push_back({request.output, format_vec(result.motion, request.output_unit)});
+  if (!request.ik.empty()) result.files.push_back({request.ik, format_mot(*result.coordinates, "inverse_kinematics")});
+  if (!request.ik_errors.empty()) result.files.push_back({request.ik_errors, format_mot(*result.residuals, "ik_errors")});
   return result;
 }
 

@@ -18,6 +18,7 @@
 
 #include <sys/resource.h>
 
+#include "app/train.h"
 #include "formats/motion_input.h"
 #include "lib/control/input_scaling.h"
 #include "lib/evolution/evolution.h"
@@ -64,15 +65,16 @@ struct Trained {
   long long evaluations = 0;
 };
 
-Trained train(TrainingProblem& problem, EvolutionSettings settings, int generations, int threads) {
-  Evolution evolution(settings, problem.gene_count());
+// train-controller's training (app/train.h), timed.
+Trained train(Training& training, EvolutionSettings settings, int generations, int threads) {
+  Evolution evolution(settings, training.problem->gene_count());
   ExitCriteria exit;
   exit.generations = generations;
   Trained result;
   const double cpu_start = cpu_seconds();
   result.seconds = seconds_of([&] {
-    evolution.run(exit, [&](const std::vector<double>& genes, int worker) { return problem.evaluate(genes, worker); },
-                  threads, [&](const EvolutionState&, const GenerationReport& report) { result.evaluations += report.evaluations; });
+    run_training(training, evolution, exit, threads,
+                 [&](const EvolutionState&, const GenerationReport& report) { result.evaluations += report.evaluations; });
   });
   result.cpu = cpu_seconds() - cpu_start;
   result.state = evolution.state();
@@ -145,12 +147,14 @@ void print_header() {
   std::printf("  %-34s %7s %7s %7s %9s %9s\n", "controller", "MCP °", "PIP °", "DIP °", "tip mm", "pose rad");
 }
 
-// The clip's controller as train-controller lays it out: `design`, inputs standardised over
-// `clips`.
-Controller controller_for(const Rig& rig, const ControllerDesign& design, const std::vector<Motion>& clips) {
-  Controller controller = design_controller(rig, {4}, design);
-  standardize_inputs(controller, clips);
-  return controller;
+// The training train-controller prepares for `clips` with `design` and `options`.
+Training training_for(const Rig& rig, const std::vector<Motion>& clips, const ControllerDesign& design,
+                      const TrainingOptions& options, int threads, bool standardize = true) {
+  TrainingSpec spec;
+  spec.design = design;
+  spec.options = options;
+  spec.standardize_inputs = standardize;
+  return prepare_training(rig, clips, spec, threads);
 }
 
 EvolutionSettings seeded(EvolutionSettings settings, int seed) {
@@ -168,10 +172,9 @@ int main() {
   ControllerDesign design;
   design.input.space = supported_pose_space({clip});  // train-controller's --pose-space auto
   TrainingOptions options;
-  options.objective.space = design.input.space;
   const EvolutionSettings defaults = training_evolution_settings();
-  const Controller controller = controller_for(rig, design, {clip});
-  TrainingProblem problem(rig, controller, {clip}, options, threads);
+  Training training = training_for(rig, {clip}, design, options, threads);
+  TrainingProblem& problem = *training.problem;
   const int generations = 32;
   std::printf("train-controller's defaults, the thesis configuration: population %d, 30 hidden, %d generations, "
               "window %d frames %d apart ending %d past t, %s (%s), %zu frames, %d physics steps per frame, %d threads\n",
@@ -183,7 +186,7 @@ int main() {
   std::vector<double> wall, cpu, bare, bare_cpu;
   std::vector<Trained> runs;
   for (int seed = 1; seed <= 3; ++seed) {
-    runs.push_back(train(problem, seeded(defaults, seed), generations, threads));
+    runs.push_back(train(training, seeded(defaults, seed), generations, threads));
     const Trained& run = runs.back();
     wall.push_back(run.seconds);
     cpu.push_back(run.cpu);
@@ -215,20 +218,20 @@ int main() {
   // The thesis's GA with its own initial range and step size (EvolutionSettings' defaults).
   std::vector<Tracking> ga_rows;
   for (int seed = 1; seed <= 3; ++seed) {
-    const Trained ga = train(problem, seeded(EvolutionSettings(), seed), generations, threads);
+    const Trained ga = train(training, seeded(EvolutionSettings(), seed), generations, threads);
     const std::string name = "trained, GA, seed " + std::to_string(seed);
     ga_rows.push_back(print_row(name.c_str(), problem.run(ga.state.best->genes, 0), clip));
   }
   print_spread(ga_rows);
   EvolutionSettings full = defaults;
   full.cma_covariance = CmaCovariance::Full;
-  const Trained full_run = train(problem, full, generations, threads);
+  const Trained full_run = train(training, full, generations, threads);
   print_row("trained, CMA-ES (full covariance)", problem.run(full_run.state.best->genes, 0), clip);
   ControllerDesign feedback_design = design;
   feedback_design.input.state_feedback = true;
-  TrainingProblem feedback_problem(rig, controller_for(rig, feedback_design, {clip}), {clip}, options, threads);
-  const Trained feedback = train(feedback_problem, defaults, generations, threads);
-  print_row("trained, with state feedback", feedback_problem.run(feedback.state.best->genes, 0), clip);
+  Training feedback_training = training_for(rig, {clip}, feedback_design, options, threads);
+  const Trained feedback = train(feedback_training, defaults, generations, threads);
+  print_row("trained, with state feedback", feedback_training.problem->run(feedback.state.best->genes, 0), clip);
   const std::vector<double> random =
       initial_population(1, problem.gene_count(), defaults.init_range, defaults.init_sigma, 1).front().genes;
   const Tracking random_row = print_row("random network", problem.run(random, 0), clip);
@@ -259,16 +262,16 @@ int main() {
   }
   const Motion head = sample_motion(1, static_cast<long long>(split));
   const Motion tail = sample_motion(static_cast<long long>(split) + 1, 0);
-  const Controller head_controller = controller_for(rig, design, {head});
-  TrainingProblem train_part(rig, head_controller, {head}, options, threads);
-  TrainingProblem test_part(rig, head_controller, {tail}, options, threads);
+  Training head_training = training_for(rig, {head}, design, options, threads);
+  TrainingProblem& train_part = *head_training.problem;
+  TrainingProblem test_part(rig, head_training.controller, {tail}, train_part.options(), threads);
   std::printf("\ngeneralisation: trained (defaults) on frames 1-%zu, replayed on frames %zu-%zu (which starts %.3f rad "
               "from the rest pose)\n",
               split, split + 1, clip.frames.size(), nearest);
   print_header();
   std::vector<Tracking> seen, unseen;
   for (int seed = 1; seed <= 3; ++seed) {
-    const Trained part = train(train_part, seeded(defaults, seed), generations, threads);
+    const Trained part = train(head_training, seeded(defaults, seed), generations, threads);
     const std::string seen_name = "trained part, seed " + std::to_string(seed);
     const std::string unseen_name = "unseen part, seed " + std::to_string(seed);
     seen.push_back(print_row(seen_name.c_str(), train_part.run(part.state.best->genes, 0), head));
@@ -313,13 +316,11 @@ int main() {
     EvolutionSettings e = defaults;
     bool standardize = true;
     variant.change(d, o, e, standardize);
-    Controller c = design_controller(rig, {4}, d);
-    if (standardize) standardize_inputs(c, {clip});
-    TrainingProblem variant_problem(rig, c, {clip}, o, threads);
+    Training changed = training_for(rig, {clip}, d, o, threads, standardize);
     std::vector<Tracking> rows;
     for (int seed = 1; seed <= 3; ++seed) {
-      const Trained run = train(variant_problem, seeded(e, seed), generations, threads);
-      rows.push_back(tracking_of(variant_problem.run(run.state.best->genes, 0), clip));
+      const Trained run = train(changed, seeded(e, seed), generations, threads);
+      rows.push_back(tracking_of(changed.problem->run(run.state.best->genes, 0), clip));
     }
     print_tracking(variant.name, median_row(rows));
   }

@@ -2,6 +2,7 @@
 // Reading whole input files and writing outputs so that a failed run leaves nothing behind.
 
 #include <string>
+#include <vector>
 
 namespace sinew {
 
@@ -13,5 +14,16 @@ std::string read_text_file(const std::string& path);
 // `path` only once everything is written: a reader never sees a half-written file, and a
 // failure leaves none. "-" writes to standard output.
 void write_file_atomically(const std::string& path, const std::string& contents);
+
+// One output of a run: where it goes ("-": standard output) and what it holds.
+struct OutputFile {
+  std::string path;
+  std::string contents;
+};
+
+// Every file of `files` as write_file_atomically writes one, all or none: each is written to
+// its temporary first, and only once all are written are they renamed into place (those to
+// standard output last). A failure before the renames leaves no file of the run behind.
+void write_files_atomically(const std::vector<OutputFile>& files);
 
 }  // namespace sinew

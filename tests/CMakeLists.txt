@@ -38,6 +38,9 @@ foreach(subject forefinger myohand)
   set_tests_properties(integration/capture-routes-${subject} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()
 
+# One option vocabulary: no option name with two meanings (help texts) across the tools.
+add_test(NAME options-vocabulary COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/options_vocabulary.py ${CMAKE_BINARY_DIR}/bin)
+
 # Test helpers: executables the golden and integration tests run beside the tools (not installed).
 add_executable(rig-to-bvh tools/rig_to_bvh.cpp)
 target_link_libraries(rig-to-bvh PRIVATE sinew_formats sinew)

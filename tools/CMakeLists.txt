@@ -1,5 +1,8 @@
 # tools/: one thin main per executable. Each tools/<name>/ holds a main.cpp.
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sinew_version.h)
+# tools/common/: the option vocabulary every tool shares (declared once).
+add_library(sinew_tool_options STATIC common/options.cpp)
+target_link_libraries(sinew_tool_options PUBLIC sinew_formats sinew CLI11::CLI11)
 file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${tool_dirs})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/main.cpp)
@@ -7,6 +10,6 @@ foreach(dir ${tool_dirs})
     file(GLOB tool_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
     add_executable(${tool} ${tool_sources})
     target_include_directories(${tool} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-    target_link_libraries(${tool} PRIVATE sinew_app sinew_formats sinew CLI11::CLI11)
+    target_link_libraries(${tool} PRIVATE sinew_app sinew_tool_options sinew_formats sinew CLI11::CLI11)
   endif()
 endforeach()

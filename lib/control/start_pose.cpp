@@ -159,4 +159,6 @@ Eigen::VectorXd start_coordinates(const Rig& rig, const MotionFrame& frame, Star
   return start == StartPose::Captured ? matching_coordinates(rig, frame) : Eigen::VectorXd();
 }
 
+std::vector<std::string> start_pose_names() { return enum_names(kStartPoses); }
+
 }  // namespace sinew

@@ -4,6 +4,7 @@
 // grasps begin with the index MCP bent 25–50°).
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -19,6 +20,7 @@ enum class StartPose {
 };
 std::string start_pose_name(StartPose start);
 bool parse_start_pose(const std::string& text, StartPose& start);
+std::vector<std::string> start_pose_names();  // every name, for an option's choices
 
 // The joint coordinates (joint_coordinates(rig) order) at which the rig's chains
 // (rig_chains, matched in order with `frame`'s) point as the frame's do: every vector after

@@ -4,6 +4,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace sinew {
 
@@ -33,6 +34,14 @@ bool parse_enum_name(const EnumName<Enum> (&names)[N], const std::string& text, 
     }
   }
   return false;
+}
+
+// Every name of `names`, in the table's order (an option's choices).
+template <class Enum, std::size_t N>
+std::vector<std::string> enum_names(const EnumName<Enum> (&names)[N]) {
+  std::vector<std::string> all;
+  for (const EnumName<Enum>& entry : names) all.push_back(entry.name);
+  return all;
 }
 
 }  // namespace sinew

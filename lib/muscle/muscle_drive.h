@@ -21,7 +21,10 @@ namespace sinew {
 struct MuscleDriveSettings {
   // F for every muscle, N; when unset each muscle's own (Muscle::max_force).
   std::optional<double> force;
-  // K per muscle, by name: F becomes K·F (K ≥ 0). Muscles not named keep K = 1.
+  // F per muscle, by name, in place of the above.
+  std::vector<std::pair<std::string, double>> forces;
+  // K for every muscle (F becomes K·F, K ≥ 0), and K per muscle by name on top of it.
+  double force_scale = 1;
   std::vector<std::pair<std::string, double>> force_scales;
   // K(t) per muscle, by name, multiplying F on top of the constant scale.
   std::vector<std::pair<std::string, TimeCurve>> force_scale_curves;
@@ -32,7 +35,7 @@ struct MuscleDriveSettings {
   double noise = 0;
   std::uint64_t seed = 1;
   // Where the lists above came from (an option, a file), for messages.
-  SourceLocation force_scales_source, force_scale_curves_source, disabled_source;
+  SourceLocation forces_source, force_scales_source, force_scale_curves_source, disabled_source;
 };
 
 class MuscleDrive {

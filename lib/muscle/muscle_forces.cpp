@@ -76,4 +76,6 @@ void muscle_forces(const MusclePaths& paths, MuscleModel model, const std::vecto
   }
 }
 
+std::vector<std::string> muscle_model_names() { return enum_names(kMuscleModels); }
+
 }  // namespace sinew

@@ -34,6 +34,7 @@ enum class MuscleModel {
 // text).
 std::string muscle_model_name(MuscleModel model);
 std::optional<MuscleModel> parse_muscle_model(const std::string& name);
+std::vector<std::string> muscle_model_names();  // every name, for an option's choices
 
 // The muscles' forces on the bodies, appended to `forces` (cleared first).
 //   paths    the rig's tendon paths (muscle_paths)

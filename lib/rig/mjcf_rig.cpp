@@ -275,16 +275,19 @@ std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& ac
   }
   Muscle muscle;
   muscle.name = actuator.name;
-  std::optional<double> force;
-  if (actuator.force) force = *actuator.force * options.force_scale;
+  std::optional<double> force = options.force ? options.force : actuator.force;
   for (const MuscleForce& given : options.forces) {
     if (given.group == actuator.name) force = given.newtons;
   }
   if (!force) {
-    throw Error({model.source, 0}, "actuator '" + actuator.name + "' is no muscle and has no force range: give --force " +
+    throw Error({model.source, 0}, "actuator '" + actuator.name + "' is no muscle and has no force range: give its force " +
                                        actuator.name + "=N");
   }
-  muscle.max_force = *force;
+  double scale = options.force_scale;
+  for (const auto& [name, factor] : options.force_scales) {
+    if (name == actuator.name) scale *= factor;
+  }
+  muscle.max_force = *force * scale;
   muscle.strands.push_back(std::move(strand));
   return muscle;
 }
@@ -445,12 +448,16 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
   }
   mark_kinematic_bodies(rig, options.kinematic);
 
-  for (const MuscleForce& given : options.forces) {
+  auto check_actuator = [&model](const std::string& name, const SourceLocation& source) {
     bool known = false;
-    for (const MjcfActuator& actuator : model.actuators) known = known || actuator.name == given.group;
-    if (!known) throw Error(given.source, "no actuator '" + given.group + "' in the model");
+    for (const MjcfActuator& actuator : model.actuators) known = known || actuator.name == name;
+    if (!known) throw Error(source, "no actuator '" + name + "' in the model");
+  };
+  for (const MuscleForce& given : options.forces) {
+    check_actuator(given.group, given.source);
     if (!(given.newtons >= 0)) throw Error(given.source, given.group + ": a force must not be negative");
   }
+  for (const auto& [name, factor] : options.force_scales) check_actuator(name, options.force_scales_source);
   for (const MjcfActuator& actuator : model.actuators) {
     if (actuator.tendon < 0) {
       report.left_out_muscles.push_back(actuator.name + ": it drives no spatial tendon");

@@ -79,8 +79,13 @@ struct MjcfRigOptions {
   std::optional<double> stiffness;
   double damping = RigBuildOptions().damping;      // N·m·s/rad, of every rotation axis
   std::vector<JointSetting> joint_settings;        // overrides, applied in order
-  double force_scale = 1;                          // on every actuator's force
-  std::vector<MuscleForce> forces;                 // per muscle, newtons: wins over the scaled force
+  // Each muscle's F: its own given (`forces`, newtons), else `force` for every muscle, else
+  // the actuator's own; then times `force_scale` and its own factor in `force_scales`.
+  std::vector<MuscleForce> forces;
+  std::optional<double> force;
+  double force_scale = 1;
+  std::vector<std::pair<std::string, double>> force_scales;
+  SourceLocation force_scales_source;              // where they were given, for messages
   std::vector<MjcfEndEffector> end_effectors;      // one fingertip each, in order; empty: none
   // How far outside its hull a point may lie and still count as on it, as a fraction of
   // the hull's size (its bounding-box diagonal).

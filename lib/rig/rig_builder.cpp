@@ -139,11 +139,19 @@ std::vector<Muscle> build_muscles(const Rig& rig, const std::vector<MuscleGroupR
     if (!(force.newtons >= 0)) throw Error(force.source, force.group + ": a force must not be negative");
     forces[force.group] = force.newtons;
   }
+  std::map<std::string, double> scales;
+  for (const auto& [name, factor] : options.force_scales) {
+    bool known = false;
+    for (const MuscleGroupRecord& group : groups) known = known || group.id == name;
+    if (!known) throw Error(options.force_scales_source, "unknown muscle group '" + name + "'");
+    scales[name] = factor;
+  }
   std::vector<Muscle> muscles;
   for (const MuscleGroupRecord& group : groups) {
     Muscle muscle;
     muscle.name = group.id;
-    muscle.max_force = forces.count(group.id) ? forces[group.id] : options.default_force;
+    muscle.max_force = (forces.count(group.id) ? forces[group.id] : options.default_force) * options.force_scale *
+                       (scales.count(group.id) ? scales[group.id] : 1.0);
     for (const MuscleStrandRecord& strand_record : group.strands) {
       std::vector<MuscleLocator> strand;
       for (const LocatorRecord& record : strand_record.locators) {

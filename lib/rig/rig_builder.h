@@ -48,6 +48,10 @@ struct RigBuildOptions {
   double default_height = 0.002;             // m, of locators without a height
   double default_force = 10;                 // N, of muscle groups without a MuscleForce
   std::vector<MuscleForce> forces;
+  // Factors on the forces: every group's, and per group by name on top of it.
+  double force_scale = 1;
+  std::vector<std::pair<std::string, double>> force_scales;
+  SourceLocation force_scales_source;  // where they were given, for messages
   // How far outside its hull a locator's foot may lie, as a fraction of the hull's size
   // (its bounding-box diagonal).
   double locator_tolerance = 1e-3;

@@ -51,4 +51,6 @@ bool parse_base_reference(const std::string& text, BaseReference& reference) {
   return parse_enum_name(kBaseReferences, text, reference);
 }
 
+std::vector<std::string> base_reference_names() { return enum_names(kBaseReferences); }
+
 }  // namespace sinew

@@ -38,5 +38,6 @@ std::vector<Eigen::Isometry3d> base_poses_from_motion(const Rig& rig, const Moti
 // "first-frame" or "rig-rest", as options spell them, and back (false for another name).
 std::string base_reference_name(BaseReference reference);
 bool parse_base_reference(const std::string& text, BaseReference& reference);
+std::vector<std::string> base_reference_names();  // every name, for an option's choices
 
 }  // namespace sinew

@@ -80,14 +80,14 @@ $(MODEL):
 # One rig per finger: the kinematic base (wrist, carpals, metacarpals 2-5) and that finger.
 $(OUT)/rigs/%.rig: $(MODEL) $(BIN)/rig-import
 	@mkdir -p $(@D)
-	$(BIN)/rig-import --mjcf $(MODEL) -o $@ --fingers $(tip_$*) --end-effector $(tip_$*) $(RIG_OPTIONS) \
+	$(BIN)/rig-import mjcf $(MODEL) -o $@ --fingers $(tip_$*) --end-effector $(tip_$*) $(RIG_OPTIONS) \
 	  --report $(OUT)/rigs/$*.report
 
 # The whole hand: the kinematic base and every finger of FINGERS, an end effector (a chain)
 # per finger, in FINGERS order.
 $(OUT)/rigs/hand.rig: $(MODEL) $(BIN)/rig-import
 	@mkdir -p $(@D)
-	$(BIN)/rig-import --mjcf $(MODEL) -o $@ $(foreach f,$(FINGERS),--fingers $(tip_$(f)) --end-effector $(tip_$(f))) \
+	$(BIN)/rig-import mjcf $(MODEL) -o $@ $(foreach f,$(FINGERS),--fingers $(tip_$(f)) --end-effector $(tip_$(f))) \
 	  $(RIG_OPTIONS) --report $(OUT)/rigs/hand.report
 
 # The clip as the finger's chain (the whole hand's: a chain per finger), its wrist moving the base.

@@ -23,7 +23,7 @@ if [ "$subject" = forefinger ]; then
     train="--generations 6 --seed 1"
     cd "$work"
     "$bin/hull-gen" "$sample/forefinger.bdy" -o rig.hulls
-    "$bin/rig-import" --hulls rig.hulls --joints "$sample/forefinger.jnt" --muscles "$sample/forefinger.mus" \
+    "$bin/rig-import" thesis --hulls rig.hulls --joints "$sample/forefinger.jnt" --muscles "$sample/forefinger.mus" \
         --end "$sample/forefinger.end" -o rig.rig
 else
     . "$root/tests/integration/myohand_data.sh"
@@ -32,7 +32,7 @@ else
     train="--base rig-rest --optimizer cmaes --cma-covariance full --init-sigma 0.3 --threshold-genes --hidden 10 \
         --state-feedback --spacing 1 --generations 40 --population 16 --seed 1"
     cd "$work"
-    "$bin/rig-import" --mjcf "$model" -o rig.rig --fingers distph2 --end-effector distph2 --max-vertices 64 --force-scale 0.3
+    "$bin/rig-import" mjcf "$model" -o rig.rig --fingers distph2 --end-effector distph2 --max-vertices 64 --force-scale 0.3
 fi
 base=$(echo "$train" | grep -o -- '--base [a-z-]*' || true)
 

@@ -13,7 +13,7 @@ clip=$mot/phone_lift.mot
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-"$bin/rig-import" --mjcf "$model" -o index.rig --fingers distph2 --end-effector distph2 --max-vertices 64 --force-scale 0.3
+"$bin/rig-import" mjcf "$model" -o index.rig --fingers distph2 --end-effector distph2 --max-vertices 64 --force-scale 0.3
 "$bin/mocap-to-vectors" "$clip" --rig index.rig --chain secondmc,mcp2,pm2_flexion,md2_flexion -o clip.vec 2> /dev/null
 "$bin/train-controller" index.rig clip.vec --base rig-rest --optimizer cmaes --cma-covariance full --init-sigma 0.3 --threshold-genes \
     --hidden 10 --state-feedback --spacing 1 --generations 100 --population 16 --seed 1 -q -o index.net --baseline constant.sto
@@ -32,7 +32,7 @@ awk -v a="$trained" -v b="$constant" 'BEGIN { exit !(a < b) }' || {
 # fingers are independent (a kinematic base, no finger contact), so the index finger moves as
 # it does in its own rig, and its report lines read the same.
 tips=distph2,distph3,distph4,distph5,distal_thumb
-"$bin/rig-import" --mjcf "$model" -o hand.rig --fingers $tips --end-effector $tips --max-vertices 64 --force-scale 0.3
+"$bin/rig-import" mjcf "$model" -o hand.rig --fingers $tips --end-effector $tips --max-vertices 64 --force-scale 0.3
 "$bin/mocap-to-vectors" "$clip" --rig hand.rig --chain secondmc,mcp2,pm2_flexion,md2_flexion \
     --chain thirdmc,mcp3,pm3_flexion,md3_flexion --chain fourthmc,mcp4,pm4_flexion,md4_flexion \
     --chain fifthmc,mcp5,pm5_flexion,md5_flexion --chain trapezium,cmc,mp_flexion,ip_flexion -o hand.vec 2> /dev/null

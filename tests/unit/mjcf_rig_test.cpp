@@ -248,6 +248,19 @@ TEST_CASE("mass properties from the hulls at bone density, or the model's own") 
   CHECK((body.mass.inertia - f1b.inertia_W).norm() < 1e-18);
 }
 
+TEST_CASE("forces: one F for every muscle, and factors for every muscle and one") {
+  MjcfRigOptions options;
+  options.force = 20;
+  options.force_scale = 0.5;
+  options.force_scales = {{"FLEX1", 3}};
+  Rig rig = finger_rig(options);
+  CHECK(rig.find_muscle("FLEX1")->max_force == Approx(30));
+  CHECK(rig.find_muscle("EXT1")->max_force == Approx(10));
+  options.force_scales = {{"FLEX9", 3}};
+  options.force_scales_source = {"--force-scale", 0};
+  CHECK(error_text([&] { finger_rig(options); }) == "--force-scale: no actuator 'FLEX9' in the model");
+}
+
 TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector") {
   MjcfRigOptions options;
   options.root = "mc1";
@@ -264,7 +277,7 @@ TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector
   CHECK(rig.bodies[1].kinematic);
   CHECK_FALSE(rig.bodies[2].kinematic);
   CHECK(rig.find_muscle("FLEX1")->max_force == 5);
-  CHECK(rig.find_muscle("EXT1")->max_force == 7);
+  CHECK(rig.find_muscle("EXT1")->max_force == Approx(0.7));  // its own F, times the scale as every F is
   CHECK(rig.find_muscle("EXT2") == nullptr);  // on the other finger, left out
   CHECK_THAT(rig.find_joint("pip1_flexion")->axes[0].upper, WithinAbs(M_PI / 4, 1e-15));
   REQUIRE(rig.end_effectors.size() == 1);

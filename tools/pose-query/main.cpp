@@ -4,7 +4,7 @@
 #include <iostream>
 #include <string>
 
-#include "formats/pose_report.h"
+#include "app/query.h"
 #include "tools/common/tool_main.h"
 
 namespace {
@@ -15,6 +15,12 @@ struct Args {
   sinew::FindRequest find;
 };
 
+// The two commands' shared options, one meaning each.
+const char* const kThreshold =
+    "δ, rad: two poses are the same when their RMS differential is at most this (compare: the verdict; find: the "
+    "frames reported)";
+const char* const kLocal = "compare in each chain's root frame (its <rootframe>, else the root-vector basis)";
+
 void Configure(CLI::App& app, Args& args) {
   app.require_subcommand(1);
   CLI::App* compare = app.add_subcommand("compare", "RMS differential between a frame of A and a frame of B, and the verdict");
@@ -22,10 +28,8 @@ void Configure(CLI::App& app, Args& args) {
   compare->add_option("b", args.compare.b, "vector file B")->required();
   compare->add_option("--frame-a", args.compare.frame_a, "frame number in A (0: its first frame)");
   compare->add_option("--frame-b", args.compare.frame_b, "frame number in B (0: its first frame)");
-  compare->add_option("--threshold", args.compare.threshold, "δ: the same pose when the RMS differential is at most this (rad)")
-      ->check(CLI::NonNegativeNumber);
-  compare->add_flag("--local", args.compare.local,
-                    "compare in each chain's root frame (its <rootframe>, else the root-vector basis)");
+  compare->add_option("--threshold", args.compare.threshold, kThreshold)->check(CLI::NonNegativeNumber);
+  compare->add_flag("--local", args.compare.local, kLocal);
   compare->callback([&args] { args.command = "compare"; });
 
   CLI::App* find = app.add_subcommand("find", "frames of DB within δ of a query pose, best first");
@@ -36,10 +40,9 @@ void Configure(CLI::App& app, Args& args) {
   pose->require_option(1);
   find->add_option("--query-frame", args.find.query_frame, "frame number of the query in --query (0: its first)")
       ->needs(query);
-  find->add_option("--threshold", args.find.threshold, "δ: report frames whose RMS differential is at most this (rad)")
-      ->check(CLI::NonNegativeNumber);
+  find->add_option("--threshold", args.find.threshold, kThreshold)->check(CLI::NonNegativeNumber);
   find->add_option("--top", args.find.top, "report at most this many frames (0: all)")->check(CLI::NonNegativeNumber);
-  find->add_flag("--local", args.find.local, "compare in each chain's root frame (see compare)");
+  find->add_flag("--local", args.find.local, kLocal);
   find->add_flag("--csv", args.find.csv, "write CSV (frame,rms_differential)");
   find->callback([&args] { args.command = "find"; });
 }

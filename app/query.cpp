@@ -1,4 +1,4 @@
-#include "formats/pose_report.h"
+#include "app/query.h"
 
 #include "formats/numbers.h"
 #include "formats/vec.h"

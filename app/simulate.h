@@ -1,0 +1,56 @@
+#pragma once
+// simulate as one call: a rig driven by its muscles in the physics engine (an activation
+// table, constant activations, or controller networks replaying a motion), and every output
+// of the replay built in memory.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "formats/text_file.h"
+#include "lib/control/start_pose.h"
+#include "lib/muscle/muscle_forces.h"
+#include "lib/physics/physics_world.h"
+#include "lib/simulation/base_motion.h"
+#include "lib/simulation/replay.h"
+
+namespace sinew {
+
+struct SimulateRequest {
+  std::string rig;  // .rig
+  // What drives the muscles: exactly one of an activation table (.sto), constant activations
+  // (muscle, a), or controller networks (.net, which need `motion`).
+  std::string activations;
+  std::vector<std::pair<std::string, double>> activate;
+  std::vector<std::string> networks;
+  std::string motion;  // .vec: its frames, frame time and base; the networks' input
+  std::optional<double> duration;    // s (default: the motion's, else the table's, else 1)
+  std::optional<double> frame_rate;  // (default: the motion's, else 30)
+  PhysicsOptions physics;            // its frame rate is set from the above
+  MuscleModel model = MuscleModel::ViaPoint;
+  MuscleDriveSettings drive;  // forces, scales, disabled muscles, noise, seed; sources named
+  std::string force_scale_curves;  // .sto of force scales over time
+  BaseReference base = BaseReference::FirstFrame;
+  StartPose start = StartPose::Captured;
+  std::vector<std::vector<std::string>> chains;  // of the replayed chains (default: the rig's)
+  // The outputs' paths ("-": standard output; empty: not wanted).
+  std::string output;  // the replay's vector chains (.vec), in `output_unit`
+  std::string output_unit = "m";
+  std::string report, bvh, gltf, activations_out, plot, tip_path;
+  std::function<void(int frame, int frames)> on_frame;  // progress
+};
+
+struct SimulateResult {
+  Replay replay;
+  std::vector<std::string> warnings;  // "file:line: warning: ...": the motion's and its fit on the rig
+  std::vector<OutputFile> files;      // every output asked for, in the request's order
+};
+
+// Reads the inputs, runs the replay and builds every output; nothing is written. Errors are
+// sinew::Errors naming the file or option they come from.
+SimulateResult simulate_rig(const SimulateRequest& request);
+
+}  // namespace sinew

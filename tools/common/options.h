@@ -1,0 +1,65 @@
+#pragma once
+// The option vocabulary every sinew tool shares, declared once: a name means one thing in every
+// tool, with one help text, its choices from the library's own name tables, and "not given"
+// as an empty std::optional rather than a magic 0. A test (tests/golden/help/check_vocabulary.py)
+// runs every tool's --help and fails where one name has two help texts.
+//
+// Old spellings stay for one release as hidden aliases that warn (add_old_spelling).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "lib/control/start_pose.h"
+#include "lib/muscle/muscle_forces.h"
+#include "lib/simulation/base_motion.h"
+
+namespace sinew {
+
+// A muscle force or force scale as the options give it: every muscle's (name empty), or one's.
+struct MuscleValue {
+  std::string muscle;  // empty: every muscle
+  double value = 0;
+};
+
+// --input-unit m|cm|mm: the length unit of the inputs' numbers (empty: each format's own).
+CLI::Option* add_input_unit(CLI::App& app, std::optional<std::string>& unit);
+// --output-unit m|cm|mm of the vector chains written.
+CLI::Option* add_output_unit(CLI::App& app, std::string& unit);
+// --frame-rate: frames per second of the motion made (empty: the input's).
+CLI::Option* add_frame_rate(CLI::App& app, std::optional<double>& rate);
+// --muscle-model via-point|straight|thesis.
+CLI::Option* add_muscle_model(CLI::App& app, MuscleModel& model);
+// --force F or NAME=F (repeatable): the muscles' force magnitude, newtons.
+CLI::Option* add_muscle_force(CLI::App& app, std::vector<MuscleValue>& forces);
+// --force-scale K or NAME=K (repeatable): factors on the muscles' forces.
+CLI::Option* add_force_scale(CLI::App& app, std::vector<MuscleValue>& scales);
+// --base first-frame|rig-rest and --start captured|rest: how a replay of a motion moves the
+// kinematic base and where it starts.
+void add_base_and_start(CLI::App& app, BaseReference& base, StartPose& start);
+// --substeps: physics steps per frame.
+CLI::Option* add_substeps(CLI::App& app, int& substeps);
+// --seed: the random seed.
+CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed);
+// -q,--quiet: no progress line, no summary.
+CLI::Option* add_quiet(CLI::App& app, bool& quiet);
+// --chain J1,J2,... (repeatable): the joints of one chain, root first.
+CLI::Option* add_chains(CLI::App& app, std::vector<std::vector<std::string>>& chains);
+// --density kg/m³ and --max-vertices N of the bones' hulls (empty: no limit).
+void add_hull_options(CLI::App& app, double& density, std::optional<int>& max_vertices);
+// --report FILE and --plot FILE: the run's text report and its SVG plot.
+CLI::Option* add_report(CLI::App& app, std::string& path);
+CLI::Option* add_plot(CLI::App& app, std::string& path);
+
+// `old` (e.g. "--unit") as a hidden alias of the tool's option `current`, for one release:
+// it sets the same value, and warns on standard error that it is going.
+void add_old_spelling(CLI::App& app, const std::string& old, CLI::Option* current);
+
+// The value given for every muscle (the last such, empty where none), and those given per muscle.
+std::optional<double> every_muscle(const std::vector<MuscleValue>& values);
+std::vector<std::pair<std::string, double>> each_muscle(const std::vector<MuscleValue>& values);
+
+}  // namespace sinew
