@@ -4,7 +4,9 @@
 // and a Run(const Args&) that does the work through lib/ and formats/. main() is one call
 // to run_tool().
 
+#include <cstddef>
 #include <iostream>
+#include <memory>
 #include <new>
 #include <string>
 
@@ -15,6 +17,47 @@
 
 namespace sinew {
 
+// CLI11's help, with at least two spaces between an option and its description. Where an
+// option's name fills its column but one, CLI11 leaves a single space, and neither a reader
+// nor help2man (the manual pages) can tell where the name ends: such a description starts on
+// the next line, as a longer name's does.
+class HelpFormatter : public CLI::Formatter {
+ public:
+  std::string make_option(const CLI::Option* option, bool is_positional) const override {
+    std::string help = CLI::Formatter::make_option(option, is_positional);
+    const std::size_t name = 2 + make_option_name(option, is_positional).size() + make_option_opts(option).size();
+    const std::size_t width = get_column_width();
+    if (name + 1 == width && !make_option_desc(option).empty()) help.replace(name, 1, "\n" + std::string(width, ' '));
+    return help;
+  }
+
+  // --help-all (a tool with subcommands): each subcommand as paragraphs that help2man reads as
+  // options, the name and description at the margin and the positionals and options right
+  // below, where CLI11 indents them under headings of their own. Option groups as CLI11 has them.
+  std::string make_expanded(const CLI::App* sub) const override {
+    if (sub->get_name().empty()) return CLI::Formatter::make_expanded(sub);
+    std::string out = "\n" + sub->get_name() + ": " + sub->get_description() + "\n";
+    for (const CLI::Option* option : sub->get_options([](const CLI::Option* o) { return o->get_positional(); })) {
+      out += make_option(option, true);
+    }
+    auto options_of = [this](const CLI::App* app) {
+      std::string options;
+      for (const CLI::Option* option : app->get_options([app](const CLI::Option* o) {
+             return o->nonpositional() && o != app->get_help_ptr() && o != app->get_help_all_ptr();
+           })) {
+        options += make_option(option, false);
+      }
+      return options;
+    };
+    out += options_of(sub);
+    for (const CLI::App* group : sub->get_subcommands([](const CLI::App* s) { return s->get_name().empty(); })) {
+      out += "\n" + sub->get_name() + ", " + group->get_group() + " (" + group->get_description() + "):\n";
+      out += options_of(group);
+    }
+    return out;
+  }
+};
+
 // Parses the command line into Args with `configure`, then calls `run`. Usage errors print
 // "tool: message" and exit with 2; errors in the inputs print "tool: file:line: message"
 // and exit with 1.
@@ -22,6 +65,7 @@ template <class Args, class Configure, class Run>
 int run_tool(int argc, char** argv, const std::string& name, const std::string& description,
              Configure configure, Run run) {
   CLI::App app(description, name);
+  app.formatter(std::make_shared<HelpFormatter>());
   app.option_defaults()->always_capture_default();
   app.set_version_flag("--version", name + " (sinew) " SINEW_VERSION);
   Args args;

@@ -17,6 +17,8 @@ struct Args {
 
 void Configure(CLI::App& app, Args& args) {
   app.require_subcommand(1);
+  // Every subcommand's options at once: what its manual page lists (help2man reads it).
+  app.set_help_all_flag("--help-all", "Print the help of every subcommand and exit");
   CLI::App* compare = app.add_subcommand("compare", "RMS differential between a frame of A and a frame of B, and the verdict");
   compare->add_option("a", args.compare.a, "vector file A (.vec/.trn)")->required();
   compare->add_option("b", args.compare.b, "vector file B")->required();
