@@ -10,6 +10,7 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(CGAL REQUIRED CONFIG)
@@ -23,6 +24,26 @@ add_subdirectory(lib)
 add_subdirectory(formats)
 add_subdirectory(app)
 add_subdirectory(tools)
+
+# `cmake --install BUILD --prefix P`: the tools (bin/), the static libraries (lib/) with their
+# headers (include/sinew/lib/..., formats/..., app/...), and the package that
+# find_package(sinew) reads (lib/cmake/sinew/): targets sinew::sinew, sinew::formats and
+# sinew::app, each bringing the libraries below it.
+install(EXPORT sinew-targets NAMESPACE sinew:: FILE sinewTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sinew)
+include(CMakePackageConfigHelpers)
+# FBX import is optional (assimp): the package finds assimp only where this build linked it.
+if(assimp_FOUND)
+  set(SINEW_WITH_ASSIMP ON)
+else()
+  set(SINEW_WITH_ASSIMP OFF)
+endif()
+configure_package_config_file(cmake/sinewConfig.cmake.in ${PROJECT_BINARY_DIR}/sinewConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sinew)
+# 0.x: a minor version may change the interface.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/sinewConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/sinewConfig.cmake ${PROJECT_BINARY_DIR}/sinewConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sinew)
 
 enable_testing()
 add_subdirectory(tests)

@@ -38,6 +38,13 @@ foreach(subject forefinger myohand)
   set_tests_properties(integration/capture-routes-${subject} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()
 
+# The install (cmake --install into a temporary prefix): a downstream project builds and runs
+# against it with find_package(sinew).
+add_test(NAME install/downstream-consumer
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/downstream_consumer.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_GENERATOR} ${CMAKE_MAKE_PROGRAM} ${CMAKE_CXX_COMPILER})
+set_tests_properties(install/downstream-consumer PROPERTIES TIMEOUT 300)
+
 # Test helpers: executables the golden and integration tests run beside the tools (not installed).
 add_executable(rig-to-bvh tools/rig_to_bvh.cpp)
 target_link_libraries(rig-to-bvh PRIVATE sinew_formats sinew)
