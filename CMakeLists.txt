@@ -19,16 +19,18 @@ find_package(mujoco REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(Catch2 REQUIRED CONFIG)
 find_package(assimp CONFIG)
+# The manual pages are made from each tool's --help at build time.
+find_program(HELP2MAN help2man REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(formats)
 add_subdirectory(app)
 add_subdirectory(tools)
 
-# `cmake --install BUILD --prefix P`: the tools (bin/), the static libraries (lib/) with their
-# headers (include/sinew/lib/..., formats/..., app/...), and the package that
-# find_package(sinew) reads (lib/cmake/sinew/): targets sinew::sinew, sinew::formats and
-# sinew::app, each bringing the libraries below it.
+# `cmake --install BUILD --prefix P`: the tools (bin/) with their manual pages (share/man/man1/),
+# the static libraries (lib/) with their headers (include/sinew/lib/..., formats/..., app/...),
+# and the package that find_package(sinew) reads (lib/cmake/sinew/): targets sinew::sinew,
+# sinew::formats and sinew::app, each bringing the libraries below it.
 install(EXPORT sinew-targets NAMESPACE sinew:: FILE sinewTargets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sinew)
 include(CMakePackageConfigHelpers)

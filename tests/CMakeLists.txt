@@ -39,11 +39,14 @@ foreach(subject forefinger myohand)
 endforeach()
 
 # The install (cmake --install into a temporary prefix): a downstream project builds and runs
-# against it with find_package(sinew).
+# against it with find_package(sinew), and `man` renders each tool's manual page from it.
 add_test(NAME install/downstream-consumer
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/downstream_consumer.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_GENERATOR} ${CMAKE_MAKE_PROGRAM} ${CMAKE_CXX_COMPILER})
 set_tests_properties(install/downstream-consumer PROPERTIES TIMEOUT 300)
+add_test(NAME install/man-pages
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/man_pages.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${sinew_tools})
+set_tests_properties(install/man-pages PROPERTIES TIMEOUT 60)
 
 # Test helpers: executables the golden and integration tests run beside the tools (not installed).
 add_executable(rig-to-bvh tools/rig_to_bvh.cpp)
