@@ -70,6 +70,7 @@ CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s) {
 
 void Configure(CLI::App& app, Args& args) {
   app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Print the help of every subcommand and exit");
   app.footer("Two ways in: 'rig-import thesis' from the thesis's files, 'rig-import mjcf' from a MuJoCo model "
              "(formats/rig.md). 'rig-import SUBCOMMAND --help' lists each one's options.");
   CLI::App* thesis = app.add_subcommand("thesis", "a rig from hull-gen's hulls and the thesis's .jnt, .mus and .end files");
