@@ -83,7 +83,6 @@ ConvertResult fit_onto_rig(const ConvertRequest& request, MotionFormat format) {
   conversion.rig.clear();
   // Chains already drawn are matched in order; skeletal motion has them found by the rig's names.
   if (format == MotionFormat::Vectors) conversion.options.chains.clear();
-  if (request.conversion.options.chains.empty()) throw Error("no chain to fit onto the rig: name one with --chain");
   VecFile capture = read_motion_as_vectors(request.input, conversion);
   const Rig rig = read_rig_file(request.conversion.rig);
   const std::vector<std::vector<std::string>>& chains = request.conversion.options.chains;
@@ -106,6 +105,9 @@ ConvertResult fit_onto_rig(const ConvertRequest& request, MotionFormat format) {
 ConvertResult convert_motion(const ConvertRequest& request) {
   const MotionFormat format = motion_format(request.input, request.conversion.format);
   const bool fitting = !request.conversion.rig.empty() && format != MotionFormat::Mot;
+  if (request.conversion.options.chains.empty() && (fitting || format != MotionFormat::Vectors)) {
+    throw Error({request.input, 0}, "no chain to extract: name one with --chain");
+  }
   if ((!request.ik.empty() || !request.ik_errors.empty()) && !fitting) {
     throw Error({request.input, 0}, "joint angles already: --ik and --ik-errors are for motion fitted onto the rig");
   }

@@ -42,6 +42,9 @@ std::string tendon_length_tables(const std::string& model_path, const std::strin
 }  // namespace
 
 std::vector<OutputFile> import_thesis_rig(const ThesisImportRequest& request) {
+  if (request.options.root.empty() && request.end.empty()) {
+    throw Error({request.joints, 0}, "cannot tell the root body: give --root NAME, or an end-effector file (--end)");
+  }
   RigBuildOptions options = request.options;
   options.joint_settings = joint_settings(request.limits, request.options.joint_settings);
   const std::vector<BoneHull> hulls = read_hulls_file(request.hulls);

@@ -93,7 +93,7 @@ SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
   } catch (const Error& e) {
     throw Error({request.motion, 0}, std::string(e.what()) + " (--start rest replays it from the rest pose)");
   }
-  for (const std::string& warning : with_source(request.motion, [&] { return check_capture_on_rig(rig, motion, request.start, request.motion); })) {
+  for (const std::string& warning : with_source(request.motion, [&] { return check_capture_on_rig(rig, motion, request.start, request.motion, kFitHint); })) {
     warnings.push_back(warning);
   }
   return settings;
@@ -131,7 +131,7 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   double default_seconds = 1;
   std::unique_ptr<ActivationSource> source = activation_source(request, rig, motion, default_seconds);
   const SimulateSettings settings = replay_settings(request, rig, motion, default_seconds, result.warnings);
-  result.replay = simulate(rig, *source, settings);
+  result.replay = with_source(request.rig, [&] { return simulate(rig, *source, settings); });
   const Replay& replay = result.replay;
 
   // Every output is made before any is written: a failure leaves none behind.

@@ -82,7 +82,7 @@ TrainResult train_controller(const TrainRequest& request) {
   for (const std::string& path : request.motions) {
     VecFile file = read_vec_file(path);
     result.warnings.insert(result.warnings.end(), file.warnings.begin(), file.warnings.end());
-    for (const std::string& warning : with_source(path, [&] { return check_capture_on_rig(rig, file.motion, request.spec.options.start, path); })) {
+    for (const std::string& warning : with_source(path, [&] { return check_capture_on_rig(rig, file.motion, request.spec.options.start, path, kFitHint); })) {
       result.warnings.push_back(warning);
     }
     clips.push_back(std::move(file.motion));

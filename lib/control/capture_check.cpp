@@ -60,7 +60,7 @@ std::string millimetres(double metres) {
 }  // namespace
 
 std::vector<std::string> check_capture_on_rig(const Rig& rig, const Motion& motion, StartPose start,
-                                              const std::string& source) {
+                                              const std::string& source, const std::string& fit_hint) {
   std::vector<std::string> warnings;
   if (motion.frames.empty()) return warnings;
   const MotionFrame& first = motion.frames.front();
@@ -82,8 +82,7 @@ std::vector<std::string> check_capture_on_rig(const Rig& rig, const Motion& moti
       if (fit.max_rad * kDegreesPerRadian > kRootFrameRefusedDegrees) {
         throw Error({source, 0}, message + " (refused past " + degrees(kRootFrameRefusedDegrees / kDegreesPerRadian) +
                                      "): the capture's rest pose is not the rig's (a BVH whose root stands turned, another "
-                                     "skeleton's bones); fit the capture onto the rig: mocap-to-vectors CAPTURE --rig RIG "
-                                     "--chain ...");
+                                     "skeleton's bones); fit the capture onto the rig" + fit_hint);
       }
       warnings.push_back(Error({source, 0}, "warning: " + message).describe());
     }

@@ -25,12 +25,13 @@ constexpr double kStartPoseWarnedDegrees = 1;
 //   the root vectors' bases). Where the first misses by more than the second, the capture's
 //   rest pose is not the rig's (a BVH whose root stands turned, another skeleton's bones) and
 //   every comparison in root frames would be off: past kRootFrameRefusedDegrees an Error
-//   saying so and how to fit the capture onto the rig, else a warning;
+//   saying so and how to fit the capture onto the rig (`fit_hint`, the caller's words for it:
+//   ": mocap-to-vectors CAPTURE --rig RIG"), else a warning;
 // - the start pose (`start` Captured): how far the rig's chains at the fitted pose miss the
 //   frame's in the chains' own frames, warned of past kStartPoseWarnedDegrees (the clip's
 //   first pose beyond the rig's joint limits, another skeleton).
 // Returns the warnings, each "source: warning: ...".
 std::vector<std::string> check_capture_on_rig(const Rig& rig, const Motion& motion, StartPose start,
-                                              const std::string& source);
+                                              const std::string& source, const std::string& fit_hint = "");
 
 }  // namespace sinew

@@ -132,7 +132,7 @@ std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
       if (frame.chains[c].vectors.size() != rig_vectors) {
         throw Error({source, 0}, "chain " + std::to_string(c) + " has " + std::to_string(frame.chains[c].vectors.size()) +
                                      " vectors, the rig's " + std::to_string(rig_vectors) +
-                                     ": name the capture's joints that match the rig's chain (--map)");
+                                     ": name the capture's joints that match the rig's chain");
       }
       for (const PoseVector& vector : frame.chains[c].vectors) fit.target.push_back(vector.coords.normalized());
     }

@@ -60,7 +60,7 @@ std::pair<std::size_t, std::size_t> frame_range(std::size_t count, std::optional
 }
 
 Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options) {
-  if (options.chains.empty()) throw Error("no chain to extract: name one with --chain");
+  if (options.chains.empty()) throw Error("no chain to extract: name one");
   std::vector<ResolvedChain> chains;
   for (std::size_t c = 0; c < options.chains.size(); ++c) {
     chains.push_back(resolve_chain(clip, options.chains[c], options.joint_map, c));

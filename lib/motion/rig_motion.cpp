@@ -128,7 +128,7 @@ ResolvedChain resolve_rig_chain(const Rig& rig, const std::vector<std::string>& 
 
 Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const MocapOptions& options,
                              std::vector<std::string>* unused_columns) {
-  if (options.chains.empty()) throw Error("no chain to extract: name one with --chain");
+  if (options.chains.empty()) throw Error("no chain to extract: name one");
   for (std::size_t c = 0; c < options.chains.size(); ++c) resolve_rig_chain(rig, options.chains[c], c, table.source);
   CoordinateColumns columns = match_coordinate_columns(rig, table.columns);
   if (unused_columns) *unused_columns = columns.unused;

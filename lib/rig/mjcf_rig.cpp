@@ -76,7 +76,7 @@ int default_root(const MjcfModel& model, const BodyTree& tree) {
     common = kept;
   }
   int root = common.front();
-  if (root == 0) throw Error({model.source, 0}, "the model's fingers meet only at the world body: give --root");
+  if (root == 0) throw Error({model.source, 0}, "the model's fingers meet only at the world body: name the root body");
   while (tree.joints[root].empty() && model.bodies[root].parent > 0) root = model.bodies[root].parent;
   return root;
 }
@@ -90,7 +90,7 @@ int find_body(const MjcfModel& model, const std::string& name) {
 
 Body make_body(const MjcfModel& model, const MjcfBody& mjcf, const MjcfRigOptions& options) {
   if (mjcf.mesh_points_W.empty()) {
-    throw Error({model.source, 0}, "body '" + mjcf.name + "' has no mesh geom: a rig body needs a hull (choose --root below it)");
+    throw Error({model.source, 0}, "body '" + mjcf.name + "' has no mesh geom: a rig body needs a hull (choose a root body below it)");
   }
   BoneHull hull = make_bone_hull({mjcf.name, mjcf.mesh_points_W, {model.source, 0}}, options.hull);
   if (options.inertia == MjcfRigOptions::Inertia::Model) {
@@ -311,7 +311,7 @@ int find_site(const MjcfModel& model, const std::string& name) {
 // such sites go into `candidates`, unchosen: which one is the tip is the user's to say.
 int end_site(const MjcfModel& model, const BodyTree& tree, int body, const MjcfEndEffector& wanted,
              std::vector<std::string>& candidates) {
-  const std::string option = "--end-effector " + wanted.body + ":" + wanted.site;
+  const std::string option = "end effector " + wanted.body + ":" + wanted.site;
   if (!wanted.site.empty()) {
     const int site = find_site(model, wanted.site);
     if (site < 0) throw Error({model.source, 0}, option + ": no site '" + wanted.site + "' in the model");
@@ -335,9 +335,9 @@ EndEffector make_end_effector(const MjcfModel& model, const BodyTree& tree, cons
                               const MjcfEndEffector& wanted, MjcfRigReport::EndPoint& point) {
   const std::string& name = wanted.body;
   const Body* body = rig.find_body(name);
-  if (!body) throw Error({model.source, 0}, "--end-effector: no body '" + name + "' in the rig");
+  if (!body) throw Error({model.source, 0}, "end effector: no body '" + name + "' in the rig");
   const Joint* joint = rig.joint_to(name);
-  if (!joint) throw Error({model.source, 0}, "--end-effector: '" + name + "' is the root: it has no joint to a chain");
+  if (!joint) throw Error({model.source, 0}, "end effector: '" + name + "' is the root: it has no joint to a chain");
   // The tip without a site: the hull vertex farthest from the body's joint.
   const Eigen::Vector3d p_BJ = body->X_WB.inverse() * joint->X_WJ.translation();
   Eigen::Vector3d p_BV_B = Eigen::Vector3d::Zero();
@@ -373,7 +373,7 @@ EndEffector make_end_effector(const MjcfModel& model, const BodyTree& tree, cons
     start = rig.joint_to(start->parent);
     moving = moving || !start->axes.empty();
   }
-  if (!moving) throw Error({model.source, 0}, "--end-effector: no joint moves '" + name + "'");
+  if (!moving) throw Error({model.source, 0}, "end effector: no joint moves '" + name + "'");
   end.chain_start_joint = start->name;
   return end;
 }
@@ -390,7 +390,7 @@ std::vector<bool> dropped_fingers(const MjcfModel& model, const BodyTree& tree, 
   std::vector<int> kept;
   for (const std::string& name : keep) {
     const int body = find_body(model, name);
-    if (body < 0) throw Error({model.source, 0}, "--fingers: no body '" + name + "' in the model");
+    if (body < 0) throw Error({model.source, 0}, "fingers: no body '" + name + "' in the model");
     kept.push_back(body);
   }
   for (int top : finger_tops(model, tree)) {
@@ -417,7 +417,7 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
   int root = default_root(model, tree);
   if (!options.root.empty()) {
     root = find_body(model, options.root);
-    if (root < 0) throw Error({model.source, 0}, "--root: no body '" + options.root + "' in the model");
+    if (root < 0) throw Error({model.source, 0}, "the root: no body '" + options.root + "' in the model");
   }
   report.root = model.bodies[root].name;
   Rig rig;
@@ -472,7 +472,7 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
     }
   }
   for (const MjcfEndEffector& end : options.end_effectors) {
-    if (rig.end_effector_on(end.body)) throw Error({model.source, 0}, "--end-effector: '" + end.body + "' is given twice");
+    if (rig.end_effector_on(end.body)) throw Error({model.source, 0}, "end effector: '" + end.body + "' is given twice");
     rig.end_effectors.push_back(make_end_effector(model, tree, rig, end, report.end_points.emplace_back()));
   }
   if (report_out) *report_out = std::move(report);

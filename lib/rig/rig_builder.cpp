@@ -105,7 +105,7 @@ std::vector<JointCoupling> dip_pip_couplings(const Rig& rig, const std::map<std:
     coupling.ratio = dip_per_pip_flexion();
     couplings.push_back(coupling);
   }
-  if (couplings.empty()) throw Error("--couple-dip-pip: no DIP joint has a PIP joint next to it towards the root");
+  if (couplings.empty()) throw Error("the DIP-PIP coupling: no DIP joint has a PIP joint next to it towards the root");
   return couplings;
 }
 
@@ -176,13 +176,13 @@ Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>
   int root = -1;
   if (!options.root.empty()) {
     root = hull_index(hulls, options.root);
-    if (root < 0) throw Error("--root: unknown body '" + options.root + "'");
+    if (root < 0) throw Error("the root: unknown body '" + options.root + "'");
   } else if (end_effector) {
     root = root_from_end_effector(hulls, joints, actors, *end_effector);
   } else if (hulls.size() == 1) {
     root = 0;
   } else {
-    throw Error("cannot tell the root body: give --root NAME, or an end-effector file");
+    throw Error("cannot tell the root body: name it, or give an end-effector file");
   }
   JointTree tree = walk_joint_tree(hulls, joints, actors, root);
 
@@ -275,7 +275,7 @@ void mark_kinematic_bodies(Rig& rig, const std::optional<std::vector<std::string
   }
   for (const std::string& name : *kinematic) {
     int index = rig.body_index(name);
-    if (index < 0) throw Error("--kinematic: unknown body '" + name + "'");
+    if (index < 0) throw Error("kinematic bodies: unknown body '" + name + "'");
     rig.bodies[index].kinematic = true;
   }
 }

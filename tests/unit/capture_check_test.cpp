@@ -42,7 +42,7 @@ TEST_CASE("root frames turned from the rig's are refused, or warned of when a li
   const std::string refused = test::error_text([&] { check_capture_on_rig(rig, turned, StartPose::Rest, "turned.vec"); });
   CHECK(refused.rfind("turned.vec: frame 1: measured in its root frames, the clip's first pose is ", 0) == 0);
   CHECK(refused.find("the root frames disagree with the rig's (refused past 20.000°)") != std::string::npos);
-  CHECK(refused.find("mocap-to-vectors CAPTURE --rig RIG") != std::string::npos);
+  CHECK(refused.find("fit the capture onto the rig") != std::string::npos);
 
   Motion tilted = clip_at(rig, {0, 40 * kDegree, 60 * kDegree, 30 * kDegree});
   *tilted.frames[0].chains[0].R_WR = *tilted.frames[0].chains[0].R_WR * Eigen::AngleAxisd(6 * kDegree, Eigen::Vector3d::UnitX());

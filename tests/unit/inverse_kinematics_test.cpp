@@ -96,7 +96,7 @@ TEST_CASE("a capture whose chains do not match the rig's is an error naming it",
   Motion capture = motion_at(rig, {Eigen::Vector4d::Zero()}, {Eigen::Vector2d::Zero()});
   capture.frames[0].chains[0].vectors.pop_back();
   CHECK(test::error_text([&] { fit_rig_to_capture(rig, capture, kChain, "capture.bvh"); }) ==
-        "capture.bvh: chain 0 has 3 vectors, the rig's 4: name the capture's joints that match the rig's chain (--map)");
+        "capture.bvh: chain 0 has 3 vectors, the rig's 4: name the capture's joints that match the rig's chain");
   capture.frames[0].chains.clear();
   CHECK(test::error_text([&] { fit_rig_to_capture(rig, capture, kChain, "capture.bvh"); }) ==
         "capture.bvh: frame 1 has 0 chain(s), the rig's fit 1");

@@ -314,7 +314,7 @@ TEST_CASE("what the rig cannot hold is an error naming it") {
         }).find("body 'f1b' has no mesh geom") != std::string::npos);
   MjcfRigOptions unknown_root;
   unknown_root.root = "hand";
-  CHECK(error_text([&] { finger_rig(unknown_root); }).find("--root: no body 'hand'") != std::string::npos);
+  CHECK(error_text([&] { finger_rig(unknown_root); }).find("the root: no body 'hand'") != std::string::npos);
   MjcfRigOptions unknown_force;
   unknown_force.forces = {{"FLEX9", 3, {"--force", 0}}};
   CHECK(error_text([&] { finger_rig(unknown_force); }) == "--force: no actuator 'FLEX9' in the model");
@@ -364,7 +364,7 @@ TEST_CASE("only the fingers holding the bodies asked for are kept, with the base
   CHECK(std::find(report.left_out_muscles.begin(), report.left_out_muscles.end(),
                   "FLEX1: its path runs over 'f1a', which the rig leaves out") != report.left_out_muscles.end());
   options.fingers = {"thumb"};
-  CHECK(error_text([&] { finger_rig(options); }).find("--fingers: no body 'thumb'") != std::string::npos);
+  CHECK(error_text([&] { finger_rig(options); }).find("fingers: no body 'thumb'") != std::string::npos);
 }
 
 TEST_CASE("finger joints are stiffer towards the palm") {
@@ -386,7 +386,7 @@ TEST_CASE("several end effectors, one chain each in the order given: both finger
   CHECK(rig.end_effectors[1].chain_start_joint == "mc1");
   CHECK(rig.muscles.size() == finger_rig({}).muscles.size());  // both fingers' muscles
   options.end_effectors = {{"f1b"}, {"f1b"}};
-  CHECK(error_text([&] { finger_rig(options); }).find("--end-effector: 'f1b' is given twice") != std::string::npos);
+  CHECK(error_text([&] { finger_rig(options); }).find("end effector: 'f1b' is given twice") != std::string::npos);
 }
 
 TEST_CASE("the sites a tendon uses: its path's, and its wrapping geoms' side sites") {
@@ -465,10 +465,10 @@ TEST_CASE("an end-effector site the model lacks, or on another body, is an error
   MjcfRigOptions options;
   options.end_effectors = {{"b1", "tip9"}};
   CHECK(error_text([&] { rig_from_mjcf(model, options); }) ==
-        kTips + ": --end-effector b1:tip9: no site 'tip9' in the model");
+        kTips + ": end effector b1:tip9: no site 'tip9' in the model");
   options.end_effectors = {{"b1", "a1_via"}};  // on the bone before, across a joint
   CHECK(error_text([&] { rig_from_mjcf(model, options); }) ==
-        kTips + ": --end-effector b1:a1_via: site 'a1_via' is on body 'a1', neither 'b1' nor a body welded to it");
+        kTips + ": end effector b1:a1_via: site 'a1_via' is on body 'a1', neither 'b1' nor a body welded to it");
   options.end_effectors = {{"b2", "tip1"}};
   CHECK(error_text([&] { rig_from_mjcf(model, options); }).find("site 'tip1' is on body 'b1', neither 'b2'") !=
         std::string::npos);

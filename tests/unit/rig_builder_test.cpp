@@ -93,7 +93,7 @@ TEST_CASE("by default the root and the bodies welded to it are kinematic (§6.4)
   options.kinematic = std::vector<std::string>{};
   for (const Body& body : forefinger_rig(options).bodies) CHECK_FALSE(body.kinematic);
   options.kinematic = std::vector<std::string>{"Nail"};
-  CHECK(options_error(options) == "--kinematic: unknown body 'Nail'");
+  CHECK(options_error(options) == "kinematic bodies: unknown body 'Nail'");
 }
 
 TEST_CASE("a body's frame has the world's axes and its origin at the centre of mass") {
@@ -210,7 +210,7 @@ TEST_CASE("coupling (--couple-dip-pip) holds each DIP to its PIP (eq. 4.7)") {
   CHECK(rig.couplings[0].reference_axis == "flexion");
   CHECK(rig.couplings[0].ratio == 2.0 / 3.0);
   options.joint_settings = {setting(JointSetting::Kind::Range, "PIPJnt", "flexion", 0, 0)};
-  CHECK(options_error(options) == "--couple-dip-pip: no DIP joint has a PIP joint next to it towards the root");
+  CHECK(options_error(options) == "the DIP-PIP coupling: no DIP joint has a PIP joint next to it towards the root");
 }
 
 TEST_CASE("the root: --root, else the .end, else an error") {
@@ -223,9 +223,9 @@ TEST_CASE("the root: --root, else the .end, else an error") {
   CHECK(reversed.bodies.front().kinematic);
   CHECK_FALSE(reversed.find_body("WristBox")->kinematic);
   CHECK(build_error(forefinger_joints(), forefinger_muscles(), std::nullopt) ==
-        "cannot tell the root body: give --root NAME, or an end-effector file");
+        "cannot tell the root body: name it, or give an end-effector file");
   options.root = "Palm";
-  CHECK(options_error(options) == "--root: unknown body 'Palm'");
+  CHECK(options_error(options) == "the root: unknown body 'Palm'");
   EndEffectorRecord end = forefinger_end();
   end.link_joint = "ElbowJnt";
   CHECK(build_error(forefinger_joints(), forefinger_muscles(), end) ==
