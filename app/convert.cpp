@@ -21,7 +21,8 @@ std::string fixed(double value, int digits) {
 }
 
 // Per frame of the fit: its residual, as a table (time, then the three figures).
-CoordinateTable residual_table(const std::vector<IkFrame>& frames, double frame_time, const std::string& source) {
+CoordinateTable residual_table(const std::vector<IkFrame>& frames, double frame_time,
+                               const std::string& source) {
   CoordinateTable table;
   table.source = source;
   table.in_degrees = true;
@@ -29,50 +30,58 @@ CoordinateTable residual_table(const std::vector<IkFrame>& frames, double frame_
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const FitResidual& r = frames[k].residual;
     table.times.push_back(static_cast<double>(k) * frame_time);
-    table.rows.push_back({r.rms_rad * kDegreesPerRadian, r.max_rad * kDegreesPerRadian, r.points_rms_m * 1000});
+    table.rows.push_back(
+        {r.rms_rad * kDegreesPerRadian, r.max_rad * kDegreesPerRadian, r.points_rms_m * 1000});
   }
   return table;
 }
 
 // A warning where the fit misses anywhere by more than kFitWarningDegrees.
-void warn_of_residual(const std::vector<IkFrame>& frames, const Motion& capture, const std::string& rig,
-                      const std::string& source, std::vector<std::string>& warnings) {
+void warn_of_residual(const std::vector<IkFrame>& frames, const Motion& capture,
+                      const std::string& rig, const std::string& source,
+                      std::vector<std::string>& warnings) {
   std::size_t worst = 0;
   double squares = 0;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     if (frames[k].residual.max_rad > frames[worst].residual.max_rad) worst = k;
     squares += frames[k].residual.rms_rad * frames[k].residual.rms_rad;
   }
-  if (frames.empty() || frames[worst].residual.max_rad * kDegreesPerRadian <= kFitWarningDegrees) return;
+  if (frames.empty() || frames[worst].residual.max_rad * kDegreesPerRadian <= kFitWarningDegrees)
+    return;
   const double rms = std::sqrt(squares / static_cast<double>(frames.size()));
-  warnings.push_back(Error({source, 0}, "warning: the fit onto rig '" + rig + "' misses a bone's direction by up to " +
-                                            fixed(frames[worst].residual.max_rad * kDegreesPerRadian, 3) + "° (frame " +
-                                            std::to_string(capture.frames[worst].number) + "; " + fixed(rms * kDegreesPerRadian, 3) +
-                                            "° RMS over the frames) and the points by " +
-                                            fixed(frames[worst].residual.points_rms_m * 1000, 3) +
-                                            " mm RMS there, from the chains' roots: a capture of another skeleton, or chains "
-                                            "that name other bones? (--ik-errors writes every frame's)")
-                         .describe());
+  warnings.push_back(
+      Error({source, 0},
+            "warning: the fit onto rig '" + rig + "' misses a bone's direction by up to " +
+                fixed(frames[worst].residual.max_rad * kDegreesPerRadian, 3) + "° (frame " +
+                std::to_string(capture.frames[worst].number) + "; " +
+                fixed(rms * kDegreesPerRadian, 3) + "° RMS over the frames) and the points by " +
+                fixed(frames[worst].residual.points_rms_m * 1000, 3) +
+                " mm RMS there, from the chains' roots: a capture of another skeleton, or chains "
+                "that name other bones? (--ik-errors writes every frame's)")
+          .describe());
 }
 
 // A warning, once, for the first bone of the first frame whose length differs from the rig's by
 // more than kBoneLengthRatio: poses still match (lengths are ignored), but the capture is of
 // a hand of other proportions.
-void warn_of_lengths(const Motion& capture, const Motion& fitted, const std::string& rig, const std::string& source,
-                     std::vector<std::string>& warnings) {
+void warn_of_lengths(const Motion& capture, const Motion& fitted, const std::string& rig,
+                     const std::string& source, std::vector<std::string>& warnings) {
   if (capture.frames.empty()) return;
   const MotionFrame& a = capture.frames.front();
   const MotionFrame& b = fitted.frames.front();
   for (std::size_t c = 0; c < a.chains.size(); ++c) {
     for (std::size_t k = 0; k < a.chains[c].vectors.size(); ++k) {
-      const double ratio = a.chains[c].vectors[k].coords.norm() / b.chains[c].vectors[k].coords.norm();
+      const double ratio =
+          a.chains[c].vectors[k].coords.norm() / b.chains[c].vectors[k].coords.norm();
       if (ratio <= kBoneLengthRatio && ratio >= 1 / kBoneLengthRatio) continue;
-      warnings.push_back(Error({source, 0}, "warning: bone " + std::to_string(k + 1) + " of chain " + std::to_string(c) +
-                                                " is " + fixed(ratio, 3) + " times as long as rig '" + rig +
-                                                "''s (past " + fixed(kBoneLengthRatio, 2) +
-                                                "): a hand of other proportions; judge its replay by the fingertip in the "
-                                                "chain's root frame")
-                             .describe());
+      warnings.push_back(
+          Error({source, 0},
+                "warning: bone " + std::to_string(k + 1) + " of chain " + std::to_string(c) +
+                    " is " + fixed(ratio, 3) + " times as long as rig '" + rig + "''s (past " +
+                    fixed(kBoneLengthRatio, 2) +
+                    "): a hand of other proportions; judge its replay by the fingertip in the "
+                    "chain's root frame")
+              .describe());
       return;
     }
   }
@@ -86,12 +95,14 @@ ConvertResult fit_onto_rig(const ConvertRequest& request, MotionFormat format) {
   VecFile capture = read_motion_as_vectors(request.input, conversion);
   const Rig rig = read_rig_file(request.conversion.rig);
   const std::vector<std::vector<std::string>>& chains = request.conversion.options.chains;
-  const std::vector<IkFrame> frames = fit_rig_to_capture(rig, capture.motion, chains, request.input);
+  const std::vector<IkFrame> frames =
+      fit_rig_to_capture(rig, capture.motion, chains, request.input);
   std::vector<RigPose> poses;
   for (const IkFrame& frame : frames) poses.push_back(fitted_pose(rig, frame));
   ConvertResult result;
   result.warnings = capture.warnings;
-  result.motion = rig_poses_to_vectors(rig, poses, capture.motion.frame_time, chains, request.input);
+  result.motion =
+      rig_poses_to_vectors(rig, poses, capture.motion.frame_time, chains, request.input);
   const double frame_time = capture.motion.frame_time.value_or(1.0 / 30);
   result.coordinates = ik_table(rig, frames, frame_time, request.input);
   result.residuals = residual_table(frames, frame_time, request.input);
@@ -109,7 +120,8 @@ ConvertResult convert_motion(const ConvertRequest& request) {
     throw Error({request.input, 0}, "no chain to extract: name one with --chain");
   }
   if ((!request.ik.empty() || !request.ik_errors.empty()) && !fitting) {
-    throw Error({request.input, 0}, "joint angles already: --ik and --ik-errors are for motion fitted onto the rig");
+    throw Error({request.input, 0},
+                "joint angles already: --ik and --ik-errors are for motion fitted onto the rig");
   }
   ConvertResult result;
   if (fitting) {
@@ -120,8 +132,10 @@ ConvertResult convert_motion(const ConvertRequest& request) {
     result.warnings = std::move(file.warnings);
   }
   result.files.push_back({request.output, format_vec(result.motion, request.output_unit)});
-  if (!request.ik.empty()) result.files.push_back({request.ik, format_mot(*result.coordinates, "inverse_kinematics")});
-  if (!request.ik_errors.empty()) result.files.push_back({request.ik_errors, format_mot(*result.residuals, "ik_errors")});
+  if (!request.ik.empty())
+    result.files.push_back({request.ik, format_mot(*result.coordinates, "inverse_kinematics")});
+  if (!request.ik_errors.empty())
+    result.files.push_back({request.ik_errors, format_mot(*result.residuals, "ik_errors")});
   return result;
 }
 

@@ -11,10 +11,10 @@
 namespace sinew {
 
 struct HullRequest {
-  std::vector<std::string> inputs;          // mesh files (formats/meshes.md); "-": a .bdy on standard input
-  std::optional<std::string> input_unit;    // m, cm, mm; empty: each format's own
-  HullOptions options;                      // density, vertex budget
-  std::string output;                       // the hulls file
+  std::vector<std::string> inputs;  // mesh files (formats/meshes.md); "-": a .bdy on standard input
+  std::optional<std::string> input_unit;  // m, cm, mm; empty: each format's own
+  HullOptions options;                    // density, vertex budget
+  std::string output;                     // the hulls file
 };
 
 // The hulls file, built in memory; errors are sinew::Errors naming the file.

@@ -16,7 +16,8 @@ namespace sinew {
 namespace {
 
 // Defaults, then the limits file, then the options' own settings: the last setting wins.
-std::vector<JointSetting> joint_settings(const std::string& limits, const std::vector<JointSetting>& given) {
+std::vector<JointSetting> joint_settings(const std::string& limits,
+                                         const std::vector<JointSetting>& given) {
   std::vector<JointSetting> settings;
   if (!limits.empty()) settings = read_limits_file(limits);
   settings.insert(settings.end(), given.begin(), given.end());
@@ -24,16 +25,21 @@ std::vector<JointSetting> joint_settings(const std::string& limits, const std::v
 }
 
 // The report's tables of tendon lengths over `path`, the root's joints held and then moved.
-std::string tendon_length_tables(const std::string& model_path, const std::string& path, const MjcfModel& model,
-                                 const Rig& rig, const MjcfRigReport& report) {
+std::string tendon_length_tables(const std::string& model_path, const std::string& path,
+                                 const MjcfModel& model, const Rig& rig,
+                                 const MjcfRigReport& report) {
   const CoordinateTable clip = read_mot_file(path).table;
-  if (clip.in_degrees) throw Error({path, 0}, "the tendon check needs the angles in radians (inDegrees=no), as MuJoCo's qpos");
+  if (clip.in_degrees)
+    throw Error({path, 0},
+                "the tendon check needs the angles in radians (inDegrees=no), as MuJoCo's qpos");
   std::string text;
   for (bool hold : {true, false}) {
     text += format_tendon_length_errors(
-        "tendon lengths over " + path + " (" + std::to_string(clip.rows.size()) + " frames), rig against MuJoCo, " +
-            (hold ? "the root's joints held at rest (the wrapping approximation alone)"
-                  : "the root's joints moved by the table in MuJoCo (the rig's root cannot follow)"),
+        "tendon lengths over " + path + " (" + std::to_string(clip.rows.size()) +
+            " frames), rig against MuJoCo, " +
+            (hold
+                 ? "the root's joints held at rest (the wrapping approximation alone)"
+                 : "the root's joints moved by the table in MuJoCo (the rig's root cannot follow)"),
         compare_tendon_lengths(model_path, model, rig, report, clip.columns, clip.rows, hold));
   }
   return text;
@@ -43,7 +49,8 @@ std::string tendon_length_tables(const std::string& model_path, const std::strin
 
 std::vector<OutputFile> import_thesis_rig(const ThesisImportRequest& request) {
   if (request.options.root.empty() && request.end.empty()) {
-    throw Error({request.joints, 0}, "cannot tell the root body: give --root NAME, or an end-effector file (--end)");
+    throw Error({request.joints, 0},
+                "cannot tell the root body: give --root NAME, or an end-effector file (--end)");
   }
   RigBuildOptions options = request.options;
   options.joint_settings = joint_settings(request.limits, request.options.joint_settings);
@@ -73,7 +80,8 @@ std::vector<OutputFile> import_mjcf_rig(const MjcfImportRequest& request) {
   std::vector<OutputFile> files{{request.output, format_rig(rig)}};
   if (!request.report.empty()) {
     std::string text = format_mjcf_import_report(model, rig, report);
-    if (!request.tendon_check.empty()) text += tendon_length_tables(request.model, request.tendon_check, model, rig, report);
+    if (!request.tendon_check.empty())
+      text += tendon_length_tables(request.model, request.tendon_check, model, rig, report);
     files.push_back({request.report, text});
   }
   return files;

@@ -21,13 +21,14 @@ struct ThesisImportRequest {
 };
 
 struct MjcfImportRequest {
-  std::string model;                        // the MJCF file
-  std::string limits;                       // a limits file, optional
+  std::string model;   // the MJCF file
+  std::string limits;  // a limits file, optional
   MjcfRigOptions options;
   WrapReference wrap_reference = WrapReference::MidRange;
-  std::string output;                       // the rig (.rig)
-  std::string report;                       // also what the import kept, left out and moved (empty: none)
-  std::string tendon_check;                 // a joint-angle table (.mot, radians) the report compares tendon lengths over
+  std::string output;  // the rig (.rig)
+  std::string report;  // also what the import kept, left out and moved (empty: none)
+  std::string
+      tendon_check;  // a joint-angle table (.mot, radians) the report compares tendon lengths over
 };
 
 // The rig and its outputs; nothing is written. Errors are sinew::Errors naming the file.

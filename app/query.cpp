@@ -33,21 +33,25 @@ std::string space_name(PoseSpace space) {
 }
 
 // The angles of `frame` in `space`, for a comparison with `other` (a frame of the other file).
-std::vector<Eigen::Vector3d> frame_angles(const MotionFrame& frame, const MotionFrame& other, PoseSpace space,
-                                          const std::string& path, const std::string& other_path) {
+std::vector<Eigen::Vector3d> frame_angles(const MotionFrame& frame, const MotionFrame& other,
+                                          PoseSpace space, const std::string& path,
+                                          const std::string& other_path) {
   if (frame.chains.size() != other.chains.size()) {
-    throw Error(path + " has " + std::to_string(frame.chains.size()) + " chains per frame, " + other_path + " " +
-                std::to_string(other.chains.size()) + ": the poses do not correspond");
+    throw Error(path + " has " + std::to_string(frame.chains.size()) + " chains per frame, " +
+                other_path + " " + std::to_string(other.chains.size()) +
+                ": the poses do not correspond");
   }
   std::vector<Eigen::Vector3d> angles;
   append_frame_angles(frame, space, angles);
   return angles;
 }
 
-void check_lengths(std::size_t a, std::size_t b, const std::string& path_a, const std::string& path_b) {
+void check_lengths(std::size_t a, std::size_t b, const std::string& path_a,
+                   const std::string& path_b) {
   if (a != b) {
-    throw Error("chains of different lengths: " + path_a + " has " + std::to_string(a) + " vectors per frame, " +
-                path_b + " " + std::to_string(b) + " (the pose differential pairs them one to one)");
+    throw Error("chains of different lengths: " + path_a + " has " + std::to_string(a) +
+                " vectors per frame, " + path_b + " " + std::to_string(b) +
+                " (the pose differential pairs them one to one)");
   }
 }
 
@@ -59,8 +63,10 @@ std::string compare_report(const CompareRequest& request, const WarningSink& war
   const MotionFrame& frame_a = pick_frame(a, request.frame_a, request.a);
   const MotionFrame& frame_b = pick_frame(b, request.frame_b, request.b);
   PoseSpace space = request.local ? local_space(a, b) : PoseSpace::Global;
-  std::vector<Eigen::Vector3d> angles_a = frame_angles(frame_a, frame_b, space, request.a, request.b);
-  std::vector<Eigen::Vector3d> angles_b = frame_angles(frame_b, frame_a, space, request.b, request.a);
+  std::vector<Eigen::Vector3d> angles_a =
+      frame_angles(frame_a, frame_b, space, request.a, request.b);
+  std::vector<Eigen::Vector3d> angles_b =
+      frame_angles(frame_b, frame_a, space, request.b, request.a);
   check_lengths(angles_a.size(), angles_b.size(), request.a, request.b);
   double rms = rms_differential(angles_a, angles_b);
   std::string text;
@@ -70,7 +76,8 @@ std::string compare_report(const CompareRequest& request, const WarningSink& war
   text += "vectors: " + std::to_string(angles_a.size()) + "\n";
   text += "RMS differential: " + format_double(rms) + "\n";
   text += "threshold: " + format_double(request.threshold) + "\n";
-  text += std::string("verdict: ") + (same_pose(rms, request.threshold) ? "same pose" : "different poses") + "\n";
+  text += std::string("verdict: ") +
+          (same_pose(rms, request.threshold) ? "same pose" : "different poses") + "\n";
   return text;
 }
 
@@ -83,7 +90,8 @@ std::string find_report(const FindRequest& request, const WarningSink& warn) {
   const MotionFrame& query = pick_frame(source, query_number, source_path);
 
   PoseSpace space = request.local ? local_space(db, source) : PoseSpace::Global;
-  std::vector<Eigen::Vector3d> query_angles = frame_angles(query, db.frames.front(), space, source_path, request.db);
+  std::vector<Eigen::Vector3d> query_angles =
+      frame_angles(query, db.frames.front(), space, source_path, request.db);
   PoseTable table = make_pose_table(db, space);
   check_lengths(query_angles.size(), table.vectors_per_frame, source_path, request.db);
   std::vector<double> flat;
@@ -92,7 +100,8 @@ std::string find_report(const FindRequest& request, const WarningSink& warn) {
 
   const char* separator = request.csv ? "," : " ";
   std::string text = std::string("frame") + separator + "rms_differential\n";
-  for (const PoseMatch& match : matches) text += std::to_string(match.frame) + separator + format_double(match.rms) + "\n";
+  for (const PoseMatch& match : matches)
+    text += std::to_string(match.frame) + separator + format_double(match.rms) + "\n";
   return text;
 }
 

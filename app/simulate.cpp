@@ -34,8 +34,9 @@ Controller read_controllers(const std::vector<std::string>& paths, const Rig& ri
     NetFile net = read_net_file(path);
     if (!net.wired) {
       if (paths.size() > 1) {
-        throw Error({path, 0}, "the file does not say which chains and muscles its networks drive (no "
-                               "<inputmodel>): it cannot be given with other --network files");
+        throw Error({path, 0},
+                    "the file does not say which chains and muscles its networks drive (no "
+                    "<inputmodel>): it cannot be given with other --network files");
       }
       with_source(path, [&] { wire_controller(net.controller, rig); });
     }
@@ -46,72 +47,88 @@ Controller read_controllers(const std::vector<std::string>& paths, const Rig& ri
 }
 
 // What drives the muscles, and how long it lasts where no motion says.
-std::unique_ptr<ActivationSource> activation_source(const SimulateRequest& request, const Rig& rig, const Motion& motion,
-                                                    double& default_seconds) {
+std::unique_ptr<ActivationSource> activation_source(const SimulateRequest& request, const Rig& rig,
+                                                    const Motion& motion, double& default_seconds) {
   default_seconds = 1;
   if (!request.networks.empty()) {
-    if (motion.frames.empty()) throw Error({"--network", 0}, "a controller network replays a motion: give --motion CLIP.vec");
+    if (motion.frames.empty())
+      throw Error({"--network", 0},
+                  "a controller network replays a motion: give --motion CLIP.vec");
     return std::make_unique<ControllerSource>(read_controllers(request.networks, rig), motion, rig);
   }
   if (!request.activations.empty()) {
     auto table = std::make_unique<TableActivations>(
-        static_cast<int>(rig.muscles.size()), read_muscle_curves(request.activations, rig, MuscleTableKind::Activation));
+        static_cast<int>(rig.muscles.size()),
+        read_muscle_curves(request.activations, rig, MuscleTableKind::Activation));
     default_seconds = table->end_time();
     return table;
   }
-  return std::make_unique<ConstantActivations>(rig, request.activate, SourceLocation{"--activate", 0});
+  return std::make_unique<ConstantActivations>(rig, request.activate,
+                                               SourceLocation{"--activate", 0});
 }
 
 // The settings of the replay: physics, drive, frames, and the base and start a motion gives.
-SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig, const Motion& motion,
-                                 double default_seconds, std::vector<std::string>& warnings) {
+SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
+                                 const Motion& motion, double default_seconds,
+                                 std::vector<std::string>& warnings) {
   SimulateSettings settings;
   settings.physics = request.physics;
-  settings.physics.frame_rate = request.frame_rate ? *request.frame_rate : motion.frame_time ? 1 / *motion.frame_time : 30;
+  settings.physics.frame_rate = request.frame_rate  ? *request.frame_rate
+                                : motion.frame_time ? 1 / *motion.frame_time
+                                                    : 30;
   settings.model = request.model;
   settings.drive = request.drive;
   if (!request.force_scale_curves.empty()) {
     settings.drive.force_scale_curves_source = {request.force_scale_curves, 0};
-    for (auto& [muscle, curve] : read_muscle_curves(request.force_scale_curves, rig, MuscleTableKind::ForceScale)) {
+    for (auto& [muscle, curve] :
+         read_muscle_curves(request.force_scale_curves, rig, MuscleTableKind::ForceScale)) {
       settings.drive.force_scale_curves.emplace_back(rig.muscles[muscle].name, std::move(curve));
     }
   }
   const double rate = settings.physics.frame_rate;
-  settings.frames = request.duration        ? frames_for(*request.duration, rate)
+  settings.frames = request.duration         ? frames_for(*request.duration, rate)
                     : !motion.frames.empty() ? static_cast<int>(motion.frames.size())
                                              : frames_for(default_seconds, rate);
   settings.on_frame = request.on_frame;
   if (motion.frames.empty()) return settings;
-  settings.base_poses = with_source(request.motion, [&] { return base_poses_from_motion(rig, motion, request.base); });
+  settings.base_poses = with_source(
+      request.motion, [&] { return base_poses_from_motion(rig, motion, request.base); });
   if (static_cast<int>(settings.base_poses.size()) < settings.frames) {
-    throw Error({request.motion, 0}, "the motion has " + std::to_string(settings.base_poses.size()) +
-                                         " frames, fewer than the " + std::to_string(settings.frames) + " asked for");
+    throw Error({request.motion, 0},
+                "the motion has " + std::to_string(settings.base_poses.size()) +
+                    " frames, fewer than the " + std::to_string(settings.frames) + " asked for");
   }
   settings.base_poses.resize(settings.frames);
   try {
     settings.start_positions = start_coordinates(rig, motion.frames.front(), request.start);
   } catch (const Error& e) {
-    throw Error({request.motion, 0}, std::string(e.what()) + " (--start rest replays it from the rest pose)");
+    throw Error({request.motion, 0},
+                std::string(e.what()) + " (--start rest replays it from the rest pose)");
   }
-  for (const std::string& warning : with_source(request.motion, [&] { return check_capture_on_rig(rig, motion, request.start, request.motion, kFitHint); })) {
+  for (const std::string& warning : with_source(request.motion, [&] {
+         return check_capture_on_rig(rig, motion, request.start, request.motion, kFitHint);
+       })) {
     warnings.push_back(warning);
   }
   return settings;
 }
 
 std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& replayed,
-                            const std::vector<std::vector<std::string>>& chains, const std::string& motion_path) {
+                            const std::vector<std::vector<std::string>>& chains,
+                            const std::string& motion_path) {
   if (motion.frames.size() != replayed.frames.size()) {
-    throw Error({"--report", 0}, "the report compares the replay with --motion frame by frame: give --motion, "
-                                 "and no --duration or --frame-rate that change its frames");
+    throw Error({"--report", 0},
+                "the report compares the replay with --motion frame by frame: give --motion, "
+                "and no --duration or --frame-rate that change its frames");
   }
   std::vector<std::vector<VectorChain>> simulated;
   for (const MotionFrame& frame : replayed.frames) simulated.push_back(frame.chains);
   std::vector<std::string> ends;
   for (const std::vector<std::string>& chain : chains) ends.push_back(chain_end_name(rig, chain));
-  return format_tracking_report(with_source(motion_path, [&] { return tracking_error(motion, simulated); }), chains, ends,
-                                static_cast<int>(replayed.frames.size()),
-                                std::filesystem::path(motion_path).filename().string());
+  return format_tracking_report(
+      with_source(motion_path, [&] { return tracking_error(motion, simulated); }), chains, ends,
+      static_cast<int>(replayed.frames.size()),
+      std::filesystem::path(motion_path).filename().string());
 }
 
 }  // namespace
@@ -129,29 +146,38 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
     motion = std::move(file.motion);
   }
   double default_seconds = 1;
-  std::unique_ptr<ActivationSource> source = activation_source(request, rig, motion, default_seconds);
-  const SimulateSettings settings = replay_settings(request, rig, motion, default_seconds, result.warnings);
+  std::unique_ptr<ActivationSource> source =
+      activation_source(request, rig, motion, default_seconds);
+  const SimulateSettings settings =
+      replay_settings(request, rig, motion, default_seconds, result.warnings);
   result.replay = with_source(request.rig, [&] { return simulate(rig, *source, settings); });
   const Replay& replay = result.replay;
 
   // Every output is made before any is written: a failure leaves none behind.
   const std::vector<std::vector<std::string>> chains =
-      request.chains.empty() ? with_source(request.rig, [&] { return end_effector_chains(rig); }) : request.chains;
+      request.chains.empty() ? with_source(request.rig, [&] { return end_effector_chains(rig); })
+                             : request.chains;
   const Motion replayed = replay_vectors(rig, replay, chains, "--chain");
   result.files.push_back({request.output, format_vec(replayed, request.output_unit)});
   if (!request.report.empty()) {
-    result.files.push_back({request.report, tracking_report(rig, motion, replayed, chains, request.motion)});
+    result.files.push_back(
+        {request.report, tracking_report(rig, motion, replayed, chains, request.motion)});
   }
-  if (!request.bvh.empty()) result.files.push_back({request.bvh, format_bvh(replay_skeleton(rig, replay))});
-  if (!request.gltf.empty()) result.files.push_back({request.gltf, format_glb(rig_mesh_animation(rig, replay.times, replay.X_WB))});
+  if (!request.bvh.empty())
+    result.files.push_back({request.bvh, format_bvh(replay_skeleton(rig, replay))});
+  if (!request.gltf.empty())
+    result.files.push_back(
+        {request.gltf, format_glb(rig_mesh_animation(rig, replay.times, replay.X_WB))});
   if (!request.activations_out.empty()) {
-    const CoordinateTable table = muscle_table(rig, replay.times, replay.activations, MuscleTableKind::Activation);
+    const CoordinateTable table =
+        muscle_table(rig, replay.times, replay.activations, MuscleTableKind::Activation);
     result.files.push_back({request.activations_out, format_mot(table, rig.name + "_activations")});
   }
   if (!request.plot.empty()) {
     std::vector<std::string> names;
     for (const Muscle& muscle : rig.muscles) names.push_back(muscle.name);
-    const TimePlot plot = plot_of_columns("Muscle activations of " + rig.name, names, replay.times, replay.activations);
+    const TimePlot plot = plot_of_columns("Muscle activations of " + rig.name, names, replay.times,
+                                          replay.activations);
     result.files.push_back({request.plot, format_svg_plot(plot)});
   }
   if (!request.tip_path.empty()) {

@@ -26,12 +26,12 @@ struct SimulateRequest {
   std::string activations;
   std::vector<std::pair<std::string, double>> activate;
   std::vector<std::string> networks;
-  std::string motion;  // .vec: its frames, frame time and base; the networks' input
+  std::string motion;                // .vec: its frames, frame time and base; the networks' input
   std::optional<double> duration;    // s (default: the motion's, else the table's, else 1)
   std::optional<double> frame_rate;  // (default: the motion's, else 30)
   PhysicsOptions physics;            // its frame rate is set from the above
   MuscleModel model = MuscleModel::ViaPoint;
-  MuscleDriveSettings drive;  // forces, scales, disabled muscles, noise, seed; sources named
+  MuscleDriveSettings drive;       // forces, scales, disabled muscles, noise, seed; sources named
   std::string force_scale_curves;  // .sto of force scales over time
   BaseReference base = BaseReference::FirstFrame;
   StartPose start = StartPose::Captured;
@@ -45,8 +45,9 @@ struct SimulateRequest {
 
 struct SimulateResult {
   Replay replay;
-  std::vector<std::string> warnings;  // "file:line: warning: ...": the motion's and its fit on the rig
-  std::vector<OutputFile> files;      // every output asked for, in the request's order
+  std::vector<std::string>
+      warnings;                   // "file:line: warning: ...": the motion's and its fit on the rig
+  std::vector<OutputFile> files;  // every output asked for, in the request's order
 };
 
 // Reads the inputs, runs the replay and builds every output; nothing is written. Errors are

@@ -22,6 +22,7 @@ auto with_source(const std::string& file, Call&& call) -> decltype(call()) {
 }
 
 // How a capture whose root frames disagree with the rig's is fitted onto it (check_capture_on_rig).
-inline const char* const kFitHint = ": mocap-to-vectors CAPTURE --rig RIG --chain ... (inverse kinematics)";
+inline const char* const kFitHint =
+    ": mocap-to-vectors CAPTURE --rig RIG --chain ... (inverse kinematics)";
 
 }  // namespace sinew

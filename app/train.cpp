@@ -18,35 +18,44 @@
 
 namespace sinew {
 
-Training prepare_training(const Rig& rig, std::vector<Motion> clips, const TrainingSpec& spec, int threads) {
+Training prepare_training(const Rig& rig, std::vector<Motion> clips, const TrainingSpec& spec,
+                          int threads) {
   ControllerDesign design = spec.design;
   design.input.space = spec.pose_space ? *spec.pose_space : supported_pose_space(clips);
   Training training{design_controller(rig, chain_vector_counts(clips), design), nullptr};
   if (spec.standardize_inputs) standardize_inputs(training.controller, clips);
   TrainingOptions options = spec.options;
   options.objective.space = design.input.space;
-  training.problem = std::make_unique<TrainingProblem>(rig, training.controller, std::move(clips), options, threads);
+  training.problem = std::make_unique<TrainingProblem>(rig, training.controller, std::move(clips),
+                                                       options, threads);
   return training;
 }
 
-ExitReason run_training(Training& training, Evolution& evolution, const ExitCriteria& exit, int threads,
-                        const std::function<void(const EvolutionState&, const GenerationReport&)>& after_generation) {
+ExitReason run_training(
+    Training& training, Evolution& evolution, const ExitCriteria& exit, int threads,
+    const std::function<void(const EvolutionState&, const GenerationReport&)>& after_generation) {
   TrainingProblem& problem = *training.problem;
   return evolution.run(
-      exit, [&problem](const std::vector<double>& genes, int worker) { return problem.evaluate(genes, worker); }, threads,
+      exit,
+      [&problem](const std::vector<double>& genes, int worker) {
+        return problem.evaluate(genes, worker);
+      },
+      threads,
       after_generation ? after_generation : [](const EvolutionState&, const GenerationReport&) {});
 }
 
 namespace {
 
 // Fresh settings, or the saved run to continue.
-Evolution start_evolution(const TrainRequest& request, int gene_count, const std::vector<std::string>& term_names) {
+Evolution start_evolution(const TrainRequest& request, int gene_count,
+                          const std::vector<std::string>& term_names) {
   if (request.resume.empty()) return Evolution(request.evolution, gene_count);
   GaoFile saved = read_gao_file(request.resume);
   if (saved.state.gene_count != gene_count) {
-    throw Error({request.resume, 0}, "its chromosomes have " + std::to_string(saved.state.gene_count) +
-                                         " genes, the controller " + std::to_string(gene_count) +
-                                         ": resume with the rig, motions and network options it was trained with");
+    throw Error({request.resume, 0},
+                "its chromosomes have " + std::to_string(saved.state.gene_count) +
+                    " genes, the controller " + std::to_string(gene_count) +
+                    ": resume with the rig, motions and network options it was trained with");
   }
   if (!saved.term_names.empty() && saved.term_names != term_names) {
     throw Error({request.resume, 0}, "its TERM NAMES are not this objective's");
@@ -55,21 +64,29 @@ Evolution start_evolution(const TrainRequest& request, int gene_count, const std
 }
 
 // The best constant activations on the clips, as a two-row activation table over the first clip.
-std::string baseline_table(const Rig& rig, const TrainingProblem& problem, const ConstantBaseline& baseline) {
+std::string baseline_table(const Rig& rig, const TrainingProblem& problem,
+                           const ConstantBaseline& baseline) {
   const Motion& clip = problem.clip(0);
   const double frame_time = 1 / problem.options().physics.frame_rate;
-  const std::vector<double> times = {0, frame_time * static_cast<double>(std::max<std::size_t>(clip.frames.size(), 2) - 1)};
-  return format_mot(muscle_table(rig, times, {baseline.activations, baseline.activations}, MuscleTableKind::Activation),
+  const std::vector<double> times = {
+      0, frame_time * static_cast<double>(std::max<std::size_t>(clip.frames.size(), 2) - 1)};
+  return format_mot(muscle_table(rig, times, {baseline.activations, baseline.activations},
+                                 MuscleTableKind::Activation),
                     rig.name + "_constant_activations");
 }
 
-std::string summary_of(const EvolutionState& state, ExitReason reason, const std::vector<std::string>& term_names,
+std::string summary_of(const EvolutionState& state, ExitReason reason,
+                       const std::vector<std::string>& term_names,
                        const std::optional<ConstantBaseline>& baseline) {
   const std::vector<double>& terms = state.best->evaluation.terms;
-  std::string text = "generation " + std::to_string(state.epoch) + ": best fitness " + format_double(state.best->fitness()) + " (";
-  for (std::size_t t = 0; t < terms.size(); ++t) text += (t ? ", " : "") + term_names[t] + " " + format_double(terms[t]);
+  std::string text = "generation " + std::to_string(state.epoch) + ": best fitness " +
+                     format_double(state.best->fitness()) + " (";
+  for (std::size_t t = 0; t < terms.size(); ++t)
+    text += (t ? ", " : "") + term_names[t] + " " + format_double(terms[t]);
   text += "); stopped because " + exit_reason_text(reason) + "\n";
-  if (baseline) text += "the best constant activations have fitness " + format_double(baseline->evaluation.fitness) + "\n";
+  if (baseline)
+    text += "the best constant activations have fitness " +
+            format_double(baseline->evaluation.fitness) + "\n";
   return text;
 }
 
@@ -82,7 +99,10 @@ TrainResult train_controller(const TrainRequest& request) {
   for (const std::string& path : request.motions) {
     VecFile file = read_vec_file(path);
     result.warnings.insert(result.warnings.end(), file.warnings.begin(), file.warnings.end());
-    for (const std::string& warning : with_source(path, [&] { return check_capture_on_rig(rig, file.motion, request.spec.options.start, path, kFitHint); })) {
+    for (const std::string& warning : with_source(path, [&] {
+           return check_capture_on_rig(rig, file.motion, request.spec.options.start, path,
+                                       kFitHint);
+         })) {
       result.warnings.push_back(warning);
     }
     clips.push_back(std::move(file.motion));
@@ -91,18 +111,24 @@ TrainResult train_controller(const TrainRequest& request) {
   if (request.print_architecture) {
     // Laid out as the training would lay it out, without building its worlds.
     ControllerDesign design = request.spec.design;
-    design.input.space = request.spec.pose_space ? *request.spec.pose_space : supported_pose_space(clips);
-    result.architecture = format_architecture(design_controller(rig, chain_vector_counts(clips), design));
+    design.input.space =
+        request.spec.pose_space ? *request.spec.pose_space : supported_pose_space(clips);
+    result.architecture =
+        format_architecture(design_controller(rig, chain_vector_counts(clips), design));
     return result;
   }
-  Training training = with_source(request.motions.front(), [&] { return prepare_training(rig, clips, request.spec, threads); });
+  Training training = with_source(
+      request.motions.front(), [&] { return prepare_training(rig, clips, request.spec, threads); });
   TrainingProblem& problem = *training.problem;
   const std::vector<std::string> term_names = objective_term_names();
   Evolution evolution = start_evolution(request, problem.gene_count(), term_names);
-  const ExitReason reason =
-      run_training(training, evolution, request.exit, threads, [&](const EvolutionState& state, const GenerationReport& report) {
-        if (!request.population_file.empty()) write_file_atomically(request.population_file, format_gao(state, term_names));
-        if (!request.log.empty()) write_file_atomically(request.log, format_fitness_csv(state.history, term_names));
+  const ExitReason reason = run_training(
+      training, evolution, request.exit, threads,
+      [&](const EvolutionState& state, const GenerationReport& report) {
+        if (!request.population_file.empty())
+          write_file_atomically(request.population_file, format_gao(state, term_names));
+        if (!request.log.empty())
+          write_file_atomically(request.log, format_fitness_csv(state.history, term_names));
         if (request.on_generation) request.on_generation(state, report);
       });
 
@@ -111,12 +137,16 @@ TrainResult train_controller(const TrainRequest& request) {
   best.set_genes(state.best->genes);
   std::optional<ConstantBaseline> baseline;
   if (!request.baseline.empty()) {
-    baseline = best_constant_activations(problem, request.baseline_generations, 16, request.evolution.seed, threads);
+    baseline = best_constant_activations(problem, request.baseline_generations, 16,
+                                         request.evolution.seed, threads);
   }
   result.files.push_back({request.output, format_net(best)});
-  if (!request.plot.empty()) result.files.push_back({request.plot, format_fitness_plot(state.history, "fitness of " + rig.name)});
+  if (!request.plot.empty())
+    result.files.push_back(
+        {request.plot, format_fitness_plot(state.history, "fitness of " + rig.name)});
   if (!request.export_best.empty()) {
-    result.files.push_back({request.export_best, format_gas({state.settings.population, state.best->slot, *state.best})});
+    result.files.push_back({request.export_best, format_gas({state.settings.population,
+                                                             state.best->slot, *state.best})});
   }
   if (baseline) result.files.push_back({request.baseline, baseline_table(rig, problem, *baseline)});
   result.summary = summary_of(state, reason, term_names, baseline);

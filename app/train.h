@@ -20,10 +20,10 @@ namespace sinew {
 
 // What the network, objective and physics options say.
 struct TrainingSpec {
-  ControllerDesign design;               // its input.space is set from `pose_space`
-  std::optional<PoseSpace> pose_space;   // empty: the clips' own (supported_pose_space)
-  bool standardize_inputs = true;        // lib/control/input_scaling.h
-  TrainingOptions options;               // physics, base, start, muscle model, drive, objective
+  ControllerDesign design;              // its input.space is set from `pose_space`
+  std::optional<PoseSpace> pose_space;  // empty: the clips' own (supported_pose_space)
+  bool standardize_inputs = true;       // lib/control/input_scaling.h
+  TrainingOptions options;              // physics, base, start, muscle model, drive, objective
 };
 
 // A training ready to run: the controller laid out for the rig and clips, and the problem
@@ -32,22 +32,25 @@ struct Training {
   Controller controller;
   std::unique_ptr<TrainingProblem> problem;
 };
-Training prepare_training(const Rig& rig, std::vector<Motion> clips, const TrainingSpec& spec, int threads);
+Training prepare_training(const Rig& rig, std::vector<Motion> clips, const TrainingSpec& spec,
+                          int threads);
 
 // Runs `evolution` on the training's problem until `exit` says; `after_generation` (may be
 // empty) sees each generation.
-ExitReason run_training(Training& training, Evolution& evolution, const ExitCriteria& exit, int threads,
-                        const std::function<void(const EvolutionState&, const GenerationReport&)>& after_generation);
+ExitReason run_training(
+    Training& training, Evolution& evolution, const ExitCriteria& exit, int threads,
+    const std::function<void(const EvolutionState&, const GenerationReport&)>& after_generation);
 
 struct TrainRequest {
-  std::string rig;                  // .rig
+  std::string rig;                   // .rig
   std::vector<std::string> motions;  // .vec clips
   TrainingSpec spec;
-  EvolutionSettings evolution = training_evolution_settings();  // its seed too; ignored when resuming
-  std::string resume;                // .gao of the run to continue (empty: a fresh one)
+  EvolutionSettings evolution =
+      training_evolution_settings();  // its seed too; ignored when resuming
+  std::string resume;                 // .gao of the run to continue (empty: a fresh one)
   ExitCriteria exit;
-  int threads = 0;                   // 0: every core
-  bool print_architecture = false;   // lay out the networks, and stop
+  int threads = 0;                  // 0: every core
+  bool print_architecture = false;  // lay out the networks, and stop
   // Outputs (empty: not wanted). The population file and the log are rewritten after every
   // generation, by design (a run killed keeps its last checkpoint); the others at the end.
   std::string output, population_file, log, plot, export_best, baseline;
@@ -58,8 +61,8 @@ struct TrainRequest {
 struct TrainResult {
   std::vector<std::string> warnings;  // "file:line: warning: ..."
   std::string architecture;           // print_architecture's text
-  std::string summary;                // the run's last generation and why it stopped, the baseline's fitness
-  std::vector<OutputFile> files;      // the network, plot, best chromosome, baseline table
+  std::string summary;  // the run's last generation and why it stopped, the baseline's fitness
+  std::vector<OutputFile> files;  // the network, plot, best chromosome, baseline table
 };
 
 // Reads the rig and clips, trains (writing the population file and log as it goes), and builds

@@ -35,13 +35,15 @@ double median_seconds(int runs, const std::function<void()>& work) {
 sinew::VectorChain finger_pose(std::size_t f) {
   double t = static_cast<double>(f);
   double abduction = 0.2 * std::sin(t * 0.0037);
-  double bends[3] = {0.7 * (1 - std::cos(t * 0.011)), 0.9 * (1 - std::cos(t * 0.017)), 0.6 * (1 - std::cos(t * 0.023))};
+  double bends[3] = {0.7 * (1 - std::cos(t * 0.011)), 0.9 * (1 - std::cos(t * 0.017)),
+                     0.6 * (1 - std::cos(t * 0.023))};
   double lengths[4] = {0.09, 0.05, 0.025, 0.02};
   std::vector<Eigen::Vector3d> points{Eigen::Vector3d::Zero()};
   double angle = 0;
   for (int i = 0; i < 4; ++i) {
     if (i > 0) angle += bends[i - 1];
-    Eigen::Vector3d direction(-std::cos(angle) * std::cos(abduction), -std::sin(angle), std::cos(angle) * std::sin(abduction));
+    Eigen::Vector3d direction(-std::cos(angle) * std::cos(abduction), -std::sin(angle),
+                              std::cos(angle) * std::sin(abduction));
     points.push_back(points.back() + lengths[i] * direction);
   }
   sinew::VectorChain chain = sinew::make_vector_chain(0, points, {}, "bench");
@@ -67,9 +69,11 @@ sinew::PoseTable finger_table(std::size_t frames) {
   sinew::PoseTable table;
   const std::size_t block = 65536;
   for (std::size_t first = 0; first < frames; first += block) {
-    sinew::PoseTable part = sinew::make_pose_table(finger_motion(std::min(block, frames - first), first), sinew::PoseSpace::Global);
+    sinew::PoseTable part = sinew::make_pose_table(
+        finger_motion(std::min(block, frames - first), first), sinew::PoseSpace::Global);
     table.vectors_per_frame = part.vectors_per_frame;
-    table.frame_numbers.insert(table.frame_numbers.end(), part.frame_numbers.begin(), part.frame_numbers.end());
+    table.frame_numbers.insert(table.frame_numbers.end(), part.frame_numbers.begin(),
+                               part.frame_numbers.end());
     table.angles.insert(table.angles.end(), part.angles.begin(), part.angles.end());
   }
   return table;
@@ -101,32 +105,46 @@ int main() {
   sinew::PoseTable table = finger_table(frames);
   const double* query = table.frame_angles(123456);
   std::size_t matches = 0;
-  double scan = median_seconds(runs, [&] { matches = sinew::find_poses(table, query, 0.015).size(); });
+  double scan =
+      median_seconds(runs, [&] { matches = sinew::find_poses(table, query, 0.015).size(); });
   volatile double sink = 0;
   double pass = median_seconds(runs, [&] {
     double sum = 0;
     for (double a : table.angles) sum += a;
     sink = sum;
   });
-  std::printf("pose-query scan: %zu frames of %zu vectors (%.0f MB of angles), median of %d runs, one thread\n", frames,
-              table.vectors_per_frame, table.angles.size() * sizeof(double) / 1e6, runs);
-  std::printf("  find_poses (delta 0.015, %zu matches)  %8.1f M frames/s  (%.2f ms)\n", matches, frames / scan / 1e6, scan * 1e3);
-  std::printf("  baseline: summing the table            %8.1f M frames/s  (%.2f ms); scan takes %.2fx its time\n",
-              frames / pass / 1e6, pass * 1e3, scan / pass);
+  std::printf(
+      "pose-query scan: %zu frames of %zu vectors (%.0f MB of angles), median of %d runs, one "
+      "thread\n",
+      frames, table.vectors_per_frame, table.angles.size() * sizeof(double) / 1e6, runs);
+  std::printf("  find_poses (delta 0.015, %zu matches)  %8.1f M frames/s  (%.2f ms)\n", matches,
+              frames / scan / 1e6, scan * 1e3);
+  std::printf(
+      "  baseline: summing the table            %8.1f M frames/s  (%.2f ms); scan takes %.2fx its "
+      "time\n",
+      frames / pass / 1e6, pass * 1e3, scan / pass);
 
   const std::size_t text_frames = 50000;
   sinew::Motion motion = finger_motion(text_frames);
-  double build = median_seconds(3, [&] { sink = static_cast<double>(sinew::make_pose_table(motion, sinew::PoseSpace::LocalRootFrame).frames()); });
-  std::printf("  building the table (angles once, local space)  %8.1f M frames/s\n", text_frames / build / 1e6);
+  double build = median_seconds(3, [&] {
+    sink = static_cast<double>(
+        sinew::make_pose_table(motion, sinew::PoseSpace::LocalRootFrame).frames());
+  });
+  std::printf("  building the table (angles once, local space)  %8.1f M frames/s\n",
+              text_frames / build / 1e6);
 
   std::string text = sinew::format_vec(motion);
   const double megabytes = static_cast<double>(text.size()) / 1e6;
-  double parse = median_seconds(5, [&] { sink = static_cast<double>(sinew::parse_vec("bench.vec", text).motion.frames.size()); });
+  double parse = median_seconds(5, [&] {
+    sink = static_cast<double>(sinew::parse_vec("bench.vec", text).motion.frames.size());
+  });
   double baseline = median_seconds(5, [&] { sink = strtod_everything(text); });
-  std::printf("motion format parse: %zu frames, %.1f MB, median of 5 runs\n", text_frames, megabytes);
-  std::printf("  parse_vec                   %8.1f MB/s  (%.0f ms)\n", megabytes / parse, parse * 1e3);
-  std::printf("  baseline: strtod per number %8.1f MB/s  (%.0f ms); parse_vec is %.2fx its speed\n", megabytes / baseline,
-              baseline * 1e3, baseline / parse);
+  std::printf("motion format parse: %zu frames, %.1f MB, median of 5 runs\n", text_frames,
+              megabytes);
+  std::printf("  parse_vec                   %8.1f MB/s  (%.0f ms)\n", megabytes / parse,
+              parse * 1e3);
+  std::printf("  baseline: strtod per number %8.1f MB/s  (%.0f ms); parse_vec is %.2fx its speed\n",
+              megabytes / baseline, baseline * 1e3, baseline / parse);
   (void)sink;
   return 0;
 }

@@ -5,16 +5,16 @@
 // the ratio to the second is the cost of the muscle model (and of the simulation loop around
 // it), the ratio to the first the cost of a muscle-driven finger. The runs are interleaved,
 // so that a machine busy with other work slows all of them alike; besides wall time, each
-// run's CPU time is measured too, which other work on a shared machine disturbs less. Then the reach of
-// each muscle model: the pose full activation of each movement group holds after 3 s, and
+// run's CPU time is measured too, which other work on a shared machine disturbs less. Then the
+// reach of each muscle model: the pose full activation of each movement group holds after 3 s, and
 // how far any joint went past its limit on the way (the sample clip needs MCP 80°, PIP 100°,
 // DIP 67°, abduction ±12°).
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
-#include <ctime>
+#include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <functional>
 #include <iterator>
 #include <memory>
@@ -34,13 +34,17 @@ using namespace sinew;
 
 namespace {
 
-std::string sample(const std::string& file) { return std::string(SINEW_SOURCE_DIR) + "/samples/forefinger/" + file; }
+std::string sample(const std::string& file) {
+  return std::string(SINEW_SOURCE_DIR) + "/samples/forefinger/" + file;
+}
 
 // The sample rig as hull-gen and rig-import make it by default.
 Rig forefinger() {
-  std::vector<BoneHull> hulls = make_bone_hulls(read_bone_meshes(sample("forefinger.bdy"), std::nullopt), HullOptions());
-  return build_rig(hulls, read_jnt_file(sample("forefinger.jnt")), read_mus_file(sample("forefinger.mus")),
-                   read_end_file(sample("forefinger.end")), RigBuildOptions{});
+  std::vector<BoneHull> hulls =
+      make_bone_hulls(read_bone_meshes(sample("forefinger.bdy"), std::nullopt), HullOptions());
+  return build_rig(hulls, read_jnt_file(sample("forefinger.jnt")),
+                   read_mus_file(sample("forefinger.mus")), read_end_file(sample("forefinger.end")),
+                   RigBuildOptions{});
 }
 
 struct Timing {
@@ -57,7 +61,8 @@ Timing seconds(const std::function<void()>& work) {
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = cpu_now();
   work();
-  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), cpu_now() - cpu_start};
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+          cpu_now() - cpu_start};
 }
 
 double median(std::vector<double> values) {
@@ -83,12 +88,17 @@ std::pair<Eigen::VectorXd, double> hold(PhysicsWorld& world, MuscleModel model, 
 }
 
 void print_reach(const Rig& rig) {
-  const std::vector<std::string> flexors = {"muscleGrp_distalFLEX", "muscleGrp_interFLEX", "muscleGrp_proxiFLEX"};
-  const std::vector<std::string> extensors = {"muscleGrp_distalEXT", "muscleGrp_interEXT", "muscleGrp_proxiEXT"};
+  const std::vector<std::string> flexors = {"muscleGrp_distalFLEX", "muscleGrp_interFLEX",
+                                            "muscleGrp_proxiFLEX"};
+  const std::vector<std::string> extensors = {"muscleGrp_distalEXT", "muscleGrp_interEXT",
+                                              "muscleGrp_proxiEXT"};
   const double degrees = 180 / M_PI;
-  std::printf("\nreach: the pose each group holds at full activation after 3 s (degrees; extensors from the "
-              "flexors' pose), at the default 8 steps per frame\n");
-  std::printf("  %-30s %-10s %8s %8s %8s %8s %12s\n", "model", "muscles", "abd", "MCP", "PIP", "DIP", "past limit");
+  std::printf(
+      "\nreach: the pose each group holds at full activation after 3 s (degrees; extensors from "
+      "the "
+      "flexors' pose), at the default 8 steps per frame\n");
+  std::printf("  %-30s %-10s %8s %8s %8s %8s %12s\n", "model", "muscles", "abd", "MCP", "PIP",
+              "DIP", "past limit");
   struct Model {
     const char* name;
     MuscleModel model;
@@ -105,13 +115,15 @@ void print_reach(const Rig& rig) {
       bool from_flexed;
     };
     for (const Group& g : {Group{"flexors", flexors, false}, Group{"extensors", extensors, true},
-                           Group{"abductor", {"muscleGrp_ABD"}, false}, Group{"adductor", {"muscleGrp_ADD"}, false}}) {
+                           Group{"abductor", {"muscleGrp_ABD"}, false},
+                           Group{"adductor", {"muscleGrp_ADD"}, false}}) {
       const auto world = make_physics_world(rig, PhysicsOptions{});
       double worst = 0;
       if (g.from_flexed) worst = hold(*world, m.model, m.F, flexors, 3).second;
       const auto [q, violation] = hold(*world, m.model, m.F, g.muscles, 3);
-      std::printf("  %-30s %-10s %8.1f %8.1f %8.1f %8.1f %12.2f\n", m.name, g.name, q[0] * degrees, q[1] * degrees,
-                  q[2] * degrees, q[3] * degrees, std::max(worst, violation) * degrees);
+      std::printf("  %-30s %-10s %8.1f %8.1f %8.1f %8.1f %12.2f\n", m.name, g.name, q[0] * degrees,
+                  q[1] * degrees, q[2] * degrees, q[3] * degrees,
+                  std::max(worst, violation) * degrees);
     }
   }
 }
@@ -125,7 +137,8 @@ std::optional<double> muscle_force(MuscleModel model) {
 Eigen::VectorXd half_active_tensions(const Rig& rig, MuscleModel model) {
   MuscleDriveSettings settings;
   settings.force = muscle_force(model);
-  const Eigen::VectorXd a = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rig.muscles.size()), 0.5);
+  const Eigen::VectorXd a =
+      Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rig.muscles.size()), 0.5);
   Eigen::VectorXd tension;
   MuscleDrive(rig, settings).tensions(a, 0, tension);
   return tension;
@@ -134,7 +147,8 @@ Eigen::VectorXd half_active_tensions(const Rig& rig, MuscleModel model) {
 // The forces a replay of `model` applies at every physics step, all eight muscles half active
 // from the world's state `start`: co-contraction, the flexors winning (abduction at its limit,
 // MCP 64°, PIP 46°, DIP 19° after 20 s).
-std::vector<std::vector<PointForce>> muscle_forces_per_step(PhysicsWorld& world, const WorldState& start,
+std::vector<std::vector<PointForce>> muscle_forces_per_step(PhysicsWorld& world,
+                                                            const WorldState& start,
                                                             MuscleModel model, int steps) {
   world.restore_state(start);
   const Rig& rig = world.rig();
@@ -167,7 +181,8 @@ int main() {
   auto with_muscles = [&](MuscleModel model) {
     return [&, model] {
       world->restore_state(start);
-      ConstantActivations source(Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rig.muscles.size()), 0.5));
+      ConstantActivations source(
+          Eigen::VectorXd::Constant(static_cast<Eigen::Index>(rig.muscles.size()), 0.5));
       MuscleDriveSettings settings;
       settings.force = muscle_force(model);
       MuscleDrive drive(rig, settings);
@@ -196,10 +211,12 @@ int main() {
     int baseline;  // the run whose time it is compared with, −1: none
   };
   const Run runs[] = {
-      {"backend alone, at rest", [&] {
+      {"backend alone, at rest",
+       [&] {
          world->restore_state(start);
          for (int i = 0; i < steps; ++i) world->step();
-       }, -1},
+       },
+       -1},
       {"backend, via-point run's forces", with_recorded_forces(MuscleModel::ViaPoint), 0},
       {"via-point muscles, all 8 active", with_muscles(MuscleModel::ViaPoint), 1},
       {"backend, thesis run's forces", with_recorded_forces(MuscleModel::Thesis), 0},
@@ -214,24 +231,31 @@ int main() {
     }
   }
 
-  std::printf("forefinger sample, %d muscles half active, %g s simulated at %g frames/s x %d steps (%.3g ms), one "
-              "thread, median of %d:\n",
-              static_cast<int>(rig.muscles.size()), simulated, physics.frame_rate, physics.substeps,
-              1e3 * physics.time_step(), repetitions);
-  std::printf("  %-34s %24s   %s\n", "", "simulated s per wall s", "cost against the run above it, wall (CPU)");
+  std::printf(
+      "forefinger sample, %d muscles half active, %g s simulated at %g frames/s x %d steps (%.3g "
+      "ms), one "
+      "thread, median of %d:\n",
+      static_cast<int>(rig.muscles.size()), simulated, physics.frame_rate, physics.substeps,
+      1e3 * physics.time_step(), repetitions);
+  std::printf("  %-34s %24s   %s\n", "", "simulated s per wall s",
+              "cost against the run above it, wall (CPU)");
   std::printf("  %-34s %24s\n", "", "(per CPU s)");
   for (int i = 0; i < count; ++i) {
-    std::printf("  %-34s %10.0f (%6.0f)", runs[i].name, simulated / median(wall[i]), simulated / median(cpu[i]));
+    std::printf("  %-34s %10.0f (%6.0f)", runs[i].name, simulated / median(wall[i]),
+                simulated / median(cpu[i]));
     if (const int b = runs[i].baseline; b >= 0) {
-      std::printf("      %+4.0f%% (%+4.0f%%) against %s", 100 * (median(wall[i]) / median(wall[b]) - 1),
+      std::printf("      %+4.0f%% (%+4.0f%%) against %s",
+                  100 * (median(wall[i]) / median(wall[b]) - 1),
                   100 * (median(cpu[i]) / median(cpu[b]) - 1), runs[b].name);
     }
     std::printf("\n");
   }
-  std::printf("  the muscle models against the backend at rest, wall (CPU): via-point %+.0f%% (%+.0f%%), thesis "
-              "%+.0f%% (%+.0f%%)\n",
-              100 * (median(wall[2]) / median(wall[0]) - 1), 100 * (median(cpu[2]) / median(cpu[0]) - 1),
-              100 * (median(wall[4]) / median(wall[0]) - 1), 100 * (median(cpu[4]) / median(cpu[0]) - 1));
+  std::printf(
+      "  the muscle models against the backend at rest, wall (CPU): via-point %+.0f%% (%+.0f%%), "
+      "thesis "
+      "%+.0f%% (%+.0f%%)\n",
+      100 * (median(wall[2]) / median(wall[0]) - 1), 100 * (median(cpu[2]) / median(cpu[0]) - 1),
+      100 * (median(wall[4]) / median(wall[0]) - 1), 100 * (median(cpu[4]) / median(cpu[0]) - 1));
   print_reach(rig);
   return 0;
 }

@@ -41,7 +41,8 @@ double seconds_of(const std::function<void()>& work) {
 double cpu_seconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 double median(std::vector<double> values) {
@@ -74,7 +75,9 @@ Trained train(Training& training, EvolutionSettings settings, int generations, i
   const double cpu_start = cpu_seconds();
   result.seconds = seconds_of([&] {
     run_training(training, evolution, exit, threads,
-                 [&](const EvolutionState&, const GenerationReport& report) { result.evaluations += report.evaluations; });
+                 [&](const EvolutionState&, const GenerationReport& report) {
+                   result.evaluations += report.evaluations;
+                 });
   });
   result.cpu = cpu_seconds() - cpu_start;
   result.state = evolution.state();
@@ -82,7 +85,8 @@ Trained train(Training& training, EvolutionSettings settings, int generations, i
 }
 
 // `steps` bare physics steps of the rig, shared among `threads` worlds as the evaluations are.
-double bare_steps_seconds(const Rig& rig, const PhysicsOptions& options, long long steps, int threads) {
+double bare_steps_seconds(const Rig& rig, const PhysicsOptions& options, long long steps,
+                          int threads) {
   std::vector<std::unique_ptr<PhysicsWorld>> worlds;
   for (int t = 0; t < threads; ++t) worlds.push_back(make_physics_world(rig, options));
   return seconds_of([&] {
@@ -109,8 +113,8 @@ void print_tracking(const char* name, const Tracking& t) {
 Tracking tracking_of(const ClipOutcome& outcome, const Motion& clip) {
   if (outcome.blew_up) return {INFINITY, INFINITY, INFINITY, INFINITY, outcome.terms.pose};
   const TrackingError error = tracking_error(clip, outcome.chains);
-  return {error.joint_rms_degrees[0], error.joint_rms_degrees[1], error.joint_rms_degrees[2], error.fingertip_rms_mm,
-          outcome.terms.pose};
+  return {error.joint_rms_degrees[0], error.joint_rms_degrees[1], error.joint_rms_degrees[2],
+          error.fingertip_rms_mm, outcome.terms.pose};
 }
 
 // Prints the row of a replay and returns it.
@@ -121,10 +125,12 @@ Tracking print_row(const char* name, const ClipOutcome& outcome, const Motion& c
   return t;
 }
 
-constexpr double Tracking::*kColumns[] = {&Tracking::mcp, &Tracking::pip, &Tracking::dip, &Tracking::tip, &Tracking::pose};
+constexpr double Tracking::*kColumns[] = {&Tracking::mcp, &Tracking::pip, &Tracking::dip,
+                                          &Tracking::tip, &Tracking::pose};
 
 // Each column's statistic over `rows`: `of` takes the column's values.
-Tracking column_wise(const std::vector<Tracking>& rows, const std::function<double(std::vector<double>)>& of) {
+Tracking column_wise(const std::vector<Tracking>& rows,
+                     const std::function<double(std::vector<double>)>& of) {
   Tracking out;
   for (double Tracking::*field : kColumns) {
     std::vector<double> values;
@@ -139,17 +145,23 @@ Tracking median_row(const std::vector<Tracking>& rows) { return column_wise(rows
 // The median of each column, and the least and greatest.
 void print_spread(const std::vector<Tracking>& rows) {
   print_tracking("  median", median_row(rows));
-  print_tracking("  least", column_wise(rows, [](std::vector<double> v) { return *std::min_element(v.begin(), v.end()); }));
-  print_tracking("  greatest", column_wise(rows, [](std::vector<double> v) { return *std::max_element(v.begin(), v.end()); }));
+  print_tracking("  least", column_wise(rows, [](std::vector<double> v) {
+                   return *std::min_element(v.begin(), v.end());
+                 }));
+  print_tracking("  greatest", column_wise(rows, [](std::vector<double> v) {
+                   return *std::max_element(v.begin(), v.end());
+                 }));
 }
 
 void print_header() {
-  std::printf("  %-34s %7s %7s %7s %9s %9s\n", "controller", "MCP °", "PIP °", "DIP °", "tip mm", "pose rad");
+  std::printf("  %-34s %7s %7s %7s %9s %9s\n", "controller", "MCP °", "PIP °", "DIP °", "tip mm",
+              "pose rad");
 }
 
 // The training train-controller prepares for `clips` with `design` and `options`.
-Training training_for(const Rig& rig, const std::vector<Motion>& clips, const ControllerDesign& design,
-                      const TrainingOptions& options, int threads, bool standardize = true) {
+Training training_for(const Rig& rig, const std::vector<Motion>& clips,
+                      const ControllerDesign& design, const TrainingOptions& options, int threads,
+                      bool standardize = true) {
   TrainingSpec spec;
   spec.design = design;
   spec.options = options;
@@ -176,11 +188,15 @@ int main() {
   Training training = training_for(rig, {clip}, design, options, threads);
   TrainingProblem& problem = *training.problem;
   const int generations = 32;
-  std::printf("train-controller's defaults, the thesis configuration: population %d, 30 hidden, %d generations, "
-              "window %d frames %d apart ending %d past t, %s (%s), %zu frames, %d physics steps per frame, %d threads\n",
-              defaults.population, generations, design.input.window, design.input.spacing, design.input.lead,
-              optimizer_name(defaults.optimizer).c_str(), covariance_name(defaults.cma_covariance).c_str(),
-              clip.frames.size(), options.physics.substeps, threads);
+  std::printf(
+      "train-controller's defaults, the thesis configuration: population %d, 30 hidden, %d "
+      "generations, "
+      "window %d frames %d apart ending %d past t, %s (%s), %zu frames, %d physics steps per "
+      "frame, %d threads\n",
+      defaults.population, generations, design.input.window, design.input.spacing,
+      design.input.lead, optimizer_name(defaults.optimizer).c_str(),
+      covariance_name(defaults.cma_covariance).c_str(), clip.frames.size(),
+      options.physics.substeps, threads);
 
   // Speed: seeds 1, 2, 3, and the same number of bare steps after each.
   std::vector<double> wall, cpu, bare, bare_cpu;
@@ -191,23 +207,32 @@ int main() {
     wall.push_back(run.seconds);
     cpu.push_back(run.cpu);
     const double cpu_start = cpu_seconds();
-    bare.push_back(bare_steps_seconds(rig, problem.options().physics, run.evaluations * problem.steps_per_evaluation(), threads));
+    bare.push_back(bare_steps_seconds(rig, problem.options().physics,
+                                      run.evaluations * problem.steps_per_evaluation(), threads));
     bare_cpu.push_back(cpu_seconds() - cpu_start);
   }
   const Trained& first = runs.front();
   const double steps = static_cast<double>(first.evaluations * problem.steps_per_evaluation());
   std::printf("\nspeed (median of 3 runs, seeds 1-3)\n");
-  std::printf("  training wall time      %8.2f s   (the thesis: 6-7 hours; target: < 15 s)\n", median(wall));
-  std::printf("  training CPU time       %8.2f s   all threads together (the machine is shared: wall time includes waiting)\n",
-              median(cpu));
-  std::printf("  evaluations             %8lld     %.0f per second\n", first.evaluations, first.evaluations / median(wall));
-  std::printf("  bare physics steps      %8.2f s   for the same %.0f steps (%.0f per second); training / bare = %.2f\n",
-              median(bare), steps, steps / median(bare), median(wall) / median(bare));
-  std::printf("  bare steps CPU time     %8.2f s   training CPU / bare CPU = %.2f\n", median(bare_cpu),
-              median(cpu) / median(bare_cpu));
+  std::printf("  training wall time      %8.2f s   (the thesis: 6-7 hours; target: < 15 s)\n",
+              median(wall));
+  std::printf(
+      "  training CPU time       %8.2f s   all threads together (the machine is shared: wall time "
+      "includes waiting)\n",
+      median(cpu));
+  std::printf("  evaluations             %8lld     %.0f per second\n", first.evaluations,
+              first.evaluations / median(wall));
+  std::printf(
+      "  bare physics steps      %8.2f s   for the same %.0f steps (%.0f per second); training / "
+      "bare = %.2f\n",
+      median(bare), steps, steps / median(bare), median(wall) / median(bare));
+  std::printf("  bare steps CPU time     %8.2f s   training CPU / bare CPU = %.2f\n",
+              median(bare_cpu), median(cpu) / median(bare_cpu));
 
   // Quality on the whole clip.
-  std::printf("\ntracking the %zu-frame clip (RMS over frames; joint: the bend between the two bones)\n", clip.frames.size());
+  std::printf(
+      "\ntracking the %zu-frame clip (RMS over frames; joint: the bend between the two bones)\n",
+      clip.frames.size());
   print_header();
   std::vector<Tracking> trained;
   for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -231,23 +256,30 @@ int main() {
   feedback_design.input.state_feedback = true;
   Training feedback_training = training_for(rig, {clip}, feedback_design, options, threads);
   const Trained feedback = train(feedback_training, defaults, generations, threads);
-  print_row("trained, with state feedback", feedback_training.problem->run(feedback.state.best->genes, 0), clip);
+  print_row("trained, with state feedback",
+            feedback_training.problem->run(feedback.state.best->genes, 0), clip);
   const std::vector<double> random =
-      initial_population(1, problem.gene_count(), defaults.init_range, defaults.init_sigma, 1).front().genes;
+      initial_population(1, problem.gene_count(), defaults.init_range, defaults.init_sigma, 1)
+          .front()
+          .genes;
   const Tracking random_row = print_row("random network", problem.run(random, 0), clip);
   const ConstantBaseline constant = best_constant_activations(problem, 40, 16, 1, threads);
   ConstantActivations constant_source(constant.activations);
-  const Tracking constant_row = print_row("best constant activations", problem.run(constant_source, 0), clip);
-  std::printf("  (full CMA-ES took %.1f s, the state feedback run %.1f s)\n", full_run.seconds, feedback.seconds);
+  const Tracking constant_row =
+      print_row("best constant activations", problem.run(constant_source, 0), clip);
+  std::printf("  (full CMA-ES took %.1f s, the state feedback run %.1f s)\n", full_run.seconds,
+              feedback.seconds);
   const auto ratio = [&](double Tracking::*field, const Tracking& baseline) {
     std::vector<double> values;
     for (const Tracking& row : trained) values.push_back(baseline.*field / row.*field);
     return median(values);
   };
   std::printf("  baseline error / trained error (median over the seeds): ");
-  for (const auto& [name, baseline] : {std::pair<const char*, Tracking>{"random", random_row}, {"constant", constant_row}}) {
-    std::printf("%s: MCP %.1fx PIP %.1fx DIP %.1fx tip %.1fx pose %.1fx%s", name, ratio(&Tracking::mcp, baseline),
-                ratio(&Tracking::pip, baseline), ratio(&Tracking::dip, baseline), ratio(&Tracking::tip, baseline),
+  for (const auto& [name, baseline] :
+       {std::pair<const char*, Tracking>{"random", random_row}, {"constant", constant_row}}) {
+    std::printf("%s: MCP %.1fx PIP %.1fx DIP %.1fx tip %.1fx pose %.1fx%s", name,
+                ratio(&Tracking::mcp, baseline), ratio(&Tracking::pip, baseline),
+                ratio(&Tracking::dip, baseline), ratio(&Tracking::tip, baseline),
                 ratio(&Tracking::pose, baseline), name[0] == 'r' ? "; " : "\n");
   }
 
@@ -257,7 +289,8 @@ int main() {
   std::size_t split = clip.frames.size() / 2;
   double nearest = 1e300;
   for (std::size_t f = clip.frames.size() / 3; f < 2 * clip.frames.size() / 3; ++f) {
-    const double d = chain_differential(clip.frames[f].chains[0], clip.frames[0].chains[0], design.input.space);
+    const double d =
+        chain_differential(clip.frames[f].chains[0], clip.frames[0].chains[0], design.input.space);
     if (d < nearest) nearest = d, split = f;
   }
   const Motion head = sample_motion(1, static_cast<long long>(split));
@@ -265,9 +298,11 @@ int main() {
   Training head_training = training_for(rig, {head}, design, options, threads);
   TrainingProblem& train_part = *head_training.problem;
   TrainingProblem test_part(rig, head_training.controller, {tail}, train_part.options(), threads);
-  std::printf("\ngeneralisation: trained (defaults) on frames 1-%zu, replayed on frames %zu-%zu (which starts %.3f rad "
-              "from the rest pose)\n",
-              split, split + 1, clip.frames.size(), nearest);
+  std::printf(
+      "\ngeneralisation: trained (defaults) on frames 1-%zu, replayed on frames %zu-%zu (which "
+      "starts %.3f rad "
+      "from the rest pose)\n",
+      split, split + 1, clip.frames.size(), nearest);
   print_header();
   std::vector<Tracking> seen, unseen;
   for (int seed = 1; seed <= 3; ++seed) {
@@ -275,7 +310,8 @@ int main() {
     const std::string seen_name = "trained part, seed " + std::to_string(seed);
     const std::string unseen_name = "unseen part, seed " + std::to_string(seed);
     seen.push_back(print_row(seen_name.c_str(), train_part.run(part.state.best->genes, 0), head));
-    unseen.push_back(print_row(unseen_name.c_str(), test_part.run(part.state.best->genes, 0), tail));
+    unseen.push_back(
+        print_row(unseen_name.c_str(), test_part.run(part.state.best->genes, 0), tail));
   }
   std::printf("  unseen part:\n");
   print_spread(unseen);
@@ -290,24 +326,31 @@ int main() {
     std::function<void(ControllerDesign&, TrainingOptions&, EvolutionSettings&, bool&)> change;
   };
   const Variant variants[] = {
-      {"window frames adjacent (thesis)", [](auto& d, auto&, auto&, bool&) { d.input.spacing = 1; }},
+      {"window frames adjacent (thesis)",
+       [](auto& d, auto&, auto&, bool&) { d.input.spacing = 1; }},
       {"window frames 3 apart", [](auto& d, auto&, auto&, bool&) { d.input.spacing = 3; }},
       {"window frames 10 apart", [](auto& d, auto&, auto&, bool&) { d.input.spacing = 10; }},
       {"window ending 2 frames past t", [](auto& d, auto&, auto&, bool&) { d.input.lead = 2; }},
-      {"inputs not standardised", [](auto&, auto&, auto&, bool& standardize) { standardize = false; }},
-      {"the GA, from ±1 with step 0.5", [](auto&, auto&, auto& e, bool&) { e = EvolutionSettings(); }},
-      {"straight tendons", [](auto&, auto& o, auto&, bool&) { o.muscle_model = MuscleModel::Straight; }},
-      {"thesis muscles, F 0.5 N, 16 steps", [](auto&, auto& o, auto&, bool&) {
+      {"inputs not standardised",
+       [](auto&, auto&, auto&, bool& standardize) { standardize = false; }},
+      {"the GA, from ±1 with step 0.5",
+       [](auto&, auto&, auto& e, bool&) { e = EvolutionSettings(); }},
+      {"straight tendons",
+       [](auto&, auto& o, auto&, bool&) { o.muscle_model = MuscleModel::Straight; }},
+      {"thesis muscles, F 0.5 N, 16 steps",
+       [](auto&, auto& o, auto&, bool&) {
          o.muscle_model = MuscleModel::Thesis;
          o.drive.force = 0.5;
          o.physics.substeps = 16;
        }},
       {"4 physics steps per frame", [](auto&, auto& o, auto&, bool&) { o.physics.substeps = 4; }},
-      {"end-effector term weighted 1", [](auto&, auto& o, auto&, bool&) { o.objective.weights.end_effector = 1; }},
+      {"end-effector term weighted 1",
+       [](auto&, auto& o, auto&, bool&) { o.objective.weights.end_effector = 1; }},
       {"no variety term", [](auto&, auto& o, auto&, bool&) { o.objective.weights.variety = 0; }},
   };
-  std::printf("\neach default against its alternative (median of seeds 1-3, the rest at the defaults; the "
-              "tracking table's rows for comparison)\n");
+  std::printf(
+      "\neach default against its alternative (median of seeds 1-3, the rest at the defaults; the "
+      "tracking table's rows for comparison)\n");
   print_header();
   print_tracking("defaults", median_row(trained));
   for (const Variant& variant : variants) {

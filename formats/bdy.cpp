@@ -19,14 +19,17 @@ BdyObject parse_object(TaggedReader& reader) {
   if (count < 0) reader.fail(count_line, "NUMVERTS: negative count");
   while (!reader.peek_is_end_tag("OBJECT")) {
     if (reader.at_end()) {
-      reader.fail_here("unexpected end of file: '" + object.name + "' has " + std::to_string(object.vertices.size()) +
+      reader.fail_here("unexpected end of file: '" + object.name + "' has " +
+                       std::to_string(object.vertices.size()) +
                        " of NUMVERTS=" + std::to_string(count) + " vertices and no </OBJECT>");
     }
     if (reader.peek().kind != TaggedLine::Kind::Text) {
-      reader.fail_here("expected a vertex or </OBJECT> of '" + object.name + "', found " + reader.found());
+      reader.fail_here("expected a vertex or </OBJECT> of '" + object.name + "', found " +
+                       reader.found());
     }
     if (static_cast<long long>(object.vertices.size()) == count) {
-      reader.fail_here("'" + object.name + "' has more vertices than NUMVERTS=" + std::to_string(count));
+      reader.fail_here("'" + object.name +
+                       "' has more vertices than NUMVERTS=" + std::to_string(count));
     }
     std::vector<double> v = reader.expect_numbers(3);
     object.vertices.emplace_back(v[0], v[1], v[2]);
@@ -49,13 +52,16 @@ std::vector<BdyObject> parse_bdy(const std::string& file_name, const std::string
   while (!reader.at_end()) {
     const TaggedLine& start = reader.peek();
     BdyObject object = parse_object(reader);
-    if (!names.insert(object.name).second) reader.fail(start, "a second object named '" + object.name + "'");
+    if (!names.insert(object.name).second)
+      reader.fail(start, "a second object named '" + object.name + "'");
     objects.push_back(std::move(object));
   }
   return objects;
 }
 
-std::vector<BdyObject> read_bdy_file(const std::string& path) { return parse_bdy(path, read_text_file(path)); }
+std::vector<BdyObject> read_bdy_file(const std::string& path) {
+  return parse_bdy(path, read_text_file(path));
+}
 
 std::string format_bdy(const std::vector<BdyObject>& objects) {
   TaggedWriter out;

@@ -14,7 +14,7 @@ namespace sinew {
 struct BdyObject {
   std::string name;
   std::vector<Eigen::Vector3d> vertices;  // in the file's unit, as written
-  SourceLocation source;                   // the <OBJECT> line
+  SourceLocation source;                  // the <OBJECT> line
 };
 
 // Parses .bdy text; `file_name` is used in messages. Malformed input is a sinew::Error with

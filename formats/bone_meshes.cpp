@@ -16,7 +16,8 @@ namespace sinew {
 namespace {
 
 std::string lower_case(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return text;
 }
 
@@ -25,7 +26,8 @@ std::vector<BoneMesh> single_mesh(const std::string& path, std::vector<Eigen::Ve
   return {BoneMesh{std::filesystem::path(path).stem().string(), std::move(points), {path, 0}}};
 }
 
-std::vector<BoneMesh> parse_bone_meshes(const std::string& path, MeshFormat format, const std::string& bytes) {
+std::vector<BoneMesh> parse_bone_meshes(const std::string& path, MeshFormat format,
+                                        const std::string& bytes) {
   switch (format) {
     case MeshFormat::Bdy: {
       std::vector<BoneMesh> meshes;
@@ -34,14 +36,19 @@ std::vector<BoneMesh> parse_bone_meshes(const std::string& path, MeshFormat form
       }
       return meshes;
     }
-    case MeshFormat::Obj: return single_mesh(path, parse_obj_points(path, bytes));
-    case MeshFormat::Off: return single_mesh(path, parse_off_points(path, bytes));
-    case MeshFormat::Ply: return single_mesh(path, parse_ply_points(path, bytes));
-    case MeshFormat::Stl: return single_mesh(path, parse_stl_points(path, bytes));
+    case MeshFormat::Obj:
+      return single_mesh(path, parse_obj_points(path, bytes));
+    case MeshFormat::Off:
+      return single_mesh(path, parse_off_points(path, bytes));
+    case MeshFormat::Ply:
+      return single_mesh(path, parse_ply_points(path, bytes));
+    case MeshFormat::Stl:
+      return single_mesh(path, parse_stl_points(path, bytes));
     case MeshFormat::Gltf:
     case MeshFormat::Glb: {
       std::string folder = std::filesystem::path(path).parent_path().string();
-      return parse_gltf_meshes(path, bytes, format == MeshFormat::Glb, folder.empty() ? "." : folder);
+      return parse_gltf_meshes(path, bytes, format == MeshFormat::Glb,
+                               folder.empty() ? "." : folder);
     }
   }
   throw Error({path, 0}, "internal: unknown mesh format");
@@ -59,13 +66,15 @@ MeshFormat mesh_format_of(const std::string& path) {
   if (extension == ".stl") return MeshFormat::Stl;
   if (extension == ".gltf") return MeshFormat::Gltf;
   if (extension == ".glb") return MeshFormat::Glb;
-  std::string what = extension.empty() ? std::string("no file extension") : "unknown extension '" + extension + "'";
+  std::string what = extension.empty() ? std::string("no file extension")
+                                       : "unknown extension '" + extension + "'";
   throw Error({path, 0}, what + ": hull-gen reads " + kMeshExtensions);
 }
 
 double default_metres_per_unit(MeshFormat format) { return format == MeshFormat::Bdy ? 0.01 : 1.0; }
 
-std::vector<BoneMesh> read_bone_meshes(const std::string& path, std::optional<double> metres_per_unit) {
+std::vector<BoneMesh> read_bone_meshes(const std::string& path,
+                                       std::optional<double> metres_per_unit) {
   MeshFormat format = mesh_format_of(path);
   std::string bytes = read_text_file(path);
   std::string file_name = path == "-" ? "<stdin>" : path;  // as messages name it

@@ -29,6 +29,7 @@ double default_metres_per_unit(MeshFormat format);
 // nullopt. .bdy: one mesh per OBJECT, named by its NAME; OBJ, OFF, PLY, STL: one mesh, named
 // after the file's stem ("bones/Proximal.stl" → "Proximal"); glTF, GLB: one per node with a
 // mesh, named after the node. An unreadable, empty or malformed file is a sinew::Error.
-std::vector<BoneMesh> read_bone_meshes(const std::string& path, std::optional<double> metres_per_unit);
+std::vector<BoneMesh> read_bone_meshes(const std::string& path,
+                                       std::optional<double> metres_per_unit);
 
 }  // namespace sinew

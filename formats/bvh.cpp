@@ -49,7 +49,9 @@ std::vector<Token> tokenize(std::string_view text, int* last_line) {
       ++i;
     } else {
       std::size_t start = i;
-      while (i < text.size() && !is_blank(text[i]) && text[i] != '\n' && text[i] != '{' && text[i] != '}') ++i;
+      while (i < text.size() && !is_blank(text[i]) && text[i] != '\n' && text[i] != '{' &&
+             text[i] != '}')
+        ++i;
       tokens.push_back({text.substr(start, i - start), line});
     }
   }
@@ -77,15 +79,18 @@ class BvhParser {
     expect_keyword("Frames:");
     const Token& count_token = next_on_line(-1, "the frame count");
     std::optional<long long> count = parse_integer(count_token.text);
-    if (!count || *count < 0) fail(count_token, "Frames: '" + std::string(count_token.text) + "' is not a frame count");
+    if (!count || *count < 0)
+      fail(count_token, "Frames: '" + std::string(count_token.text) + "' is not a frame count");
     expect_keyword("Frame");
     expect_keyword("Time:");
     const Token& time_token = next_on_line(-1, "the frame time");
     double frame_time = number(time_token, "Frame Time");
-    if (!(frame_time > 0)) fail(time_token, "Frame Time must be positive, found " + std::string(time_token.text));
+    if (!(frame_time > 0))
+      fail(time_token, "Frame Time must be positive, found " + std::string(time_token.text));
     clip_.frame_time = frame_time;
     // The rest pose: every channel 0, each joint at its OFFSET, unturned.
-    for (const BvhJoint& joint : joints_) clip_.rest.push_back({joint.offset, Eigen::Quaterniond::Identity(), Eigen::Vector3d::Ones()});
+    for (const BvhJoint& joint : joints_)
+      clip_.rest.push_back({joint.offset, Eigen::Quaterniond::Identity(), Eigen::Vector3d::Ones()});
     parse_frames(*count, count_token);
     return std::move(clip_);
   }
@@ -128,7 +133,8 @@ class BvhParser {
   Eigen::Vector3d parse_offset() {
     const Token& keyword = next();
     Eigen::Vector3d offset;
-    for (int k = 0; k < 3; ++k) offset[k] = number(next_on_line(keyword.line, "a coordinate of OFFSET"), "OFFSET");
+    for (int k = 0; k < 3; ++k)
+      offset[k] = number(next_on_line(keyword.line, "a coordinate of OFFSET"), "OFFSET");
     if (!at_end() && tokens_[position_].line == keyword.line && tokens_[position_].text != "}") {
       fail(tokens_[position_], "OFFSET has more than three numbers");
     }
@@ -147,25 +153,31 @@ class BvhParser {
     bool seen[2][3] = {};
     for (long long i = 0; i < *count; ++i) {
       if (at_end() || tokens_[position_].line != keyword.line) {
-        throw Error({file_, keyword.line}, "CHANNELS of '" + joint + "' says " + std::to_string(*count) +
-                                               " channels but lists " + std::to_string(i));
+        throw Error({file_, keyword.line}, "CHANNELS of '" + joint + "' says " +
+                                               std::to_string(*count) + " channels but lists " +
+                                               std::to_string(i));
       }
       const Token& name = next();
       Channel channel;
       std::string_view kind = name.text.size() > 1 ? name.text.substr(1) : std::string_view();
-      char axis = static_cast<char>(std::tolower(static_cast<unsigned char>(name.text.empty() ? ' ' : name.text[0])));
-      if (axis < 'x' || axis > 'z' || !(same_name(kind, "position") || same_name(kind, "rotation"))) {
+      char axis = static_cast<char>(
+          std::tolower(static_cast<unsigned char>(name.text.empty() ? ' ' : name.text[0])));
+      if (axis < 'x' || axis > 'z' ||
+          !(same_name(kind, "position") || same_name(kind, "rotation"))) {
         fail(name, "unknown channel '" + std::string(name.text) + "' of '" + joint +
-                       "' (channels are Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation)");
+                       "' (channels are Xposition, Yposition, Zposition, Xrotation, Yrotation, "
+                       "Zrotation)");
       }
       channel.axis = axis - 'x';
       channel.rotation = same_name(kind, "rotation");
-      if (seen[channel.rotation][channel.axis]) fail(name, "channel '" + std::string(name.text) + "' of '" + joint + "' given twice");
+      if (seen[channel.rotation][channel.axis])
+        fail(name, "channel '" + std::string(name.text) + "' of '" + joint + "' given twice");
       seen[channel.rotation][channel.axis] = true;
       channels.push_back(channel);
     }
     if (!at_end() && tokens_[position_].line == keyword.line && tokens_[position_].text != "}") {
-      fail(tokens_[position_], "CHANNELS of '" + joint + "' lists more than " + std::to_string(*count) + " channels");
+      fail(tokens_[position_],
+           "CHANNELS of '" + joint + "' lists more than " + std::to_string(*count) + " channels");
     }
     return channels;
   }
@@ -173,10 +185,12 @@ class BvhParser {
   // After ROOT or JOINT: name { OFFSET CHANNELS (JOINT ... | End Site {...})* }
   void parse_joint(int parent) {
     const Token& start = tokens_[position_ - 1];
-    if (at_end() || tokens_[position_].text == "{") fail_here("missing the joint's name after " + std::string(start.text));
+    if (at_end() || tokens_[position_].text == "{")
+      fail_here("missing the joint's name after " + std::string(start.text));
     std::string name(next().text);
     if (clip_.find_joint(name) >= 0) fail(start, "a second joint named '" + name + "'");
-    if (++depth_ > kMaxDepth) fail(start, "joints nested more than " + std::to_string(kMaxDepth) + " deep");
+    if (++depth_ > kMaxDepth)
+      fail(start, "joints nested more than " + std::to_string(kMaxDepth) + " deep");
     int index = static_cast<int>(clip_.joints.size());
     clip_.joints.push_back({name, parent, false});
     joints_.emplace_back();
@@ -204,7 +218,8 @@ class BvhParser {
         expect_keyword("Site");
         parse_end_site(index);
       } else {
-        fail_here("expected OFFSET, CHANNELS, JOINT, End Site or } in joint '" + name + "', found " + found());
+        fail_here("expected OFFSET, CHANNELS, JOINT, End Site or } in joint '" + name +
+                  "', found " + found());
       }
     }
     --depth_;
@@ -215,7 +230,8 @@ class BvhParser {
   void parse_end_site(int parent) {
     const std::string& parent_name = clip_.joints[parent].name;
     expect_keyword("{");
-    if (!peek_is("OFFSET")) fail_here("expected OFFSET in the End Site of '" + parent_name + "', found " + found());
+    if (!peek_is("OFFSET"))
+      fail_here("expected OFFSET in the End Site of '" + parent_name + "', found " + found());
     Eigen::Vector3d offset = parse_offset();
     expect_keyword("}");
     clip_.joints.push_back({parent_name + " End Site", parent, true});
@@ -229,14 +245,17 @@ class BvhParser {
     while (!at_end()) {
       int line = tokens_[position_].line;
       values.clear();
-      while (!at_end() && tokens_[position_].line == line) values.push_back(number(next(), "channel value"));
+      while (!at_end() && tokens_[position_].line == line)
+        values.push_back(number(next(), "channel value"));
       long long frame = static_cast<long long>(clip_.frames.size()) + 1;
       if (frame > count) {
         throw Error({file_, line}, "more frame lines than Frames: " + std::to_string(count));
       }
       if (values.size() != channel_count) {
-        throw Error({file_, line}, "frame " + std::to_string(frame) + " has " + std::to_string(values.size()) +
-                                       " values; the hierarchy has " + std::to_string(channel_count) + " channels");
+        throw Error({file_, line}, "frame " + std::to_string(frame) + " has " +
+                                       std::to_string(values.size()) +
+                                       " values; the hierarchy has " +
+                                       std::to_string(channel_count) + " channels");
       }
       clip_.frames.push_back(frame_poses(values));
     }
@@ -257,8 +276,9 @@ class BvhParser {
       for (const Channel& channel : joints_[j].channels) {
         double value = values[next_value++];
         if (channel.rotation) {
-          poses[j].rotation = poses[j].rotation *
-                              Eigen::AngleAxisd(value * radians_per_degree, Eigen::Vector3d::Unit(channel.axis));
+          poses[j].rotation =
+              poses[j].rotation *
+              Eigen::AngleAxisd(value * radians_per_degree, Eigen::Vector3d::Unit(channel.axis));
         } else {
           poses[j].translation[channel.axis] += value;
         }
@@ -285,7 +305,9 @@ SkeletonClip parse_bvh(const std::string& file_name, const std::string& text) {
   return BvhParser(file_name, text).parse();
 }
 
-SkeletonClip read_bvh_file(const std::string& path) { return parse_bvh(path, read_text_file(path)); }
+SkeletonClip read_bvh_file(const std::string& path) {
+  return parse_bvh(path, read_text_file(path));
+}
 
 namespace {
 
@@ -316,20 +338,24 @@ void check_rigid(const SkeletonClip& clip, std::size_t joint) {
   const SkeletonJoint& j = clip.joints[joint];
   for (const std::vector<JointPose>& frame : clip.frames) {
     const JointPose& pose = frame[joint];
-    if (!pose.scale.isApprox(Eigen::Vector3d::Ones(), 1e-12)) throw Error("BVH: joint '" + j.name + "' is scaled");
+    if (!pose.scale.isApprox(Eigen::Vector3d::Ones(), 1e-12))
+      throw Error("BVH: joint '" + j.name + "' is scaled");
     if (j.parent >= 0 && !pose.translation.isApprox(clip.frames.front()[joint].translation, 1e-9)) {
-      throw Error("BVH: joint '" + j.name + "' moves in its parent other than by turning; BVH offsets are fixed");
+      throw Error("BVH: joint '" + j.name +
+                  "' moves in its parent other than by turning; BVH offsets are fixed");
     }
   }
 }
 
-void write_joint(std::string& text, const SkeletonClip& clip, std::size_t joint, const std::string& channels,
-                 const std::string& indent) {
+void write_joint(std::string& text, const SkeletonClip& clip, std::size_t joint,
+                 const std::string& channels, const std::string& indent) {
   const SkeletonJoint& j = clip.joints[joint];
-  const Eigen::Vector3d offset = j.parent < 0 || clip.frames.empty() ? Eigen::Vector3d::Zero()
-                                                                     : clip.frames.front()[joint].translation;
+  const Eigen::Vector3d offset = j.parent < 0 || clip.frames.empty()
+                                     ? Eigen::Vector3d::Zero()
+                                     : clip.frames.front()[joint].translation;
   if (j.end_site) {
-    text += indent + "End Site\n" + indent + "{\n" + indent + "\tOFFSET " + triple(offset) + "\n" + indent + "}\n";
+    text += indent + "End Site\n" + indent + "{\n" + indent + "\tOFFSET " + triple(offset) + "\n" +
+            indent + "}\n";
     return;
   }
   text += indent + (j.parent < 0 ? "ROOT " : "JOINT ") + j.name + "\n" + indent + "{\n";
@@ -337,7 +363,8 @@ void write_joint(std::string& text, const SkeletonClip& clip, std::size_t joint,
   text += indent + (j.parent < 0 ? "\tCHANNELS 6 Xposition Yposition Zposition " + channels + "\n"
                                  : "\tCHANNELS 3 " + channels + "\n");
   for (std::size_t child = joint + 1; child < clip.joints.size(); ++child) {
-    if (clip.joints[child].parent == static_cast<int>(joint)) write_joint(text, clip, child, channels, indent + "\t");
+    if (clip.joints[child].parent == static_cast<int>(joint))
+      write_joint(text, clip, child, channels, indent + "\t");
   }
   text += indent + "}\n";
 }
@@ -351,7 +378,9 @@ std::string format_bvh(const SkeletonClip& clip, const std::string& rotation_ord
     order[n] = rotation_order[n] - 'X';
     channels += (n ? " " : "") + std::string(1, rotation_order[n]) + "rotation";
   }
-  if (rotation_order.size() != 3 || std::is_permutation(order.begin(), order.end(), std::array<int, 3>{0, 1, 2}.begin()) == false) {
+  if (rotation_order.size() != 3 ||
+      std::is_permutation(order.begin(), order.end(), std::array<int, 3>{0, 1, 2}.begin()) ==
+          false) {
     throw Error("BVH: rotation order '" + rotation_order + "' is not X, Y and Z in some order");
   }
   for (std::size_t j = 0; j < clip.joints.size(); ++j) check_rigid(clip, j);
@@ -359,13 +388,15 @@ std::string format_bvh(const SkeletonClip& clip, const std::string& rotation_ord
   for (std::size_t j = 0; j < clip.joints.size(); ++j) {
     if (clip.joints[j].parent < 0) write_joint(text, clip, j, channels, "");
   }
-  text += "MOTION\nFrames: " + std::to_string(clip.frames.size()) + "\nFrame Time: " + format_double(clip.frame_time) + "\n";
+  text += "MOTION\nFrames: " + std::to_string(clip.frames.size()) +
+          "\nFrame Time: " + format_double(clip.frame_time) + "\n";
   for (const std::vector<JointPose>& frame : clip.frames) {
     std::string line;
     // Channel values in the order the hierarchy declares them: depth first, as written.
     std::function<void(std::size_t)> values = [&](std::size_t joint) {
       if (clip.joints[joint].end_site) return;
-      if (clip.joints[joint].parent < 0) line += (line.empty() ? "" : " ") + triple(frame[joint].translation);
+      if (clip.joints[joint].parent < 0)
+        line += (line.empty() ? "" : " ") + triple(frame[joint].translation);
       line += (line.empty() ? "" : " ") + triple(euler_degrees(frame[joint].rotation, order));
       for (std::size_t child = joint + 1; child < clip.joints.size(); ++child) {
         if (clip.joints[child].parent == static_cast<int>(joint)) values(child);

@@ -17,17 +17,20 @@ std::vector<double> number_block(TaggedReader& reader, std::string_view name, in
     const TaggedLine& line = reader.peek();
     if (line.kind == TaggedLine::Kind::Text && line.text[0] == '.' &&
         (line.text.size() == 1 || !std::isdigit(static_cast<unsigned char>(line.text[1])))) {
-      reader.fail(line, "'" + line.text + "' stands for lines left out (appendix C prints its samples abridged): "
-                        "this is not a complete file");
+      reader.fail(line, "'" + line.text +
+                            "' stands for lines left out (appendix C prints its samples abridged): "
+                            "this is not a complete file");
     }
     if (static_cast<int>(values.size()) == count) {
-      reader.fail(line, "<" + std::string(name) + "> holds more than the header's " + std::to_string(count) + " values");
+      reader.fail(line, "<" + std::string(name) + "> holds more than the header's " +
+                            std::to_string(count) + " values");
     }
     values.push_back(reader.expect_numbers(1)[0]);
   }
   if (static_cast<int>(values.size()) != count) {
-    reader.fail_here("<" + std::string(name) + "> of line " + std::to_string(open.line) + " holds " +
-                     std::to_string(values.size()) + " values, the header says " + std::to_string(count));
+    reader.fail_here("<" + std::string(name) + "> of line " + std::to_string(open.line) +
+                     " holds " + std::to_string(values.size()) + " values, the header says " +
+                     std::to_string(count));
   }
   reader.next();
   return values;
@@ -35,14 +38,16 @@ std::vector<double> number_block(TaggedReader& reader, std::string_view name, in
 
 }  // namespace
 
-long long integer_attribute(const TaggedReader& reader, const TaggedLine& line, std::string_view key) {
+long long integer_attribute(const TaggedReader& reader, const TaggedLine& line,
+                            std::string_view key) {
   for (const auto& [name, value] : line.attributes) {
     if (same_name(name, key)) return reader.integer(line, value, key);
   }
   reader.fail(line, "<" + line.name + "> needs " + std::string(key) + "=");
 }
 
-const TaggedLine& read_chromosome(TaggedReader& reader, std::string_view tag, int gene_count, Individual& individual) {
+const TaggedLine& read_chromosome(TaggedReader& reader, std::string_view tag, int gene_count,
+                                  Individual& individual) {
   const TaggedLine& open = reader.expect_tag(tag);
   individual.evaluation.fitness = reader.expect_number_field("FITNESS");
   individual.evaluation.terms.clear();
@@ -60,12 +65,14 @@ const TaggedLine& read_chromosome(TaggedReader& reader, std::string_view tag, in
 }
 
 void write_chromosome(TaggedWriter& out, std::string_view tag,
-                      const std::vector<std::pair<std::string, std::string>>& attributes, const Individual& individual) {
+                      const std::vector<std::pair<std::string, std::string>>& attributes,
+                      const Individual& individual) {
   out.tag(tag, attributes);
   out.field("FITNESS", individual.fitness());
   if (!individual.evaluation.terms.empty()) {
     std::string terms;
-    for (double term : individual.evaluation.terms) terms += (terms.empty() ? "" : " ") + format_double(term);
+    for (double term : individual.evaluation.terms)
+      terms += (terms.empty() ? "" : " ") + format_double(term);
     out.field("TERMS", terms);
   }
   out.tag("GENES");
@@ -80,7 +87,8 @@ void write_chromosome(TaggedWriter& out, std::string_view tag,
 long long expect_count_field(TaggedReader& reader, std::string_view key, long long least) {
   const TaggedLine& line = reader.peek();
   const long long value = reader.expect_integer_field(key);
-  if (value < least) reader.fail(line, std::string(key) + " must be at least " + std::to_string(least));
+  if (value < least)
+    reader.fail(line, std::string(key) + " must be at least " + std::to_string(least));
   return value;
 }
 

@@ -19,10 +19,13 @@ namespace sinew {
 // Reads a chromosome record opening with <`tag` …> with `gene_count` genes and step sizes;
 // returns its opening line, whose attributes (ID=…) are the caller's to read. A '.' line
 // (appendix C's abridged listings) is an Error saying so.
-const TaggedLine& read_chromosome(TaggedReader& reader, std::string_view tag, int gene_count, Individual& individual);
+const TaggedLine& read_chromosome(TaggedReader& reader, std::string_view tag, int gene_count,
+                                  Individual& individual);
 // The integer attribute `key` of a tag line; its absence is an Error at that line.
-long long integer_attribute(const TaggedReader& reader, const TaggedLine& line, std::string_view key);
-void write_chromosome(TaggedWriter& out, std::string_view tag, const std::vector<std::pair<std::string, std::string>>& attributes,
+long long integer_attribute(const TaggedReader& reader, const TaggedLine& line,
+                            std::string_view key);
+void write_chromosome(TaggedWriter& out, std::string_view tag,
+                      const std::vector<std::pair<std::string, std::string>>& attributes,
                       const Individual& individual);
 
 // A header field `KEY=integer` that must be at least `least`.

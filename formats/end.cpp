@@ -8,7 +8,8 @@ namespace sinew {
 EndEffectorRecord parse_end(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
   if (reader.empty()) throw Error({file_name, 0}, "empty file");
-  TaggedRecord record = read_tagged_record(reader, "endeffectorpoint", {"linkID", "name", "endlink"}, true);
+  TaggedRecord record =
+      read_tagged_record(reader, "endeffectorpoint", {"linkID", "name", "endlink"}, true);
   EndEffectorRecord end;
   end.source = reader.where(*record.open);
   end.name = required_name(reader, record, "name");
@@ -17,11 +18,14 @@ EndEffectorRecord parse_end(const std::string& file_name, const std::string& tex
   end.link_source = reader.where(*record.find("linkID"));
   end.end_source = reader.where(*record.find("endlink"));
   end.matrix = required_matrix(reader, record);
-  if (!reader.at_end()) reader.fail_here("text after </endeffectorpoint>: a rig has one end effector");
+  if (!reader.at_end())
+    reader.fail_here("text after </endeffectorpoint>: a rig has one end effector");
   return end;
 }
 
-EndEffectorRecord read_end_file(const std::string& path) { return parse_end(path, read_text_file(path)); }
+EndEffectorRecord read_end_file(const std::string& path) {
+  return parse_end(path, read_text_file(path));
+}
 
 std::string format_end(const EndEffectorRecord& end) {
   TaggedWriter out;

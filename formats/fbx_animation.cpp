@@ -3,9 +3,9 @@
 #include "lib/core/error.h"
 
 #if SINEW_HAVE_ASSIMP
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "formats/numbers.h"
 #include "lib/motion/keyframe_curves.h"
@@ -32,9 +32,11 @@ class FbxReader {
     add_nodes(scene_.mRootNode, -1, clip, rest);
     clip.rest = rest;
     clip.frames.push_back(rest);
-    if (!(chosen.mTicksPerSecond > 0)) fail("animation '" + std::string(chosen.mName.C_Str()) + "' gives no ticks per second");
+    if (!(chosen.mTicksPerSecond > 0))
+      fail("animation '" + std::string(chosen.mName.C_Str()) + "' gives no ticks per second");
     std::vector<KeyframeCurve> curves;
-    for (unsigned c = 0; c < chosen.mNumChannels; ++c) add_curves(*chosen.mChannels[c], chosen.mTicksPerSecond, clip, curves);
+    for (unsigned c = 0; c < chosen.mNumChannels; ++c)
+      add_curves(*chosen.mChannels[c], chosen.mTicksPerSecond, clip, curves);
     sample_curves(clip, curves);
     return clip;
   }
@@ -46,7 +48,8 @@ class FbxReader {
     if (scene_.mNumAnimations == 0) fail("no animations");
     if (wanted.empty()) return *scene_.mAnimations[0];
     std::optional<long long> index = parse_integer(wanted);
-    if (index && *index >= 0 && *index < static_cast<long long>(scene_.mNumAnimations)) return *scene_.mAnimations[*index];
+    if (index && *index >= 0 && *index < static_cast<long long>(scene_.mNumAnimations))
+      return *scene_.mAnimations[*index];
     std::string names;
     for (unsigned i = 0; i < scene_.mNumAnimations; ++i) {
       const aiAnimation& animation = *scene_.mAnimations[i];
@@ -66,11 +69,13 @@ class FbxReader {
     } else if (!scene_.mMetaData->Get("UnitScaleFactor", factor)) {
       return std::nullopt;
     }
-    if (!(factor > 0) || !std::isfinite(factor)) fail("UnitScaleFactor " + format_double(factor) + " is not a length unit");
+    if (!(factor > 0) || !std::isfinite(factor))
+      fail("UnitScaleFactor " + format_double(factor) + " is not a length unit");
     return 100 / factor;
   }
 
-  void add_nodes(const aiNode* node, int parent, SkeletonClip& clip, std::vector<JointPose>& rest) const {
+  void add_nodes(const aiNode* node, int parent, SkeletonClip& clip,
+                 std::vector<JointPose>& rest) const {
     if (clip.joints.size() > 1000000) fail("more than a million nodes");
     const int index = static_cast<int>(clip.joints.size());
     std::string name = node->mName.length ? node->mName.C_Str() : "node" + std::to_string(index);
@@ -83,17 +88,20 @@ class FbxReader {
     pose.translation = {position.x, position.y, position.z};
     pose.rotation = Eigen::Quaterniond(rotation.w, rotation.x, rotation.y, rotation.z).normalized();
     pose.scale = {scaling.x, scaling.y, scaling.z};
-    if (!pose.translation.allFinite() || !pose.rotation.coeffs().allFinite() || !pose.scale.allFinite()) {
+    if (!pose.translation.allFinite() || !pose.rotation.coeffs().allFinite() ||
+        !pose.scale.allFinite()) {
       fail("node '" + name + "' has a transform that is not finite");
     }
     rest.push_back(pose);
-    for (unsigned c = 0; c < node->mNumChildren; ++c) add_nodes(node->mChildren[c], index, clip, rest);
+    for (unsigned c = 0; c < node->mNumChildren; ++c)
+      add_nodes(node->mChildren[c], index, clip, rest);
   }
 
   // A curve of `count` keys; keys at the same time keep the last value.
   template <class Key, class Values>
-  void add_curve(const Key* keys, unsigned count, double ticks_per_second, int joint, KeyframeCurve::Path path,
-                 Values values, const std::string& what, std::vector<KeyframeCurve>& curves) const {
+  void add_curve(const Key* keys, unsigned count, double ticks_per_second, int joint,
+                 KeyframeCurve::Path path, Values values, const std::string& what,
+                 std::vector<KeyframeCurve>& curves) const {
     if (count == 0) return;
     KeyframeCurve curve;
     curve.joint = joint;
@@ -123,15 +131,16 @@ class FbxReader {
     if (joint < 0) fail("an animation channel moves '" + node + "', which is no node of the scene");
     auto vector = [](const aiVector3D& v) { return std::vector<double>{v.x, v.y, v.z}; };
     auto quaternion = [this, &node](const aiQuaternion& q) {
-      if (!(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w > 0)) fail("'" + node + "': a rotation key is the zero quaternion");
+      if (!(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w > 0))
+        fail("'" + node + "': a rotation key is the zero quaternion");
       return std::vector<double>{q.x, q.y, q.z, q.w};
     };
-    add_curve(channel.mPositionKeys, channel.mNumPositionKeys, ticks_per_second, joint, KeyframeCurve::Path::Translation,
-              vector, "'" + node + "' translation", curves);
-    add_curve(channel.mRotationKeys, channel.mNumRotationKeys, ticks_per_second, joint, KeyframeCurve::Path::Rotation,
-              quaternion, "'" + node + "' rotation", curves);
-    add_curve(channel.mScalingKeys, channel.mNumScalingKeys, ticks_per_second, joint, KeyframeCurve::Path::Scale, vector,
-              "'" + node + "' scale", curves);
+    add_curve(channel.mPositionKeys, channel.mNumPositionKeys, ticks_per_second, joint,
+              KeyframeCurve::Path::Translation, vector, "'" + node + "' translation", curves);
+    add_curve(channel.mRotationKeys, channel.mNumRotationKeys, ticks_per_second, joint,
+              KeyframeCurve::Path::Rotation, quaternion, "'" + node + "' rotation", curves);
+    add_curve(channel.mScalingKeys, channel.mNumScalingKeys, ticks_per_second, joint,
+              KeyframeCurve::Path::Scale, vector, "'" + node + "' scale", curves);
   }
 
   std::string path_;
@@ -142,14 +151,17 @@ class FbxReader {
 
 bool can_read_fbx() { return true; }
 
-SkeletonClip read_fbx_animation(const std::string& path, const std::string& animation, double sample_rate) {
+SkeletonClip read_fbx_animation(const std::string& path, const std::string& animation,
+                                double sample_rate) {
   Assimp::Importer importer;
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);  // fold pivots into the nodes
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS,
+                           false);  // fold pivots into the nodes
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_ANIMATIONS, true);
   const aiScene* scene = importer.ReadFile(path, 0);
   if (!scene || !scene->mRootNode) {
     std::string error = importer.GetErrorString();
-    throw Error({path, 0}, "not a readable FBX file: " + (error.empty() ? std::string("unknown error") : error));
+    throw Error({path, 0}, "not a readable FBX file: " +
+                               (error.empty() ? std::string("unknown error") : error));
   }
   return FbxReader(path, *scene).read(animation, sample_rate);
 }
@@ -159,7 +171,9 @@ SkeletonClip read_fbx_animation(const std::string& path, const std::string& anim
 bool can_read_fbx() { return false; }
 
 SkeletonClip read_fbx_animation(const std::string& path, const std::string&, double) {
-  throw Error({path, 0}, "this sinew was built without assimp, which it reads FBX with (install libassimp-dev)");
+  throw Error(
+      {path, 0},
+      "this sinew was built without assimp, which it reads FBX with (install libassimp-dev)");
 }
 
 #endif

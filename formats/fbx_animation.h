@@ -18,6 +18,7 @@ bool can_read_fbx();
 // (pivots, pre- and post-rotations folded in); between keys sinew interpolates linearly,
 // slerping rotations. The clip declares the file's unit (UnitScaleFactor, cm by default).
 // An unreadable file, an unknown animation, or a build without assimp is a sinew::Error.
-SkeletonClip read_fbx_animation(const std::string& path, const std::string& animation, double sample_rate);
+SkeletonClip read_fbx_animation(const std::string& path, const std::string& animation,
+                                double sample_rate);
 
 }  // namespace sinew

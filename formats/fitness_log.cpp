@@ -7,20 +7,22 @@
 
 namespace sinew {
 
-std::string format_fitness_csv(const std::vector<GenerationRecord>& history, const std::vector<std::string>& term_names) {
+std::string format_fitness_csv(const std::vector<GenerationRecord>& history,
+                               const std::vector<std::string>& term_names) {
   std::string text = "generation,best,mean,worst";
   for (const std::string& name : term_names) text += "," + name;
   text += "\n";
   for (const GenerationRecord& record : history) {
-    text += std::to_string(record.generation) + "," + format_double(record.best) + "," + format_double(record.mean) +
-            "," + format_double(record.worst);
+    text += std::to_string(record.generation) + "," + format_double(record.best) + "," +
+            format_double(record.mean) + "," + format_double(record.worst);
     for (double term : record.best_terms) text += "," + format_double(term);
     text += "\n";
   }
   return text;
 }
 
-std::string format_fitness_plot(const std::vector<GenerationRecord>& history, const std::string& title) {
+std::string format_fitness_plot(const std::vector<GenerationRecord>& history,
+                                const std::string& title) {
   TimePlot plot;
   plot.title = title;
   plot.x_label = "generation";

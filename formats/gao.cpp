@@ -3,8 +3,8 @@
 #include "formats/chromosome_text.h"
 #include "formats/numbers.h"
 #include "formats/tagged_text.h"
-#include "formats/text_words.h"
 #include "formats/text_file.h"
+#include "formats/text_words.h"
 
 namespace sinew {
 namespace {
@@ -15,9 +15,11 @@ std::string numbers_text(const std::vector<double>& values) {
   return text;
 }
 
-std::vector<double> numbers_of(const TaggedReader& reader, const TaggedLine& line, std::string_view text) {
+std::vector<double> numbers_of(const TaggedReader& reader, const TaggedLine& line,
+                               std::string_view text) {
   std::vector<double> values;
-  for (std::string_view word : split_words(text)) values.push_back(reader.number(line, word, "number"));
+  for (std::string_view word : split_words(text))
+    values.push_back(reader.number(line, word, "number"));
   return values;
 }
 
@@ -41,7 +43,8 @@ void parse_sinew_block(TaggedReader& reader, GaoFile& file) {
   if (!parse_covariance(reader.expect_field("CMA COVARIANCE"), settings.cma_covariance)) {
     reader.fail(covariance, "CMA COVARIANCE: '" + covariance.value + "' is not full or diagonal");
   }
-  settings.cma_eigen_interval = static_cast<int>(expect_count_field(reader, "CMA EIGEN INTERVAL", 0));
+  settings.cma_eigen_interval =
+      static_cast<int>(expect_count_field(reader, "CMA EIGEN INTERVAL", 0));
   const std::string names = reader.expect_field("TERM NAMES");
   for (std::string_view name : split_words(names)) file.term_names.emplace_back(name);
 
@@ -51,7 +54,8 @@ void parse_sinew_block(TaggedReader& reader, GaoFile& file) {
     const std::vector<double> values = numbers_of(reader, line, line.text);
     if (values.size() != 4 + file.term_names.size()) {
       reader.fail(line, "a history line holds the generation, best, mean, worst and " +
-                            std::to_string(file.term_names.size()) + " terms: " + std::to_string(4 + file.term_names.size()) +
+                            std::to_string(file.term_names.size()) +
+                            " terms: " + std::to_string(4 + file.term_names.size()) +
                             " numbers, not " + std::to_string(values.size()));
     }
     if (values[0] != static_cast<double>(state.history.size() + 1)) {
@@ -73,8 +77,9 @@ void parse_sinew_block(TaggedReader& reader, GaoFile& file) {
       const TaggedLine& line = reader.next();
       std::vector<double> values = numbers_of(reader, line, line.text);
       if (static_cast<int>(values.size()) != settings.population) {
-        reader.fail(line, "a CMA-ES line holds one fitness per sample: " + std::to_string(settings.population) +
-                              ", not " + std::to_string(values.size()));
+        reader.fail(line, "a CMA-ES line holds one fitness per sample: " +
+                              std::to_string(settings.population) + ", not " +
+                              std::to_string(values.size()));
       }
       state.cma_fitness.push_back(std::move(values));
     }
@@ -107,19 +112,21 @@ GaoFile parse_gao(const std::string& file_name, const std::string& text) {
   const long long vvector_size = reader.expect_integer_field("VVECTOR SIZE");
   if (vvector_size != static_cast<long long>(state.settings.population) * state.gene_count) {
     reader.fail(vvector, "VVECTOR SIZE is POPULATION SIZE × GENE SIZE, " +
-                             std::to_string(static_cast<long long>(state.settings.population) * state.gene_count) +
+                             std::to_string(static_cast<long long>(state.settings.population) *
+                                            state.gene_count) +
                              ", not " + std::to_string(vvector_size));
   }
   reader.expect_end_tag("HEADER");
   for (int k = 0; k < state.settings.population; ++k) {
     if (!reader.peek_is_tag("CHROMOSOME")) {
-      reader.fail_here("expected chromosome " + std::to_string(k) + " of the POPULATION SIZE=" +
-                       std::to_string(state.settings.population) + " of line " + std::to_string(size_line.line) +
-                       ", found " + reader.found());
+      reader.fail_here("expected chromosome " + std::to_string(k) +
+                       " of the POPULATION SIZE=" + std::to_string(state.settings.population) +
+                       " of line " + std::to_string(size_line.line) + ", found " + reader.found());
     }
     Individual individual;
     const TaggedLine& open = read_chromosome(reader, "CHROMOSOME", state.gene_count, individual);
-    if (integer_attribute(reader, open, "ID") != k) reader.fail(open, "expected <CHROMOSOME ID=" + std::to_string(k) + ">");
+    if (integer_attribute(reader, open, "ID") != k)
+      reader.fail(open, "expected <CHROMOSOME ID=" + std::to_string(k) + ">");
     individual.generation = state.epoch;
     individual.slot = k;
     state.population.push_back(std::move(individual));
@@ -145,7 +152,8 @@ std::string format_gao(const EvolutionState& state, const std::vector<std::strin
   out.field("MUTATION PROB", settings.ga.mutation_probability);
   out.field("CROSSOVER PROB", settings.ga.crossover_probability);
   out.field("GENE SIZE", std::to_string(state.gene_count));
-  out.field("VVECTOR SIZE", std::to_string(static_cast<long long>(state.population.size()) * state.gene_count));
+  out.field("VVECTOR SIZE",
+            std::to_string(static_cast<long long>(state.population.size()) * state.gene_count));
   out.end_tag("HEADER");
   for (std::size_t k = 0; k < state.population.size(); ++k) {
     write_chromosome(out, "CHROMOSOME", {{"ID", std::to_string(k)}}, state.population[k]);
@@ -164,7 +172,8 @@ std::string format_gao(const EvolutionState& state, const std::vector<std::strin
   out.field("TERM NAMES", names);
   out.tag("HISTORY");
   for (const GenerationRecord& record : state.history) {
-    std::vector<double> values = {static_cast<double>(record.generation), record.best, record.mean, record.worst};
+    std::vector<double> values = {static_cast<double>(record.generation), record.best, record.mean,
+                                  record.worst};
     values.insert(values.end(), record.best_terms.begin(), record.best_terms.end());
     out.line(numbers_text(values));
   }
@@ -176,7 +185,8 @@ std::string format_gao(const EvolutionState& state, const std::vector<std::strin
   }
   if (!state.best) throw Error("a population file needs at least one evaluated generation");
   write_chromosome(out, "BEST",
-                   {{"GENERATION", std::to_string(state.best->generation)}, {"ID", std::to_string(state.best->slot)}},
+                   {{"GENERATION", std::to_string(state.best->generation)},
+                    {"ID", std::to_string(state.best->slot)}},
                    *state.best);
   out.end_tag("SINEW");
   return out.text();

@@ -16,9 +16,10 @@ GasFile parse_gas(const std::string& file_name, const std::string& text) {
   const TaggedLine& vvector = reader.peek();
   const long long vvector_size = reader.expect_integer_field("VVECTOR SIZE");
   if (vvector_size != static_cast<long long>(file.population_size) * gene_count) {
-    reader.fail(vvector, "VVECTOR SIZE is POPULATION SIZE × GENE SIZE, " +
-                             std::to_string(static_cast<long long>(file.population_size) * gene_count) + ", not " +
-                             std::to_string(vvector_size));
+    reader.fail(vvector,
+                "VVECTOR SIZE is POPULATION SIZE × GENE SIZE, " +
+                    std::to_string(static_cast<long long>(file.population_size) * gene_count) +
+                    ", not " + std::to_string(vvector_size));
   }
   reader.expect_end_tag("HEADER");
   const TaggedLine& open = read_chromosome(reader, "CHROMOSOME", gene_count, file.chromosome);

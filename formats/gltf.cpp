@@ -9,8 +9,9 @@ namespace {
 
 // Extensions that change where the positions are or what they mean: without them the file
 // cannot be read right.
-constexpr const char* kGeometryExtensions[] = {"KHR_draco_mesh_compression", "EXT_meshopt_compression",
-                                               "KHR_mesh_quantization", "EXT_mesh_gpu_instancing"};
+constexpr const char* kGeometryExtensions[] = {"KHR_draco_mesh_compression",
+                                               "EXT_meshopt_compression", "KHR_mesh_quantization",
+                                               "EXT_mesh_gpu_instancing"};
 
 class GltfReader {
  public:
@@ -35,13 +36,15 @@ class GltfReader {
         gltf_.fail(what + ": mesh " + std::to_string(node.mesh) + " does not exist");
       }
       // The specification ignores a skinned node's transform: its positions stay as given.
-      Eigen::Affine3d X_WN =
-          node.skin >= 0 ? Eigen::Affine3d::Identity() : world_transform(static_cast<int>(i), parents);
+      Eigen::Affine3d X_WN = node.skin >= 0 ? Eigen::Affine3d::Identity()
+                                            : world_transform(static_cast<int>(i), parents);
       for (const tinygltf::Primitive& primitive : model_.meshes[node.mesh].primitives) {
         auto position = primitive.attributes.find("POSITION");
         if (position == primitive.attributes.end()) continue;
-        std::vector<double> xyz = gltf_.accessor_values(position->second, TINYGLTF_TYPE_VEC3, false, what + ", POSITION");
-        for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) mesh.points.push_back(X_WN * Eigen::Vector3d(&xyz[k]));
+        std::vector<double> xyz =
+            gltf_.accessor_values(position->second, TINYGLTF_TYPE_VEC3, false, what + ", POSITION");
+        for (std::size_t k = 0; k + 2 < xyz.size(); k += 3)
+          mesh.points.push_back(X_WN * Eigen::Vector3d(&xyz[k]));
       }
       if (mesh.points.empty()) gltf_.fail(what + ": its mesh has no POSITION data");
       meshes.push_back(std::move(mesh));
@@ -55,7 +58,8 @@ class GltfReader {
     Eigen::Affine3d X = Eigen::Affine3d::Identity();
     if (gltf_.node_property(node.matrix, 16, "matrix", what)) {
       X.matrix() = Eigen::Map<const Eigen::Matrix4d>(node.matrix.data());  // column-major, as glTF
-      if (X.matrix().row(3) != Eigen::RowVector4d(0, 0, 0, 1)) gltf_.fail(what + ": matrix's last row is not 0 0 0 1");
+      if (X.matrix().row(3) != Eigen::RowVector4d(0, 0, 0, 1))
+        gltf_.fail(what + ": matrix's last row is not 0 0 0 1");
       return X;
     }
     if (gltf_.node_property(node.translation, 3, "translation", what)) {
@@ -67,7 +71,8 @@ class GltfReader {
       if (rotation.norm() == 0) gltf_.fail(what + ": rotation is the zero quaternion");
       X.rotate(rotation.normalized());
     }
-    if (gltf_.node_property(node.scale, 3, "scale", what)) X.scale(Eigen::Vector3d(node.scale.data()));
+    if (gltf_.node_property(node.scale, 3, "scale", what))
+      X.scale(Eigen::Vector3d(node.scale.data()));
     return X;
   }
 
@@ -86,8 +91,8 @@ class GltfReader {
 
 }  // namespace
 
-std::vector<BoneMesh> parse_gltf_meshes(const std::string& file_name, std::string_view bytes, bool binary,
-                                        const std::string& base_dir) {
+std::vector<BoneMesh> parse_gltf_meshes(const std::string& file_name, std::string_view bytes,
+                                        bool binary, const std::string& base_dir) {
   GltfModel gltf(file_name, bytes, binary, base_dir);
   std::vector<BoneMesh> meshes = GltfReader(gltf).meshes();
   if (meshes.empty()) gltf.fail("no node has a mesh");

@@ -19,7 +19,7 @@ namespace sinew {
 // `binary` says whether it is a .glb, `base_dir` is where external buffers are looked up.
 // Malformed input, data the reader does not support (quantized or compressed positions) or
 // an accessor that reaches past its buffer is a sinew::Error naming the file.
-std::vector<BoneMesh> parse_gltf_meshes(const std::string& file_name, std::string_view bytes, bool binary,
-                                        const std::string& base_dir);
+std::vector<BoneMesh> parse_gltf_meshes(const std::string& file_name, std::string_view bytes,
+                                        bool binary, const std::string& base_dir);
 
 }  // namespace sinew

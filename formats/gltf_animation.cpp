@@ -7,8 +7,8 @@
 #include "formats/gltf_model.h"
 
 #include "formats/numbers.h"
-#include "lib/motion/keyframe_curves.h"
 #include "lib/core/error.h"
+#include "lib/motion/keyframe_curves.h"
 
 namespace sinew {
 namespace {
@@ -75,11 +75,13 @@ class AnimationReader {
         position[node] = static_cast<int>(order.size());
         order.push_back(node);
         const std::vector<int>& children = model_.nodes[node].children;
-        for (auto child = children.rbegin(); child != children.rend(); ++child) stack.push_back(*child);
+        for (auto child = children.rbegin(); child != children.rend(); ++child)
+          stack.push_back(*child);
       }
     }
     for (int node : order) {
-      std::string name = model_.nodes[node].name.empty() ? "node" + std::to_string(node) : model_.nodes[node].name;
+      std::string name =
+          model_.nodes[node].name.empty() ? "node" + std::to_string(node) : model_.nodes[node].name;
       if (clip.find_joint(name) >= 0) name += "#" + std::to_string(node);
       clip.joints.push_back({name, parent[node] < 0 ? -1 : position[parent[node]], false});
     }
@@ -103,8 +105,10 @@ class AnimationReader {
       pose.scale = scaling.diagonal();
       return pose;
     }
-    if (numbers(node.translation, 3, "translation")) pose.translation = Eigen::Vector3d(node.translation.data());
-    if (numbers(node.rotation, 4, "rotation")) pose.rotation = quaternion(node.rotation.data(), what);
+    if (numbers(node.translation, 3, "translation"))
+      pose.translation = Eigen::Vector3d(node.translation.data());
+    if (numbers(node.rotation, 4, "rotation"))
+      pose.rotation = quaternion(node.rotation.data(), what);
     if (numbers(node.scale, 3, "scale")) pose.scale = Eigen::Vector3d(node.scale.data());
     return pose;
   }
@@ -150,22 +154,26 @@ class AnimationReader {
       } else {
         fail(what + ": unknown interpolation '" + sampler.interpolation + "'");
       }
-      curve.times = gltf_.accessor_values(sampler.input, TINYGLTF_TYPE_SCALAR, false, what + ", input");
+      curve.times =
+          gltf_.accessor_values(sampler.input, TINYGLTF_TYPE_SCALAR, false, what + ", input");
       if (curve.times.empty()) fail(what + ": no key times");
       for (std::size_t k = 1; k < curve.times.size(); ++k) {
         if (!(curve.times[k] > curve.times[k - 1])) fail(what + ": key times must increase");
       }
       int type = curve.width == 4 ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3;
       // Rotations may be normalized integers (the specification allows it for VEC4 outputs).
-      curve.values = gltf_.accessor_values(sampler.output, type, curve.path == Path::Rotation, what + ", output");
-      std::size_t per_key = (curve.interpolation == Interpolation::CubicSpline ? 3 : 1) * curve.width;
+      curve.values = gltf_.accessor_values(sampler.output, type, curve.path == Path::Rotation,
+                                           what + ", output");
+      std::size_t per_key =
+          (curve.interpolation == Interpolation::CubicSpline ? 3 : 1) * curve.width;
       if (curve.values.size() != per_key * curve.times.size()) {
-        fail(what + ": " + std::to_string(curve.values.size() / curve.width) + " output values for " +
-             std::to_string(curve.times.size()) + " keys");
+        fail(what + ": " + std::to_string(curve.values.size() / curve.width) +
+             " output values for " + std::to_string(curve.times.size()) + " keys");
       }
       if (curve.path == Path::Rotation) {
         for (std::size_t k = 0; k < curve.times.size(); ++k) {
-          quaternion(curve.values.data() + (per_key / 4 == 3 ? 3 * k + 1 : k) * 4, what + ", key " + std::to_string(k));
+          quaternion(curve.values.data() + (per_key / 4 == 3 ? 3 * k + 1 : k) * 4,
+                     what + ", key " + std::to_string(k));
         }
       }
       curves.push_back(std::move(curve));
@@ -179,7 +187,8 @@ class AnimationReader {
 
 }  // namespace
 
-SkeletonClip read_gltf_animation(const std::string& path, const std::string& animation, double sample_rate) {
+SkeletonClip read_gltf_animation(const std::string& path, const std::string& animation,
+                                 double sample_rate) {
   return AnimationReader(GltfModel::read_file(path)).read(animation, sample_rate);
 }
 

@@ -15,6 +15,7 @@ namespace sinew {
 // samplers; LINEAR rotations slerp. Units as the file's: metres, by the specification.
 // Malformed input, out-of-bounds accessors and an unknown animation are a
 // sinew::Error naming the file.
-SkeletonClip read_gltf_animation(const std::string& path, const std::string& animation, double sample_rate);
+SkeletonClip read_gltf_animation(const std::string& path, const std::string& animation,
+                                 double sample_rate);
 
 }  // namespace sinew

@@ -13,23 +13,31 @@
 namespace sinew {
 namespace {
 
-bool skip_images(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+bool skip_images(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                 const unsigned char*, int, void*) {
   return true;
 }
 
 std::string type_name(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
-    case TINYGLTF_TYPE_VEC2: return "VEC2";
-    case TINYGLTF_TYPE_VEC3: return "VEC3";
-    case TINYGLTF_TYPE_VEC4: return "VEC4";
-    default: return std::to_string(type);
+    case TINYGLTF_TYPE_SCALAR:
+      return "SCALAR";
+    case TINYGLTF_TYPE_VEC2:
+      return "VEC2";
+    case TINYGLTF_TYPE_VEC3:
+      return "VEC3";
+    case TINYGLTF_TYPE_VEC4:
+      return "VEC4";
+    default:
+      return std::to_string(type);
   }
 }
 
 bool is_normalizable(int component_type) {
-  return component_type == TINYGLTF_COMPONENT_TYPE_BYTE || component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-         component_type == TINYGLTF_COMPONENT_TYPE_SHORT || component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  return component_type == TINYGLTF_COMPONENT_TYPE_BYTE ||
+         component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+         component_type == TINYGLTF_COMPONENT_TYPE_SHORT ||
+         component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
 }
 
 // One little-endian component: a float, or a normalized integer mapped as the glTF
@@ -63,7 +71,8 @@ double component(const unsigned char* bytes, int component_type) {
 
 }  // namespace
 
-GltfModel::GltfModel(std::string file_name, std::string_view bytes, bool binary, const std::string& base_dir)
+GltfModel::GltfModel(std::string file_name, std::string_view bytes, bool binary,
+                     const std::string& base_dir)
     : file_name_(std::move(file_name)) {
   if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("file too large for tinygltf");
   tinygltf::TinyGLTF loader;
@@ -71,17 +80,20 @@ GltfModel::GltfModel(std::string file_name, std::string_view bytes, bool binary,
   std::string error, warning;
   auto size = static_cast<unsigned int>(bytes.size());
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  bool loaded = binary ? loader.LoadBinaryFromMemory(&model_, &error, &warning, data, size, base_dir)
-                       : loader.LoadASCIIFromString(&model_, &error, &warning, bytes.data(), size, base_dir);
+  bool loaded =
+      binary ? loader.LoadBinaryFromMemory(&model_, &error, &warning, data, size, base_dir)
+             : loader.LoadASCIIFromString(&model_, &error, &warning, bytes.data(), size, base_dir);
   if (!loaded) {
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
-    fail(std::string(binary ? "not a valid GLB file" : "not a valid glTF file") + (error.empty() ? "" : ": " + error));
+    fail(std::string(binary ? "not a valid GLB file" : "not a valid glTF file") +
+         (error.empty() ? "" : ": " + error));
   }
 }
 
 GltfModel GltfModel::read_file(const std::string& path) {
   std::string extension = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   std::string folder = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
   return GltfModel(path, read_text_file(path), extension == ".glb", folder);
 }
@@ -115,7 +127,8 @@ std::vector<int> GltfModel::node_parents() const {
 bool GltfModel::node_property(const std::vector<double>& values, std::size_t size, const char* name,
                               const std::string& what) const {
   if (values.empty()) return false;
-  if (values.size() != size) fail(what + ": " + name + " needs " + std::to_string(size) + " numbers");
+  if (values.size() != size)
+    fail(what + ": " + name + " needs " + std::to_string(size) + " numbers");
   for (double v : values) {
     if (!std::isfinite(v)) fail(what + ": " + name + " is not finite");
   }
@@ -148,18 +161,20 @@ const unsigned char* GltfModel::view_bytes(int index, std::size_t offset, std::s
 std::vector<double> GltfModel::accessor_values(int index, int type, bool normalized_integers,
                                                const std::string& use) const {
   std::string what = use + " accessor " + std::to_string(index);
-  if (index < 0 || index >= static_cast<int>(model_.accessors.size())) fail(what + " does not exist");
+  if (index < 0 || index >= static_cast<int>(model_.accessors.size()))
+    fail(what + " does not exist");
   const tinygltf::Accessor& accessor = model_.accessors[index];
   bool floats = accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-  bool normalized = normalized_integers && accessor.normalized && is_normalizable(accessor.componentType);
+  bool normalized =
+      normalized_integers && accessor.normalized && is_normalizable(accessor.componentType);
   if (accessor.type != type || !(floats || normalized)) {
     fail(what + ": expected type " + type_name(type) + " of float" +
          (normalized_integers ? " or normalized integer" : "") + " components (5126), found type " +
          type_name(accessor.type) + ", component type " + std::to_string(accessor.componentType));
   }
   const std::size_t components = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(type));
-  const std::size_t component_size =
-      static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(accessor.componentType)));
+  const std::size_t component_size = static_cast<std::size_t>(
+      tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(accessor.componentType)));
   const std::size_t element = components * component_size;
   std::vector<double> values;
   if (accessor.bufferView >= 0) {
@@ -171,13 +186,15 @@ std::vector<double> GltfModel::accessor_values(int index, int type, bool normali
     if (accessor.count > 0) {
       // Bytes from the first element's start to the last one's end (more than any view
       // holds when the count is absurd, without overflowing).
-      std::size_t span = accessor.count - 1 > view.byteLength / stride ? std::numeric_limits<std::size_t>::max()
-                                                                       : stride * (accessor.count - 1) + element;
+      std::size_t span = accessor.count - 1 > view.byteLength / stride
+                             ? std::numeric_limits<std::size_t>::max()
+                             : stride * (accessor.count - 1) + element;
       const unsigned char* bytes = view_bytes(accessor.bufferView, accessor.byteOffset, span, what);
       values.reserve(accessor.count * components);
       for (std::size_t i = 0; i < accessor.count; ++i) {
         for (std::size_t k = 0; k < components; ++k) {
-          values.push_back(component(bytes + i * stride + k * component_size, accessor.componentType));
+          values.push_back(
+              component(bytes + i * stride + k * component_size, accessor.componentType));
         }
       }
     }
@@ -186,7 +203,8 @@ std::vector<double> GltfModel::accessor_values(int index, int type, bool normali
   } else {
     // Nothing bounds the count of an accessor with no buffer view but sanity.
     constexpr std::size_t kMostElementsWithoutView = std::size_t(1) << 26;
-    if (accessor.count > kMostElementsWithoutView) fail(what + ": count too large for an accessor without a buffer view");
+    if (accessor.count > kMostElementsWithoutView)
+      fail(what + ": count too large for an accessor without a buffer view");
     values.assign(accessor.count * components, 0.0);
   }
   if (accessor.sparse.isSparse) substitute_sparse(accessor, element, what, values);
@@ -200,16 +218,20 @@ void GltfModel::substitute_sparse(const tinygltf::Accessor& accessor, std::size_
                                   const std::string& what, std::vector<double>& values) const {
   const auto& sparse = accessor.sparse;
   if (sparse.count < 1 || static_cast<std::size_t>(sparse.count) > accessor.count) {
-    fail(what + ": sparse count " + std::to_string(sparse.count) + " is not in 1.." + std::to_string(accessor.count));
+    fail(what + ": sparse count " + std::to_string(sparse.count) + " is not in 1.." +
+         std::to_string(accessor.count));
   }
   std::size_t count = static_cast<std::size_t>(sparse.count);
-  std::size_t index_size = sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
-                           : sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
-                           : sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
-                                                                                                    : 0;
+  std::size_t index_size =
+      sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
+      : sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+      : sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
+                                                                               : 0;
   if (index_size == 0) fail(what + ": sparse indices must be unsigned byte, short or int");
-  if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0) fail(what + ": negative sparse byte offset");
-  const unsigned char* indices = view_bytes(sparse.indices.bufferView, sparse.indices.byteOffset, count * index_size, what);
+  if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
+    fail(what + ": negative sparse byte offset");
+  const unsigned char* indices =
+      view_bytes(sparse.indices.bufferView, sparse.indices.byteOffset, count * index_size, what);
   const unsigned char* replacements =
       view_bytes(sparse.values.bufferView, sparse.values.byteOffset, count * element_size, what);
   const std::size_t components = values.size() / accessor.count;
@@ -217,7 +239,8 @@ void GltfModel::substitute_sparse(const tinygltf::Accessor& accessor, std::size_
   for (std::size_t k = 0; k < count; ++k) {
     std::uint32_t i = 0;
     std::memcpy(&i, indices + k * index_size, index_size);  // little-endian: the low bytes
-    if (i >= accessor.count) fail(what + ": sparse index " + std::to_string(i) + " is past the accessor's count");
+    if (i >= accessor.count)
+      fail(what + ": sparse index " + std::to_string(i) + " is past the accessor's count");
     for (std::size_t c = 0; c < components; ++c) {
       values[i * components + c] =
           component(replacements + k * element_size + c * component_size, accessor.componentType);

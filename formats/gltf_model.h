@@ -16,7 +16,8 @@ class GltfModel {
  public:
   // Parses a .gltf (JSON, `binary` false) or .glb held in `bytes`; external buffers are looked
   // up in `base_dir`. Images are not decoded.
-  GltfModel(std::string file_name, std::string_view bytes, bool binary, const std::string& base_dir);
+  GltfModel(std::string file_name, std::string_view bytes, bool binary,
+            const std::string& base_dir);
   // The file at `path`, binary when its extension is .glb (in any case).
   static GltfModel read_file(const std::string& path);
 
@@ -40,14 +41,16 @@ class GltfModel {
   // `normalized_integers` allows them. Strided views and sparse accessors are read; an
   // accessor without a buffer view starts from zeros. `what` names the accessor's use in
   // messages. Every value is finite, or it is an Error.
-  std::vector<double> accessor_values(int index, int type, bool normalized_integers, const std::string& what) const;
+  std::vector<double> accessor_values(int index, int type, bool normalized_integers,
+                                      const std::string& what) const;
 
  private:
   const tinygltf::BufferView& buffer_view(int index, const std::string& what) const;
   // The bytes of buffer view `index` from `offset` on, at least `needed` of them.
-  const unsigned char* view_bytes(int index, std::size_t offset, std::size_t needed, const std::string& what) const;
-  void substitute_sparse(const tinygltf::Accessor& accessor, std::size_t element_size, const std::string& what,
-                         std::vector<double>& values) const;
+  const unsigned char* view_bytes(int index, std::size_t offset, std::size_t needed,
+                                  const std::string& what) const;
+  void substitute_sparse(const tinygltf::Accessor& accessor, std::size_t element_size,
+                         const std::string& what, std::vector<double>& values) const;
 
   std::string file_name_;
   tinygltf::Model model_;

@@ -29,7 +29,8 @@ class BufferBuilder {
   }
 
   int add_indices(const std::vector<std::uint32_t>& values) {
-    const int accessor = add_view(values.data(), values.size() * sizeof(std::uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    const int accessor = add_view(values.data(), values.size() * sizeof(std::uint32_t),
+                                  TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     tinygltf::Accessor& a = model_.accessors[accessor];
     a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
     a.type = TINYGLTF_TYPE_SCALAR;
@@ -86,7 +87,8 @@ int add_mesh(tinygltf::Model& model, BufferBuilder& buffer, const AnimatedMesh& 
     }
   }
   std::vector<std::uint32_t> indices;
-  for (const std::array<int, 3>& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
+  for (const std::array<int, 3>& t : mesh.triangles)
+    indices.insert(indices.end(), t.begin(), t.end());
   tinygltf::Primitive primitive;
   primitive.attributes["POSITION"] =
       buffer.add_floats(positions, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, low, high);
@@ -101,7 +103,8 @@ int add_mesh(tinygltf::Model& model, BufferBuilder& buffer, const AnimatedMesh& 
 }
 
 // One channel of `node` along `path`, sampled at the accessor `times`.
-void add_channel(tinygltf::Animation& animation, int node, const std::string& path, int times, int values) {
+void add_channel(tinygltf::Animation& animation, int node, const std::string& path, int times,
+                 int values) {
   tinygltf::AnimationSampler sampler;
   sampler.input = times;
   sampler.output = values;
@@ -135,8 +138,8 @@ std::string format_glb(const MeshAnimation& animation) {
   motion.name = animation.name;
   std::vector<float> times(animation.times.begin(), animation.times.end());
   const int time_accessor = times.empty() ? -1
-                                          : buffer.add_floats(times, TINYGLTF_TYPE_SCALAR, 1, 0, {times.front()},
-                                                              {times.back()});
+                                          : buffer.add_floats(times, TINYGLTF_TYPE_SCALAR, 1, 0,
+                                                              {times.front()}, {times.back()});
   for (const AnimatedMesh& mesh : animation.meshes) {
     tinygltf::Node node;
     node.name = mesh.name;
@@ -150,7 +153,8 @@ std::string format_glb(const MeshAnimation& animation) {
       for (int i = 0; i < 3; ++i) translations.push_back(static_cast<float>(X.translation()[i]));
       for (double c : {q.x(), q.y(), q.z(), q.w()}) rotations.push_back(static_cast<float>(c));
     }
-    if (!mesh.X_WN.empty()) {  // the first pose also as the node's own, for viewers that do not play
+    if (!mesh.X_WN
+             .empty()) {  // the first pose also as the node's own, for viewers that do not play
       node.translation = {translations[0], translations[1], translations[2]};
       node.rotation = {rotations[0], rotations[1], rotations[2], rotations[3]};
     }
@@ -158,8 +162,10 @@ std::string format_glb(const MeshAnimation& animation) {
     const int index = static_cast<int>(model.nodes.size()) - 1;
     scene.nodes.push_back(index);
     if (time_accessor >= 0) {
-      add_channel(motion, index, "translation", time_accessor, buffer.add_floats(translations, TINYGLTF_TYPE_VEC3, 3));
-      add_channel(motion, index, "rotation", time_accessor, buffer.add_floats(rotations, TINYGLTF_TYPE_VEC4, 4));
+      add_channel(motion, index, "translation", time_accessor,
+                  buffer.add_floats(translations, TINYGLTF_TYPE_VEC3, 3));
+      add_channel(motion, index, "rotation", time_accessor,
+                  buffer.add_floats(rotations, TINYGLTF_TYPE_VEC4, 4));
     }
   }
   model.scenes.push_back(scene);
@@ -169,7 +175,8 @@ std::string format_glb(const MeshAnimation& animation) {
 
   std::ostringstream out;
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, out, false, true)) throw Error("the glTF writer failed");
+  if (!writer.WriteGltfSceneToStream(&model, out, false, true))
+    throw Error("the glTF writer failed");
   return out.str();
 }
 

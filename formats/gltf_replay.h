@@ -14,14 +14,14 @@ namespace sinew {
 
 struct AnimatedMesh {
   std::string name;
-  std::vector<Eigen::Vector3d> vertices;         // m, in the mesh's own frame N
-  std::vector<std::array<int, 3>> triangles;     // counter-clockwise seen from outside
-  std::vector<Eigen::Isometry3d> X_WN;           // the mesh's pose at every time, in W
+  std::vector<Eigen::Vector3d> vertices;      // m, in the mesh's own frame N
+  std::vector<std::array<int, 3>> triangles;  // counter-clockwise seen from outside
+  std::vector<Eigen::Isometry3d> X_WN;        // the mesh's pose at every time, in W
 };
 
 struct MeshAnimation {
   std::string name;
-  std::vector<double> times;        // s, increasing
+  std::vector<double> times;  // s, increasing
   std::vector<AnimatedMesh> meshes;
 };
 

@@ -8,7 +8,8 @@
 
 namespace sinew {
 
-void read_inertia_and_hull(TaggedReader& reader, double metres_per_unit, Eigen::Matrix3d& inertia, ConvexHull& hull) {
+void read_inertia_and_hull(TaggedReader& reader, double metres_per_unit, Eigen::Matrix3d& inertia,
+                           ConvexHull& hull) {
   reader.expect_tag("inertia");
   for (int row = 0; row < 3; ++row) {
     std::vector<double> values = reader.expect_numbers(3);
@@ -24,7 +25,8 @@ void read_inertia_and_hull(TaggedReader& reader, double metres_per_unit, Eigen::
     for (int k = 0; k < 3; ++k) {
       double index = row.values[k];
       // Compare before converting: a double out of int's range must not reach the cast.
-      if (!(index >= 0 && index < static_cast<double>(hull.vertices.size()) && index == std::floor(index))) {
+      if (!(index >= 0 && index < static_cast<double>(hull.vertices.size()) &&
+            index == std::floor(index))) {
         throw Error(row.where, "triangles: " + format_double(index) + " is not a vertex index");
       }
       triangle[k] = static_cast<int>(index);
@@ -36,7 +38,8 @@ void read_inertia_and_hull(TaggedReader& reader, double metres_per_unit, Eigen::
   }
 }
 
-void write_inertia_and_hull(TaggedWriter& out, const Eigen::Matrix3d& inertia, const ConvexHull& hull) {
+void write_inertia_and_hull(TaggedWriter& out, const Eigen::Matrix3d& inertia,
+                            const ConvexHull& hull) {
   out.tag("inertia");
   for (int row = 0; row < 3; ++row) {
     double values[3] = {inertia(row, 0), inertia(row, 1), inertia(row, 2)};

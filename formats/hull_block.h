@@ -15,8 +15,10 @@ namespace sinew {
 // Reads the three blocks at the reader's current line. Lengths are multiplied by
 // `metres_per_unit` (the inertia, kg·unit², by its square). A triangle index that is no
 // vertex's is an Error at its block's line.
-void read_inertia_and_hull(TaggedReader& reader, double metres_per_unit, Eigen::Matrix3d& inertia, ConvexHull& hull);
+void read_inertia_and_hull(TaggedReader& reader, double metres_per_unit, Eigen::Matrix3d& inertia,
+                           ConvexHull& hull);
 
-void write_inertia_and_hull(TaggedWriter& out, const Eigen::Matrix3d& inertia, const ConvexHull& hull);
+void write_inertia_and_hull(TaggedWriter& out, const Eigen::Matrix3d& inertia,
+                            const ConvexHull& hull);
 
 }  // namespace sinew

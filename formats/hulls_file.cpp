@@ -16,7 +16,8 @@ namespace {
 // Metres per unit of the `unit=` field.
 double unit_scale(const TaggedReader& reader, const TaggedLine& line) {
   std::optional<double> scale = metres_per_unit(line.value);
-  if (!scale) reader.fail(line, "unit: '" + line.value + "' is not one of " + std::string(kLengthUnitNames));
+  if (!scale)
+    reader.fail(line, "unit: '" + line.value + "' is not one of " + std::string(kLengthUnitNames));
   return *scale;
 }
 
@@ -69,7 +70,8 @@ std::vector<BoneHull> parse_hulls(const std::string& file_name, const std::strin
   while (!reader.peek_is_end_tag("hulls")) {
     const TaggedLine& start = reader.peek();
     BoneHull bone = parse_hull(reader, scale);
-    if (!names.insert(bone.name).second) reader.fail(start, "a second hull named '" + bone.name + "'");
+    if (!names.insert(bone.name).second)
+      reader.fail(start, "a second hull named '" + bone.name + "'");
     hulls.push_back(std::move(bone));
   }
   reader.next();
@@ -77,7 +79,9 @@ std::vector<BoneHull> parse_hulls(const std::string& file_name, const std::strin
   return hulls;
 }
 
-std::vector<BoneHull> read_hulls_file(const std::string& path) { return parse_hulls(path, read_text_file(path)); }
+std::vector<BoneHull> read_hulls_file(const std::string& path) {
+  return parse_hulls(path, read_text_file(path));
+}
 
 std::string format_hulls(const std::vector<BoneHull>& hulls) {
   TaggedWriter out;
@@ -90,7 +94,8 @@ std::string format_hulls(const std::vector<BoneHull>& hulls) {
     out.field("volume", bone.mass.volume);
     out.field("mass", bone.mass.mass);
     const Eigen::Vector3d& c = bone.mass.center_of_mass;
-    out.field("centerofmass", format_double(c.x()) + " " + format_double(c.y()) + " " + format_double(c.z()));
+    out.field("centerofmass",
+              format_double(c.x()) + " " + format_double(c.y()) + " " + format_double(c.z()));
     write_inertia_and_hull(out, bone.mass.inertia, bone.hull);
     out.end_tag("hull");
   }

@@ -18,14 +18,16 @@ constexpr TypeName kTypeNames[] = {{JointType::Revolute, "revjnt"},
                                    {JointType::SixDof, "d6jnt"}};
 
 JointRecord parse_joint(TaggedReader& reader) {
-  TaggedRecord record = read_tagged_record(reader, "jnt", {"name", "type", "actor1", "actor2"}, true);
+  TaggedRecord record =
+      read_tagged_record(reader, "jnt", {"name", "type", "actor1", "actor2"}, true);
   JointRecord joint;
   joint.source = reader.where(*record.open);
   joint.name = required_name(reader, record, "name");
   const TaggedLine& type_line = required_field(reader, record, "type");
   std::optional<JointType> type = joint_type_from_name(type_line.value);
   if (!type) {
-    reader.fail(type_line, "unknown joint type '" + type_line.value + "' (known: revjnt, sphjnt, fixjnt, d6jnt)");
+    reader.fail(type_line, "unknown joint type '" + type_line.value +
+                               "' (known: revjnt, sphjnt, fixjnt, d6jnt)");
   }
   joint.type = *type;
   joint.actor1 = required_name(reader, record, "actor1");
@@ -33,7 +35,8 @@ JointRecord parse_joint(TaggedReader& reader) {
   joint.actor1_source = reader.where(*record.find("actor1"));
   joint.actor2_source = reader.where(*record.find("actor2"));
   if (joint.actor1 == joint.actor2) {
-    reader.fail(*record.find("actor2"), "joint '" + joint.name + "' joins '" + joint.actor1 + "' to itself");
+    reader.fail(*record.find("actor2"),
+                "joint '" + joint.name + "' joins '" + joint.actor1 + "' to itself");
   }
   joint.matrix = required_matrix(reader, record);
   return joint;
@@ -63,13 +66,16 @@ std::vector<JointRecord> parse_jnt(const std::string& file_name, const std::stri
   while (!reader.at_end()) {
     const TaggedLine& start = reader.peek();
     JointRecord joint = parse_joint(reader);
-    if (!names.insert(joint.name).second) reader.fail(start, "a second joint named '" + joint.name + "'");
+    if (!names.insert(joint.name).second)
+      reader.fail(start, "a second joint named '" + joint.name + "'");
     joints.push_back(std::move(joint));
   }
   return joints;
 }
 
-std::vector<JointRecord> read_jnt_file(const std::string& path) { return parse_jnt(path, read_text_file(path)); }
+std::vector<JointRecord> read_jnt_file(const std::string& path) {
+  return parse_jnt(path, read_text_file(path));
+}
 
 std::string format_jnt(const std::vector<JointRecord>& joints) {
   TaggedWriter out;

@@ -12,7 +12,8 @@ std::vector<std::string> parse_joint_list(const std::string& list, const std::st
   std::size_t start = 0;
   while (true) {
     std::size_t comma = list.find(',', start);
-    std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    std::string name =
+        list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (name.empty()) throw Error(what + ": an empty joint name in '" + list + "'");
     names.push_back(name);
     if (comma == std::string::npos) return names;
@@ -20,7 +21,8 @@ std::vector<std::string> parse_joint_list(const std::string& list, const std::st
   }
 }
 
-std::map<std::string, std::string> parse_joint_map(const std::string& file_name, const std::string& text) {
+std::map<std::string, std::string> parse_joint_map(const std::string& file_name,
+                                                   const std::string& text) {
   std::map<std::string, std::string> map;
   std::istringstream lines(text);
   std::string line;
@@ -34,8 +36,9 @@ std::map<std::string, std::string> parse_joint_map(const std::string& file_name,
     for (std::string word; words >> word;) fields.push_back(word);
     if (fields.empty()) continue;
     if (fields.size() != 2) {
-      throw Error({file_name, number}, "expected two names (the chain's, then the motion file's), found " +
-                                           std::to_string(fields.size()));
+      throw Error({file_name, number},
+                  "expected two names (the chain's, then the motion file's), found " +
+                      std::to_string(fields.size()));
     }
     if (!map.emplace(fields[0], fields[1]).second) {
       throw Error({file_name, number}, "'" + fields[0] + "' is mapped a second time");

@@ -13,8 +13,9 @@ std::vector<JointSetting> parse_limits(const std::string& file_name, const std::
   std::vector<JointSetting> settings;
   while (!reader.peek_is_end_tag("limits")) {
     if (reader.at_end() || reader.peek().kind != TaggedLine::Kind::Field) {
-      reader.fail_here("expected JOINT.AXIS=LO:HI, JOINT.stiffness=K, JOINT.damping=C or </limits>, found " +
-                       reader.found());
+      reader.fail_here(
+          "expected JOINT.AXIS=LO:HI, JOINT.stiffness=K, JOINT.damping=C or </limits>, found " +
+          reader.found());
     }
     const TaggedLine& line = reader.next();
     settings.push_back(parse_joint_setting(line.name, line.value, reader.where(line)));

@@ -40,23 +40,33 @@ const MjcfBody* model_body(const MjcfModel& model, const std::string& name) {
 
 }  // namespace
 
-std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig, const MjcfRigReport& report) {
+std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig,
+                                      const MjcfRigReport& report) {
   constexpr double kDegrees = 180 / 3.14159265358979323846;
-  std::string out = "MJCF import of " + model.source + " (model " + model.name + ") into rig " + rig.name + "\n";
-  out += "root: " + report.root + "; its base joints (not simulated: they place the root): " + list(report.root_joints) + "\n";
-  out += "bodies left out (outside the root's subtree): " + std::to_string(report.left_out_bodies.size()) + ": " +
-         list(report.left_out_bodies) + "\n";
+  std::string out =
+      "MJCF import of " + model.source + " (model " + model.name + ") into rig " + rig.name + "\n";
+  out += "root: " + report.root +
+         "; its base joints (not simulated: they place the root): " + list(report.root_joints) +
+         "\n";
+  out += "bodies left out (outside the root's subtree): " +
+         std::to_string(report.left_out_bodies.size()) + ": " + list(report.left_out_bodies) + "\n";
   out += "\nbodies: " + std::to_string(rig.bodies.size()) + "\n";
-  out += "body\tkinematic\thull_vertices\tvolume_cm3\tmass_g\tmodel_mass_g\tlargest_moment_kgm2\tmodel_largest_moment_kgm2\n";
+  out +=
+      "body\tkinematic\thull_vertices\tvolume_cm3\tmass_g\tmodel_mass_g\tlargest_moment_"
+      "kgm2\tmodel_largest_moment_kgm2\n";
   for (const Body& body : rig.bodies) {
     const MjcfBody* mjcf = model_body(model, body.name);
-    out += body.name + "\t" + (body.kinematic ? "1" : "0") + "\t" + std::to_string(body.hull.vertices.size()) + "\t" +
-           fixed(body.mass.volume * 1e6, 3) + "\t" + fixed(body.mass.mass * 1e3, 3) + "\t" +
-           (mjcf ? fixed(mjcf->mass * 1e3, 3) : "-") + "\t" + scientific(largest_moment(body.mass.inertia)) + "\t" +
+    out += body.name + "\t" + (body.kinematic ? "1" : "0") + "\t" +
+           std::to_string(body.hull.vertices.size()) + "\t" + fixed(body.mass.volume * 1e6, 3) +
+           "\t" + fixed(body.mass.mass * 1e3, 3) + "\t" +
+           (mjcf ? fixed(mjcf->mass * 1e3, 3) : "-") + "\t" +
+           scientific(largest_moment(body.mass.inertia)) + "\t" +
            (mjcf ? scientific(largest_moment(mjcf->inertia_W)) : "-") + "\n";
   }
   out += "\ncoordinates: " + std::to_string(report.coordinates.size()) + "\n";
-  out += "joint.axis\tmujoco_joint\tlower_deg\tupper_deg\tstiffness\tdamping\tmodel_damping\tmodel_armature\n";
+  out +=
+      "joint.axis\tmujoco_joint\tlower_deg\tupper_deg\tstiffness\tdamping\tmodel_damping\tmodel_"
+      "armature\n";
   for (const MjcfRigReport::Coordinate& coordinate : report.coordinates) {
     const JointAxis* axis = nullptr;
     for (const JointAxis& a : rig.find_joint(coordinate.joint)->axes) {
@@ -68,8 +78,9 @@ std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig, co
     }
     const double scale = axis->kind == JointAxis::Kind::Rotation ? kDegrees : 1;
     out += coordinate.joint + "." + coordinate.axis + "\t" + coordinate.mjcf_joint + "\t" +
-           (axis->limited ? fixed(axis->lower * scale, 2) + "\t" + fixed(axis->upper * scale, 2) : "free\tfree") + "\t" +
-           scientific(axis->stiffness) + "\t" + scientific(axis->damping) + "\t" +
+           (axis->limited ? fixed(axis->lower * scale, 2) + "\t" + fixed(axis->upper * scale, 2)
+                          : "free\tfree") +
+           "\t" + scientific(axis->stiffness) + "\t" + scientific(axis->damping) + "\t" +
            (mjcf ? scientific(mjcf->damping) + "\t" + scientific(mjcf->armature) : "-\t-") + "\n";
   }
   out += "\nmuscles: " + std::to_string(rig.muscles.size()) + "\n";
@@ -80,8 +91,8 @@ std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig, co
     for (const MuscleLocator& locator : muscle.strands.front()) {
       if (bodies.empty() || bodies.back() != locator.body) bodies.push_back(locator.body);
     }
-    out += muscle.name + "\t" + report.muscle_tendons[m] + "\t" + fixed(muscle.max_force, 3) + "\t" +
-           std::to_string(muscle.strands.front().size()) + "\t" + list(bodies) + "\n";
+    out += muscle.name + "\t" + report.muscle_tendons[m] + "\t" + fixed(muscle.max_force, 3) +
+           "\t" + std::to_string(muscle.strands.front().size()) + "\t" + list(bodies) + "\n";
   }
   out += "muscles left out: " + std::to_string(report.left_out_muscles.size()) + "\n";
   for (const std::string& why : report.left_out_muscles) out += "  " + why + "\n";
@@ -95,37 +106,43 @@ std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig, co
   for (std::size_t e = 0; e < rig.end_effectors.size(); ++e) {
     const EndEffector& end = rig.end_effectors[e];
     const MjcfRigReport::EndPoint& point = report.end_points[e];
-    out += "end effector: " + end.name + " on " + end.body + ", chain from " + end.chain_start_joint + ", at ";
+    out += "end effector: " + end.name + " on " + end.body + ", chain from " +
+           end.chain_start_joint + ", at ";
     if (end.point == EndEffector::Point::Site) {
       out += "site " + end.site + ", " + fixed(point.from_farthest_vertex * 1e3, 3) +
              " mm from the hull vertex farthest from its joint\n";
     } else if (!point.candidate_sites.empty()) {
       out += "the hull vertex farthest from its joint, not guessing among " + end.body + "'s " +
-             std::to_string(point.candidate_sites.size()) + " sites that no tendon uses (" + list(point.candidate_sites) +
-             "): take one with --end-effector " + end.body + ":SITE\n";
+             std::to_string(point.candidate_sites.size()) + " sites that no tendon uses (" +
+             list(point.candidate_sites) + "): take one with --end-effector " + end.body +
+             ":SITE\n";
     } else {
-      out += "the hull vertex farthest from its joint (no site on " + end.body + " is free of tendons)\n";
+      out += "the hull vertex farthest from its joint (no site on " + end.body +
+             " is free of tendons)\n";
     }
   }
   return out;
 }
 
-std::string format_tendon_length_errors(const std::string& title, const std::vector<TendonLengthError>& errors) {
+std::string format_tendon_length_errors(const std::string& title,
+                                        const std::vector<TendonLengthError>& errors) {
   std::string out = "\n" + title + "\n";
   out += "muscle\ttendon\tmean_length_mm\tmax_error_mm\trms_error_mm\tmax_error_%\trms_error_%\n";
   double max_error = 0, max_relative = 0, mean_rms = 0, mean_rms_relative = 0;
   std::string worst;
   for (const TendonLengthError& e : errors) {
-    out += e.muscle + "\t" + e.tendon + "\t" + fixed(e.mean_length * 1e3, 2) + "\t" + fixed(e.max_error * 1e3, 3) + "\t" +
-           fixed(e.rms_error * 1e3, 3) + "\t" + fixed(e.max_relative * 100, 3) + "\t" + fixed(e.rms_relative * 100, 3) + "\n";
+    out += e.muscle + "\t" + e.tendon + "\t" + fixed(e.mean_length * 1e3, 2) + "\t" +
+           fixed(e.max_error * 1e3, 3) + "\t" + fixed(e.rms_error * 1e3, 3) + "\t" +
+           fixed(e.max_relative * 100, 3) + "\t" + fixed(e.rms_relative * 100, 3) + "\n";
     if (e.max_error > max_error) worst = e.muscle;
     max_error = std::max(max_error, e.max_error);
     max_relative = std::max(max_relative, e.max_relative);
     mean_rms += e.rms_error / static_cast<double>(errors.size());
     mean_rms_relative += e.rms_relative / static_cast<double>(errors.size());
   }
-  out += "all muscles: max error " + fixed(max_error * 1e3, 3) + " mm (" + worst + "), max " + fixed(max_relative * 100, 3) +
-         " %; mean of the RMS errors " + fixed(mean_rms * 1e3, 3) + " mm, " + fixed(mean_rms_relative * 100, 3) + " %\n";
+  out += "all muscles: max error " + fixed(max_error * 1e3, 3) + " mm (" + worst + "), max " +
+         fixed(max_relative * 100, 3) + " %; mean of the RMS errors " + fixed(mean_rms * 1e3, 3) +
+         " mm, " + fixed(mean_rms_relative * 100, 3) + " %\n";
   return out;
 }
 

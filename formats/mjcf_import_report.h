@@ -11,10 +11,12 @@
 
 namespace sinew {
 
-std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig, const MjcfRigReport& report);
+std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig,
+                                      const MjcfRigReport& report);
 
 // A table of the errors of compare_tendon_lengths (mm and %), under `title`, with the
 // muscles' mean and worst at the end.
-std::string format_tendon_length_errors(const std::string& title, const std::vector<TendonLengthError>& errors);
+std::string format_tendon_length_errors(const std::string& title,
+                                        const std::vector<TendonLengthError>& errors);
 
 }  // namespace sinew

@@ -17,7 +17,8 @@ namespace sinew {
 namespace {
 
 std::optional<MotionFormat> format_named(std::string name) {
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (name == "bvh") return MotionFormat::Bvh;
   if (name == "gltf" || name == "glb") return MotionFormat::Gltf;
   if (name == "fbx") return MotionFormat::Fbx;
@@ -33,17 +34,21 @@ const char* const kFormatList = "sinew reads .bvh, .gltf, .glb, .fbx, .vec, .trn
 MotionFormat motion_format(const std::string& path, const std::string& declared) {
   if (!declared.empty()) {
     const std::optional<MotionFormat> format = format_named(declared);
-    if (!format) throw Error({"--format", 0}, "unknown motion format '" + declared + "' (" + kFormatList + ")");
+    if (!format)
+      throw Error({"--format", 0},
+                  "unknown motion format '" + declared + "' (" + kFormatList + ")");
     if (path == "-" && (*format == MotionFormat::Gltf || *format == MotionFormat::Fbx)) {
       throw Error({path, 0}, "glTF and FBX are read from a file, not from standard input");
     }
     return *format;
   }
-  if (path == "-") throw Error({path, 0}, "standard input has no extension to tell its format: give --format");
+  if (path == "-")
+    throw Error({path, 0}, "standard input has no extension to tell its format: give --format");
   const std::size_t dot = path.find_last_of('.');
   const std::string extension = dot == std::string::npos ? "" : path.substr(dot + 1);
   const std::optional<MotionFormat> format = format_named(extension);
-  if (!format) throw Error({path, 0}, "unknown motion format '." + extension + "' (" + kFormatList + ")");
+  if (!format)
+    throw Error({path, 0}, "unknown motion format '." + extension + "' (" + kFormatList + ")");
   return *format;
 }
 
@@ -60,7 +65,8 @@ std::string default_length_unit(MotionFormat format) {
   return "cm";
 }
 
-SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request, MotionFormat format) {
+SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request,
+                                MotionFormat format) {
   switch (format) {
     case MotionFormat::Bvh:
       return read_bvh_file(path);
@@ -78,9 +84,11 @@ SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& requ
 namespace {
 
 VecFile read_rig_motion(const std::string& path, const MotionConversion& conversion) {
-  if (conversion.rig.empty()) throw Error({path, 0}, "joint angles need a rig to drive (--rig RIG)");
+  if (conversion.rig.empty())
+    throw Error({path, 0}, "joint angles need a rig to drive (--rig RIG)");
   if (!conversion.unit.empty() || !conversion.options.joint_map.empty()) {
-    throw Error({path, 0}, "joint angles drive the rig in its own units and names: no --unit or --map");
+    throw Error({path, 0},
+                "joint angles drive the rig in its own units and names: no --unit or --map");
   }
   MotFile table = read_mot_file(path);
   Rig rig = read_rig_file(conversion.rig);
@@ -91,8 +99,10 @@ VecFile read_rig_motion(const std::string& path, const MotionConversion& convers
   if (!unused.empty()) {
     std::string names;
     for (const std::string& name : unused) names += (names.empty() ? "" : ", ") + name;
-    result.warnings.push_back(Error({path, 0}, "warning: columns that drive no coordinate of rig '" + rig.name +
-                                                   "' (ignored): " + names).describe());
+    result.warnings.push_back(
+        Error({path, 0}, "warning: columns that drive no coordinate of rig '" + rig.name +
+                             "' (ignored): " + names)
+            .describe());
   }
   return result;
 }
@@ -103,7 +113,8 @@ VecFile read_motion_as_vectors(const std::string& path, MotionConversion convers
   MotionFormat format = motion_format(path, conversion.format);
   std::string unit = conversion.unit.empty() ? default_length_unit(format) : conversion.unit;
   std::optional<double> metres = metres_per_unit(unit);
-  if (!metres) throw Error("unknown length unit '" + unit + "' (" + std::string(kLengthUnitNames) + ")");
+  if (!metres)
+    throw Error("unknown length unit '" + unit + "' (" + std::string(kLengthUnitNames) + ")");
   conversion.options.units_per_metre = 1 / *metres;
   if (format == MotionFormat::Vectors) {
     VecFile file = read_vec_file(path, 1 / *metres);
@@ -111,7 +122,8 @@ VecFile read_motion_as_vectors(const std::string& path, MotionConversion convers
     return file;
   }
   if (format == MotionFormat::Mot) return read_rig_motion(path, conversion);
-  if (!conversion.rig.empty()) throw Error({path, 0}, "a rig (--rig) drives only joint-angle tables (.mot, .sto)");
+  if (!conversion.rig.empty())
+    throw Error({path, 0}, "a rig (--rig) drives only joint-angle tables (.mot, .sto)");
   ClipRequest request;
   request.animation = conversion.animation;
   if (format != MotionFormat::Bvh && conversion.options.frame_rate) {
@@ -120,7 +132,8 @@ VecFile read_motion_as_vectors(const std::string& path, MotionConversion convers
     conversion.options.frame_rate.reset();
   }
   SkeletonClip clip = read_skeleton_clip(path, request, format);
-  if (conversion.unit.empty() && clip.units_per_metre) conversion.options.units_per_metre = *clip.units_per_metre;
+  if (conversion.unit.empty() && clip.units_per_metre)
+    conversion.options.units_per_metre = *clip.units_per_metre;
   VecFile result;
   result.motion = mocap_to_vectors(clip, conversion.options);
   return result;

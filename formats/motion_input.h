@@ -34,7 +34,8 @@ struct ClipRequest {
 };
 
 // The skeletal motion in `path` (`format`: BVH, glTF or FBX), in the file's length unit.
-SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request, MotionFormat format);
+SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& request,
+                                MotionFormat format);
 
 // mocap-to-vectors in one call: reads `path` in any motion format and returns its vector
 // chains (in metres) with the warnings of the reading. An OpenSim table needs a rig (its

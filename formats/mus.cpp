@@ -32,13 +32,15 @@ bool peek_locator(const TaggedReader& reader, LocatorKind* kind) {
 }
 
 LocatorRecord parse_locator(TaggedReader& reader, LocatorKind kind) {
-  TaggedRecord record = read_tagged_record(reader, kind_tag(kind), {"order", "segment", "height"}, true);
+  TaggedRecord record =
+      read_tagged_record(reader, kind_tag(kind), {"order", "segment", "height"}, true);
   LocatorRecord locator;
   locator.kind = kind;
   locator.source = reader.where(*record.open);
   const TaggedLine& order = required_field(reader, record, "order");
   long long value = reader.integer(order, order.value, "order");
-  if (value < 0 || value > 1000000) reader.fail(order, "order: " + order.value + " is not a locator's place");
+  if (value < 0 || value > 1000000)
+    reader.fail(order, "order: " + order.value + " is not a locator's place");
   locator.order = static_cast<int>(value);
   locator.segment = required_name(reader, record, "segment");
   locator.segment_source = reader.where(*record.find("segment"));
@@ -52,17 +54,20 @@ LocatorRecord parse_locator(TaggedReader& reader, LocatorKind kind) {
 
 // Sorts by order and checks the path: orders 0..n-1 each once, the origin first, the
 // insertion last.
-void check_strand(const TaggedReader& reader, const TaggedLine& open, std::vector<LocatorRecord>& locators) {
+void check_strand(const TaggedReader& reader, const TaggedLine& open,
+                  std::vector<LocatorRecord>& locators) {
   if (locators.size() < 2) reader.fail(open, "a <muscle> needs an <origin> and an <insertion>");
   int count = static_cast<int>(locators.size());
   std::vector<bool> seen(locators.size(), false);
   for (const LocatorRecord& locator : locators) {
     std::string order = "order=" + std::to_string(locator.order) + ": ";
     if (locator.order >= count) {
-      throw Error(locator.source, order + "the " + std::to_string(count) + " locators of this <muscle> have orders 0 to " +
+      throw Error(locator.source, order + "the " + std::to_string(count) +
+                                      " locators of this <muscle> have orders 0 to " +
                                       std::to_string(count - 1));
     }
-    if (seen[locator.order]) throw Error(locator.source, order + "a second locator of this <muscle> with this order");
+    if (seen[locator.order])
+      throw Error(locator.source, order + "a second locator of this <muscle> with this order");
     seen[locator.order] = true;
   }
   std::sort(locators.begin(), locators.end(),
@@ -70,10 +75,12 @@ void check_strand(const TaggedReader& reader, const TaggedLine& open, std::vecto
   for (const LocatorRecord& locator : locators) {
     bool first = locator.order == 0, last = locator.order == count - 1;
     if ((locator.kind == LocatorKind::Origin) != first) {
-      throw Error(locator.source, first ? "order=0 must be the <origin>" : "the <origin> must have order=0");
+      throw Error(locator.source,
+                  first ? "order=0 must be the <origin>" : "the <origin> must have order=0");
     }
     if ((locator.kind == LocatorKind::Insertion) != last) {
-      throw Error(locator.source, last ? "the last order must be the <insertion>" : "the <insertion> must have the last order");
+      throw Error(locator.source, last ? "the last order must be the <insertion>"
+                                       : "the <insertion> must have the last order");
     }
   }
 }
@@ -85,8 +92,9 @@ MuscleStrandRecord parse_strand(TaggedReader& reader) {
   LocatorKind kind{};
   while (peek_locator(reader, &kind)) strand.locators.push_back(parse_locator(reader, kind));
   if (!reader.peek_is_end_tag("muscle")) {
-    reader.fail_here("expected <origin>, <intermediate>, <insertion> or </muscle> (for the <muscle> of line " +
-                     std::to_string(open.line) + "), found " + reader.found());
+    reader.fail_here(
+        "expected <origin>, <intermediate>, <insertion> or </muscle> (for the <muscle> of line " +
+        std::to_string(open.line) + "), found " + reader.found());
   }
   reader.next();
   check_strand(reader, open, strand.locators);
@@ -123,7 +131,8 @@ std::vector<MuscleGroupRecord> parse_mus(const std::string& file_name, const std
   while (reader.peek_is_tag("musclegroup")) {
     const TaggedLine& start = reader.peek();
     MuscleGroupRecord group = parse_group(reader);
-    if (!ids.insert(group.id).second) reader.fail(start, "a second muscle group '" + group.id + "'");
+    if (!ids.insert(group.id).second)
+      reader.fail(start, "a second muscle group '" + group.id + "'");
     groups.push_back(std::move(group));
   }
   // Appendix C's sample closes the set with </muscleaset>.
@@ -135,7 +144,9 @@ std::vector<MuscleGroupRecord> parse_mus(const std::string& file_name, const std
   return groups;
 }
 
-std::vector<MuscleGroupRecord> read_mus_file(const std::string& path) { return parse_mus(path, read_text_file(path)); }
+std::vector<MuscleGroupRecord> read_mus_file(const std::string& path) {
+  return parse_mus(path, read_text_file(path));
+}
 
 std::string format_mus(const std::vector<MuscleGroupRecord>& groups) {
   TaggedWriter out;

@@ -5,8 +5,8 @@
 #include "formats/numbers.h"
 #include "formats/tagged_fields.h"
 #include "formats/tagged_text.h"
-#include "formats/text_words.h"
 #include "formats/text_file.h"
+#include "formats/text_words.h"
 
 namespace sinew {
 namespace {
@@ -18,14 +18,16 @@ const char* layer_role(std::size_t layer, std::size_t layers) {
 // <name=VALUE> at the current line; its value.
 const TaggedLine& valued_tag(TaggedReader& reader, std::string_view name) {
   const TaggedLine& line = reader.expect_tag(name);
-  if (line.value.empty()) reader.fail(line, "expected <" + std::string(name) + "=...>, found " + line.text);
+  if (line.value.empty())
+    reader.fail(line, "expected <" + std::string(name) + "=...>, found " + line.text);
   return line;
 }
 
 long long counted_tag(TaggedReader& reader, std::string_view name, long long least) {
   const TaggedLine& line = valued_tag(reader, name);
   long long value = reader.integer(line, line.value, name);
-  if (value < least) reader.fail(line, std::string(name) + " must be at least " + std::to_string(least));
+  if (value < least)
+    reader.fail(line, std::string(name) + " must be at least " + std::to_string(least));
   return value;
 }
 
@@ -33,11 +35,13 @@ long long counted_tag(TaggedReader& reader, std::string_view name, long long lea
 void expect_numbered(TaggedReader& reader, std::string_view tag, long long expected) {
   const TaggedLine& line = reader.expect_tag(tag);
   if (line.attributes.size() != 1 || !same_name(line.attributes[0].first, "id")) {
-    reader.fail(line, "expected <" + std::string(tag) + " id=" + std::to_string(expected) + ">, found " + line.text);
+    reader.fail(line, "expected <" + std::string(tag) + " id=" + std::to_string(expected) +
+                          ">, found " + line.text);
   }
   long long id = reader.integer(line, line.attributes[0].second, "id");
-  if (id != expected) reader.fail(line, std::string(tag) + " id=" + std::to_string(id) + " out of order: expected " +
-                                            std::to_string(expected));
+  if (id != expected)
+    reader.fail(line, std::string(tag) + " id=" + std::to_string(id) + " out of order: expected " +
+                          std::to_string(expected));
 }
 
 bool parse_flag(const TaggedReader& reader, const TaggedLine& line) {
@@ -53,20 +57,25 @@ std::vector<std::string> words(const std::string& text) {
 }
 
 void parse_input_model(TaggedReader& reader, ControllerPart& part) {
-  TaggedRecord record = read_tagged_record(
-      reader, "inputmodel", {"kind", "window", "spacing", "lead", "statefeedback", "recurrent", "space", "chains", "muscles"},
-      false);
+  TaggedRecord record = read_tagged_record(reader, "inputmodel",
+                                           {"kind", "window", "spacing", "lead", "statefeedback",
+                                            "recurrent", "space", "chains", "muscles"},
+                                           false);
   const TaggedLine& kind = required_field(reader, record, "kind");
-  if (!parse_input_kind(kind.value, part.input.kind)) reader.fail(kind, "kind: '" + kind.value + "' is not pose or end-effector");
-  for (auto [key, target] : {std::pair{"window", &part.input.window}, std::pair{"spacing", &part.input.spacing}}) {
+  if (!parse_input_kind(kind.value, part.input.kind))
+    reader.fail(kind, "kind: '" + kind.value + "' is not pose or end-effector");
+  for (auto [key, target] :
+       {std::pair{"window", &part.input.window}, std::pair{"spacing", &part.input.spacing}}) {
     const TaggedLine& line = required_field(reader, record, key);
     long long value = reader.integer(line, line.value, key);
-    if (value < 1 || value > 1000000) reader.fail(line, std::string(key) + " must be a positive number of frames");
+    if (value < 1 || value > 1000000)
+      reader.fail(line, std::string(key) + " must be a positive number of frames");
     *target = static_cast<int>(value);
   }
   if (const TaggedLine* lead = record.find("lead")) {
     const long long value = reader.integer(*lead, lead->value, "lead");
-    if (value < 0 || value > 1000000) reader.fail(*lead, "lead must be a number of frames, 0 or more");
+    if (value < 0 || value > 1000000)
+      reader.fail(*lead, "lead must be a number of frames, 0 or more");
     part.input.lead = static_cast<int>(value);
   }
   part.input.state_feedback = parse_flag(reader, required_field(reader, record, "statefeedback"));
@@ -92,14 +101,15 @@ ControllerPart parse_network(TaggedReader& reader, bool& wired) {
   wired = reader.peek_is_tag("inputmodel");
   if (wired) parse_input_model(reader, part);
   std::vector<int> sizes;
-  std::vector<std::vector<std::pair<double, std::vector<double>>>> layers;  // [layer][neuron] (threshold, weights)
+  std::vector<std::vector<std::pair<double, std::vector<double>>>>
+      layers;  // [layer][neuron] (threshold, weights)
   for (long long l = 0; l < layer_count; ++l) {
     expect_numbered(reader, "layer", l);
     const TaggedLine& role = valued_tag(reader, "layer");
     const char* expected_role = layer_role(l, layer_count);
     if (!same_name(role.value, expected_role)) {
-      reader.fail(role, "layer " + std::to_string(l) + " of " + std::to_string(layer_count) + " is the " +
-                            expected_role + " layer, not " + role.value);
+      reader.fail(role, "layer " + std::to_string(l) + " of " + std::to_string(layer_count) +
+                            " is the " + expected_role + " layer, not " + role.value);
     }
     const long long fan_in = l == 0 ? 1 : sizes.back();
     std::vector<std::pair<double, std::vector<double>>> neurons;
@@ -107,12 +117,14 @@ ControllerPart parse_network(TaggedReader& reader, bool& wired) {
       expect_numbered(reader, "neuron", static_cast<long long>(neurons.size()));
       const TaggedLine& inputs = valued_tag(reader, "inputs");
       if (reader.integer(inputs, inputs.value, "inputs") != fan_in) {
-        reader.fail(inputs, "a neuron of layer " + std::to_string(l) + " has " + std::to_string(fan_in) +
-                                " input(s) (" + (l == 0 ? std::string("its own") : "the previous layer's neurons") +
+        reader.fail(inputs, "a neuron of layer " + std::to_string(l) + " has " +
+                                std::to_string(fan_in) + " input(s) (" +
+                                (l == 0 ? std::string("its own") : "the previous layer's neurons") +
                                 "), not " + inputs.value);
       }
       const TaggedLine& threshold = valued_tag(reader, "threshold");
-      std::pair<double, std::vector<double>> neuron{reader.number(threshold, threshold.value, "threshold"), {}};
+      std::pair<double, std::vector<double>> neuron{
+          reader.number(threshold, threshold.value, "threshold"), {}};
       for (long long j = 0; j < fan_in; ++j) {
         const TaggedLine& weight = valued_tag(reader, "weight");
         neuron.second.push_back(reader.number(weight, weight.value, "weight"));
@@ -135,17 +147,20 @@ ControllerPart parse_network(TaggedReader& reader, bool& wired) {
     NetworkLayer& layer = part.network.layers()[l - 1];
     for (std::size_t i = 0; i < layers[l].size(); ++i) {
       layer.thresholds[i] = layers[l][i].first;
-      for (std::size_t j = 0; j < layers[l][i].second.size(); ++j) layer.weights(i, j) = layers[l][i].second[j];
+      for (std::size_t j = 0; j < layers[l][i].second.size(); ++j)
+        layer.weights(i, j) = layers[l][i].second[j];
     }
   }
   if (wired && static_cast<int>(part.muscles.size()) != part.network.output_size()) {
-    reader.fail(open, "the network has " + std::to_string(part.network.output_size()) + " outputs, its <inputmodel> " +
-                          std::to_string(part.muscles.size()) + " muscles");
+    reader.fail(open, "the network has " + std::to_string(part.network.output_size()) +
+                          " outputs, its <inputmodel> " + std::to_string(part.muscles.size()) +
+                          " muscles");
   }
   return part;
 }
 
-void write_neuron(TaggedWriter& out, std::size_t id, double threshold, const double* weights, Eigen::Index count) {
+void write_neuron(TaggedWriter& out, std::size_t id, double threshold, const double* weights,
+                  Eigen::Index count) {
   out.tag("neuron", {{"id", std::to_string(id)}});
   out.tag("inputs", std::to_string(count));
   out.tag("threshold", format_double(threshold));
@@ -173,7 +188,8 @@ NetFile parse_net(const std::string& file_name, const std::string& text) {
     (wired ? with : without) += 1;
   }
   if (with > 0 && without > 0) {
-    reader.fail(*first, "some <network>s have an <inputmodel> and some not: every one needs it, or none");
+    reader.fail(*first,
+                "some <network>s have an <inputmodel> and some not: every one needs it, or none");
   }
   file.wired = with > 0;
   return file;
@@ -214,7 +230,8 @@ std::string format_net(const Controller& controller, bool wired) {
       } else {
         const NetworkLayer& layer = network.layers()[l - 1];
         for (Eigen::Index i = 0; i < layer.weights.rows(); ++i) {
-          const Eigen::VectorXd weights = layer.weights.row(i).transpose();  // neuron i's incoming weights
+          const Eigen::VectorXd weights =
+              layer.weights.row(i).transpose();  // neuron i's incoming weights
           write_neuron(out, i, layer.thresholds[i], weights.data(), weights.size());
         }
       }

@@ -27,8 +27,8 @@ std::vector<Eigen::Vector3d> parse_obj_points(const std::string& file_name, std:
       // x y z, optionally w (a weight, unused for polygons) or a colour r g b.
       std::size_t values = line.words.size() - 1;
       if (values != 3 && values != 4 && values != 6 && values != 7) {
-        reader.fail(line, "a vertex needs x y z (and optionally w, or r g b), found " + std::to_string(values) +
-                              " values");
+        reader.fail(line, "a vertex needs x y z (and optionally w, or r g b), found " +
+                              std::to_string(values) + " values");
       }
       double xyz[3];
       for (std::size_t i = 1; i <= values; ++i) {
@@ -37,7 +37,8 @@ std::vector<Eigen::Vector3d> parse_obj_points(const std::string& file_name, std:
       }
       points.emplace_back(xyz[0], xyz[1], xyz[2]);
     } else if (keyword == "f" || keyword == "l" || keyword == "p") {
-      if (line.words.size() < 2) reader.fail(line, "'" + std::string(keyword) + "' without vertices");
+      if (line.words.size() < 2)
+        reader.fail(line, "'" + std::string(keyword) + "' without vertices");
       for (std::size_t i = 1; i < line.words.size(); ++i) {
         std::string_view corner = line.words[i];
         long long index = reader.integer(line, corner.substr(0, corner.find('/')), "vertex index");
@@ -51,7 +52,8 @@ std::vector<Eigen::Vector3d> parse_obj_points(const std::string& file_name, std:
     long long before = static_cast<long long>(corner.vertices_before);
     long long resolved = corner.index > 0 ? corner.index : before + corner.index + 1;
     if (resolved < 1 || resolved > static_cast<long long>(points.size())) {
-      reader.fail(*corner.line, "vertex index " + std::to_string(corner.index) + " names no vertex (the file has " +
+      reader.fail(*corner.line, "vertex index " + std::to_string(corner.index) +
+                                    " names no vertex (the file has " +
                                     std::to_string(points.size()) + ")");
     }
   }

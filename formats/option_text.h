@@ -21,10 +21,12 @@ NamedNumber parse_named_number(std::string_view text, const SourceLocation& wher
 // A joint setting from its key "JOINT.KEY" and value: KEY an axis name with "LO:HI"
 // (degrees for rotations, metres for translations) or "free", or `stiffness` / `damping`
 // with a non-negative number. The joint is the text before the last '.'.
-JointSetting parse_joint_setting(std::string_view key, std::string_view value, const SourceLocation& where);
+JointSetting parse_joint_setting(std::string_view key, std::string_view value,
+                                 const SourceLocation& where);
 
 // "JOINT=VALUE" as a Stiffness or Damping setting (--joint-stiffness, --joint-damping).
-JointSetting parse_joint_spring(JointSetting::Kind kind, std::string_view text, const SourceLocation& where);
+JointSetting parse_joint_spring(JointSetting::Kind kind, std::string_view text,
+                                const SourceLocation& where);
 
 // "JOINT.AXIS=LO:HI" or "JOINT.AXIS=free" (--limit).
 JointSetting parse_joint_limit(std::string_view text, const SourceLocation& where);

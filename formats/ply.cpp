@@ -28,8 +28,8 @@ bool is_integer(Scalar type) { return type != Scalar::Float32 && type != Scalar:
 
 struct Property {
   std::string name;
-  Scalar type = Scalar::Float32;         // of the value, or of a list's items
-  std::optional<Scalar> list_count;      // set for `property list <count> <item> <name>`
+  Scalar type = Scalar::Float32;     // of the value, or of a list's items
+  std::optional<Scalar> list_count;  // set for `property list <count> <item> <name>`
 };
 
 struct Element {
@@ -53,10 +53,12 @@ Header parse_header(const std::string& file_name, std::string_view bytes) {
     throw Error({file_name, 1}, "not a PLY file (it must start with a line 'ply')");
   }
   std::size_t end = bytes.find("end_header");
-  while (end != std::string_view::npos && end > 0 && bytes[end - 1] != '\n') end = bytes.find("end_header", end + 1);
+  while (end != std::string_view::npos && end > 0 && bytes[end - 1] != '\n')
+    end = bytes.find("end_header", end + 1);
   std::size_t line_end = end == std::string_view::npos ? end : bytes.find('\n', end);
   if (line_end == std::string_view::npos) {
-    WordReader whole(file_name, bytes.substr(0, end == std::string_view::npos ? bytes.size() : end), '\0');
+    WordReader whole(file_name, bytes.substr(0, end == std::string_view::npos ? bytes.size() : end),
+                     '\0');
     whole.fail_at_end("truncated: the PLY header has no end_header line");
   }
   Header header;
@@ -69,11 +71,16 @@ Header parse_header(const std::string& file_name, std::string_view bytes) {
     std::string_view keyword = line.words.front();
     if (keyword == "comment" || keyword == "obj_info") continue;
     if (keyword == "format") {
-      if (line.words.size() != 3 || line.words[2] != "1.0") reader.fail(line, "expected 'format <encoding> 1.0'");
-      if (line.words[1] == "ascii") header.encoding = Encoding::Ascii;
-      else if (line.words[1] == "binary_little_endian") header.encoding = Encoding::BinaryLittleEndian;
-      else if (line.words[1] == "binary_big_endian") header.encoding = Encoding::BinaryBigEndian;
-      else reader.fail(line, "unknown PLY encoding '" + std::string(line.words[1]) + "'");
+      if (line.words.size() != 3 || line.words[2] != "1.0")
+        reader.fail(line, "expected 'format <encoding> 1.0'");
+      if (line.words[1] == "ascii")
+        header.encoding = Encoding::Ascii;
+      else if (line.words[1] == "binary_little_endian")
+        header.encoding = Encoding::BinaryLittleEndian;
+      else if (line.words[1] == "binary_big_endian")
+        header.encoding = Encoding::BinaryBigEndian;
+      else
+        reader.fail(line, "unknown PLY encoding '" + std::string(line.words[1]) + "'");
       have_format = true;
     } else if (keyword == "element") {
       if (line.words.size() != 3) reader.fail(line, "expected 'element <name> <count>'");
@@ -85,7 +92,9 @@ Header parse_header(const std::string& file_name, std::string_view bytes) {
       Property property;
       bool list = line.words.size() == 5 && line.words[1] == "list";
       if (!list && line.words.size() != 3) {
-        reader.fail(line, "expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
+        reader.fail(
+            line,
+            "expected 'property <type> <name>' or 'property list <count type> <type> <name>'");
       }
       std::string_view type = line.words[list ? 3 : 1];
       std::optional<Scalar> scalar = scalar_named(type);
@@ -94,7 +103,8 @@ Header parse_header(const std::string& file_name, std::string_view bytes) {
       if (list) {
         property.list_count = scalar_named(line.words[2]);
         if (!property.list_count || !is_integer(*property.list_count)) {
-          reader.fail(line, "a list's count type must be an integer type, not '" + std::string(line.words[2]) + "'");
+          reader.fail(line, "a list's count type must be an integer type, not '" +
+                                std::string(line.words[2]) + "'");
         }
       }
       property.name = std::string(line.words.back());
@@ -104,7 +114,8 @@ Header parse_header(const std::string& file_name, std::string_view bytes) {
     }
   }
   if (!have_format) throw Error({file_name, 1}, "the PLY header has no format line");
-  header.body_first_line = 1 + static_cast<int>(std::count(bytes.begin(), bytes.begin() + line_end + 1, '\n'));
+  header.body_first_line =
+      1 + static_cast<int>(std::count(bytes.begin(), bytes.begin() + line_end + 1, '\n'));
   return header;
 }
 
@@ -129,7 +140,8 @@ VertexLayout vertex_layout(const std::string& file_name, const Header& header) {
         }
       }
       if (!found) {
-        throw Error({file_name, element.line}, std::string("the vertex element has no scalar property ") + names[axis]);
+        throw Error({file_name, element.line},
+                    std::string("the vertex element has no scalar property ") + names[axis]);
       }
     }
     return layout;
@@ -139,25 +151,35 @@ VertexLayout vertex_layout(const std::string& file_name, const Header& header) {
 
 double read_binary(ByteReader& reader, Scalar type, const std::string& what) {
   switch (type) {
-    case Scalar::Int8: return reader.read<std::int8_t>(what);
-    case Scalar::UInt8: return reader.read<std::uint8_t>(what);
-    case Scalar::Int16: return reader.read<std::int16_t>(what);
-    case Scalar::UInt16: return reader.read<std::uint16_t>(what);
-    case Scalar::Int32: return reader.read<std::int32_t>(what);
-    case Scalar::UInt32: return reader.read<std::uint32_t>(what);
-    case Scalar::Float32: return reader.read<float>(what);
-    case Scalar::Float64: return reader.read<double>(what);
+    case Scalar::Int8:
+      return reader.read<std::int8_t>(what);
+    case Scalar::UInt8:
+      return reader.read<std::uint8_t>(what);
+    case Scalar::Int16:
+      return reader.read<std::int16_t>(what);
+    case Scalar::UInt16:
+      return reader.read<std::uint16_t>(what);
+    case Scalar::Int32:
+      return reader.read<std::int32_t>(what);
+    case Scalar::UInt32:
+      return reader.read<std::uint32_t>(what);
+    case Scalar::Float32:
+      return reader.read<float>(what);
+    case Scalar::Float64:
+      return reader.read<double>(what);
   }
   return 0;
 }
 
 std::string instance_name(const Element& element, long long i) {
-  return "element '" + element.name + "' " + std::to_string(i + 1) + " of " + std::to_string(element.count);
+  return "element '" + element.name + "' " + std::to_string(i + 1) + " of " +
+         std::to_string(element.count);
 }
 
 std::vector<Eigen::Vector3d> read_binary_body(const std::string& file_name, std::string_view bytes,
                                               const Header& header, const VertexLayout& layout) {
-  ByteReader reader(file_name, bytes, header.body_offset, header.encoding == Encoding::BinaryBigEndian);
+  ByteReader reader(file_name, bytes, header.body_offset,
+                    header.encoding == Encoding::BinaryBigEndian);
   std::vector<Eigen::Vector3d> points;
   for (std::size_t e = 0; e < header.elements.size(); ++e) {
     const Element& element = header.elements[e];
@@ -175,7 +197,8 @@ std::vector<Eigen::Vector3d> read_binary_body(const std::string& file_name, std:
         double value = read_binary(reader, property.type, what);
         for (int axis = 0; axis < 3; ++axis) {
           if (e == layout.element && p == layout.coordinate[axis]) {
-            if (!std::isfinite(value)) reader.fail(what + ": " + property.name + " is not a finite number");
+            if (!std::isfinite(value))
+              reader.fail(what + ": " + property.name + " is not a finite number");
             point[axis] = value;
           }
         }
@@ -184,23 +207,26 @@ std::vector<Eigen::Vector3d> read_binary_body(const std::string& file_name, std:
     }
   }
   if (reader.remaining() > 0) {
-    reader.fail(std::to_string(reader.remaining()) + " bytes after the last element the header declares");
+    reader.fail(std::to_string(reader.remaining()) +
+                " bytes after the last element the header declares");
   }
   return points;
 }
 
-std::vector<Eigen::Vector3d> read_ascii_body(const std::string& file_name, std::string_view bytes, const Header& header,
-                                             const VertexLayout& layout) {
+std::vector<Eigen::Vector3d> read_ascii_body(const std::string& file_name, std::string_view bytes,
+                                             const Header& header, const VertexLayout& layout) {
   WordReader reader(file_name, bytes.substr(header.body_offset), '\0', header.body_first_line);
   std::vector<Eigen::Vector3d> points;
   for (std::size_t e = 0; e < header.elements.size(); ++e) {
     const Element& element = header.elements[e];
     for (long long i = 0; i < element.count; ++i) {
-      if (reader.at_end()) reader.fail_at_end("truncated: the file ends before " + instance_name(element, i));
+      if (reader.at_end())
+        reader.fail_at_end("truncated: the file ends before " + instance_name(element, i));
       const WordLine& line = reader.next("an element");
       std::size_t word = 0;
       auto value = [&](const std::string& what) {
-        if (word >= line.words.size()) reader.fail(line, instance_name(element, i) + ": too few values");
+        if (word >= line.words.size())
+          reader.fail(line, instance_name(element, i) + ": too few values");
         return reader.number(line, line.words[word++], what);
       };
       Eigen::Vector3d point;
@@ -208,7 +234,8 @@ std::vector<Eigen::Vector3d> read_ascii_body(const std::string& file_name, std::
         const Property& property = element.properties[p];
         if (property.list_count) {
           double items = value(property.name + " count");
-          if (items < 0 || items != std::floor(items)) reader.fail(line, property.name + ": bad list length");
+          if (items < 0 || items != std::floor(items))
+            reader.fail(line, property.name + ": bad list length");
           for (double k = 0; k < items; ++k) value(property.name);
           continue;
         }
@@ -217,7 +244,8 @@ std::vector<Eigen::Vector3d> read_ascii_body(const std::string& file_name, std::
           if (e == layout.element && p == layout.coordinate[axis]) point[axis] = v;
         }
       }
-      if (word != line.words.size()) reader.fail(line, instance_name(element, i) + ": too many values");
+      if (word != line.words.size())
+        reader.fail(line, instance_name(element, i) + ": too many values");
       if (e == layout.element) points.push_back(point);
     }
   }
@@ -227,7 +255,8 @@ std::vector<Eigen::Vector3d> read_ascii_body(const std::string& file_name, std::
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> parse_ply_points(const std::string& file_name, std::string_view bytes) {
+std::vector<Eigen::Vector3d> parse_ply_points(const std::string& file_name,
+                                              std::string_view bytes) {
   Header header = parse_header(file_name, bytes);
   VertexLayout layout = vertex_layout(file_name, header);
   if (header.encoding == Encoding::Ascii) return read_ascii_body(file_name, bytes, header, layout);

@@ -29,7 +29,8 @@ std::string name_field(TaggedReader& reader, std::string_view key) {
 bool flag_field(TaggedReader& reader, std::string_view key) {
   const TaggedLine& line = reader.peek();
   std::string value = reader.expect_field(key);
-  if (value != "0" && value != "1") reader.fail(line, std::string(key) + ": '" + value + "' is not 0 or 1");
+  if (value != "0" && value != "1")
+    reader.fail(line, std::string(key) + ": '" + value + "' is not 0 or 1");
   return value == "1";
 }
 
@@ -54,7 +55,8 @@ Eigen::Isometry3d pose(TaggedReader& reader) {
   bool affine = m[3] == 0 && m[7] == 0 && m[11] == 0 && m[15] == 1;
   Eigen::Matrix3d R = X.linear();
   if (!affine || !(R.transpose() * R).isIdentity(1e-9) || R.determinant() < 0) {
-    reader.fail(line, "the <matrix> is not a rigid transform (rotation rows, translation in the last row)");
+    reader.fail(
+        line, "the <matrix> is not a rigid transform (rotation rows, translation in the last row)");
   }
   return X;
 }
@@ -89,7 +91,8 @@ JointAxis read_axis(TaggedReader& reader) {
   axis.kind = kind == "rotation" ? JointAxis::Kind::Rotation : JointAxis::Kind::Translation;
   const TaggedLine& direction = reader.peek();
   axis.axis_J = vector3(reader, "direction");
-  if (std::abs(axis.axis_J.norm() - 1) > 1e-9) reader.fail(direction, "direction: not a unit vector");
+  if (std::abs(axis.axis_J.norm() - 1) > 1e-9)
+    reader.fail(direction, "direction: not a unit vector");
   const TaggedLine& range = reader.peek();
   if (reader.peek_is_field("range") && range.value == "free") {
     reader.next();
@@ -120,12 +123,14 @@ Joint read_joint(TaggedReader& reader, const char* tag = "joint") {
   joint.child = name_field(reader, "child");
   joint.X_WJ = pose(reader);
   while (reader.peek_is_tag("axis")) joint.axes.push_back(read_axis(reader));
-  if (joint.type == JointType::Fixed && !joint.axes.empty()) reader.fail(type_line, "a fixjnt has no axes");
+  if (joint.type == JointType::Fixed && !joint.axes.empty())
+    reader.fail(type_line, "a fixjnt has no axes");
   reader.expect_end_tag(tag);
   return joint;
 }
 
-void check_body(const TaggedReader& reader, const TaggedLine& line, const Rig& rig, const std::string& name) {
+void check_body(const TaggedReader& reader, const TaggedLine& line, const Rig& rig,
+                const std::string& name) {
   if (!rig.find_body(name)) reader.fail(line, "unknown body '" + name + "'");
 }
 
@@ -138,7 +143,8 @@ MuscleLocator read_locator(TaggedReader& reader, const Rig& rig) {
   locator.p_BL_B = vector3(reader, "position");
   const TaggedLine& normal = reader.peek();
   locator.normal_B = vector3(reader, "normal");
-  if (std::abs(locator.normal_B.norm() - 1) > 1e-9) reader.fail(normal, "normal: not a unit vector");
+  if (std::abs(locator.normal_B.norm() - 1) > 1e-9)
+    reader.fail(normal, "normal: not a unit vector");
   locator.height = non_negative_field(reader, "height");
   reader.expect_end_tag("locator");
   return locator;
@@ -191,7 +197,8 @@ EndEffector read_end_effector(TaggedReader& reader) {
       end.point = EndEffector::Point::Site;
       end.site = point.substr(5);
     } else {
-      reader.fail(line, "point: '" + point + "' is not end-file, farthest-hull-vertex or site NAME");
+      reader.fail(line,
+                  "point: '" + point + "' is not end-file, farthest-hull-vertex or site NAME");
     }
   }
   end.chain_start_joint = name_field(reader, "chainstart");
@@ -199,13 +206,15 @@ EndEffector read_end_effector(TaggedReader& reader) {
   return end;
 }
 
-const Joint& find_joint(const TaggedReader& reader, const TaggedLine& line, const Rig& rig, const std::string& name) {
+const Joint& find_joint(const TaggedReader& reader, const TaggedLine& line, const Rig& rig,
+                        const std::string& name) {
   const Joint* joint = rig.find_joint(name);
   if (!joint) reader.fail(line, "unknown joint '" + name + "'");
   return *joint;
 }
 
-void check_axis(const TaggedReader& reader, const TaggedLine& line, const Joint& joint, const std::string& name) {
+void check_axis(const TaggedReader& reader, const TaggedLine& line, const Joint& joint,
+                const std::string& name) {
   for (const JointAxis& axis : joint.axes) {
     if (axis.name == name) return;
   }
@@ -235,13 +244,15 @@ Rig parse_rig(const std::string& file_name, const std::string& text) {
     std::size_t child = rig.joints.size() + 1;
     if (rig.find_joint(joint.name)) reader.fail(line, "a second joint named '" + joint.name + "'");
     if (child >= rig.bodies.size() || joint.child != rig.bodies[child].name) {
-      reader.fail(line, "joint '" + joint.name + "': joint " + std::to_string(child) + " must move body " +
-                            std::to_string(child) + (child < rig.bodies.size() ? " '" + rig.bodies[child].name + "'" : "") +
+      reader.fail(line, "joint '" + joint.name + "': joint " + std::to_string(child) +
+                            " must move body " + std::to_string(child) +
+                            (child < rig.bodies.size() ? " '" + rig.bodies[child].name + "'" : "") +
                             " (the bodies come parent first, the root first)");
     }
     int parent = rig.body_index(joint.parent);
     if (parent < 0 || parent >= static_cast<int>(child)) {
-      reader.fail(line, "joint '" + joint.name + "': its parent '" + joint.parent + "' must be a body before its child");
+      reader.fail(line, "joint '" + joint.name + "': its parent '" + joint.parent +
+                            "' must be a body before its child");
     }
     rig.joints.push_back(std::move(joint));
   }
@@ -251,24 +262,29 @@ Rig parse_rig(const std::string& file_name, const std::string& text) {
   while (reader.peek_is_tag("basejoint")) {
     const TaggedLine& line = reader.peek();
     Joint joint = read_joint(reader, "basejoint");
-    if (joint.axes.empty()) reader.fail(line, "base joint '" + joint.name + "' has no axis: it would place nothing");
-    if (rig.find_joint(joint.name)) reader.fail(line, "base joint '" + joint.name + "' is named as a joint");
+    if (joint.axes.empty())
+      reader.fail(line, "base joint '" + joint.name + "' has no axis: it would place nothing");
+    if (rig.find_joint(joint.name))
+      reader.fail(line, "base joint '" + joint.name + "' is named as a joint");
     for (const Joint& other : rig.base_joints) {
-      if (other.name == joint.name) reader.fail(line, "a second base joint named '" + joint.name + "'");
+      if (other.name == joint.name)
+        reader.fail(line, "a second base joint named '" + joint.name + "'");
     }
     rig.base_joints.push_back(std::move(joint));
   }
   while (reader.peek_is_tag("muscle")) {
     const TaggedLine& line = reader.peek();
     Muscle muscle = read_muscle(reader, rig);
-    if (rig.find_muscle(muscle.name)) reader.fail(line, "a second muscle named '" + muscle.name + "'");
+    if (rig.find_muscle(muscle.name))
+      reader.fail(line, "a second muscle named '" + muscle.name + "'");
     rig.muscles.push_back(std::move(muscle));
   }
   while (reader.peek_is_tag("coupling")) {
     const TaggedLine& line = reader.peek();
     JointCoupling coupling = read_coupling(reader);
     check_axis(reader, line, find_joint(reader, line, rig, coupling.joint), coupling.axis);
-    check_axis(reader, line, find_joint(reader, line, rig, coupling.reference_joint), coupling.reference_axis);
+    check_axis(reader, line, find_joint(reader, line, rig, coupling.reference_joint),
+               coupling.reference_axis);
     rig.couplings.push_back(coupling);
   }
   while (reader.peek_is_tag("endeffector")) {
@@ -277,7 +293,8 @@ Rig parse_rig(const std::string& file_name, const std::string& text) {
     check_body(reader, line, rig, end.body);
     find_joint(reader, line, rig, end.chain_start_joint);
     for (const EndEffector& other : rig.end_effectors) {
-      if (other.name == end.name) reader.fail(line, "a second end effector named '" + end.name + "'");
+      if (other.name == end.name)
+        reader.fail(line, "a second end effector named '" + end.name + "'");
     }
     rig.end_effectors.push_back(end);
   }
@@ -330,7 +347,8 @@ void write_joint(TaggedWriter& out, const Joint& joint, const char* tag = "joint
     out.field("name", axis.name);
     out.field("motion", axis.kind == JointAxis::Kind::Rotation ? "rotation" : "translation");
     out.field("direction", numbers_text(axis.axis_J));
-    out.field("range", axis.limited ? format_double(axis.lower) + " " + format_double(axis.upper) : "free");
+    out.field("range",
+              axis.limited ? format_double(axis.lower) + " " + format_double(axis.upper) : "free");
     out.field("stiffness", axis.stiffness);
     out.field("springrest", axis.spring_rest);
     out.field("damping", axis.damping);
@@ -384,10 +402,17 @@ std::string format_rig(const Rig& rig) {
     out.field("body", end.body);
     out.field("position", numbers_text(end.p_BE_B));
     switch (end.point) {
-      case EndEffector::Point::Unrecorded: break;  // as it was read
-      case EndEffector::Point::EndFile: out.field("point", "end-file"); break;
-      case EndEffector::Point::Site: out.field("point", "site " + end.site); break;
-      case EndEffector::Point::FarthestHullVertex: out.field("point", "farthest-hull-vertex"); break;
+      case EndEffector::Point::Unrecorded:
+        break;  // as it was read
+      case EndEffector::Point::EndFile:
+        out.field("point", "end-file");
+        break;
+      case EndEffector::Point::Site:
+        out.field("point", "site " + end.site);
+        break;
+      case EndEffector::Point::FarthestHullVertex:
+        out.field("point", "farthest-hull-vertex");
+        break;
     }
     out.field("chainstart", end.chain_start_joint);
     out.end_tag("endeffector");

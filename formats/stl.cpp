@@ -54,7 +54,8 @@ std::vector<Eigen::Vector3d> read_ascii(const std::string& file_name, std::strin
         const WordLine& line = expect(reader, "vertex");
         if (line.words.size() != 4) reader.fail(line, "expected 'vertex x y z'");
         Eigen::Vector3d p;
-        for (int axis = 0; axis < 3; ++axis) p[axis] = reader.number(line, line.words[axis + 1], "vertex");
+        for (int axis = 0; axis < 3; ++axis)
+          p[axis] = reader.number(line, line.words[axis + 1], "vertex");
         points.push_back(p);
       }
       expect(reader, "endloop");
@@ -68,11 +69,13 @@ std::vector<Eigen::Vector3d> read_ascii(const std::string& file_name, std::strin
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> parse_stl_points(const std::string& file_name, std::string_view bytes) {
+std::vector<Eigen::Vector3d> parse_stl_points(const std::string& file_name,
+                                              std::string_view bytes) {
   if (bytes.size() >= kBinaryHeaderSize) {
     ByteReader header(file_name, bytes, kBinaryHeaderSize - 4, false);
     std::uint32_t triangles = header.read<std::uint32_t>("the header");
-    std::size_t size = kBinaryHeaderSize + kBinaryTriangleSize * static_cast<std::size_t>(triangles);
+    std::size_t size =
+        kBinaryHeaderSize + kBinaryTriangleSize * static_cast<std::size_t>(triangles);
     if (bytes.size() == size) {
       if (triangles == 0) throw Error({file_name, 0}, "no triangles");
       return read_binary(file_name, bytes, triangles);
@@ -81,8 +84,9 @@ std::vector<Eigen::Vector3d> parse_stl_points(const std::string& file_name, std:
     bool text = bytes.find('\0') == std::string_view::npos;
     std::size_t start = bytes.find_first_not_of(" \t\r\n");
     if (!text || start == std::string_view::npos || !same_name(bytes.substr(start, 5), "solid")) {
-      throw Error({file_name, 0}, "a binary STL whose header declares " + std::to_string(triangles) +
-                                      " triangles has " + std::to_string(size) + " bytes, the file " +
+      throw Error({file_name, 0}, "a binary STL whose header declares " +
+                                      std::to_string(triangles) + " triangles has " +
+                                      std::to_string(size) + " bytes, the file " +
                                       std::to_string(bytes.size()) + " (truncated?)");
     }
   }

@@ -27,7 +27,8 @@ struct TimePlot {
 // A plot of `values` (one vector per time, one value per name): series i is component i,
 // named names[i]. A vector of another length is an Error.
 TimePlot plot_of_columns(const std::string& title, const std::vector<std::string>& names,
-                         const std::vector<double>& times, const std::vector<Eigen::VectorXd>& values);
+                         const std::vector<double>& times,
+                         const std::vector<Eigen::VectorXd>& values);
 
 // The SVG text of `plot`. A series whose length differs from the times is an Error.
 std::string format_svg_plot(const TimePlot& plot);

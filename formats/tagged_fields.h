@@ -31,16 +31,21 @@ TaggedRecord read_tagged_record(TaggedReader& reader, std::string_view tag,
                                 const std::vector<std::string_view>& keys, bool with_matrix);
 
 // The field `key` of `record`; its absence is an Error at the record's opening line.
-const TaggedLine& required_field(const TaggedReader& reader, const TaggedRecord& record, std::string_view key);
+const TaggedLine& required_field(const TaggedReader& reader, const TaggedRecord& record,
+                                 std::string_view key);
 // The value of the field `key`, which must not be empty.
-std::string required_name(const TaggedReader& reader, const TaggedRecord& record, std::string_view key);
+std::string required_name(const TaggedReader& reader, const TaggedRecord& record,
+                          std::string_view key);
 // The record's matrix; its absence is an Error at the record's opening line.
-const std::array<double, 16>& required_matrix(const TaggedReader& reader, const TaggedRecord& record);
+const std::array<double, 16>& required_matrix(const TaggedReader& reader,
+                                              const TaggedRecord& record);
 
 // The `count` numbers, separated by spaces, of the value of a field line ("x y z").
-std::vector<double> field_numbers(const TaggedReader& reader, const TaggedLine& line, std::size_t count);
+std::vector<double> field_numbers(const TaggedReader& reader, const TaggedLine& line,
+                                  std::size_t count);
 // Reads the field `key=` at the current line and returns its `count` numbers.
-std::vector<double> expect_numbers_field(TaggedReader& reader, std::string_view key, std::size_t count);
+std::vector<double> expect_numbers_field(TaggedReader& reader, std::string_view key,
+                                         std::size_t count);
 
 // One text line of numbers in a counted block, with where it stands for messages.
 struct CountedRow {
@@ -49,6 +54,7 @@ struct CountedRow {
 };
 
 // Reads `<name=N>`, N text lines of `columns` numbers each, and `</name>`.
-std::vector<CountedRow> expect_counted_rows(TaggedReader& reader, std::string_view name, std::size_t columns);
+std::vector<CountedRow> expect_counted_rows(TaggedReader& reader, std::string_view name,
+                                            std::size_t columns);
 
 }  // namespace sinew

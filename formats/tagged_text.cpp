@@ -58,7 +58,8 @@ TaggedLine classify(std::string_view text, int number) {
 
 bool same_name(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
          });
 }
 
@@ -110,7 +111,8 @@ const TaggedLine& TaggedReader::next() {
 }
 
 bool TaggedReader::peek_is_tag(std::string_view name) const {
-  return !at_end() && lines_[position_].kind == TaggedLine::Kind::Tag && same_name(lines_[position_].name, name);
+  return !at_end() && lines_[position_].kind == TaggedLine::Kind::Tag &&
+         same_name(lines_[position_].name, name);
 }
 
 bool TaggedReader::peek_is_end_tag(std::string_view name) const {
@@ -119,10 +121,13 @@ bool TaggedReader::peek_is_end_tag(std::string_view name) const {
 }
 
 bool TaggedReader::peek_is_field(std::string_view key) const {
-  return !at_end() && lines_[position_].kind == TaggedLine::Kind::Field && same_name(lines_[position_].name, key);
+  return !at_end() && lines_[position_].kind == TaggedLine::Kind::Field &&
+         same_name(lines_[position_].name, key);
 }
 
-std::string TaggedReader::found() const { return at_end() ? "end of file" : describe_line(lines_[position_]); }
+std::string TaggedReader::found() const {
+  return at_end() ? "end of file" : describe_line(lines_[position_]);
+}
 
 const TaggedLine& TaggedReader::expect_tag(std::string_view name) {
   if (!peek_is_tag(name)) fail_here("expected <" + std::string(name) + ">, found " + found());
@@ -151,13 +156,16 @@ long long TaggedReader::expect_integer_field(std::string_view key) {
   return integer(line, line.value, key);
 }
 
-double TaggedReader::number(const TaggedLine& line, std::string_view text, std::string_view what) const {
+double TaggedReader::number(const TaggedLine& line, std::string_view text,
+                            std::string_view what) const {
   std::optional<double> value = parse_double(text);
-  if (!value) fail(line, std::string(what) + ": '" + std::string(text) + "' is not a finite number");
+  if (!value)
+    fail(line, std::string(what) + ": '" + std::string(text) + "' is not a finite number");
   return *value;
 }
 
-long long TaggedReader::integer(const TaggedLine& line, std::string_view text, std::string_view what) const {
+long long TaggedReader::integer(const TaggedLine& line, std::string_view text,
+                                std::string_view what) const {
   std::optional<long long> value = parse_integer(text);
   if (!value) fail(line, std::string(what) + ": '" + std::string(text) + "' is not an integer");
   return *value;
@@ -170,8 +178,8 @@ std::vector<double> TaggedReader::expect_numbers(std::size_t count) {
   const TaggedLine& line = peek();
   std::vector<std::string_view> words = split_words(line.text);
   if (words.size() != count) {
-    fail(line, "expected " + std::to_string(count) + " numbers, found " + std::to_string(words.size()) +
-                   " values");
+    fail(line, "expected " + std::to_string(count) + " numbers, found " +
+                   std::to_string(words.size()) + " values");
   }
   std::vector<double> values;
   values.reserve(count);
@@ -206,7 +214,8 @@ void TaggedWriter::tag(std::string_view name, std::string_view value) {
   line("<" + std::string(name) + "=" + std::string(value) + ">");
 }
 
-void TaggedWriter::tag(std::string_view name, const std::vector<std::pair<std::string, std::string>>& attributes) {
+void TaggedWriter::tag(std::string_view name,
+                       const std::vector<std::pair<std::string, std::string>>& attributes) {
   std::string text = "<" + std::string(name);
   for (const auto& [key, value] : attributes) text += " " + key + "=" + value;
   line(text + ">");

@@ -20,11 +20,11 @@ namespace sinew {
 struct TaggedLine {
   enum class Kind { Tag, EndTag, Field, Text };
   Kind kind = Kind::Text;
-  int line = 0;        // 1-based line number in the file
-  std::string name;    // Tag, EndTag: the tag's name; Field: the key
-  std::string value;   // <name=value> and key=value: the value
+  int line = 0;       // 1-based line number in the file
+  std::string name;   // Tag, EndTag: the tag's name; Field: the key
+  std::string value;  // <name=value> and key=value: the value
   std::vector<std::pair<std::string, std::string>> attributes;  // <name key=value ...>
-  std::string text;    // the whole line, trimmed
+  std::string text;                                             // the whole line, trimmed
 };
 
 // Case-insensitive comparison of tag and key names.
@@ -85,7 +85,8 @@ class TaggedWriter {
  public:
   void tag(std::string_view name);
   void tag(std::string_view name, std::string_view value);  // <name=value>
-  void tag(std::string_view name, const std::vector<std::pair<std::string, std::string>>& attributes);
+  void tag(std::string_view name,
+           const std::vector<std::pair<std::string, std::string>>& attributes);
   void end_tag(std::string_view name);
   void field(std::string_view key, std::string_view value);
   void field(std::string_view key, double value);

@@ -51,7 +51,9 @@ void write_standard_output(const std::string& contents) {
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::string& contents) { write_files_atomically({{path, contents}}); }
+void write_file_atomically(const std::string& path, const std::string& contents) {
+  write_files_atomically({{path, contents}});
+}
 
 void write_files_atomically(const std::vector<OutputFile>& files) {
   std::vector<std::pair<std::string, std::string>> written;  // (temporary, path)
@@ -60,7 +62,8 @@ void write_files_atomically(const std::vector<OutputFile>& files) {
   };
   try {
     for (const OutputFile& file : files) {
-      if (file.path != "-") written.emplace_back(write_temporary(file.path, file.contents), file.path);
+      if (file.path != "-")
+        written.emplace_back(write_temporary(file.path, file.contents), file.path);
     }
   } catch (const Error&) {
     remove_written();
@@ -71,7 +74,8 @@ void write_files_atomically(const std::vector<OutputFile>& files) {
       const int error = errno;
       written.erase(written.begin(), written.begin() + static_cast<std::ptrdiff_t>(i));
       remove_written();
-      throw Error({written.front().second, 0}, std::string("cannot write: ") + std::strerror(error));
+      throw Error({written.front().second, 0},
+                  std::string("cannot write: ") + std::strerror(error));
     }
   }
   for (const OutputFile& file : files) {

@@ -13,7 +13,8 @@ namespace sinew {
 // the end effectors named by `names`; frames are numbered from 1, as in the motion format.
 // One end effector gives the columns x, y, z; several NAME.x, NAME.y, NAME.z each. Lengths
 // that differ are an Error.
-std::string format_tip_path(const std::vector<double>& times, const std::vector<std::vector<Eigen::Vector3d>>& p_W,
+std::string format_tip_path(const std::vector<double>& times,
+                            const std::vector<std::vector<Eigen::Vector3d>>& p_W,
                             const std::vector<std::string>& names);
 
 }  // namespace sinew

@@ -15,19 +15,24 @@ std::string fixed(double value) {
 
 }  // namespace
 
-std::string format_tracking_report(const TrackingError& error, const std::vector<std::vector<std::string>>& chain_joints,
-                                   const std::vector<std::string>& chain_ends, int frames, const std::string& motion) {
+std::string format_tracking_report(const TrackingError& error,
+                                   const std::vector<std::vector<std::string>>& chain_joints,
+                                   const std::vector<std::string>& chain_ends, int frames,
+                                   const std::string& motion) {
   std::vector<std::string> names;
   for (const std::vector<std::string>& chain : chain_joints) {
     for (std::size_t j = 1; j < chain.size(); ++j) names.push_back(chain[j]);
   }
-  if (names.size() < error.joint_rms_degrees.size()) throw Error("the tracking error has more bends than the chains have joints");
-  std::string out = "tracking error of the replay against " + motion + ", RMS over frames 2-" + std::to_string(frames) + "\n";
+  if (names.size() < error.joint_rms_degrees.size())
+    throw Error("the tracking error has more bends than the chains have joints");
+  std::string out = "tracking error of the replay against " + motion + ", RMS over frames 2-" +
+                    std::to_string(frames) + "\n";
   out += "what\trms\tunit\n";
   for (std::size_t j = 0; j < error.joint_rms_degrees.size(); ++j) {
     out += names[j] + "\t" + fixed(error.joint_rms_degrees[j]) + "\tdegrees\n";
   }
-  if (chain_ends.size() != error.chain_fingertip_rms_mm.size()) throw Error("the tracking error's chains have no names");
+  if (chain_ends.size() != error.chain_fingertip_rms_mm.size())
+    throw Error("the tracking error's chains have no names");
   if (chain_ends.size() > 1) {
     for (std::size_t c = 0; c < chain_ends.size(); ++c) {
       out += chain_ends[c] + "\t" + fixed(error.chain_fingertip_rms_mm[c]) + "\tmm\n";
@@ -37,8 +42,11 @@ std::string format_tracking_report(const TrackingError& error, const std::vector
   out += "fingertip_local\t" + fixed(error.fingertip_local_rms_mm) + "\tmm\n";
   out += "start_fingertip\t" + fixed(error.start_fingertip_mm) + "\tmm\n";
   out += "start_bend\t" + fixed(error.start_bend_max_degrees) + "\tdegrees\n";
-  out += "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge a capture of "
-         "another skeleton by it); start_*: frame 1, where the replay starts (start_bend: the largest)\n";
+  out +=
+      "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge a "
+      "capture of "
+      "another skeleton by it); start_*: frame 1, where the replay starts (start_bend: the "
+      "largest)\n";
   return out;
 }
 

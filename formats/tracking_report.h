@@ -23,7 +23,9 @@ namespace sinew {
 // `chain_joints`: per chain, the rig joints it runs through, root first (the bends lie at
 // the second and later ones); `chain_ends`: per chain, its end's name (an end effector's);
 // `frames`: the frames compared; `motion`: the motion's name.
-std::string format_tracking_report(const TrackingError& error, const std::vector<std::vector<std::string>>& chain_joints,
-                                   const std::vector<std::string>& chain_ends, int frames, const std::string& motion);
+std::string format_tracking_report(const TrackingError& error,
+                                   const std::vector<std::vector<std::string>>& chain_joints,
+                                   const std::vector<std::string>& chain_ends, int frames,
+                                   const std::string& motion);
 
 }  // namespace sinew

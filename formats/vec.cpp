@@ -55,12 +55,17 @@ class LineCursor {
   }
 
   std::string found() const { return at_end_ ? "end of file" : "'" + std::string(line_) + "'"; }
-  [[noreturn]] void fail(const std::string& message) const { throw Error({file_, number_}, message); }
-  [[noreturn]] void fail_at(int line, const std::string& message) const { throw Error({file_, line}, message); }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw Error({file_, number_}, message);
+  }
+  [[noreturn]] void fail_at(int line, const std::string& message) const {
+    throw Error({file_, line}, message);
+  }
 
   // What is inside the brackets of a tag line, trimmed, or nullopt for another line.
   std::optional<std::string_view> inside() const {
-    if (at_end_ || line_.size() < 2 || line_.front() != '<' || line_.back() != '>') return std::nullopt;
+    if (at_end_ || line_.size() < 2 || line_.front() != '<' || line_.back() != '>')
+      return std::nullopt;
     return trim_blanks(line_.substr(1, line_.size() - 2));
   }
   bool is_tag(std::string_view name) const {
@@ -76,7 +81,8 @@ class LineCursor {
     std::optional<std::string_view> in = inside();
     if (!in) return std::nullopt;
     std::size_t equals = in->find('=');
-    if (equals == std::string_view::npos || !same_name(trim_blanks(in->substr(0, equals)), name)) return std::nullopt;
+    if (equals == std::string_view::npos || !same_name(trim_blanks(in->substr(0, equals)), name))
+      return std::nullopt;
     return trim_blanks(in->substr(equals + 1));
   }
 
@@ -90,7 +96,8 @@ class LineCursor {
   }
   // A line of three numbers.
   Eigen::Vector3d expect_triple(std::string_view what) {
-    if (at_end_ || inside()) fail("expected the three numbers of " + std::string(what) + ", found " + found());
+    if (at_end_ || inside())
+      fail("expected the three numbers of " + std::string(what) + ", found " + found());
     Eigen::Vector3d v;
     std::string_view rest = line_;
     int count = 0;
@@ -106,7 +113,8 @@ class LineCursor {
       if (!value) fail(std::string(what) + ": '" + std::string(word) + "' is not a finite number");
       v[count++] = *value;
     }
-    if (count != 3) fail(std::string(what) + ": expected three numbers, found " + std::to_string(count));
+    if (count != 3)
+      fail(std::string(what) + ": expected three numbers, found " + std::to_string(count));
     advance();
     return v;
   }
@@ -145,7 +153,8 @@ bool vectors_agree(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double sc
 }
 
 bool angles_agree(const Eigen::Vector3d& dcosines, const Eigen::Vector3d& v) {
-  return v.squaredNorm() > 0 && (direction_angles(v) - dcosines).cwiseAbs().maxCoeff() <= kAngleTolerance;
+  return v.squaredNorm() > 0 &&
+         (direction_angles(v) - dcosines).cwiseAbs().maxCoeff() <= kAngleTolerance;
 }
 
 // The disagreements the reader resolved, reported once per kind with a count.
@@ -172,10 +181,13 @@ class VecParser {
     }
     in_.advance();
     if (!in_.at_end()) in_.fail("text after </motion>: " + in_.found());
-    report(coords_wrong_, "coords disagree with pos and dcosines (appendix C's sample repeats y in place of z); "
-                          "used the pos differences");
+    report(coords_wrong_,
+           "coords disagree with pos and dcosines (appendix C's sample repeats y in place of z); "
+           "used the pos differences");
     report(dcosines_wrong_, "dcosines disagree with coords and pos; recomputed them from coords");
-    report(pos_wrong_, "pos disagree with coords and dcosines; rebuilt the points from the first pos and coords");
+    report(
+        pos_wrong_,
+        "pos disagree with coords and dcosines; rebuilt the points from the first pos and coords");
     return std::move(result_);
   }
 
@@ -186,13 +198,16 @@ class VecParser {
       if (std::optional<std::string_view> unit = in_.tag_value("unit")) {
         if (have_unit) in_.fail("a second <unit=...>");
         std::optional<double> metres = metres_per_unit(*unit);
-        if (!metres) in_.fail("unit: '" + std::string(*unit) + "' is not one of " + std::string(kLengthUnitNames));
+        if (!metres)
+          in_.fail("unit: '" + std::string(*unit) + "' is not one of " +
+                   std::string(kLengthUnitNames));
         units_per_metre_ = 1 / *metres;
         have_unit = true;
       } else if (std::optional<std::string_view> time = in_.tag_value("frametime")) {
         if (have_time) in_.fail("a second <frametime=...>");
         std::optional<double> seconds = parse_double(*time);
-        if (!seconds || *seconds <= 0) in_.fail("frametime: '" + std::string(*time) + "' is not a positive number");
+        if (!seconds || *seconds <= 0)
+          in_.fail("frametime: '" + std::string(*time) + "' is not a positive number");
         result_.motion.frame_time = *seconds;
         have_time = true;
       } else {
@@ -209,18 +224,20 @@ class VecParser {
     if (!number) in_.fail("frame: '" + std::string(*value) + "' is not a frame number");
     const std::vector<MotionFrame>& frames = result_.motion.frames;
     if (!frames.empty() && *number <= frames.back().number) {
-      in_.fail("frame " + std::to_string(*number) + " after frame " + std::to_string(frames.back().number) +
-               ": frame numbers must increase");
+      in_.fail("frame " + std::to_string(*number) + " after frame " +
+               std::to_string(frames.back().number) + ": frame numbers must increase");
     }
     int frame_line = in_.number();
     in_.advance();
     MotionFrame frame;
     frame.number = *number;
     while (!in_.is_end_tag("frame")) {
-      if (!in_.is_tag("vectorchain")) in_.fail("expected <vectorchain> or </frame>, found " + in_.found());
+      if (!in_.is_tag("vectorchain"))
+        in_.fail("expected <vectorchain> or </frame>, found " + in_.found());
       frame.chains.push_back(parse_chain(static_cast<int>(frame.chains.size())));
     }
-    if (frame.chains.empty()) in_.fail_at(frame_line, "frame " + std::to_string(*number) + " has no vector chain");
+    if (frame.chains.empty())
+      in_.fail_at(frame_line, "frame " + std::to_string(*number) + " has no vector chain");
     in_.advance();
     check_same_chains(frame, frame_line);
     result_.motion.frames.push_back(std::move(frame));
@@ -232,7 +249,8 @@ class VecParser {
     chain.id = index;
     if (std::optional<std::string_view> id = in_.tag_value("id")) {
       std::optional<long long> value = parse_integer(*id);
-      if (!value || *value < 0 || *value > 1000000) in_.fail("id: '" + std::string(*id) + "' is not a chain id");
+      if (!value || *value < 0 || *value > 1000000)
+        in_.fail("id: '" + std::string(*id) + "' is not a chain id");
       chain.id = static_cast<int>(*value);
       in_.advance();
     }
@@ -268,7 +286,8 @@ class VecParser {
     Eigen::Matrix3d R;
     for (int axis = 0; axis < 3; ++axis) R.col(axis) = maya_axis(rows, axis);
     // Taken as written, so that files round-trip; rounding to six digits is within 1e-5.
-    if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-5 || R.determinant() < 0) {
+    if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-5 ||
+        R.determinant() < 0) {
       in_.fail_at(line, "rootframe: the three axes are not an orthonormal right-handed frame");
     }
     return R;
@@ -281,8 +300,10 @@ class VecParser {
       const Eigen::Vector3d& next_point = i + 1 < raw.size() ? raw[i + 1].pos : chain.endnode;
       Eigen::Vector3d from_pos = next_point - raw[i].pos;
       const Eigen::Vector3d& coords = raw[i].coords;
-      if (coords.squaredNorm() == 0 && from_pos.squaredNorm() == 0) in_.fail_at(raw[i].line, "a zero-length vector");
-      bool coords_pos = vectors_agree(coords, from_pos, raw[i].pos.norm() + next_point.norm() + coords.norm());
+      if (coords.squaredNorm() == 0 && from_pos.squaredNorm() == 0)
+        in_.fail_at(raw[i].line, "a zero-length vector");
+      bool coords_pos =
+          vectors_agree(coords, from_pos, raw[i].pos.norm() + next_point.norm() + coords.norm());
       bool coords_dcosines = angles_agree(raw[i].dcosines, coords);
       PoseVector vector;
       vector.pos = raw[i].pos / units_per_metre_;
@@ -296,7 +317,8 @@ class VecParser {
         pos_wrong_.note(raw[i].line);
         rebuild_points = true;
       } else if (!coords_pos) {
-        in_.fail_at(raw[i].line, "this vector's coords, pos and dcosines disagree with one another");
+        in_.fail_at(raw[i].line,
+                    "this vector's coords, pos and dcosines disagree with one another");
       }
       if (vector.coords.squaredNorm() == 0) in_.fail_at(raw[i].line, "a zero-length vector");
       vector.coords /= units_per_metre_;
@@ -318,8 +340,8 @@ class VecParser {
     auto describe = [](const MotionFrame& f) {
       std::string text;
       for (const VectorChain& chain : f.chains) {
-        text += (text.empty() ? "" : ", ") + std::string("chain ") + std::to_string(chain.id) + " of " +
-                std::to_string(chain.vectors.size()) + " vectors";
+        text += (text.empty() ? "" : ", ") + std::string("chain ") + std::to_string(chain.id) +
+                " of " + std::to_string(chain.vectors.size()) + " vectors";
       }
       return text;
     };
@@ -329,8 +351,8 @@ class VecParser {
              frame.chains[c].vectors.size() == first.chains[c].vectors.size();
     }
     if (!same) {
-      in_.fail_at(line, "frame " + std::to_string(frame.number) + " has " + describe(frame) + "; frame " +
-                            std::to_string(first.number) + " has " + describe(first) +
+      in_.fail_at(line, "frame " + std::to_string(frame.number) + " has " + describe(frame) +
+                            "; frame " + std::to_string(first.number) + " has " + describe(first) +
                             " (every frame must hold the same chains)");
     }
   }
@@ -338,7 +360,9 @@ class VecParser {
   void report(const Disagreement& d, const std::string& message) {
     if (d.count == 0) return;
     std::string count = d.count == 1 ? "1 vector" : std::to_string(d.count) + " vectors";
-    result_.warnings.push_back(Error({in_.file(), d.first_line}, "warning: in " + count + " (the first here), " + message).describe());
+    result_.warnings.push_back(
+        Error({in_.file(), d.first_line}, "warning: in " + count + " (the first here), " + message)
+            .describe());
   }
 
   LineCursor in_;
@@ -349,7 +373,8 @@ class VecParser {
 
 }  // namespace
 
-VecFile parse_vec(const std::string& file_name, std::string_view text, double unitless_units_per_metre) {
+VecFile parse_vec(const std::string& file_name, std::string_view text,
+                  double unitless_units_per_metre) {
   return VecParser(file_name, text, unitless_units_per_metre).parse();
 }
 
@@ -374,7 +399,8 @@ std::string format_vec(const Motion& motion, const std::string& unit) {
       out.tag("id", std::to_string(chain.id));
       if (chain.R_WR) {
         out.tag("rootframe");
-        for (int axis = 0; axis < 3; ++axis) out.numbers(Eigen::Vector3d(chain.R_WR->col(axis)).data(), 3);
+        for (int axis = 0; axis < 3; ++axis)
+          out.numbers(Eigen::Vector3d(chain.R_WR->col(axis)).data(), 3);
         out.end_tag("rootframe");
       }
       for (const PoseVector& vector : chain.vectors) {

@@ -23,7 +23,8 @@ struct VecFile {
 // dcosines disagree, the two that agree win (appendix C's sample repeats y in place of z in
 // its coords) and a warning says so; where no two agree, and for any malformed input, a
 // sinew::Error with file and line.
-VecFile parse_vec(const std::string& file_name, std::string_view text, double unitless_units_per_metre = 100);
+VecFile parse_vec(const std::string& file_name, std::string_view text,
+                  double unitless_units_per_metre = 100);
 VecFile read_vec_file(const std::string& path, double unitless_units_per_metre = 100);
 
 // The text of `motion` in `unit` ("m", "cm" or "mm"), with <unit=...> and, where known,

@@ -46,20 +46,27 @@ const WordLine& WordReader::next(std::string_view what) {
   return line;
 }
 
-double WordReader::number(const WordLine& line, std::string_view word, std::string_view what) const {
+double WordReader::number(const WordLine& line, std::string_view word,
+                          std::string_view what) const {
   std::optional<double> value = parse_double(word);
-  if (!value) fail(line, std::string(what) + ": '" + std::string(word) + "' is not a finite number");
+  if (!value)
+    fail(line, std::string(what) + ": '" + std::string(word) + "' is not a finite number");
   return *value;
 }
 
-long long WordReader::integer(const WordLine& line, std::string_view word, std::string_view what) const {
+long long WordReader::integer(const WordLine& line, std::string_view word,
+                              std::string_view what) const {
   std::optional<long long> value = parse_integer(word);
   if (!value) fail(line, std::string(what) + ": '" + std::string(word) + "' is not an integer");
   return *value;
 }
 
-void WordReader::fail(const WordLine& line, const std::string& message) const { throw Error(where(line), message); }
+void WordReader::fail(const WordLine& line, const std::string& message) const {
+  throw Error(where(line), message);
+}
 
-void WordReader::fail_at_end(const std::string& message) const { throw Error(where_end(), message); }
+void WordReader::fail_at_end(const std::string& message) const {
+  throw Error(where_end(), message);
+}
 
 }  // namespace sinew

@@ -12,8 +12,8 @@
 namespace sinew {
 
 struct WordLine {
-  int line = 0;                          // 1-based line number in the file
-  std::vector<std::string_view> words;   // at least one; views into the reader's text
+  int line = 0;                         // 1-based line number in the file
+  std::vector<std::string_view> words;  // at least one; views into the reader's text
 };
 
 class WordReader {

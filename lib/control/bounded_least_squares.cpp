@@ -6,8 +6,8 @@
 
 namespace sinew {
 
-Eigen::VectorXd bounded_least_squares(const Residual& residual, Eigen::VectorXd x, const Eigen::VectorXd& lower,
-                                      const Eigen::VectorXd& upper) {
+Eigen::VectorXd bounded_least_squares(const Residual& residual, Eigen::VectorXd x,
+                                      const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
   const Eigen::Index n = x.size();
   auto clamp = [&](Eigen::VectorXd& v) { v = v.cwiseMax(lower).cwiseMin(upper); };
   Eigen::VectorXd r = residual(x);

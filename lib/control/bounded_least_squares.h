@@ -19,7 +19,7 @@ using Residual = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
 // residual's largest component is ≤ 1e-12, a step moves x by less than 1e-12, or no damping
 // lowers the residual (at a bound, or as close as the problem allows). The same inputs give
 // the same x, bit for bit.
-Eigen::VectorXd bounded_least_squares(const Residual& residual, Eigen::VectorXd x, const Eigen::VectorXd& lower,
-                                      const Eigen::VectorXd& upper);
+Eigen::VectorXd bounded_least_squares(const Residual& residual, Eigen::VectorXd x,
+                                      const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
 
 }  // namespace sinew

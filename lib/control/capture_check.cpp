@@ -38,15 +38,18 @@ FitResidual local_fit_residual(const Rig& rig, const MotionFrame& frame) {
   const Eigen::VectorXd q = matching_coordinates(rig, frame);
   JointCoordinates joint_q = rest_coordinates(rig);
   const std::vector<JointCoordinate> coordinates = joint_coordinates(rig);
-  for (std::size_t i = 0; i < coordinates.size(); ++i) joint_q[coordinates[i].joint][coordinates[i].axis] = q[static_cast<Eigen::Index>(i)];
+  for (std::size_t i = 0; i < coordinates.size(); ++i)
+    joint_q[coordinates[i].joint][coordinates[i].axis] = q[static_cast<Eigen::Index>(i)];
   const RigPose pose = forward_kinematics(rig, joint_q);
   const std::vector<RigChain> chains = rig_chains(rig);
   std::vector<VectorChain> captured, fitted;
   for (std::size_t c = 0; c < chains.size(); ++c) {
     if (frame.chains[c].vectors.size() < 2) continue;  // the base's alone: no pose to fit
-    const PoseSpace space = frame.chains[c].R_WR ? PoseSpace::LocalRootFrame : PoseSpace::LocalRootVector;
+    const PoseSpace space =
+        frame.chains[c].R_WR ? PoseSpace::LocalRootFrame : PoseSpace::LocalRootVector;
     captured.push_back(in_local_frame(frame.chains[c], space));
-    fitted.push_back(in_local_frame(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)), space));
+    fitted.push_back(
+        in_local_frame(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)), space));
   }
   return fit_residual(captured, fitted);
 }
@@ -60,7 +63,8 @@ std::string millimetres(double metres) {
 }  // namespace
 
 std::vector<std::string> check_capture_on_rig(const Rig& rig, const Motion& motion, StartPose start,
-                                              const std::string& source, const std::string& fit_hint) {
+                                              const std::string& source,
+                                              const std::string& fit_hint) {
   std::vector<std::string> warnings;
   if (motion.frames.empty()) return warnings;
   const MotionFrame& first = motion.frames.front();
@@ -76,23 +80,30 @@ std::vector<std::string> check_capture_on_rig(const Rig& rig, const Motion& moti
     const FitResidual by_vector = local_fit_residual(rig, without);
     const double excess = (fit.max_rad - by_vector.max_rad) * kDegreesPerRadian;
     if (excess > kRootFrameWarnedDegrees) {
-      const std::string message = frame + "measured in its root frames, the clip's first pose is " + degrees(fit.max_rad) +
-                                  " from the nearest pose of rig '" + rig.name + "', without them " +
-                                  degrees(by_vector.max_rad) + ": the root frames disagree with the rig's";
+      const std::string message = frame + "measured in its root frames, the clip's first pose is " +
+                                  degrees(fit.max_rad) + " from the nearest pose of rig '" +
+                                  rig.name + "', without them " + degrees(by_vector.max_rad) +
+                                  ": the root frames disagree with the rig's";
       if (fit.max_rad * kDegreesPerRadian > kRootFrameRefusedDegrees) {
-        throw Error({source, 0}, message + " (refused past " + degrees(kRootFrameRefusedDegrees / kDegreesPerRadian) +
-                                     "): the capture's rest pose is not the rig's (a BVH whose root stands turned, another "
-                                     "skeleton's bones); fit the capture onto the rig" + fit_hint);
+        throw Error({source, 0}, message + " (refused past " +
+                                     degrees(kRootFrameRefusedDegrees / kDegreesPerRadian) +
+                                     "): the capture's rest pose is not the rig's (a BVH whose "
+                                     "root stands turned, another "
+                                     "skeleton's bones); fit the capture onto the rig" +
+                                     fit_hint);
       }
       warnings.push_back(Error({source, 0}, "warning: " + message).describe());
     }
   }
   if (start == StartPose::Captured && fit.max_rad * kDegreesPerRadian > kStartPoseWarnedDegrees) {
-    warnings.push_back(Error({source, 0}, "warning: " + frame + "the replay's start pose misses the clip's first pose by up to " +
-                                              degrees(fit.max_rad) + " (" + degrees(fit.rms_rad) +
-                                              " RMS) in the chains' own frames, its points by " + millimetres(fit.points_rms_m) +
-                                              " RMS: the clip's pose is past the rig's joint limits, or of another skeleton")
-                           .describe());
+    warnings.push_back(
+        Error(
+            {source, 0},
+            "warning: " + frame + "the replay's start pose misses the clip's first pose by up to " +
+                degrees(fit.max_rad) + " (" + degrees(fit.rms_rad) +
+                " RMS) in the chains' own frames, its points by " + millimetres(fit.points_rms_m) +
+                " RMS: the clip's pose is past the rig's joint limits, or of another skeleton")
+            .describe());
   }
   return warnings;
 }

@@ -32,6 +32,7 @@ constexpr double kStartPoseWarnedDegrees = 1;
 //   first pose beyond the rig's joint limits, another skeleton).
 // Returns the warnings, each "source: warning: ...".
 std::vector<std::string> check_capture_on_rig(const Rig& rig, const Motion& motion, StartPose start,
-                                              const std::string& source, const std::string& fit_hint = "");
+                                              const std::string& source,
+                                              const std::string& fit_hint = "");
 
 }  // namespace sinew

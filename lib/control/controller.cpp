@@ -36,11 +36,12 @@ std::vector<double> Controller::genes() const {
 
 namespace {
 
-ControllerPart make_part(std::vector<int> chains, std::vector<std::string> muscles, const std::vector<int>& vectors,
-                         const ControllerDesign& design) {
+ControllerPart make_part(std::vector<int> chains, std::vector<std::string> muscles,
+                         const std::vector<int>& vectors, const ControllerDesign& design) {
   std::vector<int> part_vectors;
   for (int c : chains) part_vectors.push_back(vectors[c]);
-  std::vector<int> sizes = {input_count(design.input, part_vectors, static_cast<int>(muscles.size()))};
+  std::vector<int> sizes = {
+      input_count(design.input, part_vectors, static_cast<int>(muscles.size()))};
   sizes.insert(sizes.end(), design.hidden.begin(), design.hidden.end());
   sizes.push_back(static_cast<int>(muscles.size()));
   return {std::move(chains), std::move(muscles), design.input, Network(sizes)};
@@ -48,19 +49,21 @@ ControllerPart make_part(std::vector<int> chains, std::vector<std::string> muscl
 
 }  // namespace
 
-Controller design_controller(const Rig& rig, const std::vector<int>& vectors, const ControllerDesign& design) {
+Controller design_controller(const Rig& rig, const std::vector<int>& vectors,
+                             const ControllerDesign& design) {
   check_input_model(design.input);
   const std::vector<RigChain> chains = rig_chains(rig);
   if (vectors.size() != chains.size()) {
-    throw Error("the motion has " + std::to_string(vectors.size()) + " chain(s), rig " + rig.name + " " +
-                std::to_string(chains.size()));
+    throw Error("the motion has " + std::to_string(vectors.size()) + " chain(s), rig " + rig.name +
+                " " + std::to_string(chains.size()));
   }
   for (std::size_t c = 0; c < chains.size(); ++c) {
     const int rig_vectors = static_cast<int>(chains[c].points.size()) - 1;
     if (vectors[c] != rig_vectors) {
-      throw Error("chain " + std::to_string(c) + " of the motion has " + std::to_string(vectors[c]) +
-                  " vectors, the rig's " + std::to_string(rig_vectors) + " (" + chains[c].points.front().name +
-                  " to " + chains[c].points.back().name + ")");
+      throw Error("chain " + std::to_string(c) + " of the motion has " +
+                  std::to_string(vectors[c]) + " vectors, the rig's " +
+                  std::to_string(rig_vectors) + " (" + chains[c].points.front().name + " to " +
+                  chains[c].points.back().name + ")");
     }
   }
   Controller controller;
@@ -69,8 +72,10 @@ Controller design_controller(const Rig& rig, const std::vector<int>& vectors, co
     for (std::size_t c = 0; c < chains.size(); ++c) {
       std::vector<std::string> muscles;
       for (int m : chain_muscles(rig, chains[c])) muscles.push_back(rig.muscles[m].name);
-      if (muscles.empty()) throw Error("no muscle of rig " + rig.name + " moves chain " + std::to_string(c));
-      controller.parts.push_back(make_part({static_cast<int>(c)}, std::move(muscles), vectors, design));
+      if (muscles.empty())
+        throw Error("no muscle of rig " + rig.name + " moves chain " + std::to_string(c));
+      controller.parts.push_back(
+          make_part({static_cast<int>(c)}, std::move(muscles), vectors, design));
     }
   } else {
     std::vector<int> all_chains;
@@ -98,7 +103,8 @@ std::vector<int> part_chain_vectors(const ControllerPart& part, const MotionFram
   return vectors;
 }
 
-void part_features(const ControllerPart& part, const std::vector<VectorChain>& chains, double* out) {
+void part_features(const ControllerPart& part, const std::vector<VectorChain>& chains,
+                   double* out) {
   for (int c : part.chains) {
     chain_features(chains[c], part.input.kind, part.input.space, out);
     out += chain_feature_count(part.input.kind, static_cast<int>(chains[c].vectors.size()));
@@ -117,8 +123,9 @@ ControllerFeatures controller_features(const Controller& controller, const Motio
     for (int n : vectors) per_frame += chain_feature_count(part.input.kind, n);
     const int expected = input_count(part.input, vectors, part.network.output_size());
     if (expected != part.network.input_size()) {
-      throw Error("the network takes " + std::to_string(part.network.input_size()) + " inputs, its input model gives " +
-                  std::to_string(expected) + " for this motion's chains");
+      throw Error("the network takes " + std::to_string(part.network.input_size()) +
+                  " inputs, its input model gives " + std::to_string(expected) +
+                  " for this motion's chains");
     }
     std::vector<Eigen::VectorXd> frames;
     for (const MotionFrame& frame : motion.frames) {
@@ -131,8 +138,8 @@ ControllerFeatures controller_features(const Controller& controller, const Motio
   return features;
 }
 
-ControllerActivations::ControllerActivations(const Controller& controller, const ControllerFeatures& features,
-                                             const Rig& rig)
+ControllerActivations::ControllerActivations(const Controller& controller,
+                                             const ControllerFeatures& features, const Rig& rig)
     : controller_(controller), features_(features) {
   for (const ControllerPart& part : controller.parts) {
     std::vector<int> muscles;
@@ -145,7 +152,8 @@ ControllerActivations::ControllerActivations(const Controller& controller, const
   work_.resize(controller.parts.size());
 }
 
-void ControllerActivations::activations(int frame, double, const std::vector<Eigen::Isometry3d>& X_WB,
+void ControllerActivations::activations(int frame, double,
+                                        const std::vector<Eigen::Isometry3d>& X_WB,
                                         Eigen::VectorXd& a) {
   std::vector<VectorChain> simulated;
   for (std::size_t p = 0; p < controller_.parts.size(); ++p) {
@@ -168,7 +176,8 @@ void ControllerActivations::activations(int frame, double, const std::vector<Eig
       at += per_frame;
     }
     if (part.input.recurrent) {
-      x.segment(at, outputs_[p].size()) = frame == 0 ? Eigen::VectorXd::Zero(outputs_[p].size()) : outputs_[p];
+      x.segment(at, outputs_[p].size()) =
+          frame == 0 ? Eigen::VectorXd::Zero(outputs_[p].size()) : outputs_[p];
     }
     part.network.evaluate(x, outputs_[p], work_[p]);
     for (std::size_t i = 0; i < muscles_[p].size(); ++i) a[muscles_[p][i]] = outputs_[p][i];
@@ -193,15 +202,19 @@ void wire_controller(Controller& controller, const Rig& rig) {
       for (int m : chain_muscles(rig, chains[p])) part.muscles.push_back(rig.muscles[m].name);
     }
     if (static_cast<int>(part.muscles.size()) != part.network.output_size()) {
-      throw Error("network " + std::to_string(p + 1) + " has " + std::to_string(part.network.output_size()) +
-                  " outputs, and the file does not say which muscles they drive (no <inputmodel>); the rig offers " +
+      throw Error("network " + std::to_string(p + 1) + " has " +
+                  std::to_string(part.network.output_size()) +
+                  " outputs, and the file does not say which muscles they drive (no <inputmodel>); "
+                  "the rig offers " +
                   std::to_string(part.muscles.size()));
     }
   }
 }
 
-Controller merge_controllers(const std::vector<Controller>& controllers, const std::vector<SourceLocation>& sources) {
-  if (controllers.empty() || sources.size() != controllers.size()) throw Error("merging controllers needs one source each");
+Controller merge_controllers(const std::vector<Controller>& controllers,
+                             const std::vector<SourceLocation>& sources) {
+  if (controllers.empty() || sources.size() != controllers.size())
+    throw Error("merging controllers needs one source each");
   Controller merged;
   merged.threshold_genes = controllers.front().threshold_genes;
   std::map<std::string, std::size_t> driven_by;  // muscle -> controller

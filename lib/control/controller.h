@@ -19,8 +19,8 @@ namespace sinew {
 
 // One network and what it is wired to.
 struct ControllerPart {
-  std::vector<int> chains;            // the chains it reads (indices into the motion's and the rig's chains)
-  std::vector<std::string> muscles;   // the muscles it drives, one per output, in output order
+  std::vector<int> chains;  // the chains it reads (indices into the motion's and the rig's chains)
+  std::vector<std::string> muscles;  // the muscles it drives, one per output, in output order
   InputModel input;
   Network network{std::vector<int>{1, 1}};
 };
@@ -56,7 +56,8 @@ struct ControllerDesign {
 // chain_muscles of it; for the whole rig, one network reads every chain and drives every
 // muscle. A chain whose vector count differs from the rig's, or a finger without muscles, is
 // an Error. Weights start at 0.
-Controller design_controller(const Rig& rig, const std::vector<int>& vectors, const ControllerDesign& design);
+Controller design_controller(const Rig& rig, const std::vector<int>& vectors,
+                             const ControllerDesign& design);
 
 // The captured inputs of every part for every frame of a motion, computed once per clip:
 // [part][frame] the chain features of the part's chains, chain after chain.
@@ -76,14 +77,16 @@ class ControllerActivations final : public ActivationSource {
  public:
   // `controller`, `features` (of this controller) and `rig` must outlive the source. A muscle
   // name the rig lacks is an Error.
-  ControllerActivations(const Controller& controller, const ControllerFeatures& features, const Rig& rig);
-  void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB, Eigen::VectorXd& a) override;
+  ControllerActivations(const Controller& controller, const ControllerFeatures& features,
+                        const Rig& rig);
+  void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB,
+                   Eigen::VectorXd& a) override;
 
  private:
   const Controller& controller_;
   const ControllerFeatures& features_;
   std::vector<RigChain> chains_;
-  std::vector<std::vector<int>> muscles_;     // [part] Rig::muscles indices
+  std::vector<std::vector<int>> muscles_;  // [part] Rig::muscles indices
   std::vector<Eigen::VectorXd> inputs_, outputs_;
   std::vector<std::vector<Eigen::VectorXd>> work_;
 };
@@ -94,7 +97,8 @@ class ControllerSource final : public ActivationSource {
  public:
   // Errors as for controller_features and ControllerActivations.
   ControllerSource(Controller controller, const Motion& motion, const Rig& rig);
-  void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB, Eigen::VectorXd& a) override {
+  void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB,
+                   Eigen::VectorXd& a) override {
     source_.activations(frame, time, X_WB, a);
   }
 
@@ -114,6 +118,7 @@ void wire_controller(Controller& controller, const Rig& rig);
 // networks trained each on a one-finger motion drive the chains of a whole-hand motion in the
 // order given; muscles stay as they are named. `sources` (one per controller) name them in
 // messages: a muscle two of them drive is an Error naming it and both.
-Controller merge_controllers(const std::vector<Controller>& controllers, const std::vector<SourceLocation>& sources);
+Controller merge_controllers(const std::vector<Controller>& controllers,
+                             const std::vector<SourceLocation>& sources);
 
 }  // namespace sinew

@@ -9,21 +9,32 @@ namespace sinew {
 
 namespace {
 
-const EnumName<InputKind> kInputKinds[] = {{InputKind::PoseVectors, "pose"}, {InputKind::EndEffector, "end-effector"}};
-const EnumName<PoseSpace> kPoseSpaces[] = {
-    {PoseSpace::Global, "global"}, {PoseSpace::LocalRootVector, "root-vector"}, {PoseSpace::LocalRootFrame, "root-frame"}};
+const EnumName<InputKind> kInputKinds[] = {{InputKind::PoseVectors, "pose"},
+                                           {InputKind::EndEffector, "end-effector"}};
+const EnumName<PoseSpace> kPoseSpaces[] = {{PoseSpace::Global, "global"},
+                                           {PoseSpace::LocalRootVector, "root-vector"},
+                                           {PoseSpace::LocalRootFrame, "root-frame"}};
 
 }  // namespace
 
 std::string input_kind_name(InputKind kind) { return enum_name(kInputKinds, kind); }
-bool parse_input_kind(const std::string& text, InputKind& kind) { return parse_enum_name(kInputKinds, text, kind); }
+bool parse_input_kind(const std::string& text, InputKind& kind) {
+  return parse_enum_name(kInputKinds, text, kind);
+}
 std::string pose_space_name(PoseSpace space) { return enum_name(kPoseSpaces, space); }
-bool parse_pose_space(const std::string& text, PoseSpace& space) { return parse_enum_name(kPoseSpaces, text, space); }
+bool parse_pose_space(const std::string& text, PoseSpace& space) {
+  return parse_enum_name(kPoseSpaces, text, space);
+}
 
 void check_input_model(const InputModel& model) {
-  if (model.window < 1) throw Error("the input window must hold at least one frame, not " + std::to_string(model.window));
-  if (model.spacing < 1) throw Error("the input spacing must be at least one frame, not " + std::to_string(model.spacing));
-  if (model.lead < 0) throw Error("the input lead must not be negative, not " + std::to_string(model.lead));
+  if (model.window < 1)
+    throw Error("the input window must hold at least one frame, not " +
+                std::to_string(model.window));
+  if (model.spacing < 1)
+    throw Error("the input spacing must be at least one frame, not " +
+                std::to_string(model.spacing));
+  if (model.lead < 0)
+    throw Error("the input lead must not be negative, not " + std::to_string(model.lead));
 }
 
 int chain_feature_count(InputKind kind, int vectors) {
@@ -58,7 +69,8 @@ int window_frame(const InputModel& model, int t, int k, int frames) {
 int input_count(const InputModel& model, const std::vector<int>& vectors, int outputs) {
   int per_frame = 0;
   for (int n : vectors) per_frame += chain_feature_count(model.kind, n);
-  return model.window * per_frame + (model.state_feedback ? per_frame : 0) + (model.recurrent ? outputs : 0);
+  return model.window * per_frame + (model.state_feedback ? per_frame : 0) +
+         (model.recurrent ? outputs : 0);
 }
 
 }  // namespace sinew

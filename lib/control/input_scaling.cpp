@@ -7,13 +7,15 @@
 
 namespace sinew {
 
-void standardize_inputs(Controller& controller, const std::vector<Motion>& clips, double deviation_floor) {
+void standardize_inputs(Controller& controller, const std::vector<Motion>& clips,
+                        double deviation_floor) {
   if (clips.empty()) throw Error("input scaling needs at least one clip");
   std::vector<ControllerFeatures> features;
   for (const Motion& clip : clips) features.push_back(controller_features(controller, clip));
   for (std::size_t p = 0; p < controller.parts.size(); ++p) {
     const Eigen::Index per_frame = features.front().captured[p].front().size();
-    Eigen::VectorXd sum = Eigen::VectorXd::Zero(per_frame), squares = Eigen::VectorXd::Zero(per_frame);
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(per_frame),
+                    squares = Eigen::VectorXd::Zero(per_frame);
     double frames = 0;
     for (const ControllerFeatures& clip : features) {
       for (const Eigen::VectorXd& x : clip.captured[p]) {

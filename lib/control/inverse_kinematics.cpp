@@ -9,8 +9,8 @@
 
 namespace sinew {
 
-void coordinate_bounds(const Rig& rig, const std::vector<JointCoordinate>& coordinates, Eigen::VectorXd& lower,
-                       Eigen::VectorXd& upper) {
+void coordinate_bounds(const Rig& rig, const std::vector<JointCoordinate>& coordinates,
+                       Eigen::VectorXd& lower, Eigen::VectorXd& upper) {
   const double infinity = std::numeric_limits<double>::infinity();
   lower.setConstant(static_cast<Eigen::Index>(coordinates.size()), -infinity);
   upper.setConstant(static_cast<Eigen::Index>(coordinates.size()), infinity);
@@ -22,7 +22,8 @@ void coordinate_bounds(const Rig& rig, const std::vector<JointCoordinate>& coord
   }
 }
 
-FitResidual fit_residual(const std::vector<VectorChain>& captured, const std::vector<VectorChain>& fitted) {
+FitResidual fit_residual(const std::vector<VectorChain>& captured,
+                         const std::vector<VectorChain>& fitted) {
   double angles_squared = 0, distances_squared = 0;
   std::size_t vectors = 0, points = 0;
   FitResidual residual;
@@ -40,17 +41,21 @@ FitResidual fit_residual(const std::vector<VectorChain>& captured, const std::ve
     }
   }
   if (vectors > 0) residual.rms_rad = std::sqrt(angles_squared / static_cast<double>(vectors));
-  if (points > 0) residual.points_rms_m = std::sqrt(distances_squared / static_cast<double>(points));
+  if (points > 0)
+    residual.points_rms_m = std::sqrt(distances_squared / static_cast<double>(points));
   return residual;
 }
 
-std::vector<bool> coordinates_moving(const Rig& rig, const std::vector<JointCoordinate>& coordinates,
+std::vector<bool> coordinates_moving(const Rig& rig,
+                                     const std::vector<JointCoordinate>& coordinates,
                                      const std::vector<RigChain>& chains) {
   std::vector<bool> moving(coordinates.size(), false);
   for (const RigChain& chain : chains) {
-    for (const Joint* joint = rig.joint_to(rig.bodies[chain.bodies.back()].name); joint; joint = rig.joint_to(joint->parent)) {
+    for (const Joint* joint = rig.joint_to(rig.bodies[chain.bodies.back()].name); joint;
+         joint = rig.joint_to(joint->parent)) {
       const int j = static_cast<int>(joint - rig.joints.data());
-      for (std::size_t i = 0; i < coordinates.size(); ++i) moving[i] = moving[i] || coordinates[i].joint == j;
+      for (std::size_t i = 0; i < coordinates.size(); ++i)
+        moving[i] = moving[i] || coordinates[i].joint == j;
     }
   }
   return moving;
@@ -77,7 +82,8 @@ struct CaptureFit {
   std::vector<VectorChain> rig_chains_at(const IkFrame& frame) const {
     const RigPose pose = fitted_pose(rig, frame);
     std::vector<VectorChain> out;
-    for (std::size_t c = 0; c < chains.size(); ++c) out.push_back(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)));
+    for (std::size_t c = 0; c < chains.size(); ++c)
+      out.push_back(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)));
     return out;
   }
 
@@ -101,7 +107,8 @@ RigPose fitted_pose(const Rig& rig, const IkFrame& frame) {
 }
 
 std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
-                                        const std::vector<std::vector<std::string>>& chain_names, const std::string& source) {
+                                        const std::vector<std::vector<std::string>>& chain_names,
+                                        const std::string& source) {
   std::vector<RigChain> chains;
   for (const std::vector<std::string>& names : chain_names) chains.push_back(rig_chain(rig, names));
   const std::vector<JointCoordinate> all = joint_coordinates(rig);
@@ -123,20 +130,24 @@ std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
   for (const MotionFrame& frame : capture.frames) {
     if (frame.chains.size() != chains.size()) {
-      throw Error({source, 0}, "frame " + std::to_string(frame.number) + " has " + std::to_string(frame.chains.size()) +
+      throw Error({source, 0}, "frame " + std::to_string(frame.number) + " has " +
+                                   std::to_string(frame.chains.size()) +
                                    " chain(s), the rig's fit " + std::to_string(chains.size()));
     }
     fit.target.clear();
     for (std::size_t c = 0; c < chains.size(); ++c) {
       const std::size_t rig_vectors = chains[c].points.size() - 1;
       if (frame.chains[c].vectors.size() != rig_vectors) {
-        throw Error({source, 0}, "chain " + std::to_string(c) + " has " + std::to_string(frame.chains[c].vectors.size()) +
+        throw Error({source, 0}, "chain " + std::to_string(c) + " has " +
+                                     std::to_string(frame.chains[c].vectors.size()) +
                                      " vectors, the rig's " + std::to_string(rig_vectors) +
                                      ": name the capture's joints that match the rig's chain");
       }
-      for (const PoseVector& vector : frame.chains[c].vectors) fit.target.push_back(vector.coords.normalized());
+      for (const PoseVector& vector : frame.chains[c].vectors)
+        fit.target.push_back(vector.coords.normalized());
     }
-    x = bounded_least_squares([&fit](const Eigen::VectorXd& v) { return fit.residual(v); }, x, lower, upper);
+    x = bounded_least_squares([&fit](const Eigen::VectorXd& v) { return fit.residual(v); }, x,
+                              lower, upper);
     IkFrame fitted = fit.frame_at(x);
     fitted.residual = fit_residual(frame.chains, fit.rig_chains_at(fitted));
     frames.push_back(std::move(fitted));
@@ -149,8 +160,10 @@ namespace {
 // A coordinate's column name (see ik_table).
 std::string column_name(const Joint& joint, const JointAxis& axis) {
   const std::string suffix = "_" + axis.name;
-  const bool named_by_axis = joint.name == axis.name || (joint.name.size() > suffix.size() &&
-                                                          joint.name.compare(joint.name.size() - suffix.size(), suffix.size(), suffix) == 0);
+  const bool named_by_axis =
+      joint.name == axis.name ||
+      (joint.name.size() > suffix.size() &&
+       joint.name.compare(joint.name.size() - suffix.size(), suffix.size(), suffix) == 0);
   return joint.axes.size() == 1 && named_by_axis ? joint.name : joint.name + suffix;
 }
 
@@ -160,7 +173,8 @@ void append_columns(const std::vector<Joint>& joints, std::vector<std::string>& 
   }
 }
 
-void append_values(const std::vector<Joint>& joints, const JointCoordinates& q, std::vector<double>& row) {
+void append_values(const std::vector<Joint>& joints, const JointCoordinates& q,
+                   std::vector<double>& row) {
   const double degrees_per_radian = 180 / std::acos(-1.0);
   for (std::size_t j = 0; j < joints.size(); ++j) {
     for (std::size_t a = 0; a < joints[j].axes.size(); ++a) {
@@ -172,7 +186,8 @@ void append_values(const std::vector<Joint>& joints, const JointCoordinates& q, 
 
 }  // namespace
 
-CoordinateTable ik_table(const Rig& rig, const std::vector<IkFrame>& frames, double frame_time, const std::string& source) {
+CoordinateTable ik_table(const Rig& rig, const std::vector<IkFrame>& frames, double frame_time,
+                         const std::string& source) {
   CoordinateTable table;
   table.source = source;
   table.in_degrees = true;

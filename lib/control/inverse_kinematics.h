@@ -21,17 +21,19 @@
 namespace sinew {
 
 // The bounds of `coordinates` (rad or m): each axis's limits, ±infinity where it has none.
-void coordinate_bounds(const Rig& rig, const std::vector<JointCoordinate>& coordinates, Eigen::VectorXd& lower,
-                       Eigen::VectorXd& upper);
+void coordinate_bounds(const Rig& rig, const std::vector<JointCoordinate>& coordinates,
+                       Eigen::VectorXd& lower, Eigen::VectorXd& upper);
 
 // Per coordinate of `coordinates`, whether it moves one of `chains`' bodies: those of the
 // joints from the root down to each chain's last body.
-std::vector<bool> coordinates_moving(const Rig& rig, const std::vector<JointCoordinate>& coordinates,
+std::vector<bool> coordinates_moving(const Rig& rig,
+                                     const std::vector<JointCoordinate>& coordinates,
                                      const std::vector<RigChain>& chains);
 
 // How far a fitted frame is from the captured one.
 struct FitResidual {
-  double rms_rad = 0;  // RMS over every vector of the chains of the angle between the captured and fitted directions
+  double rms_rad = 0;  // RMS over every vector of the chains of the angle between the captured and
+                       // fitted directions
   double max_rad = 0;  // the largest of those angles
   // RMS over every point after each chain's root of the distance between the captured and
   // fitted points, each measured from its chain's root point (m): what a capture of another
@@ -41,7 +43,8 @@ struct FitResidual {
 
 // The residual of the rig's chains `fitted` against `captured` (the same chains, in order,
 // with the same vector counts).
-FitResidual fit_residual(const std::vector<VectorChain>& captured, const std::vector<VectorChain>& fitted);
+FitResidual fit_residual(const std::vector<VectorChain>& captured,
+                         const std::vector<VectorChain>& fitted);
 
 struct IkFrame {
   JointCoordinates q;       // rig.joints' coordinates (forward_kinematics's shape)
@@ -59,7 +62,8 @@ struct IkFrame {
 // base joints stays at rest, so a capture that turns its root leaves that turn in the
 // residual. A chain count or vector count that differs is an Error naming `source`.
 std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
-                                        const std::vector<std::vector<std::string>>& chains, const std::string& source);
+                                        const std::vector<std::vector<std::string>>& chains,
+                                        const std::string& source);
 
 // The rig's pose at a fitted frame.
 RigPose fitted_pose(const Rig& rig, const IkFrame& frame);

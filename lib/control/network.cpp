@@ -21,13 +21,16 @@ Network::Network(const std::vector<int>& sizes) : sizes_(sizes) {
   input_weights_ = Eigen::VectorXd::Ones(sizes.front());
   input_thresholds_ = Eigen::VectorXd::Zero(sizes.front());
   for (std::size_t l = 1; l < sizes.size(); ++l) {
-    layers_.push_back({Eigen::MatrixXd::Zero(sizes[l], sizes[l - 1]), Eigen::VectorXd::Zero(sizes[l])});
+    layers_.push_back(
+        {Eigen::MatrixXd::Zero(sizes[l], sizes[l - 1]), Eigen::VectorXd::Zero(sizes[l])});
   }
 }
 
-void Network::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& out, std::vector<Eigen::VectorXd>& work) const {
+void Network::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& out,
+                       std::vector<Eigen::VectorXd>& work) const {
   if (x.size() != input_size()) {
-    throw Error("the network takes " + std::to_string(input_size()) + " inputs, given " + std::to_string(x.size()));
+    throw Error("the network takes " + std::to_string(input_size()) + " inputs, given " +
+                std::to_string(x.size()));
   }
   work.resize(layers_.size());
   Eigen::VectorXd* previous = &work[0];
@@ -51,7 +54,8 @@ Eigen::VectorXd Network::evaluate(const Eigen::VectorXd& x) const {
 
 int Network::gene_count(bool thresholds) const {
   int count = 0;
-  for (std::size_t l = 1; l < sizes_.size(); ++l) count += sizes_[l] * (sizes_[l - 1] + (thresholds ? 1 : 0));
+  for (std::size_t l = 1; l < sizes_.size(); ++l)
+    count += sizes_[l] * (sizes_[l - 1] + (thresholds ? 1 : 0));
   return count;
 }
 

@@ -56,7 +56,8 @@ class Network {
 
   // eq. 5.41 through every layer: the outputs (#output_size, each in (0, 1)) for the inputs
   // `x` (#input_size). `work` is scratch space the caller may keep between calls.
-  void evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& out, std::vector<Eigen::VectorXd>& work) const;
+  void evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& out,
+                std::vector<Eigen::VectorXd>& work) const;
   Eigen::VectorXd evaluate(const Eigen::VectorXd& x) const;
 
   // The chromosome's length (eq. 6.22, plus the thresholds of every non-input neuron when

@@ -14,10 +14,12 @@ RigChain rig_chain(const Rig& rig, const std::vector<std::string>& joints) {
     const Joint* joint = rig.find_joint(joints[i]);
     if (!joint) throw Error("rig " + rig.name + " has no joint named " + joints[i]);
     if (i > 0 && joint->parent != rig.find_joint(joints[i - 1])->child) {
-      throw Error("joint " + joints[i] + " does not follow " + joints[i - 1] + " in rig " + rig.name);
+      throw Error("joint " + joints[i] + " does not follow " + joints[i - 1] + " in rig " +
+                  rig.name);
     }
     const int child = rig.body_index(joint->child);
-    chain.points.push_back({joint->name, child, rig.bodies[child].X_WB.inverse() * joint->X_WJ.translation()});
+    chain.points.push_back(
+        {joint->name, child, rig.bodies[child].X_WB.inverse() * joint->X_WJ.translation()});
     chain.bodies.push_back(child);
   }
   if (const EndEffector* end = rig.end_effector_on(rig.bodies[chain.bodies.back()].name)) {
@@ -29,11 +31,13 @@ RigChain rig_chain(const Rig& rig, const std::vector<std::string>& joints) {
 
 std::vector<RigChain> rig_chains(const Rig& rig) {
   std::vector<RigChain> chains;
-  for (const std::vector<std::string>& joints : end_effector_chains(rig)) chains.push_back(rig_chain(rig, joints));
+  for (const std::vector<std::string>& joints : end_effector_chains(rig))
+    chains.push_back(rig_chain(rig, joints));
   return chains;
 }
 
-VectorChain rig_vector_chain(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB, int id) {
+VectorChain rig_vector_chain(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB,
+                             int id) {
   std::vector<Eigen::Vector3d> points_W;
   std::vector<std::string> names;
   points_W.reserve(chain.points.size());

@@ -16,14 +16,14 @@
 namespace sinew {
 
 struct RigChainPoint {
-  std::string name;              // the joint's, or the end effector's
-  int body = 0;                  // Rig::bodies index of the body it moves with
-  Eigen::Vector3d p_BP_B;        // m, in that body's frame B
+  std::string name;        // the joint's, or the end effector's
+  int body = 0;            // Rig::bodies index of the body it moves with
+  Eigen::Vector3d p_BP_B;  // m, in that body's frame B
 };
 
 struct RigChain {
   std::vector<RigChainPoint> points;  // root first, the end effector last
-  int root_body = 0;     // the body of the first vector (its frame is the chain's R_WR)
+  int root_body = 0;        // the body of the first vector (its frame is the chain's R_WR)
   std::vector<int> bodies;  // every body the chain's vectors lie on, root first
 };
 
@@ -39,7 +39,8 @@ std::vector<RigChain> rig_chains(const Rig& rig);
 
 // The vector chain of `chain` with the bodies at X_WB (Rig::bodies order, m, in W); R_WR is
 // the root body's orientation.
-VectorChain rig_vector_chain(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB, int id);
+VectorChain rig_vector_chain(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB,
+                             int id);
 
 // The muscles (Rig::muscles indices, in order) that move `chain`: those whose insertion
 // (the last locator of the first strand) lies on one of its bodies.

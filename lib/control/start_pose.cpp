@@ -15,10 +15,12 @@
 namespace sinew {
 namespace {
 
-const EnumName<StartPose> kStartPoses[] = {{StartPose::Rest, "rest"}, {StartPose::Captured, "captured"}};
+const EnumName<StartPose> kStartPoses[] = {{StartPose::Rest, "rest"},
+                                           {StartPose::Captured, "captured"}};
 
 // The unit directions of a chain's vectors after the root, in its local frame.
-void append_local_directions(const VectorChain& chain, PoseSpace space, Eigen::VectorXd& out, Eigen::Index& at) {
+void append_local_directions(const VectorChain& chain, PoseSpace space, Eigen::VectorXd& out,
+                             Eigen::Index& at) {
   const Eigen::Matrix3d M_b = chain_basis(chain, space);
   for (std::size_t k = 1; k < chain.vectors.size(); ++k) {
     out.segment<3>(at) = to_local(M_b, chain.vectors[k].coords).normalized();
@@ -43,7 +45,8 @@ struct ChainMatch {
     Eigen::VectorXd directions(target.size());
     Eigen::Index at = 0;
     for (std::size_t c = 0; c < chains.size(); ++c) {
-      append_local_directions(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)), spaces[c], directions, at);
+      append_local_directions(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)),
+                              spaces[c], directions, at);
     }
     return directions - target;
   }
@@ -72,13 +75,15 @@ std::vector<ChainGroup> coordinate_sharing_groups(const std::vector<PosedChain>&
     std::vector<ChainGroup> kept;
     for (ChainGroup& group : groups) {
       bool shared = false;
-      for (std::size_t i = 0; i < joined.moving.size(); ++i) shared = shared || (group.moving[i] && posed[c].moving[i]);
+      for (std::size_t i = 0; i < joined.moving.size(); ++i)
+        shared = shared || (group.moving[i] && posed[c].moving[i]);
       if (!shared) {
         kept.push_back(std::move(group));
         continue;
       }
       joined.members.insert(joined.members.end(), group.members.begin(), group.members.end());
-      for (std::size_t i = 0; i < joined.moving.size(); ++i) joined.moving[i] = joined.moving[i] || group.moving[i];
+      for (std::size_t i = 0; i < joined.moving.size(); ++i)
+        joined.moving[i] = joined.moving[i] || group.moving[i];
     }
     std::sort(joined.members.begin(), joined.members.end());
     kept.push_back(std::move(joined));
@@ -96,21 +101,25 @@ Eigen::VectorXd fit_coordinates(const ChainMatch& match) {
   if (match.residual(q).lpNorm<Eigen::Infinity>() < 1e-6) return q;
   Eigen::VectorXd lower(n), upper(n);
   coordinate_bounds(match.rig, match.coordinates, lower, upper);
-  return bounded_least_squares([&match](const Eigen::VectorXd& x) { return match.residual(x); }, q, lower, upper);
+  return bounded_least_squares([&match](const Eigen::VectorXd& x) { return match.residual(x); }, q,
+                               lower, upper);
 }
 
 }  // namespace
 
 std::string start_pose_name(StartPose start) { return enum_name(kStartPoses, start); }
 
-bool parse_start_pose(const std::string& text, StartPose& start) { return parse_enum_name(kStartPoses, text, start); }
+bool parse_start_pose(const std::string& text, StartPose& start) {
+  return parse_enum_name(kStartPoses, text, start);
+}
 
 Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
   const std::vector<JointCoordinate> coordinates = joint_coordinates(rig);
   const std::vector<RigChain> chains = rig_chains(rig);
   if (frame.chains.size() < chains.size()) {
-    throw Error("the motion's frame " + std::to_string(frame.number) + " has " + std::to_string(frame.chains.size()) +
-                " chain(s), the rig " + std::to_string(chains.size()));
+    throw Error("the motion's frame " + std::to_string(frame.number) + " has " +
+                std::to_string(frame.chains.size()) + " chain(s), the rig " +
+                std::to_string(chains.size()));
   }
   // A chain of the frame with its root vector alone (a motion that moves only the base)
   // says nothing of the rig's pose: its rig chain is left out of the match.
@@ -119,11 +128,12 @@ Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
     const VectorChain& captured = frame.chains[c];
     if (captured.vectors.size() < 2) continue;
     if (captured.vectors.size() + 1 != chains[c].points.size()) {
-      throw Error("chain " + std::to_string(c + 1) + " of the motion has " + std::to_string(captured.vectors.size()) +
-                  " vectors, the rig's " + std::to_string(chains[c].points.size() - 1) +
-                  ": it cannot give the rig's pose");
+      throw Error("chain " + std::to_string(c + 1) + " of the motion has " +
+                  std::to_string(captured.vectors.size()) + " vectors, the rig's " +
+                  std::to_string(chains[c].points.size() - 1) + ": it cannot give the rig's pose");
     }
-    posed.push_back({chains[c], &captured, captured.R_WR ? PoseSpace::LocalRootFrame : PoseSpace::LocalRootVector,
+    posed.push_back({chains[c], &captured,
+                     captured.R_WR ? PoseSpace::LocalRootFrame : PoseSpace::LocalRootVector,
                      coordinates_moving(rig, coordinates, {chains[c]})});
   }
   // Chains that share no coordinate (the fingers of a hand on a kinematic base) are fitted
@@ -148,9 +158,11 @@ Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
     }
     part.target.resize(size);
     Eigen::Index at = 0;
-    for (std::size_t c : group.members) append_local_directions(*posed[c].captured, posed[c].space, part.target, at);
+    for (std::size_t c : group.members)
+      append_local_directions(*posed[c].captured, posed[c].space, part.target, at);
     const Eigen::VectorXd fitted = fit_coordinates(part);
-    for (std::size_t i = 0; i < fitted_at.size(); ++i) q[fitted_at[i]] = fitted[static_cast<Eigen::Index>(i)];
+    for (std::size_t i = 0; i < fitted_at.size(); ++i)
+      q[fitted_at[i]] = fitted[static_cast<Eigen::Index>(i)];
   }
   return q;
 }

@@ -15,9 +15,11 @@ namespace sinew {
 CmaEs::CmaEs(const std::vector<double>& mean, const CmaSettings& settings, std::uint64_t seed)
     : settings_(settings), seed_(seed), sigma_(settings.sigma0) {
   if (mean.empty()) throw Error("CMA-ES needs at least one dimension");
-  if (settings.lambda < 2) throw Error("CMA-ES needs a population of at least 2, not " + std::to_string(settings.lambda));
+  if (settings.lambda < 2)
+    throw Error("CMA-ES needs a population of at least 2, not " + std::to_string(settings.lambda));
   if (!(settings.sigma0 > 0)) throw Error("the initial CMA-ES step size must be positive");
-  if (settings.eigen_interval < 0) throw Error("the eigendecomposition interval must not be negative");
+  if (settings.eigen_interval < 0)
+    throw Error("the eigendecomposition interval must not be negative");
   const double n = static_cast<double>(mean.size());
   mean_ = Eigen::Map<const Eigen::VectorXd>(mean.data(), static_cast<Eigen::Index>(mean.size()));
 
@@ -87,8 +89,8 @@ std::vector<Individual> CmaEs::sample(int generation) const {
 
 void CmaEs::update(const std::vector<Individual>& evaluated) {
   if (static_cast<int>(evaluated.size()) != settings_.lambda) {
-    throw Error("CMA-ES was given " + std::to_string(evaluated.size()) + " samples, not λ = " +
-                std::to_string(settings_.lambda));
+    throw Error("CMA-ES was given " + std::to_string(evaluated.size()) +
+                " samples, not λ = " + std::to_string(settings_.lambda));
   }
   const Eigen::Index n = mean_.size();
   const int mu = this->mu();
@@ -103,7 +105,7 @@ void CmaEs::update(const std::vector<Individual>& evaluated) {
     Y.col(i) = (Eigen::Map<const Eigen::VectorXd>(x.data(), n) - mean_) / sigma_;
   }
   const Eigen::VectorXd y_w = Y * weights_;  // T. eq. 41
-  mean_ += sigma_ * y_w;                      // T. eq. 42 (c_m = 1)
+  mean_ += sigma_ * y_w;                     // T. eq. 42 (c_m = 1)
 
   // Step-size control (T. eq. 43–44): C^(−1/2) y_w = B D⁻¹ Bᵀ y_w.
   Eigen::VectorXd whitened;

@@ -24,10 +24,10 @@ namespace sinew {
 enum class CmaCovariance { Full, Diagonal };
 
 struct CmaSettings {
-  int lambda = 50;               // population size λ ≥ 2 (the tutorial's default is 4 + ⌊3 ln n⌋)
-  double sigma0 = 0.1;           // initial step size σ^(0) > 0
+  int lambda = 50;      // population size λ ≥ 2 (the tutorial's default is 4 + ⌊3 ln n⌋)
+  double sigma0 = 0.1;  // initial step size σ^(0) > 0
   CmaCovariance covariance = CmaCovariance::Full;
-  int eigen_interval = 0;        // generations between eigendecompositions (full); 0: the tutorial's
+  int eigen_interval = 0;  // generations between eigendecompositions (full); 0: the tutorial's
 };
 
 class CmaEs {
@@ -65,9 +65,9 @@ class CmaEs {
   double mu_eff_, c_sigma_, d_sigma_, c_c_, c_1_, c_mu_, chi_n_;
   int eigen_interval_ = 1;
   Eigen::VectorXd p_sigma_, p_c_;
-  Eigen::MatrixXd C_, B_;    // full: C and its eigenvectors
-  Eigen::VectorXd diag_C_;   // diagonal: C's diagonal
-  Eigen::VectorXd D_;        // √eigenvalues (full) or √diag C
+  Eigen::MatrixXd C_, B_;   // full: C and its eigenvectors
+  Eigen::VectorXd diag_C_;  // diagonal: C's diagonal
+  Eigen::VectorXd D_;       // √eigenvalues (full) or √diag C
   int updates_ = 0;
   int last_decomposition_ = 0;
 };

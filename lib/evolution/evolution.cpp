@@ -11,14 +11,20 @@ namespace sinew {
 
 namespace {
 
-const EnumName<OptimizerKind> kOptimizers[] = {{OptimizerKind::GeneticAlgorithm, "ga"}, {OptimizerKind::CmaEs, "cmaes"}};
-const EnumName<CmaCovariance> kCovariances[] = {{CmaCovariance::Full, "full"}, {CmaCovariance::Diagonal, "diagonal"}};
+const EnumName<OptimizerKind> kOptimizers[] = {{OptimizerKind::GeneticAlgorithm, "ga"},
+                                               {OptimizerKind::CmaEs, "cmaes"}};
+const EnumName<CmaCovariance> kCovariances[] = {{CmaCovariance::Full, "full"},
+                                                {CmaCovariance::Diagonal, "diagonal"}};
 
 }  // namespace
 
 std::string optimizer_name(OptimizerKind kind) { return enum_name(kOptimizers, kind); }
-bool parse_optimizer(const std::string& text, OptimizerKind& kind) { return parse_enum_name(kOptimizers, text, kind); }
-std::string covariance_name(CmaCovariance covariance) { return enum_name(kCovariances, covariance); }
+bool parse_optimizer(const std::string& text, OptimizerKind& kind) {
+  return parse_enum_name(kOptimizers, text, kind);
+}
+std::string covariance_name(CmaCovariance covariance) {
+  return enum_name(kCovariances, covariance);
+}
 bool parse_covariance(const std::string& text, CmaCovariance& covariance) {
   return parse_enum_name(kCovariances, text, covariance);
 }
@@ -36,10 +42,13 @@ std::string exit_reason_text(ExitReason reason) {
 }
 
 void check_evolution_settings(const EvolutionSettings& settings) {
-  if (settings.population < 2) throw Error("the population needs at least 2 individuals, not " + std::to_string(settings.population));
+  if (settings.population < 2)
+    throw Error("the population needs at least 2 individuals, not " +
+                std::to_string(settings.population));
   if (!(settings.init_range >= 0)) throw Error("the initial gene range must not be negative");
   if (!(settings.init_sigma > 0)) throw Error("the initial step size must be positive");
-  if (settings.cma_eigen_interval < 0) throw Error("the eigendecomposition interval must not be negative");
+  if (settings.cma_eigen_interval < 0)
+    throw Error("the eigendecomposition interval must not be negative");
   check_ga_settings(settings.ga);
 }
 
@@ -76,18 +85,19 @@ Evolution::Evolution(EvolutionState state) : state_(std::move(state)) {
   check_evolution_settings(state_.settings);
   const int size = state_.settings.population;
   if (state_.epoch < 1 || static_cast<int>(state_.population.size()) != size) {
-    throw Error("a saved population to resume from needs " + std::to_string(size) + " evaluated individuals");
+    throw Error("a saved population to resume from needs " + std::to_string(size) +
+                " evaluated individuals");
   }
   for (const Individual& individual : state_.population) {
     if (!individual.evaluated || static_cast<int>(individual.genes.size()) != state_.gene_count ||
         individual.sigma.size() != individual.genes.size()) {
-      throw Error("every saved individual needs its fitness and " + std::to_string(state_.gene_count) +
-                  " genes and step sizes");
+      throw Error("every saved individual needs its fitness and " +
+                  std::to_string(state_.gene_count) + " genes and step sizes");
     }
   }
   if (!state_.history.empty() && static_cast<int>(state_.history.size()) != state_.epoch) {
-    throw Error("the saved history has " + std::to_string(state_.history.size()) + " generations, the population is of generation " +
-                std::to_string(state_.epoch));
+    throw Error("the saved history has " + std::to_string(state_.history.size()) +
+                " generations, the population is of generation " + std::to_string(state_.epoch));
   }
   if (!state_.best) state_.best = state_.population[fittest(state_.population)];
   if (state_.settings.optimizer != OptimizerKind::CmaEs) return;
@@ -102,14 +112,18 @@ Evolution::Evolution(EvolutionState state) : state_(std::move(state)) {
     if (generation == state_.epoch) {
       for (int k = 0; k < size; ++k) {
         if (samples[k].genes != state_.population[k].genes) {
-          throw Error("the saved population is not what CMA-ES gives with the saved seed and history "
-                      "(another build, or an edited file): chromosome " + std::to_string(k) + " differs");
+          throw Error(
+              "the saved population is not what CMA-ES gives with the saved seed and history "
+              "(another build, or an edited file): chromosome " +
+              std::to_string(k) + " differs");
         }
       }
       break;
     }
     const std::vector<double>& fitness = state_.cma_fitness[generation - 1];
-    if (static_cast<int>(fitness.size()) != size) throw Error("the CMA-ES record of generation " + std::to_string(generation) + " is incomplete");
+    if (static_cast<int>(fitness.size()) != size)
+      throw Error("the CMA-ES record of generation " + std::to_string(generation) +
+                  " is incomplete");
     for (int k = 0; k < size; ++k) {
       samples[k].evaluated = true;
       samples[k].evaluation.fitness = fitness[k];
@@ -125,10 +139,12 @@ std::vector<Individual> Evolution::next_population() {
     return cma_->sample(generation);
   }
   if (state_.epoch == 0) {
-    return initial_population(state_.settings.population, state_.gene_count, state_.settings.init_range,
-                              state_.settings.init_sigma, state_.settings.seed);
+    return initial_population(state_.settings.population, state_.gene_count,
+                              state_.settings.init_range, state_.settings.init_sigma,
+                              state_.settings.seed);
   }
-  return next_ga_population(state_.population, state_.settings.ga, state_.settings.seed, generation);
+  return next_ga_population(state_.population, state_.settings.ga, state_.settings.seed,
+                            generation);
 }
 
 void Evolution::record() {
@@ -143,8 +159,10 @@ void Evolution::record() {
   }
 }
 
-std::optional<ExitReason> Evolution::should_stop(const ExitCriteria& exit, int generations_run) const {
-  if (exit.target_fitness && state_.best->fitness() >= *exit.target_fitness) return ExitReason::TargetFitness;
+std::optional<ExitReason> Evolution::should_stop(const ExitCriteria& exit,
+                                                 int generations_run) const {
+  if (exit.target_fitness && state_.best->fitness() >= *exit.target_fitness)
+    return ExitReason::TargetFitness;
   const std::vector<GenerationRecord>& history = state_.history;
   if (exit.stagnation > 0 && static_cast<int>(history.size()) > exit.stagnation) {
     // The best so far now, and `stagnation` generations ago.
@@ -168,7 +186,8 @@ ExitReason Evolution::run(const ExitCriteria& exit, const Evaluator& evaluate, i
     const auto start = std::chrono::steady_clock::now();
     GenerationReport report;
     report.evaluations = evaluate_population(state_.population, evaluate, threads);
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     record();
     if (after_generation) after_generation(state_, report);
     if (std::optional<ExitReason> reason = should_stop(exit, run)) return *reason;

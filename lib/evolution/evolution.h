@@ -28,10 +28,11 @@ bool parse_covariance(const std::string& text, CmaCovariance& covariance);
 
 struct EvolutionSettings {
   OptimizerKind optimizer = OptimizerKind::GeneticAlgorithm;
-  int population = 50;        // the GA's population, CMA-ES's λ
+  int population = 50;  // the GA's population, CMA-ES's λ
   std::uint64_t seed = 1;
-  double init_range = 1;      // genes start uniform in ±init_range (GA: every individual; CMA-ES: the mean)
-  double init_sigma = 0.5;    // the GA's initial step sizes; CMA-ES's σ^(0)
+  double init_range =
+      1;  // genes start uniform in ±init_range (GA: every individual; CMA-ES: the mean)
+  double init_sigma = 0.5;  // the GA's initial step sizes; CMA-ES's σ^(0)
   GaSettings ga;
   CmaCovariance cma_covariance = CmaCovariance::Full;
   int cma_eigen_interval = 0;  // see CmaSettings
@@ -43,20 +44,20 @@ void check_evolution_settings(const EvolutionSettings& settings);
 struct EvolutionState {
   EvolutionSettings settings;
   int gene_count = 0;
-  int epoch = 0;                           // generations evaluated so far
-  std::vector<Individual> population;      // generation `epoch`, evaluated; empty before the first
-  std::vector<GenerationRecord> history;   // generations 1…epoch (or none, for a thesis .gao)
-  std::optional<Individual> best;          // the fittest of every generation so far (ties: the earliest)
+  int epoch = 0;                          // generations evaluated so far
+  std::vector<Individual> population;     // generation `epoch`, evaluated; empty before the first
+  std::vector<GenerationRecord> history;  // generations 1…epoch (or none, for a thesis .gao)
+  std::optional<Individual> best;  // the fittest of every generation so far (ties: the earliest)
   // CMA-ES: every sample's fitness, [generation − 1][slot]; with the seed and the settings they
   // give the strategy's whole state again (it is replayed on resuming).
   std::vector<std::vector<double>> cma_fitness;
 };
 
 struct ExitCriteria {
-  int generations = 32;                   // generations to evaluate in this run, ≥ 1
-  std::optional<double> target_fitness;   // stop once the best reaches it
-  int stagnation = 0;                     // stop after this many generations without improvement; 0: never
-  double stagnation_tolerance = 0;        // an improvement must exceed this to count
+  int generations = 32;                  // generations to evaluate in this run, ≥ 1
+  std::optional<double> target_fitness;  // stop once the best reaches it
+  int stagnation = 0;  // stop after this many generations without improvement; 0: never
+  double stagnation_tolerance = 0;  // an improvement must exceed this to count
 };
 
 enum class ExitReason { Generations, TargetFitness, Stagnation };

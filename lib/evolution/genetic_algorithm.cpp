@@ -12,7 +12,8 @@ namespace sinew {
 
 void check_ga_settings(const GaSettings& settings) {
   const auto unit = [](double value, const char* what) {
-    if (!(value >= 0 && value <= 1)) throw Error(std::string(what) + " must lie in [0, 1], not " + std::to_string(value));
+    if (!(value >= 0 && value <= 1))
+      throw Error(std::string(what) + " must lie in [0, 1], not " + std::to_string(value));
   };
   unit(settings.elite_fraction, "the elite fraction");
   unit(settings.mutation_probability, "the mutation probability");
@@ -25,8 +26,8 @@ int elite_count(double fraction, int size) {
   return std::clamp(static_cast<int>(std::lround(fraction * size)), 1, size);
 }
 
-std::vector<Individual> initial_population(int size, int gene_count, double init_range, double init_sigma,
-                                           std::uint64_t seed) {
+std::vector<Individual> initial_population(int size, int gene_count, double init_range,
+                                           double init_sigma, std::uint64_t seed) {
   std::vector<Individual> population(size);
   for (int slot = 0; slot < size; ++slot) {
     Random random = random_stream(seed, 1, slot, StreamPurpose::Initial);
@@ -40,8 +41,9 @@ std::vector<Individual> initial_population(int size, int gene_count, double init
   return population;
 }
 
-std::vector<Individual> next_ga_population(const std::vector<Individual>& evaluated, const GaSettings& settings,
-                                           std::uint64_t seed, int generation) {
+std::vector<Individual> next_ga_population(const std::vector<Individual>& evaluated,
+                                           const GaSettings& settings, std::uint64_t seed,
+                                           int generation) {
   const int size = static_cast<int>(evaluated.size());
   std::vector<int> order(size);
   std::iota(order.begin(), order.end(), 0);
@@ -66,11 +68,13 @@ std::vector<Individual> next_ga_population(const std::vector<Individual>& evalua
     child.slot = slot;
     if (child.genes.size() > 1 && crossover.uniform() < settings.crossover_probability) {
       const Individual& second = evaluated[roulette_pick(scaled, selection.uniform())];
-      const std::size_t cut = 1 + static_cast<std::size_t>(crossover.uniform() * (child.genes.size() - 1));
+      const std::size_t cut =
+          1 + static_cast<std::size_t>(crossover.uniform() * (child.genes.size() - 1));
       single_point_crossover(child.genes, second.genes, cut);
       single_point_crossover(child.sigma, second.sigma, cut);
     }
-    gaussian_mutation(child.genes, child.sigma, settings.mutation_probability, settings.sigma_floor, mutation);
+    gaussian_mutation(child.genes, child.sigma, settings.mutation_probability, settings.sigma_floor,
+                      mutation);
     next.push_back(std::move(child));
   }
   return next;

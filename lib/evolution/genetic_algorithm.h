@@ -12,10 +12,10 @@
 namespace sinew {
 
 struct GaSettings {
-  double elite_fraction = 0.1;        // of the population, passed on unchanged (and not re-evaluated)
-  double mutation_probability = 1;    // per gene (appendix C's run: 0.0175)
-  double crossover_probability = 0;   // per child (appendix C's run: 0)
-  double sigma_floor = 1e-6;          // the least step size mutation leaves
+  double elite_fraction = 0.1;      // of the population, passed on unchanged (and not re-evaluated)
+  double mutation_probability = 1;  // per gene (appendix C's run: 0.0175)
+  double crossover_probability = 0;  // per child (appendix C's run: 0)
+  double sigma_floor = 1e-6;         // the least step size mutation leaves
 };
 
 // A fraction outside [0, 1], a probability outside [0, 1] or a negative floor is an Error
@@ -28,13 +28,14 @@ int elite_count(double fraction, int size);
 
 // Generation 1: `size` individuals of `gene_count` genes, each gene uniform in
 // [−init_range, init_range], every step size `init_sigma`.
-std::vector<Individual> initial_population(int size, int gene_count, double init_range, double init_sigma,
-                                           std::uint64_t seed);
+std::vector<Individual> initial_population(int size, int gene_count, double init_range,
+                                           double init_sigma, std::uint64_t seed);
 
 // Generation `generation` (≥ 2) from the evaluated previous one: the elites first (fittest
 // first, ties by place, still evaluated), then for each remaining slot a child of roulette-
 // chosen parents, from its own random streams (random_streams.h).
-std::vector<Individual> next_ga_population(const std::vector<Individual>& evaluated, const GaSettings& settings,
-                                           std::uint64_t seed, int generation);
+std::vector<Individual> next_ga_population(const std::vector<Individual>& evaluated,
+                                           const GaSettings& settings, std::uint64_t seed,
+                                           int generation);
 
 }  // namespace sinew

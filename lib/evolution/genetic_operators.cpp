@@ -7,7 +7,9 @@
 
 namespace sinew {
 
-double gene_learning_rate(int n) { return 1.0 / std::sqrt(2.0 * std::sqrt(static_cast<double>(n))); }
+double gene_learning_rate(int n) {
+  return 1.0 / std::sqrt(2.0 * std::sqrt(static_cast<double>(n)));
+}
 
 double chromosome_learning_rate(int n) { return 1.0 / std::sqrt(2.0 * n); }
 
@@ -41,7 +43,8 @@ std::size_t roulette_pick(const std::vector<double>& scaled, double u) {
   return scaled.size() - 1;
 }
 
-void single_point_crossover(std::vector<double>& child, const std::vector<double>& second, std::size_t cut) {
+void single_point_crossover(std::vector<double>& child, const std::vector<double>& second,
+                            std::size_t cut) {
   std::copy(second.begin() + static_cast<std::ptrdiff_t>(cut), second.end(),
             child.begin() + static_cast<std::ptrdiff_t>(cut));
 }
@@ -54,8 +57,9 @@ void gaussian_mutation(std::vector<double>& genes, std::vector<double>& sigma, d
   const double global = tau_prime * random.normal();  // τ'·N, once per chromosome
   for (int i = 0; i < n; ++i) {
     if (random.uniform() >= probability) continue;
-    sigma[i] = std::max(sigma_floor, std::abs(sigma[i]) * std::exp(global + tau * random.normal()));  // eq. 5.8
-    genes[i] += sigma[i] * random.normal();                                                          // eq. 5.9
+    sigma[i] = std::max(sigma_floor,
+                        std::abs(sigma[i]) * std::exp(global + tau * random.normal()));  // eq. 5.8
+    genes[i] += sigma[i] * random.normal();                                              // eq. 5.9
   }
 }
 

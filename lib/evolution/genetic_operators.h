@@ -30,7 +30,8 @@ std::size_t roulette_pick(const std::vector<double>& scaled, double u);
 // Single-point crossover (fig. 5.2): `child`, a copy of the first parent, takes the second
 // parent's values from `cut` on (0 < cut < #values). Applied to the genes and to their step
 // sizes alike.
-void single_point_crossover(std::vector<double>& child, const std::vector<double>& second, std::size_t cut);
+void single_point_crossover(std::vector<double>& child, const std::vector<double>& second,
+                            std::size_t cut);
 
 // eq. 5.8–5.9: self-adaptive Gaussian mutation of one chromosome: with N drawn once for the
 // chromosome, each gene i is mutated with probability `probability`:

@@ -20,7 +20,7 @@ struct Individual {
   std::vector<double> genes;
   std::vector<double> sigma;  // one per gene
   bool evaluated = false;
-  Evaluation evaluation;      // valid when evaluated
+  Evaluation evaluation;  // valid when evaluated
   // Where it was made: the generation (1 = the initial population) and its slot there.
   int generation = 0;
   int slot = 0;

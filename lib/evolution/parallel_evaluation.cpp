@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <string>
 #include <exception>
+#include <string>
 #include <thread>
 
 #include "lib/core/error.h"
@@ -16,7 +16,8 @@ int thread_count(int requested) {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-int evaluate_population(std::vector<Individual>& population, const Evaluator& evaluate, int threads) {
+int evaluate_population(std::vector<Individual>& population, const Evaluator& evaluate,
+                        int threads) {
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < population.size(); ++i) {
     if (!population[i].evaluated) todo.push_back(i);
@@ -29,7 +30,8 @@ int evaluate_population(std::vector<Individual>& population, const Evaluator& ev
       try {
         individual.evaluation = evaluate(individual.genes, worker);
         if (!std::isfinite(individual.evaluation.fitness)) {
-          throw Error("chromosome " + std::to_string(todo[k]) + " was given a fitness that is not a finite number");
+          throw Error("chromosome " + std::to_string(todo[k]) +
+                      " was given a fitness that is not a finite number");
         }
         individual.evaluated = true;
       } catch (...) {

@@ -17,7 +17,8 @@ using Evaluator = std::function<Evaluation(const std::vector<double>& genes, int
 // there are individuals to evaluate). Returns how many it evaluated. Should evaluations
 // throw, the error of the first such individual (by place) is rethrown once all have
 // stopped.
-int evaluate_population(std::vector<Individual>& population, const Evaluator& evaluate, int threads);
+int evaluate_population(std::vector<Individual>& population, const Evaluator& evaluate,
+                        int threads);
 
 // The number of threads to use for `requested` (0: every core the machine has).
 int thread_count(int requested);

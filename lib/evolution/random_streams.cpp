@@ -9,7 +9,8 @@ std::uint64_t mix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-Random random_stream(std::uint64_t seed, std::uint64_t generation, std::uint64_t slot, StreamPurpose purpose) {
+Random random_stream(std::uint64_t seed, std::uint64_t generation, std::uint64_t slot,
+                     StreamPurpose purpose) {
   std::uint64_t h = mix64(seed);
   h = mix64(h ^ generation);
   h = mix64(h ^ slot);

@@ -11,12 +11,19 @@
 namespace sinew {
 
 // What a stream is for; each gets its own numbers.
-enum class StreamPurpose : std::uint64_t { Initial = 1, Selection = 2, Crossover = 3, Mutation = 4, Sample = 5 };
+enum class StreamPurpose : std::uint64_t {
+  Initial = 1,
+  Selection = 2,
+  Crossover = 3,
+  Mutation = 4,
+  Sample = 5
+};
 
 // SplitMix64's finaliser (Steele, Lea & Flood 2014): a bijective mix of 64 bits.
 std::uint64_t mix64(std::uint64_t x);
 
 // The stream for `slot` (an individual's place in its population) of `generation`.
-Random random_stream(std::uint64_t seed, std::uint64_t generation, std::uint64_t slot, StreamPurpose purpose);
+Random random_stream(std::uint64_t seed, std::uint64_t generation, std::uint64_t slot,
+                     StreamPurpose purpose);
 
 }  // namespace sinew

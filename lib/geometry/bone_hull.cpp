@@ -33,8 +33,9 @@ void require_thickness(const ConvexHull& hull, double volume) {
   }
   double size = (highest - lowest).norm();
   if (volume <= 1e-12 * size * size * size) {
-    throw Error("the points span no volume: they are flat or on a line to within rounding (hull volume " +
-                format_number(volume) + " m³, size " + format_number(size) + " m)");
+    throw Error(
+        "the points span no volume: they are flat or on a line to within rounding (hull volume " +
+        format_number(volume) + " m³, size " + format_number(size) + " m)");
   }
 }
 
@@ -42,7 +43,8 @@ void require_thickness(const ConvexHull& hull, double volume) {
 
 BoneHull make_bone_hull(const BoneMesh& mesh, const HullOptions& options) {
   if (!(options.density > 0 && std::isfinite(options.density))) {
-    throw Error("the density must be a positive finite number, not " + format_number(options.density));
+    throw Error("the density must be a positive finite number, not " +
+                format_number(options.density));
   }
   BoneHull bone;
   bone.name = mesh.name;
@@ -52,14 +54,16 @@ BoneHull make_bone_hull(const BoneMesh& mesh, const HullOptions& options) {
     ConvexHull exact = convex_hull(mesh.points);
     bone.mass = mass_properties(exact, options.density);
     require_thickness(exact, bone.mass.volume);
-    bone.hull = options.max_vertices > 0 ? hull_with_vertex_budget(exact, options.max_vertices) : std::move(exact);
+    bone.hull = options.max_vertices > 0 ? hull_with_vertex_budget(exact, options.max_vertices)
+                                         : std::move(exact);
   } catch (const Error& e) {
     throw Error(mesh.source, "'" + mesh.name + "': " + e.what());
   }
   return bone;
 }
 
-std::vector<BoneHull> make_bone_hulls(const std::vector<BoneMesh>& meshes, const HullOptions& options) {
+std::vector<BoneHull> make_bone_hulls(const std::vector<BoneMesh>& meshes,
+                                      const HullOptions& options) {
   std::map<std::string, const BoneMesh*> by_name;
   std::vector<BoneHull> hulls;
   for (const BoneMesh& mesh : meshes) {

@@ -14,18 +14,19 @@ namespace sinew {
 // One bone's surface mesh as hull-gen needs it: its points (the faces do not matter to a
 // convex hull).
 struct BoneMesh {
-  std::string name;                     // .bdy NAME, glTF node name, mesh file stem
-  std::vector<Eigen::Vector3d> points;  // #P positions, metres, in the frame of the file (world space)
-  SourceLocation source;                // where it was read from, for messages
+  std::string name;  // .bdy NAME, glTF node name, mesh file stem
+  std::vector<Eigen::Vector3d>
+      points;             // #P positions, metres, in the frame of the file (world space)
+  SourceLocation source;  // where it was read from, for messages
 };
 
 // All in SI units, in the frame of the mesh it came from (world space for Maya exports).
 struct BoneHull {
-  std::string name;        // the bone's name
-  ConvexHull hull;         // metres; the collision shape
-  double density = 0;      // kg/m³
-  MassProperties mass;     // of the exact convex hull's solid at `density`
-  SourceLocation source;   // where it was read from, for messages
+  std::string name;       // the bone's name
+  ConvexHull hull;        // metres; the collision shape
+  double density = 0;     // kg/m³
+  MassProperties mass;    // of the exact convex hull's solid at `density`
+  SourceLocation source;  // where it was read from, for messages
 };
 
 struct HullOptions {
@@ -42,6 +43,7 @@ BoneHull make_bone_hull(const BoneMesh& mesh, const HullOptions& options);
 
 // make_bone_hull for each mesh, in order; two meshes of the same name are an Error at the
 // second.
-std::vector<BoneHull> make_bone_hulls(const std::vector<BoneMesh>& meshes, const HullOptions& options);
+std::vector<BoneHull> make_bone_hulls(const std::vector<BoneMesh>& meshes,
+                                      const HullOptions& options);
 
 }  // namespace sinew

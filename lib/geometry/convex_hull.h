@@ -19,10 +19,10 @@ struct ConvexHull {
 
 // Mass properties of a solid of uniform density, in the frame F of its geometry.
 struct MassProperties {
-  double volume = 0;                                       // m³
-  double mass = 0;                                         // kg
+  double volume = 0;                                         // m³
+  double mass = 0;                                           // kg
   Eigen::Vector3d center_of_mass = Eigen::Vector3d::Zero();  // p_FoCm_F, m
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       // about the centre of mass, F's axes, kg·m²
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the centre of mass, F's axes, kg·m²
 };
 
 // The convex hull of `points` (#P 3-vectors in F): every point lies inside or on it, its

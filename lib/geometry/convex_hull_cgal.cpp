@@ -30,9 +30,9 @@ void require_volume(const std::vector<Point>& points) {
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   if (distinct.size() < 4) {
-    throw Error("the points span no volume: " + std::to_string(distinct.size()) + " distinct point" +
-                (distinct.size() == 1 ? "" : "s") + " of " + std::to_string(points.size()) +
-                ", a hull needs at least 4 not on one plane");
+    throw Error("the points span no volume: " + std::to_string(distinct.size()) +
+                " distinct point" + (distinct.size() == 1 ? "" : "s") + " of " +
+                std::to_string(points.size()) + ", a hull needs at least 4 not on one plane");
   }
   const Point& a = distinct[0];
   const Point& b = distinct[1];
@@ -40,11 +40,14 @@ void require_volume(const std::vector<Point>& points) {
   for (std::size_t i = 2; i < distinct.size() && c == 0; ++i) {
     if (!CGAL::collinear(a, b, distinct[i])) c = i;
   }
-  if (c == 0) throw Error("the points span no volume: all " + std::to_string(points.size()) + " lie on one line");
+  if (c == 0)
+    throw Error("the points span no volume: all " + std::to_string(points.size()) +
+                " lie on one line");
   for (std::size_t i = 2; i < distinct.size(); ++i) {
     if (!CGAL::coplanar(a, b, distinct[c], distinct[i])) return;
   }
-  throw Error("the points span no volume: all " + std::to_string(points.size()) + " lie on one plane");
+  throw Error("the points span no volume: all " + std::to_string(points.size()) +
+              " lie on one plane");
 }
 
 }  // namespace
@@ -64,9 +67,11 @@ ConvexHull convex_hull(const std::vector<Eigen::Vector3d>& input) {
   // Number the hull's vertices in the order the input first names them, so that the output
   // does not depend on CGAL's internal order.
   std::map<Point, int> first_index;
-  for (std::size_t i = 0; i < points.size(); ++i) first_index.emplace(points[i], static_cast<int>(i));
+  for (std::size_t i = 0; i < points.size(); ++i)
+    first_index.emplace(points[i], static_cast<int>(i));
   std::vector<std::pair<int, Mesh::Vertex_index>> by_input;
-  for (Mesh::Vertex_index v : mesh.vertices()) by_input.emplace_back(first_index.at(mesh.point(v)), v);
+  for (Mesh::Vertex_index v : mesh.vertices())
+    by_input.emplace_back(first_index.at(mesh.point(v)), v);
   std::sort(by_input.begin(), by_input.end());
 
   ConvexHull hull;
@@ -84,7 +89,8 @@ ConvexHull convex_hull(const std::vector<Eigen::Vector3d>& input) {
     }
     if (corner != 3) throw Error("internal: the convex hull has a face that is not a triangle");
     // Rotate (keeping the winding) so that the lowest index comes first.
-    std::rotate(triangle.begin(), std::min_element(triangle.begin(), triangle.end()), triangle.end());
+    std::rotate(triangle.begin(), std::min_element(triangle.begin(), triangle.end()),
+                triangle.end());
     hull.triangles.push_back(triangle);
   }
   std::sort(hull.triangles.begin(), hull.triangles.end());
@@ -99,7 +105,8 @@ bool hull_contains_all(const ConvexHull& hull, const std::vector<Eigen::Vector3d
     Point q = to_point(p);
     for (const std::array<int, 3>& t : hull.triangles) {
       // POSITIVE: q is on the side that (b−a)×(c−a) points to, outside an outward triangle.
-      if (CGAL::orientation(corners[t[0]], corners[t[1]], corners[t[2]], q) == CGAL::POSITIVE) return false;
+      if (CGAL::orientation(corners[t[0]], corners[t[1]], corners[t[2]], q) == CGAL::POSITIVE)
+        return false;
     }
   }
   return true;

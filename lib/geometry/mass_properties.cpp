@@ -26,13 +26,15 @@ MassProperties mass_properties(const ConvexHull& hull, double density) {
     Eigen::Vector3d s = a + b + c;
     volume += v;
     first_moment += v * s / 4;
-    second_moment += v / 20 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+    second_moment +=
+        v / 20 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
   }
 
   MassProperties result;
   result.volume = volume;
   result.mass = density * volume;
-  Eigen::Vector3d centroid = volume != 0 ? Eigen::Vector3d(first_moment / volume) : Eigen::Vector3d::Zero();
+  Eigen::Vector3d centroid =
+      volume != 0 ? Eigen::Vector3d(first_moment / volume) : Eigen::Vector3d::Zero();
   result.center_of_mass = reference + centroid;
   // Move the second moment to the centre of mass (parallel axis), then I = ρ(tr(C)·1 − C).
   Eigen::Matrix3d covariance = second_moment - volume * centroid * centroid.transpose();

@@ -8,7 +8,9 @@ Eigen::Vector3d maya_axis(const MayaMatrix& matrix, int axis) {
   return {matrix[4 * axis], matrix[4 * axis + 1], matrix[4 * axis + 2]};
 }
 
-Eigen::Vector3d maya_translation(const MayaMatrix& matrix) { return {matrix[12], matrix[13], matrix[14]}; }
+Eigen::Vector3d maya_translation(const MayaMatrix& matrix) {
+  return {matrix[12], matrix[13], matrix[14]};
+}
 
 Eigen::Isometry3d isometry_from_maya(const MayaMatrix& matrix, double* scale_out) {
   // Row i of the block is axis i, so the column-vector rotation has the axes as columns.

@@ -54,7 +54,8 @@ double hull_size(const ConvexHull& hull) {
 
 double distance_outside(const ConvexHull& hull, const Eigen::Vector3d& p) {
   double outside = -std::numeric_limits<double>::infinity();
-  for (const FacePlane& plane : face_planes(hull)) outside = std::max(outside, plane.normal.dot(p) - plane.offset);
+  for (const FacePlane& plane : face_planes(hull))
+    outside = std::max(outside, plane.normal.dot(p) - plane.offset);
   return outside;
 }
 
@@ -66,7 +67,8 @@ std::optional<double> line_hull_exit(const ConvexHull& hull, const Eigen::Vector
   double exit = std::numeric_limits<double>::infinity();
   for (const FacePlane& plane : face_planes(hull)) {
     double along = plane.normal.dot(direction);
-    double gap = plane.offset - plane.normal.dot(origin);  // ≥ 0 while the origin is inside this plane
+    double gap =
+        plane.offset - plane.normal.dot(origin);  // ≥ 0 while the origin is inside this plane
     if (std::abs(along) < 1e-12) {
       if (gap < -tolerance) return std::nullopt;  // parallel to the face, outside it
       continue;
@@ -87,19 +89,20 @@ HullLocator project_locator_onto_hull(const ConvexHull& hull, const Eigen::Vecto
                                       const Eigen::Vector3d& y_axis, double tolerance) {
   double length = y_axis.norm();
   if (!(length > 0)) throw Error("the locator's y axis has zero length");
-  Eigen::Vector3d direction = y_axis / length;  // eq. 4.13–4.15: V_dir = M_loc·(0, y, 0) − F_p, normalised
+  Eigen::Vector3d direction =
+      y_axis / length;  // eq. 4.13–4.15: V_dir = M_loc·(0, y, 0) − F_p, normalised
   double outside = distance_outside(hull, foot);
   if (outside > tolerance) {
-    throw Error("the locator's foot lies " + millimetres(outside) + " outside the hull (tolerance " +
-                millimetres(tolerance) + ")");
+    throw Error("the locator's foot lies " + millimetres(outside) +
+                " outside the hull (tolerance " + millimetres(tolerance) + ")");
   }
   std::optional<double> t = line_hull_exit(hull, foot, direction, tolerance);
   if (!t) throw Error("the ray from the locator's foot along its y axis misses the hull");
   // A foot inside or on the hull has t ≥ 0; a foot just outside may sit a little beyond the
   // exit face, and comes back onto it.
   if (*t < -tolerance) {
-    throw Error("the locator's foot lies " + millimetres(-*t) + " beyond the hull along its y axis (tolerance " +
-                millimetres(tolerance) + ")");
+    throw Error("the locator's foot lies " + millimetres(-*t) +
+                " beyond the hull along its y axis (tolerance " + millimetres(tolerance) + ")");
   }
   return {foot + *t * direction, direction};  // eq. 4.16
 }
@@ -107,8 +110,8 @@ HullLocator project_locator_onto_hull(const ConvexHull& hull, const Eigen::Vecto
 namespace {
 
 // The point of triangle abc nearest to p (Ericson, Real-Time Collision Detection, 5.1.5).
-Eigen::Vector3d nearest_triangle_point(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                       const Eigen::Vector3d& c) {
+Eigen::Vector3d nearest_triangle_point(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0) return a;
@@ -123,7 +126,8 @@ Eigen::Vector3d nearest_triangle_point(const Eigen::Vector3d& p, const Eigen::Ve
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
   const double denominator = 1 / (va + vb + vc);
   return a + ab * (vb * denominator) + ac * (vc * denominator);
 }
@@ -134,7 +138,8 @@ Eigen::Vector3d nearest_surface_point(const ConvexHull& hull, const Eigen::Vecto
   Eigen::Vector3d nearest = hull.vertices.front();
   double best = std::numeric_limits<double>::infinity();
   for (const std::array<int, 3>& t : hull.triangles) {
-    Eigen::Vector3d q = nearest_triangle_point(p, hull.vertices[t[0]], hull.vertices[t[1]], hull.vertices[t[2]]);
+    Eigen::Vector3d q =
+        nearest_triangle_point(p, hull.vertices[t[0]], hull.vertices[t[1]], hull.vertices[t[2]]);
     double distance = (q - p).squaredNorm();
     if (distance < best) {
       best = distance;
@@ -144,8 +149,8 @@ Eigen::Vector3d nearest_surface_point(const ConvexHull& hull, const Eigen::Vecto
   return nearest;
 }
 
-HullTendonLocator locator_for_tendon_point(const ConvexHull& hull, const Eigen::Vector3d& tendon_point,
-                                           double tolerance) {
+HullTendonLocator locator_for_tendon_point(const ConvexHull& hull,
+                                           const Eigen::Vector3d& tendon_point, double tolerance) {
   HullTendonLocator locator;
   locator.point = tendon_point;
   // distance_outside() is a lower bound of the distance to the hull: beyond the tolerance,

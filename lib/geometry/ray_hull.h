@@ -57,7 +57,7 @@ struct HullTendonLocator {
   Eigen::Vector3d normal;  // unit
   double height = 0;       // ≥ 0
 };
-HullTendonLocator locator_for_tendon_point(const ConvexHull& hull, const Eigen::Vector3d& tendon_point,
-                                           double tolerance);
+HullTendonLocator locator_for_tendon_point(const ConvexHull& hull,
+                                           const Eigen::Vector3d& tendon_point, double tolerance);
 
 }  // namespace sinew

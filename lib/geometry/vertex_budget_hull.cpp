@@ -44,12 +44,16 @@ HalfSpace support(const ConvexHull& hull, const Eigen::Vector3d& direction) {
 // allows: in the hull's principal frame, 4 (a tetrahedron), 5 (a triangular prism along the
 // longest axis) or 6 (a box). Directions are divided by the hull's extents, so that a long
 // bone gets a long tetrahedron or prism.
-std::vector<HalfSpace> bounding_half_spaces(const ConvexHull& hull, const Eigen::Vector3d& center, int count) {
+std::vector<HalfSpace> bounding_half_spaces(const ConvexHull& hull, const Eigen::Vector3d& center,
+                                            int count) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(mass_properties(hull, 1).inertia);
-  Eigen::Matrix3d R = principal.eigenvectors();  // columns: principal axes, longest first (smallest moment)
+  Eigen::Matrix3d R =
+      principal.eigenvectors();  // columns: principal axes, longest first (smallest moment)
   Eigen::Vector3d extent = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& v : hull.vertices) extent = extent.cwiseMax((R.transpose() * (v - center)).cwiseAbs());
-  std::vector<Eigen::Vector3d> directions;  // in the principal frame, before dividing by the extents
+  for (const Eigen::Vector3d& v : hull.vertices)
+    extent = extent.cwiseMax((R.transpose() * (v - center)).cwiseAbs());
+  std::vector<Eigen::Vector3d>
+      directions;  // in the principal frame, before dividing by the extents
   if (count == 4) {
     directions = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
   } else if (count == 5) {
@@ -64,7 +68,8 @@ std::vector<HalfSpace> bounding_half_spaces(const ConvexHull& hull, const Eigen:
     }
   }
   std::vector<HalfSpace> half_spaces;
-  for (const Eigen::Vector3d& d : directions) half_spaces.push_back(support(hull, R * d.cwiseQuotient(extent)));
+  for (const Eigen::Vector3d& d : directions)
+    half_spaces.push_back(support(hull, R * d.cwiseQuotient(extent)));
   return half_spaces;
 }
 
@@ -79,13 +84,15 @@ struct Corner {
 // n/(d − n·center), the intersection's faces the dual points' hull's vertices, and its
 // corners that hull's triangles. (A corner where more than three planes meet comes once per
 // triangle around it.)
-std::vector<Corner> corners_of(const std::vector<HalfSpace>& half_spaces, const Eigen::Vector3d& center) {
+std::vector<Corner> corners_of(const std::vector<HalfSpace>& half_spaces,
+                               const Eigen::Vector3d& center) {
   std::vector<Eigen::Vector3d> dual;
   std::map<std::array<double, 3>, int> index_of;
   for (std::size_t i = 0; i < half_spaces.size(); ++i) {
     const HalfSpace& h = half_spaces[i];
     dual.push_back(h.normal / -h.height(center));
-    index_of.emplace(std::array<double, 3>{dual.back().x(), dual.back().y(), dual.back().z()}, static_cast<int>(i));
+    index_of.emplace(std::array<double, 3>{dual.back().x(), dual.back().y(), dual.back().z()},
+                     static_cast<int>(i));
   }
   ConvexHull polar = convex_hull(dual);
   std::vector<Corner> corners;
@@ -109,13 +116,14 @@ std::vector<Corner> corners_of(const std::vector<HalfSpace>& half_spaces, const 
 // Half-spaces of hull's faces, added one by one to `half_spaces` until there are `count`:
 // each time the face that cuts deepest into the corner farthest outside the hull (the dual of
 // Quickhull's farthest point). Stops early when no corner is more than `tolerance` outside.
-void add_deepest_cuts(const std::vector<HalfSpace>& faces, const Eigen::Vector3d& center, std::size_t count,
-                      double tolerance, std::vector<HalfSpace>& half_spaces) {
+void add_deepest_cuts(const std::vector<HalfSpace>& faces, const Eigen::Vector3d& center,
+                      std::size_t count, double tolerance, std::vector<HalfSpace>& half_spaces) {
   struct Cut {
     double depth;
     int face;
   };
-  std::map<std::array<int, 3>, Cut> cut_of;  // a corner's deepest cut, by its planes (which never move)
+  std::map<std::array<int, 3>, Cut>
+      cut_of;  // a corner's deepest cut, by its planes (which never move)
   while (half_spaces.size() < count) {
     Cut best{tolerance, -1};
     for (const Corner& corner : corners_of(half_spaces, center)) {
@@ -136,7 +144,8 @@ void add_deepest_cuts(const std::vector<HalfSpace>& faces, const Eigen::Vector3d
 }
 
 // The distinct corner positions: corners closer than `tolerance` are one.
-std::vector<Eigen::Vector3d> distinct_positions(const std::vector<Corner>& corners, double tolerance) {
+std::vector<Eigen::Vector3d> distinct_positions(const std::vector<Corner>& corners,
+                                                double tolerance) {
   std::vector<Eigen::Vector3d> positions;
   for (const Corner& corner : corners) {
     bool known = std::any_of(positions.begin(), positions.end(), [&](const Eigen::Vector3d& p) {
@@ -163,7 +172,8 @@ ConvexHull hull_with_vertex_budget(const ConvexHull& hull, int max_vertices) {
   if (static_cast<int>(hull.vertices.size()) <= max_vertices) return hull;
   Eigen::Vector3d center = mass_properties(hull, 1).center_of_mass;
   double size = 0;
-  for (const Eigen::Vector3d& v : hull.vertices) size = std::max(size, (v - center).lpNorm<Eigen::Infinity>());
+  for (const Eigen::Vector3d& v : hull.vertices)
+    size = std::max(size, (v - center).lpNorm<Eigen::Infinity>());
   double tolerance = 1e-12 * size;
 
   // A polyhedron of F faces has at most 2F − 4 vertices (Euler, every vertex on ≥ 3 faces).

@@ -8,7 +8,9 @@
 namespace sinew {
 namespace {
 
-Eigen::Quaterniond quaternion(const double* xyzw) { return Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]).normalized(); }
+Eigen::Quaterniond quaternion(const double* xyzw) {
+  return Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]).normalized();
+}
 
 }  // namespace
 
@@ -18,13 +20,16 @@ void apply_curve(const KeyframeCurve& curve, double t, JointPose& pose) {
   const int w = curve.width;
   const bool cubic = curve.interpolation == Interpolation::CubicSpline;
   // Element `part` of key k: with CubicSpline 0, 1, 2 = in-tangent, value, out-tangent.
-  auto key = [&](std::size_t k, int part = 1) { return curve.values.data() + (cubic ? (3 * k + part) * w : k * w); };
+  auto key = [&](std::size_t k, int part = 1) {
+    return curve.values.data() + (cubic ? (3 * k + part) * w : k * w);
+  };
   double out[4];
   std::copy(key(0), key(0) + w, out);
   if (t >= T.back()) {
     std::copy(key(T.size() - 1), key(T.size() - 1) + w, out);
   } else if (t > T.front()) {
-    std::size_t k = static_cast<std::size_t>(std::upper_bound(T.begin(), T.end(), t) - T.begin()) - 1;
+    std::size_t k =
+        static_cast<std::size_t>(std::upper_bound(T.begin(), T.end(), t) - T.begin()) - 1;
     double d = T[k + 1] - T[k], u = (t - T[k]) / d;
     if (curve.interpolation == Interpolation::Step) {
       std::copy(key(k), key(k) + w, out);
@@ -35,10 +40,14 @@ void apply_curve(const KeyframeCurve& curve, double t, JointPose& pose) {
       for (int i = 0; i < w; ++i) out[i] = (1 - u) * key(k)[i] + u * key(k + 1)[i];
     } else {
       double u2 = u * u, u3 = u2 * u;
-      double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-      for (int i = 0; i < w; ++i) out[i] = h00 * key(k)[i] + h10 * d * key(k, 2)[i] + h01 * key(k + 1)[i] + h11 * d * key(k + 1, 0)[i];
+      double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2,
+             h11 = u3 - u2;
+      for (int i = 0; i < w; ++i)
+        out[i] = h00 * key(k)[i] + h10 * d * key(k, 2)[i] + h01 * key(k + 1)[i] +
+                 h11 * d * key(k + 1, 0)[i];
       // Opposite keys can blend to nothing: keep the earlier one there.
-      if (curve.path == KeyframeCurve::Path::Rotation && std::hypot(std::hypot(out[0], out[1]), std::hypot(out[2], out[3])) < 1e-12) {
+      if (curve.path == KeyframeCurve::Path::Rotation &&
+          std::hypot(std::hypot(out[0], out[1]), std::hypot(out[2], out[3])) < 1e-12) {
         std::copy(key(k), key(k) + w, out);
       }
     }
@@ -56,9 +65,11 @@ void apply_curve(const KeyframeCurve& curve, double t, JointPose& pose) {
   }
 }
 
-void sample_curves(SkeletonClip& clip, const std::vector<KeyframeCurve>& curves, std::size_t max_frames) {
+void sample_curves(SkeletonClip& clip, const std::vector<KeyframeCurve>& curves,
+                   std::size_t max_frames) {
   if (curves.empty()) throw Error({clip.source, 0}, "the animation moves no joint");
-  if (clip.frames.size() != 1) throw Error({clip.source, 0}, "sampling needs the clip's rest poses as its one frame");
+  if (clip.frames.size() != 1)
+    throw Error({clip.source, 0}, "sampling needs the clip's rest poses as its one frame");
   double start = curves.front().times.front(), end = curves.front().times.back();
   for (const KeyframeCurve& curve : curves) {
     start = std::min(start, curve.times.front());
@@ -66,7 +77,8 @@ void sample_curves(SkeletonClip& clip, const std::vector<KeyframeCurve>& curves,
   }
   const double count = std::floor((end - start) / clip.frame_time + 1e-9) + 1;
   if (!(count <= static_cast<double>(max_frames))) {
-    throw Error({clip.source, 0}, "the animation is too long: more than " + std::to_string(max_frames) + " frames");
+    throw Error({clip.source, 0},
+                "the animation is too long: more than " + std::to_string(max_frames) + " frames");
   }
   const std::vector<JointPose> rest = clip.frames.front();
   clip.frames.clear();

@@ -32,6 +32,7 @@ void apply_curve(const KeyframeCurve& curve, double t, JointPose& pose);
 // one frame every clip.frame_time seconds from the curves' first key to their last, each
 // frame the rest poses with the curves applied. More than `max_frames` frames, or no
 // curves, is a sinew::Error naming clip.source.
-void sample_curves(SkeletonClip& clip, const std::vector<KeyframeCurve>& curves, std::size_t max_frames = 10000000);
+void sample_curves(SkeletonClip& clip, const std::vector<KeyframeCurve>& curves,
+                   std::size_t max_frames = 10000000);
 
 }  // namespace sinew

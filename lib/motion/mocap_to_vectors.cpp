@@ -20,7 +20,8 @@ int end_site_of(const SkeletonClip& clip, int joint) {
 }
 
 ResolvedChain resolve_chain(const SkeletonClip& clip, const std::vector<std::string>& names,
-                            const std::map<std::string, std::string>& joint_map, std::size_t number) {
+                            const std::map<std::string, std::string>& joint_map,
+                            std::size_t number) {
   std::string what = "chain " + std::to_string(number);
   if (names.empty()) throw Error(what + ": no joints named");
   ResolvedChain chain;
@@ -29,8 +30,11 @@ ResolvedChain resolve_chain(const SkeletonClip& clip, const std::vector<std::str
     const std::string& clip_name = mapped == joint_map.end() ? name : mapped->second;
     int index = clip.find_joint(clip_name);
     if (index < 0 || clip.joints[index].end_site) {
-      std::string shown = mapped == joint_map.end() ? "'" + name + "'" : "'" + clip_name + "' (mapped from '" + name + "')";
-      throw Error({clip.source, 0}, what + ": no joint " + shown + "; the joints are: " + clip.joint_names());
+      std::string shown = mapped == joint_map.end()
+                              ? "'" + name + "'"
+                              : "'" + clip_name + "' (mapped from '" + name + "')";
+      throw Error({clip.source, 0},
+                  what + ": no joint " + shown + "; the joints are: " + clip.joint_names());
     }
     chain.joints.push_back(index);
     chain.names.push_back(clip_name);
@@ -41,7 +45,8 @@ ResolvedChain resolve_chain(const SkeletonClip& clip, const std::vector<std::str
     chain.names.push_back(clip.joints[end].name);
   }
   if (chain.joints.size() < 2) {
-    throw Error({clip.source, 0}, what + ": '" + names.front() + "' alone has no End Site: name at least two joints");
+    throw Error({clip.source, 0},
+                what + ": '" + names.front() + "' alone has no End Site: name at least two joints");
   }
   return chain;
 }
@@ -49,12 +54,14 @@ ResolvedChain resolve_chain(const SkeletonClip& clip, const std::vector<std::str
 }  // namespace
 
 std::pair<std::size_t, std::size_t> frame_range(std::size_t count, std::optional<long long> first,
-                                                std::optional<long long> last, const std::string& source) {
+                                                std::optional<long long> last,
+                                                const std::string& source) {
   if (count == 0) throw Error({source, 0}, "the input has no frames");
   long long begin = first.value_or(1), end = last.value_or(static_cast<long long>(count));
   if (begin < 1 || end < begin || end > static_cast<long long>(count)) {
     throw Error({source, 0}, "frames " + std::to_string(begin) + " to " + std::to_string(end) +
-                                 " are not within the input's frames 1 to " + std::to_string(count));
+                                 " are not within the input's frames 1 to " +
+                                 std::to_string(count));
   }
   return {static_cast<std::size_t>(begin - 1), static_cast<std::size_t>(end)};
 }
@@ -65,7 +72,8 @@ Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options) {
   for (std::size_t c = 0; c < options.chains.size(); ++c) {
     chains.push_back(resolve_chain(clip, options.chains[c], options.joint_map, c));
   }
-  auto [begin, end] = frame_range(clip.frames.size(), options.first_frame, options.last_frame, clip.source);
+  auto [begin, end] =
+      frame_range(clip.frames.size(), options.first_frame, options.last_frame, clip.source);
   SkeletonClip kept = clip;
   kept.frames.assign(clip.frames.begin() + static_cast<std::ptrdiff_t>(begin),
                      clip.frames.begin() + static_cast<std::ptrdiff_t>(end));
@@ -80,11 +88,13 @@ Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options) {
     frame.number = static_cast<long long>(f) + 1;
     for (std::size_t c = 0; c < chains.size(); ++c) {
       std::vector<Eigen::Vector3d> points_W;
-      for (int joint : chains[c].joints) points_W.push_back(X_WJ[joint].translation() / options.units_per_metre);
+      for (int joint : chains[c].joints)
+        points_W.push_back(X_WJ[joint].translation() / options.units_per_metre);
       // The root frame: the root joint's turn from the rest pose, in W (formats/vec.md).
       const int root = chains[c].joints.front();
-      frame.chains.push_back(frame_chain(static_cast<int>(c), frame.number, points_W, chains[c].names,
-                                         X_WJ[root].rotation() * R_WJ_rest[root].transpose(), clip.source));
+      frame.chains.push_back(
+          frame_chain(static_cast<int>(c), frame.number, points_W, chains[c].names,
+                      X_WJ[root].rotation() * R_WJ_rest[root].transpose(), clip.source));
     }
     motion.frames.push_back(std::move(frame));
   }
@@ -93,7 +103,8 @@ Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options) {
 }
 
 VectorChain frame_chain(int id, long long number, const std::vector<Eigen::Vector3d>& points_W,
-                        const std::vector<std::string>& names, const Eigen::Matrix3d& R_WR, const std::string& source) {
+                        const std::vector<std::string>& names, const Eigen::Matrix3d& R_WR,
+                        const std::string& source) {
   std::string what = "frame " + std::to_string(number) + ", chain " + std::to_string(id);
   try {
     VectorChain chain = make_vector_chain(id, points_W, names, what);
@@ -104,11 +115,14 @@ VectorChain frame_chain(int id, long long number, const std::vector<Eigen::Vecto
   }
 }
 
-Motion rework_vectors(const Motion& motion, const MocapOptions& options, const std::string& source) {
+Motion rework_vectors(const Motion& motion, const MocapOptions& options,
+                      const std::string& source) {
   if (!options.chains.empty() || !options.joint_map.empty() || options.frame_rate) {
-    throw Error({source, 0}, "already vector chains: chains, joint maps and resampling need skeletal motion");
+    throw Error({source, 0},
+                "already vector chains: chains, joint maps and resampling need skeletal motion");
   }
-  auto [begin, end] = frame_range(motion.frames.size(), options.first_frame, options.last_frame, source);
+  auto [begin, end] =
+      frame_range(motion.frames.size(), options.first_frame, options.last_frame, source);
   Motion out;
   out.frame_time = motion.frame_time;
   for (std::size_t f = begin; f < end; ++f) {

@@ -38,7 +38,8 @@ Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options);
 // Chain `id` of frame `number` through `points_W` (m, in W; named by `names`), with root frame
 // R_WR; a zero-length vector is a sinew::Error naming `source`, the frame and the two points.
 VectorChain frame_chain(int id, long long number, const std::vector<Eigen::Vector3d>& points_W,
-                        const std::vector<std::string>& names, const Eigen::Matrix3d& R_WR, const std::string& source);
+                        const std::vector<std::string>& names, const Eigen::Matrix3d& R_WR,
+                        const std::string& source);
 
 // What mocap-to-vectors does to motion that is already vector chains (a .vec file): keeps
 // the frames of the range, renumbered from 1, and mirrors. Chains, a joint map and
@@ -48,7 +49,8 @@ Motion rework_vectors(const Motion& motion, const MocapOptions& options, const s
 // The frames first..last (1-based, inclusive; unset: the ends) of `count`, as 0-based
 // [begin, end); outside 1..count is a sinew::Error naming `source`.
 std::pair<std::size_t, std::size_t> frame_range(std::size_t count, std::optional<long long> first,
-                                                std::optional<long long> last, const std::string& source);
+                                                std::optional<long long> last,
+                                                const std::string& source);
 
 // The motion reflected in the plane through the origin normal to `axis` (0 = x): points and
 // vectors have that coordinate negated, angles are recomputed, and a root frame R becomes

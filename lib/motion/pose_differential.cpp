@@ -12,10 +12,12 @@ Eigen::Vector3d direction_angles(const Eigen::Vector3d& v) {
           std::atan2(std::hypot(v.x(), v.y()), v.z())};
 }
 
-double rms_differential(const std::vector<Eigen::Vector3d>& angles_a, const std::vector<Eigen::Vector3d>& angles_b) {
+double rms_differential(const std::vector<Eigen::Vector3d>& angles_a,
+                        const std::vector<Eigen::Vector3d>& angles_b) {
   if (angles_a.size() != angles_b.size()) {
     throw Error("chains of different lengths: " + std::to_string(angles_a.size()) + " and " +
-                std::to_string(angles_b.size()) + " vectors (the pose differential pairs them one to one)");
+                std::to_string(angles_b.size()) +
+                " vectors (the pose differential pairs them one to one)");
   }
   if (angles_a.empty()) throw Error("empty chains have no pose differential");
   double sum = 0;
@@ -29,7 +31,8 @@ double rms_differential(const std::vector<Eigen::Vector3d>& angles_a, const std:
 Eigen::Matrix3d root_vector_basis(const Eigen::Vector3d& v_R) {
   if (v_R.squaredNorm() == 0) throw Error("a zero-length root vector gives no local basis");
   Eigen::Vector3d e1 = v_R.normalized();
-  Eigen::Vector3d axis = std::abs(e1.y()) > 0.95 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+  Eigen::Vector3d axis =
+      std::abs(e1.y()) > 0.95 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
   Eigen::Vector3d e2 = (axis - axis.dot(e1) * e1).normalized();
   Eigen::Matrix3d M_b;
   M_b.col(0) = e1;
@@ -58,11 +61,13 @@ std::vector<Eigen::Vector3d> chain_angles(const VectorChain& chain, PoseSpace sp
   Eigen::Matrix3d M_b = chain_basis(chain, space);
   std::vector<Eigen::Vector3d> angles;
   angles.reserve(chain.vectors.size());
-  for (const PoseVector& vector : chain.vectors) angles.push_back(direction_angles(to_local(M_b, vector.coords)));
+  for (const PoseVector& vector : chain.vectors)
+    angles.push_back(direction_angles(to_local(M_b, vector.coords)));
   return angles;
 }
 
-void append_frame_angles(const MotionFrame& frame, PoseSpace space, std::vector<Eigen::Vector3d>& out) {
+void append_frame_angles(const MotionFrame& frame, PoseSpace space,
+                         std::vector<Eigen::Vector3d>& out) {
   for (const VectorChain& chain : frame.chains) {
     std::vector<Eigen::Vector3d> angles = chain_angles(chain, space);
     out.insert(out.end(), angles.begin(), angles.end());

@@ -21,14 +21,17 @@ namespace sinew {
 Eigen::Vector3d direction_angles(const Eigen::Vector3d& v);
 
 // eq. 5.20–5.21: (ε_θ, ε_ω, ε_φ) = angles_b − angles_a, for corresponding vectors.
-inline Eigen::Vector3d angle_differences(const Eigen::Vector3d& angles_a, const Eigen::Vector3d& angles_b) {
+inline Eigen::Vector3d angle_differences(const Eigen::Vector3d& angles_a,
+                                         const Eigen::Vector3d& angles_b) {
   return angles_b - angles_a;
 }
 
 // eq. 5.22: ε_prime, the largest of the three differences. The thesis takes the signed
 // maximum; sinew takes the largest magnitude, so that a pose cannot come out closer by
 // differing in the negative direction.
-inline double epsilon_prime(const Eigen::Vector3d& differences) { return differences.cwiseAbs().maxCoeff(); }
+inline double epsilon_prime(const Eigen::Vector3d& differences) {
+  return differences.cwiseAbs().maxCoeff();
+}
 
 // ε_prime² of two vectors from their angles as three raw doubles each: the inner step of
 // eq. 5.24, written for pose-query's scan over flat tables.
@@ -41,7 +44,8 @@ inline double epsilon_prime_squared(const double* angles_a, const double* angles
 // eq. 5.23–5.24: ε_primeRMS, the root mean square of ε_prime over the n = p corresponding
 // vectors of two chains, each given by its vectors' angles. Chains of different lengths or
 // empty chains are a sinew::Error.
-double rms_differential(const std::vector<Eigen::Vector3d>& angles_a, const std::vector<Eigen::Vector3d>& angles_b);
+double rms_differential(const std::vector<Eigen::Vector3d>& angles_a,
+                        const std::vector<Eigen::Vector3d>& angles_b);
 
 // §5.4.3.4: two poses are the same when ε_primeRMS ≤ δ (the thesis: δ = 0.15 to compare
 // chains, 0.015 to retrieve frames).
@@ -80,7 +84,8 @@ Eigen::Matrix3d chain_basis(const VectorChain& chain, PoseSpace space);
 std::vector<Eigen::Vector3d> chain_angles(const VectorChain& chain, PoseSpace space);
 
 // The angles of every vector of every chain of `frame`, chain after chain, appended to `out`.
-void append_frame_angles(const MotionFrame& frame, PoseSpace space, std::vector<Eigen::Vector3d>& out);
+void append_frame_angles(const MotionFrame& frame, PoseSpace space,
+                         std::vector<Eigen::Vector3d>& out);
 
 // ε_primeRMS between two chains (eq. 5.24) in `space`.
 double chain_differential(const VectorChain& a, const VectorChain& b, PoseSpace space);

@@ -18,11 +18,13 @@ PoseTable make_pose_table(const Motion& motion, PoseSpace space) {
     angles.clear();
     append_frame_angles(frame, space, angles);
     if (angles.size() != table.vectors_per_frame) {
-      throw Error("frame " + std::to_string(frame.number) + " has " + std::to_string(angles.size()) +
-                  " vectors, the first frame " + std::to_string(table.vectors_per_frame));
+      throw Error("frame " + std::to_string(frame.number) + " has " +
+                  std::to_string(angles.size()) + " vectors, the first frame " +
+                  std::to_string(table.vectors_per_frame));
     }
     table.frame_numbers.push_back(frame.number);
-    for (const Eigen::Vector3d& a : angles) table.angles.insert(table.angles.end(), a.data(), a.data() + 3);
+    for (const Eigen::Vector3d& a : angles)
+      table.angles.insert(table.angles.end(), a.data(), a.data() + 3);
   }
   return table;
 }
@@ -37,22 +39,27 @@ bool has_root_frames(const Motion& motion) {
 }
 
 PoseSpace local_space(const Motion& a, const Motion& b) {
-  return has_root_frames(a) && has_root_frames(b) ? PoseSpace::LocalRootFrame : PoseSpace::LocalRootVector;
+  return has_root_frames(a) && has_root_frames(b) ? PoseSpace::LocalRootFrame
+                                                  : PoseSpace::LocalRootVector;
 }
 
 std::size_t frame_index(const Motion& motion, long long number, const std::string& source) {
-  auto found = std::lower_bound(motion.frames.begin(), motion.frames.end(), number,
-                                [](const MotionFrame& frame, long long n) { return frame.number < n; });
+  auto found =
+      std::lower_bound(motion.frames.begin(), motion.frames.end(), number,
+                       [](const MotionFrame& frame, long long n) { return frame.number < n; });
   if (found == motion.frames.end() || found->number != number) {
-    std::string range = motion.frames.empty() ? "no frames"
-                                              : "frames " + std::to_string(motion.frames.front().number) + " to " +
-                                                    std::to_string(motion.frames.back().number);
-    throw Error({source, 0}, "no frame " + std::to_string(number) + " (the file has " + range + ")");
+    std::string range = motion.frames.empty()
+                            ? "no frames"
+                            : "frames " + std::to_string(motion.frames.front().number) + " to " +
+                                  std::to_string(motion.frames.back().number);
+    throw Error({source, 0},
+                "no frame " + std::to_string(number) + " (the file has " + range + ")");
   }
   return static_cast<std::size_t>(found - motion.frames.begin());
 }
 
-std::vector<PoseMatch> find_poses(const PoseTable& table, const double* query, double threshold, std::size_t top) {
+std::vector<PoseMatch> find_poses(const PoseTable& table, const double* query, double threshold,
+                                  std::size_t top) {
   const std::size_t n = table.vectors_per_frame;
   std::vector<PoseMatch> matches;
   if (n == 0) return matches;
@@ -67,9 +74,12 @@ std::vector<PoseMatch> find_poses(const PoseTable& table, const double* query, d
     double rms = std::sqrt(sum / static_cast<double>(n));
     if (same_pose(rms, threshold)) matches.push_back({table.frame_numbers[f], rms});
   }
-  auto better = [](const PoseMatch& a, const PoseMatch& b) { return a.rms != b.rms ? a.rms < b.rms : a.frame < b.frame; };
+  auto better = [](const PoseMatch& a, const PoseMatch& b) {
+    return a.rms != b.rms ? a.rms < b.rms : a.frame < b.frame;
+  };
   if (top > 0 && top < matches.size()) {
-    std::partial_sort(matches.begin(), matches.begin() + static_cast<std::ptrdiff_t>(top), matches.end(), better);
+    std::partial_sort(matches.begin(), matches.begin() + static_cast<std::ptrdiff_t>(top),
+                      matches.end(), better);
     matches.resize(top);
   } else {
     std::sort(matches.begin(), matches.end(), better);

@@ -19,7 +19,9 @@ struct PoseTable {
   std::vector<double> angles;
 
   std::size_t frames() const { return frame_numbers.size(); }
-  const double* frame_angles(std::size_t index) const { return angles.data() + index * vectors_per_frame * 3; }
+  const double* frame_angles(std::size_t index) const {
+    return angles.data() + index * vectors_per_frame * 3;
+  }
 };
 
 PoseTable make_pose_table(const Motion& motion, PoseSpace space);
@@ -43,6 +45,7 @@ struct PoseMatch {
 // Every frame of `table` whose ε_primeRMS against `query` (vectors_per_frame angle triples,
 // in the table's space) is ≤ `threshold`, best first (ties by frame number), at most `top`
 // of them (0: all). The same verdict and value as rms_differential() and same_pose().
-std::vector<PoseMatch> find_poses(const PoseTable& table, const double* query, double threshold, std::size_t top = 0);
+std::vector<PoseMatch> find_poses(const PoseTable& table, const double* query, double threshold,
+                                  std::size_t top = 0);
 
 }  // namespace sinew

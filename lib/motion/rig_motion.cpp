@@ -10,21 +10,25 @@ namespace {
 
 // Per column, the (joint, axis) of `joints` it names, or (−1, −1); two columns naming one
 // coordinate are an Error.
-std::vector<std::pair<int, int>> match_columns(const std::vector<Joint>& joints, const std::vector<std::string>& columns) {
+std::vector<std::pair<int, int>> match_columns(const std::vector<Joint>& joints,
+                                               const std::vector<std::string>& columns) {
   std::vector<std::pair<int, int>> matches;
   for (const std::string& column : columns) {
     std::pair<int, int> match{-1, -1};
     for (std::size_t j = 0; j < joints.size() && match.first < 0; ++j) {
       const Joint& joint = joints[j];
       for (std::size_t a = 0; a < joint.axes.size(); ++a) {
-        bool named = column == joint.name + "_" + joint.axes[a].name || column == joint.name + "." + joint.axes[a].name ||
+        bool named = column == joint.name + "_" + joint.axes[a].name ||
+                     column == joint.name + "." + joint.axes[a].name ||
                      (joint.axes.size() == 1 && column == joint.name);
         if (named) match = {static_cast<int>(j), static_cast<int>(a)};
       }
     }
     if (match.first >= 0) {
       for (std::size_t c = 0; c < matches.size(); ++c) {
-        if (matches[c] == match) throw Error("columns '" + columns[c] + "' and '" + column + "' drive the same coordinate");
+        if (matches[c] == match)
+          throw Error("columns '" + columns[c] + "' and '" + column +
+                      "' drive the same coordinate");
       }
     }
     matches.push_back(match);
@@ -34,7 +38,8 @@ std::vector<std::pair<int, int>> match_columns(const std::vector<Joint>& joints,
 
 // The values of `matches`' coordinates at row `k`, in q (shaped as the joints' axes).
 void set_coordinates(const std::vector<Joint>& joints, const CoordinateTable& table,
-                     const std::vector<std::pair<int, int>>& matches, std::size_t k, JointCoordinates& q) {
+                     const std::vector<std::pair<int, int>>& matches, std::size_t k,
+                     JointCoordinates& q) {
   const double radians_per_degree = std::acos(-1.0) / 180;
   for (std::size_t c = 0; c < matches.size(); ++c) {
     auto [joint, axis] = matches[c];
@@ -46,25 +51,27 @@ void set_coordinates(const std::vector<Joint>& joints, const CoordinateTable& ta
 
 }  // namespace
 
-CoordinateColumns match_coordinate_columns(const Rig& rig, const std::vector<std::string>& columns) {
+CoordinateColumns match_coordinate_columns(const Rig& rig,
+                                           const std::vector<std::string>& columns) {
   CoordinateColumns result;
   result.coordinate = match_columns(rig.joints, columns);
   result.base_coordinate = match_columns(rig.base_joints, columns);
   for (std::size_t c = 0; c < columns.size(); ++c) {
-    if (result.coordinate[c].first < 0 && result.base_coordinate[c].first < 0) result.unused.push_back(columns[c]);
+    if (result.coordinate[c].first < 0 && result.base_coordinate[c].first < 0)
+      result.unused.push_back(columns[c]);
   }
   return result;
 }
 
-JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table, const CoordinateColumns& columns,
-                                std::size_t k) {
+JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table,
+                                const CoordinateColumns& columns, std::size_t k) {
   JointCoordinates q = rest_coordinates(rig);
   set_coordinates(rig.joints, table, columns.coordinate, k, q);
   return q;
 }
 
-Eigen::Isometry3d root_pose_at(const Rig& rig, const CoordinateTable& table, const CoordinateColumns& columns,
-                               std::size_t k) {
+Eigen::Isometry3d root_pose_at(const Rig& rig, const CoordinateTable& table,
+                               const CoordinateColumns& columns, std::size_t k) {
   JointCoordinates q = rest_base_coordinates(rig);
   set_coordinates(rig.base_joints, table, columns.base_coordinate, k, q);
   return root_pose(rig, q);
@@ -101,8 +108,8 @@ struct ResolvedChain {
   const EndEffector* end_effector = nullptr;
 };
 
-ResolvedChain resolve_rig_chain(const Rig& rig, const std::vector<std::string>& names, std::size_t number,
-                           const std::string& source) {
+ResolvedChain resolve_rig_chain(const Rig& rig, const std::vector<std::string>& names,
+                                std::size_t number, const std::string& source) {
   ResolvedChain chain;
   std::string what = "chain " + std::to_string(number);
   for (const std::string& name : names) {
@@ -110,7 +117,8 @@ ResolvedChain resolve_rig_chain(const Rig& rig, const std::vector<std::string>& 
     if (!joint) {
       std::string joints;
       for (const Joint& j : rig.joints) joints += (joints.empty() ? "" : ", ") + j.name;
-      throw Error({source, 0}, what + ": rig '" + rig.name + "' has no joint '" + name + "'; its joints are: " + joints);
+      throw Error({source, 0}, what + ": rig '" + rig.name + "' has no joint '" + name +
+                                   "'; its joints are: " + joints);
     }
     chain.joints.push_back(static_cast<int>(joint - rig.joints.data()));
     chain.names.push_back(name);
@@ -119,49 +127,65 @@ ResolvedChain resolve_rig_chain(const Rig& rig, const std::vector<std::string>& 
   chain.end_effector = rig.end_effector_on(last.child);
   if (chain.end_effector) chain.names.push_back(chain.end_effector->name);
   if (chain.names.size() < 2) {
-    throw Error({source, 0}, what + ": '" + names.front() + "' alone does not carry the end effector: name at least two joints");
+    throw Error({source, 0},
+                what + ": '" + names.front() +
+                    "' alone does not carry the end effector: name at least two joints");
   }
   return chain;
 }
 
 }  // namespace
 
-Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const MocapOptions& options,
+Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table,
+                             const MocapOptions& options,
                              std::vector<std::string>* unused_columns) {
   if (options.chains.empty()) throw Error("no chain to extract: name one");
-  for (std::size_t c = 0; c < options.chains.size(); ++c) resolve_rig_chain(rig, options.chains[c], c, table.source);
+  for (std::size_t c = 0; c < options.chains.size(); ++c)
+    resolve_rig_chain(rig, options.chains[c], c, table.source);
   CoordinateColumns columns = match_coordinate_columns(rig, table.columns);
   if (unused_columns) *unused_columns = columns.unused;
   if (columns.unused.size() == table.columns.size()) {
-    throw Error({table.source, 0}, "no column names a coordinate of rig '" + rig.name + "' (<joint>_<axis>, <joint>.<axis>, or <joint>)");
+    throw Error({table.source, 0}, "no column names a coordinate of rig '" + rig.name +
+                                       "' (<joint>_<axis>, <joint>.<axis>, or <joint>)");
   }
-  auto [begin, end] = frame_range(table.rows.size(), options.first_frame, options.last_frame, table.source);
+  auto [begin, end] =
+      frame_range(table.rows.size(), options.first_frame, options.last_frame, table.source);
   CoordinateTable kept = table;
-  kept.times.assign(table.times.begin() + static_cast<std::ptrdiff_t>(begin), table.times.begin() + static_cast<std::ptrdiff_t>(end));
-  kept.rows.assign(table.rows.begin() + static_cast<std::ptrdiff_t>(begin), table.rows.begin() + static_cast<std::ptrdiff_t>(end));
+  kept.times.assign(table.times.begin() + static_cast<std::ptrdiff_t>(begin),
+                    table.times.begin() + static_cast<std::ptrdiff_t>(end));
+  kept.rows.assign(table.rows.begin() + static_cast<std::ptrdiff_t>(begin),
+                   table.rows.begin() + static_cast<std::ptrdiff_t>(end));
   if (options.frame_rate) kept = resample_table(kept, *options.frame_rate);
 
   Motion motion;
   if (options.frame_rate) {
     motion.frame_time = 1 / *options.frame_rate;
   } else if (kept.times.size() > 1) {
-    double step = (kept.times.back() - kept.times.front()) / static_cast<double>(kept.times.size() - 1);
+    double step =
+        (kept.times.back() - kept.times.front()) / static_cast<double>(kept.times.size() - 1);
     bool uniform = true;
     // Tables often write times to six decimals: uniform within 1e-4 of a step.
-    for (std::size_t k = 1; k < kept.times.size(); ++k) uniform = uniform && std::abs(kept.times[k] - kept.times[k - 1] - step) <= 1e-4 * step;
+    for (std::size_t k = 1; k < kept.times.size(); ++k)
+      uniform = uniform && std::abs(kept.times[k] - kept.times[k - 1] - step) <= 1e-4 * step;
     if (uniform) motion.frame_time = step;
   }
   std::vector<RigPose> poses;
-  for (std::size_t k = 0; k < kept.rows.size(); ++k) poses.push_back(forward_kinematics(rig, coordinates_at(rig, kept, columns, k), root_pose_at(rig, kept, columns, k)));
-  motion.frames = rig_poses_to_vectors(rig, poses, motion.frame_time, options.chains, table.source).frames;
+  for (std::size_t k = 0; k < kept.rows.size(); ++k)
+    poses.push_back(forward_kinematics(rig, coordinates_at(rig, kept, columns, k),
+                                       root_pose_at(rig, kept, columns, k)));
+  motion.frames =
+      rig_poses_to_vectors(rig, poses, motion.frame_time, options.chains, table.source).frames;
   if (options.mirror_axis) mirror_motion(motion, *options.mirror_axis);
   return motion;
 }
 
-Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, std::optional<double> frame_time,
-                            const std::vector<std::vector<std::string>>& chain_names, const std::string& source) {
+Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses,
+                            std::optional<double> frame_time,
+                            const std::vector<std::vector<std::string>>& chain_names,
+                            const std::string& source) {
   std::vector<ResolvedChain> chains;
-  for (std::size_t c = 0; c < chain_names.size(); ++c) chains.push_back(resolve_rig_chain(rig, chain_names[c], c, source));
+  for (std::size_t c = 0; c < chain_names.size(); ++c)
+    chains.push_back(resolve_rig_chain(rig, chain_names[c], c, source));
   Motion motion;
   motion.frame_time = frame_time;
   for (std::size_t k = 0; k < poses.size(); ++k) {
@@ -171,12 +195,13 @@ Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, s
     for (std::size_t c = 0; c < chains.size(); ++c) {
       std::vector<Eigen::Vector3d> points_W;
       for (int joint : chains[c].joints) points_W.push_back(pose.X_WJ[joint].translation());
-      if (const EndEffector* end = chains[c].end_effector) points_W.push_back(pose.X_WB[rig.body_index(end->body)] * end->p_BE_B);
+      if (const EndEffector* end = chains[c].end_effector)
+        points_W.push_back(pose.X_WB[rig.body_index(end->body)] * end->p_BE_B);
       // The root bone's frame: the body the chain's first vector lies on, the first joint's
       // child (world axes at rest, as a BVH joint's; see formats/rig.md).
       int root_body = rig.body_index(rig.joints[chains[c].joints.front()].child);
-      frame.chains.push_back(frame_chain(static_cast<int>(c), frame.number, points_W, chains[c].names,
-                                         pose.X_WB[root_body].linear(), source));
+      frame.chains.push_back(frame_chain(static_cast<int>(c), frame.number, points_W,
+                                         chains[c].names, pose.X_WB[root_body].linear(), source));
     }
     motion.frames.push_back(std::move(frame));
   }
@@ -184,7 +209,9 @@ Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, s
 }
 
 std::vector<std::vector<std::string>> end_effector_chains(const Rig& rig) {
-  if (rig.end_effectors.empty()) throw Error("rig '" + rig.name + "' has no end effector to end a chain at: name the chain's joints");
+  if (rig.end_effectors.empty())
+    throw Error("rig '" + rig.name +
+                "' has no end effector to end a chain at: name the chain's joints");
   std::vector<std::vector<std::string>> chains;
   for (const EndEffector& end : rig.end_effectors) {
     // Up from the end effector's body to the linkID joint, then reversed.
@@ -194,8 +221,9 @@ std::vector<std::vector<std::string>> end_effector_chains(const Rig& rig) {
       if (joint->name == end.chain_start_joint) break;
     }
     if (chain.empty() || chain.back() != end.chain_start_joint) {
-      throw Error("rig '" + rig.name + "': end effector " + end.name + "'s linkID joint '" + end.chain_start_joint +
-                  "' is not on the way from the root to its body " + end.body + ": name the chain's joints");
+      throw Error("rig '" + rig.name + "': end effector " + end.name + "'s linkID joint '" +
+                  end.chain_start_joint + "' is not on the way from the root to its body " +
+                  end.body + ": name the chain's joints");
     }
     chains.emplace_back(chain.rbegin(), chain.rend());
   }

@@ -37,13 +37,13 @@ struct CoordinateColumns {
 CoordinateColumns match_coordinate_columns(const Rig& rig, const std::vector<std::string>& columns);
 
 // The rig's coordinates at row `k` of `table` (rad, m); coordinates no column drives stay 0.
-JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table, const CoordinateColumns& columns,
-                                std::size_t k);
+JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table,
+                                const CoordinateColumns& columns, std::size_t k);
 
 // The root's pose at row `k`: its base joints at the row's values (0 where no column drives
 // them), through root_pose(); the rest pose for a rig without base joints.
-Eigen::Isometry3d root_pose_at(const Rig& rig, const CoordinateTable& table, const CoordinateColumns& columns,
-                               std::size_t k);
+Eigen::Isometry3d root_pose_at(const Rig& rig, const CoordinateTable& table,
+                               const CoordinateColumns& columns, std::size_t k);
 
 // The vector chains of the rig moved by `table`, in metres, frames numbered from 1: per
 // chain (options.chains, names of rig joints) the points are the joints' origins, and, where
@@ -53,15 +53,18 @@ Eigen::Isometry3d root_pose_at(const Rig& rig, const CoordinateTable& table, con
 // the coordinates); otherwise each row is a frame. Columns that drive nothing are listed in
 // `unused_columns`. Unknown joints, a table without rows, or nothing the table drives are a
 // sinew::Error.
-Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table, const MocapOptions& options,
+Motion rig_motion_to_vectors(const Rig& rig, const CoordinateTable& table,
+                             const MocapOptions& options,
                              std::vector<std::string>* unused_columns = nullptr);
 
 // The vector chains of the rig at `poses` (one per frame, numbered from 1), built as
 // rig_motion_to_vectors builds them: per chain (names of rig joints) the joints' origins and,
 // where the last joint's child carries an end effector, that end effector; the root frame is
 // that of the body the first vector lies on. `source` names the poses' origin in messages.
-Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses, std::optional<double> frame_time,
-                            const std::vector<std::vector<std::string>>& chains, const std::string& source);
+Motion rig_poses_to_vectors(const Rig& rig, const std::vector<RigPose>& poses,
+                            std::optional<double> frame_time,
+                            const std::vector<std::vector<std::string>>& chains,
+                            const std::string& source);
 
 // The rig's own chains, one per end effector in Rig::end_effectors order: from the end
 // effector's linkID joint (EndEffector::chain_start_joint) down through the joints to its

@@ -27,11 +27,13 @@ std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip, std::siz
   return world_transforms(clip, clip.frames.at(frame));
 }
 
-std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip, const std::vector<JointPose>& poses) {
+std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip,
+                                              const std::vector<JointPose>& poses) {
   std::vector<Eigen::Affine3d> X_WJ(clip.joints.size());
   for (std::size_t j = 0; j < clip.joints.size(); ++j) {
     const JointPose& pose = poses[j];
-    Eigen::Affine3d X_PJ = Eigen::Translation3d(pose.translation) * pose.rotation * Eigen::Scaling(pose.scale);
+    Eigen::Affine3d X_PJ =
+        Eigen::Translation3d(pose.translation) * pose.rotation * Eigen::Scaling(pose.scale);
     int parent = clip.joints[j].parent;
     X_WJ[j] = parent < 0 ? X_PJ : X_WJ[parent] * X_PJ;
   }
@@ -65,7 +67,8 @@ SkeletonClip resample(const SkeletonClip& clip, double frame_time) {
   // The 1e-9 keeps a last frame that lands on the clip's end despite rounding.
   const auto count = static_cast<std::size_t>(std::floor(duration / frame_time + 1e-9)) + 1;
   for (std::size_t k = 0; k < count; ++k) {
-    double u = std::min(static_cast<double>(k) * frame_time / clip.frame_time, static_cast<double>(last));
+    double u =
+        std::min(static_cast<double>(k) * frame_time / clip.frame_time, static_cast<double>(last));
     auto i = std::min(static_cast<std::size_t>(std::floor(u)), last);
     double t = u - static_cast<double>(i);
     if (i == last) {
@@ -73,7 +76,8 @@ SkeletonClip resample(const SkeletonClip& clip, double frame_time) {
       continue;
     }
     std::vector<JointPose> poses(clip.joints.size());
-    for (std::size_t j = 0; j < clip.joints.size(); ++j) poses[j] = interpolate(clip.frames[i][j], clip.frames[i + 1][j], t);
+    for (std::size_t j = 0; j < clip.joints.size(); ++j)
+      poses[j] = interpolate(clip.frames[i][j], clip.frames[i + 1][j], t);
     out.frames.push_back(std::move(poses));
   }
   return out;

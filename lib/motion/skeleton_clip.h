@@ -26,12 +26,12 @@ struct JointPose {
 };
 
 struct SkeletonClip {
-  std::string source;                 // the file it came from, for messages
+  std::string source;  // the file it came from, for messages
   // The length unit the file declares, as how many make a metre (FBX's UnitScaleFactor);
   // unset where the format has none of its own.
   std::optional<double> units_per_metre;
-  std::vector<SkeletonJoint> joints;  // every parent before its children
-  double frame_time = 1.0 / 30;       // s
+  std::vector<SkeletonJoint> joints;           // every parent before its children
+  double frame_time = 1.0 / 30;                // s
   std::vector<std::vector<JointPose>> frames;  // frames[f][j]: joint j at frame f
   // Each joint's pose at the skeleton's rest pose, which root frames are measured from
   // (formats/vec.md): a BVH's HIERARCHY (every channel 0), a glTF's or FBX's node transforms
@@ -46,7 +46,8 @@ struct SkeletonClip {
 // Forward kinematics: X_WJ of every joint at frame `frame` (0-based), in the clip's unit.
 std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip, std::size_t frame);
 // The same of the joints at `poses` (one per joint: a frame, or the rest pose).
-std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip, const std::vector<JointPose>& poses);
+std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip,
+                                              const std::vector<JointPose>& poses);
 
 // R_WJ(rest) of every joint: its world orientation at the rest pose (SkeletonClip::rest).
 std::vector<Eigen::Matrix3d> rest_orientations(const SkeletonClip& clip);

@@ -6,7 +6,8 @@
 namespace sinew {
 
 VectorChain make_vector_chain(int id, const std::vector<Eigen::Vector3d>& points_W,
-                              const std::vector<std::string>& point_names, const std::string& what) {
+                              const std::vector<std::string>& point_names,
+                              const std::string& what) {
   if (points_W.size() < 2) throw Error(what + ": a chain needs at least two points");
   VectorChain chain;
   chain.id = id;

@@ -20,7 +20,7 @@ struct PoseVector {
 
 struct VectorChain {
   int id = 0;
-  std::vector<PoseVector> vectors;                   // root first
+  std::vector<PoseVector> vectors;                    // root first
   Eigen::Vector3d endnode = Eigen::Vector3d::Zero();  // m, in W: where the last vector ends
   // R_WR, the root bone's full orientation where the source knows it (a BVH or glTF joint,
   // a rig body): its columns are the root frame's x, y, z axes in W. sinew's extension of

@@ -20,7 +20,8 @@ int muscle_index(const Rig& rig, const std::string& name, const SourceLocation& 
   for (std::size_t i = 0; i < rig.muscles.size(); ++i) {
     if (rig.muscles[i].name == name) return static_cast<int>(i);
   }
-  throw Error(where, "unknown muscle '" + name + "' (the rig's muscles: " + muscle_names(rig) + ")");
+  throw Error(where,
+              "unknown muscle '" + name + "' (the rig's muscles: " + muscle_names(rig) + ")");
 }
 
 std::string muscle_names(const Rig& rig) {
@@ -35,7 +36,8 @@ ConstantActivations::ConstantActivations(Eigen::VectorXd a) : a_(std::move(a)) {
   }
 }
 
-ConstantActivations::ConstantActivations(const Rig& rig, const std::vector<std::pair<std::string, double>>& named,
+ConstantActivations::ConstantActivations(const Rig& rig,
+                                         const std::vector<std::pair<std::string, double>>& named,
                                          const SourceLocation& where)
     : a_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rig.muscles.size()))) {
   for (const auto& [name, value] : named) {
@@ -45,20 +47,25 @@ ConstantActivations::ConstantActivations(const Rig& rig, const std::vector<std::
   }
 }
 
-void ConstantActivations::activations(int, double, const std::vector<Eigen::Isometry3d>&, Eigen::VectorXd& a) { a = a_; }
+void ConstantActivations::activations(int, double, const std::vector<Eigen::Isometry3d>&,
+                                      Eigen::VectorXd& a) {
+  a = a_;
+}
 
 TableActivations::TableActivations(int muscle_count, std::vector<std::pair<int, TimeCurve>> columns)
     : muscle_count_(muscle_count), columns_(std::move(columns)) {
   if (columns_.empty()) throw Error("an activation table needs a column for at least one muscle");
   for (const auto& [muscle, curve] : columns_) {
-    if (muscle < 0 || muscle >= muscle_count_) throw Error("activation table column for a muscle the rig lacks");
+    if (muscle < 0 || muscle >= muscle_count_)
+      throw Error("activation table column for a muscle the rig lacks");
     for (double value : curve.values()) {
       if (!is_activation(value)) throw Error(outside_range(value));
     }
   }
 }
 
-void TableActivations::activations(int, double time, const std::vector<Eigen::Isometry3d>&, Eigen::VectorXd& a) {
+void TableActivations::activations(int, double time, const std::vector<Eigen::Isometry3d>&,
+                                   Eigen::VectorXd& a) {
   a.setZero(muscle_count_);
   for (const auto& [muscle, curve] : columns_) a[muscle] = curve.at(time);
 }

@@ -20,7 +20,8 @@ class ActivationSource {
   // The activation of every muscle (Rig::muscles order, each in [0, 1]) for motion frame
   // `frame` (0-based) at `time` (s), the bodies being at X_WB (Rig::bodies order: the
   // simulated pose, for controllers with state feedback). `a` comes sized.
-  virtual void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB, Eigen::VectorXd& a) = 0;
+  virtual void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB,
+                           Eigen::VectorXd& a) = 0;
 };
 
 // The index of the muscle named `name` in `rig`, or an Error at `where` listing the rig's
@@ -38,7 +39,8 @@ class ConstantActivations final : public ActivationSource {
   // value outside [0, 1], is an Error at `where` (the option or file that gave them).
   ConstantActivations(const Rig& rig, const std::vector<std::pair<std::string, double>>& named,
                       const SourceLocation& where = {});
-  void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB, Eigen::VectorXd& a) override;
+  void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB,
+                   Eigen::VectorXd& a) override;
 
  private:
   Eigen::VectorXd a_;
@@ -50,7 +52,8 @@ class TableActivations final : public ActivationSource {
  public:
   // `columns`: (muscle index, its curve), values in [0, 1] (else an Error); at least one.
   TableActivations(int muscle_count, std::vector<std::pair<int, TimeCurve>> columns);
-  void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB, Eigen::VectorXd& a) override;
+  void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB,
+                   Eigen::VectorXd& a) override;
   double end_time() const;  // s, of the latest row
 
  private:

@@ -19,16 +19,21 @@ inline Eigen::Vector3d unit_from_to(const Eigen::Vector3d& a, const Eigen::Vecto
 
 // eq. 5.40: τ_i(t) = a_i(t)·|F|. The tension of muscle i (N) at activation a ∈ [0, 1] and force
 // magnitude |F| (N). Linear in a, so scaling |F| retimes a motion (§6.4.1.2).
-inline double muscle_tension(double activation, double force_magnitude) { return activation * force_magnitude; }
+inline double muscle_tension(double activation, double force_magnitude) {
+  return activation * force_magnitude;
+}
 
 // eq. 4.11: |F_m| = a_1·F + a_2·F + … + a_n·F, the force of a muscle group summed over its n
 // strands. sinew drives a group's strands with one activation and splits F equally between
 // them, so each strand carries `group_tension` / n and the strands add up to a·F.
-inline double strand_tension(double group_tension, int strand_count) { return group_tension / strand_count; }
+inline double strand_tension(double group_tension, int strand_count) {
+  return group_tension / strand_count;
+}
 
 // eq. 4.10: V = t̂ + n̂, the unit tangent from a locator towards the preceding one on the path
 // (m, any frame; both points in it). Coincident points give no tangent (zero).
-inline Eigen::Vector3d tangent_to_preceding(const Eigen::Vector3d& p_locator, const Eigen::Vector3d& p_preceding) {
+inline Eigen::Vector3d tangent_to_preceding(const Eigen::Vector3d& p_locator,
+                                            const Eigen::Vector3d& p_preceding) {
   return detail::unit_from_to(p_locator, p_preceding);
 }
 
@@ -42,7 +47,8 @@ inline Eigen::Vector3d thesis_locator_force(double tension, const Eigen::Vector3
 
 // The via-point model's force on the segment's far end: `tension` (N) pulling the point p_to
 // towards p_from (m, any frame). The near end gets the opposite force. Coincident points: zero.
-inline Eigen::Vector3d via_point_pull(double tension, const Eigen::Vector3d& p_from, const Eigen::Vector3d& p_to) {
+inline Eigen::Vector3d via_point_pull(double tension, const Eigen::Vector3d& p_from,
+                                      const Eigen::Vector3d& p_to) {
   // One division, not a unit vector's three and a product: this runs for every segment at
   // every physics step.
   const Eigen::Vector3d d = p_from - p_to;

@@ -37,8 +37,8 @@ namespace sinew {
 struct JointWrap {
   int frame_body = 0;
   Eigen::Vector3d p_O = Eigen::Vector3d::Zero();  // m: a point of the axis (the joint's origin)
-  Eigen::Vector3d u = Eigen::Vector3d::UnitZ();    // unit axis direction
-  double radius = 0;                                // m, > 0
+  Eigen::Vector3d u = Eigen::Vector3d::UnitZ();   // unit axis direction
+  double radius = 0;                              // m, > 0
   // The side the tendon passes the axis on, travelling from its point on the parent to its
   // point on the child: the sign of signed_axis_distance of the two at the rest pose.
   int side = 1;
@@ -49,8 +49,8 @@ struct JointWrap {
 // the axis counterclockwise about u (the axis on its left). Its magnitude is the moment arm
 // about the axis of a pull along the line. All points in one frame; zero for points whose
 // projections coincide.
-double signed_axis_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& O,
-                            const Eigen::Vector3d& u);
+double signed_axis_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                            const Eigen::Vector3d& O, const Eigen::Vector3d& u);
 
 namespace detail {
 
@@ -79,13 +79,16 @@ inline Eigen::Vector3d tangent_point(const Eigen::Vector3d& p, double rho2, doub
 //
 // Defined in this header: the via-point model calls it for every wrapped segment at every
 // physics step, and inlined there it costs less (bench-simulate).
-inline std::optional<Eigen::Vector3d> wrap_exit_point(const Eigen::Vector3d& p_parent, const Eigen::Vector3d& p_child,
-                                                      const Eigen::Vector3d& O, const Eigen::Vector3d& u,
-                                                      double radius, int side) {
+inline std::optional<Eigen::Vector3d> wrap_exit_point(const Eigen::Vector3d& p_parent,
+                                                      const Eigen::Vector3d& p_child,
+                                                      const Eigen::Vector3d& O,
+                                                      const Eigen::Vector3d& u, double radius,
+                                                      int side) {
   const double R = radius;
   const Eigen::Vector3d r_parent = p_parent - O, r_child = p_child - O;
   const double h_parent = r_parent.dot(u), h_child = r_child.dot(u);
-  const Eigen::Vector3d a = r_parent - h_parent * u, b = r_child - h_child * u;  // in the plane normal to u
+  const Eigen::Vector3d a = r_parent - h_parent * u,
+                        b = r_child - h_child * u;  // in the plane normal to u
   const Eigen::Vector3d d = b - a;
   const double length2 = d.squaredNorm();
   // The line clears the cylinder: signed_axis_distance(p_parent, p_child)·side ≥ R, that is

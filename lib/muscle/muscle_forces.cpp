@@ -7,15 +7,16 @@ namespace sinew {
 namespace {
 
 // The thesis model's forces along one strand carrying `tension` (fig. 4.13).
-void thesis_strand_forces(const TendonPath& path, const std::vector<Eigen::Isometry3d>& X_WB, double tension,
-                          std::vector<PointForce>& forces) {
+void thesis_strand_forces(const TendonPath& path, const std::vector<Eigen::Isometry3d>& X_WB,
+                          double tension, std::vector<PointForce>& forces) {
   Eigen::Vector3d p_preceding_W = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < path.points.size(); ++k) {
     const TendonPoint& point = path.points[k];
     const Eigen::Isometry3d& X = X_WB[point.body];
     const Eigen::Vector3d p_W = X * point.p_BT_B;
     if (!point.kinematic) {
-      const Eigen::Vector3d tangent_W = k == 0 ? Eigen::Vector3d::Zero() : tangent_to_preceding(p_W, p_preceding_W);
+      const Eigen::Vector3d tangent_W =
+          k == 0 ? Eigen::Vector3d::Zero() : tangent_to_preceding(p_W, p_preceding_W);
       const Eigen::Vector3d normal_W = X.linear() * point.normal_B;
       forces.push_back({point.body, thesis_locator_force(tension, normal_W, tangent_W), p_W});
     }
@@ -26,8 +27,8 @@ void thesis_strand_forces(const TendonPath& path, const std::vector<Eigen::Isome
 // The via-point model's forces along one strand carrying `tension`: each segment across two
 // bodies pulls its ends together; with `wrap`, a segment wrapped at its joint pulls from
 // where it leaves the joint's cylinder, on the parent (joint_wrap.h).
-void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Isometry3d>& X_WB, double tension,
-                             bool wrap, std::vector<PointForce>& forces) {
+void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Isometry3d>& X_WB,
+                             double tension, bool wrap, std::vector<PointForce>& forces) {
   for (const TendonCrossing& crossing : path.crossings) {
     const TendonPoint& from = path.points[crossing.k - 1];
     const TendonPoint& to = path.points[crossing.k];
@@ -38,8 +39,8 @@ void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Is
       const Eigen::Isometry3d& X = X_WB[w.frame_body];
       Eigen::Vector3d& p_parent_W = crossing.parent_first ? p_from_W : p_to_W;
       const Eigen::Vector3d& p_child_W = crossing.parent_first ? p_to_W : p_from_W;
-      if (const std::optional<Eigen::Vector3d> exit_W =
-              wrap_exit_point(p_parent_W, p_child_W, X * w.p_O, X.linear() * w.u, w.radius, w.side)) {
+      if (const std::optional<Eigen::Vector3d> exit_W = wrap_exit_point(
+              p_parent_W, p_child_W, X * w.p_O, X.linear() * w.u, w.radius, w.side)) {
         p_parent_W = *exit_W;
       }
     }
@@ -49,8 +50,9 @@ void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Is
   }
 }
 
-const EnumName<MuscleModel> kMuscleModels[] = {
-    {MuscleModel::ViaPoint, "via-point"}, {MuscleModel::Straight, "straight"}, {MuscleModel::Thesis, "thesis"}};
+const EnumName<MuscleModel> kMuscleModels[] = {{MuscleModel::ViaPoint, "via-point"},
+                                               {MuscleModel::Straight, "straight"},
+                                               {MuscleModel::Thesis, "thesis"}};
 
 }  // namespace
 
@@ -62,8 +64,9 @@ std::optional<MuscleModel> parse_muscle_model(const std::string& name) {
   return model;
 }
 
-void muscle_forces(const MusclePaths& paths, MuscleModel model, const std::vector<Eigen::Isometry3d>& X_WB,
-                   const Eigen::VectorXd& tension, std::vector<PointForce>& forces) {
+void muscle_forces(const MusclePaths& paths, MuscleModel model,
+                   const std::vector<Eigen::Isometry3d>& X_WB, const Eigen::VectorXd& tension,
+                   std::vector<PointForce>& forces) {
   forces.clear();
   for (const TendonPath& path : paths.strands) {
     const double t = strand_tension(tension[path.muscle], path.strand_count);

@@ -43,7 +43,8 @@ std::vector<std::string> muscle_model_names();  // every name, for an option's c
 // Muscles only pull: a negative tension is treated as 0. The via-point model skips segments
 // whose ends lie on one body (their forces cancel on it). Forces on kinematic bodies, which
 // nothing but their animation moves, are left out.
-void muscle_forces(const MusclePaths& paths, MuscleModel model, const std::vector<Eigen::Isometry3d>& X_WB,
-                   const Eigen::VectorXd& tension, std::vector<PointForce>& forces);
+void muscle_forces(const MusclePaths& paths, MuscleModel model,
+                   const std::vector<Eigen::Isometry3d>& X_WB, const Eigen::VectorXd& tension,
+                   std::vector<PointForce>& forces);
 
 }  // namespace sinew

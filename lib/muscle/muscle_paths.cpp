@@ -4,8 +4,9 @@
 
 namespace sinew {
 
-std::optional<JointWrap> joint_wrap(const Rig& rig, const Joint& joint, int parent, const Eigen::Vector3d& p_parent_B,
-                                    int child, const Eigen::Vector3d& p_child_B) {
+std::optional<JointWrap> joint_wrap(const Rig& rig, const Joint& joint, int parent,
+                                    const Eigen::Vector3d& p_parent_B, int child,
+                                    const Eigen::Vector3d& p_child_B) {
   const Eigen::Isometry3d& X_WP = rig.bodies[parent].X_WB;
   const Eigen::Isometry3d& X_WC = rig.bodies[child].X_WB;
   const Eigen::Vector3d a_W = X_WP * p_parent_B, b_W = X_WC * p_child_B;
@@ -26,7 +27,8 @@ std::optional<JointWrap> joint_wrap(const Rig& rig, const Joint& joint, int pare
     if (best && std::abs(m) <= best->radius) continue;
     // The segment must pass over the joint: the point of its line nearest the axis lies
     // between its ends, and it keeps some distance from the axis (else it has no side).
-    const Eigen::Vector3d a = a_W - O_W - (a_W - O_W).dot(u) * u, d = (b_W - a_W) - (b_W - a_W).dot(u) * u;
+    const Eigen::Vector3d a = a_W - O_W - (a_W - O_W).dot(u) * u,
+                          d = (b_W - a_W) - (b_W - a_W).dot(u) * u;
     const double foot = -a.dot(d) / d.squaredNorm();
     if (!(std::abs(m) > 1e-6 * d.norm()) || !(foot > 0 && foot < 1)) continue;
     const Eigen::Isometry3d X_BW = rig.bodies[body].X_WB.inverse();
@@ -57,9 +59,11 @@ MusclePaths muscle_paths(const Rig& rig) {
       path.strand_count = static_cast<int>(muscle.strands.size());
       for (const MuscleLocator& locator : strand) {
         const int body = rig.body_index(locator.body);
-        if (body < 0) throw Error("muscle " + muscle.name + ": a locator lies on body " + locator.body + ", which the rig lacks");
-        path.points.push_back(
-            {body, rig.bodies[body].kinematic, locator.tendon_point_B(), locator.normal_B.normalized()});
+        if (body < 0)
+          throw Error("muscle " + muscle.name + ": a locator lies on body " + locator.body +
+                      ", which the rig lacks");
+        path.points.push_back({body, rig.bodies[body].kinematic, locator.tendon_point_B(),
+                               locator.normal_B.normalized()});
         const std::size_t k = path.points.size() - 1;
         if (k == 0 || path.points[k - 1].body == body) continue;
         TendonCrossing crossing;
@@ -69,10 +73,12 @@ MusclePaths muscle_paths(const Rig& rig) {
         const Joint* into_after = rig.joint_to(rig.bodies[after.body].name);
         const Joint* into_before = rig.joint_to(rig.bodies[before.body].name);
         if (into_after && rig.body_index(into_after->parent) == before.body) {
-          crossing.wrap = joint_wrap(rig, *into_after, before.body, before.p_BT_B, after.body, after.p_BT_B);
+          crossing.wrap =
+              joint_wrap(rig, *into_after, before.body, before.p_BT_B, after.body, after.p_BT_B);
         } else if (into_before && rig.body_index(into_before->parent) == after.body) {
           crossing.parent_first = false;
-          crossing.wrap = joint_wrap(rig, *into_before, after.body, after.p_BT_B, before.body, before.p_BT_B);
+          crossing.wrap =
+              joint_wrap(rig, *into_before, after.body, after.p_BT_B, before.body, before.p_BT_B);
         }
         path.crossings.push_back(crossing);
       }

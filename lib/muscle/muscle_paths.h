@@ -16,10 +16,10 @@ namespace sinew {
 // A point of a tendon path: where the tendon runs over a locator (MuscleLocator::tendon_point_B,
 // the hull point lifted by the locator's height), and the locator's outward surface normal.
 struct TendonPoint {
-  int body = 0;                 // Rig::bodies index
-  bool kinematic = false;       // the body is kinematic: forces on it move nothing
-  Eigen::Vector3d p_BT_B;       // m, in the body frame B
-  Eigen::Vector3d normal_B;     // unit, in B
+  int body = 0;              // Rig::bodies index
+  bool kinematic = false;    // the body is kinematic: forces on it move nothing
+  Eigen::Vector3d p_BT_B;    // m, in the body frame B
+  Eigen::Vector3d normal_B;  // unit, in B
 };
 
 // A segment of a path that joins two bodies: the segments whose pull moves the bones (one
@@ -35,8 +35,8 @@ struct TendonCrossing {
 // One strand: its points origin first, insertion last (at least two). It carries an equal
 // share of its muscle's tension (eq. 4.11).
 struct TendonPath {
-  int muscle = 0;         // Rig::muscles index
-  int strand_count = 1;   // how many strands its muscle has
+  int muscle = 0;        // Rig::muscles index
+  int strand_count = 1;  // how many strands its muscle has
   std::vector<TendonPoint> points;
   std::vector<TendonCrossing> crossings;
 };
@@ -56,10 +56,11 @@ MusclePaths muscle_paths(const Rig& rig);
 // parent, when no translation comes before it; the last, in the child), about which the
 // segment has the larger moment arm at the rest pose; the radius is the segment's distance
 // from that axis there (signed_axis_distance: its moment arm, measured in the plane normal
-// to the axis), the side its sign. Nullopt when the joint has no such axis, or the segment has (almost) no moment
-// arm about it, or the point of the segment nearest the axis is not between its ends (it
-// does not pass over the joint).
-std::optional<JointWrap> joint_wrap(const Rig& rig, const Joint& joint, int parent, const Eigen::Vector3d& p_parent_B,
-                                    int child, const Eigen::Vector3d& p_child_B);
+// to the axis), the side its sign. Nullopt when the joint has no such axis, or the segment has
+// (almost) no moment arm about it, or the point of the segment nearest the axis is not between its
+// ends (it does not pass over the joint).
+std::optional<JointWrap> joint_wrap(const Rig& rig, const Joint& joint, int parent,
+                                    const Eigen::Vector3d& p_parent_B, int child,
+                                    const Eigen::Vector3d& p_child_B);
 
 }  // namespace sinew

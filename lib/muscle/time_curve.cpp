@@ -18,7 +18,8 @@ TimeCurve::TimeCurve(std::vector<double> times, std::vector<double> values)
 double TimeCurve::at(double time) const {
   if (time <= times_.front()) return values_.front();
   if (time >= times_.back()) return values_.back();
-  const std::size_t upper = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), time) - times_.begin());
+  const std::size_t upper = static_cast<std::size_t>(
+      std::upper_bound(times_.begin(), times_.end(), time) - times_.begin());
   const std::size_t lower = upper - 1;
   const double s = (time - times_[lower]) / (times_[upper] - times_[lower]);
   return values_[lower] + s * (values_[upper] - values_[lower]);

@@ -57,14 +57,16 @@ const std::vector<std::string>& objective_term_names();
 
 // eq. 5.24 over the vectors after the root: ε_primeRMS between two chains' local angles
 // (#vectors each, rad, as chain_angles gives them).
-double pose_error(const std::vector<Eigen::Vector3d>& angles_captured, const std::vector<Eigen::Vector3d>& angles_simulated);
+double pose_error(const std::vector<Eigen::Vector3d>& angles_captured,
+                  const std::vector<Eigen::Vector3d>& angles_simulated);
 
 // eq. 5.30–5.32: ξ_tot = ξ_mag + ξ_dir for the captured end-effector vector E_m and the
 // simulated E_d (any length unit, in the same local frame), each with the length of its chain
 // from the MCP (`reach_m`, `reach_d`, same unit, > 0): ξ_mag = abs(|E_m|/reach_m − |E_d|/reach_d)
 // (eq. 5.30, as fractions of the reach), ξ_dir = ε_prime of their direction angles (eq. 5.31,
 // eq. 5.24 for one vector).
-double end_effector_error(const Eigen::Vector3d& E_m, double reach_m, const Eigen::Vector3d& E_d, double reach_d);
+double end_effector_error(const Eigen::Vector3d& E_m, double reach_m, const Eigen::Vector3d& E_d,
+                          double reach_d);
 
 // eq. 5.34 as a mean: the movement of a motion, mean over f of ε_primeRMS between the
 // parent-frame angles (chain_angles_in_parent_frames, vectors after the root) of frames f and
@@ -96,11 +98,13 @@ class MotionObjective {
  private:
   // Per frame, the numbers the terms compare, for every chain of a motion.
   struct FrameMeasures {
-    std::vector<std::vector<Eigen::Vector3d>> pose_angles;    // [chain][vector after root], local
-    std::vector<std::vector<Eigen::Vector3d>> parent_angles;  // [chain][vector after root], parent frames
-    std::vector<std::vector<Eigen::Vector3d>> directions;     // [chain][vector after root], unit, local
-    std::vector<Eigen::Vector3d> end_effector;                // [chain], local
-    std::vector<double> reach;                                // [chain]
+    std::vector<std::vector<Eigen::Vector3d>> pose_angles;  // [chain][vector after root], local
+    std::vector<std::vector<Eigen::Vector3d>>
+        parent_angles;  // [chain][vector after root], parent frames
+    std::vector<std::vector<Eigen::Vector3d>>
+        directions;                             // [chain][vector after root], unit, local
+    std::vector<Eigen::Vector3d> end_effector;  // [chain], local
+    std::vector<double> reach;                  // [chain]
   };
   FrameMeasures measure(const std::vector<VectorChain>& chains) const;
   static double movement(const std::vector<FrameMeasures>& frames, int d);

@@ -8,10 +8,12 @@ WrenchToJoints::WrenchToJoints(const mjModel* m) {
   }
 }
 
-void WrenchToJoints::add(const mjModel* m, mjData* d, mjtNum* force, mjtNum* moment, mjtNum* qfrc) const {
+void WrenchToJoints::add(const mjModel* m, mjData* d, mjtNum* force, mjtNum* moment,
+                         mjtNum* qfrc) const {
   if (!hinges_and_slides_) {
     const mjtNum origin[3] = {0, 0, 0};
-    for (int b = 1; b < m->nbody; ++b) mj_applyFT(m, d, force + 3 * b, moment + 3 * b, origin, b, qfrc);
+    for (int b = 1; b < m->nbody; ++b)
+      mj_applyFT(m, d, force + 3 * b, moment + 3 * b, origin, b, qfrc);
     return;
   }
   // MuJoCo numbers bodies parents first: children are summed into parents going backwards.

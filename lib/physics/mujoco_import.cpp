@@ -40,10 +40,14 @@ void run_kinematics(const mjModel* m, mjData* d) {
 
 MjcfJoint::Kind joint_kind(int type) {
   switch (type) {
-    case mjJNT_FREE: return MjcfJoint::Kind::Free;
-    case mjJNT_BALL: return MjcfJoint::Kind::Ball;
-    case mjJNT_SLIDE: return MjcfJoint::Kind::Slide;
-    default: return MjcfJoint::Kind::Hinge;
+    case mjJNT_FREE:
+      return MjcfJoint::Kind::Free;
+    case mjJNT_BALL:
+      return MjcfJoint::Kind::Ball;
+    case mjJNT_SLIDE:
+      return MjcfJoint::Kind::Slide;
+    default:
+      return MjcfJoint::Kind::Hinge;
   }
 }
 
@@ -127,7 +131,8 @@ void set_reference_pose(const mjModel* m, mjData* d, WrapReference reference) {
 // The spatial tendons' paths: their sites where they lie at rest (`rest`), and the points
 // where MuJoCo's path touches a wrapping geom at the reference pose (`reference`), carried
 // to rest with the geom's body.
-std::vector<MjcfTendon> read_tendons(const mjModel* m, const mjData* rest, const mjData* reference) {
+std::vector<MjcfTendon> read_tendons(const mjModel* m, const mjData* rest,
+                                     const mjData* reference) {
   std::vector<MjcfTendon> tendons;
   for (int t = 0; t < m->ntendon; ++t) {
     MjcfTendon tendon;
@@ -136,19 +141,29 @@ std::vector<MjcfTendon> read_tendons(const mjModel* m, const mjData* rest, const
     bool spatial = true;
     for (int w = m->tendon_adr[t]; w < m->tendon_adr[t] + m->tendon_num[t]; ++w) {
       switch (m->wrap_type[w]) {
-        case mjWRAP_JOINT: spatial = false; break;
-        case mjWRAP_PULLEY: tendon.has_pulley = true; break;
-        case mjWRAP_SITE: sites.push_back(m->wrap_objid[w]); break;
+        case mjWRAP_JOINT:
+          spatial = false;
+          break;
+        case mjWRAP_PULLEY:
+          tendon.has_pulley = true;
+          break;
+        case mjWRAP_SITE:
+          sites.push_back(m->wrap_objid[w]);
+          break;
         case mjWRAP_SPHERE:
-        case mjWRAP_CYLINDER: ++tendon.wraps; break;
-        default: break;
+        case mjWRAP_CYLINDER:
+          ++tendon.wraps;
+          break;
+        default:
+          break;
       }
     }
     if (!spatial) continue;  // a fixed tendon couples joints: no path to import
     tendon.length_at_reference = reference->ten_length[t];
     std::size_t next_site = 0;
     int previous_geom = -1;
-    for (int p = reference->ten_wrapadr[t]; p < reference->ten_wrapadr[t] + reference->ten_wrapnum[t]; ++p) {
+    for (int p = reference->ten_wrapadr[t];
+         p < reference->ten_wrapadr[t] + reference->ten_wrapnum[t]; ++p) {
       const int object = reference->wrap_obj[p];
       MjcfPathPoint point;
       if (object == -1 && next_site < sites.size()) {
@@ -160,9 +175,11 @@ std::vector<MjcfTendon> read_tendons(const mjModel* m, const mjData* rest, const
         point.name = name_of(m, mjOBJ_GEOM, object, "geom");
         point.on_wrap = true;
         point.body = m->geom_bodyid[object];
-        const Eigen::Vector3d p_M = body_pose(reference, point.body).inverse() * vector_at(reference->wrap_xpos, p);
+        const Eigen::Vector3d p_M =
+            body_pose(reference, point.body).inverse() * vector_at(reference->wrap_xpos, p);
         point.p_W = body_pose(rest, point.body) * p_M;
-        if (object != previous_geom) ++tendon.wraps_touched;  // a touched geom gives two points in a row
+        if (object != previous_geom)
+          ++tendon.wraps_touched;  // a touched geom gives two points in a row
       } else {
         continue;  // a pulley's marker
       }
@@ -188,9 +205,11 @@ std::vector<MjcfActuator> read_actuators(const mjModel* m, const std::vector<Mjc
     }
     const mjtNum* gain = m->actuator_gainprm + mjNGAIN * u;
     if (m->actuator_gaintype[u] == mjGAIN_MUSCLE && gain[2] > 0) {
-      actuator.force = gain[2];  // the muscle's peak active force (MuJoCo's compiler fills in force=-1)
+      actuator.force =
+          gain[2];  // the muscle's peak active force (MuJoCo's compiler fills in force=-1)
     } else if (m->actuator_forcelimited[u]) {
-      actuator.force = std::max(std::abs(m->actuator_forcerange[2 * u]), std::abs(m->actuator_forcerange[2 * u + 1]));
+      actuator.force = std::max(std::abs(m->actuator_forcerange[2 * u]),
+                                std::abs(m->actuator_forcerange[2 * u + 1]));
     }
     actuators.push_back(actuator);
   }
@@ -237,8 +256,9 @@ TendonLengths mjcf_tendon_lengths(const std::string& path, const std::vector<std
   TendonLengths out;
   for (int t = 0; t < m->ntendon; ++t) out.tendons.push_back(name_of(m, mjOBJ_TENDON, t, "tendon"));
   for (const std::vector<double>& row : rows) {
-    if (row.size() != address.size()) throw Error("a pose of " + std::to_string(row.size()) + " values for " +
-                                                  std::to_string(address.size()) + " joints");
+    if (row.size() != address.size())
+      throw Error("a pose of " + std::to_string(row.size()) + " values for " +
+                  std::to_string(address.size()) + " joints");
     mju_copy(d->qpos, m->qpos0, m->nq);
     for (std::size_t c = 0; c < row.size(); ++c) d->qpos[address[c]] = row[c];
     run_kinematics(m, d);

@@ -20,7 +20,9 @@ struct VfsDeleter {
 // MuJoCo's default error handler writes MUJOCO_LOG.TXT, waits for Enter and exits; its
 // default warning handler writes the log file and prints. Every warning sinew cares about
 // is also counted in mjData::warning, which the backend reads.
-[[noreturn]] void throw_mujoco_error(const char* message) { throw Error(std::string("MuJoCo: ") + message); }
+[[noreturn]] void throw_mujoco_error(const char* message) {
+  throw Error(std::string("MuJoCo: ") + message);
+}
 void ignore_mujoco_warning(const char*) {}
 
 void install_mujoco_handlers() {
@@ -72,7 +74,8 @@ MujocoModel load_mujoco_model(const std::string& xml) {
 
 MujocoModel load_mujoco_model_file(const std::string& path) {
   install_mujoco_handlers();
-  if (!std::ifstream(path)) throw Error({path, 0}, std::string("cannot open: ") + std::strerror(errno));
+  if (!std::ifstream(path))
+    throw Error({path, 0}, std::string("cannot open: ") + std::strerror(errno));
   char error[1000] = "";
   MujocoModel model(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
   if (!model) throw Error({path, 0}, "MuJoCo: " + one_line(error));

@@ -12,12 +12,13 @@ Eigen::Vector3d vector_at(const mjtNum* values, int index) {
 
 }  // namespace
 
-MjcfSummary inspect_mjcf(const std::string& xml, const std::map<std::string, double>& joint_positions) {
+MjcfSummary inspect_mjcf(const std::string& xml,
+                         const std::map<std::string, double>& joint_positions) {
   return inspect_mjcf_poses(xml, {joint_positions}).front();
 }
 
-std::vector<MjcfSummary> inspect_mjcf_poses(const std::string& xml,
-                                            const std::vector<std::map<std::string, double>>& poses) {
+std::vector<MjcfSummary> inspect_mjcf_poses(
+    const std::string& xml, const std::vector<std::map<std::string, double>>& poses) {
   MujocoModel model = load_mujoco_model(xml);
   const mjModel* m = model.get();
   MujocoData data(mj_makeData(m));
@@ -50,10 +51,12 @@ std::vector<MjcfSummary> inspect_mjcf_poses(const std::string& xml,
       summary.joint_axes[name] = vector_at(d->xaxis, j);
     }
     for (int s = 0; s < m->nsite; ++s) {
-      if (const char* name = mj_id2name(m, mjOBJ_SITE, s)) summary.sites_at[name] = vector_at(d->site_xpos, s);
+      if (const char* name = mj_id2name(m, mjOBJ_SITE, s))
+        summary.sites_at[name] = vector_at(d->site_xpos, s);
     }
     for (int t = 0; t < m->ntendon; ++t) {
-      if (const char* name = mj_id2name(m, mjOBJ_TENDON, t)) summary.tendon_lengths[name] = d->ten_length[t];
+      if (const char* name = mj_id2name(m, mjOBJ_TENDON, t))
+        summary.tendon_lengths[name] = d->ten_length[t];
     }
     summaries.push_back(std::move(summary));
   }

@@ -23,10 +23,11 @@ struct MjcfSummary {
 // Loads `xml` through MuJoCo's virtual file system, sets the hinge and slide joints named in
 // `joint_positions` (rad or m), and runs forward kinematics. MuJoCo's refusal is a
 // sinew::Error carrying MuJoCo's message; so is a name that is no hinge or slide joint.
-MjcfSummary inspect_mjcf(const std::string& xml, const std::map<std::string, double>& joint_positions = {});
+MjcfSummary inspect_mjcf(const std::string& xml,
+                         const std::map<std::string, double>& joint_positions = {});
 
 // inspect_mjcf at each of `poses` in turn, the model loaded once.
-std::vector<MjcfSummary> inspect_mjcf_poses(const std::string& xml,
-                                            const std::vector<std::map<std::string, double>>& poses);
+std::vector<MjcfSummary> inspect_mjcf_poses(
+    const std::string& xml, const std::vector<std::map<std::string, double>>& poses);
 
 }  // namespace sinew

@@ -8,8 +8,9 @@
 //
 // Each step is mj_step1 (positions, velocities: the state the muscle model reads) and
 // mj_step2 (forces, constraints, integration), with the accumulated point forces put into
-// qfrc_applied in between (as mj_applyFT would, mujoco_forces.h). MuJoCo resets a simulation whose numbers go bad
-// (NaN or beyond 1e10); that reset is reported as an Error, never passed on as a state.
+// qfrc_applied in between (as mj_applyFT would, mujoco_forces.h). MuJoCo resets a simulation whose
+// numbers go bad (NaN or beyond 1e10); that reset is reported as an Error, never passed on as a
+// state.
 
 #include <algorithm>
 #include <array>
@@ -39,7 +40,8 @@ void check_kinematic_bodies(const Rig& rig) {
   for (std::size_t b = 0; b < rig.bodies.size(); ++b) {
     if (rig.bodies[b].kinematic && !(base[b] && rig.bodies[0].kinematic)) {
       throw Error("body " + rig.bodies[b].name +
-                  " is kinematic but not part of a kinematic base (a kinematic root and the bodies welded to it): "
+                  " is kinematic but not part of a kinematic base (a kinematic root and the bodies "
+                  "welded to it): "
                   "the MuJoCo backend moves only such a base");
     }
   }
@@ -83,7 +85,8 @@ class MujocoWorld final : public PhysicsWorld {
   void apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) override;
   void apply_forces(const std::vector<PointForce>& forces) override;
   void step() override;
-  std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+  std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W,
+                                 const Eigen::Vector3d& direction_W,
                                  int exclude_body) const override;
   WorldState save_state() const override;
   void restore_state(const WorldState& state) override;
@@ -108,11 +111,12 @@ class MujocoWorld final : public PhysicsWorld {
   // Point forces gathered for the next step, per MuJoCo body (nbody × 3): their sum and
   // their moment about the world origin (N, N·m, in W).
   std::vector<mjtNum> force_, moment_;
-  bool pushed_ = false;          // any force gathered
+  bool pushed_ = false;  // any force gathered
   mutable bool forward_ = false;
 };
 
-MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options) : PhysicsWorld(rig, options) {
+MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options)
+    : PhysicsWorld(rig, options) {
   check_physics_options(options);
   check_kinematic_bodies(rig);
   MjcfOptions mjcf;
@@ -141,7 +145,8 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options) : Physic
   }
   for (const JointCoordinate& c : joint_coordinates(rig)) {
     const Joint& joint = rig.joints[c.joint];
-    const int id = find_id(m, mjOBJ_JOINT, mjcf_joint_name(joint.name, joint.axes[c.axis].name), "joint");
+    const int id =
+        find_id(m, mjOBJ_JOINT, mjcf_joint_name(joint.name, joint.axes[c.axis].name), "joint");
     qpos_.push_back(m->jnt_qposadr[id]);
     dof_.push_back(m->jnt_dofadr[id]);
     m->dof_armature[m->jnt_dofadr[id]] += options.armature;
@@ -164,8 +169,10 @@ void MujocoWorld::ensure_forward() const {
 }
 
 void MujocoWorld::check_engine_warnings() const {
-  static constexpr std::array<std::pair<int, const char*>, 3> bad = {{
-      {mjWARN_BADQPOS, "positions"}, {mjWARN_BADQVEL, "velocities"}, {mjWARN_BADQACC, "accelerations"}}};
+  static constexpr std::array<std::pair<int, const char*>, 3> bad = {
+      {{mjWARN_BADQPOS, "positions"},
+       {mjWARN_BADQVEL, "velocities"},
+       {mjWARN_BADQACC, "accelerations"}}};
   for (const auto& [warning, what] : bad) {
     if (data_->warning[warning].number > 0) {
       throw Error(std::string("MuJoCo found a bad number (NaN or beyond 1e10) in the ") + what);
@@ -217,16 +224,20 @@ double MujocoWorld::mechanical_energy() const {
 
 void MujocoWorld::set_joint_positions(const Eigen::VectorXd& q) {
   if (q.size() != static_cast<Eigen::Index>(qpos_.size())) {
-    throw Error("the rig has " + std::to_string(qpos_.size()) + " joint coordinates, not " + std::to_string(q.size()));
+    throw Error("the rig has " + std::to_string(qpos_.size()) + " joint coordinates, not " +
+                std::to_string(q.size()));
   }
-  for (std::size_t i = 0; i < qpos_.size(); ++i) data_->qpos[qpos_[i]] = q[static_cast<Eigen::Index>(i)];
+  for (std::size_t i = 0; i < qpos_.size(); ++i)
+    data_->qpos[qpos_[i]] = q[static_cast<Eigen::Index>(i)];
   mju_zero(data_->qvel, model_->nv);
   mju_zero(data_->qacc_warmstart, model_->nv);
   forward_ = false;
 }
 
 void MujocoWorld::set_base_pose(const Eigen::Isometry3d& X_WB) {
-  if (mocap_ < 0) throw Error("the rig's root " + rig().bodies.front().name + " is not kinematic: it has no base to move");
+  if (mocap_ < 0)
+    throw Error("the rig's root " + rig().bodies.front().name +
+                " is not kinematic: it has no base to move");
   const Eigen::Quaterniond q(X_WB.linear());
   mjtNum* pos = data_->mocap_pos + 3 * mocap_;
   mjtNum* quat = data_->mocap_quat + 4 * mocap_;
@@ -238,7 +249,8 @@ void MujocoWorld::set_base_pose(const Eigen::Isometry3d& X_WB) {
   forward_ = false;
 }
 
-void MujocoWorld::apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) {
+void MujocoWorld::apply_force(int body, const Eigen::Vector3d& force_W,
+                              const Eigen::Vector3d& p_W) {
   apply_forces({PointForce{body, force_W, p_W}});
 }
 
@@ -275,7 +287,8 @@ void MujocoWorld::step() {
   check_engine_warnings();
 }
 
-std::optional<RayHit> MujocoWorld::cast_ray(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+std::optional<RayHit> MujocoWorld::cast_ray(const Eigen::Vector3d& origin_W,
+                                            const Eigen::Vector3d& direction_W,
                                             int exclude_body) const {
   ensure_forward();
   const mjModel* m = model_.get();
@@ -286,7 +299,8 @@ std::optional<RayHit> MujocoWorld::cast_ray(const Eigen::Vector3d& origin_W, con
   const int id = m->geom_bodyid[geom];
   const auto found = std::find(body_id_.begin(), body_id_.end(), id);
   if (found == body_id_.end()) return std::nullopt;
-  return RayHit{static_cast<int>(found - body_id_.begin()), distance, origin_W + distance * direction_W};
+  return RayHit{static_cast<int>(found - body_id_.begin()), distance,
+                origin_W + distance * direction_W};
 }
 
 WorldState MujocoWorld::save_state() const {
@@ -307,7 +321,8 @@ void MujocoWorld::restore_state(const WorldState& state) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   const std::size_t size = 1 + m->nq + 2 * m->nv + 7 * m->nmocap;
-  if (state.values.size() != size) throw Error("a saved state of another world cannot be restored here");
+  if (state.values.size() != size)
+    throw Error("a saved state of another world cannot be restored here");
   const double* v = state.values.data();
   d->time = *v++;
   auto take = [&v](mjtNum* target, int count) {
@@ -323,7 +338,8 @@ void MujocoWorld::restore_state(const WorldState& state) {
   std::fill(moment_.begin(), moment_.end(), 0);
   pushed_ = false;
   mju_zero(d->qfrc_applied, m->nv);
-  for (mjWarningStat& warning : d->warning) warning = mjWarningStat{};  // a blown-up world may start again
+  for (mjWarningStat& warning : d->warning)
+    warning = mjWarningStat{};  // a blown-up world may start again
   forward_ = false;
 }
 

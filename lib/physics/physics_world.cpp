@@ -8,7 +8,9 @@ void check_physics_options(const PhysicsOptions& options) {
   if (!(options.armature >= 0)) throw Error("the armature must not be negative");
 }
 
-std::vector<JointCoordinate> joint_coordinates(const Rig& rig) { return axis_coordinates(rig.joints); }
+std::vector<JointCoordinate> joint_coordinates(const Rig& rig) {
+  return axis_coordinates(rig.joints);
+}
 
 std::vector<JointCoordinate> axis_coordinates(const std::vector<Joint>& joints) {
   std::vector<JointCoordinate> coordinates;

@@ -63,9 +63,9 @@ std::vector<JointCoordinate> axis_coordinates(const std::vector<Joint>& joints);
 std::string coordinate_name(const Rig& rig, const JointCoordinate& coordinate);
 
 struct RayHit {
-  int body = -1;             // the body hit, Rig::bodies index
-  double distance = 0;       // m along the (unit) direction
-  Eigen::Vector3d point_W;   // where, in W
+  int body = -1;            // the body hit, Rig::bodies index
+  double distance = 0;      // m along the (unit) direction
+  Eigen::Vector3d point_W;  // where, in W
 };
 
 // The full dynamic state of a world, to return to it later (the trainer starts every
@@ -106,7 +106,8 @@ class PhysicsWorld {
 
   // Applies `force_W` (N, in W) at the point `p_W` (m, in W) of body `body` during the next
   // step only; forces on one body add up. Kinematic bodies ignore forces.
-  virtual void apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) = 0;
+  virtual void apply_force(int body, const Eigen::Vector3d& force_W,
+                           const Eigen::Vector3d& p_W) = 0;
   // apply_force for each of `forces`, in one call (the muscle models give dozens per step).
   virtual void apply_forces(const std::vector<PointForce>& forces) = 0;
 
@@ -115,7 +116,8 @@ class PhysicsWorld {
 
   // The nearest body surface along the ray from `origin_W` in the unit direction
   // `direction_W`, ignoring body `exclude_body` (−1: none); nullopt when nothing is hit.
-  virtual std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+  virtual std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W,
+                                         const Eigen::Vector3d& direction_W,
                                          int exclude_body = -1) const = 0;
 
   virtual WorldState save_state() const = 0;

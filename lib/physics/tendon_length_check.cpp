@@ -11,8 +11,9 @@
 
 namespace sinew {
 
-std::vector<TendonLengthError> compare_tendon_lengths(const std::string& mjcf_path, const MjcfModel& model,
-                                                      const Rig& rig, const MjcfRigReport& report,
+std::vector<TendonLengthError> compare_tendon_lengths(const std::string& mjcf_path,
+                                                      const MjcfModel& model, const Rig& rig,
+                                                      const MjcfRigReport& report,
                                                       const std::vector<std::string>& columns,
                                                       const std::vector<std::vector<double>>& rows,
                                                       bool hold_root_joints) {
@@ -22,10 +23,10 @@ std::vector<TendonLengthError> compare_tendon_lengths(const std::string& mjcf_pa
   std::vector<std::size_t> used;
   for (std::size_t c = 0; c < columns.size(); ++c) {
     for (const MjcfJoint& joint : model.joints) {
-      const bool root_joint =
-          std::find(report.root_joints.begin(), report.root_joints.end(), joint.name) != report.root_joints.end();
-      if (joint.name == columns[c] && joint.kind != MjcfJoint::Kind::Ball && joint.kind != MjcfJoint::Kind::Free &&
-          !(hold_root_joints && root_joint)) {
+      const bool root_joint = std::find(report.root_joints.begin(), report.root_joints.end(),
+                                        joint.name) != report.root_joints.end();
+      if (joint.name == columns[c] && joint.kind != MjcfJoint::Kind::Ball &&
+          joint.kind != MjcfJoint::Kind::Free && !(hold_root_joints && root_joint)) {
         joints.push_back(joint.name);
         used.push_back(c);
       }
@@ -44,7 +45,8 @@ std::vector<TendonLengthError> compare_tendon_lengths(const std::string& mjcf_pa
     std::map<std::string, double> pose;
     for (const MjcfRigReport::Coordinate& coordinate : report.coordinates) {
       auto value = by_joint.find(coordinate.mjcf_joint);
-      if (value != by_joint.end()) pose[mjcf_joint_name(coordinate.joint, coordinate.axis)] = value->second;
+      if (value != by_joint.end())
+        pose[mjcf_joint_name(coordinate.joint, coordinate.axis)] = value->second;
     }
     rig_poses.push_back(pose);
   }
@@ -56,12 +58,15 @@ std::vector<TendonLengthError> compare_tendon_lengths(const std::string& mjcf_pa
     TendonLengthError error;
     error.muscle = rig.muscles[m].name;
     error.tendon = report.muscle_tendons.at(m);
-    const auto t = std::find(mujoco.tendons.begin(), mujoco.tendons.end(), error.tendon) - mujoco.tendons.begin();
-    if (t == static_cast<long>(mujoco.tendons.size())) throw Error("the model has no tendon '" + error.tendon + "'");
+    const auto t = std::find(mujoco.tendons.begin(), mujoco.tendons.end(), error.tendon) -
+                   mujoco.tendons.begin();
+    if (t == static_cast<long>(mujoco.tendons.size()))
+      throw Error("the model has no tendon '" + error.tendon + "'");
     double squares = 0, relative_squares = 0;
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const double reference = mujoco.lengths[k][t];
-      const double difference = std::abs(imported[k].tendon_lengths.at(mjcf_tendon_name(rig.muscles[m], 0)) - reference);
+      const double difference =
+          std::abs(imported[k].tendon_lengths.at(mjcf_tendon_name(rig.muscles[m], 0)) - reference);
       error.mean_length += reference / static_cast<double>(rows.size());
       error.max_error = std::max(error.max_error, difference);
       error.max_relative = std::max(error.max_relative, difference / reference);

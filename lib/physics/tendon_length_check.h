@@ -16,10 +16,10 @@ namespace sinew {
 
 struct TendonLengthError {
   std::string muscle, tendon;
-  double mean_length = 0;      // MuJoCo's, m
-  double max_error = 0;        // max over frames of |rig − MuJoCo|, m
-  double rms_error = 0;        // RMS over frames, m
-  double max_relative = 0;     // max over frames of |rig − MuJoCo| / MuJoCo
+  double mean_length = 0;   // MuJoCo's, m
+  double max_error = 0;     // max over frames of |rig − MuJoCo|, m
+  double rms_error = 0;     // RMS over frames, m
+  double max_relative = 0;  // max over frames of |rig − MuJoCo| / MuJoCo
   double rms_relative = 0;
 };
 
@@ -29,8 +29,9 @@ struct TendonLengthError {
 // qpos0 in the model too, so that only the wrapping approximation is measured; without it,
 // the model follows them and the rig cannot. `model` is the one `rig` was imported from,
 // loaded from `mjcf_path`.
-std::vector<TendonLengthError> compare_tendon_lengths(const std::string& mjcf_path, const MjcfModel& model,
-                                                      const Rig& rig, const MjcfRigReport& report,
+std::vector<TendonLengthError> compare_tendon_lengths(const std::string& mjcf_path,
+                                                      const MjcfModel& model, const Rig& rig,
+                                                      const MjcfRigReport& report,
                                                       const std::vector<std::string>& columns,
                                                       const std::vector<std::vector<double>>& rows,
                                                       bool hold_root_joints);

@@ -10,8 +10,8 @@ JointCoordinates rest_coordinates(const Rig& rig) {
 
 Eigen::Isometry3d joint_motion(const Joint& joint, const std::vector<double>& q) {
   if (q.size() != joint.axes.size()) {
-    throw Error("joint '" + joint.name + "' has " + std::to_string(joint.axes.size()) + " coordinates, given " +
-                std::to_string(q.size()));
+    throw Error("joint '" + joint.name + "' has " + std::to_string(joint.axes.size()) +
+                " coordinates, given " + std::to_string(q.size()));
   }
   Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -30,11 +30,12 @@ RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q) {
   return forward_kinematics(rig, q, rig.bodies.front().X_WB);
 }
 
-RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q, const Eigen::Isometry3d& X_W_root) {
+RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q,
+                           const Eigen::Isometry3d& X_W_root) {
   if (rig.bodies.empty()) throw Error("rig '" + rig.name + "' has no bodies");
   if (q.size() != rig.joints.size()) {
-    throw Error("rig '" + rig.name + "' has " + std::to_string(rig.joints.size()) + " joints, given coordinates for " +
-                std::to_string(q.size()));
+    throw Error("rig '" + rig.name + "' has " + std::to_string(rig.joints.size()) +
+                " joints, given coordinates for " + std::to_string(q.size()));
   }
   RigPose pose;
   pose.X_WB.assign(rig.bodies.size(), Eigen::Isometry3d::Identity());
@@ -50,7 +51,8 @@ RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q, const Eige
                   "', which are not both bodies of the rig");
     }
     if (!placed[parent] || placed[child]) {
-      throw Error("joint '" + joint.name + "': the rig's joints do not run from the root outwards, parents first");
+      throw Error("joint '" + joint.name +
+                  "': the rig's joints do not run from the root outwards, parents first");
     }
     const Eigen::Isometry3d X_PJ = rig.bodies[parent].X_WB.inverse() * joint.X_WJ;
     const Eigen::Isometry3d X_JC = joint.X_WJ.inverse() * rig.bodies[child].X_WB;
@@ -83,14 +85,16 @@ Eigen::Isometry3d root_pose(const Rig& rig, const JointCoordinates& q_base) {
 
 RigPose rig_pose_of_bodies(const Rig& rig, std::vector<Eigen::Isometry3d> X_WB) {
   if (X_WB.size() != rig.bodies.size()) {
-    throw Error("rig '" + rig.name + "' has " + std::to_string(rig.bodies.size()) + " bodies, given poses for " +
-                std::to_string(X_WB.size()));
+    throw Error("rig '" + rig.name + "' has " + std::to_string(rig.bodies.size()) +
+                " bodies, given poses for " + std::to_string(X_WB.size()));
   }
   RigPose pose;
   pose.X_WB = std::move(X_WB);
   for (const Joint& joint : rig.joints) {
     const int child = rig.body_index(joint.child);
-    if (child < 0) throw Error("joint '" + joint.name + "' moves '" + joint.child + "', which is not a body of the rig");
+    if (child < 0)
+      throw Error("joint '" + joint.name + "' moves '" + joint.child +
+                  "', which is not a body of the rig");
     const Eigen::Isometry3d X_JC = joint.X_WJ.inverse() * rig.bodies[child].X_WB;
     pose.X_WJ.push_back(pose.X_WB[child] * X_JC.inverse());
   }

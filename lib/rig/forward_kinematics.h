@@ -26,14 +26,16 @@ JointCoordinates rest_coordinates(const Rig& rig);
 
 struct RigPose {
   std::vector<Eigen::Isometry3d> X_WB;  // per body, in rig.bodies order
-  std::vector<Eigen::Isometry3d> X_WJ;  // per joint, its moving frame J' (child side), in rig.joints order
+  std::vector<Eigen::Isometry3d>
+      X_WJ;  // per joint, its moving frame J' (child side), in rig.joints order
 };
 
 // The pose of the rig at `q`, the root body at `X_W_root` (its animation; by default its rest
 // pose). A `q` of the wrong shape, a joint naming a body the rig lacks, or bodies not listed
 // parents first are a sinew::Error.
 RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q);
-RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q, const Eigen::Isometry3d& X_W_root);
+RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q,
+                           const Eigen::Isometry3d& X_W_root);
 
 // The pose of the rig with its bodies at `X_WB` (rig.bodies order; a simulation's), each
 // joint's moving frame J' carried by its child: X_WJ' = X_WC · X_J'C.

@@ -21,7 +21,8 @@ int hull_index(const std::vector<BoneHull>& hulls, const std::string& name) {
   return -1;
 }
 
-std::vector<std::array<int, 2>> joint_actors(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>& joints) {
+std::vector<std::array<int, 2>> joint_actors(const std::vector<BoneHull>& hulls,
+                                             const std::vector<JointRecord>& joints) {
   std::vector<std::array<int, 2>> actors;
   for (const JointRecord& joint : joints) {
     std::array<int, 2> ends = {hull_index(hulls, joint.actor1), hull_index(hulls, joint.actor2)};
@@ -38,7 +39,8 @@ std::vector<std::array<int, 2>> joint_actors(const std::vector<BoneHull>& hulls,
   return actors;
 }
 
-JointTree walk_joint_tree(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>& joints,
+JointTree walk_joint_tree(const std::vector<BoneHull>& hulls,
+                          const std::vector<JointRecord>& joints,
                           const std::vector<std::array<int, 2>>& actors, int root) {
   JointTree tree;
   tree.parent.assign(joints.size(), -1);
@@ -52,8 +54,8 @@ JointTree walk_joint_tree(const std::vector<BoneHull>& hulls, const std::vector<
       if (used[j] || (actors[j][0] != body && actors[j][1] != body)) continue;
       int other = actors[j][0] == body ? actors[j][1] : actors[j][0];
       if (reached[other]) {
-        throw Error(joints[j].source, "joint '" + joints[j].name + "' closes a loop: '" + hulls[body].name +
-                                          "' and '" + hulls[other].name +
+        throw Error(joints[j].source, "joint '" + joints[j].name + "' closes a loop: '" +
+                                          hulls[body].name + "' and '" + hulls[other].name +
                                           "' are already joined; the joints must form a tree");
       }
       used[j] = true;
@@ -66,24 +68,28 @@ JointTree walk_joint_tree(const std::vector<BoneHull>& hulls, const std::vector<
   visit(root);
   for (std::size_t i = 0; i < hulls.size(); ++i) {
     if (!reached[i]) {
-      throw Error(hulls[i].source, "body '" + hulls[i].name + "' is not joined to the root '" + hulls[root].name +
-                                       "' by any joint");
+      throw Error(hulls[i].source, "body '" + hulls[i].name + "' is not joined to the root '" +
+                                       hulls[root].name + "' by any joint");
     }
   }
   return tree;
 }
 
-int root_from_end_effector(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>& joints,
-                           const std::vector<std::array<int, 2>>& actors, const EndEffectorRecord& end_effector) {
+int root_from_end_effector(const std::vector<BoneHull>& hulls,
+                           const std::vector<JointRecord>& joints,
+                           const std::vector<std::array<int, 2>>& actors,
+                           const EndEffectorRecord& end_effector) {
   int link = -1;
   for (std::size_t j = 0; j < joints.size(); ++j) {
     if (joints[j].name == end_effector.link_joint) link = static_cast<int>(j);
   }
-  if (link < 0) throw Error(end_effector.link_source, "linkID: unknown joint '" + end_effector.link_joint + "'");
+  if (link < 0)
+    throw Error(end_effector.link_source,
+                "linkID: unknown joint '" + end_effector.link_joint + "'");
   int end = hull_index(hulls, end_effector.end_body);
   if (end < 0) {
-    throw Error(end_effector.end_source,
-                "endlink: unknown body '" + end_effector.end_body + "' (the hulls are: " + body_list(hulls) + ")");
+    throw Error(end_effector.end_source, "endlink: unknown body '" + end_effector.end_body +
+                                             "' (the hulls are: " + body_list(hulls) + ")");
   }
   // Joints from the endlink body to every body, breadth first.
   std::vector<int> distance(hulls.size(), -1);
@@ -104,7 +110,8 @@ int root_from_end_effector(const std::vector<BoneHull>& hulls, const std::vector
   const std::array<int, 2>& ends = actors[link];
   if (distance[ends[0]] < 0) {
     throw Error(end_effector.link_source, "linkID: joint '" + end_effector.link_joint +
-                                              "' is not connected to the endlink body '" + end_effector.end_body + "'");
+                                              "' is not connected to the endlink body '" +
+                                              end_effector.end_body + "'");
   }
   return distance[ends[0]] > distance[ends[1]] ? ends[0] : ends[1];
 }

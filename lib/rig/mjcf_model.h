@@ -21,9 +21,9 @@ struct MjcfBody {
   // it to its principal axes; the backend undoes that through the geom's pose).
   std::vector<Eigen::Vector3d> mesh_points_W;
   // The model's own inertial (after MuJoCo's compiler: inertiafromgeom, boundmass, ...).
-  double mass = 0;                                          // kg
-  Eigen::Vector3d p_WCm = Eigen::Vector3d::Zero();          // centre of mass in W
-  Eigen::Matrix3d inertia_W = Eigen::Matrix3d::Zero();      // about the centre of mass, W's axes
+  double mass = 0;                                      // kg
+  Eigen::Vector3d p_WCm = Eigen::Vector3d::Zero();      // centre of mass in W
+  Eigen::Matrix3d inertia_W = Eigen::Matrix3d::Zero();  // about the centre of mass, W's axes
 };
 
 // One MuJoCo joint.
@@ -31,12 +31,12 @@ struct MjcfJoint {
   enum class Kind { Hinge, Slide, Ball, Free };
   std::string name;
   Kind kind = Kind::Hinge;
-  int body = 0;                                          // the body it moves
-  Eigen::Vector3d axis_M = Eigen::Vector3d::UnitZ();      // unit, in the body's frame M
-  Eigen::Vector3d p_MA_M = Eigen::Vector3d::Zero();       // its anchor A in M
+  int body = 0;                                       // the body it moves
+  Eigen::Vector3d axis_M = Eigen::Vector3d::UnitZ();  // unit, in the body's frame M
+  Eigen::Vector3d p_MA_M = Eigen::Vector3d::Zero();   // its anchor A in M
   bool limited = false;
-  double lower = 0, upper = 0;  // rad or m, as qpos
-  double qpos0 = 0;             // qpos at the rest pose (the joint's ref)
+  double lower = 0, upper = 0;                      // rad or m, as qpos
+  double qpos0 = 0;                                 // qpos at the rest pose (the joint's ref)
   double damping = 0, stiffness = 0, armature = 0;  // the model's values, for the report
 };
 
@@ -55,8 +55,9 @@ struct MjcfSite {
 struct MjcfPathPoint {
   std::string name;  // the site's name, or the wrapping geom's
   bool on_wrap = false;
-  int body = 0;                                  // the body it is fixed to
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // in W at qpos0 (moved with its body from the reference pose)
+  int body = 0;  // the body it is fixed to
+  Eigen::Vector3d p_W =
+      Eigen::Vector3d::Zero();  // in W at qpos0 (moved with its body from the reference pose)
 };
 
 // One spatial tendon.
@@ -72,13 +73,13 @@ struct MjcfTendon {
 // One actuator.
 struct MjcfActuator {
   std::string name;
-  int tendon = -1;               // index into MjcfModel::tendons, −1 when it drives something else
-  std::optional<double> force;   // N: a muscle's peak force, or the largest |force range|
+  int tendon = -1;              // index into MjcfModel::tendons, −1 when it drives something else
+  std::optional<double> force;  // N: a muscle's peak force, or the largest |force range|
 };
 
 struct MjcfModel {
-  std::string name;      // the MJCF's model=
-  std::string source;    // the file, for messages
+  std::string name;                                        // the MJCF's model=
+  std::string source;                                      // the file, for messages
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  // m/s², in W
   std::vector<MjcfBody> bodies;  // MuJoCo's order: parents before children
   std::vector<MjcfJoint> joints;

@@ -20,8 +20,10 @@ BodyTree body_tree(const MjcfModel& model) {
   BodyTree tree;
   tree.children.resize(model.bodies.size());
   tree.joints.resize(model.bodies.size());
-  for (std::size_t b = 1; b < model.bodies.size(); ++b) tree.children[model.bodies[b].parent].push_back(static_cast<int>(b));
-  for (std::size_t j = 0; j < model.joints.size(); ++j) tree.joints[model.joints[j].body].push_back(static_cast<int>(j));
+  for (std::size_t b = 1; b < model.bodies.size(); ++b)
+    tree.children[model.bodies[b].parent].push_back(static_cast<int>(b));
+  for (std::size_t j = 0; j < model.joints.size(); ++j)
+    tree.joints[model.joints[j].body].push_back(static_cast<int>(j));
   return tree;
 }
 
@@ -36,7 +38,7 @@ std::vector<int> ancestors_of(const MjcfModel& model, int body) {  // body first
 std::vector<int> finger_tops(const MjcfModel& model, const BodyTree& tree) {
   const int n = static_cast<int>(model.bodies.size());
   std::vector<bool> unbranched(n), jointed(n);  // of each body's subtree
-  for (int b = n - 1; b >= 0; --b) {  // children come after their parents
+  for (int b = n - 1; b >= 0; --b) {            // children come after their parents
     unbranched[b] = tree.children[b].size() <= 1;
     jointed[b] = !tree.joints[b].empty();
     for (int child : tree.children[b]) {
@@ -76,8 +78,11 @@ int default_root(const MjcfModel& model, const BodyTree& tree) {
     common = kept;
   }
   int root = common.front();
-  if (root == 0) throw Error({model.source, 0}, "the model's fingers meet only at the world body: name the root body");
-  while (tree.joints[root].empty() && model.bodies[root].parent > 0) root = model.bodies[root].parent;
+  if (root == 0)
+    throw Error({model.source, 0},
+                "the model's fingers meet only at the world body: name the root body");
+  while (tree.joints[root].empty() && model.bodies[root].parent > 0)
+    root = model.bodies[root].parent;
   return root;
 }
 
@@ -90,7 +95,9 @@ int find_body(const MjcfModel& model, const std::string& name) {
 
 Body make_body(const MjcfModel& model, const MjcfBody& mjcf, const MjcfRigOptions& options) {
   if (mjcf.mesh_points_W.empty()) {
-    throw Error({model.source, 0}, "body '" + mjcf.name + "' has no mesh geom: a rig body needs a hull (choose a root body below it)");
+    throw Error({model.source, 0},
+                "body '" + mjcf.name +
+                    "' has no mesh geom: a rig body needs a hull (choose a root body below it)");
   }
   BoneHull hull = make_bone_hull({mjcf.name, mjcf.mesh_points_W, {model.source, 0}}, options.hull);
   if (options.inertia == MjcfRigOptions::Inertia::Model) {
@@ -104,14 +111,17 @@ Body make_body(const MjcfModel& model, const MjcfBody& mjcf, const MjcfRigOption
 // The axis name after a MuJoCo joint name's last '_', or the whole name.
 std::string axis_after_underscore(const std::string& name) {
   std::size_t underscore = name.rfind('_');
-  return underscore == std::string::npos || underscore + 1 == name.size() ? name : name.substr(underscore + 1);
+  return underscore == std::string::npos || underscore + 1 == name.size()
+             ? name
+             : name.substr(underscore + 1);
 }
 
 // The longest prefix ending in '_' that every name starts with and leaves something after
 // (without the '_'), or "".
 std::string shared_prefix(const std::vector<std::string>& names) {
   const std::string& first = names.front();
-  for (std::size_t end = first.rfind('_'); end != std::string::npos && end > 0; end = first.rfind('_', end - 1)) {
+  for (std::size_t end = first.rfind('_'); end != std::string::npos && end > 0;
+       end = first.rfind('_', end - 1)) {
     bool shared = true;
     for (const std::string& name : names) {
       shared = shared && name.size() > end + 1 && name.compare(0, end + 1, first, 0, end + 1) == 0;
@@ -134,16 +144,19 @@ Eigen::Isometry3d joint_frame(const MjcfBody& body, const Eigen::Vector3d& p_MA_
 // range; no spring. A ball or free joint, or one with a ref, is an Error.
 JointAxis joint_axis(const MjcfModel& model, const MjcfJoint& mjcf, const MjcfBody& body) {
   if (mjcf.kind == MjcfJoint::Kind::Ball || mjcf.kind == MjcfJoint::Kind::Free) {
-    throw Error({model.source, 0}, "joint '" + mjcf.name + "' of body '" + body.name +
-                                       "' is a ball or free joint: the rig takes hinges and slides");
+    throw Error({model.source, 0},
+                "joint '" + mjcf.name + "' of body '" + body.name +
+                    "' is a ball or free joint: the rig takes hinges and slides");
   }
   if (std::abs(mjcf.qpos0) > 1e-12) {
     throw Error({model.source, 0}, "joint '" + mjcf.name + "' has a reference position (ref) of " +
-                                       std::to_string(mjcf.qpos0) + ": the rig's coordinates are 0 at qpos0 only when ref is 0");
+                                       std::to_string(mjcf.qpos0) +
+                                       ": the rig's coordinates are 0 at qpos0 only when ref is 0");
   }
   JointAxis axis;
   axis.name = axis_after_underscore(mjcf.name);
-  axis.kind = mjcf.kind == MjcfJoint::Kind::Slide ? JointAxis::Kind::Translation : JointAxis::Kind::Rotation;
+  axis.kind = mjcf.kind == MjcfJoint::Kind::Slide ? JointAxis::Kind::Translation
+                                                  : JointAxis::Kind::Rotation;
   axis.axis_J = (body.X_WM.linear() * mjcf.axis_M).normalized();
   axis.limited = mjcf.limited;
   axis.lower = mjcf.limited ? mjcf.lower : 0;
@@ -167,7 +180,8 @@ std::vector<Joint> base_joints(const MjcfModel& model, const BodyTree& tree, int
       joint.child = body.name;
       joint.X_WJ = joint_frame(body, mjcf.p_MA_M);
       joint.axes.push_back(joint_axis(model, mjcf, body));
-      joint.type = joint.axes.front().kind == JointAxis::Kind::Rotation ? JointType::Revolute : JointType::SixDof;
+      joint.type = joint.axes.front().kind == JointAxis::Kind::Rotation ? JointType::Revolute
+                                                                        : JointType::SixDof;
       joints.push_back(joint);
     }
   }
@@ -178,15 +192,16 @@ std::vector<Joint> base_joints(const MjcfModel& model, const BodyTree& tree, int
 // to the nearest branching body (or the root), itself included.
 int place_along_finger(const MjcfModel& model, const BodyTree& tree, int b, int root) {
   int place = 0;
-  for (; b > 0 && b != root && tree.children[b].size() <= 1; b = model.bodies[b].parent) place += !tree.joints[b].empty();
+  for (; b > 0 && b != root && tree.children[b].size() <= 1; b = model.bodies[b].parent)
+    place += !tree.joints[b].empty();
   return place;
 }
 
 // `sources` receives, per "JOINT.AXIS", the MuJoCo joint it came from; `place` is the joint's
 // place along its finger (place_along_finger).
-Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints, const std::string& parent,
-                 const MjcfBody& body, int place, const MjcfRigOptions& options,
-                 std::map<std::string, std::string>& sources) {
+Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints,
+                 const std::string& parent, const MjcfBody& body, int place,
+                 const MjcfRigOptions& options, std::map<std::string, std::string>& sources) {
   Joint joint;
   joint.parent = parent;
   joint.child = body.name;
@@ -206,8 +221,9 @@ Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints, co
   for (int j : mjcf_joints) {
     const MjcfJoint& mjcf = model.joints[j];
     if ((mjcf.p_MA_M - anchor).norm() > 1e-9) {
-      throw Error({model.source, 0}, "the joints of body '" + body.name +
-                                         "' have different anchors: a rig joint turns about one point");
+      throw Error({model.source, 0},
+                  "the joints of body '" + body.name +
+                      "' have different anchors: a rig joint turns about one point");
     }
     JointAxis axis = joint_axis(model, mjcf, body);
     axis.name = names.size() == 1 ? axis_after_underscore(mjcf.name)
@@ -221,14 +237,17 @@ Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints, co
     sources[joint.name + "." + axis.name] = mjcf.name;
     joint.axes.push_back(axis);
   }
-  joint.type = slide ? JointType::SixDof : joint.axes.size() == 1 ? JointType::Revolute : JointType::Spherical;
+  joint.type = slide                    ? JointType::SixDof
+               : joint.axes.size() == 1 ? JointType::Revolute
+                                        : JointType::Spherical;
   return joint;
 }
 
 // The muscle of actuator `actuator`, or nullopt with the reason in `why`.
-std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& actuator, const Rig& rig,
-                                  const std::vector<int>& rig_body, int root, const MjcfRigOptions& options,
-                                  MjcfRigReport& report, std::string& why) {
+std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& actuator,
+                                  const Rig& rig, const std::vector<int>& rig_body, int root,
+                                  const MjcfRigOptions& options, MjcfRigReport& report,
+                                  std::string& why) {
   const MjcfTendon& tendon = model.tendons[actuator.tendon];
   if (tendon.has_pulley) {
     why = "its tendon branches (pulleys)";
@@ -248,14 +267,15 @@ std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& ac
     report.wrap_points += point.on_wrap;
     const Body& rig_body_ = rig.bodies[body];
     const Eigen::Vector3d p_B = rig_body_.X_WB.inverse() * point.p_W;
-    HullTendonLocator placed =
-        locator_for_tendon_point(rig_body_.hull, p_B, options.locator_tolerance * hull_size(rig_body_.hull));
+    HullTendonLocator placed = locator_for_tendon_point(
+        rig_body_.hull, p_B, options.locator_tolerance * hull_size(rig_body_.hull));
     MuscleLocator locator;
     locator.body = rig_body_.name;
     locator.p_BL_B = placed.point;
     locator.normal_B = placed.normal;
     locator.height = placed.height;
-    // Two points in one place (a site on a wrap's side, a moved point) give a segment of no direction.
+    // Two points in one place (a site on a wrap's side, a moved point) give a segment of no
+    // direction.
     if (!strand.empty() && strand.back().body == locator.body &&
         (strand.back().tendon_point_B() - locator.tendon_point_B()).norm() < 1e-9) {
       continue;
@@ -268,7 +288,8 @@ std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& ac
     return std::nullopt;
   }
   bool moves = false;
-  for (const MuscleLocator& locator : strand) moves = moves || !rig.find_body(locator.body)->kinematic;
+  for (const MuscleLocator& locator : strand)
+    moves = moves || !rig.find_body(locator.body)->kinematic;
   if (!moves) {
     why = "it pulls only on kinematic bodies";
     return std::nullopt;
@@ -280,7 +301,8 @@ std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& ac
     if (given.group == actuator.name) force = given.newtons;
   }
   if (!force) {
-    throw Error({model.source, 0}, "actuator '" + actuator.name + "' is no muscle and has no force range: give its force " +
+    throw Error({model.source, 0}, "actuator '" + actuator.name +
+                                       "' is no muscle and has no force range: give its force " +
                                        actuator.name + "=N");
   }
   double scale = options.force_scale;
@@ -314,17 +336,20 @@ int end_site(const MjcfModel& model, const BodyTree& tree, int body, const MjcfE
   const std::string option = "end effector " + wanted.body + ":" + wanted.site;
   if (!wanted.site.empty()) {
     const int site = find_site(model, wanted.site);
-    if (site < 0) throw Error({model.source, 0}, option + ": no site '" + wanted.site + "' in the model");
+    if (site < 0)
+      throw Error({model.source, 0}, option + ": no site '" + wanted.site + "' in the model");
     const int on = model.sites[site].body;
     if (weld_top(model, tree, on) != weld_top(model, tree, body)) {
-      throw Error({model.source, 0}, option + ": site '" + wanted.site + "' is on body '" + model.bodies[on].name +
-                                         "', neither '" + wanted.body + "' nor a body welded to it");
+      throw Error({model.source, 0}, option + ": site '" + wanted.site + "' is on body '" +
+                                         model.bodies[on].name + "', neither '" + wanted.body +
+                                         "' nor a body welded to it");
     }
     return site;
   }
   std::vector<int> free;  // the body's sites that no tendon uses
   for (std::size_t s = 0; s < model.sites.size(); ++s) {
-    if (model.sites[s].body == body && !model.sites[s].on_tendon) free.push_back(static_cast<int>(s));
+    if (model.sites[s].body == body && !model.sites[s].on_tendon)
+      free.push_back(static_cast<int>(s));
   }
   if (free.size() == 1) return free.front();
   for (int s : free) candidates.push_back(model.sites[s].name);
@@ -337,7 +362,9 @@ EndEffector make_end_effector(const MjcfModel& model, const BodyTree& tree, cons
   const Body* body = rig.find_body(name);
   if (!body) throw Error({model.source, 0}, "end effector: no body '" + name + "' in the rig");
   const Joint* joint = rig.joint_to(name);
-  if (!joint) throw Error({model.source, 0}, "end effector: '" + name + "' is the root: it has no joint to a chain");
+  if (!joint)
+    throw Error({model.source, 0},
+                "end effector: '" + name + "' is the root: it has no joint to a chain");
   // The tip without a site: the hull vertex farthest from the body's joint.
   const Eigen::Vector3d p_BJ = body->X_WB.inverse() * joint->X_WJ.translation();
   Eigen::Vector3d p_BV_B = Eigen::Vector3d::Zero();
@@ -399,7 +426,8 @@ std::vector<bool> dropped_fingers(const MjcfModel& model, const BodyTree& tree, 
     for (int body : kept) wanted = wanted || is_below(model, body, top);
     if (wanted) continue;
     int first_moving = top;  // an unbranched chain: one child each
-    while (tree.joints[first_moving].empty() && !tree.children[first_moving].empty()) first_moving = tree.children[first_moving].front();
+    while (tree.joints[first_moving].empty() && !tree.children[first_moving].empty())
+      first_moving = tree.children[first_moving].front();
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
       if (is_below(model, static_cast<int>(b), first_moving)) dropped[b] = true;
     }
@@ -411,24 +439,27 @@ std::vector<bool> dropped_fingers(const MjcfModel& model, const BodyTree& tree, 
 
 double finger_stiffness(int place) { return place <= 1 ? 0.1 : place == 2 ? 0.05 : 0.02; }
 
-Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRigReport* report_out) {
+Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options,
+                  MjcfRigReport* report_out) {
   MjcfRigReport report;
   const BodyTree tree = body_tree(model);
   int root = default_root(model, tree);
   if (!options.root.empty()) {
     root = find_body(model, options.root);
-    if (root < 0) throw Error({model.source, 0}, "the root: no body '" + options.root + "' in the model");
+    if (root < 0)
+      throw Error({model.source, 0}, "the root: no body '" + options.root + "' in the model");
   }
   report.root = model.bodies[root].name;
   Rig rig;
   rig.name = options.name;
   rig.gravity = model.gravity;
   std::vector<int> rig_body(model.bodies.size(), -1);  // per MuJoCo body, its rig body or −1
-  std::map<std::string, std::string> sources;           // per "JOINT.AXIS", its MuJoCo joint
+  std::map<std::string, std::string> sources;          // per "JOINT.AXIS", its MuJoCo joint
   const std::vector<bool> dropped = dropped_fingers(model, tree, root, options.fingers);
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const MjcfBody& mjcf = model.bodies[b];
-    const bool kept = !dropped[b] && (static_cast<int>(b) == root || (mjcf.parent >= 0 && rig_body[mjcf.parent] >= 0));
+    const bool kept = !dropped[b] && (static_cast<int>(b) == root ||
+                                      (mjcf.parent >= 0 && rig_body[mjcf.parent] >= 0));
     if (!kept) {
       if (b > 0) report.left_out_bodies.push_back(mjcf.name);
       continue;
@@ -437,14 +468,16 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
     rig.bodies.push_back(make_body(model, mjcf, options));
     if (static_cast<int>(b) != root) {
       rig.joints.push_back(make_joint(model, tree.joints[b], model.bodies[mjcf.parent].name, mjcf,
-                                      place_along_finger(model, tree, static_cast<int>(b), root), options, sources));
+                                      place_along_finger(model, tree, static_cast<int>(b), root),
+                                      options, sources));
     }
   }
   rig.base_joints = base_joints(model, tree, root);
   for (const Joint& joint : rig.base_joints) report.root_joints.push_back(joint.name);
   apply_joint_settings(rig, options.joint_settings);
   for (const Joint& joint : rig.joints) {
-    for (const JointAxis& axis : joint.axes) report.coordinates.push_back({joint.name, axis.name, sources[joint.name + "." + axis.name]});
+    for (const JointAxis& axis : joint.axes)
+      report.coordinates.push_back({joint.name, axis.name, sources[joint.name + "." + axis.name]});
   }
   mark_kinematic_bodies(rig, options.kinematic);
 
@@ -455,16 +488,19 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
   };
   for (const MuscleForce& given : options.forces) {
     check_actuator(given.group, given.source);
-    if (!(given.newtons >= 0)) throw Error(given.source, given.group + ": a force must not be negative");
+    if (!(given.newtons >= 0))
+      throw Error(given.source, given.group + ": a force must not be negative");
   }
-  for (const auto& [name, factor] : options.force_scales) check_actuator(name, options.force_scales_source);
+  for (const auto& [name, factor] : options.force_scales)
+    check_actuator(name, options.force_scales_source);
   for (const MjcfActuator& actuator : model.actuators) {
     if (actuator.tendon < 0) {
       report.left_out_muscles.push_back(actuator.name + ": it drives no spatial tendon");
       continue;
     }
     std::string why;
-    if (std::optional<Muscle> muscle = make_muscle(model, actuator, rig, rig_body, root, options, report, why)) {
+    if (std::optional<Muscle> muscle =
+            make_muscle(model, actuator, rig, rig_body, root, options, report, why)) {
       rig.muscles.push_back(std::move(*muscle));
       report.muscle_tendons.push_back(model.tendons[actuator.tendon].name);
     } else {
@@ -472,8 +508,10 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRig
     }
   }
   for (const MjcfEndEffector& end : options.end_effectors) {
-    if (rig.end_effector_on(end.body)) throw Error({model.source, 0}, "end effector: '" + end.body + "' is given twice");
-    rig.end_effectors.push_back(make_end_effector(model, tree, rig, end, report.end_points.emplace_back()));
+    if (rig.end_effector_on(end.body))
+      throw Error({model.source, 0}, "end effector: '" + end.body + "' is given twice");
+    rig.end_effectors.push_back(
+        make_end_effector(model, tree, rig, end, report.end_points.emplace_back()));
   }
   if (report_out) *report_out = std::move(report);
   return rig;

@@ -20,8 +20,8 @@
 //    chain's root frame is the same taken from its first joint or from that joint's body),
 //    an axis's direction the MJCF axis turned into W; ranges from the model; springs (by
 //    default by the joint's place along its finger, finger_stiffness()) and dampers from
-//    the options, not the model's (see DEPENDENCIES.md). No joints: a fixjnt (a weld). Names: one MuJoCo joint
-//    keeps its name, and its axis is named after the name's last '_' ("pm2_flexion",
+//    the options, not the model's (see DEPENDENCIES.md). No joints: a fixjnt (a weld). Names: one
+//    MuJoCo joint keeps its name, and its axis is named after the name's last '_' ("pm2_flexion",
 //    axis "flexion"); several whose names share a prefix ending in '_' are one joint named
 //    by the prefix, axes by the rest ("mcp2_flexion", "mcp2_abduction": joint "mcp2", axes
 //    "flexion", "abduction"); otherwise the joint is named as the body and the axes keep the
@@ -42,9 +42,9 @@
 //    exactly one (MyoHand's fingertip sites, IFtip ..., where MyoDM's captures end), else at
 //    its hull vertex farthest from its joint's origin (a fingertip); its chain starts at the
 //    joint into the finger's first body (the top of the unbranched chain that holds the
-//    body): on MyoHand's index finger the weld of the metacarpal, so that the chain's first vector is the metacarpal, which
-//    moves with the kinematic base, as the thesis's forefinger chain starts at its wrist
-//    joint.
+//    body): on MyoHand's index finger the weld of the metacarpal, so that the chain's first vector
+//    is the metacarpal, which moves with the kinematic base, as the thesis's forefinger chain
+//    starts at its wrist joint.
 
 #include <optional>
 #include <string>
@@ -60,7 +60,8 @@ namespace sinew {
 // An end effector to import: its body, and the model's site at its point.
 struct MjcfEndEffector {
   std::string body;
-  std::string site = "";  // empty: the body's one site no tendon uses, if just one, else its farthest hull vertex
+  std::string site =
+      "";  // empty: the body's one site no tendon uses, if just one, else its farthest hull vertex
 };
 
 struct MjcfRigOptions {
@@ -70,23 +71,24 @@ struct MjcfRigOptions {
   // every finger. The others' moving bodies (from their first joint on) are left out, and so
   // are the muscles that run over them; their welded bodies (metacarpals) stay in the base.
   std::vector<std::string> fingers;
-  std::optional<std::vector<std::string>> kinematic;  // nullopt: the root and the bodies welded to it
+  std::optional<std::vector<std::string>>
+      kinematic;  // nullopt: the root and the bodies welded to it
   enum class Inertia { Mesh, Model };
   Inertia inertia = Inertia::Mesh;
   HullOptions hull;  // density (with Inertia::Mesh) and vertex budget of the bones' hulls
   // N·m/rad, of every rotation axis; nullopt: by the joint's place along its finger
   // (finger_stiffness()).
   std::optional<double> stiffness;
-  double damping = RigBuildOptions().damping;      // N·m·s/rad, of every rotation axis
-  std::vector<JointSetting> joint_settings;        // overrides, applied in order
+  double damping = RigBuildOptions().damping;  // N·m·s/rad, of every rotation axis
+  std::vector<JointSetting> joint_settings;    // overrides, applied in order
   // Each muscle's F: its own given (`forces`, newtons), else `force` for every muscle, else
   // the actuator's own; then times `force_scale` and its own factor in `force_scales`.
   std::vector<MuscleForce> forces;
   std::optional<double> force;
   double force_scale = 1;
   std::vector<std::pair<std::string, double>> force_scales;
-  SourceLocation force_scales_source;              // where they were given, for messages
-  std::vector<MjcfEndEffector> end_effectors;      // one fingertip each, in order; empty: none
+  SourceLocation force_scales_source;          // where they were given, for messages
+  std::vector<MjcfEndEffector> end_effectors;  // one fingertip each, in order; empty: none
   // How far outside its hull a point may lie and still count as on it, as a fraction of
   // the hull's size (its bounding-box diagonal).
   double locator_tolerance = 1e-3;
@@ -103,8 +105,8 @@ double finger_stiffness(int place);
 // What the import left out or moved, for the user and the tests.
 struct MjcfRigReport {
   std::string root;
-  std::vector<std::string> left_out_bodies;   // outside the root's subtree, MuJoCo order
-  std::vector<std::string> root_joints;       // the joints at and above the root: the rig's base joints
+  std::vector<std::string> left_out_bodies;  // outside the root's subtree, MuJoCo order
+  std::vector<std::string> root_joints;  // the joints at and above the root: the rig's base joints
   // Per rig coordinate: the rig joint, its axis, and the MuJoCo joint it came from.
   struct Coordinate {
     std::string joint, axis, mjcf_joint;
@@ -131,6 +133,7 @@ struct MjcfRigReport {
 // anchors, a kept body without a mesh, an unknown root, kinematic body, end-effector body,
 // end-effector site (or one on another body), joint setting or muscle force, a muscle without
 // a force — is a sinew::Error at the file.
-Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options, MjcfRigReport* report = nullptr);
+Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options,
+                  MjcfRigReport* report = nullptr);
 
 }  // namespace sinew

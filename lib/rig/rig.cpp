@@ -40,7 +40,9 @@ std::vector<JointAxis> joint_type_axes(JointType type) {
   return {unlimited_axis("x", Kind::Translation, Eigen::Vector3d::UnitX()),
           unlimited_axis("y", Kind::Translation, Eigen::Vector3d::UnitY()),
           unlimited_axis("z", Kind::Translation, Eigen::Vector3d::UnitZ()),
-          twist, abduction, flexion};
+          twist,
+          abduction,
+          flexion};
 }
 
 const Body* Rig::find_body(const std::string& name) const { return find_named(bodies, name); }

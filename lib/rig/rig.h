@@ -20,9 +20,9 @@ namespace sinew {
 struct Body {
   std::string name;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // rest pose
-  ConvexHull hull;          // collision shape, vertices in B
-  MassProperties mass;      // centre of mass and inertia in B
-  bool kinematic = false;   // moved only by its animation (§6.4), never by forces
+  ConvexHull hull;                                         // collision shape, vertices in B
+  MassProperties mass;                                     // centre of mass and inertia in B
+  bool kinematic = false;  // moved only by its animation (§6.4), never by forces
 };
 
 // The thesis's joint types (table 4.2): revjnt, sphjnt, fixjnt, and a 6-DoF joint.
@@ -32,7 +32,7 @@ enum class JointType { Revolute, Spherical, Fixed, SixDof };
 // the joint frame J. The coordinate is 0 at the rest pose.
 struct JointAxis {
   enum class Kind { Rotation, Translation };
-  std::string name;                                   // "flexion", "abduction", "twist", "x", ...
+  std::string name;  // "flexion", "abduction", "twist", "x", ...
   Kind kind = Kind::Rotation;
   Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();  // unit vector in J
   bool limited = true;
@@ -50,8 +50,8 @@ std::vector<JointAxis> joint_type_axes(JointType type);
 struct Joint {
   std::string name;
   JointType type = JointType::Revolute;
-  std::string parent;   // body nearer the rig's root
-  std::string child;    // body the joint moves
+  std::string parent;                                      // body nearer the rig's root
+  std::string child;                                       // body the joint moves
   Eigen::Isometry3d X_WJ = Eigen::Isometry3d::Identity();  // joint frame at rest
   std::vector<JointAxis> axes;  // in the order they compose, parent side first; none for fixjnt
 };
@@ -67,8 +67,9 @@ struct JointCoupling {
 // A muscle locator moved onto its body's hull (eq. 4.13–4.16).
 struct MuscleLocator {
   std::string body;
-  Eigen::Vector3d p_BL_B = Eigen::Vector3d::Zero();     // on the hull's surface
-  Eigen::Vector3d normal_B = Eigen::Vector3d::UnitY();  // outward unit normal (the locator's y axis)
+  Eigen::Vector3d p_BL_B = Eigen::Vector3d::Zero();  // on the hull's surface
+  Eigen::Vector3d normal_B =
+      Eigen::Vector3d::UnitY();  // outward unit normal (the locator's y axis)
   double height = 0;  // m: the tendon runs at p_BL_B + height·normal_B (the moment arm's offset)
 
   Eigen::Vector3d tendon_point_B() const { return p_BL_B + height * normal_B; }

@@ -33,7 +33,8 @@ std::string joint_list(const Rig& rig) {
 
 // The axes of `type` with the defaults: springs on rotations, eq. 4.1–4.4 by role, d6jnt
 // translations locked.
-std::vector<JointAxis> default_axes(JointType type, FingerJoint role, const RigBuildOptions& options) {
+std::vector<JointAxis> default_axes(JointType type, FingerJoint role,
+                                    const RigBuildOptions& options) {
   std::vector<JointAxis> axes = joint_type_axes(type);
   for (JointAxis& axis : axes) {
     if (axis.kind == JointAxis::Kind::Translation) {
@@ -53,12 +54,15 @@ std::vector<JointAxis> default_axes(JointType type, FingerJoint role, const RigB
 
 void apply_setting(Joint& joint, const JointSetting& setting) {
   if (joint.axes.empty()) {
-    throw Error(setting.source, "joint '" + joint.name + "' is a fixjnt: it has no axes to limit or spring");
+    throw Error(setting.source,
+                "joint '" + joint.name + "' is a fixjnt: it has no axes to limit or spring");
   }
-  if (setting.kind == JointSetting::Kind::Stiffness || setting.kind == JointSetting::Kind::Damping) {
+  if (setting.kind == JointSetting::Kind::Stiffness ||
+      setting.kind == JointSetting::Kind::Damping) {
     for (JointAxis& axis : joint.axes) {
       if (axis.kind != JointAxis::Kind::Rotation) continue;
-      (setting.kind == JointSetting::Kind::Stiffness ? axis.stiffness : axis.damping) = setting.value;
+      (setting.kind == JointSetting::Kind::Stiffness ? axis.stiffness : axis.damping) =
+          setting.value;
     }
     return;
   }
@@ -71,13 +75,15 @@ void apply_setting(Joint& joint, const JointSetting& setting) {
     axis.lower = axis.limited ? setting.lower * scale : 0;
     axis.upper = axis.limited ? setting.upper * scale : 0;
     if (axis.limited && axis.lower == axis.upper && axis.lower != 0) {
-      throw Error(setting.source, joint.name + "." + axis.name +
-                                      ": a range of one value other than 0 would hold the joint away from its rest "
-                                      "pose; 0:0 locks it at rest");
+      throw Error(setting.source,
+                  joint.name + "." + axis.name +
+                      ": a range of one value other than 0 would hold the joint away from its rest "
+                      "pose; 0:0 locks it at rest");
     }
     return;
   }
-  throw Error(setting.source, "joint '" + joint.name + "' has no axis '" + setting.axis + "' (its axes: " + names + ")");
+  throw Error(setting.source, "joint '" + joint.name + "' has no axis '" + setting.axis +
+                                  "' (its axes: " + names + ")");
 }
 
 bool locked(const JointAxis& axis) { return axis.limited && axis.lower == 0 && axis.upper == 0; }
@@ -90,13 +96,15 @@ const JointAxis* find_axis(const Joint& joint, const std::string& name) {
 }
 
 // Eq. 4.7 for every DIP whose nearest moving joint towards the root is a PIP.
-std::vector<JointCoupling> dip_pip_couplings(const Rig& rig, const std::map<std::string, FingerJoint>& roles) {
+std::vector<JointCoupling> dip_pip_couplings(const Rig& rig,
+                                             const std::map<std::string, FingerJoint>& roles) {
   std::vector<JointCoupling> couplings;
   for (const Joint& dip : rig.joints) {
     if (roles.at(dip.name) != FingerJoint::DIP || !find_axis(dip, "flexion")) continue;
     const Joint* above = rig.joint_to(dip.parent);
     while (above && above->axes.empty()) above = rig.joint_to(above->parent);
-    if (!above || roles.at(above->name) != FingerJoint::PIP || !find_axis(*above, "flexion")) continue;
+    if (!above || roles.at(above->name) != FingerJoint::PIP || !find_axis(*above, "flexion"))
+      continue;
     JointCoupling coupling;
     coupling.joint = dip.name;
     coupling.axis = "flexion";
@@ -105,7 +113,8 @@ std::vector<JointCoupling> dip_pip_couplings(const Rig& rig, const std::map<std:
     coupling.ratio = dip_per_pip_flexion();
     couplings.push_back(coupling);
   }
-  if (couplings.empty()) throw Error("the DIP-PIP coupling: no DIP joint has a PIP joint next to it towards the root");
+  if (couplings.empty())
+    throw Error("the DIP-PIP coupling: no DIP joint has a PIP joint next to it towards the root");
   return couplings;
 }
 
@@ -117,15 +126,16 @@ MuscleLocator place_locator(const Body& body, const LocatorRecord& record, const
   MuscleLocator locator;
   locator.body = body.name;
   try {
-    HullLocator on_hull = project_locator_onto_hull(body.hull, X_BW * p_WF, y_B,
-                                                    options.locator_tolerance * hull_size(body.hull));
+    HullLocator on_hull = project_locator_onto_hull(
+        body.hull, X_BW * p_WF, y_B, options.locator_tolerance * hull_size(body.hull));
     locator.p_BL_B = on_hull.point;
     locator.normal_B = on_hull.normal;
   } catch (const Error& e) {
-    throw Error(record.source, "locator order=" + std::to_string(record.order) + " of '" + group + "' on '" +
-                                   body.name + "': " + e.what());
+    throw Error(record.source, "locator order=" + std::to_string(record.order) + " of '" + group +
+                                   "' on '" + body.name + "': " + e.what());
   }
-  locator.height = record.height ? *record.height * options.metres_per_unit : options.default_height;
+  locator.height =
+      record.height ? *record.height * options.metres_per_unit : options.default_height;
   return locator;
 }
 
@@ -136,7 +146,8 @@ std::vector<Muscle> build_muscles(const Rig& rig, const std::vector<MuscleGroupR
     bool known = false;
     for (const MuscleGroupRecord& group : groups) known = known || group.id == force.group;
     if (!known) throw Error(force.source, "unknown muscle group '" + force.group + "'");
-    if (!(force.newtons >= 0)) throw Error(force.source, force.group + ": a force must not be negative");
+    if (!(force.newtons >= 0))
+      throw Error(force.source, force.group + ": a force must not be negative");
     forces[force.group] = force.newtons;
   }
   std::map<std::string, double> scales;
@@ -150,13 +161,14 @@ std::vector<Muscle> build_muscles(const Rig& rig, const std::vector<MuscleGroupR
   for (const MuscleGroupRecord& group : groups) {
     Muscle muscle;
     muscle.name = group.id;
-    muscle.max_force = (forces.count(group.id) ? forces[group.id] : options.default_force) * options.force_scale *
-                       (scales.count(group.id) ? scales[group.id] : 1.0);
+    muscle.max_force = (forces.count(group.id) ? forces[group.id] : options.default_force) *
+                       options.force_scale * (scales.count(group.id) ? scales[group.id] : 1.0);
     for (const MuscleStrandRecord& strand_record : group.strands) {
       std::vector<MuscleLocator> strand;
       for (const LocatorRecord& record : strand_record.locators) {
         const Body* body = rig.find_body(record.segment);
-        if (!body) throw Error(record.segment_source, "segment: unknown body '" + record.segment + "'");
+        if (!body)
+          throw Error(record.segment_source, "segment: unknown body '" + record.segment + "'");
         strand.push_back(place_locator(*body, record, group.id, options));
       }
       muscle.strands.push_back(std::move(strand));
@@ -169,7 +181,8 @@ std::vector<Muscle> build_muscles(const Rig& rig, const std::vector<MuscleGroupR
 }  // namespace
 
 Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>& joints,
-              const std::vector<MuscleGroupRecord>& muscles, const std::optional<EndEffectorRecord>& end_effector,
+              const std::vector<MuscleGroupRecord>& muscles,
+              const std::optional<EndEffectorRecord>& end_effector,
               const RigBuildOptions& options) {
   if (hulls.empty()) throw Error("no hulls: a rig needs at least one body");
   std::vector<std::array<int, 2>> actors = joint_actors(hulls, joints);
@@ -205,7 +218,8 @@ Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>
     int depth = moving_depth[joint.parent] + (record.type == JointType::Fixed ? 0 : 1);
     moving_depth[joint.child] = depth;
     FingerJoint role = finger_joint_from_name(record.name);
-    if (role == FingerJoint::None && record.type != JointType::Fixed) role = finger_joint_from_depth(depth);
+    if (role == FingerJoint::None && record.type != JointType::Fixed)
+      role = finger_joint_from_depth(depth);
     roles[joint.name] = role;
     joint.axes = default_axes(record.type, role, options);
     rig.joints.push_back(std::move(joint));
@@ -217,15 +231,19 @@ Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>
   if (end_effector) {
     // root_from_end_effector checks these names when the root comes from the end effector.
     if (!rig.find_joint(end_effector->link_joint)) {
-      throw Error(end_effector->link_source, "linkID: unknown joint '" + end_effector->link_joint + "'");
+      throw Error(end_effector->link_source,
+                  "linkID: unknown joint '" + end_effector->link_joint + "'");
     }
     const Body* body = rig.find_body(end_effector->end_body);
-    if (!body) throw Error(end_effector->end_source, "endlink: unknown body '" + end_effector->end_body + "'");
+    if (!body)
+      throw Error(end_effector->end_source,
+                  "endlink: unknown body '" + end_effector->end_body + "'");
     EndEffector end;
     end.name = end_effector->name;
     end.body = body->name;
     end.chain_start_joint = end_effector->link_joint;
-    end.p_BE_B = body->X_WB.inverse() * (maya_translation(end_effector->matrix) * options.metres_per_unit);
+    end.p_BE_B =
+        body->X_WB.inverse() * (maya_translation(end_effector->matrix) * options.metres_per_unit);
     end.point = EndEffector::Point::EndFile;
     rig.end_effectors.push_back(end);
   }
@@ -251,7 +269,9 @@ void apply_joint_settings(Rig& rig, const std::vector<JointSetting>& settings) {
     for (std::size_t j = 0; j < rig.joints.size(); ++j) {
       if (rig.joints[j].name == setting.joint) found = static_cast<int>(j);
     }
-    if (found < 0) throw Error(setting.source, "unknown joint '" + setting.joint + "' (the joints are: " + joint_list(rig) + ")");
+    if (found < 0)
+      throw Error(setting.source, "unknown joint '" + setting.joint +
+                                      "' (the joints are: " + joint_list(rig) + ")");
     apply_setting(rig.joints[found], setting);
   }
   for (Joint& joint : rig.joints) {
@@ -269,7 +289,8 @@ void mark_kinematic_bodies(Rig& rig, const std::optional<std::vector<std::string
     rig.bodies.front().kinematic = true;
     for (std::size_t i = 1; i < rig.bodies.size(); ++i) {
       const Joint& joint = rig.joints[i - 1];
-      rig.bodies[i].kinematic = joint.type == JointType::Fixed && rig.find_body(joint.parent)->kinematic;
+      rig.bodies[i].kinematic =
+          joint.type == JointType::Fixed && rig.find_body(joint.parent)->kinematic;
     }
     return;
   }

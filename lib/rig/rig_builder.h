@@ -33,13 +33,14 @@ struct MuscleForce {
 
 struct RigBuildOptions {
   std::string name = "rig";
-  double metres_per_unit = 0.01;  // of the .jnt, .mus and .end records (the thesis's Maya scenes: cm)
+  double metres_per_unit =
+      0.01;  // of the .jnt, .mus and .end records (the thesis's Maya scenes: cm)
   // The root body; empty: the body of the end effector's linkID joint farther from its
   // endlink body. Without either, building fails.
   std::string root;
   // The kinematic bodies; nullopt: the root and every body welded to it by fixjnt.
   std::optional<std::vector<std::string>> kinematic;
-  double stiffness = 0.02;   // N·m/rad, spring of every rotation axis, towards the rest pose
+  double stiffness = 0.02;  // N·m/rad, spring of every rotation axis, towards the rest pose
   // N·m·s/rad, of every rotation axis. Passive finger joints are damping-dominated; 0.02
   // also keeps the physics backend's joint limits within 1° at its default 4 ms step (README.md).
   double damping = 0.02;
@@ -64,8 +65,8 @@ struct RigBuildOptions {
 // naming an unknown joint, axis or muscle group — is a sinew::Error at the record's
 // SourceLocation.
 Rig build_rig(const std::vector<BoneHull>& hulls, const std::vector<JointRecord>& joints,
-              const std::vector<MuscleGroupRecord>& muscles, const std::optional<EndEffectorRecord>& end_effector,
-              const RigBuildOptions& options);
+              const std::vector<MuscleGroupRecord>& muscles,
+              const std::optional<EndEffectorRecord>& end_effector, const RigBuildOptions& options);
 
 // The steps build_rig shares with the MJCF import (lib/rig/mjcf_rig.h):
 

@@ -68,9 +68,9 @@ struct JointSetting {
   enum class Kind { Range, Free, Stiffness, Damping };
   Kind kind = Kind::Range;
   std::string joint;
-  std::string axis;          // Range, Free: the axis ("flexion", "x", ...)
+  std::string axis;             // Range, Free: the axis ("flexion", "x", ...)
   double lower = 0, upper = 0;  // Range: degrees (rotation) or metres (translation)
-  double value = 0;          // Stiffness: N·m/rad; Damping: N·m·s/rad
+  double value = 0;             // Stiffness: N·m/rad; Damping: N·m·s/rad
   SourceLocation source;
 };
 

@@ -32,8 +32,8 @@ enum class BaseReference {
 // first vector lies on. A chain without a root frame moves the base without
 // turning it. A motion without frames or chains, a rig whose root is not kinematic, or
 // RigRest for a rig without an end effector, is an Error.
-std::vector<Eigen::Isometry3d> base_poses_from_motion(const Rig& rig, const Motion& motion,
-                                                      BaseReference reference = BaseReference::FirstFrame);
+std::vector<Eigen::Isometry3d> base_poses_from_motion(
+    const Rig& rig, const Motion& motion, BaseReference reference = BaseReference::FirstFrame);
 
 // "first-frame" or "rig-rest", as options spell them, and back (false for another name).
 std::string base_reference_name(BaseReference reference);

@@ -8,7 +8,8 @@ namespace sinew {
 namespace {
 
 // X_WB at fraction s ∈ [0, 1] from a to b: translations linearly, rotations by slerp.
-Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
+Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                                   double s) {
   const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = qa.slerp(s, qb).toRotationMatrix();
@@ -55,29 +56,34 @@ void check_blow_up(const PhysicsWorld& world, const BlowUpLimits& limits, int fr
       if (!finite) {
         what << " is not a number";
       } else if (std::abs(v[i]) > limits.max_speed) {
-        what << " moves at " << std::abs(v[i]) << " per second, beyond the bound " << limits.max_speed;
+        what << " moves at " << std::abs(v[i]) << " per second, beyond the bound "
+             << limits.max_speed;
       } else {
-        what << " is " << past << " past its limit [" << axis.lower << ", " << axis.upper << "], beyond the bound "
-             << limits.max_limit_violation;
+        what << " is " << past << " past its limit [" << axis.lower << ", " << axis.upper
+             << "], beyond the bound " << limits.max_limit_violation;
       }
       blew_up(frame, world.time(), what.str());
     }
   }
 }
 
-Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive, const ReplayOptions& options) {
+Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
+              const ReplayOptions& options) {
   const Rig& rig = world.rig();
   if (options.frames < 1) throw Error("a replay needs at least one frame");
-  if (!options.base_poses.empty() && static_cast<int>(options.base_poses.size()) != options.frames) {
-    throw Error("the base motion has " + std::to_string(options.base_poses.size()) + " frames, the replay " +
-                std::to_string(options.frames));
+  if (!options.base_poses.empty() &&
+      static_cast<int>(options.base_poses.size()) != options.frames) {
+    throw Error("the base motion has " + std::to_string(options.base_poses.size()) +
+                " frames, the replay " + std::to_string(options.frames));
   }
   const MusclePaths paths = muscle_paths(rig);
   const int body_count = static_cast<int>(rig.bodies.size());
   std::vector<int> tip_bodies;  // per end effector
   for (const EndEffector& end : rig.end_effectors) {
     tip_bodies.push_back(rig.body_index(end.body));
-    if (tip_bodies.back() < 0) throw Error("end effector " + end.name + " lies on body " + end.body + ", which the rig lacks");
+    if (tip_bodies.back() < 0)
+      throw Error("end effector " + end.name + " lies on body " + end.body +
+                  ", which the rig lacks");
   }
   const int substeps = world.options().substeps;
   const double dt = world.options().time_step();
@@ -99,15 +105,16 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
     out.X_WB.push_back(X_WB);
     out.joint_positions.push_back(world.joint_positions());
     std::vector<Eigen::Vector3d>& tips = out.tip_W.emplace_back();
-    for (std::size_t e = 0; e < tip_bodies.size(); ++e) tips.push_back(X_WB[tip_bodies[e]] * rig.end_effectors[e].p_BE_B);
+    for (std::size_t e = 0; e < tip_bodies.size(); ++e)
+      tips.push_back(X_WB[tip_bodies[e]] * rig.end_effectors[e].p_BE_B);
 
     a.setZero();
     source.activations(frame, t, X_WB, a);
     for (Eigen::Index m = 0; m < a.size(); ++m) {
       if (!(a[m] >= 0 && a[m] <= 1)) {
         std::ostringstream text;
-        text << "frame " << frame + 1 << ": the activation of muscle " << rig.muscles[m].name << " is " << a[m]
-             << ", outside [0, 1]";
+        text << "frame " << frame + 1 << ": the activation of muscle " << rig.muscles[m].name
+             << " is " << a[m] << ", outside [0, 1]";
         throw Error(text.str());
       }
     }
@@ -119,12 +126,14 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
     if (frame + 1 == options.frames) break;
 
     // A base that stands still over the frame stays where the frame began (no interpolation).
-    const bool base_moves = !options.base_poses.empty() &&
-                            options.base_poses[frame].matrix() != options.base_poses[frame + 1].matrix();
+    const bool base_moves =
+        !options.base_poses.empty() &&
+        options.base_poses[frame].matrix() != options.base_poses[frame + 1].matrix();
     for (int step = 0; step < substeps; ++step) {
       if (base_moves) {
         const double s = static_cast<double>(step + 1) / substeps;
-        world.set_base_pose(interpolate_pose(options.base_poses[frame], options.base_poses[frame + 1], s));
+        world.set_base_pose(
+            interpolate_pose(options.base_poses[frame], options.base_poses[frame + 1], s));
       }
       if (step > 0 || base_moves) world.body_poses(X_WB);
       if (scales_vary) drive.tensions(a, t + step * dt, tension);

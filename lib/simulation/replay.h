@@ -19,7 +19,7 @@ namespace sinew {
 // When a simulation has blown up (numerically): beyond these, or at a NaN, the loop stops
 // with an Error naming the frame.
 struct BlowUpLimits {
-  double max_speed = 1000;           // rad/s (m/s) of any joint coordinate
+  double max_speed = 1000;            // rad/s (m/s) of any joint coordinate
   double max_limit_violation = 0.35;  // rad (m) past a joint limit, about 20°
 };
 
@@ -38,19 +38,22 @@ struct ReplayOptions {
 // What a replay recorded, frame by frame (frame f at time `times[f]`).
 struct Replay {
   double frame_rate = 30;
-  std::vector<double> times;                           // s: the world's time at the start + frame/frame_rate
-  std::vector<std::vector<Eigen::Isometry3d>> X_WB;    // [frame][body]
-  std::vector<Eigen::VectorXd> joint_positions;        // [frame], joint_coordinates() order
-  std::vector<std::vector<Eigen::Vector3d>> tip_W;     // [frame][end effector] in W, Rig::end_effectors order
-  std::vector<Eigen::VectorXd> activations;            // [frame] what the muscles got (after noise, disabling)
-  std::vector<Eigen::VectorXd> tensions;               // [frame] N, at the frame's start
+  std::vector<double> times;  // s: the world's time at the start + frame/frame_rate
+  std::vector<std::vector<Eigen::Isometry3d>> X_WB;  // [frame][body]
+  std::vector<Eigen::VectorXd> joint_positions;      // [frame], joint_coordinates() order
+  std::vector<std::vector<Eigen::Vector3d>>
+      tip_W;  // [frame][end effector] in W, Rig::end_effectors order
+  std::vector<Eigen::VectorXd>
+      activations;                        // [frame] what the muscles got (after noise, disabling)
+  std::vector<Eigen::VectorXd> tensions;  // [frame] N, at the frame's start
 };
 
 // Runs the world from its current state. The source's activations are shaped by `drive`
 // (noise, disabled muscles) and held over each frame; tensions follow at every step (force
 // scale curves). A non-finite state, a joint faster than the limit or past its limit by more
 // than the bound is an Error naming the frame (from 1); nothing of such a run is returned.
-Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive, const ReplayOptions& options);
+Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
+              const ReplayOptions& options);
 
 // How far any joint coordinate of `rig` went past its limit over `replay`, at worst (rad or
 // m; 0 when every coordinate stayed within its limits, or has none).

@@ -14,10 +14,12 @@ Eigen::Isometry3d translation(const Eigen::Vector3d& p) {
 
 }  // namespace
 
-Motion replay_vectors(const Rig& rig, const Replay& replay, const std::vector<std::vector<std::string>>& chains,
+Motion replay_vectors(const Rig& rig, const Replay& replay,
+                      const std::vector<std::vector<std::string>>& chains,
                       const std::string& source) {
   std::vector<RigPose> poses;
-  for (const std::vector<Eigen::Isometry3d>& X_WB : replay.X_WB) poses.push_back(rig_pose_of_bodies(rig, X_WB));
+  for (const std::vector<Eigen::Isometry3d>& X_WB : replay.X_WB)
+    poses.push_back(rig_pose_of_bodies(rig, X_WB));
   return rig_poses_to_vectors(rig, poses, 1 / replay.frame_rate, chains, source);
 }
 
@@ -32,7 +34,8 @@ SkeletonClip replay_skeleton(const Rig& rig, const Replay& replay, double units_
   std::vector<int> node_of_body(rig.bodies.size(), -1);  // the joint a body's children hang from
   clip.joints.push_back({rig.bodies.front().name, -1, false});
   body_of.push_back(0);
-  X_BN.push_back(rig.bodies.front().X_WB.inverse() * translation(rig.bodies.front().X_WB.translation()));
+  X_BN.push_back(rig.bodies.front().X_WB.inverse() *
+                 translation(rig.bodies.front().X_WB.translation()));
   node_of_body[0] = 0;
   for (const Joint& joint : rig.joints) {
     const int parent = rig.body_index(joint.parent), child = rig.body_index(joint.child);
@@ -44,7 +47,8 @@ SkeletonClip replay_skeleton(const Rig& rig, const Replay& replay, double units_
   const std::size_t end_sites = clip.joints.size();  // the end effectors' End Sites follow
   for (const EndEffector& end : rig.end_effectors) {
     const int body = rig.body_index(end.body);
-    clip.joints.push_back({clip.joints[node_of_body[body]].name + " End Site", node_of_body[body], true});
+    clip.joints.push_back(
+        {clip.joints[node_of_body[body]].name + " End Site", node_of_body[body], true});
     body_of.push_back(body);
     X_BN.push_back(translation(end.p_BE_B));
   }
@@ -58,7 +62,8 @@ SkeletonClip replay_skeleton(const Rig& rig, const Replay& replay, double units_
       JointPose pose;
       pose.translation = units_per_metre * X_PN.translation();
       // An End Site does not turn; it is where the tip is.
-      pose.rotation = n >= end_sites ? Eigen::Quaterniond::Identity() : Eigen::Quaterniond(X_PN.linear());
+      pose.rotation =
+          n >= end_sites ? Eigen::Quaterniond::Identity() : Eigen::Quaterniond(X_PN.linear());
       frame.push_back(pose);
     }
     clip.frames.push_back(std::move(frame));

@@ -14,7 +14,8 @@ namespace sinew {
 // The replay's vector chains, one frame per replay frame, frame time 1/frame rate; per chain
 // (names of rig joints) as rig_poses_to_vectors builds them. Metres. `source` names where
 // the chains were given, for messages.
-Motion replay_vectors(const Rig& rig, const Replay& replay, const std::vector<std::vector<std::string>>& chains,
+Motion replay_vectors(const Rig& rig, const Replay& replay,
+                      const std::vector<std::vector<std::string>>& chains,
                       const std::string& source = "the chains");
 
 // The replay on the rig's skeleton, lengths times `units_per_metre` (100: centimetres, as

@@ -5,7 +5,8 @@
 namespace sinew {
 
 int frames_for(double seconds, double frame_rate) {
-  if (!(seconds >= 0) || !(frame_rate > 0)) throw Error("a duration needs a non-negative length and a positive frame rate");
+  if (!(seconds >= 0) || !(frame_rate > 0))
+    throw Error("a duration needs a non-negative length and a positive frame rate");
   return static_cast<int>(std::lround(seconds * frame_rate)) + 1;
 }
 

@@ -14,8 +14,8 @@ Eigen::VectorXd squashed(const std::vector<double>& x) {
 
 }  // namespace
 
-ConstantBaseline best_constant_activations(TrainingProblem& problem, int generations, int population,
-                                           std::uint64_t seed, int threads) {
+ConstantBaseline best_constant_activations(TrainingProblem& problem, int generations,
+                                           int population, std::uint64_t seed, int threads) {
   EvolutionSettings settings;
   settings.optimizer = OptimizerKind::CmaEs;
   settings.population = population;

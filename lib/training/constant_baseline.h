@@ -19,7 +19,7 @@ struct ConstantBaseline {
 
 // Searched by CMA-ES (population `population`, `generations` generations) over x ∈ ℝ^#muscles,
 // the activations being sigmoid(x), from all activations at 0.5.
-ConstantBaseline best_constant_activations(TrainingProblem& problem, int generations, int population,
-                                           std::uint64_t seed, int threads);
+ConstantBaseline best_constant_activations(TrainingProblem& problem, int generations,
+                                           int population, std::uint64_t seed, int threads);
 
 }  // namespace sinew

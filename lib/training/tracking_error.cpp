@@ -28,9 +28,12 @@ Eigen::Vector3d local_tip(const VectorChain& chain, PoseSpace space) {
 
 }  // namespace
 
-TrackingError tracking_error(const Motion& captured, const std::vector<std::vector<VectorChain>>& simulated) {
+TrackingError tracking_error(const Motion& captured,
+                             const std::vector<std::vector<VectorChain>>& simulated) {
   if (simulated.size() != captured.frames.size() || captured.frames.size() < 2) {
-    throw Error("a tracking error needs the captured and simulated motions to have the same frames, at least two");
+    throw Error(
+        "a tracking error needs the captured and simulated motions to have the same frames, at "
+        "least two");
   }
   const double degrees = 180 / std::acos(-1.0);
   TrackingError error;
@@ -38,7 +41,8 @@ TrackingError tracking_error(const Motion& captured, const std::vector<std::vect
   double tip_sum = 0, local_tip_sum = 0;
   std::vector<double> chain_tip_sums(simulated.front().size(), 0.0);
   for (std::size_t f = 0; f < simulated.size(); ++f) {
-    if (simulated[f].size() != chain_tip_sums.size()) throw Error("a tracking error needs the same chains in every frame");
+    if (simulated[f].size() != chain_tip_sums.size())
+      throw Error("a tracking error needs the same chains in every frame");
     std::vector<double> a, b;
     double frame_tip_sum = 0, frame_local_tip_sum = 0;
     for (std::size_t c = 0; c < simulated[f].size(); ++c) {
@@ -48,15 +52,18 @@ TrackingError tracking_error(const Motion& captured, const std::vector<std::vect
       const std::vector<double> bend_b = chain_bends(replay);
       a.insert(a.end(), bend_a.begin(), bend_a.end());
       b.insert(b.end(), bend_b.begin(), bend_b.end());
-      const PoseSpace space = capture.R_WR && replay.R_WR ? PoseSpace::LocalRootFrame : PoseSpace::LocalRootVector;
+      const PoseSpace space =
+          capture.R_WR && replay.R_WR ? PoseSpace::LocalRootFrame : PoseSpace::LocalRootVector;
       frame_tip_sum += (replay.endnode - capture.endnode).squaredNorm();
       frame_local_tip_sum += (local_tip(replay, space) - local_tip(capture, space)).squaredNorm();
       if (f > 0) chain_tip_sums[c] += (replay.endnode - capture.endnode).squaredNorm();
     }
     if (f == 0) {
-      error.start_fingertip_mm = std::sqrt(frame_tip_sum / static_cast<double>(chain_tip_sums.size())) * 1000;
+      error.start_fingertip_mm =
+          std::sqrt(frame_tip_sum / static_cast<double>(chain_tip_sums.size())) * 1000;
       for (std::size_t j = 0; j < a.size(); ++j) {
-        error.start_bend_max_degrees = std::max(error.start_bend_max_degrees, std::abs(b[j] - a[j]) * degrees);
+        error.start_bend_max_degrees =
+            std::max(error.start_bend_max_degrees, std::abs(b[j] - a[j]) * degrees);
       }
       continue;
     }
@@ -67,10 +74,12 @@ TrackingError tracking_error(const Motion& captured, const std::vector<std::vect
   }
   const double frames = static_cast<double>(simulated.size() - 1);
   const double ends = frames * static_cast<double>(simulated.front().size());
-  for (double sum : joint_sums) error.joint_rms_degrees.push_back(std::sqrt(sum / frames) * degrees);
+  for (double sum : joint_sums)
+    error.joint_rms_degrees.push_back(std::sqrt(sum / frames) * degrees);
   error.fingertip_rms_mm = std::sqrt(tip_sum / ends) * 1000;
   error.fingertip_local_rms_mm = std::sqrt(local_tip_sum / ends) * 1000;
-  for (double sum : chain_tip_sums) error.chain_fingertip_rms_mm.push_back(std::sqrt(sum / frames) * 1000);
+  for (double sum : chain_tip_sums)
+    error.chain_fingertip_rms_mm.push_back(std::sqrt(sum / frames) * 1000);
   return error;
 }
 

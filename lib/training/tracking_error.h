@@ -16,10 +16,11 @@
 namespace sinew {
 
 struct TrackingError {
-  std::vector<double> joint_rms_degrees;  // per chain point between two vectors (MCP, PIP, DIP), chains in order
-  double fingertip_rms_mm = 0;            // over every chain's end
+  std::vector<double>
+      joint_rms_degrees;  // per chain point between two vectors (MCP, PIP, DIP), chains in order
+  double fingertip_rms_mm = 0;                 // over every chain's end
   std::vector<double> chain_fingertip_rms_mm;  // per chain, its end's
-  double fingertip_local_rms_mm = 0;           // over every chain's end, from its root, in its root frame
+  double fingertip_local_rms_mm = 0;  // over every chain's end, from its root, in its root frame
   // Frame 1, where the replay starts: the ends' RMS distance (in the world), and the largest
   // difference of a bend.
   double start_fingertip_mm = 0;
@@ -31,6 +32,7 @@ std::vector<double> chain_bends(const VectorChain& chain);
 
 // The tracking error of `simulated` ([frame][chain]) against `captured` (the same frames and
 // chains), over the frames after the first (their common start), and at the first.
-TrackingError tracking_error(const Motion& captured, const std::vector<std::vector<VectorChain>>& simulated);
+TrackingError tracking_error(const Motion& captured,
+                             const std::vector<std::vector<VectorChain>>& simulated);
 
 }  // namespace sinew

@@ -38,11 +38,14 @@ PoseSpace supported_pose_space(const std::vector<Motion>& clips) {
 std::vector<int> chain_vector_counts(const std::vector<Motion>& clips) {
   std::vector<int> counts;
   for (std::size_t c = 0; c < clips.size(); ++c) {
-    if (clips[c].frames.empty()) throw Error("training clip " + std::to_string(c + 1) + " has no frames");
+    if (clips[c].frames.empty())
+      throw Error("training clip " + std::to_string(c + 1) + " has no frames");
     std::vector<int> these;
-    for (const VectorChain& chain : clips[c].frames.front().chains) these.push_back(static_cast<int>(chain.vectors.size()));
+    for (const VectorChain& chain : clips[c].frames.front().chains)
+      these.push_back(static_cast<int>(chain.vectors.size()));
     if (c > 0 && these != counts) {
-      throw Error("training clip " + std::to_string(c + 1) + " has other chains than the first (chains and vectors differ)");
+      throw Error("training clip " + std::to_string(c + 1) +
+                  " has other chains than the first (chains and vectors differ)");
     }
     counts = these;
   }
@@ -56,7 +59,8 @@ std::vector<std::vector<VectorChain>> simulated_chains(const Rig& rig, const Rep
   out.reserve(replay.X_WB.size());
   for (const std::vector<Eigen::Isometry3d>& X_WB : replay.X_WB) {
     std::vector<VectorChain> frame;
-    for (std::size_t c = 0; c < chains.size(); ++c) frame.push_back(rig_vector_chain(chains[c], X_WB, static_cast<int>(c)));
+    for (std::size_t c = 0; c < chains.size(); ++c)
+      frame.push_back(rig_vector_chain(chains[c], X_WB, static_cast<int>(c)));
     out.push_back(std::move(frame));
   }
   return out;
@@ -70,8 +74,9 @@ double clip_frame_rate(const std::vector<Motion>& clips, double fallback) {
   for (std::size_t c = 0; c < clips.size(); ++c) {
     if (!clips[c].frame_time) continue;
     if (frame_time && std::abs(*frame_time - *clips[c].frame_time) > 1e-9 * *frame_time) {
-      throw Error("training clip " + std::to_string(c + 1) + " has a frame time of " + std::to_string(*clips[c].frame_time) +
-                  " s, the first " + std::to_string(*frame_time) + " s: resample them to one frame rate");
+      throw Error("training clip " + std::to_string(c + 1) + " has a frame time of " +
+                  std::to_string(*clips[c].frame_time) + " s, the first " +
+                  std::to_string(*frame_time) + " s: resample them to one frame rate");
     }
     frame_time = clips[c].frame_time;
   }
@@ -89,12 +94,15 @@ TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vec
   for (const Motion& clip : clips_) {
     features_.push_back(controller_features(controller_, clip));
     objectives_.emplace_back(clip, options_.objective, 1 / options_.physics.frame_rate);
-    base_poses_.push_back(rig_.bodies.front().kinematic ? base_poses_from_motion(rig_, clip, options_.base)
-                                                        : std::vector<Eigen::Isometry3d>{});
+    base_poses_.push_back(rig_.bodies.front().kinematic
+                              ? base_poses_from_motion(rig_, clip, options_.base)
+                              : std::vector<Eigen::Isometry3d>{});
     start_positions_.push_back(start_coordinates(rig_, clip.frames.front(), options_.start));
   }
   for (int w = 0; w < workers; ++w) {
-    auto worker = std::make_unique<Worker>(Worker{make_physics_world(rig_, options_.physics), {}, controller_,
+    auto worker = std::make_unique<Worker>(Worker{make_physics_world(rig_, options_.physics),
+                                                  {},
+                                                  controller_,
                                                   MuscleDrive(rig_, options_.drive)});
     worker->start = worker->world->save_state();
     workers_.push_back(std::move(worker));
@@ -105,7 +113,8 @@ TrainingProblem::~TrainingProblem() = default;
 
 long long TrainingProblem::steps_per_evaluation() const {
   long long steps = 0;
-  for (const Motion& clip : clips_) steps += static_cast<long long>(clip.frames.size() - 1) * options_.physics.substeps;
+  for (const Motion& clip : clips_)
+    steps += static_cast<long long>(clip.frames.size() - 1) * options_.physics.substeps;
   return steps;
 }
 
@@ -161,8 +170,8 @@ Evaluation TrainingProblem::evaluate(const std::vector<double>& genes, int worke
   return combine(per_clip);
 }
 
-Evaluation TrainingProblem::evaluate_source(const std::function<std::unique_ptr<ActivationSource>(int)>& source_for,
-                                            int worker) {
+Evaluation TrainingProblem::evaluate_source(
+    const std::function<std::unique_ptr<ActivationSource>(int)>& source_for, int worker) {
   std::vector<ObjectiveTerms> per_clip;
   for (int c = 0; c < clip_count(); ++c) {
     std::unique_ptr<ActivationSource> source = source_for(c);

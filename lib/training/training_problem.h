@@ -9,8 +9,8 @@
 
 #include <functional>
 #include <memory>
-#include <string>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "lib/control/controller.h"
@@ -28,8 +28,9 @@ namespace sinew {
 
 struct TrainingOptions {
   PhysicsOptions physics;  // its frame rate is the clips' (1 / frame time) where they give one
-  BaseReference base = BaseReference::FirstFrame;  // how a clip's first chain moves a kinematic base
-  StartPose start = StartPose::Captured;           // where each clip's replay starts
+  BaseReference base =
+      BaseReference::FirstFrame;          // how a clip's first chain moves a kinematic base
+  StartPose start = StartPose::Captured;  // where each clip's replay starts
   MuscleModel muscle_model = MuscleModel::ViaPoint;
   MuscleDriveSettings drive;
   ObjectiveSettings objective;
@@ -72,8 +73,8 @@ class TrainingProblem {
   // `controller` lays out the networks (its weights do not matter); `clips` are the
   // captured motions, each with the rig's chains (at least one clip). Clips of different
   // frame rates, or chains that do not fit the rig or the controller, are an Error.
-  TrainingProblem(const Rig& rig, Controller controller, std::vector<Motion> clips, const TrainingOptions& options,
-                  int workers);
+  TrainingProblem(const Rig& rig, Controller controller, std::vector<Motion> clips,
+                  const TrainingOptions& options, int workers);
   ~TrainingProblem();
 
   const Rig& rig() const { return rig_; }
@@ -95,7 +96,8 @@ class TrainingProblem {
   ClipOutcome run(const std::vector<double>& genes, int c, int worker = 0);
   ClipOutcome run(ActivationSource& source, int c, int worker = 0);
   // The fitness of activations from `source_for(c)` on every clip (the constant baseline).
-  Evaluation evaluate_source(const std::function<std::unique_ptr<ActivationSource>(int)>& source_for, int worker);
+  Evaluation evaluate_source(
+      const std::function<std::unique_ptr<ActivationSource>(int)>& source_for, int worker);
 
  private:
   struct Worker;
@@ -107,8 +109,9 @@ class TrainingProblem {
   TrainingOptions options_;
   std::vector<ControllerFeatures> features_;
   std::vector<MotionObjective> objectives_;
-  std::vector<std::vector<Eigen::Isometry3d>> base_poses_;  // [clip][frame], as simulate --motion moves the base
-  std::vector<Eigen::VectorXd> start_positions_;             // [clip] joint coordinates; empty: the rest pose
+  std::vector<std::vector<Eigen::Isometry3d>>
+      base_poses_;  // [clip][frame], as simulate --motion moves the base
+  std::vector<Eigen::VectorXd> start_positions_;  // [clip] joint coordinates; empty: the rest pose
   std::vector<std::unique_ptr<Worker>> workers_;
 };
 

@@ -65,11 +65,14 @@ int run(int argc, char** argv) {
   replay.frame_rate = 1 / (table.times.at(1) - table.times.at(0));
   for (std::size_t k = 0; k < table.rows.size(); ++k) {
     replay.times.push_back(table.times[k]);
-    replay.X_WB.push_back(sinew::forward_kinematics(rig, sinew::coordinates_at(rig, table, columns, k),
+    replay.X_WB.push_back(sinew::forward_kinematics(rig,
+                                                    sinew::coordinates_at(rig, table, columns, k),
                                                     sinew::root_pose_at(rig, table, columns, k))
                               .X_WB);
   }
-  sinew::write_file_atomically(positional[2], sinew::format_bvh(turn_root(sinew::replay_skeleton(rig, replay), turn), order));
+  sinew::write_file_atomically(
+      positional[2],
+      sinew::format_bvh(turn_root(sinew::replay_skeleton(rig, replay), turn), order));
   return 0;
 }
 

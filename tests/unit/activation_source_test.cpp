@@ -33,7 +33,8 @@ TEST_CASE("constant activations reject unknown muscles and values outside 0..1")
   const Rig rig = rig_with_muscles({"flex", "ext"});
   CHECK_THROWS_WITH(ConstantActivations(rig, {{"abd", 0.5}}),
                     "unknown muscle 'abd' (the rig's muscles: flex, ext)");
-  CHECK_THROWS_WITH(ConstantActivations(rig, {{"flex", 1.5}}), "muscle flex: activation 1.5 is outside [0, 1]");
+  CHECK_THROWS_WITH(ConstantActivations(rig, {{"flex", 1.5}}),
+                    "muscle flex: activation 1.5 is outside [0, 1]");
   CHECK_THROWS_AS(ConstantActivations(Eigen::Vector2d(-0.1, 0)), Error);
 }
 

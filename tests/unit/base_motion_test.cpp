@@ -26,8 +26,8 @@ TEST_CASE("the base follows the motion's root relative to its first frame") {
   const Rig rig = test::box_finger();
   const Eigen::Matrix3d turn(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
   Motion motion;
-  motion.frames = {frame_at({5, 6, 7}, Eigen::Matrix3d::Identity()), frame_at({5, 6.5, 7}, Eigen::Matrix3d::Identity()),
-                   frame_at({5, 6, 7}, turn)};
+  motion.frames = {frame_at({5, 6, 7}, Eigen::Matrix3d::Identity()),
+                   frame_at({5, 6.5, 7}, Eigen::Matrix3d::Identity()), frame_at({5, 6, 7}, turn)};
   const std::vector<Eigen::Isometry3d> poses = base_poses_from_motion(rig, motion);
   REQUIRE(poses.size() == 3);
   const Eigen::Isometry3d& rest = rig.bodies[0].X_WB;
@@ -52,7 +52,8 @@ TEST_CASE("a capture of the rig itself places the base where the capture has it"
   const Rig rig = test::box_finger();
   REQUIRE(rig.end_effectors.size() == 1);
   const Joint& first = *rig.find_joint(end_effector_chains(rig).front().front());
-  Eigen::Isometry3d X_WJ = first.X_WJ;  // the chain's root frame at rest: the first vector's body's axes
+  Eigen::Isometry3d X_WJ =
+      first.X_WJ;  // the chain's root frame at rest: the first vector's body's axes
   X_WJ.linear() = rig.find_body(first.child)->X_WB.linear();
   const Eigen::Isometry3d& rest = rig.bodies[0].X_WB;
   // The chain's first joint frame at rest: the base at rest, whatever the first frame says.
@@ -60,17 +61,20 @@ TEST_CASE("a capture of the rig itself places the base where the capture has it"
   Motion motion;
   motion.frames = {frame_at(X_WJ.translation(), X_WJ.linear()),
                    frame_at(X_WJ.translation() + Eigen::Vector3d(0, 0, 1), turn * X_WJ.linear())};
-  const std::vector<Eigen::Isometry3d> poses = base_poses_from_motion(rig, motion, BaseReference::RigRest);
+  const std::vector<Eigen::Isometry3d> poses =
+      base_poses_from_motion(rig, motion, BaseReference::RigRest);
   CHECK(poses[0].isApprox(rest, 1e-12));
   // Moved by 1 along z and turned about the joint's origin.
   CHECK(poses[1].translation().isApprox(X_WJ.translation() + Eigen::Vector3d(0, 0, 1) +
-                                            turn * (rest.translation() - X_WJ.translation()), 1e-12));
+                                            turn * (rest.translation() - X_WJ.translation()),
+                                        1e-12));
   CHECK(poses[1].linear().isApprox(turn * rest.linear(), 1e-12));
   // Relative to the first frame instead, a motion starting elsewhere still starts the base at rest.
   Motion elsewhere;
   elsewhere.frames = {frame_at({9, 9, 9}, turn)};
   CHECK(base_poses_from_motion(rig, elsewhere, BaseReference::FirstFrame)[0].isApprox(rest, 1e-12));
-  CHECK_FALSE(base_poses_from_motion(rig, elsewhere, BaseReference::RigRest)[0].isApprox(rest, 1e-6));
+  CHECK_FALSE(
+      base_poses_from_motion(rig, elsewhere, BaseReference::RigRest)[0].isApprox(rest, 1e-6));
   BaseReference parsed = BaseReference::FirstFrame;
   CHECK(parse_base_reference("rig-rest", parsed));
   CHECK(parsed == BaseReference::RigRest);

@@ -39,7 +39,8 @@ TEST_CASE("bone hull errors name the bone and its place") {
     make_bone_hull(flat, HullOptions{});
     FAIL("no error");
   } catch (const Error& e) {
-    CHECK(e.describe() == "bones.bdy:12: 'Flat': the points span no volume: all 4 lie on one plane");
+    CHECK(e.describe() ==
+          "bones.bdy:12: 'Flat': the points span no volume: all 4 lie on one plane");
   }
 }
 
@@ -60,11 +61,15 @@ TEST_CASE("two bones of one name are an error at the second") {
 TEST_CASE("points made slightly non-flat by a unit conversion are still no volume") {
   // Exactly on the plane z = 1 + x/2 in centimetres; scaled to metres, rounding lifts some
   // off it by about 1e-18 m.
-  BoneMesh flat{"Flat", {{0, 0, 1}, {1, 0, 1.5}, {0, 1, 1}, {1, 1, 1.5}, {0.5, 0.25, 1.25}}, {"flat.bdy", 1}};
-  CHECK_THROWS_WITH(make_bone_hull(flat, HullOptions{}), "'Flat': the points span no volume: all 5 lie on one plane");
-  for (Eigen::Vector3d& p : flat.points) p *= 0.01;
+  BoneMesh flat{
+      "Flat", {{0, 0, 1}, {1, 0, 1.5}, {0, 1, 1}, {1, 1, 1.5}, {0.5, 0.25, 1.25}}, {"flat.bdy", 1}};
   CHECK_THROWS_WITH(make_bone_hull(flat, HullOptions{}),
-                    Catch::StartsWith("'Flat': the points span no volume: they are flat or on a line to within rounding"));
+                    "'Flat': the points span no volume: all 5 lie on one plane");
+  for (Eigen::Vector3d& p : flat.points) p *= 0.01;
+  CHECK_THROWS_WITH(
+      make_bone_hull(flat, HullOptions{}),
+      Catch::StartsWith(
+          "'Flat': the points span no volume: they are flat or on a line to within rounding"));
   // A thin but real plate (40 × 10 × 0.1 mm) is a bone.
   BoneMesh plate{"Plate", test::cuboid_corners(0.04, 0.01, 0.0001), {"plate.stl", 0}};
   CHECK(make_bone_hull(plate, HullOptions{}).mass.volume == Approx(4e-8));
@@ -75,6 +80,7 @@ TEST_CASE("a density that is not a positive finite number is an error") {
   for (double density : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
     HullOptions options;
     options.density = density;
-    CHECK_THROWS_WITH(make_bone_hull(box, options), Catch::StartsWith("the density must be a positive finite number"));
+    CHECK_THROWS_WITH(make_bone_hull(box, options),
+                      Catch::StartsWith("the density must be a positive finite number"));
   }
 }

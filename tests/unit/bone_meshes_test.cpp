@@ -17,7 +17,8 @@ TEST_CASE("bone meshes: the reader is picked by the extension, in any case") {
   CHECK(mesh_format_of("hand.gltf") == MeshFormat::Gltf);
   CHECK(mesh_format_of("hand.glb") == MeshFormat::Glb);
   CHECK(error_text([] { mesh_format_of("bones.fbx"); }) ==
-        "bones.fbx: unknown extension '.fbx': hull-gen reads .bdy, .obj, .off, .ply, .stl, .gltf, .glb");
+        "bones.fbx: unknown extension '.fbx': hull-gen reads .bdy, .obj, .off, .ply, .stl, .gltf, "
+        ".glb");
   CHECK(error_text([] { mesh_format_of("bones"); }) ==
         "bones: no file extension: hull-gen reads .bdy, .obj, .off, .ply, .stl, .gltf, .glb");
 }
@@ -26,7 +27,8 @@ TEST_CASE("bone meshes: .bdy is in centimetres, the others in metres, unless tol
   CHECK(default_metres_per_unit(MeshFormat::Bdy) == 0.01);
   CHECK(default_metres_per_unit(MeshFormat::Stl) == 1);
   CHECK(default_metres_per_unit(MeshFormat::Gltf) == 1);
-  std::vector<BoneMesh> bdy = read_bone_meshes(SINEW_SOURCE_DIR "/samples/forefinger/forefinger.bdy", std::nullopt);
+  std::vector<BoneMesh> bdy =
+      read_bone_meshes(SINEW_SOURCE_DIR "/samples/forefinger/forefinger.bdy", std::nullopt);
   REQUIRE(bdy.size() == 5);
   CHECK(bdy[0].name == "WristBox");
   CHECK(bdy[0].points[0].isApprox(Eigen::Vector3d(0.05751612273, 0.1005044714, 0.01855332545)));

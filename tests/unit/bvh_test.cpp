@@ -2,9 +2,9 @@
 
 #include "formats/bvh.h"
 #include "lib/core/error.h"
-#include "tests/unit/test_support.h"
 #include "lib/geometry/maya_matrix.h"
 #include "lib/motion/skeleton_clip.h"
+#include "tests/unit/test_support.h"
 
 using namespace sinew;
 
@@ -12,13 +12,17 @@ namespace {
 
 // A root with six channels and a child with its rotations in `child_order`, one frame.
 std::string two_joints(const std::string& child_order, const std::string& frame) {
-  return "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+  return "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition "
+         "Zrotation Xrotation "
          "Yrotation\n  JOINT Knee\n  {\n    OFFSET 0 1 0\n    CHANNELS 2 " +
-         child_order + "\n    End Site\n    {\n      OFFSET 0 1 0\n    }\n  }\n}\nMOTION\nFrames: 1\nFrame Time: 0.04\n" +
+         child_order +
+         "\n    End Site\n    {\n      OFFSET 0 1 0\n    }\n  }\n}\nMOTION\nFrames: 1\nFrame Time: "
+         "0.04\n" +
          frame + "\n";
 }
 
-Eigen::Vector3d position(const SkeletonClip& clip, const std::string& joint, std::size_t frame = 0) {
+Eigen::Vector3d position(const SkeletonClip& clip, const std::string& joint,
+                         std::size_t frame = 0) {
   return world_transforms(clip, frame)[clip.find_joint(joint)].translation();
 }
 
@@ -63,8 +67,10 @@ TEST_CASE("the sample forefinger BVH starts at the rig's rest pose") {
   CHECK(clip.frame_time == Approx(1.0 / 30));
   CHECK(clip.joint_names() == "WristJnt, MCPJnt, PIPJnt, DIPJnt");
   // forefinger.jnt's PIPJnt and forefinger.end's point, cm.
-  CHECK(position(clip, "PIPJnt").isApprox(Eigen::Vector3d(-9.111888256, 9.074044594, 1.720138193), 1e-6));
-  CHECK(position(clip, "DIPJnt End Site").isApprox(Eigen::Vector3d(-12.88794707, 6.529908363, 1.065800936), 1e-6));
+  CHECK(position(clip, "PIPJnt")
+            .isApprox(Eigen::Vector3d(-9.111888256, 9.074044594, 1.720138193), 1e-6));
+  CHECK(position(clip, "DIPJnt End Site")
+            .isApprox(Eigen::Vector3d(-12.88794707, 6.529908363, 1.065800936), 1e-6));
   // Flexion moves the tip towards −y.
   CHECK(position(clip, "DIPJnt End Site", 10).y() < 6.529908363 - 0.5);
 }
@@ -72,26 +78,32 @@ TEST_CASE("the sample forefinger BVH starts at the rig's rest pose") {
 TEST_CASE("BVH errors name the file and line") {
   CHECK(error_of("") == "t.bvh: empty file");
   CHECK(error_of(two_joints("Xrotation Wrotation", "0 0 0 0 0 0 0 0")) ==
-        "t.bvh:9: unknown channel 'Wrotation' of 'Knee' (channels are Xposition, Yposition, Zposition, "
+        "t.bvh:9: unknown channel 'Wrotation' of 'Knee' (channels are Xposition, Yposition, "
+        "Zposition, "
         "Xrotation, Yrotation, Zrotation)");
-  CHECK(error_of(two_joints("Xrotation Xrotation", "0 0 0 0 0 0 0 0")) == "t.bvh:9: channel 'Xrotation' of 'Knee' given twice");
-  CHECK(error_of(two_joints("Xrotation", "0 0 0 0 0 0 0")) == "t.bvh:9: CHANNELS of 'Knee' says 2 channels but lists 1");
+  CHECK(error_of(two_joints("Xrotation Xrotation", "0 0 0 0 0 0 0 0")) ==
+        "t.bvh:9: channel 'Xrotation' of 'Knee' given twice");
+  CHECK(error_of(two_joints("Xrotation", "0 0 0 0 0 0 0")) ==
+        "t.bvh:9: CHANNELS of 'Knee' says 2 channels but lists 1");
   CHECK(error_of(two_joints("Xrotation Zrotation", "0 0 0 0 0 0 0")) ==
         "t.bvh:19: frame 1 has 7 values; the hierarchy has 8 channels");
   CHECK(error_of(two_joints("Xrotation Zrotation", "0 0 0 0 0 0 0 nan")) ==
         "t.bvh:19: channel value: 'nan' is not a finite number");
   CHECK(error_of(two_joints("Xrotation Zrotation", "0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0")) ==
         "t.bvh:20: more frame lines than Frames: 1");
-  CHECK(error_of(two_joints("Xrotation Zrotation", "")) == "t.bvh:17: Frames: 1 but the file has 0 frame lines");
+  CHECK(error_of(two_joints("Xrotation Zrotation", "")) ==
+        "t.bvh:17: Frames: 1 but the file has 0 frame lines");
   CHECK(error_of("HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n") ==
         "t.bvh:5: unexpected end of file in joint 'A'");
-  CHECK(error_of("HIERARCHY\nROOT A\n{\nOFFSET 0 0\nCHANNELS 1 Xrotation\n}\n") == "t.bvh:4: missing a coordinate of OFFSET");
+  CHECK(error_of("HIERARCHY\nROOT A\n{\nOFFSET 0 0\nCHANNELS 1 Xrotation\n}\n") ==
+        "t.bvh:4: missing a coordinate of OFFSET");
 }
 
 TEST_CASE("a clip written as BVH reads back to the same poses") {
   SkeletonClip clip;
   clip.frame_time = 0.04;
-  clip.joints = {{"Base", -1, false}, {"Knuckle", 0, false}, {"Tip", 1, false}, {"Tip End Site", 2, true}};
+  clip.joints = {
+      {"Base", -1, false}, {"Knuckle", 0, false}, {"Tip", 1, false}, {"Tip End Site", 2, true}};
   auto pose = [](Eigen::Vector3d p, double angle, Eigen::Vector3d axis) {
     JointPose joint;
     joint.translation = p;
@@ -99,8 +111,9 @@ TEST_CASE("a clip written as BVH reads back to the same poses") {
     return joint;
   };
   for (int f = 0; f < 3; ++f) {
-    clip.frames.push_back({pose({1.0 + f, 2, 3}, 0.1 * f, {0, 0, 1}), pose({-4, 0, 0.5}, 0.4 * f, {0.2, 0.3, 1}),
-                           pose({-2, 0, 0}, -0.3 * f, {1, 0, 0}), pose({-1.5, 0, 0}, 0, {0, 0, 1})});
+    clip.frames.push_back(
+        {pose({1.0 + f, 2, 3}, 0.1 * f, {0, 0, 1}), pose({-4, 0, 0.5}, 0.4 * f, {0.2, 0.3, 1}),
+         pose({-2, 0, 0}, -0.3 * f, {1, 0, 0}), pose({-1.5, 0, 0}, 0, {0, 0, 1})});
   }
   const std::string text = format_bvh(clip);
   CHECK(text.find("ROOT Base") != std::string::npos);
@@ -121,17 +134,21 @@ TEST_CASE("a clip written as BVH reads back to the same poses") {
   CHECK_THROWS_WITH(format_bvh(clip), Catch::Contains("'Tip' moves in its parent"));
 }
 
-TEST_CASE("BVH writes its rotations in any order, and reads back to the same poses; its rest pose is its HIERARCHY") {
+TEST_CASE(
+    "BVH writes its rotations in any order, and reads back to the same poses; its rest pose is its "
+    "HIERARCHY") {
   SkeletonClip clip = parse_bvh("t.bvh", two_joints("Zrotation Xrotation", "1 2 3 30 -50 0 20 75"));
   CHECK(clip.rest.size() == 3);
   CHECK(clip.rest[1].translation == Eigen::Vector3d(0, 1, 0));
   CHECK(clip.rest[1].rotation.isApprox(Eigen::Quaterniond::Identity()));
   for (const std::string order : {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}) {
     const SkeletonClip back = parse_bvh("back.bvh", format_bvh(clip, order));
-    CHECK(format_bvh(clip, order).find("CHANNELS 3 " + std::string(1, order[0]) + "rotation " + order[1] + "rotation " +
-                                       order[2] + "rotation") != std::string::npos);
+    CHECK(format_bvh(clip, order)
+              .find("CHANNELS 3 " + std::string(1, order[0]) + "rotation " + order[1] +
+                    "rotation " + order[2] + "rotation") != std::string::npos);
     const std::vector<Eigen::Affine3d> a = world_transforms(clip, 0), b = world_transforms(back, 0);
     for (std::size_t j = 0; j < a.size(); ++j) CHECK(b[j].isApprox(a[j], 1e-12));
   }
-  CHECK_THROWS_WITH(format_bvh(clip, "XXY"), "BVH: rotation order 'XXY' is not X, Y and Z in some order");
+  CHECK_THROWS_WITH(format_bvh(clip, "XXY"),
+                    "BVH: rotation order 'XXY' is not X, Y and Z in some order");
 }

@@ -12,7 +12,8 @@ TEST_CASE("bytes: little- and big-endian values, checked against the end") {
   CHECK(little.read<std::uint16_t>("a") == 0x0201);
   CHECK(little.read<std::uint16_t>("b") == 0);
   CHECK(little.remaining() == 2);
-  CHECK(error_text([&] { little.read<float>("the float"); }) == "t.bin: truncated: the file ends at byte 6, inside the float");
+  CHECK(error_text([&] { little.read<float>("the float"); }) ==
+        "t.bin: truncated: the file ends at byte 6, inside the float");
   CHECK(little.read<std::uint16_t>("c") == 0x3f80);
   ByteReader big("t.bin", bytes, 0, true);
   CHECK(big.read<std::uint16_t>("a") == 0x0102);

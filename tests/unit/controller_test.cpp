@@ -7,8 +7,8 @@
 #include "lib/control/input_scaling.h"
 
 #include "error_text.h"
-#include "formats/motion_input.h"
 #include "forefinger_sample.h"
+#include "formats/motion_input.h"
 
 using namespace sinew;
 
@@ -42,12 +42,15 @@ TEST_CASE("the forefinger's controller is 27-30-8: 1050 genes", "[controller]") 
   controller.set_genes(genes);
   CHECK(controller.genes() == genes);
   CHECK(controller.parts[0].network.layers()[1].weights(0, 1) == 27 * 30 + 1);
-  CHECK(test::error_text([&] { controller.set_genes({1, 2}); }) == "the controller has 1050 genes, the chromosome 2");
+  CHECK(test::error_text([&] {
+          controller.set_genes({1, 2});
+        }) == "the controller has 1050 genes, the chromosome 2");
   CHECK(test::error_text([&] { design_controller(rig, {3}, ControllerDesign()); }) ==
         "chain 0 of the motion has 3 vectors, the rig's 4 (WristJnt to endEffectorPointLocator)");
 }
 
-TEST_CASE("the controller reads the window of captured poses and drives its muscles", "[controller]") {
+TEST_CASE("the controller reads the window of captured poses and drives its muscles",
+          "[controller]") {
   const Rig rig = test::forefinger_rig();
   const Motion motion = sample_motion();
   ControllerDesign design;
@@ -69,9 +72,11 @@ TEST_CASE("the controller reads the window of captured poses and drives its musc
   double f[9];
   for (int t : {0, 1, 100, 101}) {
     source.activations(t, 0, X_WB, a);
-    chain_features(motion.frames[t].chains[0], InputKind::PoseVectors, PoseSpace::LocalRootVector, f);
+    chain_features(motion.frames[t].chains[0], InputKind::PoseVectors, PoseSpace::LocalRootVector,
+                   f);
     CHECK(a[0] == Approx(sigmoid(f[0])));
-    chain_features(motion.frames[std::max(0, t - 2 * design.input.spacing)].chains[0], InputKind::PoseVectors, PoseSpace::LocalRootVector, f);
+    chain_features(motion.frames[std::max(0, t - 2 * design.input.spacing)].chains[0],
+                   InputKind::PoseVectors, PoseSpace::LocalRootVector, f);
     CHECK(a[1] == Approx(sigmoid(f[0])));
     CHECK(a[2] == Approx(sigmoid(t == 0 ? 0.0 : previous[0])));
     CHECK(a[7] == 0.5);  // no weights
@@ -127,10 +132,12 @@ TEST_CASE("a network file that does not say its wiring gets the thesis's", "[con
   Controller small;
   small.parts.push_back({{}, {}, InputModel(), Network({3, 5, 3})});
   CHECK(test::error_text([&] { wire_controller(small, rig); }) ==
-        "network 1 has 3 outputs, and the file does not say which muscles they drive (no <inputmodel>); the rig offers 8");
+        "network 1 has 3 outputs, and the file does not say which muscles they drive (no "
+        "<inputmodel>); the rig offers 8");
 }
 
-TEST_CASE("standardised inputs have mean 0 and deviation 1 over the training frames", "[controller]") {
+TEST_CASE("standardised inputs have mean 0 and deviation 1 over the training frames",
+          "[controller]") {
   const Rig rig = test::forefinger_rig();
   const Motion motion = sample_motion();
   ControllerDesign design;
@@ -177,7 +184,9 @@ TEST_CASE("an input that never moves is centred, and scaled by the floor", "[con
   }
 }
 
-TEST_CASE("controllers merged: each one's chains follow the chains of those before it, muscles by name", "[controller]") {
+TEST_CASE(
+    "controllers merged: each one's chains follow the chains of those before it, muscles by name",
+    "[controller]") {
   const Rig rig = test::forefinger_rig();
   Controller first = design_controller(rig, {4}, ControllerDesign());
   Controller second = first;
@@ -187,16 +196,21 @@ TEST_CASE("controllers merged: each one's chains follow the chains of those befo
   third.parts[0].muscles = {"i"};
   third.parts[1].chains = {1};
   third.parts[1].muscles = {"j"};
-  const Controller merged = merge_controllers({first, second, third}, {{"1.net", 0}, {"2.net", 0}, {"3.net", 0}});
+  const Controller merged =
+      merge_controllers({first, second, third}, {{"1.net", 0}, {"2.net", 0}, {"3.net", 0}});
   REQUIRE(merged.parts.size() == 4);
   CHECK(merged.parts[0].chains == std::vector<int>{0});
   CHECK(merged.parts[1].chains == std::vector<int>{1});
-  CHECK(merged.parts[2].chains == std::vector<int>{2});  // the third file reads its chains 0 and 1 ...
+  CHECK(merged.parts[2].chains ==
+        std::vector<int>{2});  // the third file reads its chains 0 and 1 ...
   CHECK(merged.parts[3].chains == std::vector<int>{3});  // ... as the motion's 2 and 3
   CHECK(merged.parts[1].muscles == second.parts[0].muscles);
   CHECK(merged.gene_count() == first.gene_count() + second.gene_count() + third.gene_count());
   // One file alone is itself.
   CHECK(merge_controllers({first}, {{"1.net", 0}}).genes() == first.genes());
-  CHECK(test::error_text([&] { merge_controllers({first, second, first}, {{"1.net", 0}, {"2.net", 0}, {"3.net", 0}}); }) ==
-        "3.net: muscle muscleGrp_distalEXT is driven by 1.net too: each muscle may be driven by one network file only");
+  CHECK(test::error_text([&] {
+          merge_controllers({first, second, first}, {{"1.net", 0}, {"2.net", 0}, {"3.net", 0}});
+        }) ==
+        "3.net: muscle muscleGrp_distalEXT is driven by 1.net too: each muscle may be driven by "
+        "one network file only");
 }

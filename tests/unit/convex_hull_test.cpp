@@ -56,11 +56,15 @@ TEST_CASE("the hull's output is canonical: input order of vertices, sorted trian
 }
 
 TEST_CASE("points that span no volume give a clear error") {
-  CHECK(hull_error({}) == "the points span no volume: 0 distinct points of 0, a hull needs at least 4 not on one plane");
+  CHECK(hull_error({}) ==
+        "the points span no volume: 0 distinct points of 0, a hull needs at least 4 not on one "
+        "plane");
   CHECK(hull_error({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}) ==
-        "the points span no volume: 3 distinct points of 3, a hull needs at least 4 not on one plane");
-  CHECK(hull_error({{1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}}) ==
-        "the points span no volume: 1 distinct point of 5, a hull needs at least 4 not on one plane");
+        "the points span no volume: 3 distinct points of 3, a hull needs at least 4 not on one "
+        "plane");
+  CHECK(
+      hull_error({{1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}}) ==
+      "the points span no volume: 1 distinct point of 5, a hull needs at least 4 not on one plane");
   CHECK(hull_error({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}, {-1, -1, -1}}) ==
         "the points span no volume: all 5 lie on one line");
   // Coplanar, even on a tilted plane and with a repeated point.
@@ -68,7 +72,8 @@ TEST_CASE("points that span no volume give a clear error") {
   for (int i = 0; i < 10; ++i) plane.emplace_back(i, i * i, 0.5 * i - 0.25 * i * i);
   plane.push_back(plane[3]);
   CHECK(hull_error(plane) == "the points span no volume: all 11 lie on one plane");
-  CHECK(hull_error({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, std::nan("")}}) == "point 4 is not finite");
+  CHECK(hull_error({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, std::nan("")}}) ==
+        "point 4 is not finite");
   CHECK(hull_error({{0, 0, 0}, {1, 0, 0}, {0, INFINITY, 0}, {0, 0, 1}}) == "point 3 is not finite");
 }
 

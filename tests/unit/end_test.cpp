@@ -10,7 +10,8 @@ using sinew::test::error_text;
 namespace {
 
 const std::string kEnd =
-    "<endeffectorpoint>\nlinkID=WristJnt\nname=tip\nendlink=DistalPhalange\n<matrix>\n1 0 0 0\n0 1 0 0\n0 0 1 0\n"
+    "<endeffectorpoint>\nlinkID=WristJnt\nname=tip\nendlink=DistalPhalange\n<matrix>\n1 0 0 0\n0 1 "
+    "0 0\n0 0 1 0\n"
     "-12.5 6.5 1 1\n</matrix>\n</endeffectorpoint>\n";
 
 std::string end_error(const std::string& text) {
@@ -49,9 +50,14 @@ TEST_CASE("an end-effector file written and read again gives the same point") {
 TEST_CASE("malformed end-effector files are errors at their line") {
   CHECK(end_error("") == "t.end: empty file");
   CHECK(end_error(with("</endeffectorpoint>\n", "")) ==
-        "t.end:10: unexpected end of file: expected </endeffectorpoint> (for the <endeffectorpoint> of line 1)");
-  CHECK(end_error(with("-12.5 6.5 1 1", "-12.5 6.5 nan 1")) == "t.end:9: number: 'nan' is not a finite number");
-  CHECK(end_error(with("endlink=DistalPhalange\n", "")) == "t.end:1: <endeffectorpoint> without endlink=");
-  CHECK(end_error(with("name=tip", "name=tip\nlinkid=PIPJnt")) == "t.end:4: a second linkid= in this <endeffectorpoint>");
-  CHECK(end_error(kEnd + kEnd) == "t.end:12: text after </endeffectorpoint>: a rig has one end effector");
+        "t.end:10: unexpected end of file: expected </endeffectorpoint> (for the "
+        "<endeffectorpoint> of line 1)");
+  CHECK(end_error(with("-12.5 6.5 1 1", "-12.5 6.5 nan 1")) ==
+        "t.end:9: number: 'nan' is not a finite number");
+  CHECK(end_error(with("endlink=DistalPhalange\n", "")) ==
+        "t.end:1: <endeffectorpoint> without endlink=");
+  CHECK(end_error(with("name=tip", "name=tip\nlinkid=PIPJnt")) ==
+        "t.end:4: a second linkid= in this <endeffectorpoint>");
+  CHECK(end_error(kEnd + kEnd) ==
+        "t.end:12: text after </endeffectorpoint>: a rig has one end effector");
 }

@@ -32,7 +32,8 @@ Evaluation rastrigin(const std::vector<double>& x, int) {
   return {-sum, {}};
 }
 
-EvolutionSettings cma_settings(int population, double init_range, double sigma, CmaCovariance covariance) {
+EvolutionSettings cma_settings(int population, double init_range, double sigma,
+                               CmaCovariance covariance) {
   EvolutionSettings settings;
   settings.optimizer = OptimizerKind::CmaEs;
   settings.population = population;
@@ -42,7 +43,8 @@ EvolutionSettings cma_settings(int population, double init_range, double sigma, 
   return settings;
 }
 
-double run_best(const EvolutionSettings& settings, int genes, const Evaluator& f, int generations, int threads = 1) {
+double run_best(const EvolutionSettings& settings, int genes, const Evaluator& f, int generations,
+                int threads = 1) {
   Evolution evolution(settings, genes);
   ExitCriteria exit;
   exit.generations = generations;
@@ -85,11 +87,13 @@ TEST_CASE("every generation keeps its elites: the best never gets worse", "[evol
   ExitCriteria exit;
   exit.generations = 30;
   double best = -1e300;
-  evolution.run(exit, Evaluator(rastrigin), 1, [&](const EvolutionState& state, const GenerationReport& report) {
-    CHECK(state.history.back().best >= best);
-    best = state.history.back().best;
-    CHECK(report.evaluations == (state.epoch == 1 ? 20 : 18));  // 10% elites are not evaluated again
-  });
+  evolution.run(exit, Evaluator(rastrigin), 1,
+                [&](const EvolutionState& state, const GenerationReport& report) {
+                  CHECK(state.history.back().best >= best);
+                  best = state.history.back().best;
+                  CHECK(report.evaluations ==
+                        (state.epoch == 1 ? 20 : 18));  // 10% elites are not evaluated again
+                });
 }
 
 namespace {
@@ -131,7 +135,8 @@ TEST_CASE("10 generations in one run or 5 and 5 resumed give the same state", "[
 }
 
 TEST_CASE("any thread count gives the same run", "[evolution]") {
-  for (const EvolutionSettings& settings : {EvolutionSettings(), cma_settings(16, 1, 0.3, CmaCovariance::Full)}) {
+  for (const EvolutionSettings& settings :
+       {EvolutionSettings(), cma_settings(16, 1, 0.3, CmaCovariance::Full)}) {
     ExitCriteria exit;
     exit.generations = 6;
     Evolution one(settings, 7), four(settings, 7);
@@ -156,7 +161,12 @@ TEST_CASE("the run stops at a target fitness or on stagnation", "[evolution]") {
   flat.generations = 1000;
   flat.stagnation = 4;
   Evolution stuck(EvolutionSettings(), 3);
-  CHECK(stuck.run(flat, [](const std::vector<double>&, int) { return Evaluation{-1, {}}; }, 1) == ExitReason::Stagnation);
+  CHECK(stuck.run(
+            flat,
+            [](const std::vector<double>&, int) {
+              return Evaluation{-1, {}};
+            },
+            1) == ExitReason::Stagnation);
   CHECK(stuck.state().epoch == 5);
 }
 
@@ -169,11 +179,13 @@ TEST_CASE("a state that does not fit is refused on resuming", "[evolution]") {
   EvolutionState edited = run.state();
   edited.population[2].genes[1] += 1e-9;
   CHECK(test::error_text([&] { Evolution{edited}; }) ==
-        "the saved population is not what CMA-ES gives with the saved seed and history (another build, or an "
+        "the saved population is not what CMA-ES gives with the saved seed and history (another "
+        "build, or an "
         "edited file): chromosome 2 differs");
   EvolutionState short_population = run.state();
   short_population.population.pop_back();
   CHECK(test::error_text([&] { Evolution{short_population}; }) ==
         "a saved population to resume from needs 6 evaluated individuals");
-  CHECK(test::error_text([] { Evolution(EvolutionSettings(), 0); }) == "a chromosome needs at least one gene");
+  CHECK(test::error_text([] { Evolution(EvolutionSettings(), 0); }) ==
+        "a chromosome needs at least one gene");
 }

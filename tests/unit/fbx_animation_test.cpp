@@ -10,7 +10,8 @@ using namespace sinew;
 namespace {
 
 // Written by tests/golden/mocap-to-vectors/make_fbx_fixtures.py (its docstring says what moves).
-const std::string kChain = SINEW_SOURCE_DIR "/tests/golden/mocap-to-vectors/fbx-animation/chain.fbx";
+const std::string kChain =
+    SINEW_SOURCE_DIR "/tests/golden/mocap-to-vectors/fbx-animation/chain.fbx";
 
 }  // namespace
 
@@ -31,5 +32,6 @@ TEST_CASE("FBX animation stacks read through assimp, sampled between their keys"
   CHECK(clip.frames[0][mid].translation.isApprox(Eigen::Vector3d(10, 0, 0), 1e-6));
   SkeletonClip lift = read_fbx_animation(kChain, "lift", 2);
   CHECK(lift.frames[1][clip.find_joint("Base")].translation.y() == Approx(5).epsilon(1e-6));
-  CHECK_THROWS_WITH(read_fbx_animation(kChain, "wave", 30), "no animation 'wave'; the animations are: 0 'bend', 1 'lift'");
+  CHECK_THROWS_WITH(read_fbx_animation(kChain, "wave", 30),
+                    "no animation 'wave'; the animations are: 0 'bend', 1 'lift'");
 }

@@ -19,9 +19,9 @@ TEST_CASE("a finger joint's role comes from its name, else its depth") {
 
 TEST_CASE("eq. 4.1-4.4: the anatomical ranges, in radians") {
   CHECK(mcp_flexion_range().lower == 0);
-  CHECK_THAT(mcp_flexion_range().upper, WithinAbs(1.5707963267948966, 1e-15));   // 90°
-  CHECK_THAT(pip_flexion_range().upper, WithinAbs(1.9198621771937625, 1e-15));   // 110°
-  CHECK_THAT(dip_flexion_range().upper, WithinAbs(1.5707963267948966, 1e-15));   // 90°
+  CHECK_THAT(mcp_flexion_range().upper, WithinAbs(1.5707963267948966, 1e-15));     // 90°
+  CHECK_THAT(pip_flexion_range().upper, WithinAbs(1.9198621771937625, 1e-15));     // 110°
+  CHECK_THAT(dip_flexion_range().upper, WithinAbs(1.5707963267948966, 1e-15));     // 90°
   CHECK_THAT(mcp_abduction_range().lower, WithinAbs(-0.2617993877991494, 1e-15));  // −15°
   CHECK_THAT(mcp_abduction_range().upper, WithinAbs(0.2617993877991494, 1e-15));
   CHECK(anatomical_range(FingerJoint::PIP, "flexion")->upper == pip_flexion_range().upper);

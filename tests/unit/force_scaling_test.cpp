@@ -20,12 +20,14 @@ TEST_CASE("eq. 4.11: a group's strands share its tension and add up to a·F") {
 
 TEST_CASE("eq. 4.10: the tangent points from a locator to the one before it") {
   CHECK(tangent_to_preceding(Vector3d(1, 0, 0), Vector3d(0, 0, 0)).isApprox(Vector3d(-1, 0, 0)));
-  CHECK(tangent_to_preceding(Vector3d(0, 3, 0), Vector3d(0, 0, 4)).isApprox(Vector3d(0, -0.6, 0.8)));
+  CHECK(
+      tangent_to_preceding(Vector3d(0, 3, 0), Vector3d(0, 0, 4)).isApprox(Vector3d(0, -0.6, 0.8)));
   CHECK(tangent_to_preceding(Vector3d(1, 2, 3), Vector3d(1, 2, 3)) == Vector3d::Zero());
 }
 
 TEST_CASE("eq. 4.12: the thesis's locator force is tension·(n̂ + t̂)") {
-  CHECK(thesis_locator_force(2, Vector3d(0, 1, 0), Vector3d(-1, 0, 0)).isApprox(Vector3d(-2, 2, 0)));
+  CHECK(
+      thesis_locator_force(2, Vector3d(0, 1, 0), Vector3d(-1, 0, 0)).isApprox(Vector3d(-2, 2, 0)));
   // At the origin there is no tangent: the normal alone.
   CHECK(thesis_locator_force(3, Vector3d(0, 0, 1), Vector3d::Zero()).isApprox(Vector3d(0, 0, 3)));
   CHECK(thesis_locator_force(0, Vector3d(0, 0, 1), Vector3d(1, 0, 0)) == Vector3d::Zero());

@@ -1,11 +1,11 @@
 // The physical checks of the simulation on the thesis's forefinger sample (issue: flexors
 // flex, extensors extend, abductor and adductor go to opposite sides, rest stays at rest,
 // doubling F is faster, disabled flexors cannot flex, limits hold, energy does not grow, full
-// flexion reaches the clip's poses), for both muscle models. The thesis model's forces are about twenty times the via-point
-// model's at the same F (a normal force at every locator, far from the joints), so it runs
-// at F = 0.5 N where the via-point model runs at the rig's 10 N; and as its forces do not
-// fade as a joint nears its limit, it strikes the limits faster and runs at a 2 ms step (16
-// per frame) where the via-point model keeps its limits at the default 4 ms.
+// flexion reaches the clip's poses), for both muscle models. The thesis model's forces are about
+// twenty times the via-point model's at the same F (a normal force at every locator, far from the
+// joints), so it runs at F = 0.5 N where the via-point model runs at the rig's 10 N; and as its
+// forces do not fade as a joint nears its limit, it strikes the limits faster and runs at a 2 ms
+// step (16 per frame) where the via-point model keeps its limits at the default 4 ms.
 
 #include <cmath>
 
@@ -25,15 +25,17 @@ const Rig& forefinger() {
   return rig;
 }
 
-const std::vector<std::string> kFlexors = {"muscleGrp_distalFLEX", "muscleGrp_interFLEX", "muscleGrp_proxiFLEX"};
-const std::vector<std::string> kExtensors = {"muscleGrp_distalEXT", "muscleGrp_interEXT", "muscleGrp_proxiEXT"};
+const std::vector<std::string> kFlexors = {"muscleGrp_distalFLEX", "muscleGrp_interFLEX",
+                                           "muscleGrp_proxiFLEX"};
+const std::vector<std::string> kExtensors = {"muscleGrp_distalEXT", "muscleGrp_interEXT",
+                                             "muscleGrp_proxiEXT"};
 
 // Joint coordinates of the sample: MCP abduction, MCP flexion, PIP flexion, DIP flexion.
 enum { kAbduction, kMcp, kPip, kDip };
 
 struct Run {
   MuscleModel model = MuscleModel::ViaPoint;
-  double force_scale = 1;    // on the model's F
+  double force_scale = 1;  // on the model's F
   bool gravity = true;
   std::vector<std::string> disabled;
 };
@@ -44,11 +46,13 @@ Run with_model(MuscleModel model) {
   return run;
 }
 
-double model_force(const Run& run) { return (run.model == MuscleModel::Thesis ? 0.5 : 10) * run.force_scale; }
+double model_force(const Run& run) {
+  return (run.model == MuscleModel::Thesis ? 0.5 : 10) * run.force_scale;
+}
 
 // `seconds` of the muscles `active` at activation 1, from `start` (the rest pose when empty).
-Replay simulate(const Run& run, const std::vector<std::string>& active, double seconds, WorldState* start = nullptr,
-                WorldState* end = nullptr) {
+Replay simulate(const Run& run, const std::vector<std::string>& active, double seconds,
+                WorldState* start = nullptr, WorldState* end = nullptr) {
   PhysicsOptions physics;
   physics.gravity = run.gravity;
   if (run.model == MuscleModel::Thesis) physics.substeps = 16;
@@ -75,9 +79,11 @@ double mean_flexion(const Eigen::VectorXd& q) { return (q[kMcp] + q[kPip] + q[kD
 // frames by linear interpolation, or infinity.
 double time_to_flexion(const Replay& replay, double angle) {
   for (std::size_t f = 1; f < replay.times.size(); ++f) {
-    const double before = mean_flexion(replay.joint_positions[f - 1]), after = mean_flexion(replay.joint_positions[f]);
+    const double before = mean_flexion(replay.joint_positions[f - 1]),
+                 after = mean_flexion(replay.joint_positions[f]);
     if (after >= angle) {
-      return replay.times[f - 1] + (angle - before) / (after - before) * (replay.times[f] - replay.times[f - 1]);
+      return replay.times[f - 1] +
+             (angle - before) / (after - before) * (replay.times[f] - replay.times[f - 1]);
     }
   }
   return INFINITY;
@@ -125,7 +131,8 @@ TEST_CASE("forefinger: full flexion reaches the clip's poses only with tendons h
   CHECK(worst_limit_violation(forefinger(), held) < 2 * kDegree);
   const std::size_t n = held.joint_positions.size();
   CHECK((held.joint_positions[n - 1] - held.joint_positions[n - 2]).norm() < 0.01 * kDegree);
-  const Eigen::VectorXd& q_straight = simulate(with_model(MuscleModel::Straight), kFlexors, 3.0).joint_positions.back();
+  const Eigen::VectorXd& q_straight =
+      simulate(with_model(MuscleModel::Straight), kFlexors, 3.0).joint_positions.back();
   CHECK(q_straight[kMcp] < 70 * kDegree);
   CHECK(q_straight[kPip] < 70 * kDegree);
 }
@@ -155,7 +162,8 @@ TEST_CASE("forefinger: the abductor and the adductor move the finger to opposite
   }
 }
 
-TEST_CASE("forefinger: without activation (and gravity) the finger stays at its springs' rest pose") {
+TEST_CASE(
+    "forefinger: without activation (and gravity) the finger stays at its springs' rest pose") {
   Run run;
   run.gravity = false;
   const Replay idle = simulate(run, {}, 1.0);
@@ -210,7 +218,8 @@ TEST_CASE("forefinger: with no input, the mechanical energy does not grow") {
   CHECK(worst_rise <= 1e-12);
 }
 
-TEST_CASE("forefinger: with the DIP coupled to the PIP (eq. 4.7) the DIP flexes two thirds as far") {
+TEST_CASE(
+    "forefinger: with the DIP coupled to the PIP (eq. 4.7) the DIP flexes two thirds as far") {
   RigBuildOptions coupled;
   coupled.couple_dip_pip = true;
   const Rig rig = test::forefinger_rig(coupled);

@@ -11,7 +11,8 @@ namespace {
 
 const double kPi = std::acos(-1.0);
 
-Eigen::Isometry3d pose(const Eigen::Vector3d& p, const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
+Eigen::Isometry3d pose(const Eigen::Vector3d& p,
+                       const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = R;
   X.translation() = p;
@@ -36,7 +37,8 @@ Rig hinge_rig() {
   joint.name = "Hinge";
   joint.parent = "Base";
   joint.child = "Link";
-  joint.X_WJ = pose({1, 0, 0}, Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX())));
+  joint.X_WJ =
+      pose({1, 0, 0}, Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX())));
   joint.axes.push_back(rotation("flexion", Eigen::Vector3d::UnitZ()));
   rig.joints.push_back(joint);
   return rig;
@@ -52,10 +54,12 @@ TEST_CASE("forward kinematics turns a child about its joint frame's axis") {
   // +90 degrees about world −y takes the Link's offset (1, 0, 0) from the joint to (0, 0, 1).
   RigPose bent = forward_kinematics(rig, {{kPi / 2}});
   CHECK(bent.X_WB[1].translation().isApprox(Eigen::Vector3d(1, 0, 1), 1e-15));
-  CHECK(bent.X_WB[1].linear().isApprox(Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, -Eigen::Vector3d::UnitY())), 1e-15));
+  CHECK(bent.X_WB[1].linear().isApprox(
+      Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, -Eigen::Vector3d::UnitY())), 1e-15));
   CHECK(bent.X_WJ[0].translation().isApprox(Eigen::Vector3d(1, 0, 0), 1e-15));
   // The root's animation carries everything with it.
-  Eigen::Isometry3d X_W_root = pose({0, 5, 0}, Eigen::Matrix3d(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ())));
+  Eigen::Isometry3d X_W_root =
+      pose({0, 5, 0}, Eigen::Matrix3d(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ())));
   RigPose moved = forward_kinematics(rig, {{kPi / 2}}, X_W_root);
   CHECK(moved.X_WB[1].isApprox(X_W_root * bent.X_WB[1], 1e-14));
 }
@@ -63,13 +67,17 @@ TEST_CASE("forward kinematics turns a child about its joint frame's axis") {
 TEST_CASE("a joint's axes compose parent side first, so later axes turn with earlier ones") {
   Rig rig = hinge_rig();
   rig.joints[0].X_WJ = pose({1, 0, 0});
-  rig.joints[0].axes = {rotation("abduction", Eigen::Vector3d::UnitY()), rotation("flexion", Eigen::Vector3d::UnitZ())};
+  rig.joints[0].axes = {rotation("abduction", Eigen::Vector3d::UnitY()),
+                        rotation("flexion", Eigen::Vector3d::UnitZ())};
   // Abduct 90 degrees about y: the Link's offset (1, 0, 0) goes to −z and the flexion axis z
   // to world x; flexing 90 degrees about world x then takes the offset from −z to +y.
   RigPose both = forward_kinematics(rig, {{kPi / 2, kPi / 2}});
   CHECK(both.X_WB[1].translation().isApprox(Eigen::Vector3d(1, 1, 0), 1e-15));
   // Abduction alone takes it to (1, 0, −1), where the other composition (Rz·Ry) would leave it.
-  CHECK(forward_kinematics(rig, {{kPi / 2, 0}}).X_WB[1].translation().isApprox(Eigen::Vector3d(1, 0, -1), 1e-15));
+  CHECK(forward_kinematics(rig, {{kPi / 2, 0}})
+            .X_WB[1]
+            .translation()
+            .isApprox(Eigen::Vector3d(1, 0, -1), 1e-15));
   Eigen::Matrix3d expected = Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY())) *
                              Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()));
   CHECK(both.X_WB[1].linear().isApprox(expected, 1e-15));
@@ -80,12 +88,16 @@ TEST_CASE("translation axes slide the child along the joint frame's axis") {
   rig.joints[0].axes = {rotation("slide", Eigen::Vector3d::UnitZ())};
   rig.joints[0].axes[0].kind = JointAxis::Kind::Translation;
   // The joint frame's z is world −y.
-  CHECK(forward_kinematics(rig, {{0.25}}).X_WB[1].translation().isApprox(Eigen::Vector3d(2, -0.25, 0), 1e-15));
+  CHECK(forward_kinematics(rig, {{0.25}})
+            .X_WB[1]
+            .translation()
+            .isApprox(Eigen::Vector3d(2, -0.25, 0), 1e-15));
 }
 
 TEST_CASE("forward kinematics refuses coordinates of the wrong shape and joints out of order") {
   Rig rig = hinge_rig();
-  CHECK_THROWS_WITH(forward_kinematics(rig, {}), "rig 'hinge' has 1 joints, given coordinates for 0");
+  CHECK_THROWS_WITH(forward_kinematics(rig, {}),
+                    "rig 'hinge' has 1 joints, given coordinates for 0");
   CHECK_THROWS_WITH(forward_kinematics(rig, {{1, 2}}), "joint 'Hinge' has 1 coordinates, given 2");
   Rig reversed = rig;
   std::swap(reversed.joints[0].parent, reversed.joints[0].child);
@@ -116,8 +128,10 @@ TEST_CASE("base joints turn the whole rig about their frames at rest, outermost 
   // through (0, 1, 0) takes that to (1, 1.5, 0), turned 90°.
   Eigen::Isometry3d X = root_pose(rig, {{kPi / 2}, {0.5}});
   CHECK(X.translation().isApprox(Eigen::Vector3d(1, 1.5, 0), 1e-15));
-  CHECK(X.linear().isApprox(Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ())), 1e-15));
-  CHECK_THROWS_WITH(root_pose(rig, {{0}}), "rig 'hinge' has 2 base joints, given coordinates for 1");
+  CHECK(X.linear().isApprox(Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ())),
+                            1e-15));
+  CHECK_THROWS_WITH(root_pose(rig, {{0}}),
+                    "rig 'hinge' has 2 base joints, given coordinates for 1");
 }
 
 TEST_CASE("bodies' poses give the joints' moving frames, as forward kinematics does") {

@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "error_text.h"
-#include "formats/gas.h"
 #include "forefinger_sample.h"
+#include "formats/gas.h"
 
 using namespace sinew;
 
@@ -33,11 +33,13 @@ const std::vector<std::string> kTerms = {"error", "twice"};
 
 }  // namespace
 
-TEST_CASE("a .gao holds the header of appendix C and reads back what it was written from", "[gao]") {
+TEST_CASE("a .gao holds the header of appendix C and reads back what it was written from",
+          "[gao]") {
   for (OptimizerKind optimizer : {OptimizerKind::GeneticAlgorithm, OptimizerKind::CmaEs}) {
     const EvolutionState state = run_for(optimizer, 4);
     const std::string text = format_gao(state, kTerms);
-    CHECK(text.rfind("<HEADER>\nEPOCH=4\nPOPULATION SIZE=6\nMUTATION PROB=0.3\nCROSSOVER PROB=0\nGENE SIZE=5\n"
+    CHECK(text.rfind("<HEADER>\nEPOCH=4\nPOPULATION SIZE=6\nMUTATION PROB=0.3\nCROSSOVER "
+                     "PROB=0\nGENE SIZE=5\n"
                      "VVECTOR SIZE=30\n</HEADER>\n<CHROMOSOME ID=0>\nFITNESS=",
                      0) == 0);
     const GaoFile back = parse_gao("pop.gao", text);
@@ -71,10 +73,12 @@ TEST_CASE("a .gao holds the header of appendix C and reads back what it was writ
 TEST_CASE("appendix C's abridged samples are refused where they leave lines out", "[gao]") {
   CHECK(test::error_text([] { read_gao_file(test::sample_path("appendix-c.gao")); }) ==
         test::sample_path("appendix-c.gao") +
-            ":22: '.' stands for lines left out (appendix C prints its samples abridged): this is not a complete file");
+            ":22: '.' stands for lines left out (appendix C prints its samples abridged): this is "
+            "not a complete file");
   CHECK(test::error_text([] { read_gas_file(test::sample_path("appendix-c.gas")); }) ==
         test::sample_path("appendix-c.gas") +
-            ":16: '.' stands for lines left out (appendix C prints its samples abridged): this is not a complete file");
+            ":16: '.' stands for lines left out (appendix C prints its samples abridged): this is "
+            "not a complete file");
 }
 
 TEST_CASE("a .gao that contradicts its header is an error at the line", "[gao]") {
@@ -86,11 +90,14 @@ TEST_CASE("a .gao that contradicts its header is an error at the line", "[gao]")
   std::string genes = text;
   genes.replace(genes.find("GENE SIZE=5"), 11, "GENE SIZE=4");
   genes.replace(genes.find("VVECTOR SIZE=30"), 15, "VVECTOR SIZE=24");
-  CHECK(test::error_text([&] { parse_gao("p.gao", genes); }) == "p.gao:17: <GENES> holds more than the header's 4 values");
+  CHECK(test::error_text([&] { parse_gao("p.gao", genes); }) ==
+        "p.gao:17: <GENES> holds more than the header's 4 values");
   std::string population = text;
   population.replace(population.find("POPULATION SIZE=6"), 17, "POPULATION SIZE=7");
   population.replace(population.find("VVECTOR SIZE=30"), 15, "VVECTOR SIZE=35");
-  CHECK(test::error_text([&] { parse_gao("p.gao", population); }).find("expected chromosome 6 of the POPULATION SIZE=7 of line 3, found <SINEW>") !=
+  CHECK(test::error_text([&] {
+          parse_gao("p.gao", population);
+        }).find("expected chromosome 6 of the POPULATION SIZE=7 of line 3, found <SINEW>") !=
         std::string::npos);
 }
 
@@ -101,7 +108,9 @@ TEST_CASE("a .gas holds one chromosome with its population's header", "[gao]") {
   file.id = 3;
   file.chromosome = *state.best;
   const std::string text = format_gas(file);
-  CHECK(text.rfind("<HEADER>\nPOPULATION SIZE=6\nGENE SIZE=5\nVVECTOR SIZE=30\n</HEADER>\n<CHROMOSOME ID=3>\n", 0) == 0);
+  CHECK(text.rfind("<HEADER>\nPOPULATION SIZE=6\nGENE SIZE=5\nVVECTOR "
+                   "SIZE=30\n</HEADER>\n<CHROMOSOME ID=3>\n",
+                   0) == 0);
   const GasFile back = parse_gas("best.gas", text);
   CHECK(back.id == 3);
   CHECK(back.chromosome.genes == state.best->genes);

@@ -10,12 +10,13 @@
 using namespace sinew;
 
 TEST_CASE("learning rates, eq. 5.10-5.11", "[genetic_operators]") {
-  CHECK(gene_learning_rate(16) == Approx(1 / std::sqrt(8.0)));  // 1/√(2·4)
-  CHECK(chromosome_learning_rate(8) == Approx(0.25));           // 1/√16
+  CHECK(gene_learning_rate(16) == Approx(1 / std::sqrt(8.0)));       // 1/√(2·4)
+  CHECK(chromosome_learning_rate(8) == Approx(0.25));                // 1/√16
   CHECK(gene_learning_rate(1050) == Approx(0.12422).epsilon(1e-4));  // 1/√(2·32.40)
 }
 
-TEST_CASE("fitness scaling makes signed fitness a wheel with room for the worst", "[genetic_operators]") {
+TEST_CASE("fitness scaling makes signed fitness a wheel with room for the worst",
+          "[genetic_operators]") {
   const std::vector<double> scaled = scale_fitness({-3, -1, -2, -5});
   // (F − F_worst)/(F_best − F_worst) + 1/N
   CHECK(scaled[0] == Approx(0.5 + 0.25));

@@ -12,7 +12,8 @@ namespace {
 AnimatedMesh tetrahedron(const std::string& name, std::vector<Eigen::Isometry3d> poses) {
   AnimatedMesh mesh;
   mesh.name = name;
-  mesh.vertices = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)};
+  mesh.vertices = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0),
+                   Eigen::Vector3d(0, 0, 1)};
   mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
   mesh.X_WN = std::move(poses);
   return mesh;
@@ -35,7 +36,8 @@ TEST_CASE("a glb holds a node per mesh with a translation and a rotation channel
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
   std::string error, warning;
-  REQUIRE(loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(glb.data()),
+  REQUIRE(loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                      reinterpret_cast<const unsigned char*>(glb.data()),
                                       static_cast<unsigned int>(glb.size())));
   REQUIRE(model.nodes.size() == 2);
   CHECK(model.nodes[1].name == "b");
@@ -48,7 +50,8 @@ TEST_CASE("a glb holds a node per mesh with a translation and a rotation channel
   // The second rotation of node a: 0.5 rad about z, as x y z w.
   const tinygltf::Accessor& rotation = model.accessors[model.animations[0].samplers[1].output];
   const tinygltf::BufferView& view = model.bufferViews[rotation.bufferView];
-  const float* q = reinterpret_cast<const float*>(model.buffers[0].data.data() + view.byteOffset) + 4;
+  const float* q =
+      reinterpret_cast<const float*>(model.buffers[0].data.data() + view.byteOffset) + 4;
   CHECK(q[2] == Approx(std::sin(0.25)));
   CHECK(q[3] == Approx(std::cos(0.25)));
 }
@@ -72,7 +75,8 @@ TEST_CASE("a rig's replay animates one mesh per body, its hull") {
   }
   Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
   moved.translate(Eigen::Vector3d(0, 0.1, 0));
-  const MeshAnimation animation = rig_mesh_animation(rig, {0, 0.5}, {{moved, moved}, {moved, Eigen::Isometry3d::Identity()}});
+  const MeshAnimation animation =
+      rig_mesh_animation(rig, {0, 0.5}, {{moved, moved}, {moved, Eigen::Isometry3d::Identity()}});
   CHECK(animation.name == "two");
   REQUIRE(animation.meshes.size() == 2);
   CHECK(animation.meshes[1].name == "B");

@@ -11,17 +11,23 @@ namespace {
 
 // A glTF of one node "Bone" whose mesh's POSITION is accessor 0; `accessor` and `node`
 // add to (or override) their JSON, `extra` adds top-level members.
-std::string one_node(const std::string& accessor = "", const std::string& node = "", const std::string& extra = "",
-                     const std::string& data = "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/") {
+std::string one_node(
+    const std::string& accessor = "", const std::string& node = "", const std::string& extra = "",
+    const std::string& data = "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/") {
   return R"({"asset": {"version": "2.0"}, )" + extra +
-         R"("buffers": [{"byteLength": 48, "uri": "data:application/octet-stream;base64,)" + data + R"("}],
+         R"("buffers": [{"byteLength": 48, "uri": "data:application/octet-stream;base64,)" + data +
+         R"("}],
   "bufferViews": [{"buffer": 0, "byteLength": 48}],
-  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3")" + accessor + R"(}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3")" +
+         accessor + R"(}],
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
-  "nodes": [{"name": "Bone", "mesh": 0)" + node + "}]}";
+  "nodes": [{"name": "Bone", "mesh": 0)" +
+         node + "}]}";
 }
 
-std::vector<BoneMesh> read(const std::string& json) { return parse_gltf_meshes("t.gltf", json, false, "."); }
+std::vector<BoneMesh> read(const std::string& json) {
+  return parse_gltf_meshes("t.gltf", json, false, ".");
+}
 
 std::string gltf_error(const std::string& json) {
   return error_text([&] { read(json); });
@@ -42,8 +48,8 @@ void check_fixture_nodes(const std::vector<BoneMesh>& meshes) {
   CHECK(test::distinct(meshes[0].points) == test::distinct(carpal));
   // Phalanx: p_W = (0.1, 0, 0) + R_z(90°)·2·p, R_z(90°)(x, y, z) = (−y, x, z); the tetrahedron
   // (strided accessor), then the sparse accessor's zero base and its three set values.
-  std::vector<Eigen::Vector3d> local = {{0, 0, 0},     {0.01, 0, 0},  {0, 0.02, 0}, {0, 0, 0.03},
-                                        {0, 0, 0},     {-0.01, 0, 0}, {0, -0.01, 0}, {0, 0, -0.01}};
+  std::vector<Eigen::Vector3d> local = {{0, 0, 0}, {0.01, 0, 0},  {0, 0.02, 0},  {0, 0, 0.03},
+                                        {0, 0, 0}, {-0.01, 0, 0}, {0, -0.01, 0}, {0, 0, -0.01}};
   REQUIRE(meshes[1].points.size() == local.size());
   for (std::size_t i = 0; i < local.size(); ++i) {
     Eigen::Vector3d p = local[i].cast<float>().cast<double>();
@@ -63,7 +69,8 @@ TEST_CASE("GLB: the same scene from the binary container") {
 }
 
 TEST_CASE("glTF: a node matrix is column-major; an unnamed node is named by its index") {
-  std::vector<BoneMesh> meshes = read(one_node("", R"(, "name": "", "matrix": [2,0,0,0, 0,1,0,0, 0,0,1,0, 5,6,7,1])"));
+  std::vector<BoneMesh> meshes =
+      read(one_node("", R"(, "name": "", "matrix": [2,0,0,0, 0,1,0,0, 0,0,1,0, 5,6,7,1])"));
   REQUIRE(meshes.size() == 1);
   CHECK(meshes[0].name == "node0");
   CHECK(meshes[0].points[1] == Eigen::Vector3d(7, 6, 7));
@@ -74,36 +81,48 @@ TEST_CASE("glTF: malformed or unsupported input is a clear error") {
   CHECK_THAT(error_text([] { parse_gltf_meshes("t.glb", "glTF\2\0\0\0", true, "."); }),
              Catch::StartsWith("t.glb: not a valid GLB file: "));
   std::string glb = test::fixture("nodes.glb");
-  CHECK_THAT(error_text([&] { parse_gltf_meshes("t.glb", glb.substr(0, glb.size() - 100), true, "."); }),
-             Catch::StartsWith("t.glb: not a valid GLB file: "));
-  CHECK(gltf_error(R"({"asset": {"version": "2.0"}, "nodes": [{"name": "a"}]})") == "t.gltf: no node has a mesh");
-  CHECK(gltf_error(one_node(", \"count\": 5")) ==
-        "t.gltf: node 0 'Bone', POSITION accessor 0: the data reaches past the end of buffer view 0");
-  CHECK(gltf_error(one_node(", \"count\": 4000000000000")) ==
-        "t.gltf: node 0 'Bone', POSITION accessor 0: the data reaches past the end of buffer view 0");
-  CHECK(gltf_error(one_node(", \"byteOffset\": 4")) ==
-        "t.gltf: node 0 'Bone', POSITION accessor 0: the data reaches past the end of buffer view 0");
+  CHECK_THAT(
+      error_text([&] { parse_gltf_meshes("t.glb", glb.substr(0, glb.size() - 100), true, "."); }),
+      Catch::StartsWith("t.glb: not a valid GLB file: "));
+  CHECK(gltf_error(R"({"asset": {"version": "2.0"}, "nodes": [{"name": "a"}]})") ==
+        "t.gltf: no node has a mesh");
+  CHECK(
+      gltf_error(one_node(", \"count\": 5")) ==
+      "t.gltf: node 0 'Bone', POSITION accessor 0: the data reaches past the end of buffer view 0");
+  CHECK(
+      gltf_error(one_node(", \"count\": 4000000000000")) ==
+      "t.gltf: node 0 'Bone', POSITION accessor 0: the data reaches past the end of buffer view 0");
+  CHECK(
+      gltf_error(one_node(", \"byteOffset\": 4")) ==
+      "t.gltf: node 0 'Bone', POSITION accessor 0: the data reaches past the end of buffer view 0");
   CHECK(gltf_error(one_node(", \"componentType\": 5123")) ==
-        "t.gltf: node 0 'Bone', POSITION accessor 0: expected type VEC3 of float components (5126), found type VEC3, "
+        "t.gltf: node 0 'Bone', POSITION accessor 0: expected type VEC3 of float components "
+        "(5126), found type VEC3, "
         "component type 5123");
-  CHECK(gltf_error(one_node("", "", "", "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAMB/")) ==
+  CHECK(gltf_error(one_node("", "", "",
+                            "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAMB/")) ==
         "t.gltf: node 0 'Bone', POSITION accessor 0: a value is not finite");
-  CHECK(gltf_error(one_node("", ", \"mesh\": 3")) == "t.gltf: node 0 'Bone': mesh 3 does not exist");
-  CHECK(gltf_error(one_node("", ", \"children\": [0]")) == "t.gltf: node 0 has two parents or is its own ancestor");
+  CHECK(gltf_error(one_node("", ", \"mesh\": 3")) ==
+        "t.gltf: node 0 'Bone': mesh 3 does not exist");
+  CHECK(gltf_error(one_node("", ", \"children\": [0]")) ==
+        "t.gltf: node 0 has two parents or is its own ancestor");
   CHECK(gltf_error(one_node("", R"(, "children": [1]}, {"name": "B", "children": [0])")) ==
         "t.gltf: the node hierarchy has a cycle");
   CHECK(gltf_error(one_node("", R"(, "children": [2]}, {"children": [2]}, {"name": "C")")) ==
         "t.gltf: node 2 has two parents or is its own ancestor");
-  CHECK(gltf_error(one_node("", ", \"children\": [9]")) == "t.gltf: node 0: child 9 does not exist");
+  CHECK(gltf_error(one_node("", ", \"children\": [9]")) ==
+        "t.gltf: node 0: child 9 does not exist");
   CHECK(gltf_error(one_node("", R"(, "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,2])")) ==
         "t.gltf: node 0: matrix's last row is not 0 0 0 1");
-  CHECK(gltf_error(one_node("", ", \"rotation\": [0, 0, 0, 0]")) == "t.gltf: node 0: rotation is the zero quaternion");
+  CHECK(gltf_error(one_node("", ", \"rotation\": [0, 0, 0, 0]")) ==
+        "t.gltf: node 0: rotation is the zero quaternion");
   CHECK(gltf_error(one_node("", "", R"("extensionsUsed": ["KHR_draco_mesh_compression"], )")) ==
         "t.gltf: uses KHR_draco_mesh_compression, which hull-gen does not read");
   // Bytes 12–15 of the buffer are the float 1.0, or the uint32 1065353216.
   CHECK(gltf_error(one_node(R"(, "sparse": {"count": 1, "values": {"bufferView": 0},
                                             "indices": {"bufferView": 0, "byteOffset": 12, "componentType": 5125}})")) ==
-        "t.gltf: node 0 'Bone', POSITION accessor 0: sparse index 1065353216 is past the accessor's count");
+        "t.gltf: node 0 'Bone', POSITION accessor 0: sparse index 1065353216 is past the "
+        "accessor's count");
   CHECK(gltf_error(one_node(R"(, "sparse": {"count": 5, "values": {"bufferView": 0},
                                             "indices": {"bufferView": 0, "componentType": 5125}})")) ==
         "t.gltf: node 0 'Bone', POSITION accessor 0: sparse count 5 is not in 1..4");

@@ -31,7 +31,8 @@ std::string cube_file(const std::string& head, const std::string& tail) {
 }
 
 const std::string kMass = "density=1000\nvolume=1\nmass=1000\n";
-const std::string kTriangles = "<triangles=4>\n0 2 1\n0 1 3\n0 3 2\n1 2 3\n</triangles>\n</hull>\n</hulls>\n";
+const std::string kTriangles =
+    "<triangles=4>\n0 2 1\n0 1 3\n0 3 2\n1 2 3\n</triangles>\n</hull>\n</hulls>\n";
 
 }  // namespace
 
@@ -69,25 +70,33 @@ TEST_CASE(".hulls: a file in centimetres reads in metres") {
 
 TEST_CASE(".hulls: malformed input is an error at its line") {
   CHECK(hulls_error("") == "t.hulls:1: empty file");
-  CHECK(hulls_error("<hulls>\nunit=in\n</hulls>\n") == "t.hulls:2: unit: 'in' is not one of m, cm, mm");
+  CHECK(hulls_error("<hulls>\nunit=in\n</hulls>\n") ==
+        "t.hulls:2: unit: 'in' is not one of m, cm, mm");
   CHECK(hulls_error(cube_file(kMass, "")) == "t.hulls:19: expected <triangles>, found end of file");
   CHECK(hulls_error(cube_file("density=1000\nvolume=1\nmass=999\n", kTriangles)) ==
         "t.hulls:7: mass: 999 is not density·volume = 1000");
-  CHECK(hulls_error(cube_file("density=-1\nvolume=1\nmass=1\n", kTriangles)) == "t.hulls:5: density must be positive");
+  CHECK(hulls_error(cube_file("density=-1\nvolume=1\nmass=1\n", kTriangles)) ==
+        "t.hulls:5: density must be positive");
   std::string bad_index = kTriangles;
   bad_index.replace(bad_index.find("1 2 3"), 5, "1 2 4");
-  CHECK(hulls_error(cube_file(kMass, bad_index)) == "t.hulls:24: triangles: 4 is not a vertex index");
+  CHECK(hulls_error(cube_file(kMass, bad_index)) ==
+        "t.hulls:24: triangles: 4 is not a vertex index");
   bad_index.replace(bad_index.find("1 2 4"), 5, "1 2 1e300");
-  CHECK(hulls_error(cube_file(kMass, bad_index)) == "t.hulls:24: triangles: 1e+300 is not a vertex index");
+  CHECK(hulls_error(cube_file(kMass, bad_index)) ==
+        "t.hulls:24: triangles: 1e+300 is not a vertex index");
   bad_index.replace(bad_index.find("1 2 1e300"), 9, "1 2 0.5");
-  CHECK(hulls_error(cube_file(kMass, bad_index)) == "t.hulls:24: triangles: 0.5 is not a vertex index");
+  CHECK(hulls_error(cube_file(kMass, bad_index)) ==
+        "t.hulls:24: triangles: 0.5 is not a vertex index");
   bad_index.replace(bad_index.find("1 2 0.5"), 7, "1 2 2");
-  CHECK(hulls_error(cube_file(kMass, bad_index)) == "t.hulls:24: triangles: a triangle names one vertex twice");
+  CHECK(hulls_error(cube_file(kMass, bad_index)) ==
+        "t.hulls:24: triangles: a triangle names one vertex twice");
   std::string short_block = kTriangles;
   short_block.replace(short_block.find("<triangles=4>"), 13, "<triangles=5>");
-  CHECK(hulls_error(cube_file(kMass, short_block)) == "t.hulls:25: triangles: the header says 5, found 4");
+  CHECK(hulls_error(cube_file(kMass, short_block)) ==
+        "t.hulls:25: triangles: the header says 5, found 4");
   std::string long_block = kTriangles;
   long_block.replace(long_block.find("<triangles=4>"), 13, "<triangles=3>");
-  CHECK(hulls_error(cube_file(kMass, long_block)) == "t.hulls:24: expected </triangles> after the 3 rows the header says, found '1 2 3'");
+  CHECK(hulls_error(cube_file(kMass, long_block)) ==
+        "t.hulls:24: expected </triangles> after the 3 rows the header says, found '1 2 3'");
   CHECK(hulls_error(cube_file(kMass, kTriangles + "x\n")) == "t.hulls:28: text after </hulls>");
 }

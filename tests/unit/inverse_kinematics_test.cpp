@@ -41,12 +41,14 @@ Rig forefinger_on_base() {
 
 // The rig's chain, frame by frame, at joint coordinates q[f] (abduction, MCP, PIP, DIP) and
 // base coordinates base[f].
-Motion motion_at(const Rig& rig, const std::vector<Eigen::Vector4d>& q, const std::vector<Eigen::Vector2d>& base) {
+Motion motion_at(const Rig& rig, const std::vector<Eigen::Vector4d>& q,
+                 const std::vector<Eigen::Vector2d>& base) {
   std::vector<RigPose> poses;
   for (std::size_t f = 0; f < q.size(); ++f) {
     JointCoordinates joint_q = rest_coordinates(rig);
     const std::vector<JointCoordinate> coordinates = joint_coordinates(rig);
-    for (std::size_t i = 0; i < coordinates.size(); ++i) joint_q[coordinates[i].joint][coordinates[i].axis] = q[f][i];
+    for (std::size_t i = 0; i < coordinates.size(); ++i)
+      joint_q[coordinates[i].joint][coordinates[i].axis] = q[f][i];
     JointCoordinates base_q = rest_base_coordinates(rig);
     for (std::size_t b = 0; b < base_q.size(); ++b) base_q[b][0] = base[f][b];
     poses.push_back(forward_kinematics(rig, joint_q, root_pose(rig, base_q)));
@@ -56,9 +58,11 @@ Motion motion_at(const Rig& rig, const std::vector<Eigen::Vector4d>& q, const st
 
 }  // namespace
 
-TEST_CASE("a capture of the rig's own chains fits back to its coordinates, base joints included", "[inverse_kinematics]") {
+TEST_CASE("a capture of the rig's own chains fits back to its coordinates, base joints included",
+          "[inverse_kinematics]") {
   const Rig rig = forefinger_on_base();
-  const std::vector<Eigen::Vector4d> q = {Eigen::Vector4d::Zero(), {5 * kDegree, 20 * kDegree, 30 * kDegree, 10 * kDegree},
+  const std::vector<Eigen::Vector4d> q = {Eigen::Vector4d::Zero(),
+                                          {5 * kDegree, 20 * kDegree, 30 * kDegree, 10 * kDegree},
                                           {-8 * kDegree, 50 * kDegree, 70 * kDegree, 40 * kDegree}};
   // The base turns past its joints' limits: they only place the kinematic root.
   const std::vector<Eigen::Vector2d> base = {{0, 0}, {0.3, -0.2}, {0.6, 0.4}};
@@ -81,22 +85,26 @@ TEST_CASE("a capture of the rig's own chains fits back to its coordinates, base 
   CHECK((again.frames[0].chains[0].endnode - capture.frames[2].chains[0].endnode).norm() < 1e-12);
 }
 
-TEST_CASE("the fit keeps the joints within their limits, and says by how much it misses", "[inverse_kinematics]") {
+TEST_CASE("the fit keeps the joints within their limits, and says by how much it misses",
+          "[inverse_kinematics]") {
   const Rig rig = test::forefinger_rig();
   // The PIP bent to 125°, past its 110° limit.
-  const Motion capture = motion_at(rig, {{0, 30 * kDegree, 125 * kDegree, 20 * kDegree}}, {Eigen::Vector2d::Zero()});
+  const Motion capture =
+      motion_at(rig, {{0, 30 * kDegree, 125 * kDegree, 20 * kDegree}}, {Eigen::Vector2d::Zero()});
   const std::vector<IkFrame> fit = fit_rig_to_capture(rig, capture, kChain, "capture.vec");
   CHECK(fit[0].q[2][0] == Approx(110 * kDegree).margin(1e-12));
   CHECK(fit[0].residual.max_rad > 3 * kDegree);
   CHECK(fit[0].residual.points_rms_m > 1e-3);
 }
 
-TEST_CASE("a capture whose chains do not match the rig's is an error naming it", "[inverse_kinematics]") {
+TEST_CASE("a capture whose chains do not match the rig's is an error naming it",
+          "[inverse_kinematics]") {
   const Rig rig = test::forefinger_rig();
   Motion capture = motion_at(rig, {Eigen::Vector4d::Zero()}, {Eigen::Vector2d::Zero()});
   capture.frames[0].chains[0].vectors.pop_back();
   CHECK(test::error_text([&] { fit_rig_to_capture(rig, capture, kChain, "capture.bvh"); }) ==
-        "capture.bvh: chain 0 has 3 vectors, the rig's 4: name the capture's joints that match the rig's chain");
+        "capture.bvh: chain 0 has 3 vectors, the rig's 4: name the capture's joints that match the "
+        "rig's chain");
   capture.frames[0].chains.clear();
   CHECK(test::error_text([&] { fit_rig_to_capture(rig, capture, kChain, "capture.bvh"); }) ==
         "capture.bvh: frame 1 has 0 chain(s), the rig's fit 1");
@@ -104,11 +112,13 @@ TEST_CASE("a capture whose chains do not match the rig's is an error naming it",
 
 TEST_CASE("fitted coordinates as a table that reads back onto the rig", "[inverse_kinematics]") {
   const Rig rig = forefinger_on_base();
-  const Motion capture = motion_at(rig, {{5 * kDegree, 20 * kDegree, 30 * kDegree, 10 * kDegree}}, {{0.3, -0.2}});
+  const Motion capture =
+      motion_at(rig, {{5 * kDegree, 20 * kDegree, 30 * kDegree, 10 * kDegree}}, {{0.3, -0.2}});
   const std::vector<IkFrame> fit = fit_rig_to_capture(rig, capture, kChain, "capture.vec");
   const CoordinateTable table = ik_table(rig, fit, 0.02, "fit.mot");
-  CHECK(table.columns == std::vector<std::string>{"MCPJnt_abduction", "MCPJnt_flexion", "PIPJnt_flexion", "DIPJnt_flexion",
-                                                  "yaw", "pitch"});
+  CHECK(table.columns == std::vector<std::string>{"MCPJnt_abduction", "MCPJnt_flexion",
+                                                  "PIPJnt_flexion", "DIPJnt_flexion", "yaw",
+                                                  "pitch"});
   CHECK(table.in_degrees);
   CHECK(table.rows[0][1] == Approx(20).margin(1e-7));
   const CoordinateColumns columns = match_coordinate_columns(rig, table.columns);

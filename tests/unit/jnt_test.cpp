@@ -14,7 +14,8 @@ std::string jnt_error(const std::string& text) {
 }
 
 const char* kJoint =
-    "<jnt>\nname=J\ntype=revjnt\nactor1=A\nactor2=B\n<matrix>\n1 0 0 0\n0 1 0 0\n0 0 1 0\n1 2 3 1\n</matrix>\n</jnt>\n";
+    "<jnt>\nname=J\ntype=revjnt\nactor1=A\nactor2=B\n<matrix>\n1 0 0 0\n0 1 0 0\n0 0 1 0\n1 2 3 "
+    "1\n</matrix>\n</jnt>\n";
 
 std::string with(const std::string& from, const std::string& to) {
   std::string text = kJoint;
@@ -23,7 +24,8 @@ std::string with(const std::string& from, const std::string& to) {
 }
 
 bool same(const JointRecord& a, const JointRecord& b) {
-  return a.name == b.name && a.type == b.type && a.actor1 == b.actor1 && a.actor2 == b.actor2 && a.matrix == b.matrix;
+  return a.name == b.name && a.type == b.type && a.actor1 == b.actor1 && a.actor2 == b.actor2 &&
+         a.matrix == b.matrix;
 }
 
 }  // namespace
@@ -55,7 +57,8 @@ TEST_CASE("a joint file written and read again gives the same joints") {
 }
 
 TEST_CASE("joint fields may come in any order; type names ignore case") {
-  std::vector<JointRecord> joints = parse_jnt("t.jnt", with("type=revjnt\nactor1=A\n", "actor1=A\nTYPE=D6JNT\n"));
+  std::vector<JointRecord> joints =
+      parse_jnt("t.jnt", with("type=revjnt\nactor1=A\n", "actor1=A\nTYPE=D6JNT\n"));
   REQUIRE(joints.size() == 1);
   CHECK(joints[0].type == JointType::SixDof);
   CHECK(joints[0].actor1 == "A");
@@ -67,15 +70,21 @@ TEST_CASE("malformed joint files are errors at their line") {
   CHECK(jnt_error("\n\n") == "t.jnt: empty file");
   CHECK(jnt_error(with("revjnt", "hingejnt")) ==
         "t.jnt:3: unknown joint type 'hingejnt' (known: revjnt, sphjnt, fixjnt, d6jnt)");
-  CHECK(jnt_error(with("1 2 3 1", "1 2 nan 1")) == "t.jnt:10: number: 'nan' is not a finite number");
-  CHECK(jnt_error(with("1 2 3 1", "1 2 inf 1")) == "t.jnt:10: number: 'inf' is not a finite number");
-  CHECK(jnt_error(with("1 2 3 1", "1 2 three 1")) == "t.jnt:10: number: 'three' is not a finite number");
+  CHECK(jnt_error(with("1 2 3 1", "1 2 nan 1")) ==
+        "t.jnt:10: number: 'nan' is not a finite number");
+  CHECK(jnt_error(with("1 2 3 1", "1 2 inf 1")) ==
+        "t.jnt:10: number: 'inf' is not a finite number");
+  CHECK(jnt_error(with("1 2 3 1", "1 2 three 1")) ==
+        "t.jnt:10: number: 'three' is not a finite number");
   CHECK(jnt_error(with("1 2 3 1", "1 2 3")) == "t.jnt:10: expected 4 numbers, found 3 values");
-  CHECK(jnt_error(with("</jnt>\n", "")) == "t.jnt:11: unexpected end of file: expected </jnt> (for the <jnt> of line 1)");
+  CHECK(jnt_error(with("</jnt>\n", "")) ==
+        "t.jnt:11: unexpected end of file: expected </jnt> (for the <jnt> of line 1)");
   CHECK(jnt_error(with("</jnt>\n", "<jnt>\n")) ==
-        "t.jnt:12: expected name=, type=, actor1=, actor2=, <matrix>, or </jnt> (for the <jnt> of line 1), found <jnt>");
+        "t.jnt:12: expected name=, type=, actor1=, actor2=, <matrix>, or </jnt> (for the <jnt> of "
+        "line 1), found <jnt>");
   CHECK(jnt_error(with("</matrix>\n", "")) == "t.jnt:11: expected </matrix>, found </jnt>");
-  CHECK(jnt_error(with("0 0 1 0\n1 2 3 1\n", "0 0 1 0\n")) == "t.jnt:10: expected 4 numbers, found </matrix>");
+  CHECK(jnt_error(with("0 0 1 0\n1 2 3 1\n", "0 0 1 0\n")) ==
+        "t.jnt:10: expected 4 numbers, found </matrix>");
   CHECK(jnt_error(with("type=revjnt\n", "")) == "t.jnt:1: <jnt> without type=");
   CHECK(jnt_error(with("actor2=B\n", "actor2=\n")) == "t.jnt:5: actor2= is empty");
   CHECK(jnt_error(with("actor2=B\n", "actor2=A\n")) == "t.jnt:5: joint 'J' joins 'A' to itself");

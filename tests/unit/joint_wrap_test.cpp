@@ -20,7 +20,8 @@ Vector3d turned(double x, double y, double z, double degrees) {
 
 }  // namespace
 
-TEST_CASE("signed axis distance: the line's distance from the axis, positive with the axis on its left") {
+TEST_CASE(
+    "signed axis distance: the line's distance from the axis, positive with the axis on its left") {
   // y = −2 travelled towards +x: the axis (z through the origin) lies on the left.
   CHECK(signed_axis_distance({-3, -2, 0}, {4, -2, 0}, kO, kZ) == Approx(2));
   CHECK(signed_axis_distance({4, -2, 0}, {-3, -2, 0}, kO, kZ) == Approx(-2));
@@ -31,7 +32,9 @@ TEST_CASE("signed axis distance: the line's distance from the axis, positive wit
   CHECK(signed_axis_distance({1, 1, 0}, {1, 1, 3}, kO, kZ) == 0);
 }
 
-TEST_CASE("a segment over the convex side of a bent joint leaves the cylinder where the child's tangent touches it") {
+TEST_CASE(
+    "a segment over the convex side of a bent joint leaves the cylinder where the child's tangent "
+    "touches it") {
   // An extensor: 1 above the axis at rest (R = 1), travelling +x with the axis on its right
   // (side −1); the child turned 90° clockwise (flexion) takes its locator from (2, 1) to (1, −2).
   // The tangent from (1, −2) touches the unit circle at (1, 0) (the line x = 1), and the
@@ -61,7 +64,8 @@ TEST_CASE("a segment clear of the cylinder does not wrap") {
   CHECK_FALSE(wrap_exit_point({-2, -1, 0}, {0.5, 0.1, 0}, kO, kZ, 1, 1));
 }
 
-TEST_CASE("a segment on the concave side whose line would swing through the axis is held at the radius") {
+TEST_CASE(
+    "a segment on the concave side whose line would swing through the axis is held at the radius") {
   // The flexor of the case above at 150°: its straight line would pass the axis on the other
   // side (distance −2.19). Its locator (−2.232, −0.134) lies √5 from the axis; the tangent on
   // the flexor's side touches the circle at 120°, (−0.5, 0.866).
@@ -85,7 +89,8 @@ TEST_CASE("where wrapping begins, the pull does not jump") {
   // keeps its direction in the plane normal to the axis (the exit point lies on the line).
   const Vector3d fa(-2, -1, 0), f_rest(3, -1, 0);
   double degrees = 30;
-  while (signed_axis_distance(fa, turned(f_rest.x(), f_rest.y(), 0, -degrees), kO, kZ) > 1 - 1e-9) degrees += 1e-3;
+  while (signed_axis_distance(fa, turned(f_rest.x(), f_rest.y(), 0, -degrees), kO, kZ) > 1 - 1e-9)
+    degrees += 1e-3;
   INFO("wrapping begins at " << degrees << "°");
   const Vector3d fb = turned(f_rest.x(), f_rest.y(), 0, -degrees);
   const auto f_exit = wrap_exit_point(fa, fb, kO, kZ, 1, 1);

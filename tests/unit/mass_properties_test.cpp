@@ -16,7 +16,9 @@ MassProperties solid_of(const std::vector<Eigen::Vector3d>& points, double densi
 
 // Appendix B, cuboid: w along x, h along y, d along z, about the centre of mass.
 Eigen::Matrix3d cuboid_inertia(double m, double w, double h, double d) {
-  return Eigen::Vector3d(m * (h * h + d * d) / 12, m * (w * w + d * d) / 12, m * (w * w + h * h) / 12).asDiagonal();
+  return Eigen::Vector3d(m * (h * h + d * d) / 12, m * (w * w + d * d) / 12,
+                         m * (w * w + h * h) / 12)
+      .asDiagonal();
 }
 
 }  // namespace
@@ -35,7 +37,8 @@ TEST_CASE("a rotated, translated cuboid's inertia is R·I·Rᵀ about its moved 
   double w = 0.02, h = 0.011, d = 0.047, density = 1900;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   X_WB.linear() = Eigen::Quaterniond(0.8, 0.1, -0.4, 0.3).normalized().toRotationMatrix();
-  X_WB.translation() = Eigen::Vector3d(1.5, -20.25, 3.125);  // far from the origin, as world-space bones are
+  X_WB.translation() =
+      Eigen::Vector3d(1.5, -20.25, 3.125);  // far from the origin, as world-space bones are
   MassProperties solid = solid_of(test::cuboid_corners(w, h, d, X_WB), density);
   double m = density * w * h * d;
   Eigen::Matrix3d R = X_WB.linear();
@@ -46,7 +49,8 @@ TEST_CASE("a rotated, translated cuboid's inertia is R·I·Rᵀ about its moved 
 }
 
 TEST_CASE("the WristBox of the sample forefinger has appendix B's cuboid properties") {
-  std::vector<BdyObject> objects = read_bdy_file(SINEW_SOURCE_DIR "/samples/forefinger/forefinger.bdy");
+  std::vector<BdyObject> objects =
+      read_bdy_file(SINEW_SOURCE_DIR "/samples/forefinger/forefinger.bdy");
   REQUIRE(objects.front().name == "WristBox");
   BoneMesh mesh{"WristBox", {}, objects.front().source};
   for (const Eigen::Vector3d& p_cm : objects.front().vertices) mesh.points.push_back(p_cm / 100);
@@ -58,7 +62,8 @@ TEST_CASE("the WristBox of the sample forefinger has appendix B's cuboid propert
   CHECK(relative_error(bone.mass.volume, w * h * d) <= 1e-9);
   CHECK(relative_error(bone.mass.mass, m) <= 1e-9);
   CHECK(relative_error(bone.mass.center_of_mass,
-                       Eigen::Vector3d(10.170724 + 5.751612273, 12.44223467 + 10.05044714, 1.855332545 - 4.551213571) /
+                       Eigen::Vector3d(10.170724 + 5.751612273, 12.44223467 + 10.05044714,
+                                       1.855332545 - 4.551213571) /
                            200) <= 1e-9);
   CHECK(relative_error(bone.mass.inertia, cuboid_inertia(m, w, h, d)) <= 1e-9);
 }
@@ -72,7 +77,8 @@ TEST_CASE("icospheres approach the sphere's volume and inertia monotonically, at
     MassProperties solid = solid_of(test::icosphere(r, level), density);
     double volume_error = (volume - solid.volume) / volume;
     double inertia_error = relative_error(solid.inertia, inertia * Eigen::Matrix3d::Identity());
-    INFO("level " << level << ": volume error " << volume_error << ", inertia error " << inertia_error);
+    INFO("level " << level << ": volume error " << volume_error << ", inertia error "
+                  << inertia_error);
     CHECK(volume_error > 0);  // an inscribed polyhedron is smaller than the sphere
     CHECK(volume_error < previous_volume_error);
     CHECK(inertia_error < previous_inertia_error);
@@ -97,13 +103,15 @@ TEST_CASE("a regular prism has the polygon's exact inertia and approaches append
     MassProperties solid = solid_of(points, density);
     double m = density * test::polygon_area(n, r) * h;
     double j = test::polygon_polar_moment_per_area(n, r);
-    Eigen::Matrix3d exact = Eigen::Vector3d(m * (j / 2 + h * h / 12), m * (j / 2 + h * h / 12), m * j).asDiagonal();
+    Eigen::Matrix3d exact =
+        Eigen::Vector3d(m * (j / 2 + h * h / 12), m * (j / 2 + h * h / 12), m * j).asDiagonal();
     CHECK(relative_error(solid.mass, m) <= 1e-9);
     CHECK(relative_error(solid.inertia, exact) <= 1e-9);
     // Appendix B prints I_zz = m r²/12; a solid cylinder's is m r²/2.
     double cylinder_m = density * M_PI * r * r * h;
     Eigen::Matrix3d cylinder =
-        Eigen::Vector3d(cylinder_m * (3 * r * r + h * h) / 12, cylinder_m * (3 * r * r + h * h) / 12, cylinder_m * r * r / 2)
+        Eigen::Vector3d(cylinder_m * (3 * r * r + h * h) / 12,
+                        cylinder_m * (3 * r * r + h * h) / 12, cylinder_m * r * r / 2)
             .asDiagonal();
     double error = relative_error(solid.inertia, cylinder);
     CHECK(error < previous_error);
@@ -122,16 +130,17 @@ TEST_CASE("a regular pyramid has the exact inertia and approaches appendix B's c
     double m = density * test::polygon_area(n, r) * h / 3;
     double j = test::polygon_polar_moment_per_area(n, r);
     // About the centre of mass (h/4 above the base): I_zz = 3mJ/(5A), I_xx = 3mJ/(10A) + 3mh²/80.
-    Eigen::Matrix3d exact = Eigen::Vector3d(m * (3 * j / 10 + 3 * h * h / 80), m * (3 * j / 10 + 3 * h * h / 80),
-                                            m * 3 * j / 5).asDiagonal();
+    Eigen::Matrix3d exact = Eigen::Vector3d(m * (3 * j / 10 + 3 * h * h / 80),
+                                            m * (3 * j / 10 + 3 * h * h / 80), m * 3 * j / 5)
+                                .asDiagonal();
     CHECK(relative_error(solid.center_of_mass, Eigen::Vector3d(0, 0, h / 4)) <= 1e-9);
     CHECK(relative_error(solid.inertia, exact) <= 1e-9);
     // Appendix B's cone, 3/5 m h² + 3/20 m r², is about the apex: move ours there (parallel axes).
     double cone_m = density * M_PI * r * r * h / 3;
     double apex_xx = solid.inertia(0, 0) + solid.mass * (3 * h / 4) * (3 * h / 4);
     Eigen::Vector3d ours(apex_xx, apex_xx, solid.inertia(2, 2));
-    Eigen::Vector3d cone(cone_m * (3 * h * h / 5 + 3 * r * r / 20), cone_m * (3 * h * h / 5 + 3 * r * r / 20),
-                         cone_m * 3 * r * r / 10);
+    Eigen::Vector3d cone(cone_m * (3 * h * h / 5 + 3 * r * r / 20),
+                         cone_m * (3 * h * h / 5 + 3 * r * r / 20), cone_m * 3 * r * r / 10);
     double error = relative_error(ours, cone);
     CHECK(error < previous_error);
     previous_error = error;

@@ -11,7 +11,9 @@
 
 namespace sinew::test {
 
-inline std::string fixture_path(const std::string& name) { return SINEW_SOURCE_DIR "/tests/data/meshes/" + name; }
+inline std::string fixture_path(const std::string& name) {
+  return SINEW_SOURCE_DIR "/tests/data/meshes/" + name;
+}
 inline std::string fixture(const std::string& name) { return read_text_file(fixture_path(name)); }
 
 // The points, each once, sorted lexicographically.

@@ -19,8 +19,8 @@
 #include "tests/unit/error_text.h"
 
 using namespace sinew;
-using sinew::test::error_text;
 using Catch::Matchers::WithinAbs;
+using sinew::test::error_text;
 
 namespace {
 
@@ -45,8 +45,8 @@ std::string edited_fixture(const std::string& from, const std::string& to) {
   return path.string();
 }
 
-Rig finger_rig(MjcfRigOptions options = {}, MjcfRigReport* report = nullptr, const std::string& path = kFinger,
-               WrapReference wrap = WrapReference::MidRange) {
+Rig finger_rig(MjcfRigOptions options = {}, MjcfRigReport* report = nullptr,
+               const std::string& path = kFinger, WrapReference wrap = WrapReference::MidRange) {
   MjcfLoadOptions load;
   load.wrap_reference = wrap;
   return rig_from_mjcf(load_mjcf_model(path, load), options, report);
@@ -75,7 +75,8 @@ std::vector<Eigen::Vector3d> points(std::initializer_list<double> xyz) {
 }
 
 // The smallest distance from p to any of `candidates`.
-double distance_to_nearest(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& candidates) {
+double distance_to_nearest(const Eigen::Vector3d& p,
+                           const std::vector<Eigen::Vector3d>& candidates) {
   double best = INFINITY;
   for (const Eigen::Vector3d& q : candidates) best = std::min(best, (p - q).norm());
   return best;
@@ -98,10 +99,11 @@ TEST_CASE("MuJoCo's re-centred meshes come back to where the file put them, in t
   CHECK((palm.X_WM.translation() - X_WP.translation()).norm() < 1e-12);
   CHECK((palm.X_WM.linear() - X_WP.linear()).norm() < 1e-12);
   const std::vector<Eigen::Vector3d> file_vertices =
-      points({0.01, 0.01, 0, 0.05, 0.01, 0, 0.01, 0.06, 0, 0.05, 0.07, 0, 0.01, 0.01, 0.02, 0.05, 0.01, 0.02, 0.01, 0.06,
-              0.02, 0.06, 0.07, 0.025});
+      points({0.01, 0.01, 0,    0.05, 0.01, 0,    0.01, 0.06, 0,    0.05, 0.07, 0,
+              0.01, 0.01, 0.02, 0.05, 0.01, 0.02, 0.01, 0.06, 0.02, 0.06, 0.07, 0.025});
   REQUIRE(palm.mesh_points_W.size() == file_vertices.size());
-  for (const Eigen::Vector3d& v : file_vertices) CHECK(distance_to_nearest(X_WP * v, palm.mesh_points_W) < 1e-8);  // floats
+  for (const Eigen::Vector3d& v : file_vertices)
+    CHECK(distance_to_nearest(X_WP * v, palm.mesh_points_W) < 1e-8);  // floats
   // The finger bone f1a carries both MCP hinges, anchored at (0.001, 0.002, 0) in its frame.
   int mcp_flexion = -1;
   for (std::size_t j = 0; j < model.joints.size(); ++j) {
@@ -112,8 +114,8 @@ TEST_CASE("MuJoCo's re-centred meshes come back to where the file put them, in t
   CHECK(model.bodies[joint.body].name == "f1a");
   CHECK((joint.p_MA_M - Eigen::Vector3d(0.001, 0.002, 0)).norm() < 1e-12);
   CHECK(joint.limited);
-  CHECK(joint.upper == 1.5);         // from the finger class
-  CHECK(joint.damping == 0.05);      // from the finger class
+  CHECK(joint.upper == 1.5);     // from the finger class
+  CHECK(joint.damping == 0.05);  // from the finger class
   // Actuators: the muscles' peak forces, the general actuator's force range, none for the motor.
   REQUIRE(model.actuators.size() == 4);
   CHECK(model.actuators[0].name == "EXT2");
@@ -146,13 +148,14 @@ TEST_CASE("the default root is the hand's base; bodies, joints and names follow 
   CHECK(mcp.axes[0].stiffness == 0.1);  // the first joint along the finger: finger_stiffness(1)
   CHECK(mcp.axes[1].stiffness == 0.1);
   CHECK(mcp.axes[0].damping == RigBuildOptions().damping);  // the option's, not the model's 0.05
-  CHECK(rig.joints[2].axes.at(0).stiffness == 0.05);            // the second
-  CHECK(rig.joints[4].axes.at(0).stiffness == 0.1);             // the other finger's first
-  CHECK(rig.joints[2].name == "pip1_flexion");                 // one joint keeps its name
+  CHECK(rig.joints[2].axes.at(0).stiffness == 0.05);        // the second
+  CHECK(rig.joints[4].axes.at(0).stiffness == 0.1);         // the other finger's first
+  CHECK(rig.joints[2].name == "pip1_flexion");              // one joint keeps its name
   CHECK(rig.joints[2].axes.at(0).name == "flexion");
   // J has W's axes: the MJCF axis (1, 0.1, 0), in f1b's frame, turned into W.
   const Eigen::Matrix3d R_WM = model_body(load_mjcf_model(kFinger), "f1b").X_WM.linear();
-  CHECK((rig.joints[2].axes.at(0).axis_J - R_WM * Eigen::Vector3d(1, 0.1, 0).normalized()).norm() < 1e-15);
+  CHECK((rig.joints[2].axes.at(0).axis_J - R_WM * Eigen::Vector3d(1, 0.1, 0).normalized()).norm() <
+        1e-15);
   CHECK(rig.joints[2].X_WJ.linear().isIdentity(0));
   REQUIRE(report.coordinates.size() == 4);
   CHECK(report.coordinates[1].mjcf_joint == "mcp1_abduction");
@@ -171,8 +174,10 @@ TEST_CASE("an imported rig moves in MuJoCo as the model does: sites, joints and 
   // and so do the wrist joints of the model.
   MjcfRigReport report;
   Rig rig = finger_rig({}, &report);
-  const std::map<std::string, double> model_q = {
-      {"mcp1_flexion", 0.4}, {"mcp1_abduction", -0.2}, {"pip1_flexion", 0.7}, {"mcp2_flexion", 1.1}};
+  const std::map<std::string, double> model_q = {{"mcp1_flexion", 0.4},
+                                                 {"mcp1_abduction", -0.2},
+                                                 {"pip1_flexion", 0.7},
+                                                 {"mcp2_flexion", 1.1}};
   std::map<std::string, double> rig_q;
   for (const MjcfRigReport::Coordinate& c : report.coordinates) {
     rig_q[mjcf_joint_name(c.joint, c.axis)] = model_q.at(c.mjcf_joint);
@@ -182,19 +187,30 @@ TEST_CASE("an imported rig moves in MuJoCo as the model does: sites, joints and 
   const Muscle& extensor = *rig.find_muscle("EXT1");
   const std::vector<std::string> extensor_sites = {"arm_origin", "f1a_back", "f1b_back"};
   for (std::size_t l = 0; l < extensor_sites.size(); ++l) {
-    CHECK((imported.sites_at.at(mjcf_site_name(extensor, 0, l)) - original.sites_at.at(extensor_sites[l])).norm() < 1e-12);
+    CHECK((imported.sites_at.at(mjcf_site_name(extensor, 0, l)) -
+           original.sites_at.at(extensor_sites[l]))
+              .norm() < 1e-12);
   }
-  CHECK((imported.joint_anchors.at("mcp1.flexion") - original.joint_anchors.at("mcp1_flexion")).norm() < 1e-12);
-  CHECK((imported.joint_axes.at("mcp1.abduction") - original.joint_axes.at("mcp1_abduction")).norm() < 1e-12);
-  CHECK((imported.joint_axes.at("pip1_flexion.flexion") - original.joint_axes.at("pip1_flexion")).norm() < 1e-12);
-  CHECK_THAT(imported.tendon_lengths.at("EXT1.0"), WithinAbs(original.tendon_lengths.at("extensor1"), 1e-12));
-  CHECK_THAT(imported.tendon_lengths.at("EXT2.0"), WithinAbs(original.tendon_lengths.at("extensor2"), 1e-12));
+  CHECK((imported.joint_anchors.at("mcp1.flexion") - original.joint_anchors.at("mcp1_flexion"))
+            .norm() < 1e-12);
+  CHECK(
+      (imported.joint_axes.at("mcp1.abduction") - original.joint_axes.at("mcp1_abduction")).norm() <
+      1e-12);
+  CHECK((imported.joint_axes.at("pip1_flexion.flexion") - original.joint_axes.at("pip1_flexion"))
+            .norm() < 1e-12);
+  CHECK_THAT(imported.tendon_lengths.at("EXT1.0"),
+             WithinAbs(original.tendon_lengths.at("extensor1"), 1e-12));
+  CHECK_THAT(imported.tendon_lengths.at("EXT2.0"),
+             WithinAbs(original.tendon_lengths.at("extensor2"), 1e-12));
   // The flexor wraps around the MCP cylinder: at mid-range (the reference pose) its two
   // contact points became via points, and its length there is MuJoCo's wrapped length.
-  std::map<std::string, double> mid_model = {{"mcp1_flexion", 0.75}, {"mcp1_abduction", 0}, {"pip1_flexion", 0.75},
+  std::map<std::string, double> mid_model = {{"mcp1_flexion", 0.75},
+                                             {"mcp1_abduction", 0},
+                                             {"pip1_flexion", 0.75},
                                              {"mcp2_flexion", 0.75}};
   std::map<std::string, double> mid_rig;
-  for (const MjcfRigReport::Coordinate& c : report.coordinates) mid_rig[mjcf_joint_name(c.joint, c.axis)] = mid_model.at(c.mjcf_joint);
+  for (const MjcfRigReport::Coordinate& c : report.coordinates)
+    mid_rig[mjcf_joint_name(c.joint, c.axis)] = mid_model.at(c.mjcf_joint);
   CHECK(rig.find_muscle("FLEX1")->strands[0].size() == 7);  // five sites, two contact points
   CHECK(report.wrap_points == 2);
   // MuJoCo's path runs along the cylinder between them (an arc: the tendon lies in a plane
@@ -258,7 +274,8 @@ TEST_CASE("forces: one F for every muscle, and factors for every muscle and one"
   CHECK(rig.find_muscle("EXT1")->max_force == Approx(10));
   options.force_scales = {{"FLEX9", 3}};
   options.force_scales_source = {"--force-scale", 0};
-  CHECK(error_text([&] { finger_rig(options); }) == "--force-scale: no actuator 'FLEX9' in the model");
+  CHECK(error_text([&] { finger_rig(options); }) ==
+        "--force-scale: no actuator 'FLEX9' in the model");
 }
 
 TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector") {
@@ -267,7 +284,8 @@ TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector
   options.kinematic = std::vector<std::string>{"mc1", "f1a"};
   options.force_scale = 0.1;
   options.forces = {{"EXT1", 7, {"--force", 0}}};
-  options.joint_settings = {{JointSetting::Kind::Range, "pip1_flexion", "flexion", 0, 45, 0, {"--limit", 0}}};
+  options.joint_settings = {
+      {JointSetting::Kind::Range, "pip1_flexion", "flexion", 0, 45, 0, {"--limit", 0}}};
   options.end_effectors = {{"f1b"}};
   options.stiffness = 0.3;
   MjcfRigReport report;
@@ -277,7 +295,8 @@ TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector
   CHECK(rig.bodies[1].kinematic);
   CHECK_FALSE(rig.bodies[2].kinematic);
   CHECK(rig.find_muscle("FLEX1")->max_force == 5);
-  CHECK(rig.find_muscle("EXT1")->max_force == Approx(0.7));  // its own F, times the scale as every F is
+  CHECK(rig.find_muscle("EXT1")->max_force ==
+        Approx(0.7));                         // its own F, times the scale as every F is
   CHECK(rig.find_muscle("EXT2") == nullptr);  // on the other finger, left out
   CHECK_THAT(rig.find_joint("pip1_flexion")->axes[0].upper, WithinAbs(M_PI / 4, 1e-15));
   REQUIRE(rig.end_effectors.size() == 1);
@@ -289,40 +308,54 @@ TEST_CASE("options: root, kinematic bodies, forces, joint settings, end effector
   CHECK(report.end_points.front().candidate_sites.empty());
   CHECK(report.end_points.front().from_farthest_vertex == 0);
   const Body& tip = *rig.find_body("f1b");
-  const Eigen::Vector3d p_BJ = tip.X_WB.inverse() * rig.find_joint("pip1_flexion")->X_WJ.translation();
-  for (const Eigen::Vector3d& v : tip.hull.vertices) CHECK((v - p_BJ).norm() <= (rig.end_effectors.front().p_BE_B - p_BJ).norm());
+  const Eigen::Vector3d p_BJ =
+      tip.X_WB.inverse() * rig.find_joint("pip1_flexion")->X_WJ.translation();
+  for (const Eigen::Vector3d& v : tip.hull.vertices)
+    CHECK((v - p_BJ).norm() <= (rig.end_effectors.front().p_BE_B - p_BJ).norm());
   MjcfModel model = load_mjcf_model(kFinger);
   const MjcfBody& f1b = model_body(model, "f1b");
-  CHECK(distance_to_nearest(f1b.X_WM * Eigen::Vector3d(0.003, 0.024, 0.003), {tip.X_WB * rig.end_effectors.front().p_BE_B}) < 1e-6);
+  CHECK(distance_to_nearest(f1b.X_WM * Eigen::Vector3d(0.003, 0.024, 0.003),
+                            {tip.X_WB * rig.end_effectors.front().p_BE_B}) < 1e-6);
 }
 
 TEST_CASE("what the rig cannot hold is an error naming it") {
-  CHECK(error_text([] { finger_rig({}, nullptr, edited_fixture("<joint name=\"pip1_flexion\" axis=\"1 0.1 0\"/>",
-                                                               "<joint name=\"pip1_flexion\" type=\"ball\"/>")); })
-            .find("joint 'pip1_flexion' of body 'f1b' is a ball or free joint") != std::string::npos);
   CHECK(error_text([] {
           finger_rig({}, nullptr,
-                     edited_fixture("name=\"mcp1_abduction\" pos=\"0.001 0.002 0\"", "name=\"mcp1_abduction\" pos=\"0 0 0\""));
+                     edited_fixture("<joint name=\"pip1_flexion\" axis=\"1 0.1 0\"/>",
+                                    "<joint name=\"pip1_flexion\" type=\"ball\"/>"));
+        }).find("joint 'pip1_flexion' of body 'f1b' is a ball or free joint") != std::string::npos);
+  CHECK(error_text([] {
+          finger_rig({}, nullptr,
+                     edited_fixture("name=\"mcp1_abduction\" pos=\"0.001 0.002 0\"",
+                                    "name=\"mcp1_abduction\" pos=\"0 0 0\""));
         }).find("the joints of body 'f1a' have different anchors") != std::string::npos);
   CHECK(error_text([] {
-          finger_rig({}, nullptr, edited_fixture("<joint name=\"pip1_flexion\" axis=\"1 0.1 0\"/>",
-                                                 "<joint name=\"pip1_flexion\" axis=\"1 0.1 0\" ref=\"0.2\"/>"));
+          finger_rig({}, nullptr,
+                     edited_fixture("<joint name=\"pip1_flexion\" axis=\"1 0.1 0\"/>",
+                                    "<joint name=\"pip1_flexion\" axis=\"1 0.1 0\" ref=\"0.2\"/>"));
         }).find("joint 'pip1_flexion' has a reference position (ref)") != std::string::npos);
   CHECK(error_text([] {
-          finger_rig({}, nullptr, edited_fixture("<geom type=\"mesh\" mesh=\"tip\"/>\n              <site name=\"f1b_insertion\"",
-                                                 "<geom type=\"sphere\" size=\"0.004\"/>\n              <site name=\"f1b_insertion\""));
+          finger_rig(
+              {}, nullptr,
+              edited_fixture(
+                  "<geom type=\"mesh\" mesh=\"tip\"/>\n              <site name=\"f1b_insertion\"",
+                  "<geom type=\"sphere\" size=\"0.004\"/>\n              <site "
+                  "name=\"f1b_insertion\""));
         }).find("body 'f1b' has no mesh geom") != std::string::npos);
   MjcfRigOptions unknown_root;
   unknown_root.root = "hand";
-  CHECK(error_text([&] { finger_rig(unknown_root); }).find("the root: no body 'hand'") != std::string::npos);
+  CHECK(error_text([&] { finger_rig(unknown_root); }).find("the root: no body 'hand'") !=
+        std::string::npos);
   MjcfRigOptions unknown_force;
   unknown_force.forces = {{"FLEX9", 3, {"--force", 0}}};
-  CHECK(error_text([&] { finger_rig(unknown_force); }) == "--force: no actuator 'FLEX9' in the model");
+  CHECK(error_text([&] { finger_rig(unknown_force); }) ==
+        "--force: no actuator 'FLEX9' in the model");
   MjcfRigOptions root_tip;
   root_tip.end_effectors = {{"palm"}};
   CHECK(error_text([&] { finger_rig(root_tip); }).find("'palm' is the root") != std::string::npos);
-  CHECK(error_text([] { load_mjcf_model(edited_fixture("<worldbody>", "<worldbody><bogus/>")); }).find("MuJoCo: ") !=
-        std::string::npos);
+  CHECK(error_text([] {
+          load_mjcf_model(edited_fixture("<worldbody>", "<worldbody><bogus/>"));
+        }).find("MuJoCo: ") != std::string::npos);
 }
 
 TEST_CASE("the joints above the root become base joints that place the root as MuJoCo does") {
@@ -334,7 +367,8 @@ TEST_CASE("the joints above the root become base joints that place the root as M
   CHECK(rig.base_joints[1].axes.at(0).name == "flexion");
   // The palm's site, on the rig's root, where MuJoCo puts it with the wrist turned.
   const double deviation = 0.3, flexion = -0.5;
-  MjcfSummary original = inspect_mjcf(file_text(kFinger), {{"wrist_deviation", deviation}, {"wrist_flexion", flexion}});
+  MjcfSummary original = inspect_mjcf(file_text(kFinger),
+                                      {{"wrist_deviation", deviation}, {"wrist_flexion", flexion}});
   const Eigen::Isometry3d X_W_root = root_pose(rig, {{deviation}, {flexion}});
   const MuscleLocator& palm_via = rig.find_muscle("FLEX1")->strands[0][1];
   REQUIRE(palm_via.body == "palm");
@@ -345,7 +379,8 @@ TEST_CASE("an end effector's chain starts at the joint into its finger's first b
   MjcfRigOptions options;
   options.end_effectors = {{"f1b"}};
   Rig rig = finger_rig(options);
-  CHECK(rig.end_effectors.front().chain_start_joint == "mc1");  // the weld of the metacarpal to the palm
+  CHECK(rig.end_effectors.front().chain_start_joint ==
+        "mc1");  // the weld of the metacarpal to the palm
   options.end_effectors = {{"f2a"}};
   CHECK(finger_rig(options).end_effectors.front().chain_start_joint == "mc2");
 }
@@ -357,14 +392,17 @@ TEST_CASE("only the fingers holding the bodies asked for are kept, with the base
   Rig rig = finger_rig(options, &report);
   std::vector<std::string> names;
   for (const Body& body : rig.bodies) names.push_back(body.name);
-  CHECK(names == std::vector<std::string>{"palm", "mc1", "mc2", "f2a"});  // mc1 stays, welded to the base
+  CHECK(names ==
+        std::vector<std::string>{"palm", "mc1", "mc2", "f2a"});  // mc1 stays, welded to the base
   std::vector<std::string> muscles;
   for (const Muscle& muscle : rig.muscles) muscles.push_back(muscle.name);
   CHECK(muscles == std::vector<std::string>{"EXT2"});
   CHECK(std::find(report.left_out_muscles.begin(), report.left_out_muscles.end(),
-                  "FLEX1: its path runs over 'f1a', which the rig leaves out") != report.left_out_muscles.end());
+                  "FLEX1: its path runs over 'f1a', which the rig leaves out") !=
+        report.left_out_muscles.end());
   options.fingers = {"thumb"};
-  CHECK(error_text([&] { finger_rig(options); }).find("fingers: no body 'thumb'") != std::string::npos);
+  CHECK(error_text([&] { finger_rig(options); }).find("fingers: no body 'thumb'") !=
+        std::string::npos);
 }
 
 TEST_CASE("finger joints are stiffer towards the palm") {
@@ -386,7 +424,8 @@ TEST_CASE("several end effectors, one chain each in the order given: both finger
   CHECK(rig.end_effectors[1].chain_start_joint == "mc1");
   CHECK(rig.muscles.size() == finger_rig({}).muscles.size());  // both fingers' muscles
   options.end_effectors = {{"f1b"}, {"f1b"}};
-  CHECK(error_text([&] { finger_rig(options); }).find("end effector: 'f1b' is given twice") != std::string::npos);
+  CHECK(error_text([&] { finger_rig(options); }).find("end effector: 'f1b' is given twice") !=
+        std::string::npos);
 }
 
 TEST_CASE("the sites a tendon uses: its path's, and its wrapping geoms' side sites") {
@@ -414,18 +453,22 @@ TEST_CASE("an end effector lies at its body's one site that no tendon uses, or a
   const Body& b1 = *rig.find_body("b1");
   CHECK((b1.X_WB * tip.p_BE_B - model_site(model, "tip1").p_W).norm() < 1e-15);
   // tip1 (0, 0.021, -0.002) from the farthest vertex (0.003, 0.024, 0.003), in b1's frame.
-  CHECK_THAT(report.end_points.front().from_farthest_vertex, WithinAbs(std::sqrt(43.0) * 1e-3, 1e-8));
+  CHECK_THAT(report.end_points.front().from_farthest_vertex,
+             WithinAbs(std::sqrt(43.0) * 1e-3, 1e-8));
   CHECK(format_mjcf_import_report(model, rig, report)
-            .find("end effector: b1_tip on b1, chain from mcp1_flexion, at site tip1, 6.557 mm from the hull vertex farthest from "
+            .find("end effector: b1_tip on b1, chain from mcp1_flexion, at site tip1, 6.557 mm "
+                  "from the hull vertex farthest from "
                   "its joint\n") != std::string::npos);
 
   // The rig's MuJoCo export puts its end effector's site where the model has tip1, as b1 turns.
   std::map<std::string, double> model_q = {{"mcp1_flexion", 0.5}, {"pip1_flexion", 0.9}}, rig_q;
   for (const MjcfRigReport::Coordinate& c : report.coordinates) {
-    if (model_q.count(c.mjcf_joint)) rig_q[mjcf_joint_name(c.joint, c.axis)] = model_q.at(c.mjcf_joint);
+    if (model_q.count(c.mjcf_joint))
+      rig_q[mjcf_joint_name(c.joint, c.axis)] = model_q.at(c.mjcf_joint);
   }
   CHECK((inspect_mjcf(rig_to_mjcf(rig), rig_q).sites_at.at("b1_tip") -
-         inspect_mjcf(file_text(kTips), model_q).sites_at.at("tip1")).norm() < 1e-12);
+         inspect_mjcf(file_text(kTips), model_q).sites_at.at("tip1"))
+            .norm() < 1e-12);
 
   // Given: a site on the body (even a tendon's), or on a body welded to it (the nail).
   for (const std::string site : {"b1_insertion", "nail1_top"}) {
@@ -433,11 +476,14 @@ TEST_CASE("an end effector lies at its body's one site that no tendon uses, or a
     rig = rig_from_mjcf(model, options);
     CHECK(rig.end_effectors.front().point == EndEffector::Point::Site);
     CHECK(rig.end_effectors.front().site == site);
-    CHECK((b1.X_WB * rig.end_effectors.front().p_BE_B - model_site(model, site).p_W).norm() < 1e-15);
+    CHECK((b1.X_WB * rig.end_effectors.front().p_BE_B - model_site(model, site).p_W).norm() <
+          1e-15);
   }
 }
 
-TEST_CASE("with several sites that no tendon uses, the end effector takes the farthest hull vertex and says so") {
+TEST_CASE(
+    "with several sites that no tendon uses, the end effector takes the farthest hull vertex and "
+    "says so") {
   const MjcfModel model = load_mjcf_model(kTips);
   MjcfRigOptions options;
   options.end_effectors = {{"b2"}, {"b1"}};
@@ -450,12 +496,14 @@ TEST_CASE("with several sites that no tendon uses, the end effector takes the fa
   CHECK(report.end_points[0].from_farthest_vertex == 0);
   const Body& b2 = *rig.find_body("b2");
   const MjcfBody& mjcf = model_body(model, "b2");
-  CHECK(distance_to_nearest(mjcf.X_WM * Eigen::Vector3d(0.003, 0.024, 0.003), {b2.X_WB * tip.p_BE_B}) < 1e-6);
+  CHECK(distance_to_nearest(mjcf.X_WM * Eigen::Vector3d(0.003, 0.024, 0.003),
+                            {b2.X_WB * tip.p_BE_B}) < 1e-6);
   CHECK(rig.end_effectors[1].site == "tip1");  // each end effector by its own body's sites
   CHECK(format_mjcf_import_report(model, rig, report)
-            .find("end effector: b2_tip on b2, chain from mcp2_flexion, at the hull vertex farthest from its joint, not "
-                  "guessing among b2's 2 sites that no tendon uses (pad2, nail2): take one with --end-effector b2:SITE\n") !=
-        std::string::npos);
+            .find("end effector: b2_tip on b2, chain from mcp2_flexion, at the hull vertex "
+                  "farthest from its joint, not "
+                  "guessing among b2's 2 sites that no tendon uses (pad2, nail2): take one with "
+                  "--end-effector b2:SITE\n") != std::string::npos);
   options.end_effectors = {{"b2", "nail2"}};
   CHECK(rig_from_mjcf(model, options).end_effectors.front().site == "nail2");
 }
@@ -468,8 +516,11 @@ TEST_CASE("an end-effector site the model lacks, or on another body, is an error
         kTips + ": end effector b1:tip9: no site 'tip9' in the model");
   options.end_effectors = {{"b1", "a1_via"}};  // on the bone before, across a joint
   CHECK(error_text([&] { rig_from_mjcf(model, options); }) ==
-        kTips + ": end effector b1:a1_via: site 'a1_via' is on body 'a1', neither 'b1' nor a body welded to it");
+        kTips +
+            ": end effector b1:a1_via: site 'a1_via' is on body 'a1', neither 'b1' nor a body "
+            "welded to it");
   options.end_effectors = {{"b2", "tip1"}};
-  CHECK(error_text([&] { rig_from_mjcf(model, options); }).find("site 'tip1' is on body 'b1', neither 'b2'") !=
-        std::string::npos);
+  CHECK(error_text([&] {
+          rig_from_mjcf(model, options);
+        }).find("site 'tip1' is on body 'b1', neither 'b2'") != std::string::npos);
 }

@@ -15,7 +15,8 @@ Eigen::Vector3d fingertip(const std::string& xml, const std::map<std::string, do
   return inspect_mjcf(xml, q).sites_at.at("endEffectorPointLocator");
 }
 
-double tendon(const std::string& xml, const std::string& name, const std::map<std::string, double>& q) {
+double tendon(const std::string& xml, const std::string& name,
+              const std::map<std::string, double>& q) {
   return inspect_mjcf(xml, q).tendon_lengths.at(name);
 }
 
@@ -62,12 +63,16 @@ TEST_CASE("positive flexion moves the fingertip to the palmar side, positive abd
     INFO(joint);
     CHECK(fingertip(xml, {{joint, 0.3}}).y() < rest.y() - 1e-3);
     // Flexion stretches every extensor that crosses the joint and shortens its flexor.
-    CHECK(tendon(xml, "muscleGrp_distalEXT.0", {{joint, 0.3}}) > tendon(xml, "muscleGrp_distalEXT.0", {}));
-    CHECK(tendon(xml, "muscleGrp_distalFLEX.0", {{joint, 0.3}}) < tendon(xml, "muscleGrp_distalFLEX.0", {}));
+    CHECK(tendon(xml, "muscleGrp_distalEXT.0", {{joint, 0.3}}) >
+          tendon(xml, "muscleGrp_distalEXT.0", {}));
+    CHECK(tendon(xml, "muscleGrp_distalFLEX.0", {{joint, 0.3}}) <
+          tendon(xml, "muscleGrp_distalFLEX.0", {}));
   }
   CHECK(fingertip(xml, {{"MCPJnt.abduction", 0.2}}).z() > rest.z() + 1e-3);
-  CHECK(tendon(xml, "muscleGrp_ABD.0", {{"MCPJnt.abduction", 0.2}}) < tendon(xml, "muscleGrp_ABD.0", {}));
-  CHECK(tendon(xml, "muscleGrp_ADD.0", {{"MCPJnt.abduction", 0.2}}) > tendon(xml, "muscleGrp_ADD.0", {}));
+  CHECK(tendon(xml, "muscleGrp_ABD.0", {{"MCPJnt.abduction", 0.2}}) <
+        tendon(xml, "muscleGrp_ABD.0", {}));
+  CHECK(tendon(xml, "muscleGrp_ADD.0", {{"MCPJnt.abduction", 0.2}}) >
+        tendon(xml, "muscleGrp_ADD.0", {}));
 }
 
 TEST_CASE("a dynamic root floats on a free joint; a kinematic one is a mocap body") {
@@ -81,11 +86,13 @@ TEST_CASE("a dynamic root floats on a free joint; a kinematic one is a mocap bod
 }
 
 TEST_CASE("MuJoCo's refusal is an error carrying its message") {
-  std::string message = error_text([] { inspect_mjcf("<mujoco><worldbody><bogus/></worldbody></mujoco>"); });
+  std::string message =
+      error_text([] { inspect_mjcf("<mujoco><worldbody><bogus/></worldbody></mujoco>"); });
   CHECK(message.rfind("MuJoCo: ", 0) == 0);
   CHECK(message.find("bogus") != std::string::npos);
-  CHECK(error_text([] { inspect_mjcf("<mujoco/>", {{"MCPJnt.flexion", 1}}); }) ==
-        "MuJoCo: no hinge or slide joint named 'MCPJnt.flexion'");
+  CHECK(error_text([] {
+          inspect_mjcf("<mujoco/>", {{"MCPJnt.flexion", 1}});
+        }) == "MuJoCo: no hinge or slide joint named 'MCPJnt.flexion'");
 }
 
 TEST_CASE("without muscle paths the MJCF has no sites or tendons; joined bones never collide") {
@@ -114,7 +121,8 @@ TEST_CASE("a d6jnt becomes slide and hinge joints, its locked axes left out") {
   MjcfSummary model = inspect_mjcf(xml);
   CHECK(model.joints == 2 + 4 + 1);  // PIP: x, twist, abduction, flexion
   CHECK(xml.find("<joint name=\"PIPJnt.x\" type=\"slide\"") != std::string::npos);
-  Eigen::Vector3d slid = inspect_mjcf(xml, {{"PIPJnt.x", 0.001}}).sites_at.at("endEffectorPointLocator");
+  Eigen::Vector3d slid =
+      inspect_mjcf(xml, {{"PIPJnt.x", 0.001}}).sites_at.at("endEffectorPointLocator");
   Eigen::Vector3d rest = model.sites_at.at("endEffectorPointLocator");
   CHECK(((slid - rest) - 0.001 * rig.find_joint("PIPJnt")->X_WJ.linear().col(0)).norm() < 1e-12);
 }

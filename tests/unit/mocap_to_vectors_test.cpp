@@ -19,7 +19,8 @@ SkeletonClip bend_clip(int frames) {
   SkeletonClip clip;
   clip.source = "bend.bvh";
   clip.frame_time = 0.1;
-  clip.joints = {{"Base", -1, false}, {"Mid", 0, false}, {"Tip", 1, false}, {"Tip End Site", 2, true}};
+  clip.joints = {
+      {"Base", -1, false}, {"Mid", 0, false}, {"Tip", 1, false}, {"Tip End Site", 2, true}};
   for (int f = 0; f < frames; ++f) {
     std::vector<JointPose> poses(4);
     poses[1].translation = {10, 0, 0};
@@ -83,18 +84,23 @@ TEST_CASE("mocap-to-vectors errors name the joints, the frames and the zero-leng
                     "chain 0: no joint 'Knee'; the joints are: Base, Mid, Tip");
   MocapOptions mapped = one_chain({"Base", "MCP"});
   mapped.joint_map = {{"MCP", "Index1"}};
-  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), mapped),
-                    "chain 0: no joint 'Index1' (mapped from 'MCP'); the joints are: Base, Mid, Tip");
+  CHECK_THROWS_WITH(
+      mocap_to_vectors(bend_clip(2), mapped),
+      "chain 0: no joint 'Index1' (mapped from 'MCP'); the joints are: Base, Mid, Tip");
   MocapOptions range = one_chain({"Base", "Mid"});
   range.last_frame = 3;
-  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), range), "frames 1 to 3 are not within the input's frames 1 to 2");
+  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), range),
+                    "frames 1 to 3 are not within the input's frames 1 to 2");
   CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), one_chain({"Mid", "Mid"})),
                     "frame 1, chain 0: vector 0 (Mid to Mid) has zero length");
-  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), one_chain({"Base"})), Catch::Contains("name at least two joints"));
-  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(0), one_chain({"Base", "Mid"})), "the input has no frames");
+  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(2), one_chain({"Base"})),
+                    Catch::Contains("name at least two joints"));
+  CHECK_THROWS_WITH(mocap_to_vectors(bend_clip(0), one_chain({"Base", "Mid"})),
+                    "the input has no frames");
 }
 
-TEST_CASE("resampling interpolates between neighbouring frames and ends at or before the clip's end") {
+TEST_CASE(
+    "resampling interpolates between neighbouring frames and ends at or before the clip's end") {
   SkeletonClip clip = bend_clip(3);  // 0.2 s long
   SkeletonClip slower = resample(clip, 0.08);
   REQUIRE(slower.frames.size() == 3);  // at 0, 0.08 and 0.16 s
@@ -109,7 +115,8 @@ TEST_CASE("resampling interpolates between neighbouring frames and ends at or be
   CHECK(mid.scale.x() == 1.5);
 }
 
-TEST_CASE("reworking vectors keeps a frame range renumbered from 1 and refuses what needs a skeleton") {
+TEST_CASE(
+    "reworking vectors keeps a frame range renumbered from 1 and refuses what needs a skeleton") {
   Motion motion = mocap_to_vectors(bend_clip(4), one_chain({"Base", "Mid", "Tip"}));
   MocapOptions options;
   options.first_frame = 3;
@@ -118,10 +125,13 @@ TEST_CASE("reworking vectors keeps a frame range renumbered from 1 and refuses w
   CHECK(kept.frames[0].number == 1);
   CHECK(kept.frames[0].chains[0].vectors[1].coords == motion.frames[2].chains[0].vectors[1].coords);
   options.frame_rate = 60;
-  CHECK_THROWS_WITH(rework_vectors(motion, options, "in.vec"), Catch::Contains("need skeletal motion"));
+  CHECK_THROWS_WITH(rework_vectors(motion, options, "in.vec"),
+                    Catch::Contains("need skeletal motion"));
 }
 
-TEST_CASE("a root frame is the root joint's turn from the clip's rest pose, whatever its joint frame", "[mocap_to_vectors]") {
+TEST_CASE(
+    "a root frame is the root joint's turn from the clip's rest pose, whatever its joint frame",
+    "[mocap_to_vectors]") {
   // The same bend, its Mid joint's frame turned at rest by 40° about x (as a glTF node's own
   // rotation, or an FBX joint orient, turns it) and its children's offsets written in that frame.
   SkeletonClip plain = bend_clip(3);

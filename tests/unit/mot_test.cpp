@@ -28,21 +28,29 @@ TEST_CASE("OpenSim tables read their header, labels and rows") {
   CHECK(table.times == std::vector<double>{0, 0.1, 0.2});
   CHECK(table.rows[2] == std::vector<double>{90, 45});
   // The old header (datarows, datacolumns), CRLF, no inDegrees: radians, with a warning.
-  MotFile old = parse_mot("old.mot", "Coordinates\r\ndatacolumns 2\r\ndatarows 1\r\nendheader\r\ntime q\r\n0 1.5\r\n");
+  MotFile old = parse_mot(
+      "old.mot", "Coordinates\r\ndatacolumns 2\r\ndatarows 1\r\nendheader\r\ntime q\r\n0 1.5\r\n");
   CHECK_FALSE(old.table.in_degrees);
-  CHECK(old.warnings == std::vector<std::string>{"old.mot: warning: no inDegrees in the header; angles read as radians"});
+  CHECK(old.warnings ==
+        std::vector<std::string>{
+            "old.mot: warning: no inDegrees in the header; angles read as radians"});
 }
 
 TEST_CASE("OpenSim table errors name the file and line") {
   CHECK(error_of("") == "t.mot: empty file");
   CHECK(error_of("nRows=1\ntime a\n0 1\n") == "t.mot:3: no endheader line");
-  CHECK(error_of("inDegrees=maybe\nendheader\ntime a\n") == "t.mot:1: inDegrees: 'maybe' is neither yes nor no");
-  CHECK(error_of("endheader\nframe a\n0 1\n") == "t.mot:2: the first column must be time, found 'frame'");
-  CHECK(error_of("nColumns=3\nendheader\ntime a\n0 1\n") == "t.mot:3: 2 column labels, but the header says 3 columns");
-  CHECK(error_of("endheader\ntime a\n0 1 2\n") == "t.mot:3: a row of 3 values under 2 column labels");
+  CHECK(error_of("inDegrees=maybe\nendheader\ntime a\n") ==
+        "t.mot:1: inDegrees: 'maybe' is neither yes nor no");
+  CHECK(error_of("endheader\nframe a\n0 1\n") ==
+        "t.mot:2: the first column must be time, found 'frame'");
+  CHECK(error_of("nColumns=3\nendheader\ntime a\n0 1\n") ==
+        "t.mot:3: 2 column labels, but the header says 3 columns");
+  CHECK(error_of("endheader\ntime a\n0 1 2\n") ==
+        "t.mot:3: a row of 3 values under 2 column labels");
   CHECK(error_of("endheader\ntime a\n0 nan\n") == "t.mot:3: 'nan' is not a finite number");
   CHECK(error_of("endheader\ntime a\n0 1\n0 2\n") == "t.mot:4: time 0 does not come after 0");
-  CHECK(error_of("nRows=3\nendheader\ntime a\n0 1\n") == "t.mot: the header says 3 rows, the file has 1");
+  CHECK(error_of("nRows=3\nendheader\ntime a\n0 1\n") ==
+        "t.mot: the header says 3 rows, the file has 1");
   CHECK(error_of("endheader\ntime a a\n") == "t.mot:2: column 'a' appears twice");
 }
 

@@ -4,8 +4,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "formats/motion_input.h"
 #include "forefinger_sample.h"
+#include "formats/motion_input.h"
 
 using namespace sinew;
 
@@ -38,11 +38,13 @@ TEST_CASE("the end-effector error, eq. 5.30-5.32", "[motion_objective]") {
   // half the reach each: ξ_mag = 0; x against y: ξ_dir = π/2
   CHECK(end_effector_error({1, 0, 0}, 2, {0, 2, 0}, 4) == Approx(kPi / 2));
   // same direction, 0.5 against 0.75 of the reach
-  CHECK(end_effector_error({1, 1, 0}, std::sqrt(8.0), {3, 3, 0}, 4 * std::sqrt(2.0)) == Approx(0.25));
+  CHECK(end_effector_error({1, 1, 0}, std::sqrt(8.0), {3, 3, 0}, 4 * std::sqrt(2.0)) ==
+        Approx(0.25));
 }
 
 TEST_CASE("movement (eq. 5.34) and the variety penalty", "[motion_objective]") {
-  const std::vector<std::vector<Eigen::Vector3d>> angles = {{{0, 1, 1}}, {{0.1, 1, 1}}, {{0.3, 1, 1}}};
+  const std::vector<std::vector<Eigen::Vector3d>> angles = {
+      {{0, 1, 1}}, {{0.1, 1, 1}}, {{0.3, 1, 1}}};
   CHECK(mean_movement(angles, 1) == Approx(0.15));  // (0.1 + 0.2) / 2
   CHECK(mean_movement(angles, 2) == Approx(0.3));
   CHECK(mean_movement(angles, 3) == 0);
@@ -71,7 +73,8 @@ TEST_CASE("the captured motion itself scores best", "[motion_objective]") {
   CHECK(delayed.variety < 0.01);
 
   // a controller that holds the first pose
-  const std::vector<std::vector<VectorChain>> held(motion.frames.size(), motion.frames.front().chains);
+  const std::vector<std::vector<VectorChain>> held(motion.frames.size(),
+                                                   motion.frames.front().chains);
   const ObjectiveTerms still = objective.terms(held);
   CHECK(still.variety > 0.01);
   CHECK(still.pose > delayed.pose);
@@ -86,5 +89,6 @@ TEST_CASE("the objective wants the same frames and chains", "[motion_objective]"
   const MotionObjective objective(motion, ObjectiveSettings(), 1.0 / 30);
   std::vector<std::vector<VectorChain>> chains = chains_of(motion);
   chains.pop_back();
-  CHECK_THROWS_WITH(objective.terms(chains), "the simulated motion has 307 frames, the captured one 308");
+  CHECK_THROWS_WITH(objective.terms(chains),
+                    "the simulated motion has 307 frames, the captured one 308");
 }

@@ -21,7 +21,8 @@ void compare(const Rig& rig) {
   for (int i = 0; i < m->nq; ++i) d->qpos[i] = 0.3 + 0.1 * i;
   mj_forward(m, d);
   const WrenchToJoints fast(m);
-  const mjtNum force[3] = {0.3, -1.2, 0.7}, torque[3] = {-0.05, 0.02, 0.11}, point[3] = {-0.03, 0.01, 0.004};
+  const mjtNum force[3] = {0.3, -1.2, 0.7}, torque[3] = {-0.05, 0.02, 0.11},
+               point[3] = {-0.03, 0.01, 0.004};
   // The torque about `point` is a moment about the origin of torque + point × force.
   const mjtNum moment_about_origin[3] = {torque[0] + point[1] * force[2] - point[2] * force[1],
                                          torque[1] + point[2] * force[0] - point[0] * force[2],
@@ -44,7 +45,9 @@ void compare(const Rig& rig) {
 
 }  // namespace
 
-TEST_CASE("a wrench's generalised force through hinge axes is mj_applyFT's") { compare(test::box_finger()); }
+TEST_CASE("a wrench's generalised force through hinge axes is mj_applyFT's") {
+  compare(test::box_finger());
+}
 
 TEST_CASE("a body under a free joint still gets mj_applyFT's generalised force") {
   Rig rig = test::box_finger();

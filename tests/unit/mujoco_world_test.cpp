@@ -47,13 +47,14 @@ TEST_CASE("gravity bends the finger towards the palm; without it the finger stay
   CHECK(floating->joint_positions().norm() < 1e-12);
 }
 
-TEST_CASE("a force at a point turns the finger about its joints, and kinematic bodies ignore forces") {
+TEST_CASE(
+    "a force at a point turns the finger about its joints, and kinematic bodies ignore forces") {
   const Rig rig = test::box_finger();
   const auto world = make_physics_world(rig, options_without_gravity());
   const Vector3d tip = rig.bodies[3].X_WB * Vector3d(-0.01, 0, 0);
   for (int i = 0; i < 30; ++i) {
     world->apply_force(3, Vector3d(0, -0.05, 0), tip);  // down, at the tip: flexion
-    world->apply_force(0, Vector3d(0, 100, 0), tip);     // on the kinematic base: nothing
+    world->apply_force(0, Vector3d(0, 100, 0), tip);    // on the kinematic base: nothing
     world->step();
   }
   const Eigen::VectorXd q = world->joint_positions();
@@ -98,7 +99,8 @@ TEST_CASE("the kinematic base moves where it is put, and the finger with it") {
   X.translation() += Vector3d(0, 0.1, 0);
   world->set_base_pose(X);
   CHECK(world->body_pose(0).isApprox(X));
-  CHECK((world->body_pose(2).translation() - rig.bodies[2].X_WB.translation()).isApprox(Vector3d(0, 0.1, 0)));
+  CHECK((world->body_pose(2).translation() - rig.bodies[2].X_WB.translation())
+            .isApprox(Vector3d(0, 0.1, 0)));
   world->step();
   CHECK(world->body_pose(0).isApprox(X));
 }
@@ -145,7 +147,8 @@ TEST_CASE("with no input, the finger's mechanical energy does not grow") {
 TEST_CASE("a kinematic body below a moving joint is refused") {
   Rig rig = test::box_finger();
   rig.bodies[2].kinematic = true;
-  CHECK_THROWS_WITH(make_physics_world(rig, PhysicsOptions{}), Catch::Contains("body Middle is kinematic"));
+  CHECK_THROWS_WITH(make_physics_world(rig, PhysicsOptions{}),
+                    Catch::Contains("body Middle is kinematic"));
   PhysicsOptions bad;
   bad.substeps = 0;
   CHECK_THROWS_AS(make_physics_world(test::box_finger(), bad), Error);

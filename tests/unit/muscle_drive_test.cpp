@@ -28,8 +28,8 @@ TEST_CASE("tensions are a·K·K(t)·F per muscle") {
   Eigen::VectorXd tension;
   drive.tensions(Eigen::Vector3d(1, 0.5, 0.5), 1.0, tension);
   CHECK(tension[0] == Approx(10));
-  CHECK(tension[1] == Approx(5));     // 0.5 · 0.5 · 20
-  CHECK(tension[2] == Approx(30));    // 0.5 · 2 · 30
+  CHECK(tension[1] == Approx(5));   // 0.5 · 0.5 · 20
+  CHECK(tension[2] == Approx(30));  // 0.5 · 2 · 30
   CHECK(drive.force_magnitudes()[1] == Approx(10));
 }
 
@@ -82,7 +82,8 @@ TEST_CASE("a muscle drive rejects unknown names, negative scales and missing for
   settings.disabled = {"m1"};
   CHECK_NOTHROW(MuscleDrive(rig, settings));
   settings.disabled = {};
-  CHECK_THROWS_WITH(MuscleDrive(rig, settings), Catch::Contains("muscle m1 has no force magnitude"));
+  CHECK_THROWS_WITH(MuscleDrive(rig, settings),
+                    Catch::Contains("muscle m1 has no force magnitude"));
   settings.force = 1;
   settings.force_scales = {{"m9", 1}};
   CHECK_THROWS_WITH(MuscleDrive(rig, settings), Catch::Contains("unknown muscle 'm9'"));

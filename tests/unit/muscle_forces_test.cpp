@@ -69,10 +69,12 @@ TEST_CASE("tendon paths reject locators on missing bodies and one-locator strand
   CHECK_THROWS_WITH(muscle_paths(s.rig), Catch::Contains("origin and an insertion"));
 }
 
-TEST_CASE("the thesis model puts tension·(n̂ + t̂) at every locator, the normal alone at the origin") {
+TEST_CASE(
+    "the thesis model puts tension·(n̂ + t̂) at every locator, the normal alone at the origin") {
   TwoBodies s;
   std::vector<PointForce> forces;
-  muscle_forces(muscle_paths(s.rig), MuscleModel::Thesis, s.X_WB, Eigen::VectorXd::Constant(1, 2.0), forces);
+  muscle_forces(muscle_paths(s.rig), MuscleModel::Thesis, s.X_WB, Eigen::VectorXd::Constant(1, 2.0),
+                forces);
   REQUIRE(forces.size() == 2);
   CHECK(forces[0].body == 0);
   CHECK(forces[0].force_W.isApprox(Vector3d(0, 2, 0)));
@@ -87,7 +89,8 @@ TEST_CASE("the thesis model puts tension·(n̂ + t̂) at every locator, the norm
 TEST_CASE("the via-point model's forces are equal and opposite along the segment") {
   TwoBodies s;
   std::vector<PointForce> forces;
-  muscle_forces(muscle_paths(s.rig), MuscleModel::ViaPoint, s.X_WB, Eigen::VectorXd::Constant(1, 2.0), forces);
+  muscle_forces(muscle_paths(s.rig), MuscleModel::ViaPoint, s.X_WB,
+                Eigen::VectorXd::Constant(1, 2.0), forces);
   REQUIRE(forces.size() == 2);
   CHECK(forces[0].body == 1);
   CHECK(forces[0].force_W.isApprox(2 * Vector3d(-0.5, -1, 0) / std::sqrt(1.25)));
@@ -108,7 +111,8 @@ TEST_CASE("via-point forces cancel over a path with several segments and bodies"
   strand.insert(strand.begin() + 1, locator("A", Vector3d(0.8, 0.1, 0), Vector3d::UnitY()));
   strand.push_back(locator("C", Vector3d(0.2, 0.1, 0), Vector3d::UnitY(), 0.05));
   std::vector<PointForce> forces;
-  muscle_forces(muscle_paths(s.rig), MuscleModel::ViaPoint, s.X_WB, Eigen::VectorXd::Constant(1, 3.0), forces);
+  muscle_forces(muscle_paths(s.rig), MuscleModel::ViaPoint, s.X_WB,
+                Eigen::VectorXd::Constant(1, 3.0), forces);
   CHECK(forces.size() == 4);  // A–A is skipped: two segments across bodies, two forces each
   CHECK(total_force(forces).norm() < 1e-12);
   CHECK(total_torque_about_origin(forces).norm() < 1e-12);
@@ -130,7 +134,8 @@ TEST_CASE("a muscle of two strands gives each half its tension") {
   TwoBodies s;
   s.rig.muscles[0].strands.push_back(s.rig.muscles[0].strands[0]);
   std::vector<PointForce> forces;
-  muscle_forces(muscle_paths(s.rig), MuscleModel::ViaPoint, s.X_WB, Eigen::VectorXd::Constant(1, 2.0), forces);
+  muscle_forces(muscle_paths(s.rig), MuscleModel::ViaPoint, s.X_WB,
+                Eigen::VectorXd::Constant(1, 2.0), forces);
   REQUIRE(forces.size() == 4);
   for (const PointForce& f : forces) CHECK(f.force_W.norm() == Approx(1));
 }

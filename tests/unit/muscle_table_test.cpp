@@ -20,14 +20,16 @@ Rig two_muscles() {
   return rig;
 }
 
-std::vector<std::pair<int, TimeCurve>> curves(const std::string& text, MuscleTableKind kind = MuscleTableKind::Activation) {
+std::vector<std::pair<int, TimeCurve>> curves(const std::string& text,
+                                              MuscleTableKind kind = MuscleTableKind::Activation) {
   return muscle_curves(two_muscles(), parse_mot("a.sto", text).table, kind);
 }
 
 }  // namespace
 
 TEST_CASE("activation tables name muscles with or without .activation") {
-  const auto c = curves("inDegrees=no\nendheader\ntime\textensor.activation\tflexor\n0\t0\t1\n1\t0.5\t0\n");
+  const auto c =
+      curves("inDegrees=no\nendheader\ntime\textensor.activation\tflexor\n0\t0\t1\n1\t0.5\t0\n");
   REQUIRE(c.size() == 2);
   CHECK(c[0].first == 1);
   CHECK(c[0].second.at(0.5) == Approx(0.25));
@@ -36,7 +38,8 @@ TEST_CASE("activation tables name muscles with or without .activation") {
 }
 
 TEST_CASE("force scale tables take .force_scale columns and any value not negative") {
-  const auto c = curves("endheader\ntime flexor.force_scale\n0 1\n2 3\n", MuscleTableKind::ForceScale);
+  const auto c =
+      curves("endheader\ntime flexor.force_scale\n0 1\n2 3\n", MuscleTableKind::ForceScale);
   REQUIRE(c.size() == 1);
   CHECK(c[0].second.at(1) == Approx(2));
 }
@@ -58,8 +61,10 @@ TEST_CASE("muscle table errors name the file and line") {
 TEST_CASE("a muscle table written reads back as the same curves") {
   const Rig rig = two_muscles();
   const CoordinateTable table =
-      muscle_table(rig, {0, 0.5}, {Eigen::Vector2d(0.1, 0.2), Eigen::Vector2d(1, 0)}, MuscleTableKind::Activation);
+      muscle_table(rig, {0, 0.5}, {Eigen::Vector2d(0.1, 0.2), Eigen::Vector2d(1, 0)},
+                   MuscleTableKind::Activation);
   CHECK(table.columns == std::vector<std::string>{"flexor.activation", "extensor.activation"});
-  const auto c = muscle_curves(rig, parse_mot("a.sto", format_mot(table, "activations")).table, MuscleTableKind::Activation);
+  const auto c = muscle_curves(rig, parse_mot("a.sto", format_mot(table, "activations")).table,
+                               MuscleTableKind::Activation);
   CHECK(c[1].second.values() == std::vector<double>{0.2, 0});
 }

@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "error_text.h"
-#include "formats/text_file.h"
 #include "forefinger_sample.h"
+#include "formats/text_file.h"
 
 using sinew::test::error_text;
 using sinew::test::sample_path;
@@ -72,7 +72,8 @@ TEST_CASE("a wired controller round-trips with its input model", "[net]") {
 namespace {
 
 std::string small_net(const std::string& hidden_inputs) {
-  return "<network>\n<layers=2>\n<layer id=0>\n<layer=input>\n<neuron id=0>\n<inputs=1>\n<threshold=0>\n"
+  return "<network>\n<layers=2>\n<layer id=0>\n<layer=input>\n<neuron "
+         "id=0>\n<inputs=1>\n<threshold=0>\n"
          "<weight=1>\n</neuron>\n</layer>\n<layer id=1>\n<layer=output>\n<neuron id=0>\n<inputs=" +
          hidden_inputs + ">\n<threshold=0.5>\n<weight=2>\n</neuron>\n</layer>\n</network>\n";
 }
@@ -80,20 +81,24 @@ std::string small_net(const std::string& hidden_inputs) {
 }  // namespace
 
 TEST_CASE("malformed .net files are errors with the line", "[net]") {
-  CHECK(sinew::parse_net("a.net", small_net("1")).controller.parts[0].network.sizes() == std::vector<int>{1, 1});
+  CHECK(sinew::parse_net("a.net", small_net("1")).controller.parts[0].network.sizes() ==
+        std::vector<int>{1, 1});
   CHECK(error_text([] { sinew::parse_net("a.net", small_net("2")); }) ==
         "a.net:14: a neuron of layer 1 has 1 input(s) (the previous layer's neurons), not 2");
-  CHECK(error_text([] { sinew::parse_net("a.net", "<network>\n<layers=3>\n<layer id=0>\n<layer=output>\n"); }) ==
-        "a.net:4: layer 0 of 3 is the input layer, not output");
+  CHECK(error_text([] {
+          sinew::parse_net("a.net", "<network>\n<layers=3>\n<layer id=0>\n<layer=output>\n");
+        }) == "a.net:4: layer 0 of 3 is the input layer, not output");
   CHECK(error_text([] { sinew::parse_net("a.net", "<network>\n<layers=2>\n<layer id=1>\n"); }) ==
         "a.net:3: layer id=1 out of order: expected 0");
   CHECK(error_text([] { sinew::parse_net("a.net", ""); }) == "a.net: empty file");
   std::string truncated = small_net("1");
   truncated.resize(truncated.find("</layer>\n<layer id=1>"));
-  CHECK(error_text([&] { sinew::parse_net("a.net", truncated); }) == "a.net:9: expected <neuron>, found end of file");
+  CHECK(error_text([&] { sinew::parse_net("a.net", truncated); }) ==
+        "a.net:9: expected <neuron>, found end of file");
   std::string bad_weight = small_net("1");
   bad_weight.replace(bad_weight.find("<weight=2>"), 10, "<weight=x>");
-  CHECK(error_text([&] { sinew::parse_net("a.net", bad_weight); }) == "a.net:16: weight: 'x' is not a finite number");
+  CHECK(error_text([&] { sinew::parse_net("a.net", bad_weight); }) ==
+        "a.net:16: weight: 'x' is not a finite number");
 }
 
 TEST_CASE("an <inputmodel> must agree with its network", "[net]") {
@@ -105,7 +110,8 @@ TEST_CASE("an <inputmodel> must agree with its network", "[net]") {
         "a.net:1: the network has 1 outputs, its <inputmodel> 2 muscles");
   std::string bad_kind = text;
   bad_kind.replace(bad_kind.find("kind=pose"), 9, "kind=joint");
-  CHECK(error_text([&] { sinew::parse_net("a.net", bad_kind); }) == "a.net:4: kind: 'joint' is not pose or end-effector");
+  CHECK(error_text([&] { sinew::parse_net("a.net", bad_kind); }) ==
+        "a.net:4: kind: 'joint' is not pose or end-effector");
   std::string mixed = text;
   mixed.replace(mixed.find("muscles=a b"), 11, "muscles=a");
   CHECK(sinew::parse_net("a.net", mixed).wired);

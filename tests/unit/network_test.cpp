@@ -10,7 +10,7 @@ using sinew::Network;
 
 TEST_CASE("sigmoid, eq. 5.38", "[network]") {
   CHECK(sinew::sigmoid(0) == 0.5);
-  CHECK(sinew::sigmoid(std::log(3.0)) == Approx(0.75));   // 1 / (1 + 1/3)
+  CHECK(sinew::sigmoid(std::log(3.0)) == Approx(0.75));  // 1 / (1 + 1/3)
   CHECK(sinew::sigmoid(-std::log(3.0)) == Approx(0.25));
 }
 
@@ -47,7 +47,8 @@ TEST_CASE("the thesis's forefinger network has 1050 genes (appendix C's GENE SIZ
   CHECK(Network({135, 47, 40}).gene_count(false) == 8225);
 }
 
-TEST_CASE("genes are laid out neuron by neuron, thresholds after each neuron's weights", "[network]") {
+TEST_CASE("genes are laid out neuron by neuron, thresholds after each neuron's weights",
+          "[network]") {
   Network net({2, 2, 1});
   const std::vector<double> plain = {1, 2, 3, 4, 5, 6};
   net.set_genes(plain.data(), false);

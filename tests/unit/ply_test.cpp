@@ -14,7 +14,8 @@ std::string ply_error(const std::string& bytes) {
 }
 
 std::string header(const std::string& format, int vertices, bool faces) {
-  std::string text = "ply\nformat " + format + " 1.0\nelement vertex " + std::to_string(vertices) + "\n";
+  std::string text =
+      "ply\nformat " + format + " 1.0\nelement vertex " + std::to_string(vertices) + "\n";
   text += "property float x\nproperty float y\nproperty float z\n";
   if (faces) text += "element face 1\nproperty list uchar int vertex_indices\n";
   return text + "end_header\n";
@@ -34,20 +35,31 @@ TEST_CASE("PLY: the box fixtures' vertices in ASCII and both binary byte orders"
 TEST_CASE("PLY: malformed ASCII input is an error at its line") {
   CHECK(ply_error("") == "t.ply:1: not a PLY file (it must start with a line 'ply')");
   CHECK(ply_error("plyx\n") == "t.ply:1: not a PLY file (it must start with a line 'ply')");
-  CHECK(ply_error("ply\nformat ascii 1.0\nelement vertex 1\n") == "t.ply:3: truncated: the PLY header has no end_header line");
-  CHECK(ply_error("ply\nformat ascii 2.0\nend_header\n") == "t.ply:2: expected 'format <encoding> 1.0'");
-  CHECK(ply_error("ply\nformat ascii 1.0\nelement face 0\nend_header\n") == "t.ply:1: the PLY header declares no vertex element");
-  CHECK(ply_error("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n0 0\n") ==
+  CHECK(ply_error("ply\nformat ascii 1.0\nelement vertex 1\n") ==
+        "t.ply:3: truncated: the PLY header has no end_header line");
+  CHECK(ply_error("ply\nformat ascii 2.0\nend_header\n") ==
+        "t.ply:2: expected 'format <encoding> 1.0'");
+  CHECK(ply_error("ply\nformat ascii 1.0\nelement face 0\nend_header\n") ==
+        "t.ply:1: the PLY header declares no vertex element");
+  CHECK(ply_error("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float "
+                  "y\nend_header\n0 0\n") ==
         "t.ply:3: the vertex element has no scalar property z");
   CHECK(ply_error("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n") ==
         "t.ply:4: unknown property type 'quad'");
-  CHECK(ply_error(header("ascii", 3, false) + "0 0 0\n1 0 0\n") == "t.ply:9: truncated: the file ends before element 'vertex' 3 of 3");
-  CHECK(ply_error(header("ascii", 1, false) + "0 0 0\n1 0 0\n") == "t.ply:9: more lines than the header declares");
-  CHECK(ply_error(header("ascii", 1, false) + "0 x 0\n") == "t.ply:8: y: 'x' is not a finite number");
-  CHECK(ply_error(header("ascii", 1, false) + "0 0 nan\n") == "t.ply:8: z: 'nan' is not a finite number");
-  CHECK(ply_error(header("ascii", 1, false) + "0 0\n") == "t.ply:8: element 'vertex' 1 of 1: too few values");
-  CHECK(ply_error(header("ascii", 1, false) + "0 0 0 0\n") == "t.ply:8: element 'vertex' 1 of 1: too many values");
-  CHECK(ply_error(header("ascii", 1, true) + "0 0 0\n3 0 0\n") == "t.ply:11: element 'face' 1 of 1: too few values");
+  CHECK(ply_error(header("ascii", 3, false) + "0 0 0\n1 0 0\n") ==
+        "t.ply:9: truncated: the file ends before element 'vertex' 3 of 3");
+  CHECK(ply_error(header("ascii", 1, false) + "0 0 0\n1 0 0\n") ==
+        "t.ply:9: more lines than the header declares");
+  CHECK(ply_error(header("ascii", 1, false) + "0 x 0\n") ==
+        "t.ply:8: y: 'x' is not a finite number");
+  CHECK(ply_error(header("ascii", 1, false) + "0 0 nan\n") ==
+        "t.ply:8: z: 'nan' is not a finite number");
+  CHECK(ply_error(header("ascii", 1, false) + "0 0\n") ==
+        "t.ply:8: element 'vertex' 1 of 1: too few values");
+  CHECK(ply_error(header("ascii", 1, false) + "0 0 0 0\n") ==
+        "t.ply:8: element 'vertex' 1 of 1: too many values");
+  CHECK(ply_error(header("ascii", 1, true) + "0 0 0\n3 0 0\n") ==
+        "t.ply:11: element 'face' 1 of 1: too few values");
 }
 
 TEST_CASE("PLY: malformed binary input is an error at its byte") {

@@ -71,15 +71,17 @@ TEST_CASE("chains of different lengths and zero-length vectors are errors") {
   std::vector<Eigen::Vector3d> three(3, Eigen::Vector3d::Zero()), four(4, Eigen::Vector3d::Zero());
   CHECK_THROWS_WITH(rms_differential(three, four), Catch::Contains("different lengths: 3 and 4"));
   CHECK_THROWS_AS(rms_differential({}, {}), Error);
-  CHECK_THROWS_WITH(make_vector_chain(0, {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}}, {"a", "b", "c"}, "chain 0"),
-                    "chain 0: vector 1 (b to c) has zero length");
+  CHECK_THROWS_WITH(
+      make_vector_chain(0, {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}}, {"a", "b", "c"}, "chain 0"),
+      "chain 0: vector 1 (b to c) has zero length");
   VectorChain chain = linkage(kLengths, kBends);
   chain.vectors[2].coords.setZero();
   CHECK_THROWS_AS(chain_angles(chain, PoseSpace::Global), Error);
 }
 
 TEST_CASE("table 5.3 case 1: identical chains are the same pose") {
-  double rms = chain_differential(linkage(kLengths, kBends), linkage(kLengths, kBends), PoseSpace::Global);
+  double rms =
+      chain_differential(linkage(kLengths, kBends), linkage(kLengths, kBends), PoseSpace::Global);
   CHECK(rms == 0);
   CHECK(same_pose(rms, kDelta));
 }
@@ -103,10 +105,13 @@ TEST_CASE("table 5.3 case 3: different proportions, same pose are the same pose"
 
 TEST_CASE("table 5.3 case 4: different proportions and pose are different poses") {
   VectorChain other = linkage({6, 2, 2.5, 0.7}, {deg(25), deg(30), deg(25)});
-  CHECK_FALSE(same_pose(chain_differential(linkage(kLengths, kBends), other, PoseSpace::Global), kDelta));
+  CHECK_FALSE(
+      same_pose(chain_differential(linkage(kLengths, kBends), other, PoseSpace::Global), kDelta));
 }
 
-TEST_CASE("table 5.4: the same local pose under another global rotation is the same in local space only") {
+TEST_CASE(
+    "table 5.4: the same local pose under another global rotation is the same in local space "
+    "only") {
   Eigen::Matrix3d R(Eigen::AngleAxisd(deg(50), Eigen::Vector3d(1, 0.3, 1).normalized()));
   VectorChain chain = linkage(kLengths, kBends);
   for (const std::vector<double>& lengths : {kLengths, std::vector<double>{6, 2, 2.5, 0.7}}) {
@@ -117,11 +122,13 @@ TEST_CASE("table 5.4: the same local pose under another global rotation is the s
     CHECK(same_pose(local, kDelta));
   }
   // Turned 30 degrees about z in its plane, every vector's α grows by 30 degrees.
-  VectorChain about_z = linkage(kLengths, kBends, Eigen::Matrix3d(Eigen::AngleAxisd(deg(-30), Eigen::Vector3d::UnitZ())));
+  VectorChain about_z = linkage(
+      kLengths, kBends, Eigen::Matrix3d(Eigen::AngleAxisd(deg(-30), Eigen::Vector3d::UnitZ())));
   CHECK(chain_differential(chain, about_z, PoseSpace::Global) == Approx(deg(30)));
 }
 
-TEST_CASE("the root-vector basis is orthonormal Gram-Schmidt on the root vector and Y, or Z near Y") {
+TEST_CASE(
+    "the root-vector basis is orthonormal Gram-Schmidt on the root vector and Y, or Z near Y") {
   Eigen::Matrix3d M = root_vector_basis({-2, 0, 0});
   Eigen::Matrix3d expected;
   expected << -1, 0, 0,  //
@@ -130,7 +137,8 @@ TEST_CASE("the root-vector basis is orthonormal Gram-Schmidt on the root vector 
   CHECK(M.isApprox(expected, 1e-15));
   Eigen::Matrix3d near_y = root_vector_basis({0.1, 1, 0});  // |e1·Y| = 0.995: switches to Z
   CHECK(near_y.col(1).isApprox(Eigen::Vector3d::UnitZ(), 1e-15));
-  for (const Eigen::Vector3d& v : {Eigen::Vector3d(0.3, -0.2, 0.9), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, -1)}) {
+  for (const Eigen::Vector3d& v :
+       {Eigen::Vector3d(0.3, -0.2, 0.9), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, -1)}) {
     Eigen::Matrix3d B = root_vector_basis(v);
     CHECK((B.transpose() * B).isApprox(Eigen::Matrix3d::Identity(), 1e-14));
     CHECK(B.determinant() == Approx(1));
@@ -139,29 +147,36 @@ TEST_CASE("the root-vector basis is orthonormal Gram-Schmidt on the root vector 
   CHECK_THROWS_AS(root_vector_basis(Eigen::Vector3d::Zero()), Error);
 }
 
-TEST_CASE("the root-vector local space ignores turns about global Y, and the root frame is needed otherwise") {
+TEST_CASE(
+    "the root-vector local space ignores turns about global Y, and the root frame is needed "
+    "otherwise") {
   VectorChain chain = linkage(kLengths, kBends);
   Eigen::Matrix3d about_y(Eigen::AngleAxisd(deg(70), Eigen::Vector3d::UnitY()));
   VectorChain turned = linkage(kLengths, kBends, about_y);
   CHECK_FALSE(same_pose(chain_differential(chain, turned, PoseSpace::Global), kDelta));
   CHECK(chain_differential(chain, turned, PoseSpace::LocalRootVector) < 1e-12);
   turned.R_WR.reset();
-  CHECK_THROWS_WITH(chain_differential(chain, turned, PoseSpace::LocalRootFrame), Catch::Contains("no root frame"));
+  CHECK_THROWS_WITH(chain_differential(chain, turned, PoseSpace::LocalRootFrame),
+                    Catch::Contains("no root frame"));
 }
 
-TEST_CASE("segments in their parent's frame see the bend at each joint, whatever the chain's orientation") {
+TEST_CASE(
+    "segments in their parent's frame see the bend at each joint, whatever the chain's "
+    "orientation") {
   // In F_(i-1), v_i leans by bend i−1 below the parent's x axis: angles (b, π/2 + b, π/2).
   std::vector<Eigen::Vector3d> angles = chain_angles_in_parent_frames(linkage(kLengths, kBends));
   REQUIRE(angles.size() == 4);
   CHECK(angles[0].isApprox(Eigen::Vector3d(0, kPi / 2, kPi / 2), 1e-12));
   for (int i = 1; i < 4; ++i) {
-    CHECK(angles[i].isApprox(Eigen::Vector3d(kBends[i - 1], kPi / 2 + kBends[i - 1], kPi / 2), 1e-12));
+    CHECK(angles[i].isApprox(Eigen::Vector3d(kBends[i - 1], kPi / 2 + kBends[i - 1], kPi / 2),
+                             1e-12));
   }
   Eigen::Matrix3d R(Eigen::AngleAxisd(deg(80), Eigen::Vector3d(-1, 2, 0.5).normalized()));
   std::vector<Eigen::Vector3d> turned = chain_angles_in_parent_frames(linkage(kLengths, kBends, R));
   for (int i = 1; i < 4; ++i) CHECK(turned[i].isApprox(angles[i], 1e-12));
   // Only the last joint moves: only the last segment's angles change.
-  std::vector<Eigen::Vector3d> moved = chain_angles_in_parent_frames(linkage(kLengths, {deg(10), deg(20), deg(45)}));
+  std::vector<Eigen::Vector3d> moved =
+      chain_angles_in_parent_frames(linkage(kLengths, {deg(10), deg(20), deg(45)}));
   for (int i = 0; i < 3; ++i) CHECK(moved[i].isApprox(angles[i], 1e-12));
   CHECK(moved[3].x() == Approx(deg(45)));
 }

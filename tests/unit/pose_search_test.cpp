@@ -19,7 +19,8 @@ Motion turning(int frames, bool root_frames = true) {
     double a = 0.01 * f;
     MotionFrame frame;
     frame.number = f + 1;
-    frame.chains.push_back(make_vector_chain(0, {{0, 0, 0}, {1, 0, 0}, {1 + std::cos(a), std::sin(a), 0}}, {}, "test"));
+    frame.chains.push_back(make_vector_chain(
+        0, {{0, 0, 0}, {1, 0, 0}, {1 + std::cos(a), std::sin(a), 0}}, {}, "test"));
     if (root_frames) frame.chains.back().R_WR = Eigen::Matrix3d::Identity();
     motion.frames.push_back(frame);
   }
@@ -28,7 +29,8 @@ Motion turning(int frames, bool root_frames = true) {
 
 }  // namespace
 
-TEST_CASE("find_poses returns the frames within the threshold, best first, with the RMS differential") {
+TEST_CASE(
+    "find_poses returns the frames within the threshold, best first, with the RMS differential") {
   Motion motion = turning(100);
   PoseTable table = make_pose_table(motion, PoseSpace::Global);
   CHECK(table.frames() == 100);
@@ -54,7 +56,8 @@ TEST_CASE("find_poses returns the frames within the threshold, best first, with 
 TEST_CASE("local comparison uses root frames only where both motions carry them") {
   CHECK(local_space(turning(2), turning(2)) == PoseSpace::LocalRootFrame);
   CHECK(local_space(turning(2), turning(2, false)) == PoseSpace::LocalRootVector);
-  CHECK_THROWS_WITH(make_pose_table(turning(2, false), PoseSpace::LocalRootFrame), Catch::Contains("no root frame"));
+  CHECK_THROWS_WITH(make_pose_table(turning(2, false), PoseSpace::LocalRootFrame),
+                    Catch::Contains("no root frame"));
 }
 
 TEST_CASE("frames are found by number, and a missing one says which the file has") {

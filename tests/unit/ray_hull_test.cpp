@@ -8,8 +8,8 @@
 #include "tests/unit/forefinger_sample.h"
 
 using namespace sinew;
-using sinew::test::error_text;
 using Catch::Matchers::WithinAbs;
+using sinew::test::error_text;
 
 namespace {
 
@@ -40,8 +40,9 @@ TEST_CASE("a line leaves a box where the hand computation says") {
              WithinAbs(std::sqrt(0.5), 1e-15));
   // A line, not a ray: from below the box it still leaves through the top.
   CHECK_THAT(*line_hull_exit(hull, {1, -3, 0.5}, {0, 1, 0}, 0), WithinAbs(4, 1e-15));
-  CHECK_FALSE(line_hull_exit(hull, {3, 0.5, 0.5}, {0, 1, 0}, 0.1));                              // beside the box
-  CHECK_FALSE(line_hull_exit(hull, {5, -1, 0.5}, Eigen::Vector3d(-1, 1, 0).normalized(), 0));  // past its corner
+  CHECK_FALSE(line_hull_exit(hull, {3, 0.5, 0.5}, {0, 1, 0}, 0.1));  // beside the box
+  CHECK_FALSE(line_hull_exit(hull, {5, -1, 0.5}, Eigen::Vector3d(-1, 1, 0).normalized(),
+                             0));  // past its corner
 }
 
 TEST_CASE("eq. 4.13-4.16 move a locator along its y axis onto the hull") {
@@ -65,13 +66,17 @@ TEST_CASE("eq. 4.13-4.16 move a locator along its y axis onto the hull") {
 
 TEST_CASE("a locator the ray cast cannot place is an error saying why") {
   ConvexHull hull = box();
-  CHECK(error_text([&] { project_locator_onto_hull(hull, {1, 1.1, 0.5}, {0, 1, 0}, 1e-3); }) ==
-        "the locator's foot lies 100 mm outside the hull (tolerance 1 mm)");
-  CHECK(error_text([&] { project_locator_onto_hull(hull, {1, 1, 0.5}, {0, 0, 0}, 1e-3); }) ==
-        "the locator's y axis has zero length");
+  CHECK(error_text([&] {
+          project_locator_onto_hull(hull, {1, 1.1, 0.5}, {0, 1, 0}, 1e-3);
+        }) == "the locator's foot lies 100 mm outside the hull (tolerance 1 mm)");
+  CHECK(error_text([&] {
+          project_locator_onto_hull(hull, {1, 1, 0.5}, {0, 0, 0}, 1e-3);
+        }) == "the locator's y axis has zero length");
   // Just outside the edge x = 2, y = 1, along (1, 1, 0): the foot is 0.4 mm from each face but
   // 0.4·√2 mm beyond the edge along the ray.
-  CHECK(error_text([&] { project_locator_onto_hull(hull, {2 + 4e-4, 1 + 4e-4, 0.5}, {1, 1, 0}, 5e-4); }) ==
+  CHECK(error_text([&] {
+          project_locator_onto_hull(hull, {2 + 4e-4, 1 + 4e-4, 0.5}, {1, 1, 0}, 5e-4);
+        }) ==
         "the locator's foot lies 0.566 mm beyond the hull along its y axis (tolerance 0.5 mm)");
   HullLocator edge = project_locator_onto_hull(hull, {2 + 5e-4, 1 + 5e-4, 0.5}, {1, 1, 0}, 1e-3);
   CHECK((edge.point - Eigen::Vector3d(2, 1, 0.5)).norm() < 1e-15);
@@ -98,10 +103,14 @@ TEST_CASE("every projected locator of the sample lies on its hull") {
 
 TEST_CASE("the nearest surface point of a box, from outside and from a face") {
   ConvexHull hull = box();
-  CHECK((nearest_surface_point(hull, {1, 3, 0.5}) - Eigen::Vector3d(1, 1, 0.5)).norm() < 1e-15);  // above a face
-  CHECK((nearest_surface_point(hull, {3, 2, 0.5}) - Eigen::Vector3d(2, 1, 0.5)).norm() < 1e-15);  // beside an edge
-  CHECK((nearest_surface_point(hull, {-1, -1, -1}) - Eigen::Vector3d(0, 0, 0)).norm() < 1e-15);  // off a corner
-  CHECK((nearest_surface_point(hull, {1.5, 0.5, 1}) - Eigen::Vector3d(1.5, 0.5, 1)).norm() < 1e-15);  // on a face
+  CHECK((nearest_surface_point(hull, {1, 3, 0.5}) - Eigen::Vector3d(1, 1, 0.5)).norm() <
+        1e-15);  // above a face
+  CHECK((nearest_surface_point(hull, {3, 2, 0.5}) - Eigen::Vector3d(2, 1, 0.5)).norm() <
+        1e-15);  // beside an edge
+  CHECK((nearest_surface_point(hull, {-1, -1, -1}) - Eigen::Vector3d(0, 0, 0)).norm() <
+        1e-15);  // off a corner
+  CHECK((nearest_surface_point(hull, {1.5, 0.5, 1}) - Eigen::Vector3d(1.5, 0.5, 1)).norm() <
+        1e-15);  // on a face
 }
 
 TEST_CASE("a tendon point becomes a locator whose tendon point it is again") {
@@ -120,7 +129,8 @@ TEST_CASE("a tendon point becomes a locator whose tendon point it is again") {
   HullTendonLocator near = locator_for_tendon_point(hull, {0.5, 1 + 1e-7, 0.5}, 1e-6);
   CHECK(near.height == 0);
   CHECK((near.normal - Eigen::Vector3d(0, 1, 0)).norm() < 1e-15);
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(3, 2, 0.5), Eigen::Vector3d(-0.3, 0.2, 1.7), Eigen::Vector3d(1, 0.5, 0.5)}) {
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(3, 2, 0.5), Eigen::Vector3d(-0.3, 0.2, 1.7),
+                                   Eigen::Vector3d(1, 0.5, 0.5)}) {
     HullTendonLocator locator = locator_for_tendon_point(hull, p, 1e-6);
     CHECK((locator.point + locator.height * locator.normal - p).norm() < 1e-15);
     CHECK_THAT(locator.normal.norm(), WithinAbs(1, 1e-15));

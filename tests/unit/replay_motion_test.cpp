@@ -40,11 +40,13 @@ TEST_CASE("a replay on the rig's skeleton puts its End Site at the fingertip") {
   CHECK(clip.joints[2].parent == 1);
   CHECK(clip.joints[4].end_site);
   // At rest every rotation is 0, and offsets are the joints' places, in centimetres.
-  for (const JointPose& pose : clip.frames[0]) CHECK(pose.rotation.angularDistance(Eigen::Quaterniond::Identity()) < 1e-9);
+  for (const JointPose& pose : clip.frames[0])
+    CHECK(pose.rotation.angularDistance(Eigen::Quaterniond::Identity()) < 1e-9);
   CHECK(clip.frames[0][2].translation.isApprox(Eigen::Vector3d(-4.1, 0, 0), 1e-9));
   for (std::size_t f : {std::size_t{0}, std::size_t{11}}) {
     const std::vector<Eigen::Affine3d> X_WJ = world_transforms(clip, f);
     CHECK((X_WJ[4].translation() / 100).isApprox(replay.tip_W[f][0], 1e-9));
   }
-  CHECK(clip.frames[11][1].rotation.angularDistance(Eigen::Quaterniond::Identity()) > 0.1);  // the MCP flexed
+  CHECK(clip.frames[11][1].rotation.angularDistance(Eigen::Quaterniond::Identity()) >
+        0.1);  // the MCP flexed
 }

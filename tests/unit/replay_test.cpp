@@ -11,8 +11,9 @@ using sinew::test::error_text;
 
 namespace {
 
-Replay run(const Rig& rig, const std::vector<std::pair<std::string, double>>& activations, int frames,
-           MuscleDriveSettings settings = {}, PhysicsOptions physics = {}, ReplayOptions options = {}) {
+Replay run(const Rig& rig, const std::vector<std::pair<std::string, double>>& activations,
+           int frames, MuscleDriveSettings settings = {}, PhysicsOptions physics = {},
+           ReplayOptions options = {}) {
   const auto world = make_physics_world(rig, physics);
   ConstantActivations source(rig, activations);
   MuscleDrive drive(rig, settings);
@@ -24,7 +25,10 @@ Replay run(const Rig& rig, const std::vector<std::pair<std::string, double>>& ac
 class FixedSource final : public ActivationSource {
  public:
   explicit FixedSource(Eigen::VectorXd a) : a_(std::move(a)) {}
-  void activations(int, double, const std::vector<Eigen::Isometry3d>&, Eigen::VectorXd& a) override { a = a_; }
+  void activations(int, double, const std::vector<Eigen::Isometry3d>&,
+                   Eigen::VectorXd& a) override {
+    a = a_;
+  }
 
  private:
   Eigen::VectorXd a_;
@@ -100,8 +104,11 @@ TEST_CASE("a runaway joint is a blow-up, by the bounds asked for") {
   const Rig rig = test::box_finger();
   ReplayOptions options;
   options.limits.max_speed = 0.5;  // rad/s: a full flexor is far faster
-  CHECK_THAT(error_text([&] { run(rig, {{"flexor", 1}}, 10, {}, {}, options); }),
-             Catch::Contains("at frame 2 (t = 0.0333") && Catch::Contains("per second, beyond the bound 0.5"));
+  CHECK_THAT(error_text([&] {
+               run(rig, {{"flexor", 1}}, 10, {}, {}, options);
+             }),
+             Catch::Contains("at frame 2 (t = 0.0333") &&
+                 Catch::Contains("per second, beyond the bound 0.5"));
 }
 
 TEST_CASE("a source giving activations outside 0..1 stops the replay, naming frame and muscle") {
@@ -167,7 +174,9 @@ TEST_CASE("the worst limit violation is the farthest any coordinate went past it
   CHECK(worst_limit_violation(rig, replay) == 0);
 }
 
-TEST_CASE("a replay records every end effector's tip; two fingers on a kinematic base move as each alone") {
+TEST_CASE(
+    "a replay records every end effector's tip; two fingers on a kinematic base move as each "
+    "alone") {
   const Rig alone = test::box_finger();
   const Rig both = test::two_box_fingers();
   const Replay one = run(alone, {{"flexor", 0.5}}, 20);
@@ -176,8 +185,10 @@ TEST_CASE("a replay records every end effector's tip; two fingers on a kinematic
   REQUIRE(two.tip_W[19].size() == 2);
   const int distal2 = both.body_index("Distal2");
   CHECK(two.tip_W[19][1].isApprox(two.X_WB[19][distal2] * both.end_effectors[1].p_BE_B));
-  CHECK(two.X_WB[19][distal2].translation().y() > both.bodies[distal2].X_WB.translation().y());  // extended
+  CHECK(two.X_WB[19][distal2].translation().y() >
+        both.bodies[distal2].X_WB.translation().y());  // extended
   // No contact, a base that does not move: the first finger moves as it does alone.
-  for (int b = 0; b < 4; ++b) CHECK((two.X_WB[19][b].matrix() - one.X_WB[19][b].matrix()).norm() < 1e-9);
+  for (int b = 0; b < 4; ++b)
+    CHECK((two.X_WB[19][b].matrix() - one.X_WB[19][b].matrix()).norm() < 1e-9);
   CHECK((two.tip_W[19][0] - one.tip_W[19][0]).norm() < 1e-9);
 }

@@ -41,8 +41,8 @@ const JointAxis& axis_of(const Rig& rig, const std::string& joint, const std::st
   return found->axes.front();
 }
 
-JointSetting setting(JointSetting::Kind kind, const std::string& joint, const std::string& axis, double lower = 0,
-                     double upper = 0) {
+JointSetting setting(JointSetting::Kind kind, const std::string& joint, const std::string& axis,
+                     double lower = 0, double upper = 0) {
   JointSetting s;
   s.kind = kind;
   s.joint = joint;
@@ -54,8 +54,10 @@ JointSetting setting(JointSetting::Kind kind, const std::string& joint, const st
   return s;
 }
 
-std::string build_error(const std::vector<JointRecord>& joints, const std::vector<MuscleGroupRecord>& muscles,
-                        const std::optional<EndEffectorRecord>& end, const RigBuildOptions& options = {}) {
+std::string build_error(const std::vector<JointRecord>& joints,
+                        const std::vector<MuscleGroupRecord>& muscles,
+                        const std::optional<EndEffectorRecord>& end,
+                        const RigBuildOptions& options = {}) {
   return error_text([&] { build_rig(forefinger_hulls(), joints, muscles, end, options); });
 }
 
@@ -67,8 +69,9 @@ std::string options_error(const RigBuildOptions& options) {
 
 TEST_CASE("the sample's tree is walked from the root the .end implies") {
   Rig rig = forefinger_rig();
-  CHECK(body_names(rig) == std::vector<std::string>{"WristBox", "MetacarpalPhalange", "ProximalPhalange",
-                                                    "InterPhalange", "DistalPhalange"});
+  CHECK(body_names(rig) == std::vector<std::string>{"WristBox", "MetacarpalPhalange",
+                                                    "ProximalPhalange", "InterPhalange",
+                                                    "DistalPhalange"});
   REQUIRE(rig.joints.size() == 4);
   for (std::size_t j = 0; j < rig.joints.size(); ++j) {
     CHECK(rig.joints[j].child == rig.bodies[j + 1].name);
@@ -120,7 +123,8 @@ TEST_CASE("joint frames reproduce the .jnt positions and axes, in metres") {
     INFO(record.name);
     CHECK(joint.X_WJ.translation() == maya_translation(record.matrix) * 0.01);
     for (int axis = 0; axis < 3; ++axis) {
-      CHECK((joint.X_WJ.linear().col(axis) - maya_axis(record.matrix, axis).normalized()).norm() < 1e-8);
+      CHECK((joint.X_WJ.linear().col(axis) - maya_axis(record.matrix, axis).normalized()).norm() <
+            1e-8);
     }
   }
 }
@@ -134,9 +138,12 @@ TEST_CASE("joint axes by type, with eq. 4.1-4.4 and the springs as defaults") {
   CHECK(abduction.axis_J == Eigen::Vector3d::UnitY());
   CHECK(abduction.limited);
   CHECK_THAT(abduction.lower, Catch::Matchers::WithinAbs(-15 * kDegree, 1e-15));
-  CHECK_THAT(axis_of(rig, "MCPJnt", "flexion").upper, Catch::Matchers::WithinAbs(90 * kDegree, 1e-15));
-  CHECK_THAT(axis_of(rig, "PIPJnt", "flexion").upper, Catch::Matchers::WithinAbs(110 * kDegree, 1e-15));
-  CHECK_THAT(axis_of(rig, "DIPJnt", "flexion").upper, Catch::Matchers::WithinAbs(90 * kDegree, 1e-15));
+  CHECK_THAT(axis_of(rig, "MCPJnt", "flexion").upper,
+             Catch::Matchers::WithinAbs(90 * kDegree, 1e-15));
+  CHECK_THAT(axis_of(rig, "PIPJnt", "flexion").upper,
+             Catch::Matchers::WithinAbs(110 * kDegree, 1e-15));
+  CHECK_THAT(axis_of(rig, "DIPJnt", "flexion").upper,
+             Catch::Matchers::WithinAbs(90 * kDegree, 1e-15));
   CHECK(axis_of(rig, "DIPJnt", "flexion").axis_J == Eigen::Vector3d::UnitZ());
   CHECK(axis_of(rig, "DIPJnt", "flexion").stiffness == 0.02);
   CHECK(axis_of(rig, "DIPJnt", "flexion").damping == 0.02);
@@ -152,9 +159,12 @@ TEST_CASE("without MCP/PIP/DIP in their names, joints take their role from their
     return options;
   }());
   // joint_14 was MCPJnt, joint_26 PIPJnt, joint_1 DIPJnt.
-  CHECK_THAT(axis_of(rig, "joint_14", "abduction").upper, Catch::Matchers::WithinAbs(15 * kDegree, 1e-15));
-  CHECK_THAT(axis_of(rig, "joint_26", "flexion").upper, Catch::Matchers::WithinAbs(110 * kDegree, 1e-15));
-  CHECK_THAT(axis_of(rig, "joint_1", "flexion").upper, Catch::Matchers::WithinAbs(90 * kDegree, 1e-15));
+  CHECK_THAT(axis_of(rig, "joint_14", "abduction").upper,
+             Catch::Matchers::WithinAbs(15 * kDegree, 1e-15));
+  CHECK_THAT(axis_of(rig, "joint_26", "flexion").upper,
+             Catch::Matchers::WithinAbs(110 * kDegree, 1e-15));
+  CHECK_THAT(axis_of(rig, "joint_1", "flexion").upper,
+             Catch::Matchers::WithinAbs(90 * kDegree, 1e-15));
 }
 
 TEST_CASE("settings override limits, springs and locks; 6-DoF joints lock their translations") {
@@ -170,7 +180,8 @@ TEST_CASE("settings override limits, springs and locks; 6-DoF joints lock their 
                             setting(Kind::Stiffness, "DIPJnt", "", 0.5),
                             setting(Kind::Damping, "DIPJnt", "", 0.05)};
   Rig rig = build_rig(forefinger_hulls(), joints, forefinger_muscles(), forefinger_end(), options);
-  CHECK_THAT(axis_of(rig, "MCPJnt", "flexion").lower, Catch::Matchers::WithinAbs(-10 * kDegree, 1e-15));
+  CHECK_THAT(axis_of(rig, "MCPJnt", "flexion").lower,
+             Catch::Matchers::WithinAbs(-10 * kDegree, 1e-15));
   CHECK_FALSE(axis_of(rig, "MCPJnt", "abduction").limited);
   CHECK(axis_names(*rig.find_joint("PIPJnt")) == std::vector<std::string>{"x", "flexion"});
   CHECK(axis_of(rig, "PIPJnt", "x").kind == JointAxis::Kind::Translation);
@@ -180,22 +191,27 @@ TEST_CASE("settings override limits, springs and locks; 6-DoF joints lock their 
   CHECK(axis_of(rig, "DIPJnt", "flexion").damping == 0.05);
   // Eq. 4.5 for a middle finger: MCP abduction 0:0 leaves a hinge.
   options.joint_settings = {setting(Kind::Range, "MCPJnt", "abduction", 0, 0)};
-  CHECK(axis_names(*forefinger_rig(options).find_joint("MCPJnt")) == std::vector<std::string>{"flexion"});
+  CHECK(axis_names(*forefinger_rig(options).find_joint("MCPJnt")) ==
+        std::vector<std::string>{"flexion"});
 }
 
 TEST_CASE("settings naming what the rig lacks are errors at the setting") {
   using Kind = JointSetting::Kind;
   RigBuildOptions options;
   options.joint_settings = {setting(Kind::Range, "KnuckleJnt", "flexion", 0, 10)};
-  CHECK(options_error(options) ==
-        "t.limits:7: unknown joint 'KnuckleJnt' (the joints are: WristJnt, MCPJnt, PIPJnt, DIPJnt)");
+  CHECK(
+      options_error(options) ==
+      "t.limits:7: unknown joint 'KnuckleJnt' (the joints are: WristJnt, MCPJnt, PIPJnt, DIPJnt)");
   options.joint_settings = {setting(Kind::Range, "PIPJnt", "abduction", 0, 10)};
-  CHECK(options_error(options) == "t.limits:7: joint 'PIPJnt' has no axis 'abduction' (its axes: flexion)");
+  CHECK(options_error(options) ==
+        "t.limits:7: joint 'PIPJnt' has no axis 'abduction' (its axes: flexion)");
   options.joint_settings = {setting(Kind::Stiffness, "WristJnt", "", 1)};
-  CHECK(options_error(options) == "t.limits:7: joint 'WristJnt' is a fixjnt: it has no axes to limit or spring");
+  CHECK(options_error(options) ==
+        "t.limits:7: joint 'WristJnt' is a fixjnt: it has no axes to limit or spring");
   options.joint_settings = {setting(Kind::Range, "PIPJnt", "flexion", 5, 5)};
   CHECK(options_error(options) ==
-        "t.limits:7: PIPJnt.flexion: a range of one value other than 0 would hold the joint away from its rest pose; "
+        "t.limits:7: PIPJnt.flexion: a range of one value other than 0 would hold the joint away "
+        "from its rest pose; "
         "0:0 locks it at rest");
 }
 
@@ -210,7 +226,8 @@ TEST_CASE("coupling (--couple-dip-pip) holds each DIP to its PIP (eq. 4.7)") {
   CHECK(rig.couplings[0].reference_axis == "flexion");
   CHECK(rig.couplings[0].ratio == 2.0 / 3.0);
   options.joint_settings = {setting(JointSetting::Kind::Range, "PIPJnt", "flexion", 0, 0)};
-  CHECK(options_error(options) == "the DIP-PIP coupling: no DIP joint has a PIP joint next to it towards the root");
+  CHECK(options_error(options) ==
+        "the DIP-PIP coupling: no DIP joint has a PIP joint next to it towards the root");
 }
 
 TEST_CASE("the root: --root, else the .end, else an error") {
@@ -233,16 +250,18 @@ TEST_CASE("the root: --root, else the .end, else an error") {
   end = forefinger_end();
   end.end_body = "Nail";
   CHECK(build_error(forefinger_joints(), forefinger_muscles(), end) ==
-        sample_path("forefinger.end") + ":4: endlink: unknown body 'Nail' (the hulls are: WristBox, MetacarpalPhalange, "
-                                        "ProximalPhalange, InterPhalange, DistalPhalange)");
+        sample_path("forefinger.end") +
+            ":4: endlink: unknown body 'Nail' (the hulls are: WristBox, MetacarpalPhalange, "
+            "ProximalPhalange, InterPhalange, DistalPhalange)");
 }
 
 TEST_CASE("a joint naming an unknown body, or joints that are no tree, are errors at their line") {
   std::vector<JointRecord> joints = forefinger_joints();
   joints[1].actor2 = "Nail";
   CHECK(build_error(joints, forefinger_muscles(), forefinger_end()) ==
-        sample_path("forefinger.jnt") + ":18: joint 'MCPJnt': unknown body 'Nail' (the hulls are: WristBox, "
-                                        "MetacarpalPhalange, ProximalPhalange, InterPhalange, DistalPhalange)");
+        sample_path("forefinger.jnt") +
+            ":18: joint 'MCPJnt': unknown body 'Nail' (the hulls are: WristBox, "
+            "MetacarpalPhalange, ProximalPhalange, InterPhalange, DistalPhalange)");
   joints = forefinger_joints();
   for (int k : {0, 1, 2, 4, 5, 6}) joints[2].matrix[k] = 0;  // PIPJnt's x and y axes
   CHECK(build_error(joints, forefinger_muscles(), forefinger_end()) ==
@@ -256,14 +275,17 @@ TEST_CASE("a joint naming an unknown body, or joints that are no tree, are error
   RigBuildOptions from_wrist;
   from_wrist.root = "WristBox";
   CHECK(build_error(joints, forefinger_muscles(), forefinger_end(), from_wrist) ==
-        "extra.jnt:3: joint 'LoopJnt' closes a loop: 'DistalPhalange' and 'WristBox' are already joined; the joints "
+        "extra.jnt:3: joint 'LoopJnt' closes a loop: 'DistalPhalange' and 'WristBox' are already "
+        "joined; the joints "
         "must form a tree");
   joints = forefinger_joints();
   joints.erase(joints.begin());  // DIPJnt: the distal phalanx hangs free
   CHECK(build_error(joints, forefinger_muscles(), std::nullopt, from_wrist) ==
-        sample_path("forefinger.bdy") + ":50: body 'DistalPhalange' is not joined to the root 'WristBox' by any joint");
+        sample_path("forefinger.bdy") +
+            ":50: body 'DistalPhalange' is not joined to the root 'WristBox' by any joint");
   CHECK(build_error(joints, forefinger_muscles(), forefinger_end()) ==
-        sample_path("forefinger.end") + ":2: linkID: joint 'WristJnt' is not connected to the endlink body 'DistalPhalange'");
+        sample_path("forefinger.end") +
+            ":2: linkID: joint 'WristJnt' is not connected to the endlink body 'DistalPhalange'");
 }
 
 TEST_CASE("muscles: locators on known bodies, heights and forces") {
@@ -295,21 +317,26 @@ TEST_CASE("a locator the ray cast cannot place is an error at its line") {
   std::vector<MuscleGroupRecord> muscles = forefinger_muscles();
   muscles[0].strands[0].locators[3].matrix[13] += 1;  // 1 cm above the proximal phalanx
   CHECK(build_error(forefinger_joints(), muscles, forefinger_end()) ==
-        sample_path("forefinger.mus") + ":34: locator order=3 of 'muscleGrp_distalEXT' on 'ProximalPhalange': the "
-                                        "locator's foot lies 9.57 mm outside the hull (tolerance 0.055 mm)");
+        sample_path("forefinger.mus") +
+            ":34: locator order=3 of 'muscleGrp_distalEXT' on 'ProximalPhalange': the "
+            "locator's foot lies 9.57 mm outside the hull (tolerance 0.055 mm)");
 }
 
-TEST_CASE("the extensors' locators lie on the dorsal faces, the flexors' on the palmar, ABD and ADD on the sides") {
+TEST_CASE(
+    "the extensors' locators lie on the dorsal faces, the flexors' on the palmar, ABD and ADD on "
+    "the sides") {
   Rig rig = forefinger_rig();
   auto normals = [&](const std::string& muscle) {
     std::vector<Eigen::Vector3d> n;
-    for (const MuscleLocator& locator : rig.find_muscle(muscle)->strands.at(0)) n.push_back(locator.normal_B);
+    for (const MuscleLocator& locator : rig.find_muscle(muscle)->strands.at(0))
+      n.push_back(locator.normal_B);
     return n;
   };
   for (const char* extensor : {"muscleGrp_distalEXT", "muscleGrp_interEXT", "muscleGrp_proxiEXT"}) {
     for (const Eigen::Vector3d& n : normals(extensor)) CHECK(n.y() > 0.68);
   }
-  for (const char* flexor : {"muscleGrp_distalFLEX", "muscleGrp_interFLEX", "muscleGrp_proxiFLEX"}) {
+  for (const char* flexor :
+       {"muscleGrp_distalFLEX", "muscleGrp_interFLEX", "muscleGrp_proxiFLEX"}) {
     for (const Eigen::Vector3d& n : normals(flexor)) CHECK(n.y() < -0.68);
   }
   for (const Eigen::Vector3d& n : normals("muscleGrp_ABD")) CHECK(n.z() > 0.99);

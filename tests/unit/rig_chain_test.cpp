@@ -2,8 +2,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "formats/motion_input.h"
 #include "forefinger_sample.h"
+#include "formats/motion_input.h"
 #include "lib/motion/pose_differential.h"
 #include "test_rigs.h"
 
@@ -31,14 +31,16 @@ TEST_CASE("the forefinger's chain runs WristJnt, MCP, PIP, DIP, fingertip", "[ri
   CHECK(rig.bodies[chain.root_body].name == "MetacarpalPhalange");
   CHECK(chain.bodies.size() == 4);
   CHECK(sinew::rig_chain(rig, {"MCPJnt", "PIPJnt"}).points.size() == 2);  // not to the end effector
-  CHECK_THROWS_WITH(sinew::rig_chain(rig, {"MCPJnt", "DIPJnt"}), "joint DIPJnt does not follow MCPJnt in rig " + rig.name);
+  CHECK_THROWS_WITH(sinew::rig_chain(rig, {"MCPJnt", "DIPJnt"}),
+                    "joint DIPJnt does not follow MCPJnt in rig " + rig.name);
   // every muscle of the sample inserts on the finger
   CHECK(sinew::chain_muscles(rig, chain).size() == 8);
 
   // at rest, the joints are where the .jnt puts them
   const sinew::VectorChain vectors = sinew::rig_vector_chain(chain, rest_poses(rig), 0);
   CHECK(vectors.vectors[1].pos.isApprox(rig.find_joint("MCPJnt")->X_WJ.translation(), 1e-12));
-  CHECK(vectors.endnode.isApprox(rig.bodies[rig.body_index("DistalPhalange")].X_WB * rig.end_effectors[0].p_BE_B, 1e-12));
+  CHECK(vectors.endnode.isApprox(
+      rig.bodies[rig.body_index("DistalPhalange")].X_WB * rig.end_effectors[0].p_BE_B, 1e-12));
   CHECK(vectors.R_WR->isApprox(Eigen::Matrix3d::Identity()));
 }
 
@@ -46,11 +48,13 @@ TEST_CASE("at rest the rig's chain is the captured sample's first pose", "[rig_c
   const sinew::Rig rig = sinew::test::forefinger_rig();
   sinew::MotionConversion conversion;
   conversion.options.chains = {{"WristJnt", "MCPJnt", "PIPJnt", "DIPJnt"}};
-  const sinew::Motion motion = sinew::read_motion_as_vectors(sample_path("forefinger.bvh"), conversion).motion;
-  const sinew::VectorChain rest = sinew::rig_vector_chain(sinew::rig_chains(rig).front(), rest_poses(rig), 0);
+  const sinew::Motion motion =
+      sinew::read_motion_as_vectors(sample_path("forefinger.bvh"), conversion).motion;
+  const sinew::VectorChain rest =
+      sinew::rig_vector_chain(sinew::rig_chains(rig).front(), rest_poses(rig), 0);
   const sinew::VectorChain& captured = motion.frames.front().chains.front();
-  for (sinew::PoseSpace space :
-       {sinew::PoseSpace::Global, sinew::PoseSpace::LocalRootVector, sinew::PoseSpace::LocalRootFrame}) {
+  for (sinew::PoseSpace space : {sinew::PoseSpace::Global, sinew::PoseSpace::LocalRootVector,
+                                 sinew::PoseSpace::LocalRootFrame}) {
     CHECK(sinew::chain_differential(rest, captured, space) < 1e-6);
   }
   for (std::size_t i = 0; i < 4; ++i) {
@@ -58,7 +62,8 @@ TEST_CASE("at rest the rig's chain is the captured sample's first pose", "[rig_c
   }
 }
 
-TEST_CASE("a rig offers one chain per end effector, in order, each ending at its own", "[rig_chain]") {
+TEST_CASE("a rig offers one chain per end effector, in order, each ending at its own",
+          "[rig_chain]") {
   const sinew::Rig rig = sinew::test::two_box_fingers();
   const std::vector<sinew::RigChain> chains = sinew::rig_chains(rig);
   REQUIRE(chains.size() == 2);

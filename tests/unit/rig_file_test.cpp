@@ -25,7 +25,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 int line_of(const std::string& text, const std::string& what) {
   std::size_t at = text.find(what);
   REQUIRE(at != std::string::npos);
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  return 1 + static_cast<int>(
+                 std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
 Rig full_rig() {
@@ -33,7 +34,8 @@ Rig full_rig() {
   options.couple_dip_pip = true;
   options.joint_settings.push_back({JointSetting::Kind::Free, "MCPJnt", "abduction", 0, 0, 0, {}});
   Rig rig = forefinger_rig(options);
-  rig.joints[2].X_WJ.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  rig.joints[2].X_WJ.linear() =
+      Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   return rig;
 }
 
@@ -92,10 +94,12 @@ TEST_CASE("base joints round-trip, and must each move something") {
   const std::string block = text.substr(text.find("<basejoint>"));
   std::string bare = text;
   bare.replace(bare.find("<basejoint>"), block.find("</basejoint>") + 13,
-               "<basejoint>\nname=w\ntype=revjnt\nparent=a\nchild=b\n<matrix>\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n</matrix>\n</basejoint>\n");
-  CHECK(rig_error(bare) == "t.rig:" + std::to_string(line_of(text, "<basejoint>")) + ": base joint 'w' has no axis: it would place nothing");
-  CHECK(rig_error(replaced(text, "name=wrist_flexion", "name=PIPJnt")).find("base joint 'PIPJnt' is named as a joint") !=
-        std::string::npos);
+               "<basejoint>\nname=w\ntype=revjnt\nparent=a\nchild=b\n<matrix>\n1 0 0 0\n0 1 0 0\n0 "
+               "0 1 0\n0 0 0 1\n</matrix>\n</basejoint>\n");
+  CHECK(rig_error(bare) == "t.rig:" + std::to_string(line_of(text, "<basejoint>")) +
+                               ": base joint 'w' has no axis: it would place nothing");
+  CHECK(rig_error(replaced(text, "name=wrist_flexion", "name=PIPJnt"))
+            .find("base joint 'PIPJnt' is named as a joint") != std::string::npos);
 }
 
 TEST_CASE("malformed rig files are errors at their line") {
@@ -103,25 +107,32 @@ TEST_CASE("malformed rig files are errors at their line") {
   int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
   CHECK(rig_error("") == "t.rig: empty file");
   std::string truncated = text.substr(0, text.find("</strand>"));
-  CHECK(rig_error(truncated) == "t.rig:" + std::to_string(std::count(truncated.begin(), truncated.end(), '\n')) +
-                                    ": expected </strand>, found end of file");
+  CHECK(rig_error(truncated) ==
+        "t.rig:" + std::to_string(std::count(truncated.begin(), truncated.end(), '\n')) +
+            ": expected </strand>, found end of file");
   CHECK(rig_error(replaced(text, "body=ProximalPhalange", "body=Nail")) ==
-        "t.rig:" + std::to_string(line_of(text, "body=ProximalPhalange")) + ": unknown body 'Nail'");
+        "t.rig:" + std::to_string(line_of(text, "body=ProximalPhalange")) +
+            ": unknown body 'Nail'");
   CHECK(rig_error(replaced(text, "child=ProximalPhalange", "child=DistalPhalange")) ==
-        "t.rig:" + std::to_string(line_of(text, "<joint>\nname=MCPJnt") ) +
-            ": joint 'MCPJnt': joint 2 must move body 2 'ProximalPhalange' (the bodies come parent first, the root first)");
+        "t.rig:" + std::to_string(line_of(text, "<joint>\nname=MCPJnt")) +
+            ": joint 'MCPJnt': joint 2 must move body 2 'ProximalPhalange' (the bodies come parent "
+            "first, the root first)");
   CHECK(rig_error(replaced(text, "parent=InterPhalange", "parent=DistalPhalange")) ==
         "t.rig:" + std::to_string(line_of(text, "<joint>\nname=DIPJnt")) +
             ": joint 'DIPJnt': its parent 'DistalPhalange' must be a body before its child");
   CHECK(rig_error(replaced(text, "<matrix>\n1 0 0 0", "<matrix>\n2 0 0 0")) ==
-        "t.rig:7: the <matrix> is not a rigid transform (rotation rows, translation in the last row)");
-  CHECK(rig_error(replaced(text, "kinematic=1", "kinematic=yes")) == "t.rig:6: kinematic: 'yes' is not 0 or 1");
-  CHECK(rig_error(replaced(text, "motion=rotation", "motion=twist")).find("'twist' is not rotation or translation") !=
-        std::string::npos);
-  CHECK(rig_error(replaced(text, "gravity=0 -9.81 0", "gravity=0 nan 0")) == "t.rig:3: gravity: 'nan' is not a finite number");
+        "t.rig:7: the <matrix> is not a rigid transform (rotation rows, translation in the last "
+        "row)");
+  CHECK(rig_error(replaced(text, "kinematic=1", "kinematic=yes")) ==
+        "t.rig:6: kinematic: 'yes' is not 0 or 1");
+  CHECK(rig_error(replaced(text, "motion=rotation", "motion=twist"))
+            .find("'twist' is not rotation or translation") != std::string::npos);
+  CHECK(rig_error(replaced(text, "gravity=0 -9.81 0", "gravity=0 nan 0")) ==
+        "t.rig:3: gravity: 'nan' is not a finite number");
   CHECK(rig_error(replaced(text, "referencejoint=PIPJnt", "referencejoint=KnuckleJnt")) ==
         "t.rig:" + std::to_string(line_of(text, "<coupling>")) + ": unknown joint 'KnuckleJnt'");
-  CHECK(rig_error(text + "<rig>\n") == "t.rig:" + std::to_string(lines + 1) + ": text after </rig>");
+  CHECK(rig_error(text + "<rig>\n") ==
+        "t.rig:" + std::to_string(lines + 1) + ": text after </rig>");
 }
 
 TEST_CASE("a rig with several end effectors writes them in order and reads them back") {
@@ -136,13 +147,17 @@ TEST_CASE("a rig with several end effectors writes them in order and reads them 
   CHECK(again.end_effectors[1].p_BE_B == rig.end_effectors[1].p_BE_B);
   CHECK(format_rig(again) == text);
   const std::string twice = replaced(text, "name=tip2", "name=tip");
-  CHECK(rig_error(twice) == "t.rig:" + std::to_string(line_of(twice, "<endeffector>\nname=tip\nbody=Distal2")) +
-                                ": a second end effector named 'tip'");
+  CHECK(rig_error(twice) ==
+        "t.rig:" + std::to_string(line_of(twice, "<endeffector>\nname=tip\nbody=Distal2")) +
+            ": a second end effector named 'tip'");
 }
 
-TEST_CASE("an end effector's point round-trips; a rig that does not say reads and writes as before") {
-  CHECK(forefinger_rig().end_effectors.front().point == EndEffector::Point::EndFile);  // the thesis's route
-  CHECK(format_rig(forefinger_rig()).find("\npoint=end-file\nchainstart=WristJnt\n") != std::string::npos);
+TEST_CASE(
+    "an end effector's point round-trips; a rig that does not say reads and writes as before") {
+  CHECK(forefinger_rig().end_effectors.front().point ==
+        EndEffector::Point::EndFile);  // the thesis's route
+  CHECK(format_rig(forefinger_rig()).find("\npoint=end-file\nchainstart=WristJnt\n") !=
+        std::string::npos);
   Rig rig = test::two_box_fingers();
   rig.end_effectors[0].point = EndEffector::Point::Site;
   rig.end_effectors[0].site = "IFtip";
@@ -157,7 +172,8 @@ TEST_CASE("an end effector's point round-trips; a rig that does not say reads an
   CHECK(again.end_effectors[1].site.empty());
   CHECK(format_rig(again) == text);
   // An older rig, without point=.
-  const std::string old = replaced(replaced(text, "point=site IFtip\n", ""), "point=farthest-hull-vertex\n", "");
+  const std::string old =
+      replaced(replaced(text, "point=site IFtip\n", ""), "point=farthest-hull-vertex\n", "");
   const Rig unrecorded = parse_rig("old.rig", old);
   CHECK(unrecorded.end_effectors[0].point == EndEffector::Point::Unrecorded);
   CHECK(unrecorded.end_effectors[0].p_BE_B == rig.end_effectors[0].p_BE_B);
@@ -165,5 +181,7 @@ TEST_CASE("an end effector's point round-trips; a rig that does not say reads an
   CHECK(rig_error(replaced(text, "point=site IFtip", "point=nearest")) ==
         "t.rig:" + std::to_string(line_of(text, "point=site IFtip")) +
             ": point: 'nearest' is not end-file, farthest-hull-vertex or site NAME");
-  CHECK(rig_error(replaced(text, "point=site IFtip", "point=site")).find("'site' is not end-file") != std::string::npos);
+  CHECK(
+      rig_error(replaced(text, "point=site IFtip", "point=site")).find("'site' is not end-file") !=
+      std::string::npos);
 }

@@ -24,7 +24,8 @@ MotionFrame frame_at(const Rig& rig, const Eigen::Vector4d& q, const Eigen::Isom
     joint_q[coordinates[i].joint][coordinates[i].axis] = q[static_cast<Eigen::Index>(i)];
   }
   MotionFrame frame;
-  frame.chains.push_back(rig_vector_chain(rig_chains(rig).front(), forward_kinematics(rig, joint_q, X_W_root).X_WB, 0));
+  frame.chains.push_back(rig_vector_chain(rig_chains(rig).front(),
+                                          forward_kinematics(rig, joint_q, X_W_root).X_WB, 0));
   return frame;
 }
 
@@ -34,13 +35,15 @@ TEST_CASE("the start pose is the joint angles of the clip's first frame", "[star
   const Rig rig = test::forefinger_rig();
   REQUIRE(joint_coordinates(rig).size() == 4);
   const Eigen::Vector4d q(-8 * kDegree, 50 * kDegree, 70 * kDegree, 40 * kDegree);
-  CHECK((matching_coordinates(rig, frame_at(rig, q, rig.bodies.front().X_WB)) - q).lpNorm<Eigen::Infinity>() < 1e-8);
+  CHECK((matching_coordinates(rig, frame_at(rig, q, rig.bodies.front().X_WB)) - q)
+            .lpNorm<Eigen::Infinity>() < 1e-8);
 
   // compared in the chain's own frame: the base's pose does not matter
   Eigen::Isometry3d X_W_root = rig.bodies.front().X_WB;
   X_W_root.prerotate(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
   X_W_root.pretranslate(Eigen::Vector3d(0.1, -0.2, 0.3));
-  CHECK((matching_coordinates(rig, frame_at(rig, q, X_W_root)) - q).lpNorm<Eigen::Infinity>() < 1e-8);
+  CHECK((matching_coordinates(rig, frame_at(rig, q, X_W_root)) - q).lpNorm<Eigen::Infinity>() <
+        1e-8);
 
   // without a root frame, in the root vector's
   MotionFrame plain = frame_at(rig, q, rig.bodies.front().X_WB);
@@ -48,10 +51,11 @@ TEST_CASE("the start pose is the joint angles of the clip's first frame", "[star
   CHECK((matching_coordinates(rig, plain) - q).lpNorm<Eigen::Infinity>() < 1e-8);
 }
 
-TEST_CASE("the start pose at rest is exactly the rest pose, and stays within the limits", "[start_pose]") {
+TEST_CASE("the start pose at rest is exactly the rest pose, and stays within the limits",
+          "[start_pose]") {
   const Rig rig = test::forefinger_rig();
-  CHECK(matching_coordinates(rig, frame_at(rig, Eigen::Vector4d::Zero(), rig.bodies.front().X_WB)) ==
-        Eigen::VectorXd::Zero(4));
+  CHECK(matching_coordinates(rig, frame_at(rig, Eigen::Vector4d::Zero(),
+                                           rig.bodies.front().X_WB)) == Eigen::VectorXd::Zero(4));
   // a PIP bent past its limit of 110° starts at the limit; the MCP, the nearest joint free to
   // move, bends further to make up for some of it
   const Eigen::Vector4d past(0, 30 * kDegree, 125 * kDegree, 20 * kDegree);
@@ -66,9 +70,11 @@ TEST_CASE("the start pose at rest is exactly the rest pose, and stays within the
   }
 }
 
-TEST_CASE("a chain of its root vector alone says nothing of the pose; other chains must fit", "[start_pose]") {
+TEST_CASE("a chain of its root vector alone says nothing of the pose; other chains must fit",
+          "[start_pose]") {
   const Rig rig = test::forefinger_rig();
-  MotionFrame frame = frame_at(rig, Eigen::Vector4d(0, 40 * kDegree, 0, 0), rig.bodies.front().X_WB);
+  MotionFrame frame =
+      frame_at(rig, Eigen::Vector4d(0, 40 * kDegree, 0, 0), rig.bodies.front().X_WB);
   MotionFrame base_only = frame;
   base_only.chains[0].vectors.resize(1);
   CHECK(matching_coordinates(rig, base_only) == Eigen::VectorXd::Zero(4));
@@ -107,7 +113,8 @@ TEST_CASE("fingers that share no joint start each as it would alone", "[start_po
   const RigPose pose = forward_kinematics(both, q);
   const std::vector<RigChain> chains = rig_chains(both);
   MotionFrame frame, first, second;
-  for (std::size_t c = 0; c < 2; ++c) frame.chains.push_back(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)));
+  for (std::size_t c = 0; c < 2; ++c)
+    frame.chains.push_back(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)));
   first.chains = {frame.chains[0]};
   second.chains = {frame.chains[1]};
   const Eigen::VectorXd fitted = matching_coordinates(both, frame);

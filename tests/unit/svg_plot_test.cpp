@@ -41,7 +41,8 @@ TEST_CASE("an SVG plot refuses a series that does not match the times") {
 }
 
 TEST_CASE("a plot of columns makes one series per name") {
-  const TimePlot plot = plot_of_columns("a", {"x", "y"}, {0, 1}, {Eigen::Vector2d(0.1, 0.2), Eigen::Vector2d(0.3, 0.4)});
+  const TimePlot plot = plot_of_columns("a", {"x", "y"}, {0, 1},
+                                        {Eigen::Vector2d(0.1, 0.2), Eigen::Vector2d(0.3, 0.4)});
   REQUIRE(plot.series.size() == 2);
   CHECK(plot.series[1].name == "y");
   CHECK(plot.series[1].values == std::vector<double>{0.2, 0.4});

@@ -7,7 +7,9 @@ using namespace sinew;
 using sinew::test::error_text;
 
 TEST_CASE("a tagged record's fields come in any order, each once") {
-  TaggedReader reader("t.txt", "<point>\nY=2\nx=1\n<matrix>\n1 0 0 0\n0 1 0 0\n0 0 1 0\n4 5 6 1\n</matrix>\n</point>\n");
+  TaggedReader reader(
+      "t.txt",
+      "<point>\nY=2\nx=1\n<matrix>\n1 0 0 0\n0 1 0 0\n0 0 1 0\n4 5 6 1\n</matrix>\n</point>\n");
   TaggedRecord record = read_tagged_record(reader, "point", {"x", "y"}, true);
   CHECK(reader.at_end());
   CHECK(required_field(reader, record, "y").value == "2");

@@ -31,7 +31,8 @@ TEST_CASE("numbers format in their shortest round-trip form") {
 }
 
 TEST_CASE("tagged lines are classified with their line numbers") {
-  TaggedReader reader("t.txt", "<jnt>\r\nname=DIPJnt\n\n<frame=1>\n<CHROMOSOME ID=0>\n1 2 3\n</ jnt >\n");
+  TaggedReader reader("t.txt",
+                      "<jnt>\r\nname=DIPJnt\n\n<frame=1>\n<CHROMOSOME ID=0>\n1 2 3\n</ jnt >\n");
   CHECK(reader.peek_is_tag("JNT"));
   CHECK(reader.next().line == 1);
   CHECK(reader.expect_field("name") == "DIPJnt");

@@ -26,7 +26,8 @@ Body box(const std::string& name, double x_start, double length, bool kinematic)
   return body;
 }
 
-Joint hinge(const std::string& name, const std::string& parent, const std::string& child, double x, double upper_deg) {
+Joint hinge(const std::string& name, const std::string& parent, const std::string& child, double x,
+            double upper_deg) {
   Joint joint;
   joint.name = name;
   joint.parent = parent;
@@ -71,9 +72,10 @@ Rig box_finger() {
   Rig rig;
   rig.name = "box-finger";
   // 1 mm gaps between the bones, a joint in the middle of each.
-  rig.bodies = {box("Base", 0.051, 0.05, true), box("Proximal", 0, 0.04, false), box("Middle", -0.041, 0.025, false),
-                box("Distal", -0.067, 0.02, false)};
-  rig.joints = {hinge("MCP", "Base", "Proximal", 0.0005, 90), hinge("PIP", "Proximal", "Middle", -0.0405, 110),
+  rig.bodies = {box("Base", 0.051, 0.05, true), box("Proximal", 0, 0.04, false),
+                box("Middle", -0.041, 0.025, false), box("Distal", -0.067, 0.02, false)};
+  rig.joints = {hinge("MCP", "Base", "Proximal", 0.0005, 90),
+                hinge("PIP", "Proximal", "Middle", -0.0405, 110),
                 hinge("DIP", "Middle", "Distal", -0.0665, 90)};
   rig.muscles = {tendon("flexor", rig, -1), tendon("extensor", rig, 1)};
   EndEffector tip;

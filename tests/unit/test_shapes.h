@@ -21,10 +21,11 @@ double relative_error(const A& a, const B& b) {
 inline double relative_error(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
 // The 8 corners of the cuboid [0, w] × [0, h] × [0, d], moved by X.
-inline std::vector<Eigen::Vector3d> cuboid_corners(double w, double h, double d,
-                                                   const Eigen::Isometry3d& X = Eigen::Isometry3d::Identity()) {
+inline std::vector<Eigen::Vector3d> cuboid_corners(
+    double w, double h, double d, const Eigen::Isometry3d& X = Eigen::Isometry3d::Identity()) {
   std::vector<Eigen::Vector3d> corners;
-  for (int i = 0; i < 8; ++i) corners.push_back(X * Eigen::Vector3d((i & 1) * w, (i >> 1 & 1) * h, (i >> 2 & 1) * d));
+  for (int i = 0; i < 8; ++i)
+    corners.push_back(X * Eigen::Vector3d((i & 1) * w, (i >> 1 & 1) * h, (i >> 2 & 1) * d));
   return corners;
 }
 
@@ -33,12 +34,13 @@ inline std::vector<Eigen::Vector3d> cuboid_corners(double w, double h, double d,
 // level k−1's, so each level's hull contains the one before.
 inline std::vector<Eigen::Vector3d> icosphere(double r, int levels) {
   const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::array<int, 3>> faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                           {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                           {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                           {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                    {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                    {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<int, 3>> faces = {
+      {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+      {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (Eigen::Vector3d& p : v) p = r * p.normalized();
   for (int level = 0; level < levels; ++level) {
     std::map<std::pair<int, int>, int> midpoints;
@@ -106,11 +108,13 @@ inline bool wound_outward(const ConvexHull& hull, const Eigen::Vector3d& inside)
 
 // Whether every point lies inside `hull` or within `tolerance` (m) of it, in floating point:
 // an independent check of hull_contains_all().
-inline bool inside_all_planes(const ConvexHull& hull, const std::vector<Eigen::Vector3d>& points, double tolerance) {
+inline bool inside_all_planes(const ConvexHull& hull, const std::vector<Eigen::Vector3d>& points,
+                              double tolerance) {
   for (const Eigen::Vector3d& p : points) {
     for (const auto& t : hull.triangles) {
       const Eigen::Vector3d& a = hull.vertices[t[0]];
-      Eigen::Vector3d normal = (hull.vertices[t[1]] - a).cross(hull.vertices[t[2]] - a).normalized();
+      Eigen::Vector3d normal =
+          (hull.vertices[t[1]] - a).cross(hull.vertices[t[2]] - a).normalized();
       if (normal.dot(p - a) > tolerance) return false;
     }
   }

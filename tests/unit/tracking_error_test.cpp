@@ -8,25 +8,30 @@
 
 using namespace sinew;
 
-TEST_CASE("tracking error: each chain's fingertip on its own, and all together", "[tracking_error]") {
+TEST_CASE("tracking error: each chain's fingertip on its own, and all together",
+          "[tracking_error]") {
   const VectorChain straight = make_vector_chain(0, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {}, "a");
   const VectorChain bent = make_vector_chain(1, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {}, "b");
   Motion captured;
   captured.frames.resize(3);
   for (MotionFrame& frame : captured.frames) frame.chains = {straight, straight};
   // The second chain's tip is sqrt(2) m off in frame 2 of the two compared, the first's never.
-  const std::vector<std::vector<VectorChain>> simulated = {{straight, straight}, {straight, bent}, {straight, straight}};
+  const std::vector<std::vector<VectorChain>> simulated = {
+      {straight, straight}, {straight, bent}, {straight, straight}};
   const TrackingError error = tracking_error(captured, simulated);
   REQUIRE(error.chain_fingertip_rms_mm.size() == 2);
   CHECK(error.chain_fingertip_rms_mm[0] == 0);
   CHECK(error.chain_fingertip_rms_mm[1] == Approx(1000));  // sqrt(2 m² / 2 frames)
-  CHECK(error.fingertip_rms_mm == Approx(1000 * std::sqrt(0.5)));  // sqrt(2 m² / (2 frames · 2 chains))
+  CHECK(error.fingertip_rms_mm ==
+        Approx(1000 * std::sqrt(0.5)));  // sqrt(2 m² / (2 frames · 2 chains))
   REQUIRE(error.joint_rms_degrees.size() == 2);
   CHECK(error.joint_rms_degrees[1] == Approx(90 / std::sqrt(2.0)));
-  CHECK_THROWS_AS(tracking_error(captured, {{straight, straight}, {straight}, {straight, straight}}), Error);
+  CHECK_THROWS_AS(
+      tracking_error(captured, {{straight, straight}, {straight}, {straight, straight}}), Error);
 }
 
-TEST_CASE("tracking error: the fingertip from the chain's root in its root frame, and the start", "[tracking_error]") {
+TEST_CASE("tracking error: the fingertip from the chain's root in its root frame, and the start",
+          "[tracking_error]") {
   // The replay stands 1 m to the side of the capture, else the same but in its first frame,
   // where its tip is bent up by 90° at the second joint.
   VectorChain captured_chain = make_vector_chain(0, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {}, "a");

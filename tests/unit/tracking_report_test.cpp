@@ -18,21 +18,29 @@ TEST_CASE("a tracking report has a line per bend and one for the fingertip", "[t
         "tracking error of the replay against clip.vec, RMS over frames 2-12\n"
         "what\trms\tunit\nPIP\t1.500\tdegrees\nDIP\t2.250\tdegrees\nfingertip\t3.000\tmm\n"
         "fingertip_local\t2.500\tmm\nstart_fingertip\t0.125\tmm\nstart_bend\t0.500\tdegrees\n"
-        "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge a capture of "
-        "another skeleton by it); start_*: frame 1, where the replay starts (start_bend: the largest)\n");
+        "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge "
+        "a capture of "
+        "another skeleton by it); start_*: frame 1, where the replay starts (start_bend: the "
+        "largest)\n");
 }
 
-TEST_CASE("with several chains the report has a fingertip line per chain's end, then all together", "[tracking_report]") {
+TEST_CASE("with several chains the report has a fingertip line per chain's end, then all together",
+          "[tracking_report]") {
   TrackingError error;
   error.joint_rms_degrees = {1, 2};
   error.fingertip_rms_mm = 5;
   error.chain_fingertip_rms_mm = {3, 6.5};
-  CHECK(format_tracking_report(error, {{"MCP", "PIP"}, {"MCP2", "PIP2"}}, {"tip", "tip2"}, 3, "hand.vec") ==
+  CHECK(format_tracking_report(error, {{"MCP", "PIP"}, {"MCP2", "PIP2"}}, {"tip", "tip2"}, 3,
+                               "hand.vec") ==
         "tracking error of the replay against hand.vec, RMS over frames 2-3\n"
         "what\trms\tunit\nPIP\t1.000\tdegrees\nPIP2\t2.000\tdegrees\n"
         "tip\t3.000\tmm\ntip2\t6.500\tmm\nfingertip\t5.000\tmm\nfingertip_local\t0.000\tmm\n"
         "start_fingertip\t0.000\tmm\nstart_bend\t0.000\tdegrees\n"
-        "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge a capture of "
-        "another skeleton by it); start_*: frame 1, where the replay starts (start_bend: the largest)\n");
-  CHECK_THROWS_AS(format_tracking_report(error, {{"MCP", "PIP"}, {"MCP2", "PIP2"}}, {"tip"}, 3, "hand.vec"), Error);
+        "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge "
+        "a capture of "
+        "another skeleton by it); start_*: frame 1, where the replay starts (start_bend: the "
+        "largest)\n");
+  CHECK_THROWS_AS(
+      format_tracking_report(error, {{"MCP", "PIP"}, {"MCP2", "PIP2"}}, {"tip"}, 3, "hand.vec"),
+      Error);
 }

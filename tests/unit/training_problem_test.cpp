@@ -3,12 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include "error_text.h"
-#include "formats/motion_input.h"
 #include "forefinger_sample.h"
+#include "formats/motion_input.h"
 #include "lib/evolution/genetic_algorithm.h"
-#include "lib/training/constant_baseline.h"
 #include "lib/simulation/base_motion.h"
 #include "lib/simulation/simulate.h"
+#include "lib/training/constant_baseline.h"
 #include "lib/training/tracking_error.h"
 
 using namespace sinew;
@@ -33,11 +33,13 @@ TEST_CASE("the clips say the local frame and the chains", "[training_problem]") 
   plain.frames[3].chains[0].R_WR.reset();
   CHECK(supported_pose_space({clip, plain}) == PoseSpace::LocalRootVector);
   plain.frames[0].chains[0].vectors.pop_back();
-  CHECK(test::error_text([&] { chain_vector_counts({clip, plain}); }) ==
-        "training clip 2 has other chains than the first (chains and vectors differ)");
+  CHECK(test::error_text([&] {
+          chain_vector_counts({clip, plain});
+        }) == "training clip 2 has other chains than the first (chains and vectors differ)");
 }
 
-TEST_CASE("an evaluation replays the clip through the controller and scores it", "[training_problem]") {
+TEST_CASE("an evaluation replays the clip through the controller and scores it",
+          "[training_problem]") {
   const Rig rig = test::forefinger_rig();
   const Motion clip = sample_clip(20);
   const Controller controller = design_controller(rig, {4}, ControllerDesign());
@@ -54,7 +56,8 @@ TEST_CASE("an evaluation replays the clip through the controller and scores it",
   CHECK(outcome.terms.pose == terms.pose);
   CHECK(outcome.terms.pose > 0);
   // the frame starts at the rig's rest pose, which is the clip's first
-  CHECK(chain_differential(outcome.chains[0][0], clip.frames[0].chains[0], PoseSpace::LocalRootFrame) < 1e-6);
+  CHECK(chain_differential(outcome.chains[0][0], clip.frames[0].chains[0],
+                           PoseSpace::LocalRootFrame) < 1e-6);
 
   // the same chromosome on any worker, and twice: the same fitness; two equal clips: their mean
   const Evaluation on_0 = problem.evaluate(genes, 0);
@@ -82,7 +85,8 @@ TEST_CASE("a replay that blows up scores the objective's bounds", "[training_pro
 TEST_CASE("the best constant activations beat holding still", "[training_problem]") {
   const Rig rig = test::forefinger_rig();
   const Motion clip = sample_clip(40);  // the finger flexes
-  TrainingProblem problem(rig, design_controller(rig, {4}, ControllerDesign()), {clip}, TrainingOptions(), 2);
+  TrainingProblem problem(rig, design_controller(rig, {4}, ControllerDesign()), {clip},
+                          TrainingOptions(), 2);
   const ConstantBaseline best = best_constant_activations(problem, 6, 8, 1, 2);
   REQUIRE(best.activations.size() == 8);
   const Evaluation zero = problem.evaluate_source(
@@ -104,12 +108,14 @@ TEST_CASE("tracking error: bends in degrees and the fingertip in mm", "[training
   std::vector<std::vector<VectorChain>> simulated = {{straight}, {bent}, {straight}};
   const TrackingError error = tracking_error(captured, simulated);
   REQUIRE(error.joint_rms_degrees.size() == 1);
-  CHECK(error.joint_rms_degrees[0] == Approx(90 / std::sqrt(2.0)));  // 90° in one of the two frames after the first
+  CHECK(error.joint_rms_degrees[0] ==
+        Approx(90 / std::sqrt(2.0)));  // 90° in one of the two frames after the first
   // the tip 1.414 m off in one frame of two
   CHECK(error.fingertip_rms_mm == Approx(1000 * std::sqrt(2.0 / 2)));
 }
 
-TEST_CASE("simulate with the trained controller replays exactly what training scored", "[training_problem]") {
+TEST_CASE("simulate with the trained controller replays exactly what training scored",
+          "[training_problem]") {
   const Rig rig = test::forefinger_rig();
   const Motion clip = sample_clip(25);
   Controller controller = design_controller(rig, {4}, ControllerDesign());
@@ -131,7 +137,8 @@ TEST_CASE("simulate with the trained controller replays exactly what training sc
   }
 }
 
-TEST_CASE("a clip that starts bent is replayed from its first pose, or from rest", "[training_problem]") {
+TEST_CASE("a clip that starts bent is replayed from its first pose, or from rest",
+          "[training_problem]") {
   const Rig rig = test::forefinger_rig();
   Motion clip = sample_clip(40);
   clip.frames.erase(clip.frames.begin(), clip.frames.begin() + 25);  // the finger half flexed
@@ -140,13 +147,15 @@ TEST_CASE("a clip that starts bent is replayed from its first pose, or from rest
   TrainingProblem captured(rig, controller, {clip}, TrainingOptions(), 1);
   const ClipOutcome from_clip = captured.run(genes, 0);
   REQUIRE_FALSE(from_clip.blew_up);
-  CHECK(chain_differential(from_clip.chains[0][0], clip.frames[0].chains[0], PoseSpace::LocalRootFrame) < 1e-6);
+  CHECK(chain_differential(from_clip.chains[0][0], clip.frames[0].chains[0],
+                           PoseSpace::LocalRootFrame) < 1e-6);
 
   TrainingOptions options;
   options.start = StartPose::Rest;
   TrainingProblem rest(rig, controller, {clip}, options, 1);
   const ClipOutcome from_rest = rest.run(genes, 0);
   REQUIRE_FALSE(from_rest.blew_up);
-  CHECK(chain_differential(from_rest.chains[0][0], clip.frames[0].chains[0], PoseSpace::LocalRootFrame) > 0.1);
+  CHECK(chain_differential(from_rest.chains[0][0], clip.frames[0].chains[0],
+                           PoseSpace::LocalRootFrame) > 0.1);
   CHECK(from_clip.terms.pose < from_rest.terms.pose);
 }

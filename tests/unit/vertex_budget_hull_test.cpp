@@ -52,7 +52,8 @@ TEST_CASE("a budget hull gets tighter as the budget grows") {
 }
 
 TEST_CASE("a budget hull of the sample's bones encloses their vertices") {
-  for (const BdyObject& object : read_bdy_file(SINEW_SOURCE_DIR "/samples/forefinger/forefinger.bdy")) {
+  for (const BdyObject& object :
+       read_bdy_file(SINEW_SOURCE_DIR "/samples/forefinger/forefinger.bdy")) {
     INFO(object.name);
     CHECK(check_budget_hull(object.vertices, 4) >= 1);
     CHECK(check_budget_hull(object.vertices, 6) >= 1);
@@ -68,7 +69,8 @@ TEST_CASE("a hull within the budget comes back unchanged") {
 
 TEST_CASE("a budget below 4 is an error") {
   ConvexHull cube = convex_hull(test::cuboid_corners(1, 2, 3));
-  CHECK_THROWS_WITH(hull_with_vertex_budget(cube, 3), "a hull needs at least 4 vertices, the budget is 3");
+  CHECK_THROWS_WITH(hull_with_vertex_budget(cube, 3),
+                    "a hull needs at least 4 vertices, the budget is 3");
 }
 
 TEST_CASE("a budget hull is the same on every run") {

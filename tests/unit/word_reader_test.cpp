@@ -16,7 +16,8 @@ TEST_CASE("word lines: words, line numbers, comments, CRLF, blank lines") {
   CHECK(second.words == std::vector<std::string_view>{"d", "e"});
   CHECK(reader.at_end());
   CHECK(reader.where_end().line == 4);
-  CHECK(error_text([&] { reader.next("more"); }) == "t.txt:4: unexpected end of file, expected more");
+  CHECK(error_text([&] { reader.next("more"); }) ==
+        "t.txt:4: unexpected end of file, expected more");
 }
 
 TEST_CASE("word lines: a later first line, numbers and integers") {
@@ -25,8 +26,10 @@ TEST_CASE("word lines: a later first line, numbers and integers") {
   CHECK(line.line == 10);
   CHECK(reader.number(line, line.words[0], "x") == 1.5);
   CHECK(reader.integer(line, line.words[2], "n") == 7);
-  CHECK(error_text([&] { reader.number(line, line.words[1], "y"); }) == "t.ply:10: y: 'x' is not a finite number");
-  CHECK(error_text([&] { reader.integer(line, line.words[0], "n"); }) == "t.ply:10: n: '1.5' is not an integer");
+  CHECK(error_text([&] { reader.number(line, line.words[1], "y"); }) ==
+        "t.ply:10: y: 'x' is not a finite number");
+  CHECK(error_text([&] { reader.integer(line, line.words[0], "n"); }) ==
+        "t.ply:10: n: '1.5' is not an integer");
   CHECK(WordReader("e", "", '#').where_end().line == 1);
   CHECK(WordReader("e", "", '#').empty());
 }

@@ -21,14 +21,17 @@ CLI::Validator finite_in(double low, double high, const std::string& what) {
       what);
 }
 
-const CLI::Validator kPositive = finite_in(std::numeric_limits<double>::min(), std::numeric_limits<double>::max(),
-                                           "a positive finite number");
-const CLI::Validator kNonNegative = finite_in(0, std::numeric_limits<double>::max(), "a finite number ≥ 0");
+const CLI::Validator kPositive =
+    finite_in(std::numeric_limits<double>::min(), std::numeric_limits<double>::max(),
+              "a positive finite number");
+const CLI::Validator kNonNegative =
+    finite_in(0, std::numeric_limits<double>::max(), "a finite number ≥ 0");
 
 // An option naming one of `names`, parsed into `value` by `parse`.
 template <class Enum, class Parse>
-CLI::Option* add_choice(CLI::App& app, const std::string& name, Enum& value, const std::vector<std::string>& names,
-                        Parse parse, const std::string& help, const std::string& current) {
+CLI::Option* add_choice(CLI::App& app, const std::string& name, Enum& value,
+                        const std::vector<std::string>& names, Parse parse, const std::string& help,
+                        const std::string& current) {
   return app
       .add_option_function<std::string>(
           name, [&value, parse](const std::string& text) { parse(text, value); }, help)
@@ -40,20 +43,22 @@ CLI::Option* add_choice(CLI::App& app, const std::string& name, Enum& value, con
 MuscleValue parse_muscle_value(const std::string& text, const std::string& option) {
   if (text.find('=') == std::string::npos) {
     const std::optional<double> value = parse_double(text);
-    if (!value || *value < 0) throw CLI::ValidationError(option, "'" + text + "' is not a number ≥ 0 or NAME=NUMBER");
+    if (!value || *value < 0)
+      throw CLI::ValidationError(option, "'" + text + "' is not a number ≥ 0 or NAME=NUMBER");
     return {"", *value};
   }
   try {
     const NamedNumber named = parse_named_number(text, {option, 0});
-    if (named.value < 0) throw CLI::ValidationError(option, "'" + text + "': the number must be ≥ 0");
+    if (named.value < 0)
+      throw CLI::ValidationError(option, "'" + text + "': the number must be ≥ 0");
     return {named.name, named.value};
   } catch (const Error& e) {
     throw CLI::ValidationError(option, e.what());
   }
 }
 
-CLI::Option* add_muscle_values(CLI::App& app, const std::string& name, std::vector<MuscleValue>& values,
-                               const std::string& help) {
+CLI::Option* add_muscle_values(CLI::App& app, const std::string& name,
+                               std::vector<MuscleValue>& values, const std::string& help) {
   return app.add_option_function<std::vector<std::string>>(
       name,
       [&values, name](const std::vector<std::string>& texts) {
@@ -68,22 +73,27 @@ CLI::Option* add_muscle_values(CLI::App& app, const std::string& name, std::vect
 CLI::Option* add_input_unit(CLI::App& app, std::optional<std::string>& unit) {
   return app
       .add_option("--input-unit", unit,
-                  "length unit of the inputs' numbers: m, cm or mm (default: what the file declares, else its "
-                  "format's: cm for .bdy, .jnt/.mus/.end, BVH, FBX and .vec (Maya's and the thesis's unit), m for "
+                  "length unit of the inputs' numbers: m, cm or mm (default: what the file "
+                  "declares, else its "
+                  "format's: cm for .bdy, .jnt/.mus/.end, BVH, FBX and .vec (Maya's and the "
+                  "thesis's unit), m for "
                   "glTF, OBJ/OFF/PLY/STL, MJCF and .mot)")
       ->check(CLI::IsMember({"m", "cm", "mm"}));
 }
 
 CLI::Option* add_output_unit(CLI::App& app, std::string& unit) {
-  return app.add_option("--output-unit", unit, "length unit of the vector chains written: m, cm or mm")
+  return app
+      .add_option("--output-unit", unit, "length unit of the vector chains written: m, cm or mm")
       ->check(CLI::IsMember({"m", "cm", "mm"}));
 }
 
 CLI::Option* add_frame_rate(CLI::App& app, std::optional<double>& rate) {
   return app
       .add_option("--frame-rate", rate,
-                  "frames per second of the motion made (default: the input's; mocap-to-vectors resamples to it, "
-                  "slerping rotations, and samples glTF and FBX curves at 30 without it; simulate: its --motion's, "
+                  "frames per second of the motion made (default: the input's; mocap-to-vectors "
+                  "resamples to it, "
+                  "slerping rotations, and samples glTF and FBX curves at 30 without it; simulate: "
+                  "its --motion's, "
                   "else 30)")
       ->check(kPositive);
 }
@@ -92,46 +102,55 @@ CLI::Option* add_muscle_model(CLI::App& app, MuscleModel& model) {
   return add_choice(
       app, "--muscle-model", model, muscle_model_names(),
       [](const std::string& text, MuscleModel& value) { value = *parse_muscle_model(text); },
-      "muscle force model: via-point (tension along the path, equal and opposite, each tendon held at its rest moment "
-      "arm where it crosses a joint), straight (the same with straight segments only) or thesis (eq. 4.12)",
+      "muscle force model: via-point (tension along the path, equal and opposite, each tendon held "
+      "at its rest moment "
+      "arm where it crosses a joint), straight (the same with straight segments only) or thesis "
+      "(eq. 4.12)",
       muscle_model_name(model));
 }
 
 CLI::Option* add_muscle_force(CLI::App& app, std::vector<MuscleValue>& forces) {
-  return add_muscle_values(app, "--force", forces,
-                           "force magnitude F of the muscles, newtons: F for every muscle, or NAME=F for one muscle "
-                           "(group, MJCF actuator) (repeatable; default: each muscle's own: the rig's, or for "
-                           "rig-import the input's)");
+  return add_muscle_values(
+      app, "--force", forces,
+      "force magnitude F of the muscles, newtons: F for every muscle, or NAME=F for one muscle "
+      "(group, MJCF actuator) (repeatable; default: each muscle's own: the rig's, or for "
+      "rig-import the input's)");
 }
 
 CLI::Option* add_force_scale(CLI::App& app, std::vector<MuscleValue>& scales) {
-  return add_muscle_values(app, "--force-scale", scales,
-                           "factor on the muscles' forces: K for every muscle, or NAME=K for one, on top of K "
-                           "(repeatable)");
+  return add_muscle_values(
+      app, "--force-scale", scales,
+      "factor on the muscles' forces: K for every muscle, or NAME=K for one, on top of K "
+      "(repeatable)");
 }
 
 void add_base_and_start(CLI::App& app, BaseReference& base, StartPose& start) {
   add_choice(
       app, "--base", base, base_reference_names(),
       [](const std::string& text, BaseReference& value) { parse_base_reference(text, value); },
-      "how the motion's first chain moves the kinematic base: first-frame (it starts at rest and follows the "
-      "capture's changes: a capture of another skeleton) or rig-rest (the capture is this rig's own, mocap-to-vectors "
+      "how the motion's first chain moves the kinematic base: first-frame (it starts at rest and "
+      "follows the "
+      "capture's changes: a capture of another skeleton) or rig-rest (the capture is this rig's "
+      "own, mocap-to-vectors "
       "--rig: the base goes where the capture has it)",
       base_reference_name(base));
   add_choice(
       app, "--start", start, start_pose_names(),
       [](const std::string& text, StartPose& value) { parse_start_pose(text, value); },
-      "where a replay of a motion starts: captured (at rest in the clip's first pose: the rig's joint angles whose "
+      "where a replay of a motion starts: captured (at rest in the clip's first pose: the rig's "
+      "joint angles whose "
       "chain points as the clip's first frame does) or rest (the rig's rest pose)",
       start_pose_name(start));
 }
 
 CLI::Option* add_substeps(CLI::App& app, int& substeps) {
-  return app.add_option("--substeps", substeps, "physics steps per frame")->check(CLI::Range(1, 100000));
+  return app.add_option("--substeps", substeps, "physics steps per frame")
+      ->check(CLI::Range(1, 100000));
 }
 
 CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed) {
-  return app.add_option("--seed", seed, "random seed (0 to 2^64 - 1): the same seed gives the same run");
+  return app.add_option("--seed", seed,
+                        "random seed (0 to 2^64 - 1): the same seed gives the same run");
 }
 
 CLI::Option* add_quiet(CLI::App& app, bool& quiet) {
@@ -151,27 +170,33 @@ CLI::Option* add_chains(CLI::App& app, std::vector<std::vector<std::string>>& ch
           }
         }
       },
-      "joints of one chain, root first, comma-separated (repeatable); the last vector ends at the last joint's End "
-      "Site or end effector where it has one (simulate's default: per end effector the chain from its linkID joint)");
+      "joints of one chain, root first, comma-separated (repeatable); the last vector ends at the "
+      "last joint's End "
+      "Site or end effector where it has one (simulate's default: per end effector the chain from "
+      "its linkID joint)");
 }
 
 void add_hull_options(CLI::App& app, double& density, std::optional<int>& max_vertices) {
-  app.add_option("--density", density, "density of the bones' hulls, kg/m³ (bone: about 1900)")->check(kPositive);
+  app.add_option("--density", density, "density of the bones' hulls, kg/m³ (bone: about 1900)")
+      ->check(kPositive);
   app.add_option("--max-vertices", max_vertices,
-                 "hulls of at most N vertices that still enclose every input point (the exact hull when it has no "
+                 "hulls of at most N vertices that still enclose every input point (the exact hull "
+                 "when it has no "
                  "more); mass properties stay those of the exact hull (default: no limit)")
       ->check(CLI::Range(4, std::numeric_limits<int>::max()).description("N >= 4"));
 }
 
 CLI::Option* add_report(CLI::App& app, std::string& path) {
-  return app.add_option("--report", path,
-                        "also a plain-text report of the run (formats/reports.md; rig-import: what the import kept, "
-                        "left out and moved; simulate: how closely the replay tracks --motion)");
+  return app.add_option(
+      "--report", path,
+      "also a plain-text report of the run (formats/reports.md; rig-import: what the import kept, "
+      "left out and moved; simulate: how closely the replay tracks --motion)");
 }
 
 CLI::Option* add_plot(CLI::App& app, std::string& path) {
   return app.add_option("--plot", path,
-                        "also a plot of the run (.svg; simulate: each muscle's activation over time; train-controller: "
+                        "also a plot of the run (.svg; simulate: each muscle's activation over "
+                        "time; train-controller: "
                         "the fitness over the generations)");
 }
 

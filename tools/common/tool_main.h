@@ -25,9 +25,11 @@ class HelpFormatter : public CLI::Formatter {
  public:
   std::string make_option(const CLI::Option* option, bool is_positional) const override {
     std::string help = CLI::Formatter::make_option(option, is_positional);
-    const std::size_t name = 2 + make_option_name(option, is_positional).size() + make_option_opts(option).size();
+    const std::size_t name =
+        2 + make_option_name(option, is_positional).size() + make_option_opts(option).size();
     const std::size_t width = get_column_width();
-    if (name + 1 == width && !make_option_desc(option).empty()) help.replace(name, 1, "\n" + std::string(width, ' '));
+    if (name + 1 == width && !make_option_desc(option).empty())
+      help.replace(name, 1, "\n" + std::string(width, ' '));
     return help;
   }
 
@@ -37,7 +39,8 @@ class HelpFormatter : public CLI::Formatter {
   std::string make_expanded(const CLI::App* sub) const override {
     if (sub->get_name().empty()) return CLI::Formatter::make_expanded(sub);
     std::string out = "\n" + sub->get_name() + ": " + sub->get_description() + "\n";
-    for (const CLI::Option* option : sub->get_options([](const CLI::Option* o) { return o->get_positional(); })) {
+    for (const CLI::Option* option :
+         sub->get_options([](const CLI::Option* o) { return o->get_positional(); })) {
       out += make_option(option, true);
     }
     auto options_of = [this](const CLI::App* app) {
@@ -50,8 +53,10 @@ class HelpFormatter : public CLI::Formatter {
       return options;
     };
     out += options_of(sub);
-    for (const CLI::App* group : sub->get_subcommands([](const CLI::App* s) { return s->get_name().empty(); })) {
-      out += "\n" + sub->get_name() + ", " + group->get_group() + " (" + group->get_description() + "):\n";
+    for (const CLI::App* group :
+         sub->get_subcommands([](const CLI::App* s) { return s->get_name().empty(); })) {
+      out += "\n" + sub->get_name() + ", " + group->get_group() + " (" + group->get_description() +
+             "):\n";
       out += options_of(group);
     }
     return out;
@@ -75,7 +80,8 @@ int run_tool(int argc, char** argv, const std::string& name, const std::string& 
   } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << name << ": " << e.what() << "\n" << name << ": run '" << name << " --help' for the options\n";
+    std::cerr << name << ": " << e.what() << "\n"
+              << name << ": run '" << name << " --help' for the options\n";
     return 2;
   }
   try {

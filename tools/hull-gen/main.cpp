@@ -18,13 +18,16 @@ struct Args {
 
 void Configure(CLI::App& app, Args& args) {
   sinew::HullRequest& r = args.request;
-  app.add_option("inputs", r.inputs,
-                 std::string("bone meshes, by extension: ") + sinew::kMeshExtensions +
-                     ". .bdy: one bone per OBJECT, named by NAME ('-': a .bdy on standard input); "
-                     ".obj/.off/.ply/.stl: one bone named after the file; .gltf/.glb: one bone per node "
-                     "with a mesh, named after the node, in world space")
+  app.add_option(
+         "inputs", r.inputs,
+         std::string("bone meshes, by extension: ") + sinew::kMeshExtensions +
+             ". .bdy: one bone per OBJECT, named by NAME ('-': a .bdy on standard input); "
+             ".obj/.off/.ply/.stl: one bone named after the file; .gltf/.glb: one bone per node "
+             "with a mesh, named after the node, in world space")
       ->required();
-  app.add_option("-o,--output", r.output, "hulls file to write, lengths in metres ('-': standard output)")->required();
+  app.add_option("-o,--output", r.output,
+                 "hulls file to write, lengths in metres ('-': standard output)")
+      ->required();
   sinew::add_hull_options(app, r.options.density, args.max_vertices);
   sinew::add_old_spelling(app, "--unit", sinew::add_input_unit(app, r.input_unit));
 }
@@ -38,6 +41,6 @@ int Run(Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return sinew::run_tool<Args>(argc, argv, "hull-gen", "Convex hull and mass properties of each bone mesh.",
-                               Configure, Run);
+  return sinew::run_tool<Args>(
+      argc, argv, "hull-gen", "Convex hull and mass properties of each bone mesh.", Configure, Run);
 }

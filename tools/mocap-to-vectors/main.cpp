@@ -27,35 +27,47 @@ struct Args {
 void Configure(CLI::App& app, Args& args) {
   sinew::ConvertRequest& r = args.request;
   app.add_option("input", r.input,
-                 "motion: .bvh, .gltf/.glb, .fbx, .vec/.trn (thesis motion format), or .mot/.sto joint angles (with --rig); "
+                 "motion: .bvh, .gltf/.glb, .fbx, .vec/.trn (thesis motion format), or .mot/.sto "
+                 "joint angles (with --rig); "
                  "'-': standard input (with --format)")
       ->required();
   app.add_option("--format", r.conversion.format,
-                 "the input's format, as its extension would say it (default: the extension's; standard input: "
+                 "the input's format, as its extension would say it (default: the extension's; "
+                 "standard input: "
                  "bvh, vec, trn, mot or sto)")
       ->check(CLI::IsMember({"bvh", "gltf", "glb", "fbx", "vec", "trn", "mot", "sto"}));
-  app.add_option("-o,--output", r.output, "vector file to write ('-': standard output)")->required();
+  app.add_option("-o,--output", r.output, "vector file to write ('-': standard output)")
+      ->required();
   sinew::add_chains(app, r.conversion.options.chains);
-  app.add_option("--first-frame", args.first_frame, "first input frame to keep, from 1 (default: the first)")
+  app.add_option("--first-frame", args.first_frame,
+                 "first input frame to keep, from 1 (default: the first)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--last-frame", args.last_frame, "last input frame to keep (default: the last)")->check(CLI::PositiveNumber);
-  app.add_option("--mirror", args.mirror, "reflect the motion in the plane normal to this axis (a capture of the other hand)")
+  app.add_option("--last-frame", args.last_frame, "last input frame to keep (default: the last)")
+      ->check(CLI::PositiveNumber);
+  app.add_option(
+         "--mirror", args.mirror,
+         "reflect the motion in the plane normal to this axis (a capture of the other hand)")
       ->check(CLI::IsMember({"x", "y", "z"}));
   sinew::add_old_spelling(app, "--fps", sinew::add_frame_rate(app, args.frame_rate));
   sinew::add_old_spelling(app, "--unit", sinew::add_input_unit(app, args.input_unit));
   sinew::add_output_unit(app, r.output_unit);
   app.add_option("--map", args.map, "joint-name map file: chain names to the input's joint names");
-  app.add_option("--animation", r.conversion.animation, "glTF or FBX animation to read: its name or index (default: the first)");
+  app.add_option("--animation", r.conversion.animation,
+                 "glTF or FBX animation to read: its name or index (default: the first)");
   app.add_option("--rig", r.conversion.rig,
-                 "rig (.rig): .mot/.sto joint angles drive it; any other motion is fitted onto it frame by frame "
-                 "(inverse kinematics), and the chains written are the rig's; --chain then names the rig's joints, "
+                 "rig (.rig): .mot/.sto joint angles drive it; any other motion is fitted onto it "
+                 "frame by frame "
+                 "(inverse kinematics), and the chains written are the rig's; --chain then names "
+                 "the rig's joints, "
                  "found in a skeleton through --map");
   CLI::Option* ik = app.add_option("--ik", r.ik,
-                 "with --rig and motion that is not joint angles: also write the fitted joint coordinates (.mot, "
-                 "degrees), which mocap-to-vectors --rig reads back");
-  CLI::Option* ik_errors = app.add_option("--ik-errors", r.ik_errors,
-                 "with --rig and motion that is not joint angles: also write each frame's fit residual (.sto: "
-                 "direction_rms_deg, direction_max_deg, points_rms_mm)");
+                                   "with --rig and motion that is not joint angles: also write the "
+                                   "fitted joint coordinates (.mot, "
+                                   "degrees), which mocap-to-vectors --rig reads back");
+  CLI::Option* ik_errors = app.add_option(
+      "--ik-errors", r.ik_errors,
+      "with --rig and motion that is not joint angles: also write each frame's fit residual (.sto: "
+      "direction_rms_deg, direction_max_deg, points_rms_mm)");
   ik->needs("--rig");
   ik_errors->needs("--rig");
 }
@@ -70,7 +82,8 @@ int Run(Args& args) {
   if (!args.mirror.empty()) options.mirror_axis = args.mirror[0] - 'x';
   request.conversion.unit = args.input_unit.value_or("");
   const sinew::ConvertResult result = sinew::convert_motion(request);
-  for (const std::string& warning : result.warnings) std::cerr << "mocap-to-vectors: " << warning << "\n";
+  for (const std::string& warning : result.warnings)
+    std::cerr << "mocap-to-vectors: " << warning << "\n";
   sinew::write_files_atomically(result.files);
   return 0;
 }
@@ -79,5 +92,6 @@ int Run(Args& args) {
 
 int main(int argc, char** argv) {
   return sinew::run_tool<Args>(argc, argv, "mocap-to-vectors",
-                               "Per-frame vector chains (thesis appendix C) from skeletal motion.", Configure, Run);
+                               "Per-frame vector chains (thesis appendix C) from skeletal motion.",
+                               Configure, Run);
 }

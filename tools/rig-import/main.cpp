@@ -41,29 +41,39 @@ struct Args {
 // Returns the --force option (the thesis way in keeps an old spelling of it).
 CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s) {
   app.add_option("-o,--output", s.output, "rig file to write ('-': standard output)")->required();
-  app.add_option("--name", s.name, "the rig's name (default: the output file's name without extension)");
+  app.add_option("--name", s.name,
+                 "the rig's name (default: the output file's name without extension)");
   app.add_option("--root", s.root,
-                 "root body (default: thesis, of the .end's linkID joint the body farther from its endlink; MJCF, the "
+                 "root body (default: thesis, of the .end's linkID joint the body farther from its "
+                 "endlink; MJCF, the "
                  "hand's base: where the fingers meet, up to the first body with joints)");
   app.add_option("--kinematic", s.kinematic,
-                 "kinematic bodies, moved only by their animation: NAME,NAME... or 'none' (default: the root and every "
+                 "kinematic bodies, moved only by their animation: NAME,NAME... or 'none' "
+                 "(default: the root and every "
                  "body welded to it)")
       ->delimiter(',');
   app.add_option("--limit", s.joint_limits,
-                 "JOINT.AXIS=LO:HI (degrees; metres for translations) or JOINT.AXIS=free: overrides the default limits "
+                 "JOINT.AXIS=LO:HI (degrees; metres for translations) or JOINT.AXIS=free: "
+                 "overrides the default limits "
                  "(eq. 4.1-4.4, or the MJCF's ranges) (repeatable; wins over --limits)");
-  app.add_option("--limits", s.limits, "limits file (formats/limits.md) of per-joint limits, stiffness, damping");
+  app.add_option("--limits", s.limits,
+                 "limits file (formats/limits.md) of per-joint limits, stiffness, damping");
   app.add_option("--stiffness", s.stiffness,
-                 "joint spring stiffness of every rotation axis, N·m/rad (default: thesis 0.02; MJCF by the joint's "
+                 "joint spring stiffness of every rotation axis, N·m/rad (default: thesis 0.02; "
+                 "MJCF by the joint's "
                  "place along its finger, 0.1, 0.05, 0.02)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--damping", s.damping, "joint damping of every rotation axis, N·m·s/rad")->check(CLI::NonNegativeNumber);
-  app.add_option("--joint-stiffness", s.joint_stiffness, "JOINT=K: one joint's stiffness, N·m/rad (repeatable)");
-  app.add_option("--joint-damping", s.joint_damping, "JOINT=C: one joint's damping, N·m·s/rad (repeatable)");
+  app.add_option("--damping", s.damping, "joint damping of every rotation axis, N·m·s/rad")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--joint-stiffness", s.joint_stiffness,
+                 "JOINT=K: one joint's stiffness, N·m/rad (repeatable)");
+  app.add_option("--joint-damping", s.joint_damping,
+                 "JOINT=C: one joint's damping, N·m·s/rad (repeatable)");
   CLI::Option* force = sinew::add_muscle_force(app, s.forces);
   sinew::add_force_scale(app, s.force_scales);
-  app.add_option("--locator-tolerance", s.locator_tolerance,
-                 "how far outside its hull a locator's foot may lie, as a fraction of the hull's size")
+  app.add_option(
+         "--locator-tolerance", s.locator_tolerance,
+         "how far outside its hull a locator's foot may lie, as a fraction of the hull's size")
       ->check(CLI::NonNegativeNumber);
   return force;
 }
@@ -71,48 +81,71 @@ CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s) {
 void Configure(CLI::App& app, Args& args) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print the help of every subcommand and exit");
-  app.footer("Two ways in: 'rig-import thesis' from the thesis's files, 'rig-import mjcf' from a MuJoCo model "
-             "(formats/rig.md). 'rig-import SUBCOMMAND --help' lists each one's options.");
-  CLI::App* thesis = app.add_subcommand("thesis", "a rig from hull-gen's hulls and the thesis's .jnt, .mus and .end files");
+  app.footer(
+      "Two ways in: 'rig-import thesis' from the thesis's files, 'rig-import mjcf' from a MuJoCo "
+      "model "
+      "(formats/rig.md). 'rig-import SUBCOMMAND --help' lists each one's options.");
+  CLI::App* thesis = app.add_subcommand(
+      "thesis", "a rig from hull-gen's hulls and the thesis's .jnt, .mus and .end files");
   args.thesis_command = thesis;
-  sinew::add_old_spelling(*thesis, "--default-force", add_rig_settings(*thesis, args.thesis_settings));
-  thesis->add_option("--hulls", args.thesis.hulls, "hulls file (hull-gen's output): the bodies, named as in the .bdy")->required();
+  sinew::add_old_spelling(*thesis, "--default-force",
+                          add_rig_settings(*thesis, args.thesis_settings));
+  thesis
+      ->add_option("--hulls", args.thesis.hulls,
+                   "hulls file (hull-gen's output): the bodies, named as in the .bdy")
+      ->required();
   thesis->add_option("--joints", args.thesis.joints, "joint file (.jnt, appendix C)")->required();
-  thesis->add_option("--muscles", args.thesis.muscles, "muscle locator file (.mus, appendix C)")->required();
-  thesis->add_option("--end", args.thesis.end, "end-effector file (.end, appendix C); also tells the root body");
-  thesis->add_option("--mjcf-out", args.thesis.mjcf_out, "also the rig as MuJoCo XML (checked by loading it in MuJoCo)");
+  thesis->add_option("--muscles", args.thesis.muscles, "muscle locator file (.mus, appendix C)")
+      ->required();
+  thesis->add_option("--end", args.thesis.end,
+                     "end-effector file (.end, appendix C); also tells the root body");
+  thesis->add_option("--mjcf-out", args.thesis.mjcf_out,
+                     "also the rig as MuJoCo XML (checked by loading it in MuJoCo)");
   sinew::add_old_spelling(*thesis, "--unit", sinew::add_input_unit(*thesis, args.input_unit));
-  thesis->add_flag("--couple-dip-pip", args.thesis.options.couple_dip_pip, "hold each DIP flexion at 2/3 of its PIP's (eq. 4.7)");
-  thesis->add_option("--height", args.thesis.options.default_height,
-                     "height of locators without a height= line, metres: the tendon runs this far off the bone")
+  thesis->add_flag("--couple-dip-pip", args.thesis.options.couple_dip_pip,
+                   "hold each DIP flexion at 2/3 of its PIP's (eq. 4.7)");
+  thesis
+      ->add_option("--height", args.thesis.options.default_height,
+                   "height of locators without a height= line, metres: the tendon runs this far "
+                   "off the bone")
       ->check(CLI::NonNegativeNumber);
 
-  CLI::App* mjcf = app.add_subcommand("mjcf", "a rig from a MuJoCo model (MJCF): its bodies, joints and muscles");
+  CLI::App* mjcf = app.add_subcommand(
+      "mjcf", "a rig from a MuJoCo model (MJCF): its bodies, joints and muscles");
   add_rig_settings(*mjcf, args.mjcf_settings);
   mjcf->add_option("model", args.mjcf.model, "the MuJoCo model (.xml)")->required();
   sinew::add_hull_options(*mjcf, args.mjcf.options.hull.density, args.max_vertices);
-  mjcf->add_option("--inertia", args.inertia, "mass properties from the meshes' hulls at --density, or the model's own inertials")
+  mjcf->add_option(
+          "--inertia", args.inertia,
+          "mass properties from the meshes' hulls at --density, or the model's own inertials")
       ->check(CLI::IsMember({"mesh", "model"}));
   mjcf->add_option("--wrap-pose", args.wrap_pose,
-                   "pose at which a tendon's contact points with wrapping geoms become via points: rest (qpos0) or mid "
+                   "pose at which a tendon's contact points with wrapping geoms become via points: "
+                   "rest (qpos0) or mid "
                    "(every limited joint at mid-range)")
       ->check(CLI::IsMember({"rest", "mid"}));
   mjcf->add_option("--fingers", args.mjcf.options.fingers,
-                   "BODY,BODY...: keep only the fingers holding these bodies (and the base); the muscles over the others "
+                   "BODY,BODY...: keep only the fingers holding these bodies (and the base); the "
+                   "muscles over the others "
                    "are left out (default: every finger)")
       ->delimiter(',');
   mjcf->add_option("--end-effector", args.end_effectors,
-                   "BODY[:SITE],...: bodies carrying an end effector each, one chain each in the order given "
-                   "(repeatable), at SITE (on BODY or a body welded to it), else at BODY's one site that no tendon uses "
+                   "BODY[:SITE],...: bodies carrying an end effector each, one chain each in the "
+                   "order given "
+                   "(repeatable), at SITE (on BODY or a body welded to it), else at BODY's one "
+                   "site that no tendon uses "
                    "(a fingertip site), else at its hull vertex farthest from its joint")
       ->delimiter(',')
       ->check([](const std::string& end) {
         const std::size_t colon = end.find(':');
-        return end.empty() || colon == 0 || colon + 1 == end.size() ? "'" + end + "' is not BODY or BODY:SITE" : "";
+        return end.empty() || colon == 0 || colon + 1 == end.size()
+                   ? "'" + end + "' is not BODY or BODY:SITE"
+                   : "";
       });
   sinew::add_report(*mjcf, args.mjcf.report);
   mjcf->add_option("--tendon-check", args.mjcf.tendon_check,
-                   "a joint-angle table (.mot, MuJoCo joint names, radians) over which --report compares each muscle's "
+                   "a joint-angle table (.mot, MuJoCo joint names, radians) over which --report "
+                   "compares each muscle's "
                    "length with MuJoCo's own tendon's")
       ->needs("--report");
 }
@@ -131,15 +164,19 @@ std::optional<std::vector<std::string>> kinematic_bodies(const RigSettings& s) {
 std::vector<sinew::JointSetting> joint_settings(const RigSettings& s) {
   std::vector<sinew::JointSetting> settings;
   using Kind = sinew::JointSetting::Kind;
-  for (const std::string& text : s.joint_stiffness) settings.push_back(sinew::parse_joint_spring(Kind::Stiffness, text, {"--joint-stiffness", 0}));
-  for (const std::string& text : s.joint_damping) settings.push_back(sinew::parse_joint_spring(Kind::Damping, text, {"--joint-damping", 0}));
-  for (const std::string& text : s.joint_limits) settings.push_back(sinew::parse_joint_limit(text, {"--limit", 0}));
+  for (const std::string& text : s.joint_stiffness)
+    settings.push_back(sinew::parse_joint_spring(Kind::Stiffness, text, {"--joint-stiffness", 0}));
+  for (const std::string& text : s.joint_damping)
+    settings.push_back(sinew::parse_joint_spring(Kind::Damping, text, {"--joint-damping", 0}));
+  for (const std::string& text : s.joint_limits)
+    settings.push_back(sinew::parse_joint_limit(text, {"--limit", 0}));
   return settings;
 }
 
 std::vector<sinew::MuscleForce> named_forces(const RigSettings& s) {
   std::vector<sinew::MuscleForce> forces;
-  for (const auto& [name, newtons] : sinew::each_muscle(s.forces)) forces.push_back({name, newtons, {"--force", 0}});
+  for (const auto& [name, newtons] : sinew::each_muscle(s.forces))
+    forces.push_back({name, newtons, {"--force", 0}});
   return forces;
 }
 
@@ -170,12 +207,14 @@ int Run(Args& args) {
   sinew::MjcfImportRequest& r = args.mjcf;
   r.output = s.output;
   r.limits = s.limits;
-  r.wrap_reference = args.wrap_pose == "rest" ? sinew::WrapReference::Rest : sinew::WrapReference::MidRange;
+  r.wrap_reference =
+      args.wrap_pose == "rest" ? sinew::WrapReference::Rest : sinew::WrapReference::MidRange;
   sinew::MjcfRigOptions& o = r.options;
   o.name = rig_name(s);
   o.root = s.root;
   o.kinematic = kinematic_bodies(s);
-  o.inertia = args.inertia == "model" ? sinew::MjcfRigOptions::Inertia::Model : sinew::MjcfRigOptions::Inertia::Mesh;
+  o.inertia = args.inertia == "model" ? sinew::MjcfRigOptions::Inertia::Model
+                                      : sinew::MjcfRigOptions::Inertia::Mesh;
   o.hull.max_vertices = args.max_vertices.value_or(0);
   o.stiffness = s.stiffness;
   o.damping = s.damping;
@@ -187,7 +226,8 @@ int Run(Args& args) {
   o.force_scales_source = {"--force-scale", 0};
   for (const std::string& end : args.end_effectors) {
     const std::size_t colon = end.find(':');
-    o.end_effectors.push_back({end.substr(0, colon), colon == std::string::npos ? "" : end.substr(colon + 1)});
+    o.end_effectors.push_back(
+        {end.substr(0, colon), colon == std::string::npos ? "" : end.substr(colon + 1)});
   }
   o.locator_tolerance = s.locator_tolerance;
   sinew::write_files_atomically(sinew::import_mjcf_rig(r));

@@ -28,19 +28,26 @@ struct Args {
 void Configure(CLI::App& app, Args& args) {
   sinew::SimulateRequest& r = args.request;
   app.add_option("rig", r.rig, "rig file (.rig, rig-import's output)")->required();
-  CLI::Option_group* drive = app.add_option_group("Muscle drive", "what activates the muscles: exactly one of");
+  CLI::Option_group* drive =
+      app.add_option_group("Muscle drive", "what activates the muscles: exactly one of");
   drive->add_option("--activations", r.activations,
                     "activation table (.sto: time, then a <muscle>.activation column per muscle; "
                     "what --activations-out writes)");
-  drive->add_option("--activate", args.activate, "NAME=a: a muscle held at activation a (repeatable)");
-  drive->add_option("--network", r.networks,
-                    "controller network (.net; needs --motion); repeatable: each file's chains follow those of the "
-                    "files before it (five one-finger networks drive a five-chain motion's chains 0-4 in order), "
-                    "its muscles by name");
+  drive->add_option("--activate", args.activate,
+                    "NAME=a: a muscle held at activation a (repeatable)");
+  drive->add_option(
+      "--network", r.networks,
+      "controller network (.net; needs --motion); repeatable: each file's chains follow those of "
+      "the "
+      "files before it (five one-finger networks drive a five-chain motion's chains 0-4 in order), "
+      "its muscles by name");
   drive->require_option(1);
   app.add_option("--motion", r.motion,
-                 "motion (.vec): its frames and frame time, and its base, which moves the rig's kinematic root");
-  app.add_option("-o,--output", r.output, "replayed motion as vector chains (.vec) ('-': standard output)")->required();
+                 "motion (.vec): its frames and frame time, and its base, which moves the rig's "
+                 "kinematic root");
+  app.add_option("-o,--output", r.output,
+                 "replayed motion as vector chains (.vec) ('-': standard output)")
+      ->required();
   sinew::add_report(app, r.report);
   sinew::add_base_and_start(app, r.base, r.start);
   app.add_option("--bvh", r.bvh, "also the replay on the rig's skeleton (.bvh, centimetres)");
@@ -48,23 +55,30 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--activations-out", r.activations_out, "also the activations per frame (.sto)");
   sinew::add_plot(app, r.plot);
   app.add_option("--tip-path", r.tip_path, "also every end effector's position per frame (.csv)");
-  app.add_option("--duration", r.duration, "seconds to simulate (default: the motion's length, else the table's last time, else 1)")
+  app.add_option(
+         "--duration", r.duration,
+         "seconds to simulate (default: the motion's length, else the table's last time, else 1)")
       ->check(CLI::PositiveNumber);
   sinew::add_frame_rate(app, r.frame_rate);
   sinew::add_substeps(app, r.physics.substeps);
   sinew::add_old_spelling(app, "--model", sinew::add_muscle_model(app, r.model));
   sinew::add_muscle_force(app, args.forces);
   sinew::add_force_scale(app, args.force_scales);
-  app.add_option("--force-scale-curves", r.force_scale_curves,
-                 "table (.sto) of force scales over time, a <muscle> column per muscle scaled (retiming)");
-  app.add_option("--disable", r.drive.disabled, "a disconnected muscle: its activation is 0 (repeatable)");
-  app.add_option("--noise", r.drive.noise, "standard deviation of Gaussian noise on every activation, each frame")
+  app.add_option(
+      "--force-scale-curves", r.force_scale_curves,
+      "table (.sto) of force scales over time, a <muscle> column per muscle scaled (retiming)");
+  app.add_option("--disable", r.drive.disabled,
+                 "a disconnected muscle: its activation is 0 (repeatable)");
+  app.add_option("--noise", r.drive.noise,
+                 "standard deviation of Gaussian noise on every activation, each frame")
       ->check(CLI::NonNegativeNumber);
   sinew::add_seed(app, args.seed);
   app.add_flag("--no-gravity", args.no_gravity, "simulate without gravity");
-  app.add_flag("--collisions", r.physics.collisions, "let the bones of the finger collide (those not joined to each other)");
+  app.add_flag("--collisions", r.physics.collisions,
+               "let the bones of the finger collide (those not joined to each other)");
   sinew::add_quiet(app, args.quiet);
-  app.add_option("--armature", r.physics.armature, "inertia added to every joint coordinate, kg·m²")->check(CLI::NonNegativeNumber);
+  app.add_option("--armature", r.physics.armature, "inertia added to every joint coordinate, kg·m²")
+      ->check(CLI::NonNegativeNumber);
   sinew::add_chains(app, r.chains);
   sinew::add_old_spelling(app, "--unit", sinew::add_output_unit(app, r.output_unit));
 }
@@ -100,5 +114,6 @@ int Run(Args& args) {
 
 int main(int argc, char** argv) {
   return sinew::run_tool<Args>(argc, argv, "simulate",
-                               "Replay a rig driven by its muscles in the physics engine (MuJoCo).", Configure, Run);
+                               "Replay a rig driven by its muscles in the physics engine (MuJoCo).",
+                               Configure, Run);
 }

@@ -19,7 +19,8 @@ namespace {
 struct Args {
   sinew::TrainRequest request;
   std::string optimizer = sinew::optimizer_name(sinew::training_evolution_settings().optimizer);
-  std::string cma_covariance = sinew::covariance_name(sinew::training_evolution_settings().cma_covariance);
+  std::string cma_covariance =
+      sinew::covariance_name(sinew::training_evolution_settings().cma_covariance);
   std::string inputs = "pose";
   std::string pose_space = "auto";
   std::string input_scaling = "standardize";
@@ -31,22 +32,30 @@ struct Args {
 void Configure(CLI::App& app, Args& args) {
   sinew::TrainRequest& r = args.request;
   app.add_option("rig", r.rig, "rig file (.rig, rig-import's output)")->required();
-  app.add_option("motions", r.motions, "captured motions to train on (.vec, mocap-to-vectors's output)")->required();
+  app.add_option("motions", r.motions,
+                 "captured motions to train on (.vec, mocap-to-vectors's output)")
+      ->required();
   app.add_option("-o,--output", r.output, "network file to write (.net): the best controller");
 
-  app.add_option("--optimizer", args.optimizer, "ga: the thesis's GA / evolution strategy; cmaes: CMA-ES")
+  app.add_option("--optimizer", args.optimizer,
+                 "ga: the thesis's GA / evolution strategy; cmaes: CMA-ES")
       ->check(CLI::IsMember({"ga", "cmaes"}));
-  app.add_option("--population", r.evolution.population, "population size (CMA-ES: λ)")->check(CLI::Range(2, 100000));
-  app.add_option("--generations", r.exit.generations, "generations to evaluate in this run")->check(CLI::Range(1, 1000000));
+  app.add_option("--population", r.evolution.population, "population size (CMA-ES: λ)")
+      ->check(CLI::Range(2, 100000));
+  app.add_option("--generations", r.exit.generations, "generations to evaluate in this run")
+      ->check(CLI::Range(1, 1000000));
   sinew::add_seed(app, r.evolution.seed);
-  app.add_option("--threads", r.threads, "evaluation threads (0: every core); any count gives the same result")
+  app.add_option("--threads", r.threads,
+                 "evaluation threads (0: every core); any count gives the same result")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--elite", r.evolution.ga.elite_fraction, "GA: fraction of the population passed on unchanged")
+  app.add_option("--elite", r.evolution.ga.elite_fraction,
+                 "GA: fraction of the population passed on unchanged")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--mutation", r.evolution.ga.mutation_probability,
                  "GA: probability that a gene is mutated (the thesis's run: 0.0175)")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--crossover", r.evolution.ga.crossover_probability, "GA: single-point crossover probability")
+  app.add_option("--crossover", r.evolution.ga.crossover_probability,
+                 "GA: single-point crossover probability")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--init-range", r.evolution.init_range, "initial weights are uniform in ±this")
       ->check(CLI::NonNegativeNumber);
@@ -54,50 +63,69 @@ void Configure(CLI::App& app, Args& args) {
       ->check(CLI::PositiveNumber);
   app.add_option("--sigma-floor", r.evolution.ga.sigma_floor, "GA: least mutation step size")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--cma-covariance", args.cma_covariance, "CMA-ES: full covariance, or diagonal (sep-CMA-ES)")
+  app.add_option("--cma-covariance", args.cma_covariance,
+                 "CMA-ES: full covariance, or diagonal (sep-CMA-ES)")
       ->check(CLI::IsMember({"full", "diagonal"}));
   app.add_option("--cma-eigen-interval", r.evolution.cma_eigen_interval,
                  "CMA-ES: generations between eigendecompositions (0: Hansen's default)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--target-fitness", r.exit.target_fitness, "stop once the best fitness reaches this (fitness is −error)");
-  app.add_option("--stagnation", r.exit.stagnation, "stop after this many generations without improvement (0: never)")
+  app.add_option("--target-fitness", r.exit.target_fitness,
+                 "stop once the best fitness reaches this (fitness is −error)");
+  app.add_option("--stagnation", r.exit.stagnation,
+                 "stop after this many generations without improvement (0: never)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--stagnation-tolerance", r.exit.stagnation_tolerance, "an improvement must exceed this to count")
+  app.add_option("--stagnation-tolerance", r.exit.stagnation_tolerance,
+                 "an improvement must exceed this to count")
       ->check(CLI::NonNegativeNumber);
 
-  app.add_option("--hidden", r.spec.design.hidden, "hidden neurons, per hidden layer (comma-separated; the thesis: 30)")
+  app.add_option("--hidden", r.spec.design.hidden,
+                 "hidden neurons, per hidden layer (comma-separated; the thesis: 30)")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
-  app.add_option("--inputs", args.inputs, "what the network reads: pose vectors, or the end effector (§6.4.2)")
+  app.add_option("--inputs", args.inputs,
+                 "what the network reads: pose vectors, or the end effector (§6.4.2)")
       ->check(CLI::IsMember({"pose", "end-effector"}));
-  app.add_option("--window", r.spec.design.input.window, "frames in the input window (time-series predictor)")
+  app.add_option("--window", r.spec.design.input.window,
+                 "frames in the input window (time-series predictor)")
       ->check(CLI::Range(1, 1000));
-  app.add_option("--spacing", r.spec.design.input.spacing, "frames between the window's frames")->check(CLI::Range(1, 1000));
-  app.add_option("--lead", r.spec.design.input.lead, "frames past t where the window ends (0: the thesis's, ends at t)")
+  app.add_option("--spacing", r.spec.design.input.spacing, "frames between the window's frames")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--lead", r.spec.design.input.lead,
+                 "frames past t where the window ends (0: the thesis's, ends at t)")
       ->check(CLI::Range(0, 1000));
-  app.add_flag("--state-feedback", r.spec.design.input.state_feedback, "also feed the simulated pose back into the network");
-  app.add_flag("--recurrent", r.spec.design.input.recurrent, "also feed the network's previous outputs into its hidden layer");
+  app.add_flag("--state-feedback", r.spec.design.input.state_feedback,
+               "also feed the simulated pose back into the network");
+  app.add_flag("--recurrent", r.spec.design.input.recurrent,
+               "also feed the network's previous outputs into its hidden layer");
   app.add_option("--pose-space", args.pose_space,
-                 "frame of the inputs and the pose objective: the chain root's frame, its root vector's, or the "
+                 "frame of the inputs and the pose objective: the chain root's frame, its root "
+                 "vector's, or the "
                  "world (auto: root-frame where the motion carries root frames, else root-vector)")
       ->check(CLI::IsMember({"auto", "root-frame", "root-vector", "global"}));
   app.add_option("--input-scaling", args.input_scaling,
-                 "the input layer: standardize each input over the training clips (mean 0, deviation 1), or "
+                 "the input layer: standardize each input over the training clips (mean 0, "
+                 "deviation 1), or "
                  "none (inputs passed on as they are)")
       ->check(CLI::IsMember({"standardize", "none"}));
-  app.add_flag("--whole-rig", args.whole_rig, "one network for the whole rig instead of one per finger");
-  app.add_flag("--threshold-genes", r.spec.design.threshold_genes, "evolve the neurons' thresholds too (default: weights only)");
+  app.add_flag("--whole-rig", args.whole_rig,
+               "one network for the whole rig instead of one per finger");
+  app.add_flag("--threshold-genes", r.spec.design.threshold_genes,
+               "evolve the neurons' thresholds too (default: weights only)");
 
-  app.add_option("--pose-weight", r.spec.options.objective.weights.pose, "weight of the pose term (eq. 5.24)")
+  app.add_option("--pose-weight", r.spec.options.objective.weights.pose,
+                 "weight of the pose term (eq. 5.24)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--end-effector-weight", r.spec.options.objective.weights.end_effector,
                  "weight of the end-effector term (eq. 5.30-5.32)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--variety-weight", r.spec.options.objective.weights.variety, "weight of the motion variety penalty (eq. 5.34-5.36)")
+  app.add_option("--variety-weight", r.spec.options.objective.weights.variety,
+                 "weight of the motion variety penalty (eq. 5.34-5.36)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--velocity-weight", r.spec.options.objective.weights.velocity, "weight of the velocity term (§6.5), per rad/s")
+  app.add_option("--velocity-weight", r.spec.options.objective.weights.velocity,
+                 "weight of the velocity term (§6.5), per rad/s")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--variety-offset", r.spec.options.objective.variety_offset, "frame offset d of the variety penalty (eq. 5.34)")
+  app.add_option("--variety-offset", r.spec.options.objective.variety_offset,
+                 "frame offset d of the variety penalty (eq. 5.34)")
       ->check(CLI::Range(1, 100000));
   sinew::add_substeps(app, r.spec.options.physics.substeps);
   sinew::add_base_and_start(app, r.spec.options.base, r.spec.options.start);
@@ -105,23 +133,28 @@ void Configure(CLI::App& app, Args& args) {
   sinew::add_muscle_force(app, args.forces);
   sinew::add_force_scale(app, args.force_scales);
 
-  app.add_option("--population-file", r.population_file, "write the population here (.gao) after every generation");
+  app.add_option("--population-file", r.population_file,
+                 "write the population here (.gao) after every generation");
   app.add_option("--resume", r.resume, "continue the run saved in this population file (.gao)");
   app.add_option("--export-best", r.export_best, "write the best chromosome here (.gas)");
   app.add_option("--baseline", r.baseline,
-                 "also the best constant activations on the clips (the baseline a trained network must beat), as an "
+                 "also the best constant activations on the clips (the baseline a trained network "
+                 "must beat), as an "
                  "activation table (.sto) for simulate --activations");
   app.add_option("--baseline-generations", r.baseline_generations,
-                 "CMA-ES generations (population 16) of the --baseline search (on MyoHand's index finger, 40 left "
+                 "CMA-ES generations (population 16) of the --baseline search (on MyoHand's index "
+                 "finger, 40 left "
                  "its fitness a third worse than 150, where three seeds agree)")
       ->check(CLI::Range(1, 100000));
-  app.add_option("--log", r.log, "write the fitness log here (CSV: best, mean, worst and terms per generation)");
+  app.add_option("--log", r.log,
+                 "write the fitness log here (CSV: best, mean, worst and terms per generation)");
   sinew::add_plot(app, r.plot);
   sinew::add_quiet(app, args.quiet);
   app.add_flag("--print-architecture", r.print_architecture,
                "print the networks' layer sizes and the chromosome size, and stop");
   app.callback([&args] {
-    if (!args.request.print_architecture && args.request.output.empty()) throw CLI::RequiredError("--output");
+    if (!args.request.print_architecture && args.request.output.empty())
+      throw CLI::RequiredError("--output");
   });
 }
 
@@ -154,20 +187,23 @@ int Run(Args& args) {
   double seconds = 0;
   long long evaluations = 0;
   int done = 0;
-  request.on_generation = [&](const sinew::EvolutionState& state, const sinew::GenerationReport& report) {
+  request.on_generation = [&](const sinew::EvolutionState& state,
+                              const sinew::GenerationReport& report) {
     seconds += report.seconds;
     evaluations += report.evaluations;
     ++done;
     const sinew::GenerationRecord& last = state.history.back();
     char line[160];
-    std::snprintf(line, sizeof line, "generation %d  best %.4g  mean %.4g  %.0f evaluations/s  %s left", state.epoch,
+    std::snprintf(line, sizeof line,
+                  "generation %d  best %.4g  mean %.4g  %.0f evaluations/s  %s left", state.epoch,
                   last.best, last.mean, evaluations / std::max(seconds, 1e-9),
                   sinew::duration_text(seconds / done * (request.exit.generations - done)).c_str());
     progress.show(line);
   };
   const sinew::TrainResult result = sinew::train_controller(request);
   progress.finish();
-  for (const std::string& warning : result.warnings) std::cerr << "train-controller: " << warning << "\n";
+  for (const std::string& warning : result.warnings)
+    std::cerr << "train-controller: " << warning << "\n";
   if (request.print_architecture) {
     std::cout << result.architecture;
     return 0;
@@ -175,7 +211,8 @@ int Run(Args& args) {
   sinew::write_files_atomically(result.files);
   if (!args.quiet) {
     std::istringstream lines(result.summary);
-    for (std::string line; std::getline(lines, line);) std::cout << "train-controller: " << line << "\n";
+    for (std::string line; std::getline(lines, line);)
+      std::cout << "train-controller: " << line << "\n";
   }
   return 0;
 }
@@ -183,7 +220,7 @@ int Run(Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return sinew::run_tool<Args>(argc, argv, "train-controller",
-                               "Evolve a controller network that makes the rig reproduce captured motion.", Configure,
-                               Run);
+  return sinew::run_tool<Args>(
+      argc, argv, "train-controller",
+      "Evolve a controller network that makes the rig reproduce captured motion.", Configure, Run);
 }
