@@ -46,5 +46,9 @@ fixtures: build
 realdata: deps
 	@python3 scripts/realdata
 
+# Every C++ file in the repository's style (.clang-format); ctest's format-check fails otherwise.
+format:
+	git ls-files '*.cpp' '*.h' | grep -v '^tests/data/' | xargs clang-format -i
+
 clean:
 	rm -rf $(BUILD) demo

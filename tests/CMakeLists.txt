@@ -38,6 +38,10 @@ foreach(subject forefinger myohand)
   set_tests_properties(integration/capture-routes-${subject} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()
 
+# Every C++ file as clang-format writes it (.clang-format; `make format` applies it).
+add_test(NAME format-check COMMAND sh -c "git ls-files '*.cpp' '*.h' | grep -v '^tests/data/' | xargs clang-format --dry-run -Werror"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # One option vocabulary: no option name with two meanings (help texts) across the tools.
 add_test(NAME options-vocabulary COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/options_vocabulary.py ${CMAKE_BINARY_DIR}/bin)
 

@@ -1,5 +1,5 @@
 #pragma once
-// Text inside XML (MJCF, SVG): the five characters that may not stand as themselves.
+// Text inside XML (MJCF, SVG): the characters that may not stand as themselves there.
 
 #include <string>
 #include <string_view>

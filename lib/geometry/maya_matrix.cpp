@@ -31,15 +31,4 @@ Eigen::Isometry3d isometry_from_maya(const MayaMatrix& matrix, double* scale_out
   return X;
 }
 
-MayaMatrix maya_from_isometry(const Eigen::Isometry3d& X_WF) {
-  MayaMatrix matrix{};
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int k = 0; k < 3; ++k) matrix[4 * axis + k] = X_WF.linear()(k, axis);
-    matrix[4 * axis + 3] = 0;
-  }
-  for (int k = 0; k < 3; ++k) matrix[12 + k] = X_WF.translation()(k);
-  matrix[15] = 1;
-  return matrix;
-}
-
 }  // namespace sinew

@@ -19,9 +19,6 @@ using MayaMatrix = std::array<double, 16>;
 // scale); `scale_out`, when given, receives the block's mean axis length.
 Eigen::Isometry3d isometry_from_maya(const MayaMatrix& matrix, double* scale_out = nullptr);
 
-// The Maya matrix of a rigid transform: isometry_from_maya(maya_from_isometry(X)) == X.
-MayaMatrix maya_from_isometry(const Eigen::Isometry3d& X_WF);
-
 // A frame's axis as Maya stores it: row `axis` (0 = x, 1 = y, 2 = z), not normalised.
 Eigen::Vector3d maya_axis(const MayaMatrix& matrix, int axis);
 

@@ -180,31 +180,33 @@ std::vector<sinew::MuscleForce> named_forces(const RigSettings& s) {
   return forces;
 }
 
-int Run(Args& args) {
-  if (args.thesis_command->parsed()) {
-    const RigSettings& s = args.thesis_settings;
-    sinew::ThesisImportRequest& r = args.thesis;
-    r.output = s.output;
-    r.limits = s.limits;
-    sinew::RigBuildOptions& o = r.options;
-    o.name = rig_name(s);
-    o.metres_per_unit = *sinew::metres_per_unit(args.input_unit.value_or("cm"));
-    o.root = s.root;
-    o.kinematic = kinematic_bodies(s);
-    if (s.stiffness) o.stiffness = *s.stiffness;
-    o.damping = s.damping;
-    o.joint_settings = joint_settings(s);
-    o.default_force = sinew::every_muscle(s.forces).value_or(o.default_force);
-    o.forces = named_forces(s);
-    o.force_scale = sinew::every_muscle(s.force_scales).value_or(1);
-    o.force_scales = sinew::each_muscle(s.force_scales);
-    o.force_scales_source = {"--force-scale", 0};
-    o.locator_tolerance = s.locator_tolerance;
-    sinew::write_files_atomically(sinew::import_thesis_rig(r));
-    return 0;
-  }
+// The request of `rig-import thesis`, from its options.
+sinew::ThesisImportRequest thesis_request(const Args& args) {
+  const RigSettings& s = args.thesis_settings;
+  sinew::ThesisImportRequest r = args.thesis;
+  r.output = s.output;
+  r.limits = s.limits;
+  sinew::RigBuildOptions& o = r.options;
+  o.name = rig_name(s);
+  o.metres_per_unit = *sinew::metres_per_unit(args.input_unit.value_or("cm"));
+  o.root = s.root;
+  o.kinematic = kinematic_bodies(s);
+  if (s.stiffness) o.stiffness = *s.stiffness;
+  o.damping = s.damping;
+  o.joint_settings = joint_settings(s);
+  o.default_force = sinew::every_muscle(s.forces).value_or(o.default_force);
+  o.forces = named_forces(s);
+  o.force_scale = sinew::every_muscle(s.force_scales).value_or(1);
+  o.force_scales = sinew::each_muscle(s.force_scales);
+  o.force_scales_source = {"--force-scale", 0};
+  o.locator_tolerance = s.locator_tolerance;
+  return r;
+}
+
+// The request of `rig-import mjcf`, from its options.
+sinew::MjcfImportRequest mjcf_request(const Args& args) {
   const RigSettings& s = args.mjcf_settings;
-  sinew::MjcfImportRequest& r = args.mjcf;
+  sinew::MjcfImportRequest r = args.mjcf;
   r.output = s.output;
   r.limits = s.limits;
   r.wrap_reference =
@@ -230,7 +232,13 @@ int Run(Args& args) {
         {end.substr(0, colon), colon == std::string::npos ? "" : end.substr(colon + 1)});
   }
   o.locator_tolerance = s.locator_tolerance;
-  sinew::write_files_atomically(sinew::import_mjcf_rig(r));
+  return r;
+}
+
+int Run(const Args& args) {
+  sinew::write_files_atomically(args.thesis_command->parsed()
+                                    ? sinew::import_thesis_rig(thesis_request(args))
+                                    : sinew::import_mjcf_rig(mjcf_request(args)));
   return 0;
 }
 
