@@ -1,5 +1,6 @@
 #include "app/simulate.h"
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -50,6 +51,17 @@ Controller read_controllers(const std::vector<std::string>& paths, const Rig& ri
 std::unique_ptr<ActivationSource> activation_source(const SimulateRequest& request, const Rig& rig,
                                                     const Motion& motion, double& default_seconds) {
   default_seconds = 1;
+  if (request.track) {
+    if (motion.frames.size() < 2)
+      throw Error({"--track", 0}, "the tracker follows a motion: give --motion CLIP.vec");
+    const std::vector<IkFrame> fit = with_source(request.motion, [&] {
+      return fit_rig_to_capture(rig, motion, end_effector_chains(rig), request.motion);
+    });
+    const double frame_time = motion.frame_time.value_or(1.0 / 30);
+    return std::make_unique<MuscleTracker>(
+        rig, captured_coordinate_curves(rig, fit, frame_time, request.tracker.cutoff_hz),
+        frame_time, request.model, request.tracker);
+  }
   if (!request.networks.empty()) {
     if (motion.frames.empty())
       throw Error({"--network", 0},
@@ -113,9 +125,40 @@ SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
   return settings;
 }
 
+TrackerSummary tracker_summary(const std::vector<TrackedFrame>& frames) {
+  TrackerSummary summary;
+  double needed = 0, unmet = 0, saturated = 0;
+  for (const TrackedFrame& frame : frames) {
+    needed += frame.needed_torque * frame.needed_torque;
+    unmet += frame.unmet_torque * frame.unmet_torque;
+    saturated += frame.saturated;
+    summary.frames_unmet += frame.unmet_torque > 0.1 * frame.needed_torque;
+  }
+  summary.frames = static_cast<int>(frames.size());
+  summary.needed_torque_rms = std::sqrt(needed / static_cast<double>(frames.size()));
+  summary.unmet_torque_rms = std::sqrt(unmet / static_cast<double>(frames.size()));
+  summary.saturated_mean = saturated / static_cast<double>(frames.size());
+  return summary;
+}
+
+// The tracker's frames as a table: needed and unmet torque (N·m), muscles at 1 and at 0.
+CoordinateTable tracker_table(const std::vector<double>& times,
+                              const std::vector<TrackedFrame>& frames) {
+  CoordinateTable table;
+  table.columns = {"needed_torque", "unmet_torque", "saturated", "idle"};
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    table.times.push_back(times[f]);
+    table.rows.push_back({frames[f].needed_torque, frames[f].unmet_torque,
+                          static_cast<double>(frames[f].saturated),
+                          static_cast<double>(frames[f].idle)});
+  }
+  return table;
+}
+
 std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& replayed,
                             const std::vector<std::vector<std::string>>& chains,
-                            const std::string& motion_path) {
+                            const std::string& motion_path, const Replay& replay,
+                            const std::vector<TrackedFrame>& tracked) {
   if (motion.frames.size() != replayed.frames.size()) {
     throw Error({"--report", 0},
                 "the report compares the replay with --motion frame by frame: give --motion, "
@@ -125,10 +168,11 @@ std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& 
   for (const MotionFrame& frame : replayed.frames) simulated.push_back(frame.chains);
   std::vector<std::string> ends;
   for (const std::vector<std::string>& chain : chains) ends.push_back(chain_end_name(rig, chain));
-  return format_tracking_report(
-      with_source(motion_path, [&] { return tracking_error(motion, simulated); }), chains, ends,
-      static_cast<int>(replayed.frames.size()),
-      std::filesystem::path(motion_path).filename().string());
+  TrackingError error = with_source(motion_path, [&] { return tracking_error(motion, simulated); });
+  error.mean_activation = mean_activation(replay.activations);
+  if (!tracked.empty()) error.tracker = tracker_summary(tracked);
+  return format_tracking_report(error, chains, ends, static_cast<int>(replayed.frames.size()),
+                                std::filesystem::path(motion_path).filename().string());
 }
 
 }  // namespace
@@ -151,6 +195,8 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   const SimulateSettings settings =
       replay_settings(request, rig, motion, default_seconds, result.warnings);
   result.replay = with_source(request.rig, [&] { return simulate(rig, *source, settings); });
+  if (const auto* tracker = dynamic_cast<const MuscleTracker*>(source.get()))
+    result.tracked = tracker->frames();
   const Replay& replay = result.replay;
 
   // Every output is made before any is written: a failure leaves none behind.
@@ -161,7 +207,8 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   result.files.push_back({request.output, format_vec(replayed, request.output_unit)});
   if (!request.report.empty()) {
     result.files.push_back(
-        {request.report, tracking_report(rig, motion, replayed, chains, request.motion)});
+        {request.report,
+         tracking_report(rig, motion, replayed, chains, request.motion, replay, result.tracked)});
   }
   if (!request.bvh.empty())
     result.files.push_back({request.bvh, format_bvh(replay_skeleton(rig, replay))});
@@ -179,6 +226,12 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
     const TimePlot plot = plot_of_columns("Muscle activations of " + rig.name, names, replay.times,
                                           replay.activations);
     result.files.push_back({request.plot, format_svg_plot(plot)});
+  }
+  if (!request.track_log.empty()) {
+    if (result.tracked.empty()) throw Error({"--track-log", 0}, "the tracker's log needs --track");
+    result.files.push_back(
+        {request.track_log,
+         format_mot(tracker_table(replay.times, result.tracked), rig.name + "_tracker")});
   }
   if (!request.tip_path.empty()) {
     std::vector<std::string> names;

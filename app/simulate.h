@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "formats/text_file.h"
+#include "lib/control/muscle_tracker.h"
 #include "lib/control/start_pose.h"
 #include "lib/muscle/muscle_forces.h"
 #include "lib/physics/physics_world.h"
@@ -26,7 +27,11 @@ struct SimulateRequest {
   std::string activations;
   std::vector<std::pair<std::string, double>> activate;
   std::vector<std::string> networks;
-  std::string motion;                // .vec: its frames, frame time and base; the networks' input
+  // Or computed muscle control (the tracker) following `motion`, fitted onto the rig.
+  bool track = false;
+  TrackerSettings tracker;
+  std::string
+      motion;  // .vec: its frames, frame time and base; the networks' input, the tracker's target
   std::optional<double> duration;    // s (default: the motion's, else the table's, else 1)
   std::optional<double> frame_rate;  // (default: the motion's, else 30)
   PhysicsOptions physics;            // its frame rate is set from the above
@@ -40,13 +45,16 @@ struct SimulateRequest {
   std::string output;  // the replay's vector chains (.vec), in `output_unit`
   std::string output_unit = "m";
   std::string report, bvh, gltf, activations_out, plot, tip_path;
+  std::string
+      track_log;  // the tracker's frames (.sto: needed and unmet torque, muscles at a bound)
   std::function<void(int frame, int frames)> on_frame;  // progress
 };
 
 struct SimulateResult {
   Replay replay;
-  std::vector<std::string>
-      warnings;                   // "file:line: warning: ...": the motion's and its fit on the rig
+  std::vector<TrackedFrame> tracked;  // the tracker's frames, where it drove the muscles
+  // "file:line: warning: ...": the motion's and its fit on the rig.
+  std::vector<std::string> warnings;
   std::vector<OutputFile> files;  // every output asked for, in the request's order
 };
 

@@ -13,6 +13,13 @@ std::string fixed(double value) {
   return text;
 }
 
+// Three significant digits, for quantities that span decades (torques).
+std::string significant(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
 }  // namespace
 
 std::string format_tracking_report(const TrackingError& error,
@@ -42,11 +49,25 @@ std::string format_tracking_report(const TrackingError& error,
   out += "fingertip_local\t" + fixed(error.fingertip_local_rms_mm) + "\tmm\n";
   out += "start_fingertip\t" + fixed(error.start_fingertip_mm) + "\tmm\n";
   out += "start_bend\t" + fixed(error.start_bend_max_degrees) + "\tdegrees\n";
+  out += "mean_activation\t" + fixed(error.mean_activation) + "\t-\n";
+  if (error.tracker) {
+    const TrackerSummary& t = *error.tracker;
+    out += "needed_torque\t" + significant(t.needed_torque_rms) + "\tN·m\n";
+    out += "unmet_torque\t" + significant(t.unmet_torque_rms) + "\tN·m\n";
+    out += "frames_unmet\t" + std::to_string(t.frames_unmet) + "/" + std::to_string(t.frames) +
+           "\tframes\n";
+    out += "saturated\t" + fixed(t.saturated_mean) + "\tmuscles\n";
+  }
   out +=
-      "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge a "
-      "capture of "
-      "another skeleton by it); start_*: frame 1, where the replay starts (start_bend: the "
-      "largest)\n";
+      "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge "
+      "a capture of another skeleton by it); start_*: frame 1, where the replay starts "
+      "(start_bend: the largest); mean_activation: the effort";
+  if (error.tracker) {
+    out +=
+        "; the tracker: needed_torque and unmet_torque RMS over the frames, frames_unmet those "
+        "missing more than a tenth, saturated the muscles at activation 1 per frame";
+  }
+  out += "\n";
   return out;
 }
 

@@ -14,9 +14,16 @@
 
 namespace sinew {
 
+class MuscleDrive;
+class PhysicsWorld;
+
 class ActivationSource {
  public:
   virtual ~ActivationSource() = default;
+  // Called once before the first frame with the world the replay runs in and the drive that
+  // turns activations into tensions: a source that reads the world's state (the tracker)
+  // keeps them; the others need neither.
+  virtual void start(PhysicsWorld& /*world*/, const MuscleDrive& /*drive*/) {}
   // The activation of every muscle (Rig::muscles order, each in [0, 1]) for motion frame
   // `frame` (0-based) at `time` (s), the bodies being at X_WB (Rig::bodies order: the
   // simulated pose, for controllers with state feedback). `a` comes sized.

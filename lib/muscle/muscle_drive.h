@@ -58,6 +58,7 @@ class MuscleDrive {
 
   // F·K of every muscle, N.
   const Eigen::VectorXd& force_magnitudes() const { return force_; }
+  bool disabled(int muscle) const { return disabled_[static_cast<std::size_t>(muscle)]; }
 
  private:
   Eigen::VectorXd force_;  // F·K per muscle

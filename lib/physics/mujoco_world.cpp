@@ -85,6 +85,8 @@ class MujocoWorld final : public PhysicsWorld {
   void apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) override;
   void apply_forces(const std::vector<PointForce>& forces) override;
   void step() override;
+  Eigen::VectorXd generalized_forces(const std::vector<PointForce>& forces) const override;
+  Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& qacc) const override;
   std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W,
                                  const Eigen::Vector3d& direction_W,
                                  int exclude_body) const override;
@@ -112,6 +114,7 @@ class MujocoWorld final : public PhysicsWorld {
   // their moment about the world origin (N, N·m, in W).
   std::vector<mjtNum> force_, moment_;
   bool pushed_ = false;  // any force gathered
+  MujocoData scratch_;   // a copy of the state for inverse dynamics, which writes into its data
   mutable bool forward_ = false;
 };
 
@@ -159,6 +162,8 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options)
   wrench_to_joints_ = std::make_unique<WrenchToJoints>(m);
   force_.assign(3 * m->nbody, 0);
   moment_.assign(3 * m->nbody, 0);
+  scratch_.reset(mj_makeData(m));
+  if (!scratch_) throw Error("MuJoCo: cannot allocate the simulation data");
 }
 
 void MujocoWorld::ensure_forward() const {
@@ -285,6 +290,43 @@ void MujocoWorld::step() {
   mju_zero(d->qfrc_applied, m->nv);
   forward_ = false;
   check_engine_warnings();
+}
+
+Eigen::VectorXd MujocoWorld::generalized_forces(const std::vector<PointForce>& forces) const {
+  ensure_forward();
+  const mjModel* m = model_.get();
+  std::vector<mjtNum> force(3 * m->nbody, 0), moment(3 * m->nbody, 0), qfrc(m->nv, 0);
+  for (const PointForce& f : forces) {
+    if (!movable_[f.body]) continue;
+    const Eigen::Vector3d moment_W = f.p_W.cross(f.force_W);
+    for (int k = 0; k < 3; ++k) {
+      force[3 * body_id_[f.body] + k] += f.force_W[k];
+      moment[3 * body_id_[f.body] + k] += moment_W[k];
+    }
+  }
+  wrench_to_joints_->add(m, data_.get(), force.data(), moment.data(), qfrc.data());
+  Eigen::VectorXd tau(static_cast<Eigen::Index>(dof_.size()));
+  for (std::size_t i = 0; i < dof_.size(); ++i) tau[static_cast<Eigen::Index>(i)] = qfrc[dof_[i]];
+  return tau;
+}
+
+Eigen::VectorXd MujocoWorld::inverse_dynamics(const Eigen::VectorXd& qacc) const {
+  if (qacc.size() != static_cast<Eigen::Index>(dof_.size())) {
+    throw Error("the rig has " + std::to_string(dof_.size()) + " joint coordinates, not " +
+                std::to_string(qacc.size()) + " accelerations");
+  }
+  ensure_forward();
+  const mjModel* m = model_.get();
+  mjData* d = scratch_.get();
+  mj_copyData(d, m, data_.get());
+  mju_zero(d->qacc, m->nv);
+  for (std::size_t i = 0; i < dof_.size(); ++i)
+    d->qacc[dof_[i]] = qacc[static_cast<Eigen::Index>(i)];
+  mj_inverse(m, d);
+  Eigen::VectorXd tau(static_cast<Eigen::Index>(dof_.size()));
+  for (std::size_t i = 0; i < dof_.size(); ++i)
+    tau[static_cast<Eigen::Index>(i)] = d->qfrc_inverse[dof_[i]];
+  return tau;
 }
 
 std::optional<RayHit> MujocoWorld::cast_ray(const Eigen::Vector3d& origin_W,

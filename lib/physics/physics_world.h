@@ -114,6 +114,16 @@ class PhysicsWorld {
   // Advances time by options().time_step(), then forgets the applied forces.
   virtual void step() = 0;
 
+  // The generalised forces (N·m or N, joint_positions() order) that `forces` would exert on
+  // the joint coordinates at the current state, without applying them.
+  virtual Eigen::VectorXd generalized_forces(const std::vector<PointForce>& forces) const = 0;
+  // Inverse dynamics at the current state (positions, rates, the base where it is): the
+  // generalised forces (joint_positions() order) the joints need for the accelerations
+  // `qacc`, given gravity, the springs, damping and armature, and the constraint forces of
+  // the joint limits and couplings that those accelerations call for (MuJoCo's mj_inverse).
+  // A `qacc` of another size is an Error.
+  virtual Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& qacc) const = 0;
+
   // The nearest body surface along the ray from `origin_W` in the unit direction
   // `direction_W`, ignoring body `exclude_body` (−1: none); nullopt when nothing is hit.
   virtual std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W,

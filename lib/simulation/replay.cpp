@@ -96,6 +96,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
   Eigen::VectorXd a(static_cast<Eigen::Index>(rig.muscles.size()));
   Eigen::VectorXd tension;
   if (!options.base_poses.empty()) world.set_base_pose(options.base_poses[0]);
+  source.start(world, drive);
 
   const double start = world.time();
   for (int frame = 0; frame < options.frames; ++frame) {

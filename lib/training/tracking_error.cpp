@@ -83,4 +83,14 @@ TrackingError tracking_error(const Motion& captured,
   return error;
 }
 
+double mean_activation(const std::vector<Eigen::VectorXd>& activations) {
+  double sum = 0;
+  Eigen::Index count = 0;
+  for (const Eigen::VectorXd& a : activations) {
+    sum += a.sum();
+    count += a.size();
+  }
+  return count > 0 ? sum / static_cast<double>(count) : 0;
+}
+
 }  // namespace sinew

@@ -8,12 +8,24 @@
 // one, else the root vector's basis), which a capture of another skeleton, standing
 // elsewhere in its world, is judged by.
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "lib/motion/vector_chain.h"
 
 namespace sinew {
+
+// How the tracker (computed muscle control) fared over a replay.
+struct TrackerSummary {
+  double needed_torque_rms = 0;  // N·m, over frames: what the motion needed
+  double unmet_torque_rms = 0;   // N·m: what the muscles could not give
+  int frames_unmet = 0;          // frames whose unmet torque passes a tenth of the needed
+  int frames = 0;
+  double saturated_mean = 0;  // muscles at activation 1, per frame
+};
 
 struct TrackingError {
   std::vector<double>
@@ -25,7 +37,12 @@ struct TrackingError {
   // difference of a bend.
   double start_fingertip_mm = 0;
   double start_bend_max_degrees = 0;
+  double mean_activation = 0;  // the effort: every muscle's activation, averaged over the frames
+  std::optional<TrackerSummary> tracker;  // where the tracker drove the muscles
 };
+
+// The mean of every activation of every frame (0 for none).
+double mean_activation(const std::vector<Eigen::VectorXd>& activations);
 
 // The bend at every inner point of `chain`, rad: the angle between vectors i − 1 and i.
 std::vector<double> chain_bends(const VectorChain& chain);

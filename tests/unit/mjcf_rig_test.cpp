@@ -473,11 +473,12 @@ TEST_CASE("an end effector lies at its body's one site that no tendon uses, or a
   // Given: a site on the body (even a tendon's), or on a body welded to it (the nail).
   for (const std::string site : {"b1_insertion", "nail1_top"}) {
     options.end_effectors = {{"b1", site}};
-    rig = rig_from_mjcf(model, options);
-    CHECK(rig.end_effectors.front().point == EndEffector::Point::Site);
-    CHECK(rig.end_effectors.front().site == site);
-    CHECK((b1.X_WB * rig.end_effectors.front().p_BE_B - model_site(model, site).p_W).norm() <
-          1e-15);
+    const Rig given = rig_from_mjcf(model, options);
+    CHECK(given.end_effectors.front().point == EndEffector::Point::Site);
+    CHECK(given.end_effectors.front().site == site);
+    CHECK((given.find_body("b1")->X_WB * given.end_effectors.front().p_BE_B -
+           model_site(model, site).p_W)
+              .norm() < 1e-15);
   }
 }
 

@@ -41,7 +41,25 @@ void Configure(CLI::App& app, Args& args) {
       "the "
       "files before it (five one-finger networks drive a five-chain motion's chains 0-4 in order), "
       "its muscles by name");
+  drive->add_flag("--track", r.track,
+                  "computed muscle control (needs --motion): each frame, the activations of least "
+                  "effort whose tendons give the joint torques (inverse dynamics) that take the "
+                  "rig towards the motion's joint angles (fitted onto the rig)");
   drive->require_option(1);
+  app.add_option("--track-kp", r.tracker.kp, "the tracker's position gain Kp, 1/s²")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--track-kd", r.tracker.kd, "the tracker's rate gain Kd, 1/s")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--track-weight", r.tracker.torque_weight,
+                 "the tracker's weight w of the torque it misses against the effort Σ a², 1/(N·m)²")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--track-cutoff", r.tracker.cutoff_hz,
+                 "the cutoff of the smoothing spline through the motion's joint angles, Hz")
+      ->check(CLI::PositiveNumber);
+  app.add_option(
+      "--track-log", r.track_log,
+      "also the tracker's frames (.sto: the torque needed and unmet, N·m; the muscles at "
+      "activation 1 and at 0)");
   app.add_option("--motion", r.motion,
                  "motion (.vec): its frames and frame time, and its base, which moves the rig's "
                  "kinematic root");
