@@ -17,6 +17,7 @@ find_package(CGAL REQUIRED CONFIG)
 find_package(TinyGLTF REQUIRED CONFIG)
 find_package(mujoco REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
+find_package(NLopt REQUIRED CONFIG)
 find_package(Catch2 REQUIRED CONFIG)
 find_package(assimp CONFIG)
 # The manual pages are made from each tool's --help at build time.

@@ -48,8 +48,13 @@ namespace {
 
 // Fresh settings, or the saved run to continue.
 Evolution start_evolution(const TrainRequest& request, int gene_count,
+                          const std::vector<double>& taught,
                           const std::vector<std::string>& term_names) {
-  if (request.resume.empty()) return Evolution(request.evolution, gene_count);
+  if (request.resume.empty()) {
+    EvolutionSettings settings = request.evolution;
+    settings.initial_genes = taught;
+    return Evolution(settings, gene_count);
+  }
   GaoFile saved = read_gao_file(request.resume);
   if (saved.state.gene_count != gene_count) {
     throw Error({request.resume, 0},
@@ -60,6 +65,7 @@ Evolution start_evolution(const TrainRequest& request, int gene_count,
   if (!saved.term_names.empty() && saved.term_names != term_names) {
     throw Error({request.resume, 0}, "its TERM NAMES are not this objective's");
   }
+  saved.state.settings.initial_genes = taught;
   return Evolution(std::move(saved.state));
 }
 
@@ -121,7 +127,16 @@ TrainResult train_controller(const TrainRequest& request) {
       request.motions.front(), [&] { return prepare_training(rig, clips, request.spec, threads); });
   TrainingProblem& problem = *training.problem;
   const std::vector<std::string> term_names = objective_term_names();
-  Evolution evolution = start_evolution(request, problem.gene_count(), term_names);
+  std::optional<Teaching> teaching;
+  if (request.teacher) {
+    TeacherSettings teacher = *request.teacher;
+    teacher.seed = request.evolution.seed;
+    teaching =
+        with_source(request.motions.front(), [&] { return teach_controller(problem, teacher); });
+  }
+  Evolution evolution =
+      start_evolution(request, problem.gene_count(),
+                      teaching ? teaching->genes : std::vector<double>{}, term_names);
   const ExitReason reason = run_training(
       training, evolution, request.exit, threads,
       [&](const EvolutionState& state, const GenerationReport& report) {
@@ -150,6 +165,16 @@ TrainResult train_controller(const TrainRequest& request) {
   }
   if (baseline) result.files.push_back({request.baseline, baseline_table(rig, problem, *baseline)});
   result.summary = summary_of(state, reason, term_names, baseline);
+  if (teaching) {
+    for (std::size_t r = 0; r < teaching->rounds.size(); ++r) {
+      const TeachingRound& round = teaching->rounds[r];
+      result.summary +=
+          (r == 0 ? std::string("taught by the tracker: ")
+                  : std::string("DAgger round ") + std::to_string(r) + ": ") +
+          std::to_string(round.samples) + " samples, fit loss " + format_double(round.loss) +
+          (round.blown_up ? ", " + std::to_string(round.blown_up) + " clips blew up" : "") + "\n";
+    }
+  }
   return result;
 }
 

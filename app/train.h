@@ -14,6 +14,7 @@
 #include "formats/text_file.h"
 #include "lib/control/controller.h"
 #include "lib/evolution/evolution.h"
+#include "lib/training/teacher.h"
 #include "lib/training/training_problem.h"
 
 namespace sinew {
@@ -49,6 +50,9 @@ struct TrainRequest {
       training_evolution_settings();  // its seed too; ignored when resuming
   std::string resume;                 // .gao of the run to continue (empty: a fresh one)
   ExitCriteria exit;
+  // Where given, the networks are first taught by the tracker (lib/training/teacher.h), and the
+  // evolution starts from the taught genes.
+  std::optional<TeacherSettings> teacher;
   int threads = 0;                  // 0: every core
   bool print_architecture = false;  // lay out the networks, and stop
   // Outputs (empty: not wanted). The population file and the log are rewritten after every

@@ -18,7 +18,7 @@ target_link_libraries(sinew_cgal PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
 file(GLOB_RECURSE sinew_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(sinew STATIC ${sinew_sources})
 target_sources(sinew PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR} FILES ${sinew_headers})
-target_link_libraries(sinew PUBLIC Eigen3::Eigen PRIVATE sinew_cgal mujoco::mujoco)
+target_link_libraries(sinew PUBLIC Eigen3::Eigen PRIVATE sinew_cgal mujoco::mujoco NLopt::nlopt)
 
 # Installed as sinew::sinew, with sinew::cgal beside it (link-only: no headers of its own).
 set_target_properties(sinew_cgal PROPERTIES EXPORT_NAME cgal)

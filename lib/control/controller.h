@@ -81,6 +81,10 @@ class ControllerActivations final : public ActivationSource {
                         const Rig& rig);
   void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB,
                    Eigen::VectorXd& a) override;
+  // What each part's network read at the last frame (the teacher's training samples).
+  const std::vector<Eigen::VectorXd>& inputs() const { return inputs_; }
+  // The rig muscles (Rig::muscles indices) each part drives, in output order.
+  const std::vector<std::vector<int>>& part_muscles() const { return muscles_; }
 
  private:
   const Controller& controller_;

@@ -56,6 +56,7 @@ namespace {
 
 // CMA-ES's start: the mean drawn as a GA individual's genes would be.
 std::vector<double> cma_start(const EvolutionSettings& settings, int gene_count) {
+  if (!settings.initial_genes.empty()) return settings.initial_genes;
   Random random = random_stream(settings.seed, 0, 0, StreamPurpose::Initial);
   std::vector<double> mean(gene_count);
   for (double& gene : mean) gene = settings.init_range * (2 * random.uniform() - 1);
@@ -76,6 +77,11 @@ CmaEs Evolution::make_cma() const {
 Evolution::Evolution(const EvolutionSettings& settings, int gene_count) {
   check_evolution_settings(settings);
   if (gene_count < 1) throw Error("a chromosome needs at least one gene");
+  if (!settings.initial_genes.empty() &&
+      static_cast<int>(settings.initial_genes.size()) != gene_count) {
+    throw Error("the initial genes are " + std::to_string(settings.initial_genes.size()) +
+                ", the chromosome " + std::to_string(gene_count));
+  }
   state_.settings = settings;
   state_.gene_count = gene_count;
   if (settings.optimizer == OptimizerKind::CmaEs) cma_ = make_cma();
@@ -139,9 +145,15 @@ std::vector<Individual> Evolution::next_population() {
     return cma_->sample(generation);
   }
   if (state_.epoch == 0) {
-    return initial_population(state_.settings.population, state_.gene_count,
-                              state_.settings.init_range, state_.settings.init_sigma,
-                              state_.settings.seed);
+    std::vector<Individual> first = initial_population(
+        state_.settings.population, state_.gene_count, state_.settings.init_range,
+        state_.settings.init_sigma, state_.settings.seed);
+    const std::vector<double>& start = state_.settings.initial_genes;
+    for (std::size_t k = 0; k < first.size() && !start.empty(); ++k) {
+      for (std::size_t i = 0; i < start.size(); ++i)
+        first[k].genes[i] = (k ? first[k].genes[i] : 0) + start[i];
+    }
+    return first;
   }
   return next_ga_population(state_.population, state_.settings.ga, state_.settings.seed,
                             generation);

@@ -36,6 +36,10 @@ struct EvolutionSettings {
   GaSettings ga;
   CmaCovariance cma_covariance = CmaCovariance::Full;
   int cma_eigen_interval = 0;  // see CmaSettings
+  // Where the search starts, when given (#gene_count; a taught controller's genes): CMA-ES's
+  // mean; the GA's first individual, the others it plus their uniform ±init_range draw.
+  // Not saved in a .gao: a resumed run is given it again.
+  std::vector<double> initial_genes;
 };
 
 // Settings out of range are an Error naming the option.

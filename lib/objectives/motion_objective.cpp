@@ -18,7 +18,8 @@ std::vector<Eigen::Vector3d> after_root(std::vector<Eigen::Vector3d> angles) {
 }  // namespace
 
 const std::vector<std::string>& objective_term_names() {
-  static const std::vector<std::string> names = {"pose", "end-effector", "variety", "velocity"};
+  static const std::vector<std::string> names = {"pose", "end-effector", "variety", "velocity",
+                                                 "effort"};
   return names;
 }
 
@@ -146,13 +147,14 @@ ObjectiveTerms MotionObjective::failure_terms() const {
   t.end_effector = kPi + 1;
   t.variety = captured_movement_;
   t.velocity = 2 / frame_time_;
+  t.effort = 1;
   return t;
 }
 
 double MotionObjective::error(const ObjectiveTerms& t) const {
   const ObjectiveWeights& w = settings_.weights;
   return w.pose * t.pose + w.end_effector * t.end_effector + w.variety * t.variety +
-         w.velocity * t.velocity;
+         w.velocity * t.velocity + w.effort * t.effort;
 }
 
 }  // namespace sinew

@@ -39,6 +39,7 @@ struct ObjectiveWeights {
   double end_effector = 0;
   double variety = 1;
   double velocity = 0;
+  double effort = 0;
 };
 
 struct ObjectiveSettings {
@@ -47,12 +48,14 @@ struct ObjectiveSettings {
   int variety_offset = 1;                       // d of eq. 5.34, frames
 };
 
-// The four terms, in the order of objective_term_names().
+// The terms, in the order of objective_term_names(). `effort` is the replay's, not the
+// motion's: the mean of a² over the muscles and frames (so that fidelity is not bought with
+// flexors and extensors held high together); the trainer sets it (1 for a blow-up).
 struct ObjectiveTerms {
-  double pose = 0, end_effector = 0, variety = 0, velocity = 0;
-  std::vector<double> values() const { return {pose, end_effector, variety, velocity}; }
+  double pose = 0, end_effector = 0, variety = 0, velocity = 0, effort = 0;
+  std::vector<double> values() const { return {pose, end_effector, variety, velocity, effort}; }
 };
-// "pose", "end-effector", "variety", "velocity".
+// "pose", "end-effector", "variety", "velocity", "effort".
 const std::vector<std::string>& objective_term_names();
 
 // eq. 5.24 over the vectors after the root: ε_primeRMS between two chains' local angles

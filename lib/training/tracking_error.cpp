@@ -83,11 +83,11 @@ TrackingError tracking_error(const Motion& captured,
   return error;
 }
 
-double mean_activation(const std::vector<Eigen::VectorXd>& activations) {
+double mean_activation(const std::vector<Eigen::VectorXd>& activations, int power) {
   double sum = 0;
   Eigen::Index count = 0;
   for (const Eigen::VectorXd& a : activations) {
-    sum += a.sum();
+    sum += power == 2 ? a.squaredNorm() : a.sum();
     count += a.size();
   }
   return count > 0 ? sum / static_cast<double>(count) : 0;

@@ -41,8 +41,9 @@ struct TrackingError {
   std::optional<TrackerSummary> tracker;  // where the tracker drove the muscles
 };
 
-// The mean of every activation of every frame (0 for none).
-double mean_activation(const std::vector<Eigen::VectorXd>& activations);
+// The mean of every activation of every frame (0 for none), or of their squares (`power` 2:
+// the objective's effort term).
+double mean_activation(const std::vector<Eigen::VectorXd>& activations, int power = 1);
 
 // The bend at every inner point of `chain`, rad: the angle between vectors i − 1 and i.
 std::vector<double> chain_bends(const VectorChain& chain);

@@ -5,6 +5,7 @@
 #include "lib/control/rig_chain.h"
 #include "lib/core/error.h"
 #include "lib/simulation/base_motion.h"
+#include "lib/training/tracking_error.h"
 
 namespace sinew {
 
@@ -138,6 +139,7 @@ ClipOutcome TrainingProblem::run(ActivationSource& source, int c, int worker) {
   }
   outcome.chains = simulated_chains(rig_, outcome.replay);
   outcome.terms = objectives_[c].terms(outcome.chains);
+  outcome.terms.effort = mean_activation(outcome.replay.activations, 2);
   return outcome;
 }
 

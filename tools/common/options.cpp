@@ -200,6 +200,19 @@ CLI::Option* add_plot(CLI::App& app, std::string& path) {
                         "the fitness over the generations)");
 }
 
+void add_tracker_options(CLI::App& app, TrackerSettings& tracker) {
+  app.add_option("--track-kp", tracker.kp, "the tracker's position gain Kp, 1/s²")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--track-kd", tracker.kd, "the tracker's rate gain Kd, 1/s")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--track-weight", tracker.torque_weight,
+                 "the tracker's weight w of the torque it misses against the effort Σ a², 1/(N·m)²")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--track-cutoff", tracker.cutoff_hz,
+                 "the cutoff of the smoothing spline through the motion's joint angles, Hz")
+      ->check(CLI::PositiveNumber);
+}
+
 void add_old_spelling(CLI::App& app, const std::string& old, CLI::Option* current) {
   const CLI::App* root = &app;
   while (root->get_parent()) root = root->get_parent();

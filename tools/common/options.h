@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "lib/control/muscle_tracker.h"
 #include "lib/control/start_pose.h"
 #include "lib/muscle/muscle_forces.h"
 #include "lib/simulation/base_motion.h"
@@ -53,6 +54,10 @@ void add_hull_options(CLI::App& app, double& density, std::optional<int>& max_ve
 // --report FILE and --plot FILE: the run's text report and its SVG plot.
 CLI::Option* add_report(CLI::App& app, std::string& path);
 CLI::Option* add_plot(CLI::App& app, std::string& path);
+
+// --track-kp, --track-kd, --track-weight, --track-cutoff: the tracker's settings (simulate
+// --track, train-controller --teacher).
+void add_tracker_options(CLI::App& app, TrackerSettings& tracker);
 
 // `old` (e.g. "--unit") as a hidden alias of the tool's option `current`, for one release:
 // it sets the same value, and warns on standard error that it is going.

@@ -46,16 +46,7 @@ void Configure(CLI::App& app, Args& args) {
                   "effort whose tendons give the joint torques (inverse dynamics) that take the "
                   "rig towards the motion's joint angles (fitted onto the rig)");
   drive->require_option(1);
-  app.add_option("--track-kp", r.tracker.kp, "the tracker's position gain Kp, 1/s²")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--track-kd", r.tracker.kd, "the tracker's rate gain Kd, 1/s")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--track-weight", r.tracker.torque_weight,
-                 "the tracker's weight w of the torque it misses against the effort Σ a², 1/(N·m)²")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--track-cutoff", r.tracker.cutoff_hz,
-                 "the cutoff of the smoothing spline through the motion's joint angles, Hz")
-      ->check(CLI::PositiveNumber);
+  sinew::add_tracker_options(app, r.tracker);
   app.add_option(
       "--track-log", r.track_log,
       "also the tracker's frames (.sto: the torque needed and unmet, N·m; the muscles at "

@@ -26,6 +26,8 @@ struct Args {
   std::string input_scaling = "standardize";
   bool whole_rig = false;
   std::vector<sinew::MuscleValue> forces, force_scales;
+  bool teacher = false;
+  sinew::TeacherSettings teaching;
   bool quiet = false;
 };
 
@@ -127,6 +129,18 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--variety-offset", r.spec.options.objective.variety_offset,
                  "frame offset d of the variety penalty (eq. 5.34)")
       ->check(CLI::Range(1, 100000));
+  app.add_option("--effort-weight", r.spec.options.objective.weights.effort,
+                 "weight of the effort term: the mean of a² over the muscles and frames")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag(
+      "--teacher", args.teacher,
+      "teach the networks by the tracker first (simulate --track's activations on each clip, "
+      "fitted by L-BFGS, then --teacher-rounds of DAgger), and evolve from the taught genes");
+  app.add_option("--teacher-rounds", args.teaching.rounds,
+                 "DAgger rounds of the teacher: the student drives, the tracker labels the states "
+                 "it visits")
+      ->check(CLI::Range(0, 100));
+  sinew::add_tracker_options(app, args.teaching.tracker);
   sinew::add_substeps(app, r.spec.options.physics.substeps);
   sinew::add_base_and_start(app, r.spec.options.base, r.spec.options.start);
   sinew::add_muscle_model(app, r.spec.options.muscle_model);
@@ -178,6 +192,7 @@ void complete_request(Args& args) {
   drive.force_scales = sinew::each_muscle(args.force_scales);
   drive.forces_source = {"--force", 0};
   drive.force_scales_source = {"--force-scale", 0};
+  if (args.teacher) r.teacher = args.teaching;
 }
 
 int Run(Args& args) {
