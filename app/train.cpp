@@ -152,8 +152,7 @@ TrainResult train_controller(const TrainRequest& request) {
   best.set_genes(state.best->genes);
   std::optional<ConstantBaseline> baseline;
   if (!request.baseline.empty()) {
-    baseline = best_constant_activations(problem, request.baseline_generations, 16,
-                                         request.evolution.seed, threads);
+    baseline = best_constant_activations(problem, request.baseline_generations, 16, threads);
   }
   result.files.push_back({request.output, format_net(best)});
   if (!request.plot.empty())

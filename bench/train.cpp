@@ -263,7 +263,7 @@ int main() {
           .front()
           .genes;
   const Tracking random_row = print_row("random network", problem.run(random, 0), clip);
-  const ConstantBaseline constant = best_constant_activations(problem, 40, 16, 1, threads);
+  const ConstantBaseline constant = best_constant_activations(problem, 40, 16, threads);
   ConstantActivations constant_source(constant.activations);
   const Tracking constant_row =
       print_row("best constant activations", problem.run(constant_source, 0), clip);
@@ -315,7 +315,7 @@ int main() {
   }
   std::printf("  unseen part:\n");
   print_spread(unseen);
-  ConstantBaseline tail_constant = best_constant_activations(test_part, 40, 16, 1, threads);
+  ConstantBaseline tail_constant = best_constant_activations(test_part, 40, 16, threads);
   ConstantActivations tail_constant_source(tail_constant.activations);
   print_row("unseen, best constant", test_part.run(tail_constant_source, 0), tail);
   print_row("unseen, random network", test_part.run(random, 0), tail);

@@ -1,6 +1,11 @@
 #include "lib/training/constant_baseline.h"
 
+#include <functional>
+
+#include <nlopt.h>
+
 #include "lib/control/network.h"
+#include "lib/core/error.h"
 #include "lib/evolution/evolution.h"
 
 namespace sinew {
@@ -15,24 +20,51 @@ Eigen::VectorXd squashed(const std::vector<double>& x) {
 }  // namespace
 
 ConstantBaseline best_constant_activations(TrainingProblem& problem, int generations,
-                                           int population, std::uint64_t seed, int threads) {
+                                           int population, int threads, int polish) {
   EvolutionSettings settings;
   settings.optimizer = OptimizerKind::CmaEs;
   settings.population = population;
-  settings.seed = seed;
+  settings.seed = 1;
   settings.init_range = 0;
   settings.init_sigma = 2;
-  Evolution evolution(settings, static_cast<int>(problem.rig().muscles.size()));
+  const int muscles = static_cast<int>(problem.rig().muscles.size());
+  Evolution evolution(settings, muscles);
   ExitCriteria exit;
   exit.generations = generations;
-  evolution.run(
-      exit,
-      [&](const std::vector<double>& x, int worker) {
-        return problem.evaluate_source(
-            [&](int) { return std::make_unique<ConstantActivations>(squashed(x)); }, worker);
-      },
-      threads);
-  const Individual& best = *evolution.state().best;
+  const auto evaluate = [&problem](const std::vector<double>& x, int worker) {
+    return problem.evaluate_source(
+        [&](int) { return std::make_unique<ConstantActivations>(squashed(x)); }, worker);
+  };
+  evolution.run(exit, evaluate, threads);
+  Individual best = *evolution.state().best;
+  if (polish > 0) {
+    struct Polish {
+      const std::function<Evaluation(const std::vector<double>&, int)> score;
+      Individual& best;
+    } data{evaluate, best};
+    nlopt_opt opt = nlopt_create(NLOPT_LN_SBPLX, static_cast<unsigned>(muscles));
+    if (!opt) throw Error("NLopt: cannot make a Subplex optimiser");
+    nlopt_set_max_objective(
+        opt,
+        [](unsigned n, const double* x, double*, void* data) {
+          Polish& p = *static_cast<Polish*>(data);
+          const std::vector<double> genes(x, x + n);
+          const Evaluation evaluation = p.score(genes, 0);
+          if (evaluation.fitness > p.best.evaluation.fitness) {
+            p.best.genes = genes;
+            p.best.evaluation = evaluation;
+          }
+          return evaluation.fitness;
+        },
+        &data);
+    nlopt_set_maxeval(opt, polish);
+    nlopt_set_xtol_abs1(opt, 1e-4);
+    nlopt_set_initial_step1(opt, 0.5);
+    std::vector<double> x = best.genes;
+    double fitness = 0;
+    nlopt_optimize(opt, x.data(), &fitness);  // whatever it stops on, `best` holds the best seen
+    nlopt_destroy(opt);
+  }
   return {squashed(best.genes), best.evaluation};
 }
 

@@ -18,8 +18,12 @@ struct ConstantBaseline {
 };
 
 // Searched by CMA-ES (population `population`, `generations` generations) over x ∈ ℝ^#muscles,
-// the activations being sigmoid(x), from all activations at 0.5.
+// the activations being sigmoid(x), from all activations at 0.5, then polished to convergence
+// by a local search from the best (NLopt's Subplex, derivative-free; at most `polish`
+// evaluations more, 0: none). Its seed is the problem's own, not the training's: the baseline is
+// one property of the rig and clips, the same whatever seed a training is run with (seeds 1-3
+// once gave 18.6, 20.1 and 26.5 mm on one clip from the search alone).
 ConstantBaseline best_constant_activations(TrainingProblem& problem, int generations,
-                                           int population, std::uint64_t seed, int threads);
+                                           int population, int threads, int polish = 400);
 
 }  // namespace sinew

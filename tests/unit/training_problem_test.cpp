@@ -87,7 +87,7 @@ TEST_CASE("the best constant activations beat holding still", "[training_problem
   const Motion clip = sample_clip(40);  // the finger flexes
   TrainingProblem problem(rig, design_controller(rig, {4}, ControllerDesign()), {clip},
                           TrainingOptions(), 2);
-  const ConstantBaseline best = best_constant_activations(problem, 6, 8, 1, 2);
+  const ConstantBaseline best = best_constant_activations(problem, 6, 8, 2);
   REQUIRE(best.activations.size() == 8);
   const Evaluation zero = problem.evaluate_source(
       [](int) { return std::make_unique<ConstantActivations>(Eigen::VectorXd::Zero(8)); }, 0);
