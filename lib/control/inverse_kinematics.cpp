@@ -63,19 +63,23 @@ std::vector<bool> coordinates_moving(const Rig& rig,
 
 namespace {
 
-// The fit of one frame: x holds the fitted joint coordinates, then the base's.
+// The fit of one frame: x holds the fitted joint coordinates, then the base's. A stage of it
+// moves the entries `free` of x (the others held) and counts the target vectors `counted`.
 struct CaptureFit {
   const Rig& rig;
   const std::vector<RigChain>& chains;
   std::vector<JointCoordinate> joints;  // the fitted coordinates of rig.joints
   std::vector<JointCoordinate> base;    // of rig.base_joints: all of them
   std::vector<Eigen::Vector3d> target;  // the captured unit directions, chain after chain
+  Eigen::VectorXd x;                    // the whole fit so far
+  std::vector<Eigen::Index> free;       // the entries of x this stage moves
+  std::vector<bool> counted;            // per target vector: whether this stage fits it
 
-  IkFrame frame_at(const Eigen::VectorXd& x) const {
+  IkFrame frame_at(const Eigen::VectorXd& all) const {
     IkFrame frame{rest_coordinates(rig), rest_base_coordinates(rig), {}};
     Eigen::Index at = 0;
-    for (const JointCoordinate& c : joints) frame.q[c.joint][c.axis] = x[at++];
-    for (const JointCoordinate& c : base) frame.q_base[c.joint][c.axis] = x[at++];
+    for (const JointCoordinate& c : joints) frame.q[c.joint][c.axis] = all[at++];
+    for (const JointCoordinate& c : base) frame.q_base[c.joint][c.axis] = all[at++];
     return frame;
   }
 
@@ -87,16 +91,43 @@ struct CaptureFit {
     return out;
   }
 
-  Eigen::VectorXd residual(const Eigen::VectorXd& x) const {
-    Eigen::VectorXd r(3 * static_cast<Eigen::Index>(target.size()));
-    Eigen::Index at = 0;
-    for (const VectorChain& chain : rig_chains_at(frame_at(x))) {
+  Eigen::VectorXd with(const Eigen::VectorXd& v) const {
+    Eigen::VectorXd all = x;
+    for (std::size_t i = 0; i < free.size(); ++i) all[free[i]] = v[static_cast<Eigen::Index>(i)];
+    return all;
+  }
+
+  Eigen::VectorXd residual(const Eigen::VectorXd& v) const {
+    Eigen::Index rows = 0;
+    for (bool c : counted) rows += c ? 3 : 0;
+    Eigen::VectorXd r(rows);
+    std::size_t at = 0;
+    Eigen::Index row = 0;
+    for (const VectorChain& chain : rig_chains_at(frame_at(with(v)))) {
       for (const PoseVector& vector : chain.vectors) {
-        r.segment<3>(3 * at) = vector.coords.normalized() - target[static_cast<std::size_t>(at)];
+        if (counted[at]) {
+          r.segment<3>(row) = vector.coords.normalized() - target[at];
+          row += 3;
+        }
         ++at;
       }
     }
     return r;
+  }
+
+  // Fits the entries `entries` of x to the target vectors `vectors`, within the bounds.
+  void stage(const std::vector<Eigen::Index>& entries, std::vector<bool> vectors,
+             const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+    free = entries;
+    counted = std::move(vectors);
+    Eigen::VectorXd v(static_cast<Eigen::Index>(free.size())), lo(v.size()), hi(v.size());
+    for (std::size_t i = 0; i < free.size(); ++i) {
+      v[static_cast<Eigen::Index>(i)] = x[free[i]];
+      lo[static_cast<Eigen::Index>(i)] = lower[free[i]];
+      hi[static_cast<Eigen::Index>(i)] = upper[free[i]];
+    }
+    v = bounded_least_squares([this](const Eigen::VectorXd& y) { return residual(y); }, v, lo, hi);
+    x = with(v);
   }
 };
 
@@ -113,7 +144,7 @@ std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
   for (const std::vector<std::string>& names : chain_names) chains.push_back(rig_chain(rig, names));
   const std::vector<JointCoordinate> all = joint_coordinates(rig);
   const std::vector<bool> moving = coordinates_moving(rig, all, chains);
-  CaptureFit fit{rig, chains, {}, axis_coordinates(rig.base_joints), {}};
+  CaptureFit fit{rig, chains, {}, axis_coordinates(rig.base_joints), {}, {}, {}, {}};
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (moving[i]) fit.joints.push_back(all[i]);
   }
@@ -126,8 +157,31 @@ std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
   lower.head(joint_lower.size()) = joint_lower;
   upper.head(joint_upper.size()) = joint_upper;
 
+  // With several chains on a moving base, the base is fitted to the chains' root vectors
+  // alone (they lie on the base), then each chain's own coordinates to its vectors: a chain
+  // the rig cannot reach (a finger past its limits) then costs its own fit only, not the
+  // base's and every other finger's. One chain fits everything at once.
+  std::vector<std::size_t> first_vector;  // per chain, its first vector's index in the targets
+  std::size_t vector_count = 0;
+  for (const RigChain& chain : chains) {
+    first_vector.push_back(vector_count);
+    vector_count += chain.points.size() - 1;
+  }
+  const bool staged = chains.size() > 1 && !fit.base.empty();
+  std::vector<Eigen::Index> everything, base_entries;
+  for (Eigen::Index i = 0; i < n; ++i) everything.push_back(i);
+  for (std::size_t b = 0; b < fit.base.size(); ++b)
+    base_entries.push_back(static_cast<Eigen::Index>(fit.joints.size() + b));
+  std::vector<std::vector<Eigen::Index>> chain_entries(chains.size());
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    const std::vector<bool> moves = coordinates_moving(rig, fit.joints, {chains[c]});
+    for (std::size_t i = 0; i < fit.joints.size(); ++i) {
+      if (moves[i]) chain_entries[c].push_back(static_cast<Eigen::Index>(i));
+    }
+  }
+
   std::vector<IkFrame> frames;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  fit.x = Eigen::VectorXd::Zero(n);
   for (const MotionFrame& frame : capture.frames) {
     if (frame.chains.size() != chains.size()) {
       throw Error({source, 0}, "frame " + std::to_string(frame.number) + " has " +
@@ -146,9 +200,21 @@ std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
       for (const PoseVector& vector : frame.chains[c].vectors)
         fit.target.push_back(vector.coords.normalized());
     }
-    x = bounded_least_squares([&fit](const Eigen::VectorXd& v) { return fit.residual(v); }, x,
-                              lower, upper);
-    IkFrame fitted = fit.frame_at(x);
+    if (!staged) {
+      fit.stage(everything, std::vector<bool>(vector_count, true), lower, upper);
+    } else {
+      std::vector<bool> roots(vector_count, false);
+      for (std::size_t first : first_vector) roots[first] = true;
+      fit.stage(base_entries, roots, lower, upper);
+      for (std::size_t c = 0; c < chains.size(); ++c) {
+        if (chain_entries[c].empty()) continue;
+        std::vector<bool> own(vector_count, false);
+        for (std::size_t k = 0; k + 1 < chains[c].points.size(); ++k)
+          own[first_vector[c] + k] = true;
+        fit.stage(chain_entries[c], own, lower, upper);
+      }
+    }
+    IkFrame fitted = fit.frame_at(fit.x);
     fitted.residual = fit_residual(frame.chains, fit.rig_chains_at(fitted));
     frames.push_back(std::move(fitted));
   }

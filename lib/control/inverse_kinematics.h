@@ -57,8 +57,12 @@ struct IkFrame {
 // in order with the capture's chains, each with as many vectors) point in W as the captured
 // ones do: every vector's unit direction, the root vector's included. Fitted: every coordinate
 // that moves one of the chains, and every base joint coordinate (which turn the whole rig);
-// the others stay 0. Levenberg–Marquardt within the limits (bounded_least_squares), the first
-// frame from the rest pose, each later one from the frame before. The root of a rig without
+// the others stay 0. With several chains on a moving base (a whole hand), the base joints are
+// fitted to the chains' root vectors first (they lie on the base), then each chain's own
+// coordinates to its vectors, so that a chain the rig cannot reach costs only its own fit.
+// Levenberg–Marquardt within the joints' limits (bounded_least_squares; the base joints, which
+// only place the kinematic root, unbounded), the first frame from the rest pose, each later
+// one from the frame before. The root of a rig without
 // base joints stays at rest, so a capture that turns its root leaves that turn in the
 // residual. A chain count or vector count that differs is an Error naming `source`.
 std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
