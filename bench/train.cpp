@@ -3,7 +3,8 @@
 // 2012) on the 308-frame sample clip. Prints the wall and CPU time of three runs (seeds 1–3)
 // and, timed in the same run, the same number of bare physics steps; then how well the
 // replays track the clip: the trained controllers (the defaults, sep-CMA-ES; the thesis's GA;
-// full CMA-ES; with state feedback), a random network and the best constant activations,
+// full CMA-ES; with state feedback), a random network, the best constant activations, computed
+// muscle control (the tracker) and networks taught by it (seeds 1-3),
 // with the ratios of the baselines' errors to the trained ones; then generalisation: trained
 // on part of the clip, replayed on the rest; last, each default against its alternative.
 
@@ -21,8 +22,12 @@
 #include "app/train.h"
 #include "formats/motion_input.h"
 #include "lib/control/input_scaling.h"
+#include "lib/control/inverse_kinematics.h"
+#include "lib/control/muscle_tracker.h"
 #include "lib/evolution/evolution.h"
+#include "lib/motion/rig_motion.h"
 #include "lib/training/constant_baseline.h"
+#include "lib/training/teacher.h"
 #include "lib/training/tracking_error.h"
 #include "lib/training/training_problem.h"
 #include "tests/unit/forefinger_sample.h"
@@ -267,8 +272,38 @@ int main() {
   ConstantActivations constant_source(constant.activations);
   const Tracking constant_row =
       print_row("best constant activations", problem.run(constant_source, 0), clip);
-  std::printf("  (full CMA-ES took %.1f s, the state feedback run %.1f s)\n", full_run.seconds,
-              feedback.seconds);
+  // Computed muscle control, and networks taught by it (train-controller --teacher with
+  // threshold genes and state feedback), then fine-tuned by 32 generations from σ0 0.05.
+  const std::vector<IkFrame> fit =
+      fit_rig_to_capture(rig, clip, end_effector_chains(rig), "the clip");
+  MuscleTracker tracker(
+      rig, captured_coordinate_curves(rig, fit, *clip.frame_time, TrackerSettings().cutoff_hz),
+      *clip.frame_time, options.muscle_model, TrackerSettings());
+  const Tracking tracker_row =
+      print_row("computed muscle control (--track)", problem.run(tracker, 0), clip);
+  ControllerDesign taught_design = feedback_design;
+  taught_design.threshold_genes = true;
+  Training taught_training = training_for(rig, {clip}, taught_design, options, threads);
+  std::vector<Tracking> taught_rows;
+  double taught_seconds = 0;
+  for (int seed = 1; seed <= 3; ++seed) {
+    TeacherSettings teacher;
+    teacher.seed = static_cast<std::uint64_t>(seed);
+    EvolutionSettings fine = seeded(defaults, seed);
+    fine.init_sigma = 0.05;
+    Trained run;
+    taught_seconds += seconds_of([&] {
+      fine.initial_genes = teach_controller(*taught_training.problem, teacher).genes;
+      run = train(taught_training, fine, generations, threads);
+    });
+    const std::string name = "taught by the tracker, seed " + std::to_string(seed);
+    taught_rows.push_back(
+        print_row(name.c_str(), taught_training.problem->run(run.state.best->genes, 0), clip));
+  }
+  std::printf(
+      "  (full CMA-ES took %.1f s, the state feedback run %.1f s, teaching and fine-tuning %.1f s "
+      "per seed; the tracker's fingertip %.2f mm)\n",
+      full_run.seconds, feedback.seconds, taught_seconds / 3, tracker_row.tip);
   const auto ratio = [&](double Tracking::*field, const Tracking& baseline) {
     std::vector<double> values;
     for (const Tracking& row : trained) values.push_back(baseline.*field / row.*field);
