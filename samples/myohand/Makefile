@@ -62,7 +62,7 @@ GENERATIONS ?= 300
 THREADS ?= 1
 BASE := --base rig-rest
 
-.PHONY: all hand rigs networks summary clean
+.PHONY: all hand rigs networks track summary clean
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
 
@@ -73,6 +73,9 @@ all: $(foreach f,$(FINGERS),$(foreach c,$(CLIPS),$(OUT)/$(f)/$(c).report $(OUT)/
 hand: $(foreach c,$(CLIPS),$(OUT)/hand/$(c).report)
 rigs: $(foreach f,$(FINGERS),$(OUT)/rigs/$(f).rig) $(OUT)/rigs/hand.rig
 networks: $(foreach f,$(FINGERS),$(OUT)/$(f)/network.net)
+# Computed muscle control (simulate --track) of every clip and finger: what the muscles can do,
+# with the torque they could not give frame by frame (CLIP.track.sto).
+track: $(foreach f,$(FINGERS),$(foreach c,$(CLIPS),$(OUT)/$(f)/$(c).track.report))
 
 $(MODEL):
 	@echo "myohand: no model at $(MODEL): run 'make realdata' first (or set DATA)" >&2; exit 1
@@ -137,17 +140,21 @@ $(OUT)/hand/%.report: $(OUT)/hand/%.vec $(OUT)/rigs/hand.rig $(foreach f,$(FINGE
 
 # Per finger its training clip and wall time, then per clip the trained network's errors
 # (report) and the constant baseline's (constant.report).
+$(OUT)/%.track.report: $(OUT)/%.vec $(BIN)/simulate
+	$(BIN)/simulate $(OUT)/rigs/$(patsubst %/,%,$(dir $*)).rig --track --motion $< $(BASE) \
+	  -o $(OUT)/$*.track.vec --track-log $(OUT)/$*.track.sto --report $@
+
 summary: all
 	@$(foreach f,$(FINGERS),\
 	  printf '%s: trained on %s in %s s\n' $(f) "$(train_$(f))" "$$(cat $(OUT)/$(f)/training.seconds)"; \
 	  for c in $(CLIPS); do \
 	    for kind in report constant.report; do \
-	      printf '%s\t%s\t%s\t%s\n' $(f) $$c $$kind "$$(awk 'NR>2 { printf "%s %s %s  ", $$1, $$2, $$3 }' $(OUT)/$(f)/$$c.$$kind)"; \
+	      printf '%s\t%s\t%s\t%s\n' $(f) $$c $$kind "$$(awk -F'\t' 'NR>2 && NF==3 { printf "%s %s %s  ", $$1, $$2, $$3 }' $(OUT)/$(f)/$$c.$$kind)"; \
 	    done; \
 	  done;)
 	@for c in $(CLIPS); do \
 	  if [ -f $(OUT)/hand/$$c.report ]; then \
-	    printf 'hand\t%s\treport\t%s\n' $$c "$$(awk 'NR>2 { printf "%s %s %s  ", $$1, $$2, $$3 }' $(OUT)/hand/$$c.report)"; \
+	    printf 'hand\t%s\treport\t%s\n' $$c "$$(awk -F'\t' 'NR>2 && NF==3 { printf "%s %s %s  ", $$1, $$2, $$3 }' $(OUT)/hand/$$c.report)"; \
 	  fi; \
 	done
 
