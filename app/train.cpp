@@ -2,6 +2,7 @@
 
 #include "app/source_errors.h"
 #include "formats/controller_summary.h"
+#include "formats/file_lock.h"
 #include "formats/fitness_log.h"
 #include "formats/gao.h"
 #include "formats/gas.h"
@@ -46,6 +47,14 @@ ExitReason run_training(
 
 namespace {
 
+// A saved chromosome (or population) of `genes` genes for a controller of `gene_count`.
+void check_gene_count(const std::string& path, std::size_t genes, int gene_count) {
+  if (genes == static_cast<std::size_t>(gene_count)) return;
+  throw Error({path, 0}, "its chromosomes have " + std::to_string(genes) +
+                             " genes, the controller " + std::to_string(gene_count) +
+                             ": give the rig, motions and network options it was trained with");
+}
+
 // Fresh settings, or the saved run to continue.
 Evolution start_evolution(const TrainRequest& request, int gene_count,
                           const std::vector<double>& taught,
@@ -56,12 +65,7 @@ Evolution start_evolution(const TrainRequest& request, int gene_count,
     return Evolution(settings, gene_count);
   }
   GaoFile saved = read_gao_file(request.resume);
-  if (saved.state.gene_count != gene_count) {
-    throw Error({request.resume, 0},
-                "its chromosomes have " + std::to_string(saved.state.gene_count) +
-                    " genes, the controller " + std::to_string(gene_count) +
-                    ": resume with the rig, motions and network options it was trained with");
-  }
+  check_gene_count(request.resume, static_cast<std::size_t>(saved.state.gene_count), gene_count);
   if (!saved.term_names.empty() && saved.term_names != term_names) {
     throw Error({request.resume, 0}, "its TERM NAMES are not this objective's");
   }
@@ -81,6 +85,39 @@ std::string baseline_table(const Rig& rig, const TrainingProblem& problem,
                     rig.name + "_constant_activations");
 }
 
+// The evaluations of a run whose simulation blew up on a clip: every one is an Error (the
+// network written would be no better than any other), most of them a warning.
+class BlowUps {
+ public:
+  // The individuals the generation just evaluated made (not the elites it kept).
+  void count(const EvolutionState& state) {
+    for (const Individual& individual : state.population) {
+      if (individual.generation != state.epoch) continue;
+      ++evaluations_;
+      const Evaluation& evaluation = individual.evaluation;
+      if (evaluation.failed_part < 0) continue;
+      if (blown_up_++ == 0) first_ = evaluation;
+    }
+  }
+  std::optional<std::string> check(const std::vector<std::string>& clips) const {
+    if (blown_up_ == 0) return std::nullopt;
+    const std::string& clip = clips.at(static_cast<std::size_t>(first_.failed_part));
+    const std::string counted =
+        std::to_string(blown_up_) + " of " + std::to_string(evaluations_) + " evaluations blew up";
+    if (blown_up_ == evaluations_)
+      throw Error({clip, 0},
+                  "every evaluation's simulation blew up (" + counted +
+                      "), so no network is better than another; the first: " + first_.failure);
+    if (2 * blown_up_ <= evaluations_) return std::nullopt;
+    return clip + ": warning: " + counted + " (" + std::to_string(100 * blown_up_ / evaluations_) +
+           "%); the first: " + first_.failure;
+  }
+
+ private:
+  long long evaluations_ = 0, blown_up_ = 0;
+  Evaluation first_;
+};
+
 std::string summary_of(const EvolutionState& state, ExitReason reason,
                        const std::vector<std::string>& term_names,
                        const std::optional<ConstantBaseline>& baseline) {
@@ -99,6 +136,9 @@ std::string summary_of(const EvolutionState& state, ExitReason reason,
 }  // namespace
 
 TrainResult train_controller(const TrainRequest& request) {
+  std::optional<FileLock> population_lock;
+  if (!request.population_file.empty() && !request.print_architecture)
+    population_lock.emplace(request.population_file);
   const Rig rig = read_rig_file(request.rig);
   TrainResult result;
   std::vector<Motion> clips;
@@ -126,6 +166,16 @@ TrainResult train_controller(const TrainRequest& request) {
   Training training = with_source(
       request.motions.front(), [&] { return prepare_training(rig, clips, request.spec, threads); });
   TrainingProblem& problem = *training.problem;
+  if (!request.from_best.empty()) {
+    const GasFile saved = read_gas_file(request.from_best);
+    check_gene_count(request.from_best, saved.chromosome.genes.size(), problem.gene_count());
+    Controller best = training.controller;
+    best.set_genes(saved.chromosome.genes);
+    result.files.push_back({request.output, format_net(best)});
+    result.summary = "the network of " + request.from_best + "'s chromosome (fitness " +
+                     format_double(saved.chromosome.fitness()) + "), nothing trained\n";
+    return result;
+  }
   const std::vector<std::string> term_names = objective_term_names();
   std::optional<Teaching> teaching;
   if (request.teacher) {
@@ -137,9 +187,11 @@ TrainResult train_controller(const TrainRequest& request) {
   Evolution evolution =
       start_evolution(request, problem.gene_count(),
                       teaching ? teaching->genes : std::vector<double>{}, term_names);
+  BlowUps blow_ups;
   const ExitReason reason = run_training(
       training, evolution, request.exit, threads,
       [&](const EvolutionState& state, const GenerationReport& report) {
+        blow_ups.count(state);
         if (!request.population_file.empty())
           write_file_atomically(request.population_file, format_gao(state, term_names));
         if (!request.log.empty())
@@ -148,6 +200,8 @@ TrainResult train_controller(const TrainRequest& request) {
       });
 
   const EvolutionState& state = evolution.state();
+  if (const std::optional<std::string> warning = blow_ups.check(request.motions))
+    result.warnings.push_back(*warning);
   Controller best = training.controller;
   best.set_genes(state.best->genes);
   std::optional<ConstantBaseline> baseline;

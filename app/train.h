@@ -49,6 +49,9 @@ struct TrainRequest {
   EvolutionSettings evolution =
       training_evolution_settings();  // its seed too; ignored when resuming
   std::string resume;                 // .gao of the run to continue (empty: a fresh one)
+  // .gas of a chromosome saved by an earlier run (--export-best): where given, nothing is
+  // trained; its network is written, laid out by the rig, motions and options as that run's.
+  std::string from_best;
   ExitCriteria exit;
   // Where given, the networks are first taught by the tracker (lib/training/teacher.h), and the
   // evolution starts from the taught genes.

@@ -1,6 +1,8 @@
 #include "formats/chromosome_text.h"
 
+#include <algorithm>
 #include <cctype>
+#include <limits>
 
 #include "formats/numbers.h"
 #include "formats/text_words.h"
@@ -12,7 +14,8 @@ namespace {
 std::vector<double> number_block(TaggedReader& reader, std::string_view name, int count) {
   const TaggedLine& open = reader.expect_tag(name);
   std::vector<double> values;
-  values.reserve(count);
+  // A header's count is checked against the values that follow, not trusted with memory.
+  values.reserve(std::min<std::size_t>(static_cast<std::size_t>(count), reader.line_count()));
   while (!reader.peek_is_end_tag(name)) {
     const TaggedLine& line = reader.peek();
     if (line.kind == TaggedLine::Kind::Text && line.text[0] == '.' &&
@@ -89,6 +92,9 @@ long long expect_count_field(TaggedReader& reader, std::string_view key, long lo
   const long long value = reader.expect_integer_field(key);
   if (value < least)
     reader.fail(line, std::string(key) + " must be at least " + std::to_string(least));
+  if (value > std::numeric_limits<int>::max())
+    reader.fail(line, std::string(key) + " must be at most " +
+                          std::to_string(std::numeric_limits<int>::max()));
   return value;
 }
 

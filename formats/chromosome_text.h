@@ -28,7 +28,8 @@ void write_chromosome(TaggedWriter& out, std::string_view tag,
                       const std::vector<std::pair<std::string, std::string>>& attributes,
                       const Individual& individual);
 
-// A header field `KEY=integer` that must be at least `least`.
+// A header field `KEY=integer` that must be at least `least` and at most what an int holds
+// (read in 64 bits: a count past 2^32 is an error, never wrapped into a small one).
 long long expect_count_field(TaggedReader& reader, std::string_view key, long long least);
 // A header field `KEY=number` in [0, 1].
 double expect_probability_field(TaggedReader& reader, std::string_view key);

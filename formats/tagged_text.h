@@ -39,6 +39,7 @@ class TaggedReader {
   const std::string& file_name() const { return file_name_; }
   bool at_end() const { return position_ >= lines_.size(); }
   bool empty() const { return lines_.empty(); }
+  std::size_t line_count() const { return lines_.size(); }  // of lines with content
   // The current line; at the end of the file, an Error ("unexpected end of file, ...").
   const TaggedLine& peek() const;
   const TaggedLine& next();

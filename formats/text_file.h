@@ -10,10 +10,18 @@ namespace sinew {
 // sinew::Error naming it.
 std::string read_text_file(const std::string& path);
 
-// Writes `contents` to `path` through a temporary file in the same folder, renamed over
-// `path` only once everything is written: a reader never sees a half-written file, and a
-// failure leaves none. "-" writes to standard output.
+// Writes `contents` to `path` through a temporary file in the same folder ("NAME.tmpPID"),
+// synced to the disk and renamed over `path` only once everything is written, the folder then
+// synced: a reader never sees a half-written file, and a failure (or a power loss) leaves
+// none. A file replaced keeps its mode; a symbolic link is followed, its target rewritten and
+// the link kept. Temporaries that a killed run left beside `path` are removed (those of live
+// processes are left alone). "-" writes to standard output.
 void write_file_atomically(const std::string& path, const std::string& contents);
+
+// Whether two paths name one file: the same file where both exist (one inode, whatever the
+// spelling, links included), the same path once made absolute and its links and ".." resolved
+// where neither does. "-" (standard input or output) is no file.
+bool same_file(const std::string& a, const std::string& b);
 
 // One output of a run: where it goes ("-": standard output) and what it holds.
 struct OutputFile {

@@ -1,7 +1,8 @@
 # tools/: one thin main per executable. Each tools/<name>/ holds a main.cpp.
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sinew_version.h)
-# tools/common/: the option vocabulary every tool shares (declared once).
-add_library(sinew_tool_options STATIC common/options.cpp)
+# tools/common/: the option vocabulary every tool shares (declared once), and the check of
+# the files a run reads and writes.
+add_library(sinew_tool_options STATIC common/options.cpp common/file_roles.cpp)
 target_link_libraries(sinew_tool_options PUBLIC sinew_formats sinew CLI11::CLI11)
 file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 set(tools "")

@@ -14,6 +14,10 @@ namespace sinew {
 struct Evaluation {
   double fitness = 0;
   std::vector<double> terms;
+  // Where the evaluation failed on part of its work (a training clip whose simulation blew
+  // up): the first such part (-1: none) and the failure's message. Not saved in a .gao.
+  int failed_part = -1;
+  std::string failure;
 };
 
 struct Individual {

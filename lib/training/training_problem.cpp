@@ -150,16 +150,21 @@ ClipOutcome TrainingProblem::run(const std::vector<double>& genes, int c, int wo
   return run(source, c, worker);
 }
 
-Evaluation TrainingProblem::combine(const std::vector<ObjectiveTerms>& per_clip) const {
+Evaluation TrainingProblem::combine(const std::function<ClipOutcome(int)>& run_clip) const {
   Evaluation evaluation;
   std::vector<double> terms(objective_term_names().size(), 0.0);
   double error = 0;
-  for (std::size_t c = 0; c < per_clip.size(); ++c) {
-    error += objectives_[c].error(per_clip[c]);
-    const std::vector<double> values = per_clip[c].values();
+  for (int c = 0; c < clip_count(); ++c) {
+    const ClipOutcome outcome = run_clip(c);
+    if (outcome.blew_up && evaluation.failed_part < 0) {
+      evaluation.failed_part = c;
+      evaluation.failure = outcome.failure;
+    }
+    error += objectives_[c].error(outcome.terms);
+    const std::vector<double> values = outcome.terms.values();
     for (std::size_t t = 0; t < terms.size(); ++t) terms[t] += values[t];
   }
-  const double clips = static_cast<double>(per_clip.size());
+  const double clips = static_cast<double>(clip_count());
   for (double& term : terms) term /= clips;
   evaluation.fitness = -error / clips;
   evaluation.terms = std::move(terms);
@@ -167,19 +172,15 @@ Evaluation TrainingProblem::combine(const std::vector<ObjectiveTerms>& per_clip)
 }
 
 Evaluation TrainingProblem::evaluate(const std::vector<double>& genes, int worker) {
-  std::vector<ObjectiveTerms> per_clip;
-  for (int c = 0; c < clip_count(); ++c) per_clip.push_back(run(genes, c, worker).terms);
-  return combine(per_clip);
+  return combine([&](int c) { return run(genes, c, worker); });
 }
 
 Evaluation TrainingProblem::evaluate_source(
     const std::function<std::unique_ptr<ActivationSource>(int)>& source_for, int worker) {
-  std::vector<ObjectiveTerms> per_clip;
-  for (int c = 0; c < clip_count(); ++c) {
+  return combine([&](int c) {
     std::unique_ptr<ActivationSource> source = source_for(c);
-    per_clip.push_back(run(*source, c, worker).terms);
-  }
-  return combine(per_clip);
+    return run(*source, c, worker);
+  });
 }
 
 }  // namespace sinew

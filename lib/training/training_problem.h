@@ -88,8 +88,9 @@ class TrainingProblem {
   long long steps_per_evaluation() const;
 
   // The fitness of a chromosome: −(mean over clips of the objective's error E), with the
-  // terms averaged over the clips. Safe to call from several threads at once with different
-  // workers (0 ≤ worker < workers).
+  // terms averaged over the clips; a clip that blew up counts the objective's failure terms
+  // and is named in the evaluation's failed_part (its message in failure). Safe to call from
+  // several threads at once with different workers (0 ≤ worker < workers).
   Evaluation evaluate(const std::vector<double>& genes, int worker);
 
   // Clip `c` driven by `genes` through the controller, or by any activation source.
@@ -101,7 +102,9 @@ class TrainingProblem {
 
  private:
   struct Worker;
-  Evaluation combine(const std::vector<ObjectiveTerms>& per_clip) const;
+  // The evaluation of every clip's outcome, `run_clip(c)`: its failed_part the first clip that
+  // blew up.
+  Evaluation combine(const std::function<ClipOutcome(int)>& run_clip) const;
 
   Rig rig_;
   Controller controller_;

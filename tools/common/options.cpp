@@ -1,5 +1,6 @@
 #include "tools/common/options.h"
 
+#include <charconv>
 #include <iostream>
 #include <limits>
 
@@ -149,8 +150,21 @@ CLI::Option* add_substeps(CLI::App& app, int& substeps) {
 }
 
 CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed) {
-  return app.add_option("--seed", seed,
-                        "random seed (0 to 2^64 - 1): the same seed gives the same run");
+  // Read here rather than by CLI11, whose conversion clamps a number past 2^64 - 1 to it.
+  return app
+      .add_option_function<std::string>(
+          "--seed",
+          [&seed](const std::string& text) {
+            const char* end = text.data() + text.size();
+            const auto [stop, error] = std::from_chars(text.data(), end, seed);
+            if (error == std::errc::result_out_of_range)
+              throw CLI::ValidationError("--seed", text + " is past 2^64 - 1");
+            if (error != std::errc() || stop != end || text.empty())
+              throw CLI::ValidationError("--seed", "'" + text + "' is not a whole number");
+          },
+          "random seed (0 to 2^64 - 1): the same seed gives the same run")
+      ->type_name("UINT")
+      ->default_str(std::to_string(seed));
 }
 
 CLI::Option* add_quiet(CLI::App& app, bool& quiet) {

@@ -14,6 +14,7 @@
 
 #include "lib/core/error.h"
 #include "sinew_version.h"
+#include "tools/common/usage_error.h"
 
 namespace sinew {
 
@@ -63,9 +64,16 @@ class HelpFormatter : public CLI::Formatter {
   }
 };
 
+// Prints a usage error and the hint to --help; the exit status of one (2).
+inline int usage_error(const std::string& tool, const std::string& message) {
+  std::cerr << tool << ": " << message << "\n"
+            << tool << ": run '" << tool << " --help' for the options\n";
+  return 2;
+}
+
 // Parses the command line into Args with `configure`, then calls `run`. Usage errors print
-// "tool: message" and exit with 2; errors in the inputs print "tool: file:line: message"
-// and exit with 1.
+// "tool: message" and exit with 2 (UsageError too); errors in the inputs print "tool: file:line:
+// message" and exit with 1.
 template <class Args, class Configure, class Run>
 int run_tool(int argc, char** argv, const std::string& name, const std::string& description,
              Configure configure, Run run) {
@@ -80,12 +88,12 @@ int run_tool(int argc, char** argv, const std::string& name, const std::string& 
   } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << name << ": " << e.what() << "\n"
-              << name << ": run '" << name << " --help' for the options\n";
-    return 2;
+    return usage_error(name, e.what());
   }
   try {
     return run(args);
+  } catch (const UsageError& e) {
+    return usage_error(name, e.what());
   } catch (const Error& e) {
     std::cerr << name << ": " << e.describe() << "\n";
   } catch (const std::bad_alloc&) {

@@ -6,6 +6,7 @@
 #include "app/hull.h"
 #include "formats/bone_meshes.h"
 #include "formats/text_file.h"
+#include "tools/common/file_roles.h"
 #include "tools/common/options.h"
 #include "tools/common/tool_main.h"
 
@@ -14,25 +15,29 @@ namespace {
 struct Args {
   sinew::HullRequest request;
   std::optional<int> max_vertices;
+  sinew::FileRoles files;
 };
 
 void Configure(CLI::App& app, Args& args) {
   sinew::HullRequest& r = args.request;
-  app.add_option(
-         "inputs", r.inputs,
-         std::string("bone meshes, by extension: ") + sinew::kMeshExtensions +
-             ". .bdy: one bone per OBJECT, named by NAME ('-': a .bdy on standard input); "
-             ".obj/.off/.ply/.stl: one bone named after the file; .gltf/.glb: one bone per node "
-             "with a mesh, named after the node, in world space")
+  args.files
+      .input(app.add_option(
+          "inputs", r.inputs,
+          std::string("bone meshes, by extension: ") + sinew::kMeshExtensions +
+              ". .bdy: one bone per OBJECT, named by NAME ('-': a .bdy on standard input); "
+              ".obj/.off/.ply/.stl: one bone named after the file; .gltf/.glb: one bone per node "
+              "with a mesh, named after the node, in world space"))
       ->required();
-  app.add_option("-o,--output", r.output,
-                 "hulls file to write, lengths in metres ('-': standard output)")
+  args.files
+      .output(app.add_option("-o,--output", r.output,
+                             "hulls file to write, lengths in metres ('-': standard output)"))
       ->required();
   sinew::add_hull_options(app, r.options.density, args.max_vertices);
   sinew::add_old_spelling(app, "--unit", sinew::add_input_unit(app, r.input_unit));
 }
 
 int Run(Args& args) {
+  args.files.check();
   args.request.options.max_vertices = args.max_vertices.value_or(0);
   sinew::write_files_atomically(sinew::make_hulls(args.request));
   return 0;

@@ -10,6 +10,7 @@
 #include "formats/joint_map.h"
 #include "formats/text_file.h"
 #include "formats/vec.h"
+#include "tools/common/file_roles.h"
 #include "tools/common/options.h"
 #include "tools/common/tool_main.h"
 
@@ -22,21 +23,27 @@ struct Args {
   std::optional<std::string> input_unit;
   std::string mirror;
   std::string map;
+  sinew::FileRoles files;
 };
 
 void Configure(CLI::App& app, Args& args) {
   sinew::ConvertRequest& r = args.request;
-  app.add_option("input", r.input,
-                 "motion: .bvh, .gltf/.glb, .fbx, .vec/.trn (thesis motion format), or .mot/.sto "
-                 "joint angles (with --rig); "
-                 "'-': standard input (with --format)")
+  sinew::FileRoles& files = args.files;
+  files
+      .input(app.add_option(
+          "input", r.input,
+          "motion: .bvh, .gltf/.glb, .fbx, .vec/.trn (thesis motion format), or .mot/.sto "
+          "joint angles (with --rig); "
+          "'-': standard input (with --format)"))
       ->required();
   app.add_option("--format", r.conversion.format,
                  "the input's format, as its extension would say it (default: the extension's; "
                  "standard input: "
                  "bvh, vec, trn, mot or sto)")
       ->check(CLI::IsMember({"bvh", "gltf", "glb", "fbx", "vec", "trn", "mot", "sto"}));
-  app.add_option("-o,--output", r.output, "vector file to write ('-': standard output)")
+  files
+      .output(
+          app.add_option("-o,--output", r.output, "vector file to write ('-': standard output)"))
       ->required();
   sinew::add_chains(app, r.conversion.options.chains);
   app.add_option("--first-frame", args.first_frame,
@@ -51,28 +58,32 @@ void Configure(CLI::App& app, Args& args) {
   sinew::add_old_spelling(app, "--fps", sinew::add_frame_rate(app, args.frame_rate));
   sinew::add_old_spelling(app, "--unit", sinew::add_input_unit(app, args.input_unit));
   sinew::add_output_unit(app, r.output_unit);
-  app.add_option("--map", args.map, "joint-name map file: chain names to the input's joint names");
+  files.input(app.add_option("--map", args.map,
+                             "joint-name map file: chain names to the input's joint names"));
   app.add_option("--animation", r.conversion.animation,
                  "glTF or FBX animation to read: its name or index (default: the first)");
-  app.add_option("--rig", r.conversion.rig,
-                 "rig (.rig): .mot/.sto joint angles drive it; any other motion is fitted onto it "
-                 "frame by frame "
-                 "(inverse kinematics), and the chains written are the rig's; --chain then names "
-                 "the rig's joints, "
-                 "found in a skeleton through --map");
-  CLI::Option* ik = app.add_option("--ik", r.ik,
-                                   "with --rig and motion that is not joint angles: also write the "
-                                   "fitted joint coordinates (.mot, "
-                                   "degrees), which mocap-to-vectors --rig reads back");
-  CLI::Option* ik_errors = app.add_option(
+  files.input(app.add_option(
+      "--rig", r.conversion.rig,
+      "rig (.rig): .mot/.sto joint angles drive it; any other motion is fitted onto it "
+      "frame by frame "
+      "(inverse kinematics), and the chains written are the rig's; --chain then names "
+      "the rig's joints, "
+      "found in a skeleton through --map"));
+  CLI::Option* ik =
+      files.output(app.add_option("--ik", r.ik,
+                                  "with --rig and motion that is not joint angles: also write the "
+                                  "fitted joint coordinates (.mot, "
+                                  "degrees), which mocap-to-vectors --rig reads back"));
+  CLI::Option* ik_errors = files.output(app.add_option(
       "--ik-errors", r.ik_errors,
       "with --rig and motion that is not joint angles: also write each frame's fit residual (.sto: "
-      "direction_rms_deg, direction_max_deg, points_rms_mm)");
+      "direction_rms_deg, direction_max_deg, points_rms_mm)"));
   ik->needs("--rig");
   ik_errors->needs("--rig");
 }
 
 int Run(Args& args) {
+  args.files.check();
   sinew::ConvertRequest& request = args.request;
   sinew::MocapOptions& options = request.conversion.options;
   if (!args.map.empty()) options.joint_map = sinew::read_joint_map_file(args.map);

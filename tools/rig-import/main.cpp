@@ -10,6 +10,7 @@
 #include "formats/length_unit.h"
 #include "formats/option_text.h"
 #include "formats/text_file.h"
+#include "tools/common/file_roles.h"
 #include "tools/common/options.h"
 #include "tools/common/tool_main.h"
 #include "tools/rig-import/old_form.h"
@@ -36,11 +37,13 @@ struct Args {
   std::string wrap_pose = "mid";
   std::vector<std::string> end_effectors;
   CLI::App* thesis_command = nullptr;
+  sinew::FileRoles files;
 };
 
 // Returns the --force option (the thesis way in keeps an old spelling of it).
-CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s) {
-  app.add_option("-o,--output", s.output, "rig file to write ('-': standard output)")->required();
+CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s, sinew::FileRoles& files) {
+  files.output(app.add_option("-o,--output", s.output, "rig file to write ('-': standard output)"))
+      ->required();
   app.add_option("--name", s.name,
                  "the rig's name (default: the output file's name without extension)");
   app.add_option("--root", s.root,
@@ -56,8 +59,9 @@ CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s) {
                  "JOINT.AXIS=LO:HI (degrees; metres for translations) or JOINT.AXIS=free: "
                  "overrides the default limits "
                  "(eq. 4.1-4.4, or the MJCF's ranges) (repeatable; wins over --limits)");
-  app.add_option("--limits", s.limits,
-                 "limits file (formats/limits.md) of per-joint limits, stiffness, damping");
+  files.input(app.add_option("--limits", s.limits,
+                             "limits file (formats/limits.md) of per-joint limits, stiffness, "
+                             "damping"));
   app.add_option("--stiffness", s.stiffness,
                  "joint spring stiffness of every rotation axis, N·m/rad (default: thesis 0.02; "
                  "MJCF by the joint's "
@@ -79,6 +83,7 @@ CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s) {
 }
 
 void Configure(CLI::App& app, Args& args) {
+  sinew::FileRoles& files = args.files;
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print the help of every subcommand and exit");
   app.footer(
@@ -89,18 +94,21 @@ void Configure(CLI::App& app, Args& args) {
       "thesis", "a rig from hull-gen's hulls and the thesis's .jnt, .mus and .end files");
   args.thesis_command = thesis;
   sinew::add_old_spelling(*thesis, "--default-force",
-                          add_rig_settings(*thesis, args.thesis_settings));
-  thesis
-      ->add_option("--hulls", args.thesis.hulls,
-                   "hulls file (hull-gen's output): the bodies, named as in the .bdy")
+                          add_rig_settings(*thesis, args.thesis_settings, files));
+  files
+      .input(thesis->add_option("--hulls", args.thesis.hulls,
+                                "hulls file (hull-gen's output): the bodies, named as in the .bdy"))
       ->required();
-  thesis->add_option("--joints", args.thesis.joints, "joint file (.jnt, appendix C)")->required();
-  thesis->add_option("--muscles", args.thesis.muscles, "muscle locator file (.mus, appendix C)")
+  files.input(thesis->add_option("--joints", args.thesis.joints, "joint file (.jnt, appendix C)"))
       ->required();
-  thesis->add_option("--end", args.thesis.end,
-                     "end-effector file (.end, appendix C); also tells the root body");
-  thesis->add_option("--mjcf-out", args.thesis.mjcf_out,
-                     "also the rig as MuJoCo XML (checked by loading it in MuJoCo)");
+  files
+      .input(thesis->add_option("--muscles", args.thesis.muscles,
+                                "muscle locator file (.mus, appendix C)"))
+      ->required();
+  files.input(thesis->add_option("--end", args.thesis.end,
+                                 "end-effector file (.end, appendix C); also tells the root body"));
+  files.output(thesis->add_option("--mjcf-out", args.thesis.mjcf_out,
+                                  "also the rig as MuJoCo XML (checked by loading it in MuJoCo)"));
   sinew::add_old_spelling(*thesis, "--unit", sinew::add_input_unit(*thesis, args.input_unit));
   thesis->add_flag("--couple-dip-pip", args.thesis.options.couple_dip_pip,
                    "hold each DIP flexion at 2/3 of its PIP's (eq. 4.7)");
@@ -112,8 +120,8 @@ void Configure(CLI::App& app, Args& args) {
 
   CLI::App* mjcf = app.add_subcommand(
       "mjcf", "a rig from a MuJoCo model (MJCF): its bodies, joints and muscles");
-  add_rig_settings(*mjcf, args.mjcf_settings);
-  mjcf->add_option("model", args.mjcf.model, "the MuJoCo model (.xml)")->required();
+  add_rig_settings(*mjcf, args.mjcf_settings, files);
+  files.input(mjcf->add_option("model", args.mjcf.model, "the MuJoCo model (.xml)"))->required();
   sinew::add_hull_options(*mjcf, args.mjcf.options.hull.density, args.max_vertices);
   mjcf->add_option(
           "--inertia", args.inertia,
@@ -142,11 +150,13 @@ void Configure(CLI::App& app, Args& args) {
                    ? "'" + end + "' is not BODY or BODY:SITE"
                    : "";
       });
-  sinew::add_report(*mjcf, args.mjcf.report);
-  mjcf->add_option("--tendon-check", args.mjcf.tendon_check,
-                   "a joint-angle table (.mot, MuJoCo joint names, radians) over which --report "
-                   "compares each muscle's "
-                   "length with MuJoCo's own tendon's")
+  files.output(sinew::add_report(*mjcf, args.mjcf.report));
+  files
+      .input(mjcf->add_option(
+          "--tendon-check", args.mjcf.tendon_check,
+          "a joint-angle table (.mot, MuJoCo joint names, radians) over which --report "
+          "compares each muscle's "
+          "length with MuJoCo's own tendon's"))
       ->needs("--report");
 }
 
@@ -236,6 +246,7 @@ sinew::MjcfImportRequest mjcf_request(const Args& args) {
 }
 
 int Run(const Args& args) {
+  args.files.check();
   sinew::write_files_atomically(args.thesis_command->parsed()
                                     ? sinew::import_thesis_rig(thesis_request(args))
                                     : sinew::import_mjcf_rig(mjcf_request(args)));

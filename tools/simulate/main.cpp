@@ -10,6 +10,7 @@
 #include "app/simulate.h"
 #include "formats/option_text.h"
 #include "formats/text_file.h"
+#include "tools/common/file_roles.h"
 #include "tools/common/options.h"
 #include "tools/common/progress_bar.h"
 #include "tools/common/tool_main.h"
@@ -23,47 +24,55 @@ struct Args {
   std::uint64_t seed = 1;
   bool no_gravity = false;
   bool quiet = false;
+  sinew::FileRoles files;
 };
 
 void Configure(CLI::App& app, Args& args) {
   sinew::SimulateRequest& r = args.request;
-  app.add_option("rig", r.rig, "rig file (.rig, rig-import's output)")->required();
+  sinew::FileRoles& files = args.files;
+  files.input(app.add_option("rig", r.rig, "rig file (.rig, rig-import's output)"))->required();
   CLI::Option_group* drive =
       app.add_option_group("Muscle drive", "what activates the muscles: exactly one of");
-  drive->add_option("--activations", r.activations,
-                    "activation table (.sto: time, then a <muscle>.activation column per muscle; "
-                    "what --activations-out writes)");
+  files.input(drive->add_option(
+      "--activations", r.activations,
+      "activation table (.sto: time, then a <muscle>.activation column per muscle; what "
+      "--activations-out writes)"));
   drive->add_option("--activate", args.activate,
                     "NAME=a: a muscle held at activation a (repeatable)");
-  drive->add_option(
+  files.input(drive->add_option(
       "--network", r.networks,
       "controller network (.net; needs --motion); repeatable: each file's chains follow those of "
       "the "
       "files before it (five one-finger networks drive a five-chain motion's chains 0-4 in order), "
-      "its muscles by name");
+      "its muscles by name"));
   drive->add_flag("--track", r.track,
                   "computed muscle control (needs --motion): each frame, the activations of least "
                   "effort whose tendons give the joint torques (inverse dynamics) that take the "
                   "rig towards the motion's joint angles (fitted onto the rig)");
   drive->require_option(1);
   sinew::add_tracker_options(app, r.tracker);
-  app.add_option(
+  files.output(app.add_option(
       "--track-log", r.track_log,
       "also the tracker's frames (.sto: the torque needed and unmet, N·m; the muscles at "
-      "activation 1 and at 0)");
-  app.add_option("--motion", r.motion,
-                 "motion (.vec): its frames and frame time, and its base, which moves the rig's "
-                 "kinematic root");
-  app.add_option("-o,--output", r.output,
-                 "replayed motion as vector chains (.vec) ('-': standard output)")
+      "activation 1 and at 0)"));
+  files.input(app.add_option("--motion", r.motion,
+                             "motion (.vec): its frames and frame time, and its base, which "
+                             "moves the rig's kinematic root"));
+  files
+      .output(app.add_option("-o,--output", r.output,
+                             "replayed motion as vector chains (.vec) ('-': standard output)"))
       ->required();
-  sinew::add_report(app, r.report);
+  files.output(sinew::add_report(app, r.report));
   sinew::add_base_and_start(app, r.base, r.start);
-  app.add_option("--bvh", r.bvh, "also the replay on the rig's skeleton (.bvh, centimetres)");
-  app.add_option("--gltf", r.gltf, "also the rig's hulls animated (.glb, for any glTF viewer)");
-  app.add_option("--activations-out", r.activations_out, "also the activations per frame (.sto)");
-  sinew::add_plot(app, r.plot);
-  app.add_option("--tip-path", r.tip_path, "also every end effector's position per frame (.csv)");
+  files.output(
+      app.add_option("--bvh", r.bvh, "also the replay on the rig's skeleton (.bvh, centimetres)"));
+  files.output(app.add_option("--gltf", r.gltf,
+                              "also the rig's hulls animated (.glb, for any glTF viewer)"));
+  files.output(app.add_option("--activations-out", r.activations_out,
+                              "also the activations per frame (.sto)"));
+  files.output(sinew::add_plot(app, r.plot));
+  files.output(app.add_option("--tip-path", r.tip_path,
+                              "also every end effector's position per frame (.csv)"));
   app.add_option(
          "--duration", r.duration,
          "seconds to simulate (default: the motion's length, else the table's last time, else 1)")
@@ -73,9 +82,9 @@ void Configure(CLI::App& app, Args& args) {
   sinew::add_old_spelling(app, "--model", sinew::add_muscle_model(app, r.model));
   sinew::add_muscle_force(app, args.forces);
   sinew::add_force_scale(app, args.force_scales);
-  app.add_option(
+  files.input(app.add_option(
       "--force-scale-curves", r.force_scale_curves,
-      "table (.sto) of force scales over time, a <muscle> column per muscle scaled (retiming)");
+      "table (.sto) of force scales over time, a <muscle> column per muscle scaled (retiming)"));
   app.add_option("--disable", r.drive.disabled,
                  "a disconnected muscle: its activation is 0 (repeatable)");
   app.add_option("--noise", r.drive.noise,
@@ -93,6 +102,7 @@ void Configure(CLI::App& app, Args& args) {
 }
 
 int Run(Args& args) {
+  args.files.check();
   sinew::SimulateRequest& request = args.request;
   for (const std::string& text : args.activate) {
     const sinew::NamedNumber number = sinew::parse_named_number(text, {"--activate", 0});

@@ -10,6 +10,7 @@
 
 #include "app/train.h"
 #include "formats/text_file.h"
+#include "tools/common/file_roles.h"
 #include "tools/common/options.h"
 #include "tools/common/progress_bar.h"
 #include "tools/common/tool_main.h"
@@ -29,15 +30,19 @@ struct Args {
   bool teacher = false;
   sinew::TeacherSettings teaching;
   bool quiet = false;
+  sinew::FileRoles files;
 };
 
 void Configure(CLI::App& app, Args& args) {
   sinew::TrainRequest& r = args.request;
-  app.add_option("rig", r.rig, "rig file (.rig, rig-import's output)")->required();
-  app.add_option("motions", r.motions,
-                 "captured motions to train on (.vec, mocap-to-vectors's output)")
+  sinew::FileRoles& files = args.files;
+  files.input(app.add_option("rig", r.rig, "rig file (.rig, rig-import's output)"))->required();
+  files
+      .input(app.add_option("motions", r.motions,
+                            "captured motions to train on (.vec, mocap-to-vectors's output)"))
       ->required();
-  app.add_option("-o,--output", r.output, "network file to write (.net): the best controller");
+  files.output(
+      app.add_option("-o,--output", r.output, "network file to write (.net): the best controller"));
 
   app.add_option("--optimizer", args.optimizer,
                  "ga: the thesis's GA / evolution strategy; cmaes: CMA-ES")
@@ -147,28 +152,45 @@ void Configure(CLI::App& app, Args& args) {
   sinew::add_muscle_force(app, args.forces);
   sinew::add_force_scale(app, args.force_scales);
 
-  app.add_option("--population-file", r.population_file,
-                 "write the population here (.gao) after every generation");
-  app.add_option("--resume", r.resume, "continue the run saved in this population file (.gao)");
-  app.add_option("--export-best", r.export_best, "write the best chromosome here (.gas)");
-  app.add_option("--baseline", r.baseline,
-                 "also the best constant activations on the clips (the baseline a trained network "
-                 "must beat), as an "
-                 "activation table (.sto) for simulate --activations");
+  CLI::Option* population =
+      files.output(app.add_option("--population-file", r.population_file,
+                                  "write the population here (.gao) after every generation (a "
+                                  "second run using it meanwhile is refused)"));
+  files.updates(files.input(app.add_option(
+                    "--resume", r.resume, "continue the run saved in this population file (.gao)")),
+                population);
+  files.output(
+      app.add_option("--export-best", r.export_best, "write the best chromosome here (.gas)"));
+  files.output(app.add_option(
+      "--baseline", r.baseline,
+      "also the best constant activations on the clips (the baseline a trained network "
+      "must beat), as an "
+      "activation table (.sto) for simulate --activations"));
   app.add_option("--baseline-generations", r.baseline_generations,
                  "CMA-ES generations (population 16) of the --baseline search (on MyoHand's index "
                  "finger, 40 left "
                  "its fitness a third worse than 150, where three seeds agree)")
       ->check(CLI::Range(1, 100000));
-  app.add_option("--log", r.log,
-                 "write the fitness log here (CSV: best, mean, worst and terms per generation)");
-  sinew::add_plot(app, r.plot);
+  files.output(app.add_option(
+      "--log", r.log,
+      "write the fitness log here (CSV: best, mean, worst and terms per generation)"));
+  files.output(sinew::add_plot(app, r.plot));
+  files.input(app.add_option("--from-best", r.from_best,
+                             "train nothing: write the network of this saved chromosome (.gas, "
+                             "--export-best's), given the rig, motions and network options it was "
+                             "trained with"));
   sinew::add_quiet(app, args.quiet);
   app.add_flag("--print-architecture", r.print_architecture,
                "print the networks' layer sizes and the chromosome size, and stop");
-  app.callback([&args] {
+  app.callback([&args, &app] {
     if (!args.request.print_architecture && args.request.output.empty())
       throw CLI::RequiredError("--output");
+    // Declared here rather than by CLI11's excludes(), which would note it in seven helps.
+    if (args.request.from_best.empty()) return;
+    for (const char* training : {"--resume", "--teacher", "--population-file", "--export-best",
+                                 "--baseline", "--log", "--plot"}) {
+      if (app.count(training) > 0) throw CLI::ExcludesError("--from-best", training);
+    }
   });
 }
 
@@ -196,6 +218,7 @@ void complete_request(Args& args) {
 }
 
 int Run(Args& args) {
+  args.files.check();
   complete_request(args);
   sinew::TrainRequest& request = args.request;
   sinew::ProgressBar progress(args.quiet);
