@@ -13,8 +13,7 @@ namespace sinew {
 
 FileLock::FileLock(const std::string& path) : lock_path_(path + ".lock") {
   fd_ = open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-  if (fd_ < 0)
-    throw Error({path, 0}, "cannot lock (" + lock_path_ + "): " + std::strerror(errno));
+  if (fd_ < 0) throw Error({path, 0}, "cannot lock (" + lock_path_ + "): " + std::strerror(errno));
   if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
     char pid[32] = {};
@@ -24,8 +23,8 @@ FileLock::FileLock(const std::string& path) : lock_path_(path + ".lock") {
     if (error == EWOULDBLOCK) {
       const std::string holder = n > 0 ? std::string(pid, static_cast<std::size_t>(n)) : "?";
       throw Error({path, 0}, "in use by another run (process " +
-                                 holder.substr(0, holder.find('\n')) +
-                                 ", holding " + lock_path_ + "): give each run its own file");
+                                 holder.substr(0, holder.find('\n')) + ", holding " + lock_path_ +
+                                 "): give each run its own file");
     }
     throw Error({path, 0}, "cannot lock (" + lock_path_ + "): " + std::strerror(error));
   }

@@ -101,6 +101,26 @@ TEST_CASE("a .gao that contradicts its header is an error at the line", "[gao]")
         std::string::npos);
 }
 
+TEST_CASE("header counts past 2^32 are errors, never wrapped into small ones", "[gao]") {
+  // 4294967301 = 2^32 + 5 would read as 5 in 32 bits, and the file would read as if it said 5.
+  std::string gao = format_gao(run_for(OptimizerKind::GeneticAlgorithm, 1), kTerms);
+  gao.replace(gao.find("GENE SIZE=5"), 11, "GENE SIZE=4294967301");
+  CHECK(test::error_text([&] { parse_gao("p.gao", gao); }) ==
+        "p.gao:6: GENE SIZE must be at most 2147483647");
+  std::string population = format_gao(run_for(OptimizerKind::GeneticAlgorithm, 1), kTerms);
+  population.replace(population.find("POPULATION SIZE=6"), 17, "POPULATION SIZE=4294967302");
+  CHECK(test::error_text([&] { parse_gao("p.gao", population); }) ==
+        "p.gao:3: POPULATION SIZE must be at most 2147483647");
+  // A count an int holds but the file does not: the values that follow are counted, and no
+  // memory is set aside for the header's word.
+  std::string huge = format_gao(run_for(OptimizerKind::GeneticAlgorithm, 1), kTerms);
+  huge.replace(huge.find("GENE SIZE=5"), 11, "GENE SIZE=2000000000");
+  huge.replace(huge.find("VVECTOR SIZE=30"), 15, "VVECTOR SIZE=12000000000");
+  CHECK(test::error_text([&] { parse_gao("p.gao", huge); })
+            .find("holds 5 values, the header says "
+                  "2000000000") != std::string::npos);
+}
+
 TEST_CASE("a .gas holds one chromosome with its population's header", "[gao]") {
   const EvolutionState state = run_for(OptimizerKind::GeneticAlgorithm, 2);
   GasFile file;
