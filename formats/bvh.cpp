@@ -6,6 +6,7 @@
 #include <functional>
 #include <string_view>
 
+#include "formats/line_ends.h"
 #include "formats/numbers.h"
 #include "formats/tagged_text.h"
 #include "formats/text_file.h"
@@ -67,7 +68,7 @@ class BvhParser {
   }
 
   SkeletonClip parse() {
-    if (tokens_.empty()) throw Error({file_, 0}, "empty file");
+    if (tokens_.empty()) throw Error({file_, 1}, "empty file");
     clip_.source = file_;
     expect_keyword("HIERARCHY");
     while (peek_is("ROOT")) {
@@ -302,6 +303,7 @@ class BvhParser {
 }  // namespace
 
 SkeletonClip parse_bvh(const std::string& file_name, const std::string& text) {
+  check_line_ends(file_name, text);
   return BvhParser(file_name, text).parse();
 }
 

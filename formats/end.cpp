@@ -7,7 +7,7 @@ namespace sinew {
 
 EndEffectorRecord parse_end(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error({file_name, 1}, "empty file");
   TaggedRecord record =
       read_tagged_record(reader, "endeffectorpoint", {"linkID", "name", "endlink"}, true);
   EndEffectorRecord end;

@@ -3,11 +3,15 @@
 #include "lib/core/error.h"
 
 #if SINEW_HAVE_ASSIMP
+#include <cctype>
+
 #include <assimp/config.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
 #include "formats/numbers.h"
+#include "formats/text_file.h"
+#include "lib/core/input_file.h"
 #include "lib/motion/keyframe_curves.h"
 #endif
 
@@ -147,6 +151,46 @@ class FbxReader {
   const aiScene& scene_;
 };
 
+// An ASCII FBX's numbers that are not finite (nan, inf): assimp's parser reads them as 0, so
+// they are found here first, at their line. A binary FBX's reach the reader as they are.
+void check_ascii_fbx_numbers(const std::string& path) {
+  const std::string text = read_text_file(path);
+  if (text.rfind("Kaydara FBX Binary", 0) == 0) return;
+  int line = 1;
+  bool quoted = false, comment = false;
+  std::string word;
+  auto check_word = [&] {
+    std::string lower;
+    for (char c : word) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    word.clear();
+    if (!lower.empty() && (lower[0] == '-' || lower[0] == '+')) lower.erase(0, 1);
+    if (lower == "nan" || lower == "inf" || lower == "infinity" ||
+        lower.find("#inf") != std::string::npos || lower.find("#qnan") != std::string::npos ||
+        lower.find("#ind") != std::string::npos) {
+      throw Error({path, line}, "'" + lower + "' is not a finite number");
+    }
+  };
+  for (const char c : text) {
+    if (c == '\n') {
+      check_word();
+      ++line;
+      comment = quoted = false;
+      continue;
+    }
+    if (comment || (quoted && c != '"')) continue;
+    if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ';' || std::isspace(static_cast<unsigned char>(c)) || c == ',' || c == ':' ||
+               c == '{' || c == '}' || c == '*') {
+      check_word();
+      comment = c == ';';
+    } else {
+      word += c;
+    }
+  }
+  check_word();
+}
+
 }  // namespace
 
 bool can_read_fbx() { return true; }
@@ -157,6 +201,8 @@ SkeletonClip read_fbx_animation(const std::string& path, const std::string& anim
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS,
                            false);  // fold pivots into the nodes
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_ANIMATIONS, true);
+  check_input_file(path);
+  check_ascii_fbx_numbers(path);
   const aiScene* scene = importer.ReadFile(path, 0);
   if (!scene || !scene->mRootNode) {
     std::string error = importer.GetErrorString();

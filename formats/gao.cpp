@@ -98,7 +98,7 @@ void parse_sinew_block(TaggedReader& reader, GaoFile& file) {
 
 GaoFile parse_gao(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error({file_name, 1}, "empty file");
   GaoFile file;
   EvolutionState& state = file.state;
   reader.expect_tag("HEADER");

@@ -8,7 +8,7 @@ namespace sinew {
 
 GasFile parse_gas(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error({file_name, 1}, "empty file");
   GasFile file;
   reader.expect_tag("HEADER");
   file.population_size = static_cast<int>(expect_count_field(reader, "POPULATION SIZE", 1));

@@ -74,6 +74,7 @@ double component(const unsigned char* bytes, int component_type) {
 GltfModel::GltfModel(std::string file_name, std::string_view bytes, bool binary,
                      const std::string& base_dir)
     : file_name_(std::move(file_name)) {
+  if (bytes.empty()) throw Error({file_name_, 1}, "empty file");
   if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("file too large for tinygltf");
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_images, nullptr);  // sinew reads no textures

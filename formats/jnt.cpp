@@ -60,7 +60,7 @@ std::optional<JointType> joint_type_from_name(const std::string& name) {
 
 std::vector<JointRecord> parse_jnt(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error({file_name, 1}, "empty file");
   std::vector<JointRecord> joints;
   std::set<std::string> names;
   while (!reader.at_end()) {

@@ -8,7 +8,7 @@ namespace sinew {
 
 std::vector<JointSetting> parse_limits(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error({file_name, 1}, "empty file");
   reader.expect_tag("limits");
   std::vector<JointSetting> settings;
   while (!reader.peek_is_end_tag("limits")) {

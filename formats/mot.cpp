@@ -3,6 +3,7 @@
 #include <optional>
 #include <string_view>
 
+#include "formats/line_ends.h"
 #include "formats/numbers.h"
 #include "formats/tagged_text.h"
 #include "formats/text_file.h"
@@ -43,6 +44,7 @@ std::optional<long long> header_count(std::string_view value, const std::string&
 }  // namespace
 
 MotFile parse_mot(const std::string& file_name, const std::string& text) {
+  check_line_ends(file_name, text);
   std::vector<Line> lines = split_lines(text);
   MotFile result;
   CoordinateTable& table = result.table;
@@ -83,7 +85,7 @@ MotFile parse_mot(const std::string& file_name, const std::string& text) {
       }
     }
   }
-  if (!any) throw Error({file_name, 0}, "empty file");
+  if (!any) throw Error({file_name, 1}, "empty file");
   if (!ended)
     throw Error({file_name, lines.empty() ? 0 : lines.back().number}, "no endheader line");
   if (!in_degrees) {

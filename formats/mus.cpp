@@ -124,7 +124,7 @@ MuscleGroupRecord parse_group(TaggedReader& reader) {
 
 std::vector<MuscleGroupRecord> parse_mus(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error({file_name, 1}, "empty file");
   reader.expect_tag("muscleset");
   std::vector<MuscleGroupRecord> groups;
   std::set<std::string> ids;

@@ -178,7 +178,7 @@ std::string join(const std::vector<std::string>& items) {
 
 NetFile parse_net(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error({file_name, 1}, "empty file");
   NetFile file;
   int with = 0, without = 0;
   const TaggedLine* first = &reader.peek();

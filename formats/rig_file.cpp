@@ -225,7 +225,7 @@ void check_axis(const TaggedReader& reader, const TaggedLine& line, const Joint&
 
 Rig parse_rig(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
-  if (reader.empty()) throw Error({file_name, 0}, "empty file");
+  if (reader.empty()) throw Error({file_name, 1}, "empty file");
   reader.expect_tag("rig");
   Rig rig;
   rig.name = name_field(reader, "name");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "formats/line_ends.h"
 #include "formats/numbers.h"
 #include "formats/text_file.h"
 #include "formats/text_words.h"
@@ -77,6 +78,7 @@ std::string describe_line(const TaggedLine& line) {
 
 TaggedReader::TaggedReader(std::string file_name, std::string_view contents)
     : file_name_(std::move(file_name)) {
+  check_line_ends(file_name_, contents);
   if (contents.size() >= 3 && contents.substr(0, 3) == "\xEF\xBB\xBF") contents.remove_prefix(3);
   int number = 0;
   std::size_t start = 0;

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "lib/core/error.h"
+#include "lib/core/input_file.h"
 
 namespace sinew {
 
@@ -24,8 +25,7 @@ std::string read_text_file(const std::string& path) {
     contents << std::cin.rdbuf();
     return contents.str();
   }
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw Error({path, 0}, "is a folder, not a file");
+  check_input_file(path, true);  // empty: each format says what that means for it
   std::ifstream file(path, std::ios::binary);
   if (!file) throw Error({path, 0}, std::string("cannot open: ") + std::strerror(errno));
   std::string contents((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "formats/length_unit.h"
+#include "formats/line_ends.h"
 #include "formats/numbers.h"
 #include "formats/tagged_text.h"
 #include "formats/text_file.h"
@@ -172,7 +173,7 @@ class VecParser {
       : in_(file_name, text), units_per_metre_(unitless_units_per_metre) {}
 
   VecFile parse() {
-    if (in_.at_end()) in_.fail_at(0, "empty file");
+    if (in_.at_end()) in_.fail_at(1, "empty file");
     in_.expect_tag("motion");
     parse_header();
     while (!in_.is_end_tag("motion")) {
@@ -375,6 +376,7 @@ class VecParser {
 
 VecFile parse_vec(const std::string& file_name, std::string_view text,
                   double unitless_units_per_metre) {
+  check_line_ends(file_name, text);
   return VecParser(file_name, text, unitless_units_per_metre).parse();
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "formats/line_ends.h"
 #include "formats/numbers.h"
 
 namespace sinew {
@@ -13,6 +14,7 @@ bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' |
 
 WordReader::WordReader(std::string file_name, std::string_view text, char comment, int first_line)
     : file_name_(std::move(file_name)) {
+  check_line_ends(file_name_, text);
   int number = first_line - 1;
   std::size_t start = 0;
   while (start <= text.size()) {

@@ -21,11 +21,15 @@ class Error : public std::runtime_error {
       : std::runtime_error(message), where_(std::move(where)) {}
 
   const SourceLocation& where() const { return where_; }
-  // "file:line: message", "file: message" or "message".
+  // "file:line: message", "file: message" or "message", with control bytes escaped.
   std::string describe() const;
 
  private:
   SourceLocation where_;
 };
+
+// `text` with its ASCII control bytes but newline and tab written as \xNN, so that bytes
+// from an input (a terminal escape, a CR) reach a terminal as text. UTF-8 passes unchanged.
+std::string escape_control_bytes(const std::string& text);
 
 }  // namespace sinew

@@ -53,6 +53,12 @@ BoneHull make_bone_hull(const BoneMesh& mesh, const HullOptions& options) {
   try {
     ConvexHull exact = convex_hull(mesh.points);
     bone.mass = mass_properties(exact, options.density);
+    const MassProperties& mass = bone.mass;
+    if (!std::isfinite(mass.volume) || !std::isfinite(mass.mass) ||
+        !mass.center_of_mass.allFinite() || !mass.inertia.allFinite()) {
+      throw Error("its mass properties overflow a double (mass " + format_number(mass.mass) +
+                  "): are the coordinates in the length unit they say?");
+    }
     require_thickness(exact, bone.mass.volume);
     bone.hull = options.max_vertices > 0 ? hull_with_vertex_budget(exact, options.max_vertices)
                                          : std::move(exact);

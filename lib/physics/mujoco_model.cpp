@@ -1,11 +1,10 @@
 #include "lib/physics/mujoco_model.h"
 
-#include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <mutex>
 
 #include "lib/core/error.h"
+#include "lib/core/input_file.h"
 
 namespace sinew {
 namespace {
@@ -74,8 +73,7 @@ MujocoModel load_mujoco_model(const std::string& xml) {
 
 MujocoModel load_mujoco_model_file(const std::string& path) {
   install_mujoco_handlers();
-  if (!std::ifstream(path))
-    throw Error({path, 0}, std::string("cannot open: ") + std::strerror(errno));
+  check_input_file(path);
   char error[1000] = "";
   MujocoModel model(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
   if (!model) throw Error({path, 0}, "MuJoCo: " + one_line(error));

@@ -76,7 +76,7 @@ TEST_CASE("the sample forefinger BVH starts at the rig's rest pose") {
 }
 
 TEST_CASE("BVH errors name the file and line") {
-  CHECK(error_of("") == "t.bvh: empty file");
+  CHECK(error_of("") == "t.bvh:1: empty file");
   CHECK(error_of(two_joints("Xrotation Wrotation", "0 0 0 0 0 0 0 0")) ==
         "t.bvh:9: unknown channel 'Wrotation' of 'Knee' (channels are Xposition, Yposition, "
         "Zposition, "

@@ -48,7 +48,7 @@ TEST_CASE("an end-effector file written and read again gives the same point") {
 }
 
 TEST_CASE("malformed end-effector files are errors at their line") {
-  CHECK(end_error("") == "t.end: empty file");
+  CHECK(end_error("") == "t.end:1: empty file");
   CHECK(end_error(with("</endeffectorpoint>\n", "")) ==
         "t.end:10: unexpected end of file: expected </endeffectorpoint> (for the "
         "<endeffectorpoint> of line 1)");

@@ -66,8 +66,8 @@ TEST_CASE("joint fields may come in any order; type names ignore case") {
 }
 
 TEST_CASE("malformed joint files are errors at their line") {
-  CHECK(jnt_error("") == "t.jnt: empty file");
-  CHECK(jnt_error("\n\n") == "t.jnt: empty file");
+  CHECK(jnt_error("") == "t.jnt:1: empty file");
+  CHECK(jnt_error("\n\n") == "t.jnt:1: empty file");
   CHECK(jnt_error(with("revjnt", "hingejnt")) ==
         "t.jnt:3: unknown joint type 'hingejnt' (known: revjnt, sphjnt, fixjnt, d6jnt)");
   CHECK(jnt_error(with("1 2 3 1", "1 2 nan 1")) ==

@@ -38,7 +38,7 @@ TEST_CASE("a limits file holds ranges, free axes, stiffness and damping per join
 }
 
 TEST_CASE("malformed limits files are errors at their line") {
-  CHECK(limits_error("") == "t.limits: empty file");
+  CHECK(limits_error("") == "t.limits:1: empty file");
   CHECK(limits_error("<limits>\nMCPJnt.flexion=0:90\n") ==
         "t.limits:2: expected JOINT.AXIS=LO:HI, JOINT.stiffness=K, JOINT.damping=C or </limits>, "
         "found end of file");

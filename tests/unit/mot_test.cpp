@@ -37,7 +37,7 @@ TEST_CASE("OpenSim tables read their header, labels and rows") {
 }
 
 TEST_CASE("OpenSim table errors name the file and line") {
-  CHECK(error_of("") == "t.mot: empty file");
+  CHECK(error_of("") == "t.mot:1: empty file");
   CHECK(error_of("nRows=1\ntime a\n0 1\n") == "t.mot:3: no endheader line");
   CHECK(error_of("inDegrees=maybe\nendheader\ntime a\n") ==
         "t.mot:1: inDegrees: 'maybe' is neither yes nor no");

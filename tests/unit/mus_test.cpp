@@ -108,7 +108,7 @@ TEST_CASE("locators are sorted by order; height= is read") {
 }
 
 TEST_CASE("malformed muscle files are errors at their line") {
-  CHECK(mus_error("") == "t.mus: empty file");
+  CHECK(mus_error("") == "t.mus:1: empty file");
   CHECK(mus_error(with(muscle_set(kStrand), "</muscleset>\n", "")) ==
         "t.mus:35: expected <musclegroup> or </muscleset>, found end of file");
   CHECK(mus_error(with(muscle_set(kStrand), "</muscle>\n", "")) ==

@@ -90,7 +90,7 @@ TEST_CASE("malformed .net files are errors with the line", "[net]") {
         }) == "a.net:4: layer 0 of 3 is the input layer, not output");
   CHECK(error_text([] { sinew::parse_net("a.net", "<network>\n<layers=2>\n<layer id=1>\n"); }) ==
         "a.net:3: layer id=1 out of order: expected 0");
-  CHECK(error_text([] { sinew::parse_net("a.net", ""); }) == "a.net: empty file");
+  CHECK(error_text([] { sinew::parse_net("a.net", ""); }) == "a.net:1: empty file");
   std::string truncated = small_net("1");
   truncated.resize(truncated.find("</layer>\n<layer id=1>"));
   CHECK(error_text([&] { sinew::parse_net("a.net", truncated); }) ==

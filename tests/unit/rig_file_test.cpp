@@ -105,7 +105,7 @@ TEST_CASE("base joints round-trip, and must each move something") {
 TEST_CASE("malformed rig files are errors at their line") {
   std::string text = format_rig(full_rig());
   int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-  CHECK(rig_error("") == "t.rig: empty file");
+  CHECK(rig_error("") == "t.rig:1: empty file");
   std::string truncated = text.substr(0, text.find("</strand>"));
   CHECK(rig_error(truncated) ==
         "t.rig:" + std::to_string(std::count(truncated.begin(), truncated.end(), '\n')) +

@@ -3,10 +3,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include <catch2/catch.hpp>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include "error_text.h"
 #include "formats/file_lock.h"
@@ -18,9 +18,8 @@ namespace {
 
 // A fresh folder of its own for each test, removed at the end.
 struct ScratchFolder {
-  fs::path path = fs::temp_directory_path() /
-                  ("sinew_text_file_test_" + std::to_string(getpid()) + "_" +
-                   std::to_string(counter()++));
+  fs::path path = fs::temp_directory_path() / ("sinew_text_file_test_" + std::to_string(getpid()) +
+                                               "_" + std::to_string(counter()++));
   ScratchFolder() { fs::create_directories(path); }
   ~ScratchFolder() { fs::remove_all(path); }
   std::string operator/(const std::string& name) const { return (path / name).string(); }
@@ -85,8 +84,8 @@ TEST_CASE("outputs are all or none: one that cannot be written leaves none", "[t
   ScratchFolder folder;
   write_file_atomically(folder / "kept.vec", "before\n");
   CHECK(test::error_text([&] {
-          write_files_atomically({{folder / "kept.vec", "after\n"},
-                                  {folder / "no-such-folder/b.bvh", "b"}});
+          write_files_atomically(
+              {{folder / "kept.vec", "after\n"}, {folder / "no-such-folder/b.bvh", "b"}});
         }).find("no-such-folder/b.bvh: cannot write: No such file or directory") !=
         std::string::npos);
   CHECK(contents_of(folder / "kept.vec") == "before\n");

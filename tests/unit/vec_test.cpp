@@ -94,8 +94,8 @@ TEST_CASE(
 }
 
 TEST_CASE("motion format errors name the file and line") {
-  CHECK(error_of("") == "t.vec: empty file");
-  CHECK(error_of("\n\n") == "t.vec: empty file");
+  CHECK(error_of("") == "t.vec:1: empty file");
+  CHECK(error_of("\n\n") == "t.vec:1: empty file");
   CHECK(error_of(one_vector("0 0 0", "1 1 1", "1 1 1", "1 1 1")) ==
         "t.vec:5: a zero-length vector");
   CHECK(error_of(one_vector("3 0 nan", "1 1 1", "1 1 1", "4 1 5")) ==

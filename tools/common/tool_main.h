@@ -9,6 +9,7 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -63,6 +64,12 @@ class HelpFormatter : public CLI::Formatter {
     return out;
   }
 };
+
+// Prints a run's warnings, "tool: warning", bytes from the inputs escaped as in errors.
+inline void print_warnings(const std::string& tool, const std::vector<std::string>& warnings) {
+  for (const std::string& warning : warnings)
+    std::cerr << tool << ": " << escape_control_bytes(warning) << "\n";
+}
 
 // Prints a usage error and the hint to --help; the exit status of one (2).
 inline int usage_error(const std::string& tool, const std::string& message) {

@@ -93,8 +93,7 @@ int Run(Args& args) {
   if (!args.mirror.empty()) options.mirror_axis = args.mirror[0] - 'x';
   request.conversion.unit = args.input_unit.value_or("");
   const sinew::ConvertResult result = sinew::convert_motion(request);
-  for (const std::string& warning : result.warnings)
-    std::cerr << "mocap-to-vectors: " << warning << "\n";
+  sinew::print_warnings("mocap-to-vectors", result.warnings);
   sinew::write_files_atomically(result.files);
   return 0;
 }

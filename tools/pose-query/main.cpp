@@ -57,7 +57,7 @@ void Configure(CLI::App& app, Args& args) {
 }
 
 int Run(const Args& args) {
-  auto warn = [](const std::string& warning) { std::cerr << "pose-query: " << warning << "\n"; };
+  auto warn = [](const std::string& warning) { sinew::print_warnings("pose-query", {warning}); };
   std::cout << (args.command == "compare" ? sinew::compare_report(args.compare, warn)
                                           : sinew::find_report(args.find, warn));
   return 0;

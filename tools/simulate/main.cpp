@@ -124,7 +124,7 @@ int Run(Args& args) {
   };
   const sinew::SimulateResult result = sinew::simulate_rig(request);
   progress.finish();
-  for (const std::string& warning : result.warnings) std::cerr << "simulate: " << warning << "\n";
+  sinew::print_warnings("simulate", result.warnings);
   sinew::write_files_atomically(result.files);
   return 0;
 }

@@ -240,8 +240,7 @@ int Run(Args& args) {
   };
   const sinew::TrainResult result = sinew::train_controller(request);
   progress.finish();
-  for (const std::string& warning : result.warnings)
-    std::cerr << "train-controller: " << warning << "\n";
+  sinew::print_warnings("train-controller", result.warnings);
   if (request.print_architecture) {
     std::cout << result.architecture;
     return 0;
