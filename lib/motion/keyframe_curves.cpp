@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lib/core/error.h"
+#include "lib/motion/frame_limit.h"
 
 namespace sinew {
 namespace {
@@ -65,8 +66,7 @@ void apply_curve(const KeyframeCurve& curve, double t, JointPose& pose) {
   }
 }
 
-void sample_curves(SkeletonClip& clip, const std::vector<KeyframeCurve>& curves,
-                   std::size_t max_frames) {
+void sample_curves(SkeletonClip& clip, const std::vector<KeyframeCurve>& curves) {
   if (curves.empty()) throw Error({clip.source, 0}, "the animation moves no joint");
   if (clip.frames.size() != 1)
     throw Error({clip.source, 0}, "sampling needs the clip's rest poses as its one frame");
@@ -76,10 +76,7 @@ void sample_curves(SkeletonClip& clip, const std::vector<KeyframeCurve>& curves,
     end = std::max(end, curve.times.back());
   }
   const double count = std::floor((end - start) / clip.frame_time + 1e-9) + 1;
-  if (!(count <= static_cast<double>(max_frames))) {
-    throw Error({clip.source, 0},
-                "the animation is too long: more than " + std::to_string(max_frames) + " frames");
-  }
+  check_frame_count(count, end - start, 1 / clip.frame_time, {clip.source, 0});
   const std::vector<JointPose> rest = clip.frames.front();
   clip.frames.clear();
   for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) {

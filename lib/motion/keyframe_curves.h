@@ -30,9 +30,8 @@ void apply_curve(const KeyframeCurve& curve, double t, JointPose& pose);
 
 // The clip `clip` (its joints, frame_time and one frame of rest poses, frames[0]) filled with
 // one frame every clip.frame_time seconds from the curves' first key to their last, each
-// frame the rest poses with the curves applied. More than `max_frames` frames, or no
+// frame the rest poses with the curves applied. More than kMaxFrames (frame_limit.h), or no
 // curves, is a sinew::Error naming clip.source.
-void sample_curves(SkeletonClip& clip, const std::vector<KeyframeCurve>& curves,
-                   std::size_t max_frames = 10000000);
+void sample_curves(SkeletonClip& clip, const std::vector<KeyframeCurve>& curves);
 
 }  // namespace sinew

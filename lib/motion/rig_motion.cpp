@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lib/core/error.h"
+#include "lib/motion/frame_limit.h"
 
 namespace sinew {
 
@@ -85,7 +86,9 @@ CoordinateTable resample_table(const CoordinateTable& table, double rate) {
   out.times.clear();
   out.rows.clear();
   const double start = table.times.front(), end = table.times.back();
-  const auto count = static_cast<std::size_t>(std::floor((end - start) * rate + 1e-9)) + 1;
+  const double frames = std::floor((end - start) * rate + 1e-9) + 1;
+  check_frame_count(frames, end - start, rate, {table.source, 0});
+  const auto count = static_cast<std::size_t>(frames);
   std::size_t i = 0;
   for (std::size_t k = 0; k < count; ++k) {
     double t = std::min(start + static_cast<double>(k) / rate, end);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lib/core/error.h"
+#include "lib/motion/frame_limit.h"
 
 namespace sinew {
 
@@ -65,7 +66,9 @@ SkeletonClip resample(const SkeletonClip& clip, double frame_time) {
   const std::size_t last = clip.frames.size() - 1;
   const double duration = static_cast<double>(last) * clip.frame_time;
   // The 1e-9 keeps a last frame that lands on the clip's end despite rounding.
-  const auto count = static_cast<std::size_t>(std::floor(duration / frame_time + 1e-9)) + 1;
+  const double frames = std::floor(duration / frame_time + 1e-9) + 1;
+  check_frame_count(frames, duration, 1 / frame_time, {clip.source, 0});
+  const auto count = static_cast<std::size_t>(frames);
   for (std::size_t k = 0; k < count; ++k) {
     double u =
         std::min(static_cast<double>(k) * frame_time / clip.frame_time, static_cast<double>(last));

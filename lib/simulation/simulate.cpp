@@ -1,7 +1,8 @@
 #include "lib/simulation/simulate.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "lib/motion/frame_limit.h"
 
 namespace sinew {
 
@@ -9,13 +10,7 @@ int frames_for(double seconds, double frame_rate) {
   if (!(seconds >= 0) || !(frame_rate > 0))
     throw Error("a duration needs a non-negative length and a positive frame rate");
   const double frames = std::round(seconds * frame_rate) + 1;
-  if (!(frames <= static_cast<double>(kMaxReplayFrames))) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "%g s at %g frames per second is %.3g frames, more than the %lld a replay holds",
-                  seconds, frame_rate, frames, kMaxReplayFrames);
-    throw Error(text);
-  }
+  check_frame_count(frames, seconds, frame_rate);
   return static_cast<int>(frames);
 }
 

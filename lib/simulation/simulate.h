@@ -24,12 +24,8 @@ struct SimulateSettings {
   std::function<void(int frame, int frames)> on_frame;  // ReplayOptions::on_frame
 };
 
-// The most frames a replay holds: 10 million, 93 hours at 30 frames per second (its record
-// takes about 1 kB a frame for a finger).
-constexpr long long kMaxReplayFrames = 10'000'000;
-
 // The frames of a replay `seconds` long at `frame_rate`: the start, then one per frame time.
-// More than kMaxReplayFrames is an Error.
+// More than kMaxFrames (lib/motion/frame_limit.h) is an Error.
 int frames_for(double seconds, double frame_rate);
 
 // The rig from its start pose (settings.start_positions, else the rest pose), at rest, driven
