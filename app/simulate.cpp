@@ -101,6 +101,7 @@ SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
   settings.frames = request.duration         ? frames_for(*request.duration, rate)
                     : !motion.frames.empty() ? static_cast<int>(motion.frames.size())
                                              : frames_for(default_seconds, rate);
+  check_physics_steps(settings.frames, settings.physics.substeps);
   settings.on_frame = request.on_frame;
   if (motion.frames.empty()) return settings;
   settings.base_poses = with_source(

@@ -1,6 +1,7 @@
 #include "lib/simulation/simulate.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "lib/motion/frame_limit.h"
 
@@ -12,6 +13,17 @@ int frames_for(double seconds, double frame_rate) {
   const double frames = std::round(seconds * frame_rate) + 1;
   check_frame_count(frames, seconds, frame_rate);
   return static_cast<int>(frames);
+}
+
+void check_physics_steps(int frames, int substeps) {
+  const double steps = static_cast<double>(frames - 1) * substeps;
+  if (steps <= kMaxPhysicsSteps) return;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%d frames of %d substeps are %.3g physics steps, more than the %.0e a replay may "
+                "take (fewer substeps, a lower frame rate or a shorter duration)",
+                frames, substeps, steps, kMaxPhysicsSteps);
+  throw Error(text);
 }
 
 Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings& settings) {

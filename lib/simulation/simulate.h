@@ -28,6 +28,12 @@ struct SimulateSettings {
 // More than kMaxFrames (lib/motion/frame_limit.h) is an Error.
 int frames_for(double seconds, double frame_rate);
 
+// The most physics steps one replay takes: a billion, about half an hour of a finger on one core
+// (bench-simulate), so that a substep count typed wrong is an error at once.
+constexpr double kMaxPhysicsSteps = 1e9;
+// An Error where `frames` frames of `substeps` steps each are more than kMaxPhysicsSteps.
+void check_physics_steps(int frames, int substeps);
+
 // The rig from its start pose (settings.start_positions, else the rest pose), at rest, driven
 // by `source` through the muscle drive.
 Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings& settings);

@@ -11,22 +11,16 @@
 namespace sinew {
 namespace {
 
-// A finite number within [low, high], for CLI11's check (its own ranges let "nan" through
-// and print DBL_MAX in their messages).
-CLI::Validator finite_in(double low, double high, const std::string& what) {
+// A finite number within [low, high] ("what" names the set in messages, "name" in --help).
+CLI::Validator finite_in(double low, double high, const std::string& what,
+                         const std::string& name) {
   return CLI::Validator(
       [low, high, what](std::string& text) -> std::string {
         const std::optional<double> value = parse_double(text);
         return value && *value >= low && *value <= high ? "" : "'" + text + "' is not " + what;
       },
-      what);
+      name);
 }
-
-const CLI::Validator kPositive =
-    finite_in(std::numeric_limits<double>::min(), std::numeric_limits<double>::max(),
-              "a positive finite number");
-const CLI::Validator kNonNegative =
-    finite_in(0, std::numeric_limits<double>::max(), "a finite number ≥ 0");
 
 // An option naming one of `names`, parsed into `value` by `parse`.
 template <class Enum, class Parse>
@@ -71,6 +65,42 @@ CLI::Option* add_muscle_values(CLI::App& app, const std::string& name,
 
 }  // namespace
 
+CLI::Validator finite() {
+  return finite_in(std::numeric_limits<double>::lowest(), std::numeric_limits<double>::max(),
+                   "a finite number", "FINITE");
+}
+
+CLI::Validator non_negative() {
+  return finite_in(0, std::numeric_limits<double>::max(), "a finite number ≥ 0", "NONNEGATIVE");
+}
+
+CLI::Validator positive() {
+  return finite_in(std::numeric_limits<double>::min(), std::numeric_limits<double>::max(),
+                   "a positive finite number", "POSITIVE");
+}
+
+CLI::Validator within(double low, double high) {
+  const std::string range = format_double(low) + " to " + format_double(high);
+  return finite_in(low, high, "a number from " + range,
+                   "[" + format_double(low) + ", " + format_double(high) + "]");
+}
+
+CLI::Validator whole_within(long long low, long long high) {
+  const std::string range = high == std::numeric_limits<int>::max()
+                                ? "≥ " + std::to_string(low)
+                                : "from " + std::to_string(low) + " to " + std::to_string(high);
+  return CLI::Validator(
+      [low, high, range](std::string& text) -> std::string {
+        const std::optional<long long> value = parse_integer(text);
+        return value && *value >= low && *value <= high
+                   ? ""
+                   : "'" + text + "' is not a whole number " + range;
+      },
+      high == std::numeric_limits<int>::max()
+          ? ">= " + std::to_string(low)
+          : "[" + std::to_string(low) + ", " + std::to_string(high) + "]");
+}
+
 CLI::Option* add_input_unit(CLI::App& app, std::optional<std::string>& unit) {
   return app
       .add_option("--input-unit", unit,
@@ -96,7 +126,7 @@ CLI::Option* add_frame_rate(CLI::App& app, std::optional<double>& rate) {
                   "slerping rotations, and samples glTF and FBX curves at 30 without it; simulate: "
                   "its --motion's, "
                   "else 30)")
-      ->check(kPositive);
+      ->check(positive());
 }
 
 CLI::Option* add_muscle_model(CLI::App& app, MuscleModel& model) {
@@ -146,7 +176,7 @@ void add_base_and_start(CLI::App& app, BaseReference& base, StartPose& start) {
 
 CLI::Option* add_substeps(CLI::App& app, int& substeps) {
   return app.add_option("--substeps", substeps, "physics steps per frame")
-      ->check(CLI::Range(1, 100000));
+      ->check(whole_within(1, 100000));
 }
 
 CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed) {
@@ -192,12 +222,12 @@ CLI::Option* add_chains(CLI::App& app, std::vector<std::vector<std::string>>& ch
 
 void add_hull_options(CLI::App& app, double& density, std::optional<int>& max_vertices) {
   app.add_option("--density", density, "density of the bones' hulls, kg/m³ (bone: about 1900)")
-      ->check(kPositive);
+      ->check(positive());
   app.add_option("--max-vertices", max_vertices,
                  "hulls of at most N vertices that still enclose every input point (the exact hull "
                  "when it has no "
                  "more); mass properties stay those of the exact hull (default: no limit)")
-      ->check(CLI::Range(4, std::numeric_limits<int>::max()).description("N >= 4"));
+      ->check(whole_within(4));
 }
 
 CLI::Option* add_report(CLI::App& app, std::string& path) {
@@ -216,15 +246,15 @@ CLI::Option* add_plot(CLI::App& app, std::string& path) {
 
 void add_tracker_options(CLI::App& app, TrackerSettings& tracker) {
   app.add_option("--track-kp", tracker.kp, "the tracker's position gain Kp, 1/s²")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   app.add_option("--track-kd", tracker.kd, "the tracker's rate gain Kd, 1/s")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   app.add_option("--track-weight", tracker.torque_weight,
                  "the tracker's weight w of the torque it misses against the effort Σ a², 1/(N·m)²")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   app.add_option("--track-cutoff", tracker.cutoff_hz,
                  "the cutoff of the smoothing spline through the motion's joint angles, Hz")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
 }
 
 void add_old_spelling(CLI::App& app, const std::string& old, CLI::Option* current) {

@@ -7,6 +7,7 @@
 // Old spellings stay for one release as hidden aliases that warn (add_old_spelling).
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,16 @@ struct MuscleValue {
   std::string muscle;  // empty: every muscle
   double value = 0;
 };
+
+// Checks of numeric options, in place of CLI11's (which let "nan" through and print DBL_MAX in
+// their messages): a finite number ≥ 0, > 0 or within [low, high]; a whole number within
+// [low, high] (to the int's largest where `high` is not given). The messages say the bounds as
+// a person writes them: "'0' is not a whole number from 1 to 1000".
+CLI::Validator finite();
+CLI::Validator non_negative();
+CLI::Validator positive();
+CLI::Validator within(double low, double high);
+CLI::Validator whole_within(long long low, long long high = std::numeric_limits<int>::max());
 
 // --input-unit m|cm|mm: the length unit of the inputs' numbers (empty: each format's own).
 CLI::Option* add_input_unit(CLI::App& app, std::optional<std::string>& unit);

@@ -48,9 +48,9 @@ void Configure(CLI::App& app, Args& args) {
   sinew::add_chains(app, r.conversion.options.chains);
   app.add_option("--first-frame", args.first_frame,
                  "first input frame to keep, from 1 (default: the first)")
-      ->check(CLI::PositiveNumber);
+      ->check(sinew::whole_within(1));
   app.add_option("--last-frame", args.last_frame, "last input frame to keep (default: the last)")
-      ->check(CLI::PositiveNumber);
+      ->check(sinew::whole_within(1));
   app.add_option(
          "--mirror", args.mirror,
          "reflect the motion in the plane normal to this axis (a capture of the other hand)")

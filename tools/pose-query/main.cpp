@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/query.h"
+#include "tools/common/options.h"
 #include "tools/common/tool_main.h"
 
 namespace {
@@ -34,7 +35,7 @@ void Configure(CLI::App& app, Args& args) {
   compare->add_option("--frame-a", args.compare.frame_a, "frame number in A (0: its first frame)");
   compare->add_option("--frame-b", args.compare.frame_b, "frame number in B (0: its first frame)");
   compare->add_option("--threshold", args.compare.threshold, kThreshold)
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   compare->add_flag("--local", args.compare.local, kLocal);
   compare->callback([&args] { args.command = "compare"; });
 
@@ -48,9 +49,9 @@ void Configure(CLI::App& app, Args& args) {
   find->add_option("--query-frame", args.find.query_frame,
                    "frame number of the query in --query (0: its first)")
       ->needs(query);
-  find->add_option("--threshold", args.find.threshold, kThreshold)->check(CLI::NonNegativeNumber);
+  find->add_option("--threshold", args.find.threshold, kThreshold)->check(sinew::non_negative());
   find->add_option("--top", args.find.top, "report at most this many frames (0: all)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::whole_within(0));
   find->add_flag("--local", args.find.local, kLocal);
   find->add_flag("--csv", args.find.csv, "write CSV (frame,rms_differential)");
   find->callback([&args] { args.command = "find"; });

@@ -66,9 +66,9 @@ CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s, sinew::FileRoles& f
                  "joint spring stiffness of every rotation axis, N·m/rad (default: thesis 0.02; "
                  "MJCF by the joint's "
                  "place along its finger, 0.1, 0.05, 0.02)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   app.add_option("--damping", s.damping, "joint damping of every rotation axis, N·m·s/rad")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   app.add_option("--joint-stiffness", s.joint_stiffness,
                  "JOINT=K: one joint's stiffness, N·m/rad (repeatable)");
   app.add_option("--joint-damping", s.joint_damping,
@@ -78,7 +78,7 @@ CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s, sinew::FileRoles& f
   app.add_option(
          "--locator-tolerance", s.locator_tolerance,
          "how far outside its hull a locator's foot may lie, as a fraction of the hull's size")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   return force;
 }
 
@@ -116,7 +116,7 @@ void Configure(CLI::App& app, Args& args) {
       ->add_option("--height", args.thesis.options.default_height,
                    "height of locators without a height= line, metres: the tendon runs this far "
                    "off the bone")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
 
   CLI::App* mjcf = app.add_subcommand(
       "mjcf", "a rig from a MuJoCo model (MJCF): its bodies, joints and muscles");

@@ -76,7 +76,7 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option(
          "--duration", r.duration,
          "seconds to simulate (default: the motion's length, else the table's last time, else 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(sinew::positive());
   sinew::add_frame_rate(app, r.frame_rate);
   sinew::add_substeps(app, r.physics.substeps);
   sinew::add_old_spelling(app, "--model", sinew::add_muscle_model(app, r.model));
@@ -89,14 +89,14 @@ void Configure(CLI::App& app, Args& args) {
                  "a disconnected muscle: its activation is 0 (repeatable)");
   app.add_option("--noise", r.drive.noise,
                  "standard deviation of Gaussian noise on every activation, each frame")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   sinew::add_seed(app, args.seed);
   app.add_flag("--no-gravity", args.no_gravity, "simulate without gravity");
   app.add_flag("--collisions", r.physics.collisions,
                "let the bones of the finger collide (those not joined to each other)");
   sinew::add_quiet(app, args.quiet);
   app.add_option("--armature", r.physics.armature, "inertia added to every joint coordinate, kg·m²")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   sinew::add_chains(app, r.chains);
   sinew::add_old_spelling(app, "--unit", sinew::add_output_unit(app, r.output_unit));
 }

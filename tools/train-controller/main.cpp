@@ -48,58 +48,59 @@ void Configure(CLI::App& app, Args& args) {
                  "ga: the thesis's GA / evolution strategy; cmaes: CMA-ES")
       ->check(CLI::IsMember({"ga", "cmaes"}));
   app.add_option("--population", r.evolution.population, "population size (CMA-ES: λ)")
-      ->check(CLI::Range(2, 100000));
+      ->check(sinew::whole_within(2, 100000));
   app.add_option("--generations", r.exit.generations, "generations to evaluate in this run")
-      ->check(CLI::Range(1, 1000000));
+      ->check(sinew::whole_within(1, 1000000));
   sinew::add_seed(app, r.evolution.seed);
   app.add_option("--threads", r.threads,
                  "evaluation threads (0: every core); any count gives the same result")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::whole_within(0, 4096));
   app.add_option("--elite", r.evolution.ga.elite_fraction,
                  "GA: fraction of the population passed on unchanged")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(sinew::within(0, 1));
   app.add_option("--mutation", r.evolution.ga.mutation_probability,
                  "GA: probability that a gene is mutated (the thesis's run: 0.0175)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(sinew::within(0, 1));
   app.add_option("--crossover", r.evolution.ga.crossover_probability,
                  "GA: single-point crossover probability")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(sinew::within(0, 1));
   app.add_option("--init-range", r.evolution.init_range, "initial weights are uniform in ±this")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   app.add_option("--init-sigma", r.evolution.init_sigma, "initial mutation step size (CMA-ES: σ0)")
-      ->check(CLI::PositiveNumber);
+      ->check(sinew::positive());
   app.add_option("--sigma-floor", r.evolution.ga.sigma_floor, "GA: least mutation step size")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   app.add_option("--cma-covariance", args.cma_covariance,
                  "CMA-ES: full covariance, or diagonal (sep-CMA-ES)")
       ->check(CLI::IsMember({"full", "diagonal"}));
   app.add_option("--cma-eigen-interval", r.evolution.cma_eigen_interval,
                  "CMA-ES: generations between eigendecompositions (0: Hansen's default)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::whole_within(0));
   app.add_option("--target-fitness", r.exit.target_fitness,
-                 "stop once the best fitness reaches this (fitness is −error)");
+                 "stop once the best fitness reaches this (fitness is −error)")
+      ->check(sinew::finite());
   app.add_option("--stagnation", r.exit.stagnation,
                  "stop after this many generations without improvement (0: never)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::whole_within(0));
   app.add_option("--stagnation-tolerance", r.exit.stagnation_tolerance,
                  "an improvement must exceed this to count")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
 
   app.add_option("--hidden", r.spec.design.hidden,
                  "hidden neurons, per hidden layer (comma-separated; the thesis: 30)")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(sinew::whole_within(1, 100000));
   app.add_option("--inputs", args.inputs,
                  "what the network reads: pose vectors, or the end effector (§6.4.2)")
       ->check(CLI::IsMember({"pose", "end-effector"}));
   app.add_option("--window", r.spec.design.input.window,
                  "frames in the input window (time-series predictor)")
-      ->check(CLI::Range(1, 1000));
+      ->check(sinew::whole_within(1, 1000));
   app.add_option("--spacing", r.spec.design.input.spacing, "frames between the window's frames")
-      ->check(CLI::Range(1, 1000));
+      ->check(sinew::whole_within(1, 1000));
   app.add_option("--lead", r.spec.design.input.lead,
                  "frames past t where the window ends (0: the thesis's, ends at t)")
-      ->check(CLI::Range(0, 1000));
+      ->check(sinew::whole_within(0, 1000));
   app.add_flag("--state-feedback", r.spec.design.input.state_feedback,
                "also feed the simulated pose back into the network");
   app.add_flag("--recurrent", r.spec.design.input.recurrent,
@@ -121,22 +122,22 @@ void Configure(CLI::App& app, Args& args) {
 
   app.add_option("--pose-weight", r.spec.options.objective.weights.pose,
                  "weight of the pose term (eq. 5.24)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   app.add_option("--end-effector-weight", r.spec.options.objective.weights.end_effector,
                  "weight of the end-effector term (eq. 5.30-5.32)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   app.add_option("--variety-weight", r.spec.options.objective.weights.variety,
                  "weight of the motion variety penalty (eq. 5.34-5.36)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   app.add_option("--velocity-weight", r.spec.options.objective.weights.velocity,
                  "weight of the velocity term (§6.5), per rad/s")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   app.add_option("--variety-offset", r.spec.options.objective.variety_offset,
                  "frame offset d of the variety penalty (eq. 5.34)")
-      ->check(CLI::Range(1, 100000));
+      ->check(sinew::whole_within(1, 100000));
   app.add_option("--effort-weight", r.spec.options.objective.weights.effort,
                  "weight of the effort term: the mean of a² over the muscles and frames")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sinew::non_negative());
   app.add_flag(
       "--teacher", args.teacher,
       "teach the networks by the tracker first (simulate --track's activations on each clip, "
@@ -144,7 +145,7 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--teacher-rounds", args.teaching.rounds,
                  "DAgger rounds of the teacher: the student drives, the tracker labels the states "
                  "it visits")
-      ->check(CLI::Range(0, 100));
+      ->check(sinew::whole_within(0, 100));
   sinew::add_tracker_options(app, args.teaching.tracker);
   sinew::add_substeps(app, r.spec.options.physics.substeps);
   sinew::add_base_and_start(app, r.spec.options.base, r.spec.options.start);
@@ -170,7 +171,7 @@ void Configure(CLI::App& app, Args& args) {
                  "CMA-ES generations (population 16) of the --baseline search (on MyoHand's index "
                  "finger, 40 left "
                  "its fitness a third worse than 150, where three seeds agree)")
-      ->check(CLI::Range(1, 100000));
+      ->check(sinew::whole_within(1, 100000));
   files.output(app.add_option(
       "--log", r.log,
       "write the fitness log here (CSV: best, mean, worst and terms per generation)"));
