@@ -9,6 +9,7 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include "formats/nesting_depth.h"
 #include "formats/numbers.h"
 #include "formats/text_file.h"
 #include "lib/core/input_file.h"
@@ -151,11 +152,13 @@ class FbxReader {
   const aiScene& scene_;
 };
 
-// An ASCII FBX's numbers that are not finite (nan, inf): assimp's parser reads them as 0, so
-// they are found here first, at their line. A binary FBX's reach the reader as they are.
-void check_ascii_fbx_numbers(const std::string& path) {
+// An ASCII FBX nested deeper than assimp's recursive parser can take, or with numbers that
+// are not finite (nan, inf), which that parser reads as 0: found here first, at their line. A
+// binary FBX's numbers reach the reader as they are.
+void check_ascii_fbx(const std::string& path) {
   const std::string text = read_text_file(path);
   if (text.rfind("Kaydara FBX Binary", 0) == 0) return;
+  check_nesting_depth(path, text, kFbxNesting);  // assimp's parser recurses
   int line = 1;
   bool quoted = false, comment = false;
   std::string word;
@@ -202,7 +205,7 @@ SkeletonClip read_fbx_animation(const std::string& path, const std::string& anim
                            false);  // fold pivots into the nodes
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_ANIMATIONS, true);
   check_input_file(path);
-  check_ascii_fbx_numbers(path);
+  check_ascii_fbx(path);
   const aiScene* scene = importer.ReadFile(path, 0);
   if (!scene || !scene->mRootNode) {
     std::string error = importer.GetErrorString();

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 
+#include "formats/nesting_depth.h"
 #include "formats/text_file.h"
 #include "lib/core/error.h"
 
@@ -69,12 +70,30 @@ double component(const unsigned char* bytes, int component_type) {
   }
 }
 
+// A GLB's JSON chunk (the first, after the 12-byte header and its own 8-byte header), as far
+// as the file holds it; the loader checks the rest of the container.
+std::string_view glb_json_chunk(std::string_view bytes) {
+  if (bytes.size() < 20) return {};
+  std::uint32_t length = 0;
+  for (int i = 3; i >= 0; --i) length = length << 8 | static_cast<unsigned char>(bytes[12 + i]);
+  return bytes.substr(20, std::min<std::size_t>(length, bytes.size() - 20));
+}
+
 }  // namespace
 
 GltfModel::GltfModel(std::string file_name, std::string_view bytes, bool binary,
                      const std::string& base_dir)
     : file_name_(std::move(file_name)) {
   if (bytes.empty()) throw Error({file_name_, 1}, "empty file");
+  if (!binary) {
+    check_nesting_depth(file_name_, bytes, kJsonNesting);
+  } else {
+    try {
+      check_nesting_depth(file_name_, glb_json_chunk(bytes), kJsonNesting);
+    } catch (const Error& e) {
+      fail(std::string("its JSON chunk ") + e.what());  // no line numbers in a binary file
+    }
+  }
   if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("file too large for tinygltf");
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_images, nullptr);  // sinew reads no textures
