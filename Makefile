@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all build deps test demo bench goldens fixtures realdata clean
+.PHONY: all build deps test demo bench goldens fixtures realdata check-sanitize format clean
 
 all: build
 
@@ -46,9 +46,20 @@ fixtures: build
 realdata: deps
 	@python3 scripts/realdata
 
+# The whole test suite (units, goldens, integration) on a build with AddressSanitizer and
+# UndefinedBehaviorSanitizer (GCC's), in its own folder: any report fails the test it is in.
+SANITIZE_BUILD ?= build-sanitize
+SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+check-sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)"
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
+
 # Every C++ file in the repository's style (.clang-format); ctest's format-check fails otherwise.
 format:
 	git ls-files '*.cpp' '*.h' | grep -v '^tests/data/' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD) demo
+	rm -rf $(BUILD) $(SANITIZE_BUILD) demo
