@@ -1,6 +1,8 @@
 #include "lib/physics/mujoco_model.h"
 
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 
 #include "lib/core/error.h"
@@ -56,28 +58,46 @@ std::string one_line(const std::string& message) {
 
 }  // namespace
 
-MujocoModel load_mujoco_model(const std::string& xml) {
-  install_mujoco_handlers();
-  const char* name = "model.xml";
+namespace {
+
+// `xml` compiled as if it were the file `name`: from a virtual file of that name, so that its
+// includes and meshes are found beside `name` on the disk as MuJoCo would find them.
+MujocoModel load_from_memory(const std::string& name, const std::string& xml) {
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);  // about 2 MB: not on the stack
   mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
+  if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(xml.size())) != 0)
     throw Error("MuJoCo: cannot make a virtual file for the model");
-  }
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], xml.data(), xml.size());
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name.c_str())], xml.data(), xml.size());
   char error[1000] = "";
-  MujocoModel model(mj_loadXML(name, vfs.get(), error, sizeof error));
-  if (!model) throw Error(std::string("MuJoCo: ") + error);
+  MujocoModel model(mj_loadXML(name.c_str(), vfs.get(), error, sizeof error));
+  if (!model) throw Error("MuJoCo: " + one_line(error));
   return model;
+}
+
+}  // namespace
+
+MujocoModel load_mujoco_model(const std::string& xml) {
+  install_mujoco_handlers();
+  return load_from_memory("model.xml", xml);
 }
 
 MujocoModel load_mujoco_model_file(const std::string& path) {
   install_mujoco_handlers();
   check_input_file(path);
-  char error[1000] = "";
-  MujocoModel model(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
-  if (!model) throw Error({path, 0}, "MuJoCo: " + one_line(error));
-  return model;
+  std::ifstream file(path, std::ios::binary);
+  std::string xml((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  // MuJoCo's compiler finds muscles' length ranges by simulating the model (mj_setLengthRange),
+  // which spins for minutes on a model with a wild mesh (a vertex at 65536 m); sinew uses no
+  // MuJoCo muscle dynamics, so that step is turned off: a last <compiler> (later settings
+  // win) with <lengthrange mode="none"/>. A file without </mujoco> is MuJoCo's to refuse.
+  const std::size_t end = xml.rfind("</mujoco>");
+  if (end != std::string::npos)
+    xml.insert(end, "<compiler><lengthrange mode=\"none\"/></compiler>\n");
+  try {
+    return load_from_memory(path, xml);
+  } catch (const Error& e) {
+    throw Error({path, 0}, e.what());
+  }
 }
 
 }  // namespace sinew

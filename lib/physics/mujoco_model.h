@@ -24,9 +24,11 @@ using MujocoData = std::unique_ptr<mjData, MujocoDataDeleter>;
 // become sinew::Errors, its warnings are left to the counters in mjData::warning.
 MujocoModel load_mujoco_model(const std::string& xml);
 
-// Compiles the MJCF file at `path` from the disk, so that its includes and mesh files resolve
-// relative to it (the MJCF import). A file that cannot be opened, or MuJoCo's refusal (its
-// message on one line), is a sinew::Error at the file.
+// Compiles the MJCF file at `path`, its includes and mesh files resolving relative to it (the
+// MJCF import), with MuJoCo's muscle length-range computation off (it simulates the model, and
+// can spin for minutes on a wild mesh; sinew uses none of MuJoCo's muscle dynamics). A file that
+// cannot be opened, or MuJoCo's refusal (its message on one line), is a sinew::Error at the
+// file.
 MujocoModel load_mujoco_model_file(const std::string& path);
 
 }  // namespace sinew
