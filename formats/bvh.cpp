@@ -249,9 +249,6 @@ class BvhParser {
       while (!at_end() && tokens_[position_].line == line)
         values.push_back(number(next(), "channel value"));
       long long frame = static_cast<long long>(clip_.frames.size()) + 1;
-      if (frame > count) {
-        throw Error({file_, line}, "more frame lines than Frames: " + std::to_string(count));
-      }
       if (values.size() != channel_count) {
         throw Error({file_, line}, "frame " + std::to_string(frame) + " has " +
                                        std::to_string(values.size()) +
@@ -260,9 +257,21 @@ class BvhParser {
       }
       clip_.frames.push_back(frame_poses(values));
     }
+    // As other BVH readers do (assimp, bvhio, bvh-python), the frame lines are what counts:
+    // an exporter's Frames: is often one off. A line cut short is still an error above.
     if (static_cast<long long>(clip_.frames.size()) != count) {
-      fail(count_token, "Frames: " + std::to_string(count) + " but the file has " +
-                            std::to_string(clip_.frames.size()) + " frame lines");
+      clip_.warnings.push_back(
+          Error({file_, count_token.line},
+                "warning: Frames: " + std::to_string(count) + " but the file has " +
+                    std::to_string(clip_.frames.size()) + " frame lines: all of them are read")
+              .describe());
+    }
+    if (clip_.frames.empty()) {  // a skeleton without motion: its rest pose, as one frame
+      clip_.frames.push_back(clip_.rest);
+      clip_.warnings.push_back(Error({file_, count_token.line},
+                                     "warning: no frame lines: the rest pose is read as "
+                                     "the one frame")
+                                   .describe());
     }
   }
 

@@ -136,6 +136,7 @@ VecFile read_motion_as_vectors(const std::string& path, MotionConversion convers
     conversion.options.units_per_metre = *clip.units_per_metre;
   VecFile result;
   result.motion = mocap_to_vectors(clip, conversion.options);
+  result.warnings = clip.warnings;
   return result;
 }
 

@@ -37,6 +37,9 @@ struct SkeletonClip {
   // (formats/vec.md): a BVH's HIERARCHY (every channel 0), a glTF's or FBX's node transforms
   // without the animation. Empty: every joint at its frame-0 translation, unturned.
   std::vector<JointPose> rest;
+  // What the reading let pass ("file:line: warning: ..."): a BVH whose Frames: disagrees with
+  // its frame lines, say.
+  std::vector<std::string> warnings;
 
   int find_joint(const std::string& name) const;  // −1 when absent
   // The names of the joints that are not End Sites, in file order, comma-separated.

@@ -75,6 +75,21 @@ TEST_CASE("the sample forefinger BVH starts at the rig's rest pose") {
   CHECK(position(clip, "DIPJnt End Site", 10).y() < 6.529908363 - 0.5);
 }
 
+TEST_CASE("a BVH's frame lines count, not its Frames:, which a warning names when it differs") {
+  const SkeletonClip more =
+      parse_bvh("t.bvh", two_joints("Xrotation Zrotation", "0 0 0 0 0 0 0 0\n0 0 0 0 0 0 10 0"));
+  CHECK(more.frames.size() == 2);
+  CHECK(more.warnings ==
+        std::vector<std::string>{
+            "t.bvh:17: warning: Frames: 1 but the file has 2 frame lines: all of them are read"});
+  // No frame line at all: the skeleton's rest pose is its one frame.
+  const SkeletonClip none = parse_bvh("t.bvh", two_joints("Xrotation Zrotation", ""));
+  REQUIRE(none.frames.size() == 1);
+  CHECK(position(none, "Knee End Site").y() == 2);
+  CHECK(none.warnings.size() == 2);
+  CHECK(parse_bvh("t.bvh", two_joints("Xrotation Zrotation", "0 0 0 0 0 0 0 0")).warnings.empty());
+}
+
 TEST_CASE("BVH errors name the file and line") {
   CHECK(error_of("") == "t.bvh:1: empty file");
   CHECK(error_of(two_joints("Xrotation Wrotation", "0 0 0 0 0 0 0 0")) ==
@@ -89,10 +104,6 @@ TEST_CASE("BVH errors name the file and line") {
         "t.bvh:19: frame 1 has 7 values; the hierarchy has 8 channels");
   CHECK(error_of(two_joints("Xrotation Zrotation", "0 0 0 0 0 0 0 nan")) ==
         "t.bvh:19: channel value: 'nan' is not a finite number");
-  CHECK(error_of(two_joints("Xrotation Zrotation", "0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0")) ==
-        "t.bvh:20: more frame lines than Frames: 1");
-  CHECK(error_of(two_joints("Xrotation Zrotation", "")) ==
-        "t.bvh:17: Frames: 1 but the file has 0 frame lines");
   CHECK(error_of("HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n") ==
         "t.bvh:5: unexpected end of file in joint 'A'");
   CHECK(error_of("HIERARCHY\nROOT A\n{\nOFFSET 0 0\nCHANNELS 1 Xrotation\n}\n") ==
