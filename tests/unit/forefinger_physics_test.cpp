@@ -131,7 +131,7 @@ TEST_CASE("forefinger: full flexion reaches the clip's poses only with tendons h
   CHECK(worst_limit_violation(forefinger(), held) < 2 * kDegree);
   const std::size_t n = held.joint_positions.size();
   CHECK((held.joint_positions[n - 1] - held.joint_positions[n - 2]).norm() < 0.01 * kDegree);
-  const Eigen::VectorXd& q_straight =
+  const Eigen::VectorXd q_straight =
       simulate(with_model(MuscleModel::Straight), kFlexors, 3.0).joint_positions.back();
   CHECK(q_straight[kMcp] < 70 * kDegree);
   CHECK(q_straight[kPip] < 70 * kDegree);
