@@ -48,6 +48,9 @@ realdata: deps
 
 # The whole test suite (units, goldens, integration) on a build with AddressSanitizer and
 # UndefinedBehaviorSanitizer (GCC's), in its own folder: any report fails the test it is in.
+# The install tests are left out (their consumer builds without the sanitizers' runtime), and
+# leaks inside assimp are suppressed (tests/sanitize/lsan.supp). About 36 minutes to build on two
+# cores and 3 to test: not part of `make test`.
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 check-sanitize: deps
@@ -55,7 +58,8 @@ check-sanitize: deps
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)"
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) -E '^install/'
 
 # Every C++ file in the repository's style (.clang-format); ctest's format-check fails otherwise.
 format:
