@@ -158,8 +158,7 @@ class FbxReader {
 void check_ascii_fbx(const std::string& path) {
   const std::string text = read_text_file(path);
   if (text.rfind("Kaydara FBX Binary", 0) == 0) return;
-  check_nesting_depth(path, text, kFbxNesting);  // assimp's parser recurses
-  int line = 1;
+  int line = 1, depth = 0;
   bool quoted = false, comment = false;
   std::string word;
   auto check_word = [&] {
@@ -187,6 +186,8 @@ void check_ascii_fbx(const std::string& path) {
                c == '{' || c == '}' || c == '*') {
       check_word();
       comment = c == ';';
+      if (c == '{' && ++depth > kMaxNesting) fail_nesting(path, line);  // assimp's parser recurses
+      if (c == '}') --depth;
     } else {
       word += c;
     }

@@ -86,10 +86,10 @@ GltfModel::GltfModel(std::string file_name, std::string_view bytes, bool binary,
     : file_name_(std::move(file_name)) {
   if (bytes.empty()) throw Error({file_name_, 1}, "empty file");
   if (!binary) {
-    check_nesting_depth(file_name_, bytes, kJsonNesting);
+    check_json_nesting(file_name_, bytes);
   } else {
     try {
-      check_nesting_depth(file_name_, glb_json_chunk(bytes), kJsonNesting);
+      check_json_nesting(file_name_, glb_json_chunk(bytes));
     } catch (const Error& e) {
       fail(std::string("its JSON chunk ") + e.what());  // no line numbers in a binary file
     }

@@ -10,17 +10,12 @@ namespace sinew {
 
 constexpr int kMaxNesting = 256;
 
-struct NestingSyntax {
-  std::string_view open, close;  // the bracket characters
-  char comment = 0;              // starts a comment to the end of the line (0: none)
-  bool escapes = false;          // a backslash escapes the next character in a string
-};
-inline constexpr NestingSyntax kJsonNesting{"[{", "]}", 0, true};
-inline constexpr NestingSyntax kFbxNesting{"{", "}", ';', false};
+// The Error at `file_name`:`line`, where brackets went deeper than kMaxNesting.
+[[noreturn]] void fail_nesting(const std::string& file_name, int line);
 
-// An Error at the line of `text` (of `file_name`) where its brackets, outside "strings" and
-// comments, nest deeper than kMaxNesting.
-void check_nesting_depth(const std::string& file_name, std::string_view text,
-                         const NestingSyntax& syntax);
+// An Error (fail_nesting) where the arrays and objects of the JSON `text` nest deeper than
+// kMaxNesting (brackets inside strings do not count). An ASCII FBX's braces are counted by the
+// FBX reader's own scan of its words (fbx_animation.cpp).
+void check_json_nesting(const std::string& file_name, std::string_view text);
 
 }  // namespace sinew
