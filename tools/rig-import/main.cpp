@@ -183,11 +183,20 @@ std::vector<sinew::JointSetting> joint_settings(const RigSettings& s) {
   return settings;
 }
 
-std::vector<sinew::MuscleForce> named_forces(const RigSettings& s) {
-  std::vector<sinew::MuscleForce> forces;
+// The settings both ways in share, into their options (RigBuildOptions, MjcfRigOptions).
+template <class Options>
+void set_rig_settings(const RigSettings& s, Options& o) {
+  o.name = rig_name(s);
+  o.root = s.root;
+  o.kinematic = kinematic_bodies(s);
+  o.damping = s.damping;
+  o.joint_settings = joint_settings(s);
   for (const auto& [name, newtons] : sinew::each_muscle(s.forces))
-    forces.push_back({name, newtons, {"--force", 0}});
-  return forces;
+    o.forces.push_back({name, newtons, {"--force", 0}});
+  o.force_scale = sinew::every_muscle(s.force_scales).value_or(1);
+  o.force_scales = sinew::each_muscle(s.force_scales);
+  o.force_scales_source = {"--force-scale", 0};
+  o.locator_tolerance = s.locator_tolerance;
 }
 
 // The request of `rig-import thesis`, from its options.
@@ -197,19 +206,10 @@ sinew::ThesisImportRequest thesis_request(const Args& args) {
   r.output = s.output;
   r.limits = s.limits;
   sinew::RigBuildOptions& o = r.options;
-  o.name = rig_name(s);
+  set_rig_settings(s, o);
   o.metres_per_unit = *sinew::metres_per_unit(args.input_unit.value_or("cm"));
-  o.root = s.root;
-  o.kinematic = kinematic_bodies(s);
   if (s.stiffness) o.stiffness = *s.stiffness;
-  o.damping = s.damping;
-  o.joint_settings = joint_settings(s);
   o.default_force = sinew::every_muscle(s.forces).value_or(o.default_force);
-  o.forces = named_forces(s);
-  o.force_scale = sinew::every_muscle(s.force_scales).value_or(1);
-  o.force_scales = sinew::each_muscle(s.force_scales);
-  o.force_scales_source = {"--force-scale", 0};
-  o.locator_tolerance = s.locator_tolerance;
   return r;
 }
 
@@ -222,26 +222,17 @@ sinew::MjcfImportRequest mjcf_request(const Args& args) {
   r.wrap_reference =
       args.wrap_pose == "rest" ? sinew::WrapReference::Rest : sinew::WrapReference::MidRange;
   sinew::MjcfRigOptions& o = r.options;
-  o.name = rig_name(s);
-  o.root = s.root;
-  o.kinematic = kinematic_bodies(s);
+  set_rig_settings(s, o);
   o.inertia = args.inertia == "model" ? sinew::MjcfRigOptions::Inertia::Model
                                       : sinew::MjcfRigOptions::Inertia::Mesh;
   o.hull.max_vertices = args.max_vertices.value_or(0);
   o.stiffness = s.stiffness;
-  o.damping = s.damping;
-  o.joint_settings = joint_settings(s);
-  o.forces = named_forces(s);
   o.force = sinew::every_muscle(s.forces);
-  o.force_scale = sinew::every_muscle(s.force_scales).value_or(1);
-  o.force_scales = sinew::each_muscle(s.force_scales);
-  o.force_scales_source = {"--force-scale", 0};
   for (const std::string& end : args.end_effectors) {
     const std::size_t colon = end.find(':');
     o.end_effectors.push_back(
         {end.substr(0, colon), colon == std::string::npos ? "" : end.substr(colon + 1)});
   }
-  o.locator_tolerance = s.locator_tolerance;
   return r;
 }
 
