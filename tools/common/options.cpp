@@ -80,15 +80,14 @@ CLI::Validator positive() {
 }
 
 CLI::Validator within(double low, double high) {
-  const std::string range = format_double(low) + " to " + format_double(high);
-  return finite_in(low, high, "a number from " + range,
-                   "[" + format_double(low) + ", " + format_double(high) + "]");
+  const std::string from = format_double(low), to = format_double(high);
+  return finite_in(low, high, "a number from " + from + " to " + to, "[" + from + ", " + to + "]");
 }
 
 CLI::Validator whole_within(long long low, long long high) {
-  const std::string range = high == std::numeric_limits<int>::max()
-                                ? "≥ " + std::to_string(low)
-                                : "from " + std::to_string(low) + " to " + std::to_string(high);
+  const bool unbounded = high == std::numeric_limits<int>::max();
+  const std::string from = std::to_string(low), to = std::to_string(high);
+  const std::string range = unbounded ? "≥ " + from : "from " + from + " to " + to;
   return CLI::Validator(
       [low, high, range](std::string& text) -> std::string {
         const std::optional<long long> value = parse_integer(text);
@@ -96,9 +95,7 @@ CLI::Validator whole_within(long long low, long long high) {
                    ? ""
                    : "'" + text + "' is not a whole number " + range;
       },
-      high == std::numeric_limits<int>::max()
-          ? ">= " + std::to_string(low)
-          : "[" + std::to_string(low) + ", " + std::to_string(high) + "]");
+      unbounded ? ">= " + from : "[" + from + ", " + to + "]");
 }
 
 CLI::Option* add_input_unit(CLI::App& app, std::optional<std::string>& unit) {
@@ -189,7 +186,7 @@ CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed) {
             const auto [stop, error] = std::from_chars(text.data(), end, seed);
             if (error == std::errc::result_out_of_range)
               throw CLI::ValidationError("--seed", text + " is past 2^64 - 1");
-            if (error != std::errc() || stop != end || text.empty())
+            if (error != std::errc() || stop != end)
               throw CLI::ValidationError("--seed", "'" + text + "' is not a whole number");
           },
           "random seed (0 to 2^64 - 1): the same seed gives the same run")
