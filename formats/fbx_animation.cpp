@@ -28,7 +28,6 @@ class FbxReader {
 
   SkeletonClip read(const std::string& animation, double sample_rate) {
     if (!(sample_rate > 0)) fail("the sample rate must be positive");
-    const aiAnimation& chosen = pick_animation(animation);
     SkeletonClip clip;
     clip.source = path_;
     clip.frame_time = 1 / sample_rate;
@@ -37,6 +36,11 @@ class FbxReader {
     add_nodes(scene_.mRootNode, -1, clip, rest);
     clip.rest = rest;
     clip.frames.push_back(rest);
+    if (scene_.mNumAnimations == 0 && animation.empty()) {  // a skeleton without motion
+      clip.warnings.push_back(Error({path_, 0}, kRestPoseOnly).describe());
+      return clip;
+    }
+    const aiAnimation& chosen = pick_animation(animation);
     if (!(chosen.mTicksPerSecond > 0))
       fail("animation '" + std::string(chosen.mName.C_Str()) + "' gives no ticks per second");
     std::vector<KeyframeCurve> curves;
@@ -50,7 +54,7 @@ class FbxReader {
   [[noreturn]] void fail(const std::string& message) const { throw Error({path_, 0}, message); }
 
   const aiAnimation& pick_animation(const std::string& wanted) const {
-    if (scene_.mNumAnimations == 0) fail("no animations");
+    if (scene_.mNumAnimations == 0) fail("no animation '" + wanted + "': the file has none");
     if (wanted.empty()) return *scene_.mAnimations[0];
     std::optional<long long> index = parse_integer(wanted);
     if (index && *index >= 0 && *index < static_cast<long long>(scene_.mNumAnimations))

@@ -1,5 +1,7 @@
 #include "formats/gltf.h"
 
+#include <map>
+
 #include <Eigen/Geometry>
 
 #include "formats/gltf_model.h"
@@ -28,23 +30,22 @@ class GltfReader {
     for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
       const tinygltf::Node& node = model_.nodes[i];
       if (node.mesh < 0) continue;
-      BoneMesh mesh;
-      mesh.name = node.name.empty() ? "node" + std::to_string(i) : node.name;
-      mesh.source = {gltf_.file_name(), 0};
-      std::string what = "node " + std::to_string(i) + " '" + mesh.name + "'";
+      const std::string name = node_name(static_cast<int>(i));
+      std::string what = "node " + std::to_string(i) + " '" + name + "'";
       if (node.mesh >= static_cast<int>(model_.meshes.size())) {
         gltf_.fail(what + ": mesh " + std::to_string(node.mesh) + " does not exist");
       }
-      // The specification ignores a skinned node's transform: its positions stay as given.
-      Eigen::Affine3d X_WN = node.skin >= 0 ? Eigen::Affine3d::Identity()
-                                            : world_transform(static_cast<int>(i), parents);
+      if (node.skin >= 0) {
+        add_skinned_meshes(node, what, meshes);
+        continue;
+      }
+      BoneMesh mesh;
+      mesh.name = name;
+      mesh.source = {gltf_.file_name(), 0};
+      const Eigen::Affine3d X_WN = world_transform(static_cast<int>(i), parents);
       for (const tinygltf::Primitive& primitive : model_.meshes[node.mesh].primitives) {
-        auto position = primitive.attributes.find("POSITION");
-        if (position == primitive.attributes.end()) continue;
-        std::vector<double> xyz =
-            gltf_.accessor_values(position->second, TINYGLTF_TYPE_VEC3, false, what + ", POSITION");
-        for (std::size_t k = 0; k + 2 < xyz.size(); k += 3)
-          mesh.points.push_back(X_WN * Eigen::Vector3d(&xyz[k]));
+        for (const Eigen::Vector3d& p : gltf_.positions(primitive, what))
+          mesh.points.push_back(X_WN * p);
       }
       if (mesh.points.empty()) gltf_.fail(what + ": its mesh has no POSITION data");
       meshes.push_back(std::move(mesh));
@@ -53,6 +54,28 @@ class GltfReader {
   }
 
  private:
+  std::string node_name(int index) const {
+    const std::string& name = model_.nodes[static_cast<std::size_t>(index)].name;
+    return name.empty() ? "node" + std::to_string(index) : name;
+  }
+
+  // A skinned mesh is the skin's bones: one mesh per joint, of the vertices whose largest
+  // weight is that joint's, named after the joint's node, in the skin's joint order. The
+  // specification ignores a skinned node's transform: the positions stay as given (the bind
+  // pose). A joint with fewer than four such vertices has no solid to give and no mesh.
+  void add_skinned_meshes(const tinygltf::Node& node, const std::string& what,
+                          std::vector<BoneMesh>& meshes) const {
+    std::map<int, std::vector<Eigen::Vector3d>> points_of = gltf_.points_by_joint(node, what);
+    const std::size_t before = meshes.size();
+    for (int joint : model_.skins[static_cast<std::size_t>(node.skin)].joints) {
+      auto found = points_of.find(joint);
+      if (found == points_of.end() || found->second.size() < 4) continue;
+      meshes.push_back({node_name(joint), std::move(found->second), {gltf_.file_name(), 0}});
+      points_of.erase(found);  // a joint listed twice is one bone
+    }
+    if (meshes.size() == before) gltf_.fail(what + ": no joint of its skin has four vertices");
+  }
+
   // X_PN: node N in its parent P, from `matrix` (column-major) or translation·rotation·scale.
   Eigen::Affine3d local_transform(const tinygltf::Node& node, const std::string& what) const {
     Eigen::Affine3d X = Eigen::Affine3d::Identity();

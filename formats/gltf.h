@@ -14,8 +14,10 @@ namespace sinew {
 // One BoneMesh per node that has a mesh, in node order: named after the node ("node<i>" when
 // it has none), holding the POSITION data of all its primitives moved by the node's world
 // transform (its own and its ancestors' matrix or translation·rotation·scale), in the file's
-// unit (metres, by the glTF specification). Skinned meshes keep their bind-pose positions
-// (the specification ignores a skinned node's transform). `bytes` is the file's content,
+// unit (metres, by the glTF specification). A skinned mesh gives one BoneMesh per joint of
+// its skin instead, named after the joint's node, of the vertices whose largest weight is
+// that joint's, at their bind-pose positions (the specification ignores a skinned node's
+// transform); joints with fewer than four such vertices give none. `bytes` is the file's content,
 // `binary` says whether it is a .glb, `base_dir` is where external buffers are looked up.
 // Malformed input, data the reader does not support (quantized or compressed positions) or
 // an accessor that reaches past its buffer is a sinew::Error naming the file.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 
 #include "formats/gltf_model.h"
 
@@ -21,9 +22,9 @@ class AnimationReader {
  public:
   explicit AnimationReader(const GltfModel& gltf) : gltf_(gltf), model_(gltf.model()) {}
 
-  SkeletonClip read(const std::string& animation, double sample_rate) {
+  SkeletonClip read(const std::string& animation, double sample_rate,
+                    std::optional<double> tip_length) {
     if (!(sample_rate > 0)) fail("the sample rate must be positive");
-    const tinygltf::Animation& chosen = pick_animation(animation);
     SkeletonClip clip;
     clip.source = gltf_.file_name();
     clip.frame_time = 1 / sample_rate;
@@ -34,10 +35,15 @@ class AnimationReader {
       position_of[order[j]] = static_cast<int>(j);
       rest[j] = rest_pose(order[j]);
     }
-    std::vector<Curve> curves = read_curves(chosen);
-    for (Curve& curve : curves) curve.joint = position_of[curve.joint];
+    add_end_sites(order, tip_length, clip, rest);
     clip.rest = rest;
     clip.frames.push_back(rest);
+    if (model_.animations.empty() && animation.empty()) {  // a skeleton without motion
+      clip.warnings.push_back(Error({clip.source, 0}, kRestPoseOnly).describe());
+      return clip;
+    }
+    std::vector<Curve> curves = read_curves(pick_animation(animation));
+    for (Curve& curve : curves) curve.joint = position_of[curve.joint];
     sample_curves(clip, curves);
     return clip;
   }
@@ -46,7 +52,7 @@ class AnimationReader {
   [[noreturn]] void fail(const std::string& message) const { gltf_.fail(message); }
 
   const tinygltf::Animation& pick_animation(const std::string& wanted) const {
-    if (model_.animations.empty()) fail("no animations");
+    if (model_.animations.empty()) fail("no animation '" + wanted + "': the file has none");
     if (wanted.empty()) return model_.animations.front();
     std::optional<long long> index = parse_integer(wanted);
     if (index && *index >= 0 && *index < static_cast<long long>(model_.animations.size())) {
@@ -86,6 +92,60 @@ class AnimationReader {
       clip.joints.push_back({name, parent[node] < 0 ? -1 : position[parent[node]], false});
     }
     return order;
+  }
+
+  // An End Site (as a BVH's) for each leaf node whose bone goes on past it: a skin's joint
+  // without a child, pointing from the joint towards the centroid of the vertices whose largest
+  // weight is its (in its bind frame: the inverse bind matrix times the position), as long as
+  // they reach along that direction, or `tip_length` where given; with `tip_length`, a leaf
+  // that no vertex follows gets one along its +y axis (glTF exporters' bone axis).
+  void add_end_sites(const std::vector<int>& order, std::optional<double> tip_length,
+                     SkeletonClip& clip, std::vector<JointPose>& rest) const {
+    std::map<int, std::vector<Eigen::Vector3d>> bind_points = skin_points_of_leaves();
+    for (std::size_t j = 0, joints = order.size(); j < joints; ++j) {
+      const int node = order[j];
+      if (!model_.nodes[node].children.empty()) continue;
+      auto found = bind_points.find(node);
+      Eigen::Vector3d direction = Eigen::Vector3d::UnitY();
+      double length = 0;
+      if (found != bind_points.end()) {
+        Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+        for (const Eigen::Vector3d& p : found->second) centroid += p;
+        centroid /= static_cast<double>(found->second.size());
+        if (centroid.norm() > 0) direction = centroid.normalized();
+        for (const Eigen::Vector3d& p : found->second) length = std::max(length, p.dot(direction));
+      }
+      if (tip_length) length = *tip_length;
+      if (!(length > 0)) continue;
+      clip.joints.push_back({clip.joints[j].name + " End Site", static_cast<int>(j), true});
+      JointPose tip;
+      tip.translation = length * direction;
+      rest.push_back(tip);
+    }
+  }
+
+  // The bind-frame points of each skin joint that is a leaf node: the vertices whose largest
+  // weight is its, by its inverse bind matrix.
+  std::map<int, std::vector<Eigen::Vector3d>> skin_points_of_leaves() const {
+    std::map<int, std::vector<Eigen::Vector3d>> points_of;
+    for (std::size_t n = 0; n < model_.nodes.size(); ++n) {
+      const tinygltf::Node& node = model_.nodes[n];
+      if (node.skin < 0 || node.mesh < 0 || node.mesh >= static_cast<int>(model_.meshes.size()))
+        continue;
+      const std::string what = "node " + std::to_string(n);
+      const std::vector<int>& joints = model_.skins[static_cast<std::size_t>(node.skin)].joints;
+      const std::vector<Eigen::Matrix4d> inverse_bind =
+          gltf_.inverse_bind_matrices(node.skin, what);
+      std::map<int, std::vector<Eigen::Vector3d>> by_joint = gltf_.points_by_joint(node, what);
+      for (std::size_t k = 0; k < joints.size(); ++k) {
+        const int joint = joints[k];
+        if (!model_.nodes[joint].children.empty()) continue;
+        for (const Eigen::Vector3d& p : by_joint[joint])
+          points_of[joint].push_back((inverse_bind[k] * p.homogeneous()).head<3>());
+        by_joint.erase(joint);  // a joint listed twice is one bone
+      }
+    }
+    return points_of;
   }
 
   JointPose rest_pose(int index) const {
@@ -154,16 +214,18 @@ class AnimationReader {
       } else {
         fail(what + ": unknown interpolation '" + sampler.interpolation + "'");
       }
-      curve.times =
-          gltf_.accessor_values(sampler.input, TINYGLTF_TYPE_SCALAR, false, what + ", input");
+      curve.times = gltf_.accessor_values(sampler.input, TINYGLTF_TYPE_SCALAR, Components::Floats,
+                                          what + ", input");
       if (curve.times.empty()) fail(what + ": no key times");
       for (std::size_t k = 1; k < curve.times.size(); ++k) {
         if (!(curve.times[k] > curve.times[k - 1])) fail(what + ": key times must increase");
       }
       int type = curve.width == 4 ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3;
       // Rotations may be normalized integers (the specification allows it for VEC4 outputs).
-      curve.values = gltf_.accessor_values(sampler.output, type, curve.path == Path::Rotation,
-                                           what + ", output");
+      curve.values = gltf_.accessor_values(
+          sampler.output, type,
+          curve.path == Path::Rotation ? Components::FloatsOrNormalized : Components::Floats,
+          what + ", output");
       std::size_t per_key =
           (curve.interpolation == Interpolation::CubicSpline ? 3 : 1) * curve.width;
       if (curve.values.size() != per_key * curve.times.size()) {
@@ -188,8 +250,8 @@ class AnimationReader {
 }  // namespace
 
 SkeletonClip read_gltf_animation(const std::string& path, const std::string& animation,
-                                 double sample_rate) {
-  return AnimationReader(GltfModel::read_file(path)).read(animation, sample_rate);
+                                 double sample_rate, std::optional<double> tip_length) {
+  return AnimationReader(GltfModel::read_file(path)).read(animation, sample_rate, tip_length);
 }
 
 }  // namespace sinew

@@ -29,6 +29,8 @@ std::string type_name(int type) {
       return "VEC3";
     case TINYGLTF_TYPE_VEC4:
       return "VEC4";
+    case TINYGLTF_TYPE_MAT4:
+      return "MAT4";
     default:
       return std::to_string(type);
   }
@@ -41,9 +43,20 @@ bool is_normalizable(int component_type) {
          component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
 }
 
-// One little-endian component: a float, or a normalized integer mapped as the glTF
-// specification says (signed: max(c / (2^(n−1) − 1), −1); unsigned: c / (2^n − 1)).
-double component(const unsigned char* bytes, int component_type) {
+bool is_index(int component_type) {
+  return component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+         component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+}
+
+// One little-endian component: a float, an unsigned integer as it is (`index`), or a
+// normalized integer mapped as the glTF specification says (signed: max(c / (2^(n−1) − 1),
+// −1); unsigned: c / (2^n − 1)).
+double component(const unsigned char* bytes, int component_type, bool index) {
+  if (index) {
+    std::uint16_t v = bytes[0];
+    if (component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) std::memcpy(&v, bytes, sizeof v);
+    return v;
+  }
   switch (component_type) {
     case TINYGLTF_COMPONENT_TYPE_FLOAT: {
       float v;
@@ -178,19 +191,25 @@ const unsigned char* GltfModel::view_bytes(int index, std::size_t offset, std::s
   return data.data() + view.byteOffset + offset;
 }
 
-std::vector<double> GltfModel::accessor_values(int index, int type, bool normalized_integers,
+std::vector<double> GltfModel::accessor_values(int index, int type, Components kind,
                                                const std::string& use) const {
   std::string what = use + " accessor " + std::to_string(index);
   if (index < 0 || index >= static_cast<int>(model_.accessors.size()))
     fail(what + " does not exist");
   const tinygltf::Accessor& accessor = model_.accessors[index];
-  bool floats = accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-  bool normalized =
-      normalized_integers && accessor.normalized && is_normalizable(accessor.componentType);
-  if (accessor.type != type || !(floats || normalized)) {
-    fail(what + ": expected type " + type_name(type) + " of float" +
-         (normalized_integers ? " or normalized integer" : "") + " components (5126), found type " +
-         type_name(accessor.type) + ", component type " + std::to_string(accessor.componentType));
+  const bool indices = kind == Components::Indices;
+  const bool floats = !indices && accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const bool normalized = kind == Components::FloatsOrNormalized && accessor.normalized &&
+                          is_normalizable(accessor.componentType);
+  if (accessor.type != type ||
+      !(floats || normalized || (indices && is_index(accessor.componentType)))) {
+    const char* expected = indices ? "unsigned byte or short (5121, 5123)"
+                           : kind == Components::FloatsOrNormalized
+                               ? "float or normalized integer (5126)"
+                               : "float (5126)";
+    fail(what + ": expected type " + type_name(type) + " of " + expected +
+         " components, found type " + type_name(accessor.type) + ", component type " +
+         std::to_string(accessor.componentType));
   }
   const std::size_t components = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(type));
   const std::size_t component_size = static_cast<std::size_t>(
@@ -214,7 +233,7 @@ std::vector<double> GltfModel::accessor_values(int index, int type, bool normali
       for (std::size_t i = 0; i < accessor.count; ++i) {
         for (std::size_t k = 0; k < components; ++k) {
           values.push_back(
-              component(bytes + i * stride + k * component_size, accessor.componentType));
+              component(bytes + i * stride + k * component_size, accessor.componentType, indices));
         }
       }
     }
@@ -227,15 +246,97 @@ std::vector<double> GltfModel::accessor_values(int index, int type, bool normali
       fail(what + ": count too large for an accessor without a buffer view");
     values.assign(accessor.count * components, 0.0);
   }
-  if (accessor.sparse.isSparse) substitute_sparse(accessor, element, what, values);
+  if (accessor.sparse.isSparse) substitute_sparse(accessor, element, indices, what, values);
   for (double value : values) {
     if (!std::isfinite(value)) fail(what + ": a value is not finite");
   }
   return values;
 }
 
+std::vector<Eigen::Vector3d> GltfModel::positions(const tinygltf::Primitive& primitive,
+                                                  const std::string& what) const {
+  std::vector<Eigen::Vector3d> points;
+  auto position = primitive.attributes.find("POSITION");
+  if (position == primitive.attributes.end()) return points;
+  const std::vector<double> xyz = accessor_values(position->second, TINYGLTF_TYPE_VEC3,
+                                                  Components::Floats, what + ", POSITION");
+  for (std::size_t k = 0; k + 2 < xyz.size(); k += 3) points.emplace_back(&xyz[k]);
+  return points;
+}
+
+std::vector<Eigen::Matrix4d> GltfModel::inverse_bind_matrices(int skin,
+                                                              const std::string& what) const {
+  if (skin < 0 || skin >= static_cast<int>(model_.skins.size()))
+    fail(what + ": skin " + std::to_string(skin) + " does not exist");
+  const tinygltf::Skin& chosen = model_.skins[skin];
+  for (int joint : chosen.joints) {
+    if (joint < 0 || joint >= static_cast<int>(model_.nodes.size()))
+      fail(what + ": skin " + std::to_string(skin) + "'s joint " + std::to_string(joint) +
+           " is not a node");
+  }
+  std::vector<Eigen::Matrix4d> matrices(chosen.joints.size(), Eigen::Matrix4d::Identity());
+  if (chosen.inverseBindMatrices < 0) return matrices;
+  const std::string use = what + ", skin " + std::to_string(skin) + "'s inverse bind matrices";
+  const std::vector<double> values =
+      accessor_values(chosen.inverseBindMatrices, TINYGLTF_TYPE_MAT4, Components::Floats, use);
+  if (values.size() != 16 * matrices.size())
+    fail(use + ": " + std::to_string(values.size() / 16) + " matrices for " +
+         std::to_string(matrices.size()) + " joints");
+  for (std::size_t j = 0; j < matrices.size(); ++j)
+    matrices[j] = Eigen::Map<const Eigen::Matrix4d>(values.data() + 16 * j);  // column-major
+  return matrices;
+}
+
+std::vector<int> GltfModel::dominant_joints(const tinygltf::Primitive& primitive, int skin,
+                                            const std::string& what) const {
+  const std::vector<int>& joints = model_.skins.at(static_cast<std::size_t>(skin)).joints;
+  auto joints_of = primitive.attributes.find("JOINTS_0");
+  auto weights_of = primitive.attributes.find("WEIGHTS_0");
+  if (joints_of == primitive.attributes.end() || weights_of == primitive.attributes.end())
+    fail(what + ": a skinned primitive without JOINTS_0 and WEIGHTS_0");
+  const std::vector<double> indices = accessor_values(joints_of->second, TINYGLTF_TYPE_VEC4,
+                                                      Components::Indices, what + ", JOINTS_0");
+  const std::vector<double> weights = accessor_values(
+      weights_of->second, TINYGLTF_TYPE_VEC4, Components::FloatsOrNormalized, what + ", WEIGHTS_0");
+  if (indices.size() != weights.size()) fail(what + ": JOINTS_0 and WEIGHTS_0 differ in count");
+  std::vector<int> dominant;
+  for (std::size_t v = 0; v < indices.size(); v += 4) {
+    std::size_t best = v;
+    for (std::size_t k = v + 1; k < v + 4; ++k) {
+      if (weights[k] > weights[best]) best = k;
+    }
+    if (!(weights[best] > 0)) {
+      dominant.push_back(-1);
+      continue;
+    }
+    if (indices[best] >= static_cast<double>(joints.size()))
+      fail(what + ": JOINTS_0 names joint " + std::to_string(static_cast<long>(indices[best])) +
+           ", past its skin's " + std::to_string(joints.size()) + " joints");
+    dominant.push_back(joints[static_cast<std::size_t>(indices[best])]);
+  }
+  return dominant;
+}
+
+std::map<int, std::vector<Eigen::Vector3d>> GltfModel::points_by_joint(
+    const tinygltf::Node& node, const std::string& what) const {
+  inverse_bind_matrices(node.skin, what);  // checks the skin and its joints
+  std::map<int, std::vector<Eigen::Vector3d>> points_of;
+  for (const tinygltf::Primitive& primitive :
+       model_.meshes.at(static_cast<std::size_t>(node.mesh)).primitives) {
+    const std::vector<Eigen::Vector3d> points = positions(primitive, what);
+    if (points.empty()) continue;
+    const std::vector<int> joints = dominant_joints(primitive, node.skin, what);
+    if (joints.size() != points.size()) fail(what + ": JOINTS_0 and POSITION differ in count");
+    for (std::size_t v = 0; v < points.size(); ++v) {
+      if (joints[v] >= 0) points_of[joints[v]].push_back(points[v]);
+    }
+  }
+  return points_of;
+}
+
 void GltfModel::substitute_sparse(const tinygltf::Accessor& accessor, std::size_t element_size,
-                                  const std::string& what, std::vector<double>& values) const {
+                                  bool as_indices, const std::string& what,
+                                  std::vector<double>& values) const {
   const auto& sparse = accessor.sparse;
   if (sparse.count < 1 || static_cast<std::size_t>(sparse.count) > accessor.count) {
     fail(what + ": sparse count " + std::to_string(sparse.count) + " is not in 1.." +
@@ -262,8 +363,8 @@ void GltfModel::substitute_sparse(const tinygltf::Accessor& accessor, std::size_
     if (i >= accessor.count)
       fail(what + ": sparse index " + std::to_string(i) + " is past the accessor's count");
     for (std::size_t c = 0; c < components; ++c) {
-      values[i * components + c] =
-          component(replacements + k * element_size + c * component_size, accessor.componentType);
+      values[i * components + c] = component(replacements + k * element_size + c * component_size,
+                                             accessor.componentType, as_indices);
     }
   }
 }

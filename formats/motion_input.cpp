@@ -71,7 +71,7 @@ SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& requ
     case MotionFormat::Bvh:
       return read_bvh_file(path);
     case MotionFormat::Gltf:
-      return read_gltf_animation(path, request.animation, request.sample_rate);
+      return read_gltf_animation(path, request.animation, request.sample_rate, request.tip_length);
     case MotionFormat::Fbx:
       return read_fbx_animation(path, request.animation, request.sample_rate);
     case MotionFormat::Vectors:
@@ -111,6 +111,10 @@ VecFile read_rig_motion(const std::string& path, const MotionConversion& convers
 
 VecFile read_motion_as_vectors(const std::string& path, MotionConversion conversion) {
   MotionFormat format = motion_format(path, conversion.format);
+  if (conversion.tip_length && format != MotionFormat::Gltf)
+    throw Error({path, 0},
+                "--tip-length is for glTF's end bones (BVH has End Sites; FBX's "
+                "leaf bones and chains already drawn are read as they are)");
   std::string unit = conversion.unit.empty() ? default_length_unit(format) : conversion.unit;
   std::optional<double> metres = metres_per_unit(unit);
   if (!metres)
@@ -126,6 +130,7 @@ VecFile read_motion_as_vectors(const std::string& path, MotionConversion convers
     throw Error({path, 0}, "a rig (--rig) drives only joint-angle tables (.mot, .sto)");
   ClipRequest request;
   request.animation = conversion.animation;
+  request.tip_length = conversion.tip_length;
   if (format != MotionFormat::Bvh && conversion.options.frame_rate) {
     // Key-framed curves are sampled at the rate asked for, not resampled afterwards.
     request.sample_rate = *conversion.options.frame_rate;
@@ -135,8 +140,8 @@ VecFile read_motion_as_vectors(const std::string& path, MotionConversion convers
   if (conversion.unit.empty() && clip.units_per_metre)
     conversion.options.units_per_metre = *clip.units_per_metre;
   VecFile result;
-  result.motion = mocap_to_vectors(clip, conversion.options);
   result.warnings = clip.warnings;
+  result.motion = mocap_to_vectors(clip, conversion.options, &result.warnings);
   return result;
 }
 

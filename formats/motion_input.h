@@ -1,6 +1,7 @@
 #pragma once
 // The motion files mocap-to-vectors reads, told apart by their extension.
 
+#include <optional>
 #include <string>
 
 #include "formats/vec.h"
@@ -31,6 +32,9 @@ std::string default_length_unit(MotionFormat format);
 struct ClipRequest {
   std::string animation;
   double sample_rate = 30;  // frames per second at which key-framed curves are sampled
+  // A glTF end bone's length (its leaf joint to the tip), in the file's unit; unset: the
+  // skin's (formats/gltf-animation.md, "End bones"). Other formats refuse it.
+  std::optional<double> tip_length;
 };
 
 // The skeletal motion in `path` (`format`: BVH, glTF or FBX), in the file's length unit.
@@ -46,9 +50,10 @@ SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& requ
 struct MotionConversion {
   MocapOptions options;
   std::string unit;
-  std::string animation;  // see ClipRequest
-  std::string rig;        // .rig file that .mot/.sto joint angles drive (formats/rig.md)
-  std::string format;     // the input's format, as motion_format takes it; empty: its extension's
+  std::string animation;             // see ClipRequest
+  std::optional<double> tip_length;  // see ClipRequest: in the input's unit (`unit`)
+  std::string rig;                   // .rig file that .mot/.sto joint angles drive (formats/rig.md)
+  std::string format;  // the input's format, as motion_format takes it; empty: its extension's
 };
 VecFile read_motion_as_vectors(const std::string& path, MotionConversion conversion);
 

@@ -1,5 +1,7 @@
 #include "lib/motion/mocap_to_vectors.h"
 
+#include <algorithm>
+
 #include "lib/core/error.h"
 #include "lib/motion/pose_differential.h"
 
@@ -51,6 +53,38 @@ ResolvedChain resolve_chain(const SkeletonClip& clip, const std::vector<std::str
   return chain;
 }
 
+// A joint of the chain that is where the joint before it is in every frame (a zero offset, as
+// CMU's RightFingerBase under RightHand) adds no bone: its point is dropped, so that the bone
+// before it runs on to the next joint, and a warning says so once. The same joint named twice
+// is no such joint: its zero-length vector stays an error.
+void merge_zero_offsets(const SkeletonClip& clip, std::size_t c, ResolvedChain& chain,
+                        std::vector<std::vector<std::vector<Eigen::Vector3d>>>& points,
+                        std::vector<std::string>* warnings) {
+  for (std::size_t i = chain.joints.size() - 1; i > 0; --i) {
+    if (chain.joints[i] == chain.joints[i - 1]) continue;
+    const bool coincide = std::all_of(points.begin(), points.end(), [&](const auto& frame) {
+      return (frame[c][i] - frame[c][i - 1]).squaredNorm() == 0;
+    });
+    if (!coincide || points.empty()) continue;
+    if (warnings) {
+      warnings->push_back(Error({clip.source, 0}, "warning: chain " + std::to_string(c) +
+                                                      ": joint '" + chain.names[i] +
+                                                      "' is where '" + chain.names[i - 1] +
+                                                      "' is in every frame (a zero offset): "
+                                                      "merged into one bone with the next")
+                              .describe());
+    }
+    chain.joints.erase(chain.joints.begin() + static_cast<std::ptrdiff_t>(i));
+    chain.names.erase(chain.names.begin() + static_cast<std::ptrdiff_t>(i));
+    for (auto& frame : points) frame[c].erase(frame[c].begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  if (chain.joints.size() < 2) {
+    throw Error({clip.source, 0}, "chain " + std::to_string(c) +
+                                      ": its joints are all at one "
+                                      "point in every frame: no bone to draw");
+  }
+}
+
 }  // namespace
 
 std::pair<std::size_t, std::size_t> frame_range(std::size_t count, std::optional<long long> first,
@@ -66,7 +100,8 @@ std::pair<std::size_t, std::size_t> frame_range(std::size_t count, std::optional
   return {static_cast<std::size_t>(begin - 1), static_cast<std::size_t>(end)};
 }
 
-Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options) {
+Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options,
+                        std::vector<std::string>* warnings) {
   if (options.chains.empty()) throw Error("no chain to extract: name one");
   std::vector<ResolvedChain> chains;
   for (std::size_t c = 0; c < options.chains.size(); ++c) {
@@ -79,22 +114,32 @@ Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options) {
                      clip.frames.begin() + static_cast<std::ptrdiff_t>(end));
   if (options.frame_rate) kept = resample(kept, 1 / *options.frame_rate);
 
+  // points[f][c]: chain c's points at frame f, in metres.
+  std::vector<std::vector<std::vector<Eigen::Vector3d>>> points(kept.frames.size());
+  std::vector<std::vector<Eigen::Affine3d>> X_WJ(kept.frames.size());
+  for (std::size_t f = 0; f < kept.frames.size(); ++f) {
+    X_WJ[f] = world_transforms(kept, f);
+    for (const ResolvedChain& chain : chains) {
+      points[f].emplace_back();
+      for (int joint : chain.joints)
+        points[f].back().push_back(X_WJ[f][joint].translation() / options.units_per_metre);
+    }
+  }
+  for (std::size_t c = 0; c < chains.size(); ++c)
+    merge_zero_offsets(clip, c, chains[c], points, warnings);
+
   Motion motion;
   motion.frame_time = kept.frame_time;
   const std::vector<Eigen::Matrix3d> R_WJ_rest = rest_orientations(kept);
   for (std::size_t f = 0; f < kept.frames.size(); ++f) {
-    std::vector<Eigen::Affine3d> X_WJ = world_transforms(kept, f);
     MotionFrame frame;
     frame.number = static_cast<long long>(f) + 1;
     for (std::size_t c = 0; c < chains.size(); ++c) {
-      std::vector<Eigen::Vector3d> points_W;
-      for (int joint : chains[c].joints)
-        points_W.push_back(X_WJ[joint].translation() / options.units_per_metre);
       // The root frame: the root joint's turn from the rest pose, in W (formats/vec.md).
       const int root = chains[c].joints.front();
       frame.chains.push_back(
-          frame_chain(static_cast<int>(c), frame.number, points_W, chains[c].names,
-                      X_WJ[root].rotation() * R_WJ_rest[root].transpose(), clip.source));
+          frame_chain(static_cast<int>(c), frame.number, points[f][c], chains[c].names,
+                      X_WJ[f][root].rotation() * R_WJ_rest[root].transpose(), clip.source));
     }
     motion.frames.push_back(std::move(frame));
   }

@@ -32,8 +32,11 @@ struct MocapOptions {
 // chain carries its root joint's turn from the clip's rest pose (R_WR, formats/vec.md) as its
 // root frame. A chain naming an
 // unknown joint is a sinew::Error that lists the clip's joints; so are a frame range outside
-// the clip and a zero-length vector (naming the frame and the two joints).
-Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options);
+// the clip and a zero-length vector (naming the frame and the two joints). A joint at the
+// previous joint's point in every frame (a zero offset) is merged into the next bone, with a
+// warning ("file: warning: ...") added to `warnings` where given.
+Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options,
+                        std::vector<std::string>* warnings = nullptr);
 
 // Chain `id` of frame `number` through `points_W` (m, in W; named by `names`), with root frame
 // R_WR; a zero-length vector is a sinew::Error naming `source`, the frame and the two points.

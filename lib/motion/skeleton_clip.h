@@ -46,6 +46,11 @@ struct SkeletonClip {
   std::string joint_names() const;
 };
 
+// The warning of a glTF or FBX file with a skeleton and no animation, read as its rest pose.
+inline constexpr const char* kRestPoseOnly =
+    "warning: no animations: the skeleton's rest pose (its node transforms) is read as the one "
+    "frame";
+
 // Forward kinematics: X_WJ of every joint at frame `frame` (0-based), in the clip's unit.
 std::vector<Eigen::Affine3d> world_transforms(const SkeletonClip& clip, std::size_t frame);
 // The same of the joints at `poses` (one per joint: a frame, or the rest pose).

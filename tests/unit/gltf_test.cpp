@@ -96,9 +96,8 @@ TEST_CASE("glTF: malformed or unsupported input is a clear error") {
       gltf_error(one_node(", \"byteOffset\": 4")) ==
       "t.gltf: node 0 'Bone', POSITION accessor 0: the data reaches past the end of buffer view 0");
   CHECK(gltf_error(one_node(", \"componentType\": 5123")) ==
-        "t.gltf: node 0 'Bone', POSITION accessor 0: expected type VEC3 of float components "
-        "(5126), found type VEC3, "
-        "component type 5123");
+        "t.gltf: node 0 'Bone', POSITION accessor 0: expected type VEC3 of float (5126) "
+        "components, found type VEC3, component type 5123");
   CHECK(gltf_error(one_node("", "", "",
                             "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAMB/")) ==
         "t.gltf: node 0 'Bone', POSITION accessor 0: a value is not finite");
@@ -126,4 +125,84 @@ TEST_CASE("glTF: malformed or unsupported input is a clear error") {
   CHECK(gltf_error(one_node(R"(, "sparse": {"count": 5, "values": {"bufferView": 0},
                                             "indices": {"bufferView": 0, "componentType": 5125}})")) ==
         "t.gltf: node 0 'Bone', POSITION accessor 0: sparse count 5 is not in 1..4");
+}
+
+namespace {
+
+std::string base64(const std::string& bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string text;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t have = std::min<std::size_t>(3, bytes.size() - i);
+    unsigned n = 0;
+    for (std::size_t k = 0; k < 3; ++k)
+      n = n << 8 | (k < have ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) text += k <= have ? digits[(n >> (18 - 6 * k)) & 63] : '=';
+  }
+  return text;
+}
+
+// Joints "Lower" (node 1) and "Upper" (its child, node 2) skinning node 0's mesh of 10
+// vertices: the first five weigh Lower most (normalized unsigned-byte weights 200 and 55), the
+// next four Upper alone, and the last Upper through JOINTS_0's second slot.
+std::string skinned_gltf(const std::string& joints = "[1, 2]", const std::string& skin_extra = "") {
+  std::string bytes;
+  const float points[10][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1},
+                               {0, 2, 0}, {1, 2, 0}, {0, 3, 0}, {0, 2, 1}, {1, 3, 1}};
+  bytes.append(reinterpret_cast<const char*>(points), sizeof points);  // 120 bytes
+  std::string joint_slots, weights;                                    // 40 bytes each
+  for (int v = 0; v < 10; ++v) {
+    const bool lower = v < 5, second_slot = v == 9;
+    joint_slots += std::string{static_cast<char>(lower || second_slot ? 0 : 1),
+                               static_cast<char>(lower || second_slot ? 1 : 0), 0, 0};
+    weights += std::string{static_cast<char>(lower         ? 200
+                                             : second_slot ? 0
+                                                           : 255),
+                           static_cast<char>(lower         ? 55
+                                             : second_slot ? 255
+                                                           : 0),
+                           0, 0};
+  }
+  bytes += joint_slots + weights;
+  return R"({"asset": {"version": "2.0"},
+  "buffers": [{"byteLength": 200, "uri": "data:application/octet-stream;base64,)" +
+         base64(bytes) + R"("}],
+  "bufferViews": [{"buffer": 0, "byteLength": 120},
+                  {"buffer": 0, "byteOffset": 120, "byteLength": 40},
+                  {"buffer": 0, "byteOffset": 160, "byteLength": 40}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 10, "type": "VEC3"},
+                {"bufferView": 1, "componentType": 5121, "count": 10, "type": "VEC4"},
+                {"bufferView": 2, "componentType": 5121, "normalized": true, "count": 10,
+                 "type": "VEC4"}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "JOINTS_0": 1, "WEIGHTS_0": 2}}]}],
+  "skins": [{"joints": )" +
+         joints + skin_extra + R"(}],
+  "nodes": [{"name": "Skin", "mesh": 0, "skin": 0, "translation": [5, 0, 0]},
+            {"name": "Lower", "children": [2]}, {"name": "Upper", "translation": [0, 2, 0]}]})";
+}
+
+}  // namespace
+
+TEST_CASE("glTF: a skinned mesh is one mesh per joint, of the vertices it weighs most") {
+  const std::vector<BoneMesh> meshes = read(skinned_gltf());
+  REQUIRE(meshes.size() == 2);
+  CHECK(meshes[0].name == "Lower");
+  CHECK(meshes[1].name == "Upper");
+  REQUIRE(meshes[0].points.size() == 5);
+  REQUIRE(meshes[1].points.size() == 5);
+  // Bind-pose positions, as given: the skinned node's own transform is ignored.
+  CHECK(meshes[0].points[1] == Eigen::Vector3d(1, 0, 0));
+  CHECK(meshes[1].points[4] == Eigen::Vector3d(1, 3, 1));
+  // JOINTS_0 counts in the skin's joint list, whose order the meshes follow.
+  const std::vector<BoneMesh> swapped = read(skinned_gltf("[2, 1]"));
+  REQUIRE(swapped.size() == 2);
+  CHECK(swapped[0].name == "Upper");
+  CHECK(swapped[0].points[1] == Eigen::Vector3d(1, 0, 0));
+  CHECK(gltf_error(skinned_gltf("[1]")) ==
+        "t.gltf: node 0 'Skin': JOINTS_0 names joint 1, past its skin's 1 joints");
+  CHECK(gltf_error(skinned_gltf("[1, 9]")) ==
+        "t.gltf: node 0 'Skin': skin 0's joint 9 is not a node");
+  CHECK(gltf_error(skinned_gltf("[1, 2]", R"(, "inverseBindMatrices": 0)")) ==
+        "t.gltf: node 0 'Skin', skin 0's inverse bind matrices accessor 0: expected type MAT4 of "
+        "float (5126) components, found type VEC3, component type 5126");
 }

@@ -152,3 +152,30 @@ TEST_CASE(
   }
   CHECK(b.frames[0].chains[0].R_WR->isApprox(Eigen::Matrix3d::Identity(), 1e-12));  // the rest pose
 }
+
+TEST_CASE("a joint at its parent's point in every frame is merged into the next bone, once") {
+  // "Knuckle" sits on Mid (a zero offset, as CMU's RightFingerBase on RightHand) and carries
+  // Tip: the chain Base, Mid, Knuckle, Tip draws the bones Base-Mid and Mid-Tip.
+  SkeletonClip clip = bend_clip(3);
+  clip.joints = {{"Base", -1, false},
+                 {"Mid", 0, false},
+                 {"Knuckle", 1, false},
+                 {"Tip", 2, false},
+                 {"Tip End Site", 3, true}};
+  for (std::vector<JointPose>& poses : clip.frames) poses.insert(poses.begin() + 2, JointPose{});
+  std::vector<std::string> warnings;
+  const Motion motion =
+      mocap_to_vectors(clip, one_chain({"Base", "Mid", "Knuckle", "Tip"}), &warnings);
+  const Motion plain = mocap_to_vectors(bend_clip(3), one_chain({"Base", "Mid", "Tip"}));
+  REQUIRE(motion.frames.size() == 3);
+  for (std::size_t f = 0; f < 3; ++f) {
+    const VectorChain &a = motion.frames[f].chains[0], &b = plain.frames[f].chains[0];
+    REQUIRE(a.vectors.size() == 3);
+    for (std::size_t k = 0; k < 3; ++k) CHECK(a.vectors[k].coords == b.vectors[k].coords);
+  }
+  CHECK(warnings == std::vector<std::string>{
+                        "bend.bvh: warning: chain 0: joint 'Knuckle' is where 'Mid' is in every "
+                        "frame (a zero offset): merged into one bone with the next"});
+  CHECK_THROWS_WITH(mocap_to_vectors(clip, one_chain({"Mid", "Knuckle"})),
+                    "chain 0: its joints are all at one point in every frame: no bone to draw");
+}

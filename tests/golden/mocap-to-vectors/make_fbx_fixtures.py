@@ -10,7 +10,7 @@ animation stacks, each one second long:
   "bend": Mid's Lcl Rotation z keyed 0, 45, 90 degrees at 0, 0.5, 1 s;
   "lift": Base's Lcl Translation y keyed 0, 10 cm at 0, 1 s.
 Written as fbx-animation/chain.fbx and fbx-second-animation/chain.fbx, with a copy for the
-unknown-animation error case.
+unknown-animation error case; fbx-rest-pose/chain.fbx is the same chain without the stacks.
 """
 
 import os
@@ -87,15 +87,16 @@ def stack(uid, name, node, prop, curves):
     return objects, links
 
 
-def fbx():
+def fbx(animated=True):
     nodes = [(2001, "Base", (0, 0, 0), 0), (2002, "Mid", (10, 0, 0), 2001), (2003, "Tip", (5, 0, 0), 2002),
              (2004, "End", (2, 0, 0), 2003)]
     objects = "".join(model(uid, name, t) for uid, name, t, _ in nodes)
     links = "".join(f'\tC: "OO",{uid + 5000},{uid}\n\tC: "OO",{uid},{parent}\n' for uid, _, _, parent in nodes)
     bend = stack(3001, "bend", 2002, "Lcl Rotation", {"Z": [(0, 0), (0.5, 45), (1, 90)]})
     lift = stack(4001, "lift", 2001, "Lcl Translation", {"Y": [(0, 0), (1, 10)]})
-    objects += bend[0] + lift[0]
-    links += bend[1] + lift[1]
+    if animated:
+        objects += bend[0] + lift[0]
+        links += bend[1] + lift[1]
     return f'''; FBX 7.4.0 project file
 ; written by sinew's tests/golden/mocap-to-vectors/make_fbx_fixtures.py
 FBXHeaderExtension:  {{
@@ -129,6 +130,9 @@ def main():
         os.makedirs(os.path.join(HERE, case), exist_ok=True)
         with open(os.path.join(HERE, case, "chain.fbx"), "w") as out:
             out.write(text)
+    os.makedirs(os.path.join(HERE, "fbx-rest-pose"), exist_ok=True)
+    with open(os.path.join(HERE, "fbx-rest-pose", "chain.fbx"), "w") as out:
+        out.write(fbx(animated=False))
     os.makedirs(os.path.join(HERE, "error-fbx-broken"), exist_ok=True)
     with open(os.path.join(HERE, "error-fbx-broken", "chain.fbx"), "w") as out:
         out.write(text[: text.index("Connections")] + "Connections:  {\n\tC: \"OO\",\n")
