@@ -62,7 +62,9 @@ std::vector<OutputFile> import_thesis_rig(const ThesisImportRequest& request) {
   const Rig rig = build_rig(hulls, joints, muscles, end, options);
   std::vector<OutputFile> files{{request.output, format_rig(rig)}};
   if (!request.mjcf_out.empty()) {
-    files.push_back({request.mjcf_out, rig_to_mjcf(rig)});
+    MjcfOptions mjcf;
+    mjcf.joint_wraps = request.mjcf_joint_wraps;
+    files.push_back({request.mjcf_out, rig_to_mjcf(rig, mjcf)});
     inspect_mjcf(files.back().contents);  // MuJoCo must accept it before anything is written
   }
   return files;

@@ -18,6 +18,7 @@ struct ThesisImportRequest {
   RigBuildOptions options;                  // its joint settings: the limits file's come first
   std::string output;                       // the rig (.rig)
   std::string mjcf_out;                     // also the rig as MuJoCo XML (empty: none)
+  bool mjcf_joint_wraps = true;             // its tendons wrap at the joints (MjcfOptions)
 };
 
 struct MjcfImportRequest {

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "lib/core/xml_text.h"
+#include "lib/muscle/muscle_paths.h"
 
 namespace sinew {
 namespace {
@@ -51,8 +52,16 @@ void write_mesh(std::string& xml, const Body& body) {
          " face=" + quoted(faces) + "/>\n";
 }
 
+// solreflimit= and solimplimit= of kLimitSoftness at the world's time step.
+std::string limit_softness(const PhysicsOptions& physics) {
+  const LimitSoftness& s = kLimitSoftness;
+  return " solreflimit=" +
+         quoted(numbers({s.time_constant_steps * physics.time_step(), s.damping_ratio})) +
+         " solimplimit=" + quoted(numbers({s.impedance_low, s.impedance_high, s.width}));
+}
+
 void write_joint_axes(std::string& xml, const std::string& indent, const Body& body,
-                      const Joint& joint) {
+                      const Joint& joint, const PhysicsOptions& physics) {
   Eigen::Isometry3d X_BJ = body.X_WB.inverse() * joint.X_WJ;
   for (const JointAxis& axis : joint.axes) {
     bool rotation = axis.kind == JointAxis::Kind::Rotation;
@@ -64,7 +73,8 @@ void write_joint_axes(std::string& xml, const std::string& indent, const Body& b
     if (axis.limited) xml += " range=" + quoted(numbers({axis.lower, axis.upper}));
     xml += " stiffness=" + quoted(number(axis.stiffness)) +
            " springref=" + quoted(number(axis.spring_rest)) +
-           " damping=" + quoted(number(axis.damping)) + "/>\n";
+           " damping=" + quoted(number(axis.damping)) +
+           " armature=" + quoted(number(physics.armature)) + limit_softness(physics) + "/>\n";
   }
 }
 
@@ -86,6 +96,78 @@ void write_sites(std::string& xml, const std::string& indent, const Rig& rig, co
   }
 }
 
+// A tendon segment's joint wrap (lib/muscle/joint_wrap.h) as MJCF writes it: a cylinder about
+// the joint's axis and a side site that keeps the tendon on its side. MuJoCo wraps a segment
+// only where the segment itself, between its two sites, cuts into the cylinder (or passes it
+// on the other side); sinew's wrap acts wherever the segment's line would, a pulley in the
+// corner of the bend (formats/rig.md, "MJCF export", says what that changes).
+struct WrapGeom {
+  std::string name;                // "MUSCLE.STRAND.wrapK"
+  int body = 0;                    // the body the cylinder is fixed in
+  Eigen::Vector3d p_O, u, p_side;  // in that body: the axis point and direction, the side site
+  double radius = 0;
+};
+
+// The joint wraps of every strand (the outer list in muscle_paths' strand order), each with
+// the segment end k it precedes.
+std::vector<std::vector<std::pair<int, WrapGeom>>> wrap_geoms(const Rig& rig) {
+  const MusclePaths paths = muscle_paths(rig);
+  std::vector<std::vector<std::pair<int, WrapGeom>>> wraps(paths.strands.size());
+  std::vector<int> strand_of_muscle(rig.muscles.size(), 0);
+  for (std::size_t s = 0; s < paths.strands.size(); ++s) {
+    const TendonPath& path = paths.strands[s];
+    const std::string tendon =
+        mjcf_tendon_name(rig.muscles[path.muscle], strand_of_muscle[path.muscle]++);
+    for (const TendonCrossing& crossing : path.crossings) {
+      if (!crossing.wrap) continue;
+      const JointWrap& wrap = *crossing.wrap;
+      const TendonPoint& before = path.points[crossing.k - 1];
+      const TendonPoint& after = path.points[crossing.k];
+      const Eigen::Isometry3d X_FW = rig.bodies[wrap.frame_body].X_WB.inverse();
+      auto in_frame = [&](const TendonPoint& p) {
+        return Eigen::Vector3d(X_FW * (rig.bodies[p.body].X_WB * p.p_BT_B) - wrap.p_O);
+      };
+      // The rest line's point nearest the axis, in the plane normal to it: the tendon's side.
+      const Eigen::Vector3d a = in_frame(before), d = in_frame(after) - a;
+      const Eigen::Vector3d a2 = a - a.dot(wrap.u) * wrap.u, d2 = d - d.dot(wrap.u) * wrap.u;
+      const Eigen::Vector3d nearest = a2 - a2.dot(d2) / d2.squaredNorm() * d2;
+      WrapGeom geom;
+      geom.name = tendon + ".wrap" + std::to_string(crossing.k);
+      geom.body = wrap.frame_body;
+      geom.p_O = wrap.p_O;
+      geom.u = wrap.u;
+      // A hair inside the rest line: MuJoCo's wrap of a line that just touches the cylinder
+      // (as the rest pose's does at the full radius) gives no length (NaN).
+      geom.radius = wrap.radius * (1 - 1e-6);
+      geom.p_side = wrap.p_O + 2 * wrap.radius * nearest.normalized();
+      wraps[s].push_back({crossing.k, geom});
+    }
+  }
+  return wraps;
+}
+
+// The cylinders and sites of `wraps` that belong to `body`.
+void write_wrap_geoms(std::string& xml, const std::string& indent, int body,
+                      const std::vector<std::vector<std::pair<int, WrapGeom>>>& wraps) {
+  for (const auto& strand : wraps) {
+    for (const auto& [k, geom] : strand) {
+      if (geom.body != body) continue;
+      xml += indent + "<geom name=" + quoted(geom.name) +
+             " type=\"cylinder\" size=" + quoted(numbers({geom.radius, geom.radius})) +
+             " pos=" + quoted(vector_text(geom.p_O)) + " zaxis=" + quoted(vector_text(geom.u)) +
+             " contype=\"0\" conaffinity=\"0\" group=\"3\" rgba=\"0.3 0.6 1 0.3\"/>\n";
+      xml += indent + "<site name=" + quoted(geom.name + ".side") +
+             " pos=" + quoted(vector_text(geom.p_side)) + " size=\"0.0005\"/>\n";
+    }
+  }
+}
+
+// A wrap in its tendon's path: the cylinder, with its side site.
+std::string wrap_path(const WrapGeom& geom) {
+  return "      <geom geom=" + quoted(geom.name) + " sidesite=" + quoted(geom.name + ".side") +
+         "/>\n";
+}
+
 }  // namespace
 
 std::string mjcf_joint_name(const std::string& joint, const std::string& axis) {
@@ -103,8 +185,20 @@ std::string mjcf_site_name(const Muscle& muscle, std::size_t strand, std::size_t
 std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
   std::string xml = "<mujoco model=" + quoted(rig.name) + ">\n";
   xml += "  <compiler angle=\"radian\"/>\n";
-  xml += "  <option gravity=" + quoted(vector_text(rig.gravity)) +
-         " timestep=" + quoted(number(options.timestep)) + "/>\n";
+  // Projected Gauss-Seidel: a finger has a handful of constraints (limits, the DIP/PIP
+  // coupling), where it reaches the same solution as the default Newton solver (the reach
+  // table of bench-simulate is the same to 0.01°) in less time: bench-simulate's finger held
+  // at a limit by its muscles steps 2770 times real time, against Newton's 2320.
+  const PhysicsOptions& physics = options.physics;
+  const Eigen::Vector3d gravity = physics.gravity ? rig.gravity : Eigen::Vector3d::Zero();
+  xml += "  <option gravity=" + quoted(vector_text(gravity)) +
+         " timestep=" + quoted(number(physics.time_step())) + " integrator=" +
+         quoted(physics.integrator == Integrator::Implicit ? "implicit" : "Euler") +
+         " solver=\"PGS\">\n";
+  if (!physics.collisions) xml += "    <flag contact=\"disable\"/>\n";
+  xml += "  </option>\n";
+  const bool wrapped = options.muscle_paths && options.joint_wraps && !rig.muscles.empty();
+  const auto wraps = wrapped ? wrap_geoms(rig) : decltype(wrap_geoms(rig)){};
   xml += "  <asset>\n";
   for (const Body& body : rig.bodies) write_mesh(xml, body);
   xml += "  </asset>\n";
@@ -125,10 +219,11 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
                quoted(numbers({I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)})) + "/>\n";
         if (root && !body.kinematic)
           xml += inner + "<freejoint name=" + quoted(body.name + ".free") + "/>\n";
-        if (joint) write_joint_axes(xml, inner, body, *joint);
+        if (joint) write_joint_axes(xml, inner, body, *joint, physics);
         xml += inner + "<geom name=" + quoted(body.name) +
                " type=\"mesh\" mesh=" + quoted(body.name) + "/>\n";
         if (options.muscle_paths) write_sites(xml, inner, rig, body);
+        write_wrap_geoms(xml, inner, static_cast<int>(&body - rig.bodies.data()), wraps);
         for (const Joint& child_joint : rig.joints) {
           if (child_joint.parent == body.name)
             write_body(*rig.find_body(child_joint.child), body.X_WB, inner);
@@ -147,16 +242,32 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
   }
   if (!rig.muscles.empty() && options.muscle_paths) {
     xml += "  <tendon>\n";
+    std::size_t flat = 0;  // the strand's index in muscle_paths' order
     for (const Muscle& muscle : rig.muscles) {
-      for (std::size_t s = 0; s < muscle.strands.size(); ++s) {
+      for (std::size_t s = 0; s < muscle.strands.size(); ++s, ++flat) {
         xml += "    <spatial name=" + quoted(mjcf_tendon_name(muscle, s)) + " width=\"0.0005\">\n";
         for (std::size_t l = 0; l < muscle.strands[s].size(); ++l) {
+          if (wrapped) {
+            for (const auto& [k, geom] : wraps[flat]) {
+              if (k == static_cast<int>(l)) xml += wrap_path(geom);
+            }
+          }
           xml += "      <site site=" + quoted(mjcf_site_name(muscle, s, l)) + "/>\n";
         }
         xml += "    </spatial>\n";
       }
     }
     xml += "  </tendon>\n";
+    xml += "  <actuator>\n";
+    for (const Muscle& muscle : rig.muscles) {
+      const double share = muscle.max_force / static_cast<double>(muscle.strands.size());
+      for (std::size_t s = 0; s < muscle.strands.size(); ++s) {
+        xml += "    <general name=" + quoted(mjcf_tendon_name(muscle, s)) +
+               " tendon=" + quoted(mjcf_tendon_name(muscle, s)) +
+               " ctrllimited=\"true\" ctrlrange=\"0 1\" gainprm=" + quoted(number(-share)) + "/>\n";
+      }
+    }
+    xml += "  </actuator>\n";
   }
   if (!rig.couplings.empty()) {
     xml += "  <equality>\n";

@@ -3,7 +3,8 @@
 // MuJoCo backend builds its world from. Plain text; no MuJoCo headers here.
 //
 // The contract (names are what the backend looks things up by):
-//   <compiler angle="radian">; <option gravity= timestep=>; lengths in metres, SI throughout.
+//   <compiler angle="radian">; <option gravity= timestep= integrator= solver="PGS"> and contacts
+//             off unless asked (the physics options'); lengths in metres, SI throughout.
 //   mesh      one asset per body, named as the body: the hull's vertices (in B) and
 //             triangles inline (vertex=, face=).
 //   body      one per rig body, named as it, nested as the rig's tree; its frame is B
@@ -14,7 +15,9 @@
 //   joint     one per JointAxis, named "JOINT.AXIS" (e.g. "MCPJnt.flexion"), in the order of
 //             the rig's axes: hinge (rotation) or slide (translation), pos = J's origin in
 //             the child's B, axis = the axis in B, limited/range (radians or metres),
-//             stiffness, springref, damping. A fixjnt gives no joint: the child is welded.
+//             stiffness, springref, damping, armature (the physics options'), and the
+//             near-hard limits sinew simulates with (solreflimit, solimplimit: kLimitSoftness).
+//             A fixjnt gives no joint: the child is welded.
 //   root      kinematic: welded to the world, and mocap="true" when mocap_kinematic_root
 //             (so the simulation can move it by its animation); dynamic: a free joint
 //             named "ROOTBODY.free". A kinematic body below a moving joint keeps its
@@ -23,7 +26,15 @@
 //             "MUSCLE.STRAND.LOCATOR" (0-based, origin 0), in the locator's body; and one
 //             for the end effector, named as it, in its body (with muscle_paths only).
 //   tendon    one <spatial> per strand, named "MUSCLE.STRAND", through its sites from
-//             origin to insertion (with muscle_paths only).
+//             origin to insertion (with muscle_paths only); with joint_wraps, a segment that
+//             passes over a joint wraps around a cylinder geom there, "MUSCLE.STRAND.wrapK"
+//             (K: the segment's end site), of the via-point model's radius (its rest moment
+//             arm, lib/muscle/joint_wrap.h) about the joint's axis, kept to the tendon's side
+//             by the site "MUSCLE.STRAND.wrapK.side"; the geoms have no contacts.
+//   actuator  with muscle_paths: one <general> per strand, named as its tendon, ctrl the
+//             muscle's activation in [0, 1], force −a·F/strands along the tendon (a pull of
+//             a·F shared by the strands, as sinew's muscles: no force-length or -velocity
+//             curve, no activation dynamics).
 //   contact   one <exclude> per joint: two bones joined by a joint never collide (MuJoCo
 //             filters parent and child only where neither is welded to the world).
 //   equality  one <joint> per coupling: joint1 = "JOINT.AXIS" coupled, joint2 = the
@@ -31,17 +42,35 @@
 
 #include <string>
 
+#include "lib/physics/physics_world.h"
 #include "lib/rig/rig.h"
 
 namespace sinew {
 
+// Joint limits nearly hard. MuJoCo's default soft limits (time constant 20 ms, impedance
+// 0.9–0.95) let a light phalanx pulled by a 10 N tendon sink tens of degrees past its limit:
+// the violation at rest is about (1 − d)/d · a/k, a the acceleration the muscle alone would
+// give, k the limit's stiffness. Here d = 0.9999 and the time constant is the least MuJoCo
+// keeps stable, two steps, with critical damping.
+struct LimitSoftness {
+  double time_constant_steps = 2;                        // solref[0], in time steps
+  double damping_ratio = 1;                              // solref[1]
+  double impedance_low = 0.99, impedance_high = 0.9999;  // solimp[0], solimp[1]
+  double width = 0.001;  // solimp[2], rad (m): the impedance reaches 0.9999 this far past the limit
+};
+inline constexpr LimitSoftness kLimitSoftness{};
+
 struct MjcfOptions {
-  double timestep = 0.002;           // s
+  // Time step, gravity, integrator, contacts and armature: the world's (PhysicsOptions).
+  PhysicsOptions physics;
   bool mocap_kinematic_root = true;  // see above
   // Sites and tendons along the muscle paths, to look at the rig in MuJoCo's viewer. The
   // physics backend computes the muscles itself and leaves them out: MuJoCo would update
   // them at every step (about half the cost of a step of the forefinger).
   bool muscle_paths = true;
+  // With muscle_paths: the via-point model's wrap cylinders at the joints (else the tendons
+  // run straight from site to site, sinew's `straight` model).
+  bool joint_wraps = true;
 };
 
 std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options = {});

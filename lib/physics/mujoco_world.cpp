@@ -1,6 +1,6 @@
 // The MuJoCo backend of PhysicsWorld. The model comes from rig_to_mjcf (the one Rig → MJCF
-// path), compiled from memory; the run-time options (time step, gravity, integrator,
-// contacts) are then set on the compiled model.
+// path), compiled from memory, with the run-time options (time step, gravity, integrator,
+// contacts, armature, limit softness) in it.
 //
 // The kinematic base: a kinematic root is a mocap body (rig_to_mjcf's mocap_kinematic_root),
 // so its pose is set directly and the bodies welded to it follow; the finger hangs from it by
@@ -44,23 +44,6 @@ void check_kinematic_bodies(const Rig& rig) {
                   "welded to it): "
                   "the MuJoCo backend moves only such a base");
     }
-  }
-}
-
-// Joint limits nearly hard. MuJoCo's default soft limits (time constant 20 ms, impedance
-// 0.9–0.95) let a light phalanx pulled by a 10 N tendon sink tens of degrees past its limit:
-// the violation at rest is about (1 − d)/d · a/k, a the acceleration the muscle alone would
-// give, k the limit's stiffness. Here d = 0.9999 and the time constant is the least MuJoCo
-// keeps stable, two steps, with critical damping.
-void set_limit_softness(mjModel* m) {
-  for (int j = 0; j < m->njnt; ++j) {
-    mjtNum* solref = m->jnt_solref + mjNREF * j;
-    mjtNum* solimp = m->jnt_solimp + mjNIMP * j;
-    solref[0] = 2 * m->opt.timestep;
-    solref[1] = 1;
-    solimp[0] = 0.99;
-    solimp[1] = 0.9999;
-    solimp[2] = 0.001;  // rad (m): the impedance reaches 0.9999 this far past the limit
   }
 }
 
@@ -122,22 +105,14 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options)
     : PhysicsWorld(rig, options) {
   check_physics_options(options);
   check_kinematic_bodies(rig);
+  // The model carries the physics options (time step, gravity, integrator, contacts, the
+  // joints' armature and near-hard limits, the PGS solver): rig-import --mjcf exports the same.
   MjcfOptions mjcf;
-  mjcf.timestep = options.time_step();
+  mjcf.physics = options;
   mjcf.mocap_kinematic_root = true;
   mjcf.muscle_paths = false;
   model_ = load_mujoco_model(rig_to_mjcf(rig, mjcf));
   mjModel* m = model_.get();
-  m->opt.timestep = options.time_step();
-  m->opt.integrator = options.integrator == Integrator::Implicit ? mjINT_IMPLICIT : mjINT_EULER;
-  const Eigen::Vector3d gravity = options.gravity ? rig.gravity : Eigen::Vector3d::Zero();
-  for (int i = 0; i < 3; ++i) m->opt.gravity[i] = gravity[i];
-  if (!options.collisions) m->opt.disableflags |= mjDSBL_CONTACT;
-  // Projected Gauss-Seidel: a finger has a handful of constraints (limits, the DIP/PIP
-  // coupling), where it reaches the same solution as the default Newton solver (the reach
-  // table of bench-simulate is the same to 0.01°) in less time: bench-simulate's finger held
-  // at a limit by its muscles steps 2770 times real time, against Newton's 2320.
-  m->opt.solver = mjSOL_PGS;
   data_.reset(mj_makeData(m));
   if (!data_) throw Error("MuJoCo: cannot allocate the simulation data");
 
@@ -152,13 +127,8 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options)
         find_id(m, mjOBJ_JOINT, mjcf_joint_name(joint.name, joint.axes[c.axis].name), "joint");
     qpos_.push_back(m->jnt_qposadr[id]);
     dof_.push_back(m->jnt_dofadr[id]);
-    m->dof_armature[m->jnt_dofadr[id]] += options.armature;
   }
-  set_limit_softness(m);
   if (!rig.bodies.empty() && rig.bodies[0].kinematic) mocap_ = m->body_mocapid[body_id_[0]];
-  // The armature changes the mass matrix at qpos0, from which MuJoCo derives the constraint
-  // solver's scaling: recompute what depends on it.
-  mj_setConst(m, data_.get());
   wrench_to_joints_ = std::make_unique<WrenchToJoints>(m);
   force_.assign(3 * m->nbody, 0);
   moment_.assign(3 * m->nbody, 0);

@@ -216,7 +216,9 @@ TEST_CASE("an imported rig moves in MuJoCo as the model does: sites, joints and 
   // MuJoCo's path runs along the cylinder between them (an arc: the tendon lies in a plane
   // across the cylinder's axis), the rig's along the chord.
   const double wrapped = inspect_mjcf(file_text(kFinger), mid_model).tendon_lengths.at("flexor1");
-  MjcfSummary mid = inspect_mjcf(rig_to_mjcf(rig), mid_rig);
+  MjcfOptions straight;  // the export's own wrap cylinders left out: the rig's chord is measured
+  straight.joint_wraps = false;
+  MjcfSummary mid = inspect_mjcf(rig_to_mjcf(rig, straight), mid_rig);
   const double chord = (mid.sites_at.at("FLEX1.0.3") - mid.sites_at.at("FLEX1.0.4")).norm();
   const double radius = 0.004;
   const double arc = 2 * radius * std::asin(chord / (2 * radius));

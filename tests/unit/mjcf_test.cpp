@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "lib/muscle/muscle_paths.h"
 #include "lib/physics/mjcf.h"
 #include "lib/physics/mujoco_model_check.h"
 #include "tests/unit/error_text.h"
@@ -31,7 +32,13 @@ TEST_CASE("the sample rig's MJCF loads in MuJoCo with every body, joint axis, te
   CHECK(model.joints == 2 + 1 + 1);  // MCP abduction and flexion, PIP, DIP; the wrist is welded
   CHECK(model.meshes == 5);
   CHECK(model.tendons == 8);
-  CHECK(model.sites == 2 * (7 + 5 + 3) + 2 * 3 + 1);  // every locator, and the end effector
+  // Every locator, the end effector, and a side site per wrap cylinder (the via-point model's).
+  std::size_t wraps = 0;
+  for (const TendonPath& path : muscle_paths(rig).strands) {
+    for (const TendonCrossing& crossing : path.crossings) wraps += crossing.wrap.has_value();
+  }
+  CHECK(wraps == 14);
+  CHECK(model.sites == 2 * (7 + 5 + 3) + 2 * 3 + 1 + static_cast<int>(wraps));
   CHECK(model.equalities == 1);
 }
 

@@ -35,6 +35,7 @@ struct Args {
   std::optional<int> max_vertices;
   std::string inertia = "mesh";
   std::string wrap_pose = "mid";
+  std::string mjcf_tendons = "wrapped";
   std::vector<std::string> end_effectors;
   CLI::App* thesis_command = nullptr;
   sinew::FileRoles files;
@@ -107,8 +108,17 @@ void Configure(CLI::App& app, Args& args) {
       ->required();
   files.input(thesis->add_option("--end", args.thesis.end,
                                  "end-effector file (.end, appendix C); also tells the root body"));
-  files.output(thesis->add_option("--mjcf-out", args.thesis.mjcf_out,
-                                  "also the rig as MuJoCo XML (checked by loading it in MuJoCo)"));
+  files.output(thesis->add_option(
+      "--mjcf-out", args.thesis.mjcf_out,
+      "also the rig as a MuJoCo model of its own (checked by loading it in MuJoCo): one actuator "
+      "per muscle strand (ctrl: the activation), the armature, damping, springs and near-hard "
+      "limits simulate uses, the via-point model's joint wraps as wrapping cylinders "
+      "(formats/rig.md, \"MJCF export\")"));
+  thesis
+      ->add_option("--mjcf-tendons", args.mjcf_tendons,
+                   "with --mjcf-out: 'wrapped' (the via-point model's joint wraps) or 'straight' "
+                   "(simulate --model straight's tendons, which MuJoCo then reproduces exactly)")
+      ->check(CLI::IsMember({"wrapped", "straight"}));
   sinew::add_old_spelling(*thesis, "--unit", sinew::add_input_unit(*thesis, args.input_unit));
   thesis->add_flag("--couple-dip-pip", args.thesis.options.couple_dip_pip,
                    "hold each DIP flexion at 2/3 of its PIP's (eq. 4.7)");
@@ -205,6 +215,7 @@ sinew::ThesisImportRequest thesis_request(const Args& args) {
   sinew::ThesisImportRequest r = args.thesis;
   r.output = s.output;
   r.limits = s.limits;
+  r.mjcf_joint_wraps = args.mjcf_tendons == "wrapped";
   sinew::RigBuildOptions& o = r.options;
   set_rig_settings(s, o);
   o.metres_per_unit = *sinew::metres_per_unit(args.input_unit.value_or("cm"));

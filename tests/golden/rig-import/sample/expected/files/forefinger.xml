@@ -1,6 +1,8 @@
 <mujoco model="forefinger">
   <compiler angle="radian"/>
-  <option gravity="0 -9.81 0" timestep="0.002"/>
+  <option gravity="0 -9.81 0" timestep="0.004166666666666667" integrator="Euler" solver="PGS">
+    <flag contact="disable"/>
+  </option>
   <asset>
     <mesh name="WristBox" vertex="0.022095558635 -0.011958937650000001 -0.03203273058  -0.022095558635000005 -0.011958937650000001 0.03203273058  0.022095558635 0.011958937650000001 0.03203273058  0.022095558635 -0.011958937650000001 0.03203273058  -0.022095558635000005 -0.011958937650000001 -0.03203273058  0.022095558635 0.011958937650000001 -0.03203273058  -0.022095558635000005 0.011958937650000001 -0.03203273058  -0.022095558635000005 0.011958937650000001 0.03203273058" face="4 0 1  7 4 1  3 2 1  6 4 7  6 0 4  2 0 5  7 5 6  1 2 7  2 5 7  5 0 6  3 0 2  1 0 3"/>
     <mesh name="MetacarpalPhalange" vertex="0.042111015982768105 0.0029143028049903735 0.004096509699539508  -0.04469723158723189 -0.01016698079500962 -0.001932190180460494  -0.043628422557231886 -0.010005924195009619 0.010069048879539508  0.03970647878276812 0.009414918904990369 -0.011548500773460493  0.04109978741276811 0.009624879804990383 0.004096509699539508  -0.04570846253723189 -0.0034564132950096194 -0.001932190180460494  -0.04463965349723188 -0.003295356795009627 0.010069048879539508  0.04071770734276811 0.0027043514049903683 -0.011548500773460493" face="0 4 2  6 1 2  7 4 0  7 3 4  4 5 6  2 4 6  0 1 7  2 1 0  7 5 3  3 5 4  1 5 7  6 5 1"/>
@@ -31,10 +33,14 @@
         <site name="muscleGrp_ABD.0.1" pos="-0.04339947358352432 -0.006539947944544425 0.012022618770788824" size="0.001"/>
         <site name="muscleGrp_ADD.0.0" pos="0.011356820761909308 0.0017113796550415172 -0.010312229455194678" size="0.001"/>
         <site name="muscleGrp_ADD.0.1" pos="-0.043754192144125355 -0.006593400842854016 -0.004107640154333573" size="0.001"/>
+        <geom name="muscleGrp_ABD.0.wrap2" type="cylinder" size="0.0073306404768381 0.0073306404768381" pos="-0.04730932519723188 -0.007130060995009624 0.004698143239539508" zaxis="-0.23728677259761283 0.971439646890227 0" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+        <site name="muscleGrp_ABD.0.wrap2.side" pos="-0.04728697049385458 -0.007124600567865479 0.019359420795078932" size="0.0005"/>
+        <geom name="muscleGrp_ADD.0.wrap2" type="cylinder" size="0.008791035457512692 0.008791035457512692" pos="-0.04730932519723188 -0.007130060995009624 0.004698143239539508" zaxis="-0.23728677259761283 0.971439646890227 0" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+        <site name="muscleGrp_ADD.0.wrap2.side" pos="-0.0473792739899772 -0.0071471468977013335 -0.012883797812536252" size="0.0005"/>
         <body name="ProximalPhalange" pos="-0.07346677017588837 -0.014861322796255252 0.0040486040945395055">
           <inertial pos="0 0 0" mass="0.007708344352610365" fullinertia="2.5399048171709413e-07 1.5432464003451853e-06 1.6106973338505708e-06 -4.315857767485831e-07 4.892158736668146e-24 4.604410999626992e-24"/>
-          <joint name="MCPJnt.abduction" type="hinge" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" axis="-0.2372867725976128 0.9714396468902269 0" limited="true" range="-0.2617993877991494 0.2617993877991494" stiffness="0.02" springref="0" damping="0.02"/>
-          <joint name="MCPJnt.flexion" type="hinge" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" axis="0 0 1" limited="true" range="0 1.5707963267948966" stiffness="0.02" springref="0" damping="0.02"/>
+          <joint name="MCPJnt.abduction" type="hinge" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" axis="-0.2372867725976128 0.9714396468902269 0" limited="true" range="-0.2617993877991494 0.2617993877991494" stiffness="0.02" springref="0" damping="0.02" armature="3e-04" solreflimit="0.008333333333333333 1" solimplimit="0.99 0.9999 0.001"/>
+          <joint name="MCPJnt.flexion" type="hinge" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" axis="0 0 1" limited="true" range="0 1.5707963267948966" stiffness="0.02" springref="0" damping="0.02" armature="3e-04" solreflimit="0.008333333333333333 1" solimplimit="0.99 0.9999 0.001"/>
           <geom name="ProximalPhalange" type="mesh" mesh="ProximalPhalange"/>
           <site name="muscleGrp_distalEXT.0.2" pos="0.02006365343934592 0.011732962689095747 0.00044890238500000165" size="0.001"/>
           <site name="muscleGrp_distalEXT.0.3" pos="-0.02395642571048238 -0.0016425129803884903 -0.0003007185149999994" size="0.001"/>
@@ -48,9 +54,29 @@
           <site name="muscleGrp_proxiFLEX.0.2" pos="0.00037690605480270793 -0.005522110790745532 -0.0018822202949999988" size="0.001"/>
           <site name="muscleGrp_ABD.0.2" pos="-0.0011910236713435218 -0.00036189192875438203 0.008024909615" size="0.001"/>
           <site name="muscleGrp_ADD.0.2" pos="-0.0011910236713435218 -0.00036189192875438203 -0.008024909614999999" size="0.001"/>
+          <geom name="muscleGrp_distalEXT.0.wrap2" type="cylinder" size="0.005169388103763836 0.005169388103763836" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" zaxis="0 0 1" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+          <site name="muscleGrp_distalEXT.0.wrap2.side" pos="0.024031198565424478 0.017849047302058836 0.0006495391450000026" size="0.0005"/>
+          <geom name="muscleGrp_distalEXT.0.wrap4" type="cylinder" size="0.005138388846194325 0.005138388846194325" pos="-0.02599896498134352 -0.007600623858754374 0.0002428271049999993" zaxis="-0.04406131597028534 -9.729612948650163e-13 0.999028828630569" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+          <site name="muscleGrp_distalEXT.0.wrap4.side" pos="-0.028919273992455172 0.0022516640676360465 0.00011402936225992692" size="0.0005"/>
+          <geom name="muscleGrp_interEXT.0.wrap2" type="cylinder" size="0.005190492170292801 0.005190492170292801" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" zaxis="0 0 1" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+          <site name="muscleGrp_interEXT.0.wrap2.side" pos="0.024067744123728786 0.017899752433900656 0.0006495391450000026" size="0.0005"/>
+          <geom name="muscleGrp_interEXT.0.wrap4" type="cylinder" size="0.0049957728342519365 0.0049957728342519365" pos="-0.02599896498134352 -0.007600623858754374 0.0002428271049999993" zaxis="-0.04406131597028534 -9.729612948650163e-13 0.999028828630569" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+          <site name="muscleGrp_interEXT.0.wrap4.side" pos="-0.029143095356126008 0.0018823292440100572 0.00010415791156367544" size="0.0005"/>
+          <geom name="muscleGrp_proxiEXT.0.wrap2" type="cylinder" size="0.004895092835301573 0.004895092835301573" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" zaxis="0 0 1" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+          <site name="muscleGrp_proxiEXT.0.wrap2.side" pos="0.023543173428282355 0.017165959010035432 0.0006495391450000026" size="0.0005"/>
+          <geom name="muscleGrp_distalFLEX.0.wrap2" type="cylinder" size="0.005588356957249481 0.005588356957249481" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" zaxis="0 0 1" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+          <site name="muscleGrp_distalFLEX.0.wrap2.side" pos="0.028421984214331432 -0.0032136477833460166 0.0006495391450000026" size="0.0005"/>
+          <geom name="muscleGrp_distalFLEX.0.wrap4" type="cylinder" size="0.0056331774263241735 0.0056331774263241735" pos="-0.02599896498134352 -0.007600623858754374 0.0002428271049999993" zaxis="-0.04406131597028534 -9.729612948650163e-13 0.999028828630569" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+          <site name="muscleGrp_distalFLEX.0.wrap4.side" pos="-0.02283725897072395 -0.018413355978936348 0.00038227145689072377" size="0.0005"/>
+          <geom name="muscleGrp_interFLEX.0.wrap2" type="cylinder" size="0.0055658494071925265 0.0055658494071925265" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" zaxis="0 0 1" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+          <site name="muscleGrp_interFLEX.0.wrap2.side" pos="0.028351053628608656 -0.003182172461847056 0.0006495391450000026" size="0.0005"/>
+          <geom name="muscleGrp_interFLEX.0.wrap4" type="cylinder" size="0.005784831881628806 0.005784831881628806" pos="-0.02599896498134352 -0.007600623858754374 0.0002428271049999993" zaxis="-0.04406131597028534 -9.729612948650163e-13 0.999028828630569" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+          <site name="muscleGrp_interFLEX.0.wrap4.side" pos="-0.022361804502146546 -0.018582550754772872 0.00040324097145220483" size="0.0005"/>
+          <geom name="muscleGrp_proxiFLEX.0.wrap2" type="cylinder" size="0.005820175938177611 0.005820175938177611" pos="0.026157444978656484 0.0077312618012456286 0.0006495391450000026" zaxis="0 0 1" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+          <site name="muscleGrp_proxiFLEX.0.wrap2.side" pos="0.029292535786173395 -0.0034789687240370515 0.0006495391450000026" size="0.0005"/>
           <body name="InterPhalange" pos="-0.037695412010906204 -0.01196537461816316 -0.0006100796534887695">
             <inertial pos="0 0 0" mass="0.003091782460385874" fullinertia="6.070881398180627e-08 1.2836008006916314e-07 1.1353291254625843e-07 -2.9527817642935203e-08 -4.490176559961767e-09 -1.6841442395751412e-09"/>
-            <joint name="PIPJnt.flexion" type="hinge" pos="0.011696447029562684 0.004364750759408786 0.0008529067584887688" axis="-0.044061315970285314 -9.729612948650157e-13 0.9990288286305684" limited="true" range="0 1.9198621771937625" stiffness="0.02" springref="0" damping="0.02"/>
+            <joint name="PIPJnt.flexion" type="hinge" pos="0.011696447029562684 0.004364750759408786 0.0008529067584887688" axis="-0.044061315970285314 -9.729612948650157e-13 0.9990288286305684" limited="true" range="0 1.9198621771937625" stiffness="0.02" springref="0" damping="0.02" armature="3e-04" solreflimit="0.008333333333333333 1" solimplimit="0.99 0.9999 0.001"/>
             <geom name="InterPhalange" type="mesh" mesh="InterPhalange"/>
             <site name="muscleGrp_distalEXT.0.4" pos="0.006157026676549362 0.008069350882644578 -0.0001609250015112279" size="0.001"/>
             <site name="muscleGrp_distalEXT.0.5" pos="-0.01015247953303427 0.0019521502414009708 -0.0012139277026500448" size="0.001"/>
@@ -58,9 +84,13 @@
             <site name="muscleGrp_distalFLEX.0.4" pos="0.009944974721572976 -0.0020299805288180373 -0.0001609250015112279" size="0.001"/>
             <site name="muscleGrp_distalFLEX.0.5" pos="-0.006364525741454905 -0.008147177653617211 -0.0012139287703720292" size="0.001"/>
             <site name="muscleGrp_interFLEX.0.4" pos="0.003634321131867643 -0.004396915149146183 0.0010521716584887715" size="0.001"/>
+            <geom name="muscleGrp_distalEXT.0.wrap6" type="cylinder" size="0.004384944227648107 0.004384944227648107" pos="-0.011255953910437322 -0.004720420000591211 -0.00036414217151123016" zaxis="-0.16812186618969635 -0.05293052805937682 0.9843441457682619" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+            <site name="muscleGrp_distalEXT.0.wrap6.side" pos="-0.01696479233610141 0.0019081227391920313 -0.0009827553923395646" size="0.0005"/>
+            <geom name="muscleGrp_distalFLEX.0.wrap6" type="cylinder" size="0.005739702288311465 0.005739702288311465" pos="-0.011255953910437322 -0.004720420000591211 -0.00036414217151123016" zaxis="-0.16812186618969635 -0.05293052805937682 0.9843441457682619" contype="0" conaffinity="0" group="3" rgba="0.3 0.6 1 0.3"/>
+            <site name="muscleGrp_distalFLEX.0.wrap6.side" pos="-0.0036023895831734046 -0.013233847602021058 0.00048526735945212253" size="0.0005"/>
             <body name="DistalPhalange" pos="-0.018974032360039472 -0.01266008224156441 -0.0032819167614230576">
               <inertial pos="0 0 0" mass="0.002477009542773568" fullinertia="6.859944544554994e-08 6.683656531273425e-08 8.691679059142461e-08 -3.483583912618638e-08 -7.529831109014865e-09 -7.722759133167036e-09"/>
-              <joint name="DIPJnt.flexion" type="hinge" pos="0.00771807844960215 0.0079396622409732 0.0029177745899118274" axis="-0.16812186618969643 -0.05293052805937684 0.9843441457682623" limited="true" range="0 1.5707963267948966" stiffness="0.02" springref="0" damping="0.02"/>
+              <joint name="DIPJnt.flexion" type="hinge" pos="0.00771807844960215 0.0079396622409732 0.0029177745899118274" axis="-0.16812186618969643 -0.05293052805937684 0.9843441457682623" limited="true" range="0 1.5707963267948966" stiffness="0.02" springref="0" damping="0.02" armature="3e-04" solreflimit="0.008333333333333333 1" solimplimit="0.99 0.9999 0.001"/>
               <geom name="DistalPhalange" type="mesh" mesh="DistalPhalange"/>
               <site name="muscleGrp_distalEXT.0.6" pos="-0.004002697660725665 0.003374196740173657 -1.520975126683372e-06" size="0.001"/>
               <site name="muscleGrp_distalFLEX.0.6" pos="0.00360525996135924 -0.0037848328721175745 3.4097330147546694e-05" size="0.001"/>
@@ -81,54 +111,78 @@
     <spatial name="muscleGrp_distalEXT.0" width="0.0005">
       <site site="muscleGrp_distalEXT.0.0"/>
       <site site="muscleGrp_distalEXT.0.1"/>
+      <geom geom="muscleGrp_distalEXT.0.wrap2" sidesite="muscleGrp_distalEXT.0.wrap2.side"/>
       <site site="muscleGrp_distalEXT.0.2"/>
       <site site="muscleGrp_distalEXT.0.3"/>
+      <geom geom="muscleGrp_distalEXT.0.wrap4" sidesite="muscleGrp_distalEXT.0.wrap4.side"/>
       <site site="muscleGrp_distalEXT.0.4"/>
       <site site="muscleGrp_distalEXT.0.5"/>
+      <geom geom="muscleGrp_distalEXT.0.wrap6" sidesite="muscleGrp_distalEXT.0.wrap6.side"/>
       <site site="muscleGrp_distalEXT.0.6"/>
     </spatial>
     <spatial name="muscleGrp_interEXT.0" width="0.0005">
       <site site="muscleGrp_interEXT.0.0"/>
       <site site="muscleGrp_interEXT.0.1"/>
+      <geom geom="muscleGrp_interEXT.0.wrap2" sidesite="muscleGrp_interEXT.0.wrap2.side"/>
       <site site="muscleGrp_interEXT.0.2"/>
       <site site="muscleGrp_interEXT.0.3"/>
+      <geom geom="muscleGrp_interEXT.0.wrap4" sidesite="muscleGrp_interEXT.0.wrap4.side"/>
       <site site="muscleGrp_interEXT.0.4"/>
     </spatial>
     <spatial name="muscleGrp_proxiEXT.0" width="0.0005">
       <site site="muscleGrp_proxiEXT.0.0"/>
       <site site="muscleGrp_proxiEXT.0.1"/>
+      <geom geom="muscleGrp_proxiEXT.0.wrap2" sidesite="muscleGrp_proxiEXT.0.wrap2.side"/>
       <site site="muscleGrp_proxiEXT.0.2"/>
     </spatial>
     <spatial name="muscleGrp_distalFLEX.0" width="0.0005">
       <site site="muscleGrp_distalFLEX.0.0"/>
       <site site="muscleGrp_distalFLEX.0.1"/>
+      <geom geom="muscleGrp_distalFLEX.0.wrap2" sidesite="muscleGrp_distalFLEX.0.wrap2.side"/>
       <site site="muscleGrp_distalFLEX.0.2"/>
       <site site="muscleGrp_distalFLEX.0.3"/>
+      <geom geom="muscleGrp_distalFLEX.0.wrap4" sidesite="muscleGrp_distalFLEX.0.wrap4.side"/>
       <site site="muscleGrp_distalFLEX.0.4"/>
       <site site="muscleGrp_distalFLEX.0.5"/>
+      <geom geom="muscleGrp_distalFLEX.0.wrap6" sidesite="muscleGrp_distalFLEX.0.wrap6.side"/>
       <site site="muscleGrp_distalFLEX.0.6"/>
     </spatial>
     <spatial name="muscleGrp_interFLEX.0" width="0.0005">
       <site site="muscleGrp_interFLEX.0.0"/>
       <site site="muscleGrp_interFLEX.0.1"/>
+      <geom geom="muscleGrp_interFLEX.0.wrap2" sidesite="muscleGrp_interFLEX.0.wrap2.side"/>
       <site site="muscleGrp_interFLEX.0.2"/>
       <site site="muscleGrp_interFLEX.0.3"/>
+      <geom geom="muscleGrp_interFLEX.0.wrap4" sidesite="muscleGrp_interFLEX.0.wrap4.side"/>
       <site site="muscleGrp_interFLEX.0.4"/>
     </spatial>
     <spatial name="muscleGrp_proxiFLEX.0" width="0.0005">
       <site site="muscleGrp_proxiFLEX.0.0"/>
       <site site="muscleGrp_proxiFLEX.0.1"/>
+      <geom geom="muscleGrp_proxiFLEX.0.wrap2" sidesite="muscleGrp_proxiFLEX.0.wrap2.side"/>
       <site site="muscleGrp_proxiFLEX.0.2"/>
     </spatial>
     <spatial name="muscleGrp_ABD.0" width="0.0005">
       <site site="muscleGrp_ABD.0.0"/>
       <site site="muscleGrp_ABD.0.1"/>
+      <geom geom="muscleGrp_ABD.0.wrap2" sidesite="muscleGrp_ABD.0.wrap2.side"/>
       <site site="muscleGrp_ABD.0.2"/>
     </spatial>
     <spatial name="muscleGrp_ADD.0" width="0.0005">
       <site site="muscleGrp_ADD.0.0"/>
       <site site="muscleGrp_ADD.0.1"/>
+      <geom geom="muscleGrp_ADD.0.wrap2" sidesite="muscleGrp_ADD.0.wrap2.side"/>
       <site site="muscleGrp_ADD.0.2"/>
     </spatial>
   </tendon>
+  <actuator>
+    <general name="muscleGrp_distalEXT.0" tendon="muscleGrp_distalEXT.0" ctrllimited="true" ctrlrange="0 1" gainprm="-10"/>
+    <general name="muscleGrp_interEXT.0" tendon="muscleGrp_interEXT.0" ctrllimited="true" ctrlrange="0 1" gainprm="-10"/>
+    <general name="muscleGrp_proxiEXT.0" tendon="muscleGrp_proxiEXT.0" ctrllimited="true" ctrlrange="0 1" gainprm="-10"/>
+    <general name="muscleGrp_distalFLEX.0" tendon="muscleGrp_distalFLEX.0" ctrllimited="true" ctrlrange="0 1" gainprm="-10"/>
+    <general name="muscleGrp_interFLEX.0" tendon="muscleGrp_interFLEX.0" ctrllimited="true" ctrlrange="0 1" gainprm="-10"/>
+    <general name="muscleGrp_proxiFLEX.0" tendon="muscleGrp_proxiFLEX.0" ctrllimited="true" ctrlrange="0 1" gainprm="-10"/>
+    <general name="muscleGrp_ABD.0" tendon="muscleGrp_ABD.0" ctrllimited="true" ctrlrange="0 1" gainprm="-10"/>
+    <general name="muscleGrp_ADD.0" tendon="muscleGrp_ADD.0" ctrllimited="true" ctrlrange="0 1" gainprm="-10"/>
+  </actuator>
 </mujoco>
