@@ -43,7 +43,8 @@ std::vector<Eigen::VectorXd> drive_in_mujoco(const std::string& xml, const Rig& 
   std::vector<Eigen::VectorXd> positions;
   for (std::size_t f = 0; f < replay.activations.size(); ++f) {
     Eigen::VectorXd q(static_cast<Eigen::Index>(qpos.size()));
-    for (std::size_t i = 0; i < qpos.size(); ++i) q[static_cast<Eigen::Index>(i)] = data->qpos[qpos[i]];
+    for (std::size_t i = 0; i < qpos.size(); ++i)
+      q[static_cast<Eigen::Index>(i)] = data->qpos[qpos[i]];
     positions.push_back(q);
     for (int u = 0; u < model->nu; ++u) data->ctrl[u] = replay.activations[f][actuator_muscle[u]];
     for (int step = 0; step < substeps; ++step) mj_step(model.get(), data.get());
@@ -52,9 +53,11 @@ std::vector<Eigen::VectorXd> drive_in_mujoco(const std::string& xml, const Rig& 
 }
 
 // The largest difference of any joint coordinate over the frames, degrees.
-double worst_difference(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) {
+double worst_difference(const std::vector<Eigen::VectorXd>& a,
+                        const std::vector<Eigen::VectorXd>& b) {
   double worst = 0;
-  for (std::size_t f = 0; f < a.size(); ++f) worst = std::max(worst, (a[f] - b[f]).cwiseAbs().maxCoeff());
+  for (std::size_t f = 0; f < a.size(); ++f)
+    worst = std::max(worst, (a[f] - b[f]).cwiseAbs().maxCoeff());
   return worst * kDegrees;
 }
 
@@ -83,23 +86,25 @@ std::pair<double, double> replay_and_drive(const Rig& rig, MuscleModel model,
 
 TEST_CASE("the exported MJCF driven by activations in MuJoCo alone moves as simulate does") {
   const Rig rig = test::forefinger_rig();
-  const auto flex_extend = read_muscle_curves(test::sample_path("flex-extend.sto"), rig,
-                                              MuscleTableKind::Activation);
+  const auto flex_extend =
+      read_muscle_curves(test::sample_path("flex-extend.sto"), rig, MuscleTableKind::Activation);
   // Graded activations: the flexors at 0.3 against the extensors at 0.1, then the reverse.
   std::vector<std::pair<int, TimeCurve>> graded;
   for (std::size_t m = 0; m < rig.muscles.size(); ++m) {
     const bool flexor = rig.muscles[m].name.find("FLEX") != std::string::npos;
     const bool extensor = rig.muscles[m].name.find("EXT") != std::string::npos;
     if (flexor || extensor)
-      graded.push_back({static_cast<int>(m), TimeCurve({0, 0.2, 1, 1.2, 2},
-                                                       flexor ? std::vector<double>{0, 0.3, 0.3, 0.1, 0.1}
-                                                              : std::vector<double>{0, 0.1, 0.1, 0.3, 0.3})});
+      graded.push_back(
+          {static_cast<int>(m),
+           TimeCurve({0, 0.2, 1, 1.2, 2}, flexor ? std::vector<double>{0, 0.3, 0.3, 0.1, 0.1}
+                                                 : std::vector<double>{0, 0.1, 0.1, 0.3, 0.3})});
   }
-  for (const auto& [name, table, seconds] :
-       {std::make_tuple("flex-extend.sto", flex_extend, 3.4), std::make_tuple("graded", graded, 2.0)}) {
+  for (const auto& [name, table, seconds] : {std::make_tuple("flex-extend.sto", flex_extend, 3.4),
+                                             std::make_tuple("graded", graded, 2.0)}) {
     INFO(name);
     // Straight tendons: MuJoCo's spatial tendons are sinew's segments, force for force.
-    const auto [straight, straight_range] = replay_and_drive(rig, MuscleModel::Straight, table, seconds);
+    const auto [straight, straight_range] =
+        replay_and_drive(rig, MuscleModel::Straight, table, seconds);
     CHECK(straight_range > 20);
     CHECK(straight < 0.5);
     // The via-point model: its joint wraps become MuJoCo's wrapping cylinders, which act only
