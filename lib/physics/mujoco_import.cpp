@@ -1,5 +1,7 @@
 #include "lib/physics/mujoco_import.h"
 
+#include <cmath>
+
 #include "lib/core/error.h"
 #include "lib/physics/mujoco_model.h"
 
@@ -51,6 +53,55 @@ MjcfJoint::Kind joint_kind(int type) {
   }
 }
 
+// Points on the surface of primitive geom `g` in its own frame, enough for its hull: a
+// latitude-longitude grid of the unit sphere (poles, seven rings of sixteen) stretched to the
+// sphere, ellipsoid or capsule (its halves moved out along z by the half-length), two rings of
+// the grid's equator for a cylinder, the corners of a box. Empty for other types.
+std::vector<Eigen::Vector3d> primitive_points(const mjModel* m, int g) {
+  const Eigen::Vector3d size = vector_at(m->geom_size, g);
+  std::vector<Eigen::Vector3d> sphere;
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i <= 8; ++i) {
+    const double polar = pi * i / 8;
+    for (int j = 0; j < (i == 0 || i == 8 ? 1 : 16); ++j) {
+      const double azimuth = 2 * pi * j / 16;
+      sphere.emplace_back(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth),
+                          std::cos(polar));
+    }
+  }
+  std::vector<Eigen::Vector3d> points;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE:
+      for (const Eigen::Vector3d& p : sphere) points.push_back(size[0] * p);
+      break;
+    case mjGEOM_ELLIPSOID:
+      for (const Eigen::Vector3d& p : sphere) points.push_back(p.cwiseProduct(size));
+      break;
+    case mjGEOM_CAPSULE:
+      for (const Eigen::Vector3d& p : sphere) {
+        points.push_back(size[0] * p + Eigen::Vector3d(0, 0, p.z() >= 0 ? size[1] : -size[1]));
+        if (p.z() == 0) points.push_back(size[0] * p - Eigen::Vector3d(0, 0, size[1]));
+      }
+      break;
+    case mjGEOM_CYLINDER:
+      for (const Eigen::Vector3d& p : sphere) {
+        if (std::abs(p.z()) > 1e-12) continue;
+        for (double z : {-size[1], size[1]})
+          points.emplace_back(size[0] * p.x(), size[0] * p.y(), z);
+      }
+      break;
+    case mjGEOM_BOX:
+      for (int corner = 0; corner < 8; ++corner) {
+        points.emplace_back(corner & 1 ? size[0] : -size[0], corner & 2 ? size[1] : -size[1],
+                            corner & 4 ? size[2] : -size[2]);
+      }
+      break;
+    default:
+      break;
+  }
+  return points;
+}
+
 std::vector<MjcfBody> read_bodies(const mjModel* m, const mjData* d) {
   std::vector<MjcfBody> bodies(m->nbody);
   for (int b = 0; b < m->nbody; ++b) {
@@ -75,6 +126,25 @@ std::vector<MjcfBody> read_bodies(const mjModel* m, const mjData* d) {
       Eigen::Vector3d p_G(vertices[3 * v], vertices[3 * v + 1], vertices[3 * v + 2]);
       bodies[m->geom_bodyid[g]].mesh_points_W.push_back(p_WG + R_WG * p_G);
     }
+  }
+  // A body without mesh geoms (MyoSuite's myofinger: capsules and a nail) is its primitive
+  // geoms, except those a tendon wraps around (its pulleys and condyles, not bone).
+  std::vector<bool> wrapped(static_cast<std::size_t>(m->ngeom), false);
+  for (int w = 0; w < m->nwrap; ++w) {
+    if (m->wrap_type[w] == mjWRAP_SPHERE || m->wrap_type[w] == mjWRAP_CYLINDER)
+      wrapped[static_cast<std::size_t>(m->wrap_objid[w])] = true;
+  }
+  std::vector<std::vector<Eigen::Vector3d>> primitive_points_W(bodies.size());
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (wrapped[static_cast<std::size_t>(g)] || !bodies[m->geom_bodyid[g]].mesh_points_W.empty())
+      continue;
+    const Eigen::Matrix3d R_WG = matrix_at(d->geom_xmat, g);
+    const Eigen::Vector3d p_WG = vector_at(d->geom_xpos, g);
+    for (const Eigen::Vector3d& p_G : primitive_points(m, g))
+      primitive_points_W[m->geom_bodyid[g]].push_back(p_WG + R_WG * p_G);
+  }
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (bodies[b].mesh_points_W.empty()) bodies[b].mesh_points_W = primitive_points_W[b];
   }
   return bodies;
 }
@@ -205,8 +275,12 @@ std::vector<MjcfActuator> read_actuators(const mjModel* m, const std::vector<Mjc
     }
     const mjtNum* gain = m->actuator_gainprm + mjNGAIN * u;
     if (m->actuator_gaintype[u] == mjGAIN_MUSCLE && gain[2] > 0) {
-      actuator.force =
-          gain[2];  // the muscle's peak active force (MuJoCo's compiler fills in force=-1)
+      actuator.force = gain[2];  // the muscle's peak active force
+    } else if (m->actuator_gaintype[u] == mjGAIN_MUSCLE && gain[2] < 0 && gain[3] > 0 &&
+               m->actuator_acc0[u] > 0) {
+      // force="-1" (MyoSuite's myofinger): MuJoCo scales the peak force as scale / acc0 when
+      // it runs (mju_muscleGain), the acceleration unit force gives at qpos0.
+      actuator.force = gain[3] / m->actuator_acc0[u];
     } else if (m->actuator_forcelimited[u]) {
       actuator.force = std::max(std::abs(m->actuator_forcerange[2 * u]),
                                 std::abs(m->actuator_forcerange[2 * u + 1]));

@@ -97,7 +97,8 @@ Body make_body(const MjcfModel& model, const MjcfBody& mjcf, const MjcfRigOption
   if (mjcf.mesh_points_W.empty()) {
     throw Error({model.source, 0},
                 "body '" + mjcf.name +
-                    "' has no mesh geom: a rig body needs a hull (choose a root body below it)");
+                    "' has no geom to make a hull of (a mesh, or a primitive no tendon wraps "
+                    "around): a rig body needs one (choose a root body below it)");
   }
   BoneHull hull = make_bone_hull({mjcf.name, mjcf.mesh_points_W, {model.source, 0}}, options.hull);
   if (options.inertia == MjcfRigOptions::Inertia::Model) {

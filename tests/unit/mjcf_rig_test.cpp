@@ -341,9 +341,9 @@ TEST_CASE("what the rig cannot hold is an error naming it") {
               {}, nullptr,
               edited_fixture(
                   "<geom type=\"mesh\" mesh=\"tip\"/>\n              <site name=\"f1b_insertion\"",
-                  "<geom type=\"sphere\" size=\"0.004\"/>\n              <site "
-                  "name=\"f1b_insertion\""));
-        }).find("body 'f1b' has no mesh geom") != std::string::npos);
+                  "<inertial pos=\"0 0 0\" mass=\"0.001\" diaginertia=\"1e-8 1e-8 1e-8\"/>\n"
+                  "              <site name=\"f1b_insertion\""));
+        }).find("body 'f1b' has no geom to make a hull of") != std::string::npos);
   MjcfRigOptions unknown_root;
   unknown_root.root = "hand";
   CHECK(error_text([&] { finger_rig(unknown_root); }).find("the root: no body 'hand'") !=
