@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/hull_mesh.h"
 #include "formats/text_file.h"
 #include "lib/geometry/bone_hull.h"
 
@@ -15,9 +16,14 @@ struct HullRequest {
   std::optional<std::string> input_unit;  // m, cm, mm; empty: each format's own
   HullOptions options;                    // density, vertex budget
   std::string output;                     // the hulls file
+  // A folder to write each hull into as a mesh file too, named after its bone; empty: none.
+  std::string mesh_out;
+  MeshFileFormat mesh_format = MeshFileFormat::Obj;
 };
 
-// The hulls file, built in memory; errors are sinew::Errors naming the file.
+// The hulls file and, with mesh_out, each hull's mesh file (mesh_out/BONE.EXT, the bone's name
+// with any character but letters, digits, '.', '-' and '_' as '_'), built in memory; errors
+// are sinew::Errors naming the file. Two bones whose file names would be one are an error.
 std::vector<OutputFile> make_hulls(const HullRequest& request);
 
 }  // namespace sinew

@@ -15,6 +15,7 @@ namespace {
 struct Args {
   sinew::HullRequest request;
   std::optional<int> max_vertices;
+  std::string mesh_format = "obj";
   sinew::FileRoles files;
 };
 
@@ -32,6 +33,12 @@ void Configure(CLI::App& app, Args& args) {
       .output(app.add_option("-o,--output", r.output,
                              "hulls file to write, lengths in metres ('-': standard output)"))
       ->required();
+  app.add_option("--mesh-out", r.mesh_out,
+                 "also write each hull as a mesh file into this folder (it must exist), named "
+                 "after its bone (formats/meshes.md, \"Hulls as meshes\")");
+  app.add_option("--mesh-format", args.mesh_format,
+                 "with --mesh-out: obj (the default), off, ply or stl (CGAL's writers, ASCII)")
+      ->check(CLI::IsMember({"obj", "off", "ply", "stl"}));
   sinew::add_hull_options(app, r.options.density, args.max_vertices);
   sinew::add_old_spelling(app, "--unit", sinew::add_input_unit(app, r.input_unit));
 }
@@ -39,6 +46,7 @@ void Configure(CLI::App& app, Args& args) {
 int Run(Args& args) {
   args.files.check();
   args.request.options.max_vertices = args.max_vertices.value_or(0);
+  args.request.mesh_format = *sinew::mesh_file_format(args.mesh_format);
   sinew::write_files_atomically(sinew::make_hulls(args.request));
   return 0;
 }
