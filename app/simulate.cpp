@@ -213,9 +213,11 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   }
   if (!request.bvh.empty())
     result.files.push_back({request.bvh, format_bvh(replay_skeleton(rig, replay))});
-  if (!request.gltf.empty())
-    result.files.push_back(
-        {request.gltf, format_glb(rig_mesh_animation(rig, replay.times, replay.X_WB))});
+  if (!request.gltf.empty()) {
+    MeshAnimation animation = rig_mesh_animation(rig, replay.times, replay.X_WB);
+    if (!request.no_ghost) add_capture_ghost(animation, motion);
+    result.files.push_back({request.gltf, format_glb(animation)});
+  }
   if (!request.activations_out.empty()) {
     const CoordinateTable table =
         muscle_table(rig, replay.times, replay.activations, MuscleTableKind::Activation);

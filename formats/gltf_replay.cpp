@@ -59,7 +59,8 @@ class BufferBuilder {
   tinygltf::Model& model_;
 };
 
-void check_mesh(const AnimatedMesh& mesh, std::size_t time_count) {
+void check_mesh(const AnimatedMesh& mesh, std::size_t time_count, int index) {
+  if (mesh.parent >= index) throw Error("mesh " + mesh.name + " hangs from a later mesh");
   if (mesh.X_WN.size() != time_count) {
     throw Error("mesh " + mesh.name + " has " + std::to_string(mesh.X_WN.size()) + " poses for " +
                 std::to_string(time_count) + " times");
@@ -93,7 +94,7 @@ int add_mesh(tinygltf::Model& model, BufferBuilder& buffer, const AnimatedMesh& 
   primitive.attributes["POSITION"] =
       buffer.add_floats(positions, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, low, high);
   primitive.indices = buffer.add_indices(indices);
-  primitive.material = 0;
+  primitive.material = mesh.joint ? 0 : 1;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   tinygltf::Mesh gltf_mesh;
   gltf_mesh.name = mesh.name;
@@ -120,7 +121,8 @@ void add_channel(tinygltf::Animation& animation, int node, const std::string& pa
 }  // namespace
 
 std::string format_glb(const MeshAnimation& animation) {
-  for (const AnimatedMesh& mesh : animation.meshes) check_mesh(mesh, animation.times.size());
+  for (std::size_t i = 0; i < animation.meshes.size(); ++i)
+    check_mesh(animation.meshes[i], animation.times.size(), static_cast<int>(i));
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "sinew";
@@ -131,6 +133,13 @@ std::string format_glb(const MeshAnimation& animation) {
   bone.pbrMetallicRoughness.metallicFactor = 0;
   bone.pbrMetallicRoughness.roughnessFactor = 0.8;
   model.materials.push_back(bone);
+  tinygltf::Material ghost;  // the captured pose, seen through
+  ghost.name = "capture";
+  ghost.pbrMetallicRoughness.baseColorFactor = {0.25, 0.65, 1, 0.35};
+  ghost.pbrMetallicRoughness.metallicFactor = 0;
+  ghost.alphaMode = "BLEND";
+  ghost.doubleSided = true;
+  model.materials.push_back(ghost);
 
   tinygltf::Scene scene;
   scene.name = animation.name;
@@ -140,13 +149,21 @@ std::string format_glb(const MeshAnimation& animation) {
   const int time_accessor = times.empty() ? -1
                                           : buffer.add_floats(times, TINYGLTF_TYPE_SCALAR, 1, 0,
                                                               {times.front()}, {times.back()});
+  tinygltf::Skin skin;
+  std::vector<float> inverse_binds;
   for (const AnimatedMesh& mesh : animation.meshes) {
     tinygltf::Node node;
     node.name = mesh.name;
     node.mesh = add_mesh(model, buffer, mesh);
     std::vector<float> translations, rotations;
     Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
-    for (const Eigen::Isometry3d& X : mesh.X_WN) {
+    for (std::size_t t = 0; t < mesh.X_WN.size(); ++t) {
+      // In the parent's frame at the same time.
+      const Eigen::Isometry3d X =
+          mesh.parent < 0
+              ? mesh.X_WN[t]
+              : animation.meshes[static_cast<std::size_t>(mesh.parent)].X_WN[t].inverse() *
+                    mesh.X_WN[t];
       Eigen::Quaterniond q(X.linear());
       if (q.dot(previous) < 0) q.coeffs() = -q.coeffs();  // the short way round between samples
       previous = q;
@@ -160,13 +177,28 @@ std::string format_glb(const MeshAnimation& animation) {
     }
     model.nodes.push_back(node);
     const int index = static_cast<int>(model.nodes.size()) - 1;
-    scene.nodes.push_back(index);
+    if (mesh.parent < 0) {
+      scene.nodes.push_back(index);
+    } else {
+      model.nodes[static_cast<std::size_t>(mesh.parent)].children.push_back(index);
+    }
+    if (mesh.joint && !mesh.X_WN.empty()) {
+      skin.joints.push_back(index);
+      const Eigen::Matrix4d inverse_bind = mesh.X_WN.front().inverse().matrix();
+      for (int k = 0; k < 16; ++k) inverse_binds.push_back(static_cast<float>(inverse_bind(k)));
+    }
     if (time_accessor >= 0) {
       add_channel(motion, index, "translation", time_accessor,
                   buffer.add_floats(translations, TINYGLTF_TYPE_VEC3, 3));
       add_channel(motion, index, "rotation", time_accessor,
                   buffer.add_floats(rotations, TINYGLTF_TYPE_VEC4, 4));
     }
+  }
+  if (!skin.joints.empty()) {  // the skeleton, bound at the first poses (column-major matrices)
+    skin.name = animation.name;
+    skin.skeleton = skin.joints.front();
+    skin.inverseBindMatrices = buffer.add_floats(inverse_binds, TINYGLTF_TYPE_MAT4, 16);
+    model.skins.push_back(skin);
   }
   model.scenes.push_back(scene);
   model.defaultScene = 0;
@@ -191,9 +223,46 @@ MeshAnimation rig_mesh_animation(const Rig& rig, const std::vector<double>& time
     mesh.vertices = rig.bodies[b].hull.vertices;
     mesh.triangles = rig.bodies[b].hull.triangles;
     for (const std::vector<Eigen::Isometry3d>& frame : X_WB) mesh.X_WN.push_back(frame.at(b));
+    if (const Joint* joint = rig.joint_to(mesh.name)) {
+      for (std::size_t p = 0; p < b; ++p) {
+        if (rig.bodies[p].name == joint->parent) mesh.parent = static_cast<int>(p);
+      }
+    }
     animation.meshes.push_back(std::move(mesh));
   }
   return animation;
+}
+
+void add_capture_ghost(MeshAnimation& animation, const Motion& capture) {
+  if (capture.frames.empty() || animation.times.empty()) return;
+  constexpr double kHalfWidth = 0.001;  // m
+  const MotionFrame& first = capture.frames.front();
+  for (std::size_t c = 0; c < first.chains.size(); ++c) {
+    for (std::size_t k = 0; k < first.chains[c].vectors.size(); ++k) {
+      AnimatedMesh bone;
+      bone.name = "capture." + std::to_string(first.chains[c].id) + "." + std::to_string(k);
+      bone.joint = false;
+      const double length = first.chains[c].vectors[k].coords.norm();
+      for (double y : {0.0, length}) {
+        for (int corner = 0; corner < 4; ++corner)
+          bone.vertices.emplace_back(corner & 1 ? kHalfWidth : -kHalfWidth, y,
+                                     corner & 2 ? kHalfWidth : -kHalfWidth);
+      }
+      // The prism's six faces, counter-clockwise seen from outside.
+      bone.triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                        {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+      for (std::size_t t = 0; t < animation.times.size(); ++t) {
+        const MotionFrame& frame = capture.frames[std::min(t, capture.frames.size() - 1)];
+        const PoseVector& vector = frame.chains.at(c).vectors.at(k);
+        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+        X.translation() = vector.pos;
+        X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitY(), vector.coords)
+                         .toRotationMatrix();
+        bone.X_WN.push_back(X);
+      }
+      animation.meshes.push_back(std::move(bone));
+    }
+  }
 }
 
 }  // namespace sinew

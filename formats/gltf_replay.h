@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "lib/motion/vector_chain.h"
 #include "lib/rig/rig.h"
 
 namespace sinew {
@@ -17,6 +18,11 @@ struct AnimatedMesh {
   std::vector<Eigen::Vector3d> vertices;      // m, in the mesh's own frame N
   std::vector<std::array<int, 3>> triangles;  // counter-clockwise seen from outside
   std::vector<Eigen::Isometry3d> X_WN;        // the mesh's pose at every time, in W
+  // The mesh whose node this one's hangs from (an index before this one's), −1: the scene's
+  // root. The node is animated in its parent's frame.
+  int parent = -1;
+  // A joint of the skeleton (the glTF skin), drawn in bone colour; else a translucent ghost.
+  bool joint = true;
 };
 
 struct MeshAnimation {
@@ -25,15 +31,23 @@ struct MeshAnimation {
   std::vector<AnimatedMesh> meshes;
 };
 
-// The .glb bytes of `animation`: one node per mesh, in the scene's root (W is glTF's world:
-// y up, metres), each with one translation and one rotation channel sampled at `times`
-// (linear interpolation). A mesh with a pose count other than the time count, no vertices,
-// or a triangle index out of range is an Error.
+// The .glb bytes of `animation`: one node per mesh, hung from its parent's node (W is glTF's
+// world: y up, metres), each with one translation and one rotation channel in its parent's
+// frame sampled at `times` (linear interpolation); the joint meshes' nodes are the joints of
+// one skin (inverse bind matrices: their first poses), so that tools see a skeleton. A mesh
+// with a pose count other than the time count, no vertices, a triangle index out of range or a
+// parent that is not an earlier mesh is an Error.
 std::string format_glb(const MeshAnimation& animation);
 
 // The rig's bodies as meshes (each its hull, in its body frame) posed at X_WB[frame][body]
-// at `times` (s): a replay's animation, named after the rig.
+// at `times` (s), each hung from its parent body's: a replay's animation, named after the rig.
 MeshAnimation rig_mesh_animation(const Rig& rig, const std::vector<double>& times,
                                  const std::vector<std::vector<Eigen::Isometry3d>>& X_WB);
+
+// Adds the captured pose to `animation` as a ghost: per bone of each of `capture`'s chains, a
+// thin square prism (its frame's +y along the bone, 2 mm wide) at the bone's place in each
+// frame, its frame f at animation time f (the last frame held after its end), named
+// "capture.CHAIN.BONE".
+void add_capture_ghost(MeshAnimation& animation, const Motion& capture);
 
 }  // namespace sinew

@@ -19,6 +19,16 @@ AnimatedMesh tetrahedron(const std::string& name, std::vector<Eigen::Isometry3d>
   return mesh;
 }
 
+tinygltf::Model load_glb(const std::string& glb) {
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string error, warning;
+  REQUIRE(loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                      reinterpret_cast<const unsigned char*>(glb.data()),
+                                      static_cast<unsigned int>(glb.size())));
+  return model;
+}
+
 }  // namespace
 
 TEST_CASE("a glb holds a node per mesh with a translation and a rotation channel each") {
@@ -32,13 +42,7 @@ TEST_CASE("a glb holds a node per mesh with a translation and a rotation channel
                       tetrahedron("b", {moved, Eigen::Isometry3d::Identity()})};
   const std::string glb = format_glb(animation);
   REQUIRE(glb.substr(0, 4) == "glTF");
-
-  tinygltf::Model model;
-  tinygltf::TinyGLTF loader;
-  std::string error, warning;
-  REQUIRE(loader.LoadBinaryFromMemory(&model, &error, &warning,
-                                      reinterpret_cast<const unsigned char*>(glb.data()),
-                                      static_cast<unsigned int>(glb.size())));
+  const tinygltf::Model model = load_glb(glb);
   REQUIRE(model.nodes.size() == 2);
   CHECK(model.nodes[1].name == "b");
   CHECK(model.nodes[1].translation[0] == Approx(0.5));
@@ -83,4 +87,51 @@ TEST_CASE("a rig's replay animates one mesh per body, its hull") {
   CHECK(animation.meshes[1].X_WN[1].isApprox(Eigen::Isometry3d::Identity()));
   CHECK(animation.meshes[0].triangles.size() == 4);
   CHECK_FALSE(format_glb(animation).empty());
+}
+
+TEST_CASE("a replay glb carries the rig's skeleton, and the capture as a ghost") {
+  Rig rig;
+  rig.name = "two";
+  for (const char* name : {"A", "B"}) {
+    Body body;
+    body.name = name;
+    body.hull.vertices = tetrahedron("", {}).vertices;
+    body.hull.triangles = tetrahedron("", {}).triangles;
+    rig.bodies.push_back(body);
+  }
+  Joint joint;
+  joint.name = "AB";
+  joint.parent = "A";
+  joint.child = "B";
+  rig.joints.push_back(joint);
+  Eigen::Isometry3d up = Eigen::Isometry3d::Identity(), over = Eigen::Isometry3d::Identity();
+  up.translate(Eigen::Vector3d(0, 0.1, 0));
+  over.translate(Eigen::Vector3d(0.3, 0.1, 0));
+  MeshAnimation animation = rig_mesh_animation(rig, {0, 0.5}, {{up, over}, {up, up}});
+  CHECK(animation.meshes[1].parent == 0);
+  // The capture: one chain of one bone, 5 cm along x from the origin.
+  Motion capture;
+  MotionFrame frame;
+  frame.chains.push_back(make_vector_chain(0, {{0, 0, 0}, {0.05, 0, 0}}, {}, "capture"));
+  capture.frames = {frame};
+  add_capture_ghost(animation, capture);
+  REQUIRE(animation.meshes.size() == 3);
+  CHECK(animation.meshes[2].name == "capture.0.0");
+  CHECK_FALSE(animation.meshes[2].joint);
+  CHECK(animation.meshes[2].X_WN.size() == 2);  // the capture's one frame held
+  CHECK((animation.meshes[2].X_WN[1].linear() * Eigen::Vector3d::UnitY())
+            .isApprox(Eigen::Vector3d::UnitX()));
+
+  const tinygltf::Model model = load_glb(format_glb(animation));
+  REQUIRE(model.nodes.size() == 3);
+  CHECK(model.nodes[0].children == std::vector<int>{1});
+  CHECK(model.scenes[0].nodes == std::vector<int>{0, 2});
+  CHECK(model.nodes[1].translation[0] == Approx(0.3));  // B in A's frame at the first time
+  CHECK(model.nodes[1].translation[1] == Approx(0));
+  REQUIRE(model.skins.size() == 1);
+  CHECK(model.skins[0].joints == std::vector<int>{0, 1});
+  CHECK(model.materials.at(static_cast<std::size_t>(model.meshes[2].primitives[0].material))
+            .alphaMode == "BLEND");
+  animation.meshes[0].parent = 1;
+  CHECK_THROWS_AS(format_glb(animation), Error);  // a parent after its child
 }

@@ -66,8 +66,11 @@ void Configure(CLI::App& app, Args& args) {
   sinew::add_base_and_start(app, r.base, r.start);
   files.output(
       app.add_option("--bvh", r.bvh, "also the replay on the rig's skeleton (.bvh, centimetres)"));
-  files.output(app.add_option("--gltf", r.gltf,
-                              "also the rig's hulls animated (.glb, for any glTF viewer)"));
+  files.output(app.add_option(
+      "--gltf", r.gltf,
+      "also the replay for any glTF viewer (.glb): the rig's hulls on its skeleton, and with "
+      "--motion the captured pose beside it as a translucent ghost"));
+  app.add_flag("--no-ghost", r.no_ghost, "with --gltf and --motion: leave the captured pose out");
   files.output(app.add_option("--activations-out", r.activations_out,
                               "also the activations per frame (.sto)"));
   files.output(sinew::add_plot(app, r.plot));
