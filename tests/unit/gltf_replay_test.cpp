@@ -29,6 +29,20 @@ tinygltf::Model load_glb(const std::string& glb) {
   return model;
 }
 
+// A rig "two" of two tetrahedra, A and B, and no joints.
+Rig two_bodies() {
+  Rig rig;
+  rig.name = "two";
+  for (const char* name : {"A", "B"}) {
+    Body body;
+    body.name = name;
+    body.hull.vertices = tetrahedron("", {}).vertices;
+    body.hull.triangles = tetrahedron("", {}).triangles;
+    rig.bodies.push_back(body);
+  }
+  return rig;
+}
+
 }  // namespace
 
 TEST_CASE("a glb holds a node per mesh with a translation and a rotation channel each") {
@@ -68,15 +82,7 @@ TEST_CASE("a glb refuses meshes whose poses do not match the times") {
 }
 
 TEST_CASE("a rig's replay animates one mesh per body, its hull") {
-  Rig rig;
-  rig.name = "two";
-  for (const char* name : {"A", "B"}) {
-    Body body;
-    body.name = name;
-    body.hull.vertices = tetrahedron("", {}).vertices;
-    body.hull.triangles = tetrahedron("", {}).triangles;
-    rig.bodies.push_back(body);
-  }
+  Rig rig = two_bodies();
   Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
   moved.translate(Eigen::Vector3d(0, 0.1, 0));
   const MeshAnimation animation =
@@ -90,15 +96,7 @@ TEST_CASE("a rig's replay animates one mesh per body, its hull") {
 }
 
 TEST_CASE("a replay glb carries the rig's skeleton, and the capture as a ghost") {
-  Rig rig;
-  rig.name = "two";
-  for (const char* name : {"A", "B"}) {
-    Body body;
-    body.name = name;
-    body.hull.vertices = tetrahedron("", {}).vertices;
-    body.hull.triangles = tetrahedron("", {}).triangles;
-    rig.bodies.push_back(body);
-  }
+  Rig rig = two_bodies();
   Joint joint;
   joint.name = "AB";
   joint.parent = "A";
