@@ -1,5 +1,7 @@
 #include "lib/training/teacher.h"
 
+#include <algorithm>
+
 #include "lib/control/inverse_kinematics.h"
 #include "lib/core/error.h"
 #include "lib/core/random.h"
@@ -18,8 +20,13 @@ struct Samples {
 class LabellingSource final : public ActivationSource {
  public:
   LabellingSource(MuscleTracker& tracker, ControllerActivations& reader, bool student_drives,
-                  Samples& samples)
-      : tracker_(tracker), reader_(reader), student_drives_(student_drives), samples_(samples) {}
+                  Samples& samples, double noise = 0, std::uint64_t seed = 1)
+      : tracker_(tracker),
+        reader_(reader),
+        student_drives_(student_drives),
+        samples_(samples),
+        noise_(noise),
+        random_(seed) {}
   void start(PhysicsWorld& world, const MuscleDrive& drive) override {
     tracker_.start(world, drive);
   }
@@ -37,6 +44,10 @@ class LabellingSource final : public ActivationSource {
       samples_.targets[p].push_back(target);
     }
     a = student_drives_ ? student : label;
+    if (noise_ > 0) {
+      for (Eigen::Index m = 0; m < a.size(); ++m)
+        a[m] = std::clamp(a[m] + noise_ * random_.normal(), 0.0, 1.0);
+    }
   }
 
  private:
@@ -44,6 +55,8 @@ class LabellingSource final : public ActivationSource {
   ControllerActivations& reader_;
   bool student_drives_;
   Samples& samples_;
+  double noise_;
+  Random random_;
 };
 
 }  // namespace
@@ -81,11 +94,18 @@ Teaching teach_controller(TrainingProblem& problem, const TeacherSettings& setti
     TeachingRound record;
     for (int c = 0; c < problem.clip_count(); ++c) {
       const ControllerFeatures features = controller_features(controller, problem.clip(c));
-      ControllerActivations reader(controller, features, rig);
-      MuscleTracker tracker(rig, curves[c], frame_times[c], problem.options().muscle_model,
-                            settings.tracker);
-      LabellingSource source(tracker, reader, round > 0, samples);
-      record.blown_up += problem.run(source, c, 0).blew_up;
+      for (int rollout = 0; rollout < (round > 0 ? settings.rollouts : 1); ++rollout) {
+        ControllerActivations reader(controller, features, rig);
+        MuscleTracker tracker(rig, curves[c], frame_times[c], problem.options().muscle_model,
+                              settings.tracker);
+        const std::uint64_t seed =
+            settings.seed +
+            7919 * static_cast<std::uint64_t>(
+                       (round * problem.clip_count() + c) * settings.rollouts + rollout);
+        LabellingSource source(tracker, reader, round > 0, samples,
+                               rollout > 0 ? settings.noise : 0.0, seed);
+        record.blown_up += problem.run(source, c, 0).blew_up;
+      }
     }
     double loss = 0;
     for (std::size_t p = 0; p < controller.parts.size(); ++p) {

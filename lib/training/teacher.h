@@ -19,6 +19,12 @@ namespace sinew {
 struct TeacherSettings {
   TrackerSettings tracker;
   int rounds = 3;  // DAgger rounds after the first fit
+  // Per clip and DAgger round, how many times the student drives it, each time with Gaussian
+  // noise of this standard deviation added to its activations (clamped to [0, 1]) so that the
+  // states it visits, which the tracker labels, spread around its own path (DART: Laskey et
+  // al. 2017); the first of them without noise.
+  int rollouts = 1;
+  double noise = 0;
   NetworkFitSettings fit;
   double init_range = 0.3;  // the first fit starts from genes uniform in ±this (seeded)
   std::uint64_t seed = 1;

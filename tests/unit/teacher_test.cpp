@@ -39,4 +39,12 @@ TEST_CASE("the tracker teaches a network to follow the clip better than untaught
   CHECK(taught < 0.5 * untaught);
   // The same teaching again, bit for bit.
   CHECK(teach_controller(problem, settings).genes == teaching.genes);
+  // Noisy rollouts: three per clip and round, two of them with noise, labelled as well.
+  TeacherSettings noisy = settings;
+  noisy.rollouts = 3;
+  noisy.noise = 0.1;
+  const Teaching spread = teach_controller(problem, noisy);
+  CHECK(spread.rounds[2].samples == (1 + 2 * 3) * static_cast<int>(clip.frames.size()));
+  CHECK(spread.genes != teaching.genes);
+  CHECK(teach_controller(problem, noisy).genes == spread.genes);
 }

@@ -146,6 +146,14 @@ void Configure(CLI::App& app, Args& args) {
                  "DAgger rounds of the teacher: the student drives, the tracker labels the states "
                  "it visits")
       ->check(sinew::whole_within(0, 100));
+  app.add_option("--teacher-rollouts", args.teaching.rollouts,
+                 "per clip and DAgger round, how many times the student drives it (the first "
+                 "as it is, the others with --teacher-noise on its activations)")
+      ->check(sinew::whole_within(1, 100));
+  app.add_option("--teacher-noise", args.teaching.noise,
+                 "standard deviation of the Gaussian noise on the student's activations in the "
+                 "extra rollouts, so that the tracker labels states around its path")
+      ->check(sinew::within(0, 1));
   sinew::add_tracker_options(app, args.teaching.tracker);
   sinew::add_substeps(app, r.spec.options.physics.substeps);
   sinew::add_base_and_start(app, r.spec.options.base, r.spec.options.start);
