@@ -20,6 +20,8 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(NLopt REQUIRED CONFIG)
 find_package(Catch2 REQUIRED CONFIG)
 find_package(assimp CONFIG)
+# train-controller's evaluations over MPI ranks (mpirun; Debian's Open MPI): optional.
+find_package(MPI COMPONENTS CXX)
 # The manual pages are made from each tool's --help at build time.
 find_program(HELP2MAN help2man REQUIRED)
 

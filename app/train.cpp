@@ -32,16 +32,27 @@ Training prepare_training(const Rig& rig, std::vector<Motion> clips, const Train
   return training;
 }
 
+namespace {
+
+Evaluator problem_evaluator(TrainingProblem& problem) {
+  return [&problem](const std::vector<double>& genes, int worker) {
+    return problem.evaluate(genes, worker);
+  };
+}
+
+}  // namespace
+
 ExitReason run_training(
     Training& training, Evolution& evolution, const ExitCriteria& exit, int threads,
-    const std::function<void(const EvolutionState&, const GenerationReport&)>& after_generation) {
-  TrainingProblem& problem = *training.problem;
+    const std::function<void(const EvolutionState&, const GenerationReport&)>& after_generation,
+    const GenerationEvaluator& evaluate_all) {
+  const Evaluator evaluate = problem_evaluator(*training.problem);
   return evolution.run(
       exit,
-      [&problem](const std::vector<double>& genes, int worker) {
-        return problem.evaluate(genes, worker);
+      [&](std::vector<Individual>& population) {
+        return evaluate_all ? evaluate_all(population, evaluate, threads)
+                            : evaluate_population(population, evaluate, threads);
       },
-      threads,
       after_generation ? after_generation : [](const EvolutionState&, const GenerationReport&) {});
 }
 
@@ -137,8 +148,8 @@ std::string summary_of(const EvolutionState& state, ExitReason reason,
 
 TrainResult train_controller(const TrainRequest& request) {
   std::optional<FileLock> population_lock;
-  if (!request.population_file.empty() && !request.print_architecture)
-    population_lock.emplace(request.population_file);
+  if (!request.population_file.empty() && !request.print_architecture && !request.serve)
+    population_lock.emplace(request.population_file);  // the writer's: a serving process writes none
   const Rig rig = read_rig_file(request.rig);
   TrainResult result;
   std::vector<Motion> clips;
@@ -166,6 +177,10 @@ TrainResult train_controller(const TrainRequest& request) {
   Training training = with_source(
       request.motions.front(), [&] { return prepare_training(rig, clips, request.spec, threads); });
   TrainingProblem& problem = *training.problem;
+  if (request.serve) {  // a process that only evaluates (mpirun): the same problem, no outputs
+    request.serve(problem_evaluator(problem), threads);
+    return result;
+  }
   if (!request.from_best.empty()) {
     const GasFile saved = read_gas_file(request.from_best);
     check_gene_count(request.from_best, saved.chromosome.genes.size(), problem.gene_count());
@@ -197,7 +212,8 @@ TrainResult train_controller(const TrainRequest& request) {
         if (!request.log.empty())
           write_file_atomically(request.log, format_fitness_csv(state.history, term_names));
         if (request.on_generation) request.on_generation(state, report);
-      });
+      },
+      request.evaluate_generation);
 
   const EvolutionState& state = evolution.state();
   if (const std::optional<std::string> warning = blow_ups.check(request.motions))

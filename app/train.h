@@ -36,11 +36,18 @@ struct Training {
 Training prepare_training(const Rig& rig, std::vector<Motion> clips, const TrainingSpec& spec,
                           int threads);
 
+// How each generation is evaluated: the individuals not yet evaluated, by `evaluate`, on
+// `threads` threads (evaluate_population; train-controller under mpirun spreads them over
+// processes). Returns how many it evaluated.
+using GenerationEvaluator = std::function<int(std::vector<Individual>& population,
+                                              const Evaluator& evaluate, int threads)>;
+
 // Runs `evolution` on the training's problem until `exit` says; `after_generation` (may be
-// empty) sees each generation.
+// empty) sees each generation; `evaluate_all` (empty: evaluate_population) evaluates them.
 ExitReason run_training(
     Training& training, Evolution& evolution, const ExitCriteria& exit, int threads,
-    const std::function<void(const EvolutionState&, const GenerationReport&)>& after_generation);
+    const std::function<void(const EvolutionState&, const GenerationReport&)>& after_generation,
+    const GenerationEvaluator& evaluate_all = {});
 
 struct TrainRequest {
   std::string rig;                   // .rig
@@ -63,6 +70,11 @@ struct TrainRequest {
   std::string output, population_file, log, plot, export_best, baseline;
   int baseline_generations = 150;
   std::function<void(const EvolutionState&, const GenerationReport&)> on_generation;  // progress
+  // Past one process (mpirun): how the generations are evaluated (empty: here, on `threads`),
+  // and, for the processes that only evaluate, what to do instead of training: serve the
+  // evaluations of the problem built as the training's (then nothing is written or reported).
+  GenerationEvaluator evaluate_generation;
+  std::function<void(const Evaluator& evaluate, int threads)> serve;
 };
 
 struct TrainResult {

@@ -38,6 +38,18 @@ foreach(subject forefinger myohand)
   set_tests_properties(integration/capture-routes-${subject} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()
 
+# The Slurm recipe of the MyoHand batch, as one array task run here (its data fetched or skipped).
+add_test(NAME integration/slurm-recipe
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_recipe.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration/slurm-recipe PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# Training over MPI ranks gives the single-process bytes (where this build has Open MPI).
+if(MPI_CXX_FOUND)
+  add_test(NAME integration/mpi-training
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi_training.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+  set_tests_properties(integration/mpi-training PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
 # Every C++ file as clang-format writes it (.clang-format; `make format` applies it).
 add_test(NAME format-check COMMAND sh -c "git ls-files '*.cpp' '*.h' | grep -v '^tests/data/' | xargs clang-format --dry-run -Werror"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,10 @@ foreach(dir ${tool_dirs})
     target_link_libraries(${tool} PRIVATE sinew_app sinew_tool_options sinew_formats sinew CLI11::CLI11)
     install(TARGETS ${tool})
     list(APPEND tools ${tool})
+    if(tool STREQUAL "train-controller" AND MPI_CXX_FOUND)
+      target_link_libraries(${tool} PRIVATE MPI::MPI_CXX)
+      target_compile_definitions(${tool} PRIVATE SINEW_HAVE_MPI=1)
+    endif()
 
     # Its manual page, build/man/man1/<tool>.1: help2man writes SYNOPSIS and OPTIONS from the
     # tool's own --help (so they never drift from the code) and takes the rest from

@@ -192,12 +192,22 @@ std::optional<ExitReason> Evolution::should_stop(const ExitCriteria& exit,
 
 ExitReason Evolution::run(const ExitCriteria& exit, const Evaluator& evaluate, int threads,
                           const GenerationCallback& after_generation) {
+  return run(
+      exit,
+      [&](std::vector<Individual>& population) {
+        return evaluate_population(population, evaluate, threads);
+      },
+      after_generation);
+}
+
+ExitReason Evolution::run(const ExitCriteria& exit, const PopulationEvaluator& evaluate_all,
+                          const GenerationCallback& after_generation) {
   if (exit.generations < 1) throw Error("a run needs at least one generation");
   for (int run = 1;; ++run) {
     state_.population = next_population();
     const auto start = std::chrono::steady_clock::now();
     GenerationReport report;
-    report.evaluations = evaluate_population(state_.population, evaluate, threads);
+    report.evaluations = evaluate_all(state_.population);
     report.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     record();

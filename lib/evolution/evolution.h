@@ -74,6 +74,7 @@ struct GenerationReport {
 };
 
 using GenerationCallback = std::function<void(const EvolutionState&, const GenerationReport&)>;
+using PopulationEvaluator = std::function<int(std::vector<Individual>& population)>;
 
 class Evolution {
  public:
@@ -90,6 +91,11 @@ class Evolution {
   // evaluated and recorded.
   ExitReason run(const ExitCriteria& exit, const Evaluator& evaluate, int threads,
                  const GenerationCallback& after_generation = {});
+  // The same with the population's evaluation given whole: `evaluate_all` evaluates every
+  // individual not yet evaluated and returns how many (evaluate_population on threads, or
+  // spread over processes: train-controller under mpirun).
+  ExitReason run(const ExitCriteria& exit, const PopulationEvaluator& evaluate_all,
+                 const GenerationCallback& after_generation);
 
  private:
   std::vector<Individual> next_population();

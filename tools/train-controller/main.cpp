@@ -14,6 +14,7 @@
 #include "tools/common/options.h"
 #include "tools/common/progress_bar.h"
 #include "tools/common/tool_main.h"
+#include "tools/train-controller/mpi_session.h"
 
 namespace {
 
@@ -226,11 +227,27 @@ void complete_request(Args& args) {
   if (args.teacher) r.teacher = args.teaching;
 }
 
+// The MPI ranks of this run (mpi_session.h), from main.
+sinew::MpiSession* mpi = nullptr;
+
 int Run(Args& args) {
   args.files.check();
   complete_request(args);
   sinew::TrainRequest& request = args.request;
-  sinew::ProgressBar progress(args.quiet);
+  const bool worker = mpi && mpi->active() && mpi->rank() != 0;
+  if (mpi && mpi->active()) {
+    if (worker) {
+      request.serve = [](const sinew::Evaluator& evaluate, int threads) {
+        mpi->serve(evaluate, threads);
+      };
+    } else {
+      request.evaluate_generation = [](std::vector<sinew::Individual>& population,
+                                       const sinew::Evaluator& evaluate, int threads) {
+        return mpi->evaluate(population, evaluate, threads);
+      };
+    }
+  }
+  sinew::ProgressBar progress(args.quiet || worker);
   double seconds = 0;
   long long evaluations = 0;
   int done = 0;
@@ -249,6 +266,7 @@ int Run(Args& args) {
   };
   const sinew::TrainResult result = sinew::train_controller(request);
   progress.finish();
+  if (worker) return 0;  // rank 0 reports and writes
   sinew::print_warnings("train-controller", result.warnings);
   if (request.print_architecture) {
     std::cout << result.architecture;
@@ -266,6 +284,8 @@ int Run(Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sinew::MpiSession session(argc, argv);
+  mpi = &session;
   return sinew::run_tool<Args>(
       argc, argv, "train-controller",
       "Evolve a controller network that makes the rig reproduce captured motion.", Configure, Run);
