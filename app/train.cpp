@@ -149,7 +149,8 @@ std::string summary_of(const EvolutionState& state, ExitReason reason,
 TrainResult train_controller(const TrainRequest& request) {
   std::optional<FileLock> population_lock;
   if (!request.population_file.empty() && !request.print_architecture && !request.serve)
-    population_lock.emplace(request.population_file);  // the writer's: a serving process writes none
+    population_lock.emplace(
+        request.population_file);  // the writer's: a serving process writes none
   const Rig rig = read_rig_file(request.rig);
   TrainResult result;
   std::vector<Motion> clips;

@@ -39,8 +39,8 @@ Training prepare_training(const Rig& rig, std::vector<Motion> clips, const Train
 // How each generation is evaluated: the individuals not yet evaluated, by `evaluate`, on
 // `threads` threads (evaluate_population; train-controller under mpirun spreads them over
 // processes). Returns how many it evaluated.
-using GenerationEvaluator = std::function<int(std::vector<Individual>& population,
-                                              const Evaluator& evaluate, int threads)>;
+using GenerationEvaluator =
+    std::function<int(std::vector<Individual>& population, const Evaluator& evaluate, int threads)>;
 
 // Runs `evolution` on the training's problem until `exit` says; `after_generation` (may be
 // empty) sees each generation; `evaluate_all` (empty: evaluate_population) evaluates them.

@@ -154,8 +154,8 @@ int MpiSession::evaluate(std::vector<Individual>& population, const Evaluator& e
   const int gene_count = static_cast<int>(population[slots.front()].genes.size());
   for (std::size_t slot : slots)
     genes.insert(genes.end(), population[slot].genes.begin(), population[slot].genes.end());
-  exchange(rank_, size_, static_cast<long long>(slots.size()), genes, gene_count, evaluate,
-           threads, &population, slots);
+  exchange(rank_, size_, static_cast<long long>(slots.size()), genes, gene_count, evaluate, threads,
+           &population, slots);
   return static_cast<int>(slots.size());
 }
 
