@@ -78,6 +78,39 @@ inline int usage_error(const std::string& tool, const std::string& message) {
   return 2;
 }
 
+// Whether `word` names an option that takes a value, of `app` or of a subcommand or option
+// group below it.
+inline bool names_valued_option(const CLI::App& app, const std::string& word) {
+  const CLI::Option* option = app.get_option_no_throw(word);
+  if (option != nullptr && option->get_type_size_max() > 0) return true;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (names_valued_option(*sub, word)) return true;
+  }
+  return false;
+}
+
+// A tool's App as run_tool() parses with: sinew's help layout, defaults shown, --version.
+inline void prepare_app(CLI::App& app, const std::string& name) {
+  app.formatter(std::make_shared<HelpFormatter>());
+  app.option_defaults()->always_capture_default();
+  app.set_version_flag("--version", name + " (sinew) " SINEW_VERSION);
+}
+
+// Parses the command line into `app`'s options: CLI::ParseError (CLI::Success for --help and
+// --version) or UsageError. An empty word is refused unless it is the value of the option
+// before it: CLI11 2.1 takes an empty word where it looks for a subcommand as the name of an
+// option group (whose name is empty) and loops for ever (`simulate RIG '' --noise 1`; found by
+// fuzz/options.cpp).
+inline void parse_command_line(CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] == '\0' && (i == 1 || !names_valued_option(app, argv[i - 1]))) {
+      throw UsageError("argument " + std::to_string(i) +
+                       " is empty: an empty word can only be the value of an option");
+    }
+  }
+  app.parse(argc, argv);
+}
+
 // Parses the command line into Args with `configure`, then calls `run`. Usage errors print
 // "tool: message" and exit with 2 (UsageError too); errors in the inputs print "tool: file:line:
 // message" and exit with 1.
@@ -85,16 +118,16 @@ template <class Args, class Configure, class Run>
 int run_tool(int argc, char** argv, const std::string& name, const std::string& description,
              Configure configure, Run run) {
   CLI::App app(description, name);
-  app.formatter(std::make_shared<HelpFormatter>());
-  app.option_defaults()->always_capture_default();
-  app.set_version_flag("--version", name + " (sinew) " SINEW_VERSION);
+  prepare_app(app, name);
   Args args;
   configure(app, args);
   try {
-    app.parse(argc, argv);
+    parse_command_line(app, argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    return usage_error(name, e.what());
+  } catch (const UsageError& e) {
     return usage_error(name, e.what());
   }
   try {
