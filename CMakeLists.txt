@@ -10,6 +10,20 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
+# The fuzz build (`make fuzz`, fuzz/README.md): clang's libFuzzer with AddressSanitizer and
+# UndefinedBehaviorSanitizer; everything the targets link is instrumented for the fuzzer's
+# coverage, and only that is built (no tools, tests or benchmarks).
+option(SINEW_FUZZ "Build only the fuzz targets, with libFuzzer, ASan and UBSan (clang)" OFF)
+if(SINEW_FUZZ)
+  set(CMAKE_BUILD_TYPE Fuzz CACHE STRING "Build type" FORCE)  # its flags are these alone
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SINEW_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  # -O1 and line tables only: half the compile time of -O2 -g, and the reports still give lines.
+  add_compile_options(-O1 -gline-tables-only -DNDEBUG -fno-omit-frame-pointer
+                      -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
@@ -49,5 +63,8 @@ install(FILES ${PROJECT_BINARY_DIR}/sinewConfig.cmake ${PROJECT_BINARY_DIR}/sine
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sinew)
 
 enable_testing()
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(NOT SINEW_FUZZ)
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()
+add_subdirectory(fuzz)

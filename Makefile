@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all build deps test demo bench goldens fixtures realdata check-sanitize format clean
+.PHONY: all build deps test demo bench goldens fixtures realdata check-sanitize fuzz format clean
 
 all: build
 
@@ -61,9 +61,23 @@ check-sanitize: deps
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) -E '^install/'
 
+# libFuzzer over every reader (fuzz/README.md): a clang build with ASan and UBSan of the fuzz
+# targets only (build-fuzz/), then each target for FUZZ_SECONDS, one after another, over its
+# corpus in build-fuzz/corpus/<target>/ (started from fuzz/seeds.txt's seeds and the regressions
+# in tests/fuzz/regressions/). FUZZ_TARGETS="bvh vec" picks some. Prints per target the inputs
+# run and the coverage; fails on any finding, printing the path of its input
+# (build-fuzz/findings/<target>/). `make test` replays the seeds and regressions (ctest fuzz/*).
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?=
+fuzz: deps
+	cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DSINEW_FUZZ=ON
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzzers
+	python3 scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
 # Every C++ file in the repository's style (.clang-format); ctest's format-check fails otherwise.
 format:
 	git ls-files '*.cpp' '*.h' | grep -v '^tests/data/' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD) $(SANITIZE_BUILD) demo
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(FUZZ_BUILD) demo
