@@ -1,6 +1,7 @@
 #include "tools/common/options.h"
 
 #include <charconv>
+#include <cmath>
 #include <iostream>
 #include <limits>
 
@@ -79,8 +80,17 @@ CLI::Validator positive() {
                    "a positive finite number", "POSITIVE");
 }
 
+// A bound as a person writes it: 100000 and 0.001, not 1e+05 and 1e-03.
+std::string bound_text(double value) {
+  const double size = std::abs(value);
+  if (size != 0 && (size < 1e-4 || size >= 1e15)) return format_double(value);
+  char text[64];
+  const auto end = std::to_chars(text, text + sizeof text, value, std::chars_format::fixed).ptr;
+  return std::string(text, end);
+}
+
 CLI::Validator within(double low, double high) {
-  const std::string from = format_double(low), to = format_double(high);
+  const std::string from = bound_text(low), to = bound_text(high);
   return finite_in(low, high, "a number from " + from + " to " + to, "[" + from + ", " + to + "]");
 }
 
@@ -218,8 +228,11 @@ CLI::Option* add_chains(CLI::App& app, std::vector<std::vector<std::string>>& ch
 }
 
 void add_hull_options(CLI::App& app, double& density, std::optional<int>& max_vertices) {
-  app.add_option("--density", density, "density of the bones' hulls, kg/m³ (bone: about 1900)")
-      ->check(positive());
+  // Bounded where no solid is (osmium, the densest, is 22,590 kg/m³): a density past it is a
+  // unit typed wrong, and gave absurd but finite masses (1e308: 1.7e307 kg).
+  app.add_option("--density", density,
+                 "density of the bones' hulls, kg/m³ (bone: about 1900; at most 100000)")
+      ->check(within(1e-3, 1e5));
   app.add_option("--max-vertices", max_vertices,
                  "hulls of at most N vertices that still enclose every input point (the exact hull "
                  "when it has no "
