@@ -133,9 +133,9 @@ class AnimationReader {
       if (node.skin < 0 || node.mesh < 0 || node.mesh >= static_cast<int>(model_.meshes.size()))
         continue;
       const std::string what = "node " + std::to_string(n);
-      const std::vector<int>& joints = model_.skins[static_cast<std::size_t>(node.skin)].joints;
       const std::vector<Eigen::Matrix4d> inverse_bind =
-          gltf_.inverse_bind_matrices(node.skin, what);
+          gltf_.inverse_bind_matrices(node.skin, what);  // checks the skin and its joints first
+      const std::vector<int>& joints = model_.skins[static_cast<std::size_t>(node.skin)].joints;
       std::map<int, std::vector<Eigen::Vector3d>> by_joint = gltf_.points_by_joint(node, what);
       for (std::size_t k = 0; k < joints.size(); ++k) {
         const int joint = joints[k];
