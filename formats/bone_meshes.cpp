@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "formats/bdy.h"
+#include "formats/fbx_meshes.h"
 #include "formats/gltf.h"
 #include "formats/obj.h"
 #include "formats/off.h"
@@ -50,6 +51,8 @@ std::vector<BoneMesh> parse_bone_meshes(const std::string& path, MeshFormat form
       return parse_gltf_meshes(path, bytes, format == MeshFormat::Glb,
                                folder.empty() ? "." : folder);
     }
+    case MeshFormat::Fbx:
+      break;  // read from its path, by assimp
   }
   throw Error({path, 0}, "internal: unknown mesh format");
 }
@@ -66,16 +69,20 @@ MeshFormat mesh_format_of(const std::string& path) {
   if (extension == ".stl") return MeshFormat::Stl;
   if (extension == ".gltf") return MeshFormat::Gltf;
   if (extension == ".glb") return MeshFormat::Glb;
+  if (extension == ".fbx") return MeshFormat::Fbx;
   std::string what = extension.empty() ? std::string("no file extension")
                                        : "unknown extension '" + extension + "'";
   throw Error({path, 0}, what + ": hull-gen reads " + kMeshExtensions);
 }
 
-double default_metres_per_unit(MeshFormat format) { return format == MeshFormat::Bdy ? 0.01 : 1.0; }
+double default_metres_per_unit(MeshFormat format) {
+  return format == MeshFormat::Bdy || format == MeshFormat::Fbx ? 0.01 : 1.0;
+}
 
 std::vector<BoneMesh> read_bone_meshes(const std::string& path,
                                        std::optional<double> metres_per_unit) {
   MeshFormat format = mesh_format_of(path);
+  if (format == MeshFormat::Fbx) return read_fbx_meshes(path, metres_per_unit);  // in its unit
   std::string bytes = read_text_file(path);
   std::string file_name = path == "-" ? "<stdin>" : path;  // as messages name it
   if (std::all_of(bytes.begin(), bytes.end(), [](unsigned char c) { return std::isspace(c); })) {

@@ -10,10 +10,10 @@
 
 namespace sinew {
 
-enum class MeshFormat { Bdy, Obj, Off, Ply, Stl, Gltf, Glb };
+enum class MeshFormat { Bdy, Obj, Off, Ply, Stl, Gltf, Glb, Fbx };
 
 // The extensions read_bone_meshes() knows, for help texts and messages.
-inline constexpr const char* kMeshExtensions = ".bdy, .obj, .off, .ply, .stl, .gltf, .glb";
+inline constexpr const char* kMeshExtensions = ".bdy, .obj, .off, .ply, .stl, .gltf, .glb, .fbx";
 
 // The format of `path` by its extension, in any case (".OBJ" = ".obj"); "-" (standard input)
 // is .bdy. Any other extension is a sinew::Error naming the file and the known ones.

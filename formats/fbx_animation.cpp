@@ -5,14 +5,8 @@
 #if SINEW_HAVE_ASSIMP
 #include <cctype>
 
-#include <assimp/config.h>
-#include <assimp/scene.h>
-#include <assimp/Importer.hpp>
-
-#include "formats/nesting_depth.h"
+#include "formats/fbx_scene.h"
 #include "formats/numbers.h"
-#include "formats/text_file.h"
-#include "lib/core/input_file.h"
 #include "lib/motion/keyframe_curves.h"
 #endif
 
@@ -24,14 +18,15 @@ namespace {
 
 class FbxReader {
  public:
-  FbxReader(const std::string& path, const aiScene& scene) : path_(path), scene_(scene) {}
+  explicit FbxReader(const FbxScene& fbx)
+      : path_(fbx.path()), scene_(fbx.scene()), units_per_metre_(fbx.units_per_metre()) {}
 
   SkeletonClip read(const std::string& animation, double sample_rate) {
     if (!(sample_rate > 0)) fail("the sample rate must be positive");
     SkeletonClip clip;
     clip.source = path_;
     clip.frame_time = 1 / sample_rate;
-    clip.units_per_metre = declared_units_per_metre();
+    clip.units_per_metre = units_per_metre_;
     std::vector<JointPose> rest;
     add_nodes(scene_.mRootNode, -1, clip, rest);
     clip.rest = rest;
@@ -66,21 +61,6 @@ class FbxReader {
       names += (i ? ", " : "") + std::to_string(i) + " '" + animation.mName.C_Str() + "'";
     }
     fail("no animation '" + wanted + "'; the animations are: " + names);
-  }
-
-  // FBX's UnitScaleFactor is centimetres per file unit.
-  std::optional<double> declared_units_per_metre() const {
-    if (!scene_.mMetaData) return std::nullopt;
-    float as_float = 0;
-    double factor = 0;
-    if (scene_.mMetaData->Get("UnitScaleFactor", as_float)) {
-      factor = as_float;
-    } else if (!scene_.mMetaData->Get("UnitScaleFactor", factor)) {
-      return std::nullopt;
-    }
-    if (!(factor > 0) || !std::isfinite(factor))
-      fail("UnitScaleFactor " + format_double(factor) + " is not a length unit");
-    return 100 / factor;
   }
 
   void add_nodes(const aiNode* node, int parent, SkeletonClip& clip,
@@ -154,50 +134,8 @@ class FbxReader {
 
   std::string path_;
   const aiScene& scene_;
+  std::optional<double> units_per_metre_;
 };
-
-// An ASCII FBX nested deeper than assimp's recursive parser can take, or with numbers that
-// are not finite (nan, inf), which that parser reads as 0: found here first, at their line. A
-// binary FBX's numbers reach the reader as they are.
-void check_ascii_fbx(const std::string& path) {
-  const std::string text = read_text_file(path);
-  if (text.rfind("Kaydara FBX Binary", 0) == 0) return;
-  int line = 1, depth = 0;
-  bool quoted = false, comment = false;
-  std::string word;
-  auto check_word = [&] {
-    std::string lower;
-    for (char c : word) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    word.clear();
-    if (!lower.empty() && (lower[0] == '-' || lower[0] == '+')) lower.erase(0, 1);
-    if (lower == "nan" || lower == "inf" || lower == "infinity" ||
-        lower.find("#inf") != std::string::npos || lower.find("#qnan") != std::string::npos ||
-        lower.find("#ind") != std::string::npos) {
-      throw Error({path, line}, "'" + lower + "' is not a finite number");
-    }
-  };
-  for (const char c : text) {
-    if (c == '\n') {
-      check_word();
-      ++line;
-      comment = quoted = false;
-      continue;
-    }
-    if (comment || (quoted && c != '"')) continue;
-    if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ';' || std::isspace(static_cast<unsigned char>(c)) || c == ',' || c == ':' ||
-               c == '{' || c == '}' || c == '*') {
-      check_word();
-      comment = c == ';';
-      if (c == '{' && ++depth > kMaxNesting) fail_nesting(path, line);  // assimp's parser recurses
-      if (c == '}') --depth;
-    } else {
-      word += c;
-    }
-  }
-  check_word();
-}
 
 }  // namespace
 
@@ -205,19 +143,8 @@ bool can_read_fbx() { return true; }
 
 SkeletonClip read_fbx_animation(const std::string& path, const std::string& animation,
                                 double sample_rate) {
-  Assimp::Importer importer;
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS,
-                           false);  // fold pivots into the nodes
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_ANIMATIONS, true);
-  check_input_file(path);
-  check_ascii_fbx(path);
-  const aiScene* scene = importer.ReadFile(path, 0);
-  if (!scene || !scene->mRootNode) {
-    std::string error = importer.GetErrorString();
-    throw Error({path, 0}, "not a readable FBX file: " +
-                               (error.empty() ? std::string("unknown error") : error));
-  }
-  return FbxReader(path, *scene).read(animation, sample_rate);
+  const FbxScene fbx(path);
+  return FbxReader(fbx).read(animation, sample_rate);
 }
 
 #else

@@ -16,11 +16,12 @@ TEST_CASE("bone meshes: the reader is picked by the extension, in any case") {
   CHECK(mesh_format_of("x.stl") == MeshFormat::Stl);
   CHECK(mesh_format_of("hand.gltf") == MeshFormat::Gltf);
   CHECK(mesh_format_of("hand.glb") == MeshFormat::Glb);
-  CHECK(error_text([] { mesh_format_of("bones.fbx"); }) ==
-        "bones.fbx: unknown extension '.fbx': hull-gen reads .bdy, .obj, .off, .ply, .stl, .gltf, "
-        ".glb");
+  CHECK(mesh_format_of("rig.FBX") == MeshFormat::Fbx);
+  CHECK(error_text([] { mesh_format_of("bones.dae"); }) ==
+        "bones.dae: unknown extension '.dae': hull-gen reads .bdy, .obj, .off, .ply, .stl, .gltf, "
+        ".glb, .fbx");
   CHECK(error_text([] { mesh_format_of("bones"); }) ==
-        "bones: no file extension: hull-gen reads .bdy, .obj, .off, .ply, .stl, .gltf, .glb");
+        "bones: no file extension: hull-gen reads .bdy, .obj, .off, .ply, .stl, .gltf, .glb, .fbx");
 }
 
 TEST_CASE("bone meshes: .bdy is in centimetres, the others in metres, unless told") {
@@ -47,5 +48,6 @@ TEST_CASE("bone meshes: a missing or empty file is an error naming it") {
   CHECK_THAT(error_text([] { read_bone_meshes("/nonexistent/bone.stl", std::nullopt); }),
              Catch::StartsWith("/nonexistent/bone.stl: cannot open: "));
   CHECK(error_text([] { read_bone_meshes("/dev/null", std::nullopt); }) ==
-        "/dev/null: no file extension: hull-gen reads .bdy, .obj, .off, .ply, .stl, .gltf, .glb");
+        "/dev/null: no file extension: hull-gen reads .bdy, .obj, .off, .ply, .stl, .gltf, .glb, "
+        ".fbx");
 }

@@ -26,8 +26,9 @@ void Configure(CLI::App& app, Args& args) {
           "inputs", r.inputs,
           std::string("bone meshes, by extension: ") + sinew::kMeshExtensions +
               ". .bdy: one bone per OBJECT, named by NAME ('-': a .bdy on standard input); "
-              ".obj/.off/.ply/.stl: one bone named after the file; .gltf/.glb: one bone per node "
-              "with a mesh, named after the node, in world space"))
+              ".obj/.off/.ply/.stl: one bone named after the file; .gltf/.glb/.fbx: one bone per "
+              "node with a mesh, named after the node, in world space, and a skinned mesh one "
+              "per joint (the vertices it weighs most), named after the joint"))
       ->required();
   args.files
       .output(app.add_option("-o,--output", r.output,

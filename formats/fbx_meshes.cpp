@@ -1,0 +1,114 @@
+#include "formats/fbx_meshes.h"
+
+#include <map>
+
+#include <Eigen/Geometry>
+
+#include "lib/core/error.h"
+
+#if SINEW_HAVE_ASSIMP
+#include "formats/fbx_scene.h"
+#endif
+
+namespace sinew {
+
+#if SINEW_HAVE_ASSIMP
+
+namespace {
+
+Eigen::Affine3d affine(const aiMatrix4x4& m) {
+  Eigen::Affine3d X;
+  X.matrix() << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2,
+      m.d3, m.d4;
+  return X;
+}
+
+class MeshReader {
+ public:
+  MeshReader(const aiScene& scene, const std::string& path, double scale)
+      : scene_(scene), path_(path), scale_(scale) {}
+
+  std::vector<BoneMesh> read() {
+    add_node(*scene_.mRootNode, Eigen::Affine3d::Identity());
+    std::vector<BoneMesh> meshes;
+    for (const std::string& name : order_) {
+      BoneMesh& mesh = by_name_.at(name);
+      if (mesh.points.size() >= 4) meshes.push_back(std::move(mesh));
+    }
+    if (meshes.empty()) throw Error({path_, 0}, "no mesh with four vertices to make a hull of");
+    return meshes;
+  }
+
+ private:
+  void add_node(const aiNode& node, const Eigen::Affine3d& X_WP) {
+    const Eigen::Affine3d X_WN = X_WP * affine(node.mTransformation);
+    for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+      const aiMesh& mesh = *scene_.mMeshes[node.mMeshes[k]];
+      if (mesh.HasBones()) {
+        add_skinned(mesh, X_WN);
+      } else {
+        for (unsigned v = 0; v < mesh.mNumVertices; ++v) add_point(node.mName.C_Str(), X_WN, mesh.mVertices[v]);
+      }
+    }
+    for (unsigned c = 0; c < node.mNumChildren; ++c) add_node(*node.mChildren[c], X_WN);
+  }
+
+  // Each vertex to the bone that weighs it most (of equal weights the first bone).
+  void add_skinned(const aiMesh& mesh, const Eigen::Affine3d& X_WN) {
+    std::vector<float> best(mesh.mNumVertices, 0);
+    std::vector<int> bone_of(mesh.mNumVertices, -1);
+    for (unsigned b = 0; b < mesh.mNumBones; ++b) {
+      const aiBone& bone = *mesh.mBones[b];
+      for (unsigned w = 0; w < bone.mNumWeights; ++w) {
+        const aiVertexWeight& weight = bone.mWeights[w];
+        if (weight.mVertexId < mesh.mNumVertices && weight.mWeight > best[weight.mVertexId]) {
+          best[weight.mVertexId] = weight.mWeight;
+          bone_of[weight.mVertexId] = static_cast<int>(b);
+        }
+      }
+    }
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      if (bone_of[v] >= 0)
+        add_point(mesh.mBones[bone_of[v]]->mName.C_Str(), X_WN, mesh.mVertices[v]);
+    }
+  }
+
+  void add_point(const std::string& name, const Eigen::Affine3d& X_WN, const aiVector3D& p) {
+    auto [it, added] = by_name_.try_emplace(name);
+    if (added) {
+      order_.push_back(name);
+      it->second.name = name;
+      it->second.source = {path_, 0};
+    }
+    const Eigen::Vector3d p_W = X_WN * Eigen::Vector3d(p.x, p.y, p.z);
+    if (!p_W.allFinite()) throw Error({path_, 0}, "mesh '" + name + "': a vertex is not finite");
+    it->second.points.push_back(scale_ * p_W);
+  }
+
+  const aiScene& scene_;
+  std::string path_;
+  double scale_;
+  std::map<std::string, BoneMesh> by_name_;
+  std::vector<std::string> order_;  // first seen first
+};
+
+}  // namespace
+
+std::vector<BoneMesh> read_fbx_meshes(const std::string& path,
+                                      std::optional<double> metres_per_unit) {
+  const FbxScene fbx(path);
+  const double scale =
+      metres_per_unit ? *metres_per_unit : 1 / fbx.units_per_metre().value_or(100);
+  return MeshReader(fbx.scene(), path, scale).read();
+}
+
+#else
+
+std::vector<BoneMesh> read_fbx_meshes(const std::string& path, std::optional<double>) {
+  throw Error({path, 0},
+              "this sinew was built without assimp, which it reads FBX with (install libassimp-dev)");
+}
+
+#endif
+
+}  // namespace sinew

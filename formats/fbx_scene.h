@@ -1,0 +1,35 @@
+#pragma once
+// An FBX file loaded through assimp, as sinew's FBX readers share it (the animation,
+// formats/fbx_animation.h; the meshes, formats/fbx_meshes.h): the checks before assimp sees
+// the file (an empty file, an ASCII FBX nested too deep or holding non-numbers), assimp's
+// import with pivots folded into the nodes, and the unit the file declares. Only built with
+// assimp (SINEW_HAVE_ASSIMP).
+
+#include <optional>
+#include <string>
+
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+namespace sinew {
+
+class FbxScene {
+ public:
+  // Loads `path`; an unreadable or malformed file is a sinew::Error naming it.
+  explicit FbxScene(const std::string& path);
+  FbxScene(const FbxScene&) = delete;
+  FbxScene& operator=(const FbxScene&) = delete;
+
+  const aiScene& scene() const { return *scene_; }
+  const std::string& path() const { return path_; }
+  // How many file units make a metre, from FBX's UnitScaleFactor (centimetres per unit);
+  // unset where the file gives none. A factor that is no length is an Error.
+  std::optional<double> units_per_metre() const;
+
+ private:
+  std::string path_;
+  Assimp::Importer importer_;
+  const aiScene* scene_ = nullptr;
+};
+
+}  // namespace sinew
