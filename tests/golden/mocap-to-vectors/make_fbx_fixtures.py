@@ -10,7 +10,8 @@ animation stacks, each one second long:
   "bend": Mid's Lcl Rotation z keyed 0, 45, 90 degrees at 0, 0.5, 1 s;
   "lift": Base's Lcl Translation y keyed 0, 10 cm at 0, 1 s.
 Written as fbx-animation/chain.fbx and fbx-second-animation/chain.fbx, with a copy for the
-unknown-animation error case.
+unknown-animation error case, a cut one for the broken-file case, and one whose Base has a
+property of type KTime, on which assimp 5.2 aborts (error-fbx-model-property: refused first).
 """
 
 import os
@@ -132,6 +133,10 @@ def main():
     os.makedirs(os.path.join(HERE, "error-fbx-broken"), exist_ok=True)
     with open(os.path.join(HERE, "error-fbx-broken", "chain.fbx"), "w") as out:
         out.write(text[: text.index("Connections")] + "Connections:  {\n\tC: \"OO\",\n")
+    base = text.index("Properties70:  {", text.index('"Model::Base"')) + len("Properties70:  {")
+    os.makedirs(os.path.join(HERE, "error-fbx-model-property"), exist_ok=True)
+    with open(os.path.join(HERE, "error-fbx-model-property", "chain.fbx"), "w") as out:
+        out.write(text[:base] + f'\n\t\t\tP: "Stop", "KTime", "Time", "",{TICKS}' + text[base:])
 
 
 if __name__ == "__main__":
