@@ -47,7 +47,8 @@ class MeshReader {
       if (mesh.HasBones()) {
         add_skinned(mesh, X_WN);
       } else {
-        for (unsigned v = 0; v < mesh.mNumVertices; ++v) add_point(node.mName.C_Str(), X_WN, mesh.mVertices[v]);
+        for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+          add_point(node.mName.C_Str(), X_WN, mesh.mVertices[v]);
       }
     }
     for (unsigned c = 0; c < node.mNumChildren; ++c) add_node(*node.mChildren[c], X_WN);
@@ -97,16 +98,16 @@ class MeshReader {
 std::vector<BoneMesh> read_fbx_meshes(const std::string& path,
                                       std::optional<double> metres_per_unit) {
   const FbxScene fbx(path);
-  const double scale =
-      metres_per_unit ? *metres_per_unit : 1 / fbx.units_per_metre().value_or(100);
+  const double scale = metres_per_unit ? *metres_per_unit : 1 / fbx.units_per_metre().value_or(100);
   return MeshReader(fbx.scene(), path, scale).read();
 }
 
 #else
 
 std::vector<BoneMesh> read_fbx_meshes(const std::string& path, std::optional<double>) {
-  throw Error({path, 0},
-              "this sinew was built without assimp, which it reads FBX with (install libassimp-dev)");
+  throw Error(
+      {path, 0},
+      "this sinew was built without assimp, which it reads FBX with (install libassimp-dev)");
 }
 
 #endif
