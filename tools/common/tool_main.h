@@ -82,7 +82,7 @@ inline int usage_error(const std::string& tool, const std::string& message) {
 // group below it.
 inline bool names_valued_option(const CLI::App& app, const std::string& word) {
   const CLI::Option* option = app.get_option_no_throw(word);
-  if (option != nullptr && option->get_type_size_max() > 0) return true;
+  if (option != nullptr && option->get_items_expected_max() > 0) return true;  // not a flag
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
     if (names_valued_option(*sub, word)) return true;
   }
