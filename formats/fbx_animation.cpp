@@ -3,8 +3,12 @@
 #include "lib/core/error.h"
 
 #if SINEW_HAVE_ASSIMP
+#include <algorithm>
 #include <cctype>
+#include <map>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <assimp/config.h>
@@ -154,6 +158,52 @@ class FbxReader {
   const aiScene& scene_;
 };
 
+// Fails where `parents` (per object, its parents and the lines that connect them) make an object
+// its own ancestor, or an ancestor chain longer than kMaxNesting: walked without recursion, each
+// object's depth (its longest chain of parents) found once.
+void check_connection_depth(
+    const std::string& path,
+    const std::map<std::string, std::vector<std::pair<std::string, int>>>& parents) {
+  std::map<std::string, int> depth;  // -1: on the path being walked
+  for (const auto& start : parents) {
+    if (depth.count(start.first)) continue;
+    std::vector<std::pair<std::string, std::size_t>> path_down{{start.first, 0}};
+    depth[start.first] = -1;
+    while (!path_down.empty()) {
+      auto& [object, next] = path_down.back();
+      const auto found = parents.find(object);
+      if (found != parents.end() && next < found->second.size()) {
+        const auto [parent, line] = found->second[next++];
+        const auto known = depth.find(parent);
+        if (known != depth.end() && known->second < 0) {
+          throw Error({path, line}, "the connections make object " + parent + " its own ancestor");
+        }
+        if (known == depth.end()) {
+          depth[parent] = -1;
+          path_down.emplace_back(parent, 0);
+          if (static_cast<int>(path_down.size()) > kMaxNesting) {
+            throw Error({path, line}, "the connections nest objects deeper than " +
+                                          std::to_string(kMaxNesting) + " levels");
+          }
+        }
+        continue;
+      }
+      int deepest = 0;
+      if (found != parents.end()) {
+        for (const auto& [parent, line] : found->second)
+          deepest = std::max(deepest, depth[parent] + 1);
+      }
+      if (deepest > kMaxNesting) {
+        throw Error(
+            {path, found->second.front().second},
+            "the connections nest objects deeper than " + std::to_string(kMaxNesting) + " levels");
+      }
+      depth[object] = deepest;
+      path_down.pop_back();
+    }
+  }
+}
+
 // Whether a property of `type` on a Model makes assimp 5.2 abort: it copies a model's properties
 // that it did not read into the node's metadata, and ai_asserts (an abort in Debian's build) on
 // those of a type its metadata cannot hold (found by fuzz/fbx_animation.cpp).
@@ -176,7 +226,12 @@ void check_ascii_fbx(const std::string& path) {
   std::vector<std::string> scopes;
   std::string key;
   int key_line = 0;
-  std::vector<std::string> strings;
+  std::vector<std::string> strings, words;
+  // The models (their ids), and their parents by the connections ("C: "OO", child, parent",
+  // with the line): assimp's converter walks the models' tree recursively, so a cycle in it (a
+  // model its own ancestor) or a chain of more than kMaxNesting models overflows its stack.
+  std::set<std::string> models;
+  std::vector<std::tuple<std::string, std::string, int>> connections;
   auto check_element = [&] {
     const std::size_t n = scopes.size();
     if ((key == "P" || key == "Property") && strings.size() >= 2 && n >= 2 &&
@@ -185,12 +240,20 @@ void check_ascii_fbx(const std::string& path) {
       throw Error({path, key_line}, "model property '" + strings[0] + "' is of type " + strings[1] +
                                         ", which assimp 5.2 cannot read on a model");
     }
+    if (key == "Model" && n >= 1 && scopes[n - 1] == "Objects" && !words.empty())
+      models.insert(words[0]);
+    if (key == "C" && n >= 1 && scopes[n - 1] == "Connections" && !strings.empty() &&
+        strings[0] == "OO" && words.size() >= 2) {
+      connections.emplace_back(words[0], words[1], key_line);
+    }
     key.clear();
     strings.clear();
+    words.clear();
   };
   auto check_word = [&] {
     std::string lower;
     for (char c : word) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!word.empty()) words.push_back(word);
     word.clear();
     if (!lower.empty() && (lower[0] == '-' || lower[0] == '+')) lower.erase(0, 1);
     if (lower == "nan" || lower == "inf" || lower == "infinity" ||
@@ -222,6 +285,7 @@ void check_ascii_fbx(const std::string& path) {
         check_element();
         key = next;
         key_line = line;
+        word.clear();
       }
       check_word();
       comment = c == ';';
@@ -242,6 +306,11 @@ void check_ascii_fbx(const std::string& path) {
   }
   check_word();
   check_element();
+  std::map<std::string, std::vector<std::pair<std::string, int>>> parents;
+  for (const auto& [child, parent, at] : connections) {
+    if (models.count(child) && models.count(parent)) parents[child].emplace_back(parent, at);
+  }
+  check_connection_depth(path, parents);
 }
 
 }  // namespace

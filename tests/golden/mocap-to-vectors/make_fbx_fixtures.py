@@ -11,7 +11,9 @@ animation stacks, each one second long:
   "lift": Base's Lcl Translation y keyed 0, 10 cm at 0, 1 s.
 Written as fbx-animation/chain.fbx and fbx-second-animation/chain.fbx, with a copy for the
 unknown-animation error case, a cut one for the broken-file case, and one whose Base has a
-property of type KTime, on which assimp 5.2 aborts (error-fbx-model-property: refused first).
+property of type KTime, on which assimp 5.2 aborts (error-fbx-model-property), and one whose Mid
+is connected to itself, on which assimp's converter recurses until its stack overflows
+(error-fbx-connection-cycle): both refused before assimp reads them.
 """
 
 import os
@@ -137,6 +139,9 @@ def main():
     os.makedirs(os.path.join(HERE, "error-fbx-model-property"), exist_ok=True)
     with open(os.path.join(HERE, "error-fbx-model-property", "chain.fbx"), "w") as out:
         out.write(text[:base] + f'\n\t\t\tP: "Stop", "KTime", "Time", "",{TICKS}' + text[base:])
+    os.makedirs(os.path.join(HERE, "error-fbx-connection-cycle"), exist_ok=True)
+    with open(os.path.join(HERE, "error-fbx-connection-cycle", "chain.fbx"), "w") as out:
+        out.write(text.replace('\tC: "OO",2003,2002\n', '\tC: "OO",2003,2002\n\tC: "OO",2002,2002\n'))
 
 
 if __name__ == "__main__":
