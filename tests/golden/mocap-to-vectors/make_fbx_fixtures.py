@@ -11,8 +11,10 @@ animation stacks, each one second long:
   "lift": Base's Lcl Translation y keyed 0, 10 cm at 0, 1 s.
 Written as fbx-animation/chain.fbx and fbx-second-animation/chain.fbx, with a copy for the
 unknown-animation error case, a cut one for the broken-file case, one whose Base has a
-property of type KTime, on which assimp 5.2 aborts (error-fbx-model-property: refused first),
-and fbx-rest-pose/chain.fbx, the same chain without the stacks.
+property of type KTime, on which assimp 5.2 aborts (error-fbx-model-property), one whose Mid
+is connected to itself, on which assimp's converter recurses until its stack overflows
+(error-fbx-connection-cycle): both refused before assimp reads them; and
+fbx-rest-pose/chain.fbx, the same chain without the stacks.
 """
 
 import os
@@ -142,6 +144,9 @@ def main():
     os.makedirs(os.path.join(HERE, "error-fbx-model-property"), exist_ok=True)
     with open(os.path.join(HERE, "error-fbx-model-property", "chain.fbx"), "w") as out:
         out.write(text[:base] + f'\n\t\t\tP: "Stop", "KTime", "Time", "",{TICKS}' + text[base:])
+    os.makedirs(os.path.join(HERE, "error-fbx-connection-cycle"), exist_ok=True)
+    with open(os.path.join(HERE, "error-fbx-connection-cycle", "chain.fbx"), "w") as out:
+        out.write(text.replace('\tC: "OO",2003,2002\n', '\tC: "OO",2003,2002\n\tC: "OO",2002,2002\n'))
 
 
 if __name__ == "__main__":
