@@ -99,14 +99,17 @@ inline void prepare_app(CLI::App& app, const std::string& name) {
 // Parses the command line into `app`'s options: CLI::ParseError (CLI::Success for --help and
 // --version) or UsageError. An empty word is refused unless it is the value of the option
 // before it: CLI11 2.1 takes an empty word where it looks for a subcommand as the name of an
-// option group (whose name is empty) and loops for ever (`simulate RIG '' --noise 1`; found by
-// fuzz/options.cpp).
+// option group (whose name is empty) and loops for ever (`simulate RIG '' --noise 1`, and after a
+// flag or after `--`, where every word is a positional; found by fuzz/options.cpp).
 inline void parse_command_line(CLI::App& app, int argc, char** argv) {
+  bool positionals_only = false;  // after "--", every word is a positional
   for (int i = 1; i < argc; ++i) {
-    if (argv[i][0] == '\0' && (i == 1 || !names_valued_option(app, argv[i - 1]))) {
+    if (argv[i][0] == '\0' &&
+        (positionals_only || i == 1 || !names_valued_option(app, argv[i - 1]))) {
       throw UsageError("argument " + std::to_string(i) +
                        " is empty: an empty word can only be the value of an option");
     }
+    if (std::string(argv[i]) == "--") positionals_only = true;
   }
   app.parse(argc, argv);
 }
