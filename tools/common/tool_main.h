@@ -78,17 +78,6 @@ inline int usage_error(const std::string& tool, const std::string& message) {
   return 2;
 }
 
-// Whether `word` names an option that takes a value, of `app` or of a subcommand or option
-// group below it.
-inline bool names_valued_option(const CLI::App& app, const std::string& word) {
-  const CLI::Option* option = app.get_option_no_throw(word);
-  if (option != nullptr && option->get_items_expected_max() > 0) return true;  // not a flag
-  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-    if (names_valued_option(*sub, word)) return true;
-  }
-  return false;
-}
-
 // A tool's App as run_tool() parses with: sinew's help layout, defaults shown, --version.
 inline void prepare_app(CLI::App& app, const std::string& name) {
   app.formatter(std::make_shared<HelpFormatter>());
@@ -97,19 +86,16 @@ inline void prepare_app(CLI::App& app, const std::string& name) {
 }
 
 // Parses the command line into `app`'s options: CLI::ParseError (CLI::Success for --help and
-// --version) or UsageError. An empty word is refused unless it is the value of the option
-// before it: CLI11 2.1 takes an empty word where it looks for a subcommand as the name of an
-// option group (whose name is empty) and loops for ever (`simulate RIG '' --noise 1`, and after a
-// flag or after `--`, where every word is a positional; found by fuzz/options.cpp).
+// --version) or UsageError. An empty word is refused (an empty value is written --name=):
+// CLI11 2.1 takes an empty word it does not read as an option's value for the name of an option
+// group (whose name is empty) and loops for ever (`simulate RIG '' --noise 1`, after a flag,
+// after `--`, after an option left without its value; found by fuzz/options.cpp).
 inline void parse_command_line(CLI::App& app, int argc, char** argv) {
-  bool positionals_only = false;  // after "--", every word is a positional
   for (int i = 1; i < argc; ++i) {
-    if (argv[i][0] == '\0' &&
-        (positionals_only || i == 1 || !names_valued_option(app, argv[i - 1]))) {
+    if (argv[i][0] == '\0') {
       throw UsageError("argument " + std::to_string(i) +
-                       " is empty: an empty word can only be the value of an option");
+                       " is empty: an empty value is written --name=");
     }
-    if (std::string(argv[i]) == "--") positionals_only = true;
   }
   app.parse(argc, argv);
 }
