@@ -114,15 +114,20 @@ Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options,
                      clip.frames.begin() + static_cast<std::ptrdiff_t>(end));
   if (options.frame_rate) kept = resample(kept, 1 / *options.frame_rate);
 
-  // points[f][c]: chain c's points at frame f, in metres.
+  // points[f][c]: chain c's points at frame f, in metres; R_WR[f][c] its root frame, the root
+  // joint's turn from the rest pose, in W (formats/vec.md). The merge below drops points, never
+  // a chain's root, so the root frames can be taken first.
+  const std::vector<Eigen::Matrix3d> R_WJ_rest = rest_orientations(kept);
   std::vector<std::vector<std::vector<Eigen::Vector3d>>> points(kept.frames.size());
-  std::vector<std::vector<Eigen::Affine3d>> X_WJ(kept.frames.size());
+  std::vector<std::vector<Eigen::Matrix3d>> R_WR(kept.frames.size());
   for (std::size_t f = 0; f < kept.frames.size(); ++f) {
-    X_WJ[f] = world_transforms(kept, f);
+    const std::vector<Eigen::Affine3d> X_WJ = world_transforms(kept, f);
     for (const ResolvedChain& chain : chains) {
       points[f].emplace_back();
       for (int joint : chain.joints)
-        points[f].back().push_back(X_WJ[f][joint].translation() / options.units_per_metre);
+        points[f].back().push_back(X_WJ[joint].translation() / options.units_per_metre);
+      const int root = chain.joints.front();
+      R_WR[f].push_back(X_WJ[root].rotation() * R_WJ_rest[root].transpose());
     }
   }
   for (std::size_t c = 0; c < chains.size(); ++c)
@@ -130,16 +135,12 @@ Motion mocap_to_vectors(const SkeletonClip& clip, const MocapOptions& options,
 
   Motion motion;
   motion.frame_time = kept.frame_time;
-  const std::vector<Eigen::Matrix3d> R_WJ_rest = rest_orientations(kept);
   for (std::size_t f = 0; f < kept.frames.size(); ++f) {
     MotionFrame frame;
     frame.number = static_cast<long long>(f) + 1;
     for (std::size_t c = 0; c < chains.size(); ++c) {
-      // The root frame: the root joint's turn from the rest pose, in W (formats/vec.md).
-      const int root = chains[c].joints.front();
-      frame.chains.push_back(
-          frame_chain(static_cast<int>(c), frame.number, points[f][c], chains[c].names,
-                      X_WJ[f][root].rotation() * R_WJ_rest[root].transpose(), clip.source));
+      frame.chains.push_back(frame_chain(static_cast<int>(c), frame.number, points[f][c],
+                                         chains[c].names, R_WR[f][c], clip.source));
     }
     motion.frames.push_back(std::move(frame));
   }
