@@ -69,6 +69,8 @@ std::vector<Eigen::Vector3d> primitive_points(const mjModel* m, int g) {
                           std::cos(polar));
     }
   }
+  // The equator's z is cos(π/2), 6e-17, not 0.
+  auto on_equator = [](const Eigen::Vector3d& p) { return std::abs(p.z()) < 1e-12; };
   std::vector<Eigen::Vector3d> points;
   switch (m->geom_type[g]) {
     case mjGEOM_SPHERE:
@@ -77,15 +79,15 @@ std::vector<Eigen::Vector3d> primitive_points(const mjModel* m, int g) {
     case mjGEOM_ELLIPSOID:
       for (const Eigen::Vector3d& p : sphere) points.push_back(p.cwiseProduct(size));
       break;
-    case mjGEOM_CAPSULE:
+    case mjGEOM_CAPSULE:  // the equator ring at both ends of the cylindrical part
       for (const Eigen::Vector3d& p : sphere) {
         points.push_back(size[0] * p + Eigen::Vector3d(0, 0, p.z() >= 0 ? size[1] : -size[1]));
-        if (p.z() == 0) points.push_back(size[0] * p - Eigen::Vector3d(0, 0, size[1]));
+        if (on_equator(p)) points.push_back(size[0] * p - Eigen::Vector3d(0, 0, size[1]));
       }
       break;
     case mjGEOM_CYLINDER:
       for (const Eigen::Vector3d& p : sphere) {
-        if (std::abs(p.z()) > 1e-12) continue;
+        if (!on_equator(p)) continue;
         for (double z : {-size[1], size[1]})
           points.emplace_back(size[0] * p.x(), size[0] * p.y(), z);
       }
