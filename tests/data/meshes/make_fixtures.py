@@ -20,6 +20,14 @@ buffer (the .glb: a BIN chunk), an interleaved (strided) accessor and a sparse o
                     the origin and those three points)
   node 2 "Empty":   no mesh (not a bone)
 
+skinned.fbx: an ASCII FBX 7.4 (centimetres: UnitScaleFactor 1) with a chain of limb nodes Base ->
+Mid (10 cm along x) -> Tip (5 cm further), one mesh skinned to them and one rigid mesh:
+  "Skin" (a Model of its own at the origin): two boxes, y and z in [-1, 1], x in [0, 10] and
+                    [10, 15]; the first box's corners weigh Base 1, except those at x = 10, which
+                    weigh Base 0.6 and Mid 0.4; the second box's weigh Mid 1 (Tip weighs none)
+  "Nail":           child of Tip at x = 2 cm, unskinned: the 4 points of TETRA in cm
+So the bones are Base (the first box), Mid (the second) and Nail (in its node's frame: x + 17 cm).
+
 pebble.obj: 300 points on a bumpy, elongated closed surface (about 40 x 10 x 8, meant as mm),
 irregular enough that no two candidate planes of hull-gen --max-vertices tie.
 """
@@ -161,6 +169,78 @@ def gltf():
     write("nodes.glb", struct.pack("<4sII", b"glTF", 2, 12 + len(chunks)) + chunks)
 
 
+def fbx_matrix(translation):
+    x, y, z = translation
+    return ",".join(str(v) for v in (1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, y, z, 1))
+
+
+def fbx_array(name, values):
+    return f"\t\t{name}: *{len(values)} {{\n\t\t\ta: {','.join(str(v) for v in values)}\n\t\t}}\n"
+
+
+def fbx_model(uid, name, kind, translation):
+    x, y, z = translation
+    return f'''\tModel: {uid}, "Model::{name}", "{kind}" {{
+\t\tVersion: 232
+\t\tProperties70:  {{
+\t\t\tP: "Lcl Translation", "Lcl Translation", "", "A",{x},{y},{z}
+\t\t}}
+\t}}
+'''
+
+
+def fbx_geometry(uid, points, polygons):
+    """A Mesh geometry: the last index of each polygon written as -(index + 1), as FBX does."""
+    indices = [i if k < len(p) - 1 else -i - 1 for p in polygons for k, i in enumerate(p)]
+    return (f'\tGeometry: {uid}, "Geometry::", "Mesh" {{\n'
+            + fbx_array("Vertices", [c for p in points for c in p])
+            + fbx_array("PolygonVertexIndex", indices) + "\t\tGeometryVersion: 124\n\t}\n")
+
+
+def fbx_cluster(uid, bone, weights, bone_at):
+    """A skin cluster: the vertices `weights` {index: weight} bound to `bone`."""
+    return (f'\tDeformer: {uid}, "SubDeformer::{bone}", "Cluster" {{\n\t\tVersion: 100\n'
+            + fbx_array("Indexes", list(weights)) + fbx_array("Weights", list(weights.values()))
+            + f"\t\tTransform: *16 {{\n\t\t\ta: {fbx_matrix((0, 0, 0))}\n\t\t}}\n"
+            + f"\t\tTransformLink: *16 {{\n\t\t\ta: {fbx_matrix(bone_at)}\n\t\t}}\n\t}}\n")
+
+
+def fbx():
+    box = lambda x0, x1: [(x, y, z) for x in (x0, x1) for y in (-1, 1) for z in (-1, 1)]
+    skin_points = box(0, 10) + box(10, 15)
+    quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+    skin_polygons = [q for offset in (0, 8) for q in [tuple(i + offset for i in q) for q in quads]]
+    tetra = [tuple(100 * c for c in p) for p in TETRA]
+    objects = (fbx_model(2001, "Base", "LimbNode", (0, 0, 0)) + fbx_model(2002, "Mid", "LimbNode", (10, 0, 0))
+               + fbx_model(2003, "Tip", "LimbNode", (5, 0, 0)) + fbx_model(2004, "Nail", "Mesh", (2, 0, 0))
+               + fbx_model(2005, "Skin", "Mesh", (0, 0, 0))
+               + fbx_geometry(1004, tetra, [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)])
+               + fbx_geometry(1005, skin_points, skin_polygons)
+               + '\tDeformer: 6000, "Deformer::", "Skin" {\n\t\tVersion: 101\n\t}\n'
+               + fbx_cluster(6001, "Base", {0: 1, 1: 1, 2: 1, 3: 1, 4: 0.6, 5: 0.6, 6: 0.6, 7: 0.6}, (0, 0, 0))
+               + fbx_cluster(6002, "Mid", {4: 0.4, 5: 0.4, 6: 0.4, 7: 0.4, **{i: 1 for i in range(8, 16)}},
+                             (10, 0, 0)))
+    links = [(2001, 0), (2002, 2001), (2003, 2002), (2004, 2003), (2005, 0), (1004, 2004), (1005, 2005),
+             (6000, 1005), (6001, 6000), (6002, 6000), (2001, 6001), (2002, 6002)]
+    write("skinned.fbx", f'''; FBX 7.4.0 project file
+; written by sinew's tests/data/meshes/make_fixtures.py
+FBXHeaderExtension:  {{
+\tFBXHeaderVersion: 1003
+\tFBXVersion: 7400
+\tCreator: "sinew make_fixtures.py"
+}}
+GlobalSettings:  {{
+\tVersion: 1000
+\tProperties70:  {{
+\t\tP: "UnitScaleFactor", "double", "Number", "",1
+\t}}
+}}
+Objects:  {{
+{objects}}}
+Connections:  {{
+''' + "".join(f'\tC: "OO",{child},{parent}\n' for child, parent in links) + "}\n")
+
+
 def pebble():
     state = 12345
 
@@ -186,4 +266,5 @@ if __name__ == "__main__":
     ply()
     stl()
     gltf()
+    fbx()
     pebble()
