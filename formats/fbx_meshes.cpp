@@ -1,5 +1,6 @@
 #include "formats/fbx_meshes.h"
 
+#include <algorithm>
 #include <map>
 
 #include <Eigen/Geometry>
@@ -33,6 +34,13 @@ class MeshReader {
     std::vector<BoneMesh> meshes;
     for (const std::string& name : order_) {
       BoneMesh& mesh = by_name_.at(name);
+      // In a fixed order: assimp's order of a skin's vertices follows where its objects lie in
+      // memory (it keys maps by pointers), and the hull's sums would round differently.
+      std::sort(mesh.points.begin(), mesh.points.end(),
+                [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+                  return std::lexicographical_compare(a.data(), a.data() + 3, b.data(),
+                                                      b.data() + 3);
+                });
       if (mesh.points.size() >= 4) meshes.push_back(std::move(mesh));
     }
     if (meshes.empty()) throw Error({path_, 0}, "no mesh with four vertices to make a hull of");

@@ -1,7 +1,7 @@
 #pragma once
 // An FBX file loaded through assimp, as sinew's FBX readers share it (the animation,
 // formats/fbx_animation.h; the meshes, formats/fbx_meshes.h): the checks before assimp sees
-// the file (an empty file, an ASCII FBX nested too deep or holding non-numbers), assimp's
+// the file (an empty file; formats/fbx_precheck.h: what would crash assimp), assimp's
 // import with pivots folded into the nodes, and the unit the file declares. Only built with
 // assimp (SINEW_HAVE_ASSIMP).
 

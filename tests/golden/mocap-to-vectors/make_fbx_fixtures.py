@@ -13,8 +13,11 @@ Written as fbx-animation/chain.fbx and fbx-second-animation/chain.fbx, with a co
 unknown-animation error case, a cut one for the broken-file case, one whose Base has a
 property of type KTime, on which assimp 5.2 aborts (error-fbx-model-property), one whose Mid
 is connected to itself, on which assimp's converter recurses until its stack overflows
-(error-fbx-connection-cycle): both refused before assimp reads them; and
-fbx-rest-pose/chain.fbx, the same chain without the stacks.
+(error-fbx-connection-cycle): both refused before assimp reads them;
+fbx-rest-pose/chain.fbx, the same chain without the stacks; and copies of the first, the
+KTime and the cycle files for the cases that write them as binary FBX before reading them
+(fbx-binary-animation, error-binary-fbx-model-property, error-binary-fbx-connection-cycle, with
+tests/data/fbx/fbx_to_binary.py).
 """
 
 import os
@@ -130,7 +133,7 @@ Connections:  {{
 
 def main():
     text = fbx()
-    for case in ("fbx-animation", "fbx-second-animation", "error-fbx-animation"):
+    for case in ("fbx-animation", "fbx-second-animation", "error-fbx-animation", "fbx-binary-animation"):
         os.makedirs(os.path.join(HERE, case), exist_ok=True)
         with open(os.path.join(HERE, case, "chain.fbx"), "w") as out:
             out.write(text)
@@ -141,12 +144,14 @@ def main():
     with open(os.path.join(HERE, "error-fbx-broken", "chain.fbx"), "w") as out:
         out.write(text[: text.index("Connections")] + "Connections:  {\n\tC: \"OO\",\n")
     base = text.index("Properties70:  {", text.index('"Model::Base"')) + len("Properties70:  {")
-    os.makedirs(os.path.join(HERE, "error-fbx-model-property"), exist_ok=True)
-    with open(os.path.join(HERE, "error-fbx-model-property", "chain.fbx"), "w") as out:
-        out.write(text[:base] + f'\n\t\t\tP: "Stop", "KTime", "Time", "",{TICKS}' + text[base:])
-    os.makedirs(os.path.join(HERE, "error-fbx-connection-cycle"), exist_ok=True)
-    with open(os.path.join(HERE, "error-fbx-connection-cycle", "chain.fbx"), "w") as out:
-        out.write(text.replace('\tC: "OO",2003,2002\n', '\tC: "OO",2003,2002\n\tC: "OO",2002,2002\n'))
+    for case in ("error-fbx-model-property", "error-binary-fbx-model-property"):
+        os.makedirs(os.path.join(HERE, case), exist_ok=True)
+        with open(os.path.join(HERE, case, "chain.fbx"), "w") as out:
+            out.write(text[:base] + f'\n\t\t\tP: "Stop", "KTime", "Time", "",{TICKS}' + text[base:])
+    for case in ("error-fbx-connection-cycle", "error-binary-fbx-connection-cycle"):
+        os.makedirs(os.path.join(HERE, case), exist_ok=True)
+        with open(os.path.join(HERE, case, "chain.fbx"), "w") as out:
+            out.write(text.replace('\tC: "OO",2003,2002\n', '\tC: "OO",2003,2002\n\tC: "OO",2002,2002\n'))
 
 
 if __name__ == "__main__":
