@@ -4,7 +4,9 @@
 
 #if SINEW_HAVE_ASSIMP
 #include <cctype>
+#include <map>
 
+#include "formats/end_sites.h"
 #include "formats/fbx_scene.h"
 #include "formats/numbers.h"
 #include "lib/motion/keyframe_curves.h"
@@ -21,7 +23,8 @@ class FbxReader {
   explicit FbxReader(const FbxScene& fbx)
       : path_(fbx.path()), scene_(fbx.scene()), units_per_metre_(fbx.units_per_metre()) {}
 
-  SkeletonClip read(const std::string& animation, double sample_rate) {
+  SkeletonClip read(const std::string& animation, double sample_rate,
+                    std::optional<double> tip_length) {
     if (!(sample_rate > 0)) fail("the sample rate must be positive");
     SkeletonClip clip;
     clip.source = path_;
@@ -29,6 +32,7 @@ class FbxReader {
     clip.units_per_metre = units_per_metre_;
     std::vector<JointPose> rest;
     add_nodes(scene_.mRootNode, -1, clip, rest);
+    add_end_sites(tip_length, clip, rest);
     clip.rest = rest;
     clip.frames.push_back(rest);
     if (scene_.mNumAnimations == 0 && animation.empty()) {  // a skeleton without motion
@@ -84,6 +88,48 @@ class FbxReader {
     rest.push_back(pose);
     for (unsigned c = 0; c < node->mNumChildren; ++c)
       add_nodes(node->mChildren[c], index, clip, rest);
+  }
+
+  // An End Site (formats/end_sites.h) for each leaf node that is a skin's bone (with
+  // `tip_length`, each leaf node): from the vertices it weighs most, in its bind frame by the
+  // bone's offset matrix; where no vertex follows it, on along the bone, from its parent's
+  // joint through its own (FBX has no bone axis of its own: Maya's is +x, Blender's +y).
+  void add_end_sites(std::optional<double> tip_length, SkeletonClip& clip,
+                     std::vector<JointPose>& rest) const {
+    const std::size_t joints = clip.joints.size();
+    std::vector<bool> leaf(joints, true);
+    for (const SkeletonJoint& joint : clip.joints) {
+      if (joint.parent >= 0) leaf[static_cast<std::size_t>(joint.parent)] = false;
+    }
+    std::map<int, std::vector<Eigen::Vector3d>> bind_points;  // of the leaves that are bones
+    for (unsigned m = 0; m < scene_.mNumMeshes; ++m) {
+      const aiMesh& mesh = *scene_.mMeshes[m];
+      const std::vector<int> bone_of = bone_of_vertices(mesh);
+      std::vector<int> joint_of(mesh.mNumBones, -1);
+      for (unsigned b = 0; b < mesh.mNumBones; ++b) {
+        const int joint = clip.find_joint(mesh.mBones[b]->mName.C_Str());
+        if (joint >= 0 && leaf[static_cast<std::size_t>(joint)]) {
+          joint_of[b] = joint;
+          bind_points[joint];  // a bone, with or without vertices
+        }
+      }
+      for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+        const int b = bone_of[v];
+        if (b < 0 || joint_of[b] < 0) continue;
+        const aiVector3D& p = mesh.mVertices[v];
+        bind_points[joint_of[b]].push_back(to_affine(mesh.mBones[b]->mOffsetMatrix) *
+                                           Eigen::Vector3d(p.x, p.y, p.z));
+      }
+    }
+    for (std::size_t j = 0; j < joints; ++j) {
+      const auto bone = bind_points.find(static_cast<int>(j));
+      if (!leaf[j] || (bone == bind_points.end() && !tip_length)) continue;
+      const Eigen::Vector3d along = rest[j].rotation.inverse() * rest[j].translation;
+      add_end_site(static_cast<int>(j),
+                   bone == bind_points.end() ? std::vector<Eigen::Vector3d>() : bone->second,
+                   tip_length, along.norm() > 0 ? along.normalized() : Eigen::Vector3d::UnitX(),
+                   clip, rest);
+    }
   }
 
   // A curve of `count` keys; keys at the same time keep the last value.
@@ -142,16 +188,17 @@ class FbxReader {
 bool can_read_fbx() { return true; }
 
 SkeletonClip read_fbx_animation(const std::string& path, const std::string& animation,
-                                double sample_rate) {
+                                double sample_rate, std::optional<double> tip_length) {
   const FbxScene fbx(path);
-  return FbxReader(fbx).read(animation, sample_rate);
+  return FbxReader(fbx).read(animation, sample_rate, tip_length);
 }
 
 #else
 
 bool can_read_fbx() { return false; }
 
-SkeletonClip read_fbx_animation(const std::string& path, const std::string&, double) {
+SkeletonClip read_fbx_animation(const std::string& path, const std::string&, double,
+                                std::optional<double>) {
   throw Error(
       {path, 0},
       "this sinew was built without assimp, which it reads FBX with (install libassimp-dev)");

@@ -17,13 +17,6 @@ namespace sinew {
 
 namespace {
 
-Eigen::Affine3d affine(const aiMatrix4x4& m) {
-  Eigen::Affine3d X;
-  X.matrix() << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2,
-      m.d3, m.d4;
-  return X;
-}
-
 class MeshReader {
  public:
   MeshReader(const aiScene& scene, const std::string& path, double scale)
@@ -49,7 +42,7 @@ class MeshReader {
 
  private:
   void add_node(const aiNode& node, const Eigen::Affine3d& X_WP) {
-    const Eigen::Affine3d X_WN = X_WP * affine(node.mTransformation);
+    const Eigen::Affine3d X_WN = X_WP * to_affine(node.mTransformation);
     for (unsigned k = 0; k < node.mNumMeshes; ++k) {
       const aiMesh& mesh = *scene_.mMeshes[node.mMeshes[k]];
       if (mesh.HasBones()) {
@@ -62,20 +55,9 @@ class MeshReader {
     for (unsigned c = 0; c < node.mNumChildren; ++c) add_node(*node.mChildren[c], X_WN);
   }
 
-  // Each vertex to the bone that weighs it most (of equal weights the first bone).
+  // Each vertex to the bone that weighs it most.
   void add_skinned(const aiMesh& mesh, const Eigen::Affine3d& X_WN) {
-    std::vector<float> best(mesh.mNumVertices, 0);
-    std::vector<int> bone_of(mesh.mNumVertices, -1);
-    for (unsigned b = 0; b < mesh.mNumBones; ++b) {
-      const aiBone& bone = *mesh.mBones[b];
-      for (unsigned w = 0; w < bone.mNumWeights; ++w) {
-        const aiVertexWeight& weight = bone.mWeights[w];
-        if (weight.mVertexId < mesh.mNumVertices && weight.mWeight > best[weight.mVertexId]) {
-          best[weight.mVertexId] = weight.mWeight;
-          bone_of[weight.mVertexId] = static_cast<int>(b);
-        }
-      }
-    }
+    const std::vector<int> bone_of = bone_of_vertices(mesh);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       if (bone_of[v] >= 0)
         add_point(mesh.mBones[bone_of[v]]->mName.C_Str(), X_WN, mesh.mVertices[v]);

@@ -209,27 +209,46 @@ void read_binary_properties(const std::string& bytes, std::size_t at, std::size_
     const char type = bytes[at++];
     std::uint64_t size = 0;
     switch (type) {
-      case 'C': size = 1; break;
-      case 'Y': size = 2; break;
-      case 'I': case 'F': size = 4; break;
-      case 'L': case 'D': size = 8; break;
-      case 'S': case 'R':
+      case 'C':
+        size = 1;
+        break;
+      case 'Y':
+        size = 2;
+        break;
+      case 'I':
+      case 'F':
+        size = 4;
+        break;
+      case 'L':
+      case 'D':
+        size = 8;
+        break;
+      case 'S':
+      case 'R':
         if (!fits(4)) return;
         size = little_endian(bytes, at, 4);
         at += 4;
         break;
-      case 'f': case 'd': case 'l': case 'i': case 'b':  // length, encoding, bytes, then data
+      case 'f':
+      case 'd':
+      case 'l':
+      case 'i':
+      case 'b':  // length, encoding, bytes, then data
         if (!fits(12)) return;
         size = little_endian(bytes, at + 8, 4);
         at += 12;
         break;
-      default: return;
+      default:
+        return;
     }
     if (!fits(size)) return;
     if (type == 'S') strings.push_back(bytes.substr(at, size));
-    if (type == 'Y') words.push_back(std::to_string(static_cast<std::int16_t>(little_endian(bytes, at, 2))));
-    if (type == 'I') words.push_back(std::to_string(static_cast<std::int32_t>(little_endian(bytes, at, 4))));
-    if (type == 'L') words.push_back(std::to_string(static_cast<std::int64_t>(little_endian(bytes, at, 8))));
+    if (type == 'Y')
+      words.push_back(std::to_string(static_cast<std::int16_t>(little_endian(bytes, at, 2))));
+    if (type == 'I')
+      words.push_back(std::to_string(static_cast<std::int32_t>(little_endian(bytes, at, 4))));
+    if (type == 'L')
+      words.push_back(std::to_string(static_cast<std::int64_t>(little_endian(bytes, at, 8))));
     at += size;
   }
 }

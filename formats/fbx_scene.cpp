@@ -42,6 +42,29 @@ std::optional<double> FbxScene::units_per_metre() const {
   return 100 / factor;
 }
 
+Eigen::Affine3d to_affine(const aiMatrix4x4& m) {
+  Eigen::Affine3d X;
+  X.matrix() << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2,
+      m.d3, m.d4;
+  return X;
+}
+
+std::vector<int> bone_of_vertices(const aiMesh& mesh) {
+  std::vector<float> best(mesh.mNumVertices, 0);
+  std::vector<int> bone_of(mesh.mNumVertices, -1);
+  for (unsigned b = 0; b < mesh.mNumBones; ++b) {
+    const aiBone& bone = *mesh.mBones[b];
+    for (unsigned w = 0; w < bone.mNumWeights; ++w) {
+      const aiVertexWeight& weight = bone.mWeights[w];
+      if (weight.mVertexId < mesh.mNumVertices && weight.mWeight > best[weight.mVertexId]) {
+        best[weight.mVertexId] = weight.mWeight;
+        bone_of[weight.mVertexId] = static_cast<int>(b);
+      }
+    }
+  }
+  return bone_of;
+}
+
 }  // namespace sinew
 
 #endif

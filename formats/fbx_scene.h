@@ -7,8 +7,10 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <assimp/scene.h>
+#include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 
 namespace sinew {
@@ -31,5 +33,12 @@ class FbxScene {
   Assimp::Importer importer_;
   const aiScene* scene_ = nullptr;
 };
+
+// assimp's 4×4 matrix (row-major) as an Eigen transform.
+Eigen::Affine3d to_affine(const aiMatrix4x4& m);
+
+// Per vertex of `mesh`, the index of the bone that weighs it most (of equal weights the first
+// bone), −1 where no bone weighs it.
+std::vector<int> bone_of_vertices(const aiMesh& mesh);
 
 }  // namespace sinew

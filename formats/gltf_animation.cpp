@@ -5,8 +5,8 @@
 #include <cstring>
 #include <map>
 
+#include "formats/end_sites.h"
 #include "formats/gltf_model.h"
-
 #include "formats/numbers.h"
 #include "lib/core/error.h"
 #include "lib/motion/keyframe_curves.h"
@@ -94,33 +94,17 @@ class AnimationReader {
     return order;
   }
 
-  // An End Site (as a BVH's) for each leaf node whose bone goes on past it: a skin's joint
-  // without a child, pointing from the joint towards the centroid of the vertices whose largest
-  // weight is its (in its bind frame: the inverse bind matrix times the position), as long as
-  // they reach along that direction, or `tip_length` where given; with `tip_length`, a leaf
-  // that no vertex follows gets one along its +y axis (glTF exporters' bone axis).
+  // An End Site (formats/end_sites.h) for each leaf node whose bone goes on past it: a skin's
+  // joint without a child, or with `tip_length` every leaf, along its +y axis (glTF exporters'
+  // bone axis) where no vertex follows it.
   void add_end_sites(const std::vector<int>& order, std::optional<double> tip_length,
                      SkeletonClip& clip, std::vector<JointPose>& rest) const {
     std::map<int, std::vector<Eigen::Vector3d>> bind_points = skin_points_of_leaves();
     for (std::size_t j = 0, joints = order.size(); j < joints; ++j) {
       const int node = order[j];
       if (!model_.nodes[node].children.empty()) continue;
-      auto found = bind_points.find(node);
-      Eigen::Vector3d direction = Eigen::Vector3d::UnitY();
-      double length = 0;
-      if (found != bind_points.end()) {
-        Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-        for (const Eigen::Vector3d& p : found->second) centroid += p;
-        centroid /= static_cast<double>(found->second.size());
-        if (centroid.norm() > 0) direction = centroid.normalized();
-        for (const Eigen::Vector3d& p : found->second) length = std::max(length, p.dot(direction));
-      }
-      if (tip_length) length = *tip_length;
-      if (!(length > 0)) continue;
-      clip.joints.push_back({clip.joints[j].name + " End Site", static_cast<int>(j), true});
-      JointPose tip;
-      tip.translation = length * direction;
-      rest.push_back(tip);
+      add_end_site(static_cast<int>(j), bind_points[node], tip_length, Eigen::Vector3d::UnitY(),
+                   clip, rest);
     }
   }
 

@@ -73,7 +73,7 @@ SkeletonClip read_skeleton_clip(const std::string& path, const ClipRequest& requ
     case MotionFormat::Gltf:
       return read_gltf_animation(path, request.animation, request.sample_rate, request.tip_length);
     case MotionFormat::Fbx:
-      return read_fbx_animation(path, request.animation, request.sample_rate);
+      return read_fbx_animation(path, request.animation, request.sample_rate, request.tip_length);
     case MotionFormat::Vectors:
     case MotionFormat::Mot:
       break;
@@ -111,10 +111,8 @@ VecFile read_rig_motion(const std::string& path, const MotionConversion& convers
 
 VecFile read_motion_as_vectors(const std::string& path, MotionConversion conversion) {
   MotionFormat format = motion_format(path, conversion.format);
-  if (conversion.tip_length && format != MotionFormat::Gltf)
-    throw Error({path, 0},
-                "--tip-length is for glTF's end bones (BVH has End Sites; FBX's "
-                "leaf bones and chains already drawn are read as they are)");
+  if (conversion.tip_length && format != MotionFormat::Gltf && format != MotionFormat::Fbx)
+    throw Error({path, 0}, "--tip-length is for glTF's and FBX's end bones (BVH has End Sites)");
   std::string unit = conversion.unit.empty() ? default_length_unit(format) : conversion.unit;
   std::optional<double> metres = metres_per_unit(unit);
   if (!metres)

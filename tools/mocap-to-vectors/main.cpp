@@ -63,10 +63,11 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--animation", r.conversion.animation,
                  "glTF or FBX animation to read: its name or index (default: the first; a file "
                  "without animations gives its rest pose as one frame)");
-  app.add_option("--tip-length", r.conversion.tip_length,
-                 "glTF: length of an end bone (a leaf joint whose bone goes on past it), in the "
-                 "input's length unit (default: as far as the vertices it weighs most reach, for "
-                 "a skin's joint)")
+  app.add_option(
+         "--tip-length", r.conversion.tip_length,
+         "glTF, FBX: length of an end bone (a leaf joint whose bone goes on past it), in the "
+         "input's length unit (default: as far as the vertices it weighs most reach, for "
+         "a skin's joint)")
       ->check(sinew::positive());
   files.input(app.add_option(
       "--rig", r.conversion.rig,

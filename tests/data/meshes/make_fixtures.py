@@ -23,10 +23,11 @@ buffer (the .glb: a BIN chunk), an interleaved (strided) accessor and a sparse o
 skinned.fbx: an ASCII FBX 7.4 (centimetres: UnitScaleFactor 1) with a chain of limb nodes Base ->
 Mid (10 cm along x) -> Tip (5 cm further), one mesh skinned to them and one rigid mesh:
   "Skin" (a Model of its own at the origin): two boxes, y and z in [-1, 1], x in [0, 10] and
-                    [10, 15]; the first box's corners weigh Base 1, except those at x = 10, which
-                    weigh Base 0.6 and Mid 0.4; the second box's weigh Mid 1 (Tip weighs none)
-  "Nail":           child of Tip at x = 2 cm, unskinned: the 4 points of TETRA in cm
-So the bones are Base (the first box), Mid (the second) and Nail (in its node's frame: x + 17 cm).
+                    [15, 20]; the first box's corners weigh Base 1, except those at x = 10, which
+                    weigh Base 0.6 and Mid 0.4; the second box's weigh Tip 1 (Mid wins none)
+  "Nail":           child of Mid at y = 3 cm, unskinned: the 4 points of TETRA in cm
+So the bones are Base (the first box), Tip (the second) and Nail (in its node's frame); Tip, a
+leaf bone, reaches 5 cm past its joint along x (mocap-to-vectors' End Site from the skin).
 
 pebble.obj: 300 points on a bumpy, elongated closed surface (about 40 x 10 x 8, meant as mm),
 irregular enough that no two candidate planes of hull-gen --max-vertices tie.
@@ -198,30 +199,32 @@ def fbx_geometry(uid, points, polygons):
 
 
 def fbx_cluster(uid, bone, weights, bone_at):
-    """A skin cluster: the vertices `weights` {index: weight} bound to `bone`."""
+    """A skin cluster: the vertices `weights` {index: weight} bound to `bone`, at `bone_at` in the
+    bind pose (TransformLink); Transform takes the mesh (at the origin) into the bone's frame, as
+    Blender's exporter writes it (and assimp reads it as the bone's offset matrix)."""
     return (f'\tDeformer: {uid}, "SubDeformer::{bone}", "Cluster" {{\n\t\tVersion: 100\n'
             + fbx_array("Indexes", list(weights)) + fbx_array("Weights", list(weights.values()))
-            + f"\t\tTransform: *16 {{\n\t\t\ta: {fbx_matrix((0, 0, 0))}\n\t\t}}\n"
+            + f"\t\tTransform: *16 {{\n\t\t\ta: {fbx_matrix(tuple(-c for c in bone_at))}\n\t\t}}\n"
             + f"\t\tTransformLink: *16 {{\n\t\t\ta: {fbx_matrix(bone_at)}\n\t\t}}\n\t}}\n")
 
 
 def fbx():
     box = lambda x0, x1: [(x, y, z) for x in (x0, x1) for y in (-1, 1) for z in (-1, 1)]
-    skin_points = box(0, 10) + box(10, 15)
+    skin_points = box(0, 10) + box(15, 20)
     quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
     skin_polygons = [q for offset in (0, 8) for q in [tuple(i + offset for i in q) for q in quads]]
     tetra = [tuple(100 * c for c in p) for p in TETRA]
     objects = (fbx_model(2001, "Base", "LimbNode", (0, 0, 0)) + fbx_model(2002, "Mid", "LimbNode", (10, 0, 0))
-               + fbx_model(2003, "Tip", "LimbNode", (5, 0, 0)) + fbx_model(2004, "Nail", "Mesh", (2, 0, 0))
+               + fbx_model(2003, "Tip", "LimbNode", (5, 0, 0)) + fbx_model(2004, "Nail", "Mesh", (0, 3, 0))
                + fbx_model(2005, "Skin", "Mesh", (0, 0, 0))
                + fbx_geometry(1004, tetra, [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)])
                + fbx_geometry(1005, skin_points, skin_polygons)
                + '\tDeformer: 6000, "Deformer::", "Skin" {\n\t\tVersion: 101\n\t}\n'
                + fbx_cluster(6001, "Base", {0: 1, 1: 1, 2: 1, 3: 1, 4: 0.6, 5: 0.6, 6: 0.6, 7: 0.6}, (0, 0, 0))
-               + fbx_cluster(6002, "Mid", {4: 0.4, 5: 0.4, 6: 0.4, 7: 0.4, **{i: 1 for i in range(8, 16)}},
-                             (10, 0, 0)))
-    links = [(2001, 0), (2002, 2001), (2003, 2002), (2004, 2003), (2005, 0), (1004, 2004), (1005, 2005),
-             (6000, 1005), (6001, 6000), (6002, 6000), (2001, 6001), (2002, 6002)]
+               + fbx_cluster(6002, "Mid", {4: 0.4, 5: 0.4, 6: 0.4, 7: 0.4}, (10, 0, 0))
+               + fbx_cluster(6003, "Tip", {i: 1 for i in range(8, 16)}, (15, 0, 0)))
+    links = [(2001, 0), (2002, 2001), (2003, 2002), (2004, 2002), (2005, 0), (1004, 2004), (1005, 2005),
+             (6000, 1005), (6001, 6000), (6002, 6000), (6003, 6000), (2001, 6001), (2002, 6002), (2003, 6003)]
     write("skinned.fbx", f'''; FBX 7.4.0 project file
 ; written by sinew's tests/data/meshes/make_fixtures.py
 FBXHeaderExtension:  {{
