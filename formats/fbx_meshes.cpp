@@ -27,8 +27,7 @@ class MeshReader {
     std::vector<BoneMesh> meshes;
     for (const std::string& name : order_) {
       BoneMesh& mesh = by_name_.at(name);
-      // In a fixed order: assimp's order of a skin's vertices follows where its objects lie in
-      // memory (it keys maps by pointers), and the hull's sums would round differently.
+      // Sorted, so that the hull's sums do not round by the order assimp gives the vertices in.
       std::sort(mesh.points.begin(), mesh.points.end(),
                 [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
                   return std::lexicographical_compare(a.data(), a.data() + 3, b.data(),

@@ -69,10 +69,10 @@ bool aborts_assimp_on_a_model(const std::string& type) {
 }
 
 // The checks on the elements (records) of either encoding, one element at a time: a Model
-// property of a type assimp aborts on, and the models (their ids) with their parents by the
-// connections ("C: "OO", child, parent"), whose depth and cycles finish() checks (assimp's
-// converter walks the models' tree recursively, so a cycle in it or a chain deeper than
-// kMaxNesting overflows its stack).
+// property of a type assimp aborts on, and the models (their ids and names) and skin clusters
+// with the connections ("C: "OO", child, parent"), which finish() checks: the models' depth
+// and cycles (assimp's converter walks the models' tree recursively, so a cycle in it or a
+// chain deeper than kMaxNesting overflows its stack) and the bones of each skin.
 class ElementChecks {
  public:
   explicit ElementChecks(const std::string& path) : path_(path) {}
@@ -91,7 +91,11 @@ class ElementChecks {
                                      ", which assimp 5.2 cannot read on a model");
     }
     if (key == "Model" && n >= 1 && scopes[n - 1] == "Objects" && !words.empty())
-      models_.insert(words[0]);
+      models_[words[0]] = strings.empty() ? "" : bare_name(strings[0]);
+    if (key == "Deformer" && n >= 1 && scopes[n - 1] == "Objects" && !words.empty() &&
+        strings.size() >= 2 && strings[1] == "Cluster") {
+      clusters_.insert(words[0]);
+    }
     if (key == "C" && n >= 1 && scopes[n - 1] == "Connections" && !strings.empty() &&
         strings[0] == "OO" && words.size() >= 2) {
       connections_.emplace_back(words[0], words[1], line);
@@ -104,11 +108,46 @@ class ElementChecks {
       if (models_.count(child) && models_.count(parent)) parents[child].emplace_back(parent, line);
     }
     check_connection_depth(path_, parents);
+    check_skin_bones();
   }
 
  private:
+  // An object's name without its class: "Model::Base" in ASCII, "Base\0\1Model" in binary.
+  static std::string bare_name(const std::string& name) {
+    if (name.rfind("Model::", 0) == 0) return name.substr(7);
+    const std::size_t mark = name.find(std::string("\0\1", 2));
+    return mark == std::string::npos ? name : name.substr(0, mark);
+  }
+
+  // Two clusters of one skin that move bones of the same name: assimp 5.2 makes them one bone,
+  // listed twice in the mesh, and frees it twice (found by fuzz/fbx_meshes.cpp). A cluster's
+  // bone is the first model connected to it, a cluster's skin the object it is connected to.
+  void check_skin_bones() const {
+    std::map<std::string, std::string> skin_of;
+    std::map<std::string, std::pair<std::string, int>> bone_of;  // and the connection's line
+    for (const auto& [child, parent, line] : connections_) {
+      if (clusters_.count(child)) skin_of.emplace(child, parent);
+      if (clusters_.count(parent) && models_.count(child))
+        bone_of.emplace(parent, std::make_pair(child, line));
+    }
+    std::map<std::pair<std::string, std::string>, std::string> cluster_of;  // skin, bone name
+    for (const auto& [cluster, bone] : bone_of) {
+      const auto skin = skin_of.find(cluster);
+      if (skin == skin_of.end()) continue;
+      const std::string& name = models_.at(bone.first);
+      const auto [other, added] = cluster_of.emplace(std::make_pair(skin->second, name), cluster);
+      if (!added) {
+        throw Error({path_, bone.second},
+                    "clusters " + other->second + " and " + cluster + " of skin " + skin->second +
+                        " both move a bone named '" + name +
+                        "', which assimp 5.2 cannot read (it frees that bone twice)");
+      }
+    }
+  }
+
   std::string path_;
-  std::set<std::string> models_;
+  std::map<std::string, std::string> models_;  // id: name
+  std::set<std::string> clusters_;             // ids
   std::vector<std::tuple<std::string, std::string, int>> connections_;
 };
 

@@ -2,7 +2,8 @@
 // What an FBX file must not hold before assimp 5.2 reads it, where assimp would crash rather than
 // refuse it: records nested deeper than its recursive parsers take (kMaxNesting), a cycle or a
 // chain deeper than kMaxNesting in the models' connections (its converter walks them by
-// recursion), a Model property of a type its metadata cannot hold (it aborts), and, in an ASCII
+// recursion), a Model property of a type its metadata cannot hold (it aborts), two clusters of
+// one skin moving bones of one name (it frees the bone twice), and, in an ASCII
 // FBX, numbers that are not finite (its parser reads nan as 0). Both encodings are scanned
 // without recursion: ASCII by its words, binary by its records (a binary file's numbers reach
 // the readers as they are, and are checked there).

@@ -3,6 +3,7 @@
 #if SINEW_HAVE_ASSIMP
 
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include <assimp/config.h>
@@ -56,9 +57,14 @@ std::vector<int> bone_of_vertices(const aiMesh& mesh) {
     const aiBone& bone = *mesh.mBones[b];
     for (unsigned w = 0; w < bone.mNumWeights; ++w) {
       const aiVertexWeight& weight = bone.mWeights[w];
-      if (weight.mVertexId < mesh.mNumVertices && weight.mWeight > best[weight.mVertexId]) {
-        best[weight.mVertexId] = weight.mWeight;
-        bone_of[weight.mVertexId] = static_cast<int>(b);
+      if (weight.mVertexId >= mesh.mNumVertices || !(weight.mWeight > 0)) continue;
+      float& most = best[weight.mVertexId];
+      int& bone_of_vertex = bone_of[weight.mVertexId];
+      if (weight.mWeight > most ||
+          (weight.mWeight == most &&
+           std::strcmp(bone.mName.C_Str(), mesh.mBones[bone_of_vertex]->mName.C_Str()) < 0)) {
+        most = weight.mWeight;
+        bone_of_vertex = static_cast<int>(b);
       }
     }
   }

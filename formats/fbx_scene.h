@@ -37,8 +37,9 @@ class FbxScene {
 // assimp's 4×4 matrix (row-major) as an Eigen transform.
 Eigen::Affine3d to_affine(const aiMatrix4x4& m);
 
-// Per vertex of `mesh`, the index of the bone that weighs it most (of equal weights the first
-// bone), −1 where no bone weighs it.
+// Per vertex of `mesh`, the index of the bone that weighs it most (of equal weights the bone
+// whose name sorts first: assimp's order of a mesh's bones follows where they lie in memory),
+// −1 where no bone weighs it.
 std::vector<int> bone_of_vertices(const aiMesh& mesh);
 
 }  // namespace sinew
