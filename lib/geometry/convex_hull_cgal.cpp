@@ -50,6 +50,76 @@ void require_volume(const std::vector<Point>& points) {
               " lie on one plane");
 }
 
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// The triangles of `triangles` (outward, over the vertices `corners`) with each flat face made
+// the same way every time: CGAL triangulates a face of four or more coplanar vertices by its
+// internal order, which follows where its objects lie in memory, and may keep or leave a
+// vertex on an edge. Each face (adjacent triangles coplanar by exact predicates) becomes its
+// boundary polygon without the vertices on a straight part of it, fanned from its lowest
+// vertex; a vertex inside a face or on an edge is in no triangle any more.
+std::vector<std::array<int, 3>> canonical_faces(const std::vector<Point>& corners,
+                                                const std::vector<std::array<int, 3>>& triangles) {
+  std::map<std::pair<int, int>, int> triangle_of_edge;  // directed edge: its triangle
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k)
+      triangle_of_edge[{triangles[t][k], triangles[t][(k + 1) % 3]}] = static_cast<int>(t);
+  }
+  std::vector<int> face(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) face[t] = static_cast<int>(t);
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const std::array<int, 3>& a = triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const auto other = triangle_of_edge.find({a[(k + 1) % 3], a[k]});
+      if (other == triangle_of_edge.end()) continue;
+      const std::array<int, 3>& b = triangles[static_cast<std::size_t>(other->second)];
+      const int apex = b[0] + b[1] + b[2] - a[k] - a[(k + 1) % 3];
+      if (CGAL::coplanar(corners[a[0]], corners[a[1]], corners[a[2]], corners[apex]))
+        face[find_root(face, static_cast<int>(t))] = find_root(face, other->second);
+    }
+  }
+  std::map<int, std::vector<int>> triangles_of_face;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    triangles_of_face[find_root(face, static_cast<int>(t))].push_back(static_cast<int>(t));
+  std::vector<std::array<int, 3>> result;
+  for (const auto& [root, members] : triangles_of_face) {
+    if (members.size() == 1) {
+      result.push_back(triangles[static_cast<std::size_t>(members[0])]);
+      continue;
+    }
+    std::map<int, int> next;  // the boundary, counter-clockwise seen from outside
+    for (int t : members) {
+      const std::array<int, 3>& a = triangles[static_cast<std::size_t>(t)];
+      for (int k = 0; k < 3; ++k) {
+        const auto other = triangle_of_edge.find({a[(k + 1) % 3], a[k]});
+        if (other == triangle_of_edge.end() || find_root(face, other->second) != root)
+          next[a[k]] = a[(k + 1) % 3];
+      }
+    }
+    std::vector<int> polygon{next.begin()->first};  // from the lowest vertex
+    while (polygon.size() <= next.size() && next.count(polygon.back()) &&
+           next[polygon.back()] != polygon.front()) {
+      polygon.push_back(next[polygon.back()]);
+    }
+    if (polygon.size() != next.size())
+      throw Error("internal: a flat face of the convex hull has no single boundary");
+    std::vector<int> kept;
+    for (std::size_t i = 0, n = polygon.size(); i < n; ++i) {
+      if (!CGAL::collinear(corners[polygon[(i + n - 1) % n]], corners[polygon[i]],
+                           corners[polygon[(i + 1) % n]])) {
+        kept.push_back(polygon[i]);
+      }
+    }
+    std::rotate(kept.begin(), std::min_element(kept.begin(), kept.end()), kept.end());
+    for (std::size_t i = 1; i + 1 < kept.size(); ++i)
+      result.push_back({kept[0], kept[i], kept[i + 1]});
+  }
+  return result;
+}
+
 }  // namespace
 
 ConvexHull convex_hull(const std::vector<Eigen::Vector3d>& input) {
@@ -74,12 +144,13 @@ ConvexHull convex_hull(const std::vector<Eigen::Vector3d>& input) {
     by_input.emplace_back(first_index.at(mesh.point(v)), v);
   std::sort(by_input.begin(), by_input.end());
 
-  ConvexHull hull;
   std::map<Mesh::Vertex_index, int> index;
+  std::vector<Point> corners;
   for (const auto& [input_index, v] : by_input) {
-    index[v] = static_cast<int>(hull.vertices.size());
-    hull.vertices.push_back(input[input_index]);
+    index[v] = static_cast<int>(corners.size());
+    corners.push_back(points[static_cast<std::size_t>(input_index)]);
   }
+  std::vector<std::array<int, 3>> triangles;
   for (Mesh::Face_index f : mesh.faces()) {
     std::array<int, 3> triangle{};
     int corner = 0;
@@ -88,10 +159,26 @@ ConvexHull convex_hull(const std::vector<Eigen::Vector3d>& input) {
       ++corner;
     }
     if (corner != 3) throw Error("internal: the convex hull has a face that is not a triangle");
-    // Rotate (keeping the winding) so that the lowest index comes first.
-    std::rotate(triangle.begin(), std::min_element(triangle.begin(), triangle.end()),
-                triangle.end());
-    hull.triangles.push_back(triangle);
+    triangles.push_back(triangle);
+  }
+  triangles = canonical_faces(corners, triangles);
+
+  // The vertices the triangles use, in the same order; each triangle rotated (keeping the
+  // winding) so that its lowest index comes first.
+  std::vector<int> renumbered(corners.size(), -1);
+  for (const std::array<int, 3>& t : triangles) {
+    for (int v : t) renumbered[static_cast<std::size_t>(v)] = 0;
+  }
+  ConvexHull hull;
+  for (std::size_t v = 0; v < corners.size(); ++v) {
+    if (renumbered[v] < 0) continue;
+    renumbered[v] = static_cast<int>(hull.vertices.size());
+    hull.vertices.push_back(input[static_cast<std::size_t>(by_input[v].first)]);
+  }
+  for (std::array<int, 3> t : triangles) {
+    for (int& v : t) v = renumbered[static_cast<std::size_t>(v)];
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    hull.triangles.push_back(t);
   }
   std::sort(hull.triangles.begin(), hull.triangles.end());
   return hull;

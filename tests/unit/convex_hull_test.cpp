@@ -55,6 +55,62 @@ TEST_CASE("the hull's output is canonical: input order of vertices, sorted trian
   CHECK(convex_hull(reversed).vertices.front() == points.back());
 }
 
+TEST_CASE("a flat face is triangulated the same way whatever the points around it") {
+  // A box with points inside its faces and on its edges: CGAL may keep or drop those, and
+  // triangulate a face by its own order; the hull is the 8 corners, each face fanned from its
+  // lowest corner, whatever else is in the input and in whichever order.
+  const std::vector<Eigen::Vector3d> corners = test::cuboid_corners(2, 3, 4);
+  std::vector<Eigen::Vector3d> crowded = corners;
+  for (double t : {0.25, 0.5, 0.75}) {
+    crowded.emplace_back(2 * t, 0, 0);      // on an edge
+    crowded.emplace_back(2 * t, 3 * t, 0);  // inside the bottom face
+    crowded.emplace_back(0, 3 * t, 4 * t);  // inside a side face
+    crowded.emplace_back(2, 3, 4 * t);      // on another edge
+  }
+  const ConvexHull bare = convex_hull(corners);
+  REQUIRE(bare.vertices.size() == 8);
+  CHECK(bare.triangles.size() == 12);
+  const ConvexHull full = convex_hull(crowded);
+  CHECK(full.vertices == bare.vertices);
+  CHECK(full.triangles == bare.triangles);
+  std::vector<Eigen::Vector3d> shuffled(crowded.rbegin(), crowded.rend());
+  std::rotate(shuffled.begin(), shuffled.begin() + 5, shuffled.end());
+  const ConvexHull reordered = convex_hull(shuffled);
+  REQUIRE(reordered.vertices.size() == 8);
+  CHECK(reordered.triangles.size() == 12);
+  CHECK(mass_properties(reordered, 1).volume == Approx(24).epsilon(1e-14));
+  CHECK(test::wound_outward(reordered, mass_properties(reordered, 1).center_of_mass));
+}
+
+TEST_CASE("a flat face of many vertices is fanned from its lowest vertex") {
+  // A prism over a 12-gon, its rings in shuffled order: each cap's triangles all meet at the
+  // cap's lowest-numbered vertex (CGAL's own triangulation of a cap follows its internal order).
+  std::vector<Eigen::Vector3d> points;
+  for (int k : {7, 2, 11, 0, 5, 9, 3, 10, 1, 6, 8, 4}) {
+    const double angle = 2 * M_PI * k / 12;
+    points.emplace_back(std::cos(angle), std::sin(angle), 0);
+    points.emplace_back(std::cos(angle), std::sin(angle), 2);
+  }
+  const ConvexHull hull = convex_hull(points);
+  REQUIRE(hull.vertices.size() == 24);
+  for (double z : {0.0, 2.0}) {
+    int lowest = -1, on_cap = 0;
+    for (int v = 0; v < 24 && lowest < 0; ++v) {
+      if (hull.vertices[v].z() == z) lowest = v;
+    }
+    for (const std::array<int, 3>& t : hull.triangles) {
+      if (hull.vertices[t[0]].z() != z || hull.vertices[t[1]].z() != z ||
+          hull.vertices[t[2]].z() != z) {
+        continue;
+      }
+      ++on_cap;
+      CHECK(t[0] == lowest);  // rotated so that the lowest index comes first
+    }
+    CHECK(on_cap == 10);
+  }
+  CHECK(test::wound_outward(hull, mass_properties(hull, 1).center_of_mass));
+}
+
 TEST_CASE("points that span no volume give a clear error") {
   CHECK(hull_error({}) ==
         "the points span no volume: 0 distinct points of 0, a hull needs at least 4 not on one "
