@@ -49,13 +49,15 @@ realdata: deps
 # The whole test suite (units, goldens, integration) on a build with AddressSanitizer and
 # UndefinedBehaviorSanitizer (GCC's), in its own folder: any report fails the test it is in.
 # The install tests are left out (their consumer builds without the sanitizers' runtime), and
-# leaks inside assimp are suppressed (tests/sanitize/lsan.supp). About 36 minutes to build on two
-# cores and 3 to test: not part of `make test`.
+# leaks inside assimp and Open MPI are suppressed (tests/sanitize/lsan.supp); the long tests'
+# time limits are scaled by 6. About 36 minutes to build on two cores and 17 to test (with the
+# MyoHand data, whose tests take most of it): not part of `make test`.
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 check-sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)"
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
+	  -DSINEW_TEST_TIME_SCALE=6
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \

@@ -22,11 +22,17 @@ foreach(cmd ${golden_cmds})
                    --bin ${CMAKE_BINARY_DIR}/bin --root ${PROJECT_SOURCE_DIR} ${case_dir})
 endforeach()
 
+# The time limits of the long tests, times SINEW_TEST_TIME_SCALE (`make check-sanitize` sets 6:
+# under AddressSanitizer the tools run several times slower).
+set(SINEW_TEST_TIME_SCALE 1 CACHE STRING "Factor on the long tests' time limits")
+math(EXPR long_test_limit "600 * ${SINEW_TEST_TIME_SCALE}")
+math(EXPR mpi_test_limit "300 * ${SINEW_TEST_TIME_SCALE}")
+
 # Integration test on the real hand (MyoHand and a MyoDM clip from `make realdata`): skipped,
 # fetched by scripts/realdata when missing, skipped (saying why) when that fails.
 add_test(NAME integration/real-hand
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/real_hand.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration/real-hand PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(integration/real-hand PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${long_test_limit})
 
 # The same capture by two routes (joint angles, and a BVH export fitted onto the rig) gives the
 # same chains, training and replay: on the sample forefinger, and on MyoHand's index finger
@@ -35,19 +41,19 @@ foreach(subject forefinger myohand)
   add_test(NAME integration/capture-routes-${subject}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/capture_routes.sh ${subject} ${CMAKE_BINARY_DIR}/bin
                    ${PROJECT_SOURCE_DIR})
-  set_tests_properties(integration/capture-routes-${subject} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set_tests_properties(integration/capture-routes-${subject} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${long_test_limit})
 endforeach()
 
 # The Slurm recipe of the MyoHand batch, as one array task run here (its data fetched or skipped).
 add_test(NAME integration/slurm-recipe
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_recipe.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
-set_tests_properties(integration/slurm-recipe PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(integration/slurm-recipe PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${long_test_limit})
 
 # Training over MPI ranks gives the single-process bytes (where this build has Open MPI).
 if(MPI_CXX_FOUND)
   add_test(NAME integration/mpi-training
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi_training.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
-  set_tests_properties(integration/mpi-training PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  set_tests_properties(integration/mpi-training PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${mpi_test_limit})
 endif()
 
 # Every C++ file as clang-format writes it (.clang-format; `make format` applies it).

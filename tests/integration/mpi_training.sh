@@ -15,6 +15,11 @@ rig="$source/tests/data/fixtures/forefinger.rig"
 clip="$source/tests/data/fixtures/short.vec"
 common="$rig $clip --hidden 6 --population 12 --seed 3 -q"
 mpi="mpirun --allow-run-as-root --oversubscribe -n 3"
+# Under `make check-sanitize`: Open MPI's and PMIx's components stay loaded and allocations are
+# unwound the slow way, so that LeakSanitizer can name what Open MPI leaves at MPI_Finalize
+# (suppressed by name, tests/sanitize/lsan.supp). Without the sanitizers these change nothing.
+export OMPI_MCA_mca_base_component_disable_dlclose=1 PMIX_MCA_mca_base_component_disable_dlclose=1
+export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}fast_unwind_on_malloc=0"
 
 "$bin/train-controller" $common --generations 4 --threads 1 -o one.net --population-file one.gao --log one.csv
 $mpi "$bin/train-controller" $common --generations 4 --threads 2 -o three.net --population-file three.gao --log three.csv
