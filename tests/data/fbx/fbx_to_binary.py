@@ -121,15 +121,15 @@ HEADER = b"Kaydara FBX Binary  \0\x1a\0" + struct.pack("<I", 7400)
 
 def deep(count):
     """`count` records "A", each holding the next (the innermost is empty)."""
-    opening, closing = b"", b""
+    opening = []
     offset = len(HEADER)
     for level in range(count):
         inner = count - level - 1  # records inside this one
         end = offset + 14 + inner * (14 + 13)
-        opening += struct.pack("<IIIB", end, 0, 0, 1) + b"A"
+        opening.append(struct.pack("<IIIB", end, 0, 0, 1) + b"A")
         offset += 14
     closing = b"\0" * 13 * (count - 1)
-    return HEADER + opening + closing + b"\0" * 13
+    return HEADER + b"".join(opening) + closing + b"\0" * 13
 
 
 def main():
