@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all build deps test demo bench goldens fixtures realdata check-sanitize fuzz format clean
+.PHONY: all build deps test demo bench goldens fixtures realdata check-sanitize check-viewer fuzz format clean
 
 all: build
 
@@ -76,6 +76,14 @@ fuzz: deps
 	cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DSINEW_FUZZ=ON
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzzers
 	python3 scripts/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
+# The replay GLB in a browser: three replays loaded by three.js in headless Chromium (installed
+# here from Debian, three.js pinned from the npm registry), checked against simulate's own
+# outputs; screenshots in $(BUILD)/check-viewer/. About 20 seconds: not part of `make test`.
+check-viewer: deps
+	@sh scripts/install-deps scripts/viewer-packages.txt
+	@$(MAKE) --no-print-directory build
+	@sh scripts/check-viewer $(BUILD)/bin $(BUILD)/check-viewer
 
 # Every C++ file in the repository's style (.clang-format); ctest's format-check fails otherwise.
 format:
