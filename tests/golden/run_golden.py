@@ -23,7 +23,8 @@ can be run and refreshed alone and in any order.  Inputs that one tool's cases t
 another tool (the sample rig, a short clip, a trained network) are the shared fixtures in
 tests/data/fixtures/, read as $ROOT/tests/data/fixtures/NAME (where the file's path would
 reach an output, the cmd copies it into the scratch folder and removes it at the end, as
-rig-import/mjcf-two-end-effectors does with tests/data's finger.xml).  `make fixtures`
+rig-import/mjcf-two-end-effectors does with tests/data's finger.xml: an output naming the
+checkout's path fails the case, as it would differ in another clone).  `make fixtures`
 (tests/data/fixtures/make_fixtures.sh BIN) remakes them with the tools; its header says how
 each is made and which are kept by hand.  They change only when someone runs it on
 purpose: review `git diff tests/data/fixtures`, then `make goldens` refreshes the cases
@@ -117,6 +118,14 @@ def run_case(case, bin_dir, root):
         return result.returncode, result.stdout, result.stderr, outputs
 
 
+def checkout_paths(root, stdout, stderr, outputs):
+    """The outputs that name the checkout's own path: they would differ in another clone."""
+    path = os.path.abspath(root).encode()
+    streams = {"stdout": stdout, "stderr": stderr, **outputs}
+    return [f"{name} names the checkout's path {path.decode()}: copy the input into the scratch "
+            f"folder (run_golden.py's header)" for name, text in streams.items() if path in text]
+
+
 def numbers_match(a, b, rel, tol_abs):
     x, y = float(a), float(b)
     if math.isnan(x) or math.isnan(y) or math.isinf(x) or math.isinf(y):
@@ -155,7 +164,7 @@ def check_case(case, bin_dir, root):
     status, stdout, stderr, outputs = run_case(case, bin_dir, root)
     expected_dir = os.path.join(case, "expected")
     rel, tol_abs = read_tolerance(case)
-    failures = []
+    failures = checkout_paths(root, stdout, stderr, outputs)
     want_status = int(open(os.path.join(expected_dir, "status")).read().strip())
     if status != want_status:
         failures.append(f"exit status: expected {want_status}, got {status}")
@@ -184,7 +193,11 @@ def check_case(case, bin_dir, root):
 
 
 def update_case(case, bin_dir, root):
+    """Rewrites expected/; returns the exit status, or the problems that leave it as it was."""
     status, stdout, stderr, outputs = run_case(case, bin_dir, root)
+    problems = checkout_paths(root, stdout, stderr, outputs)
+    if problems:
+        return problems
     expected_dir = os.path.join(case, "expected")
     shutil.rmtree(expected_dir, ignore_errors=True)
     os.makedirs(os.path.join(expected_dir, "files"))
@@ -229,6 +242,10 @@ def main():
                 print(f"NOT UPDATED {case}: {problem}")
                 continue
             status = update_case(case, args.bin, args.root)
+            if isinstance(status, list):
+                failed += 1
+                print(f"NOT UPDATED {case}: {'; '.join(status)}")
+                continue
             print(f"updated {case} (exit status {status})")
             continue
         failures = check_case(case, args.bin, args.root)
