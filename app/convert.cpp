@@ -7,6 +7,7 @@
 #include "formats/rig_file.h"
 #include "formats/vec.h"
 #include "lib/control/inverse_kinematics.h"
+#include "lib/control/rig_chain.h"
 #include "lib/core/error.h"
 
 namespace sinew {
@@ -87,14 +88,36 @@ void warn_of_lengths(const Motion& capture, const Motion& fitted, const std::str
   }
 }
 
+// The capture's joints of each rig chain: the rig's own, and where the chain ends at a skeleton
+// joint's rest place (rig-import skeleton --tip) that joint after them, as a skeleton's chain
+// would otherwise end at its last joint's End Site, which a joint with a child lacks (a tip
+// that is that End Site, "JOINT End Site" as the readers name it, ends the chain already).
+std::vector<std::vector<std::string>> capture_joints(
+    const Rig& rig, const std::vector<std::vector<std::string>>& chains) {
+  std::vector<std::vector<std::string>> joints = chains;
+  for (std::vector<std::string>& names : joints) {
+    const std::string end = rig_chain(rig, names).points.back().name;
+    for (const EndEffector& effector : rig.end_effectors) {
+      if (effector.name == end && effector.point == EndEffector::Point::SkeletonJoint &&
+          effector.site != names.back() + " End Site")
+        names.push_back(effector.site);
+    }
+  }
+  return joints;
+}
+
 ConvertResult fit_onto_rig(const ConvertRequest& request, MotionFormat format) {
   MotionConversion conversion = request.conversion;
   conversion.rig.clear();
-  // Chains already drawn are matched in order; skeletal motion has them found by the rig's names.
-  if (format == MotionFormat::Vectors) conversion.options.chains.clear();
-  VecFile capture = read_motion_as_vectors(request.input, conversion);
   const Rig rig = read_rig_file(request.conversion.rig);
   const std::vector<std::vector<std::string>>& chains = request.conversion.options.chains;
+  // Chains already drawn are matched in order; skeletal motion has them found by the rig's names.
+  if (format == MotionFormat::Vectors) {
+    conversion.options.chains.clear();
+  } else {
+    conversion.options.chains = capture_joints(rig, chains);
+  }
+  VecFile capture = read_motion_as_vectors(request.input, conversion);
   const std::vector<IkFrame> frames =
       fit_rig_to_capture(rig, capture.motion, chains, request.input);
   std::vector<RigPose> poses;

@@ -3,9 +3,11 @@
 #include "formats/end.h"
 #include "formats/hulls_file.h"
 #include "formats/jnt.h"
+#include "formats/length_unit.h"
 #include "formats/limits_file.h"
 #include "formats/mjcf_import_report.h"
 #include "formats/mot.h"
+#include "formats/motion_input.h"
 #include "formats/mus.h"
 #include "formats/rig_file.h"
 #include "lib/physics/mjcf.h"
@@ -45,6 +47,32 @@ std::string tendon_length_tables(const std::string& model_path, const std::strin
   return text;
 }
 
+// The rig file, and the rig as MuJoCo XML where asked for (MuJoCo must accept it before
+// anything is written).
+std::vector<OutputFile> rig_files(const Rig& rig, const std::string& output,
+                                  const std::string& mjcf_out, bool mjcf_joint_wraps) {
+  std::vector<OutputFile> files{{output, format_rig(rig)}};
+  if (!mjcf_out.empty()) {
+    MjcfOptions mjcf;
+    mjcf.joint_wraps = mjcf_joint_wraps;
+    files.push_back({mjcf_out, rig_to_mjcf(rig, mjcf)});
+    inspect_mjcf(files.back().contents);
+  }
+  return files;
+}
+
+// The metres in one of the skeleton's units: the unit given, else the file's own, else its
+// format's.
+double skeleton_metres_per_unit(const SkeletonImportRequest& request, const SkeletonClip& clip,
+                                MotionFormat format) {
+  if (request.unit.empty() && clip.units_per_metre) return 1 / *clip.units_per_metre;
+  const std::string unit = request.unit.empty() ? default_length_unit(format) : request.unit;
+  const std::optional<double> metres = metres_per_unit(unit);
+  if (!metres)
+    throw Error("unknown length unit '" + unit + "' (" + std::string(kLengthUnitNames) + ")");
+  return *metres;
+}
+
 }  // namespace
 
 std::vector<OutputFile> import_thesis_rig(const ThesisImportRequest& request) {
@@ -60,14 +88,40 @@ std::vector<OutputFile> import_thesis_rig(const ThesisImportRequest& request) {
   std::optional<EndEffectorRecord> end;
   if (!request.end.empty()) end = read_end_file(request.end);
   const Rig rig = build_rig(hulls, joints, muscles, end, options);
-  std::vector<OutputFile> files{{request.output, format_rig(rig)}};
-  if (!request.mjcf_out.empty()) {
-    MjcfOptions mjcf;
-    mjcf.joint_wraps = request.mjcf_joint_wraps;
-    files.push_back({request.mjcf_out, rig_to_mjcf(rig, mjcf)});
-    inspect_mjcf(files.back().contents);  // MuJoCo must accept it before anything is written
+  return rig_files(rig, request.output, request.mjcf_out, request.mjcf_joint_wraps);
+}
+
+std::vector<OutputFile> import_skeleton_rig(const SkeletonImportRequest& request) {
+  const MotionFormat format = motion_format(request.skeleton);
+  if (format == MotionFormat::Vectors || format == MotionFormat::Mot)
+    throw Error({request.skeleton, 0}, "not a skeleton file (BVH, glTF or FBX)");
+  const SkeletonClip clip = read_skeleton_clip(request.skeleton, ClipRequest{}, format);
+  const std::vector<BoneHull> hulls = read_hulls_file(request.hulls);
+  std::vector<std::string> names;
+  for (const BoneHull& hull : hulls) names.push_back(hull.name);
+  const SkeletonRigRecords records = skeleton_rig_records(clip, names, request.joints);
+  RigBuildOptions options = request.options;
+  options.joint_settings = joint_settings(request.limits, request.options.joint_settings);
+  options.metres_per_unit = skeleton_metres_per_unit(request, clip, format);
+  if (options.root.empty() && !records.end_effector) {
+    if (records.roots.size() != 1) {
+      std::string roots;
+      for (const std::string& root : records.roots) roots += (roots.empty() ? "" : ", ") + root;
+      throw Error({request.skeleton, 0},
+                  "cannot tell the root body among the joints that name a "
+                  "hull and have none above them (" +
+                      roots + "): give --root NAME or --tip JOINT");
+    }
+    options.root = records.roots.front();
   }
-  return files;
+  const std::vector<MuscleGroupRecord> muscles =
+      request.muscles.empty() ? std::vector<MuscleGroupRecord>{} : read_mus_file(request.muscles);
+  Rig rig = build_rig(hulls, records.joints, muscles, records.end_effector, options);
+  for (EndEffector& end : rig.end_effectors) {
+    end.point = EndEffector::Point::SkeletonJoint;
+    end.site = request.joints.tip;
+  }
+  return rig_files(rig, request.output, request.mjcf_out, request.mjcf_joint_wraps);
 }
 
 std::vector<OutputFile> import_mjcf_rig(const MjcfImportRequest& request) {

@@ -1,6 +1,7 @@
 #pragma once
-// rig-import as one call each way in: the thesis's files (hulls, .jnt, .mus, .end) or a MuJoCo
-// model (MJCF) → one rig, with its MuJoCo export or the import's report, built in memory.
+// rig-import as one call each way in: the thesis's files (hulls, .jnt, .mus, .end), a skeleton
+// file with the hulls of its skin, or a MuJoCo model (MJCF) → one rig, with its MuJoCo export
+// or the import's report, built in memory.
 
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "lib/physics/mujoco_import.h"
 #include "lib/rig/mjcf_rig.h"
 #include "lib/rig/rig_builder.h"
+#include "lib/rig/skeleton_joints.h"
 
 namespace sinew {
 
@@ -19,6 +21,19 @@ struct ThesisImportRequest {
   std::string output;                       // the rig (.rig)
   std::string mjcf_out;                     // also the rig as MuJoCo XML (empty: none)
   bool mjcf_joint_wraps = true;             // its tendons wrap at the joints (MjcfOptions)
+};
+
+// A rig from a skeleton's rest pose (BVH, glTF, FBX) and hull-gen's hulls of its skin, a
+// hull per joint (lib/rig/skeleton_joints.h); muscles from a .mus in the skeleton's unit.
+struct SkeletonImportRequest {
+  std::string skeleton;        // BVH, glTF or FBX
+  std::string unit;            // its length unit and the .mus's; empty: its own, else its format's
+  std::string hulls, muscles;  // hull-gen's output; a .mus (optional)
+  std::string limits;          // a limits file, optional
+  SkeletonJointOptions joints;
+  RigBuildOptions options;
+  std::string output, mjcf_out;
+  bool mjcf_joint_wraps = true;
 };
 
 struct MjcfImportRequest {
@@ -34,6 +49,7 @@ struct MjcfImportRequest {
 
 // The rig and its outputs; nothing is written. Errors are sinew::Errors naming the file.
 std::vector<OutputFile> import_thesis_rig(const ThesisImportRequest& request);
+std::vector<OutputFile> import_skeleton_rig(const SkeletonImportRequest& request);
 std::vector<OutputFile> import_mjcf_rig(const MjcfImportRequest& request);
 
 }  // namespace sinew

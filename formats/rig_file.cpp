@@ -196,9 +196,13 @@ EndEffector read_end_effector(TaggedReader& reader) {
     } else if (point.rfind("site ", 0) == 0 && point.size() > 5) {
       end.point = EndEffector::Point::Site;
       end.site = point.substr(5);
+    } else if (point.rfind("skeleton-joint ", 0) == 0 && point.size() > 15) {
+      end.point = EndEffector::Point::SkeletonJoint;
+      end.site = point.substr(15);
     } else {
-      reader.fail(line,
-                  "point: '" + point + "' is not end-file, farthest-hull-vertex or site NAME");
+      reader.fail(line, "point: '" + point +
+                            "' is not end-file, farthest-hull-vertex, site NAME or "
+                            "skeleton-joint NAME");
     }
   }
   end.chain_start_joint = name_field(reader, "chainstart");
@@ -412,6 +416,9 @@ std::string format_rig(const Rig& rig) {
         break;
       case EndEffector::Point::FarthestHullVertex:
         out.field("point", "farthest-hull-vertex");
+        break;
+      case EndEffector::Point::SkeletonJoint:
+        out.field("point", "skeleton-joint " + end.site);
         break;
     }
     out.field("chainstart", end.chain_start_joint);

@@ -23,6 +23,7 @@
 #include "app/simulate.h"
 #include "app/train.h"
 #include "formats/bone_meshes.h"
+#include "formats/jnt.h"
 #include "formats/joint_map.h"
 #include "formats/length_unit.h"
 #include "formats/option_text.h"
@@ -112,6 +113,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                  args.files.check();
                                  if (args.thesis_command->parsed()) {
                                    rig_import::thesis_request(args);
+                                 } else if (args.skeleton_command->parsed()) {
+                                   rig_import::skeleton_request(args);
                                  } else {
                                    rig_import::mjcf_request(args);
                                  }

@@ -11,7 +11,8 @@ import re
 import subprocess
 import sys
 
-COMMANDS = [["hull-gen"], ["rig-import", "thesis"], ["rig-import", "mjcf"], ["mocap-to-vectors"],
+COMMANDS = [["hull-gen"], ["rig-import", "thesis"], ["rig-import", "skeleton"],
+            ["rig-import", "mjcf"], ["mocap-to-vectors"],
             ["train-controller"], ["simulate"], ["pose-query", "compare"], ["pose-query", "find"]]
 EXEMPT = {"-h,--help", "--version", "-o,--output"}
 OPTION = re.compile(r"^  (-[^ ]+(?:,[^ ]+)?)(?: [A-Z]+[^ ]*(?: \.\.\.)?)?(?: +(.*))?$")
@@ -25,7 +26,8 @@ def options_of(bin_dir, command):
         match = OPTION.match(line)
         if match:
             name = match.group(1)
-            options[name] = (match.group(2) or "").strip()
+            # Whether a command requires the option is not part of its meaning.
+            options[name] = re.sub(r"^REQUIRED\s+", "", (match.group(2) or "").strip())
         elif name and line.startswith(" " * 30):
             options[name] = (options[name] + " " + line.strip()).strip()
         else:

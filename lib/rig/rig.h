@@ -86,16 +86,17 @@ struct Muscle {
 
 // The end of a chain (the .end file): a point on the last body of a finger.
 struct EndEffector {
-  // Where p_BE_B comes from: the .end file, a site of the MJCF model, or the body's hull vertex
-  // farthest from its joint (an MJCF body without a tip site); Unrecorded in a rig file that
-  // does not say (formats/rig.md, "End effectors").
-  enum class Point { Unrecorded, EndFile, Site, FarthestHullVertex };
+  // Where p_BE_B comes from: the .end file, a site of the MJCF model, the body's hull vertex
+  // farthest from its joint (an MJCF body without a tip site), or a skeleton joint's rest
+  // place (rig-import skeleton --tip); Unrecorded in a rig file that does not say
+  // (formats/rig.md, "End effectors").
+  enum class Point { Unrecorded, EndFile, Site, FarthestHullVertex, SkeletonJoint };
   std::string name;
   std::string body;
   Eigen::Vector3d p_BE_B = Eigen::Vector3d::Zero();
   std::string chain_start_joint;  // linkID: the joint the chain starts from
   Point point = Point::Unrecorded;
-  std::string site;  // with Point::Site: the site's name
+  std::string site;  // with Point::Site, the site's name; with Point::SkeletonJoint, the joint's
 };
 
 struct Rig {

@@ -178,9 +178,18 @@ TEST_CASE(
   CHECK(unrecorded.end_effectors[0].point == EndEffector::Point::Unrecorded);
   CHECK(unrecorded.end_effectors[0].p_BE_B == rig.end_effectors[0].p_BE_B);
   CHECK(format_rig(unrecorded) == old);
+  // rig-import skeleton's: a skeleton joint's name, spaces and all (a BVH End Site's).
+  rig.end_effectors[1].point = EndEffector::Point::SkeletonJoint;
+  rig.end_effectors[1].site = "DIPJnt End Site";
+  const std::string skeleton = format_rig(rig);
+  CHECK(skeleton.find("\npoint=skeleton-joint DIPJnt End Site\n") != std::string::npos);
+  const Rig from_skeleton = parse_rig("hand.rig", skeleton);
+  CHECK(from_skeleton.end_effectors[1].point == EndEffector::Point::SkeletonJoint);
+  CHECK(from_skeleton.end_effectors[1].site == "DIPJnt End Site");
   CHECK(rig_error(replaced(text, "point=site IFtip", "point=nearest")) ==
         "t.rig:" + std::to_string(line_of(text, "point=site IFtip")) +
-            ": point: 'nearest' is not end-file, farthest-hull-vertex or site NAME");
+            ": point: 'nearest' is not end-file, farthest-hull-vertex, site NAME or skeleton-joint "
+            "NAME");
   CHECK(
       rig_error(replaced(text, "point=site IFtip", "point=site")).find("'site' is not end-file") !=
       std::string::npos);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/import.h"
+#include "formats/jnt.h"
 #include "formats/length_unit.h"
 #include "formats/option_text.h"
 #include "formats/text_file.h"
@@ -16,6 +17,12 @@
 #include "tools/rig-import/old_form.h"
 
 namespace {
+
+constexpr const char* kHullsHelp =
+    "hulls file (hull-gen's output): the bodies, each named as its hull (thesis: as in the .bdy; "
+    "skeleton: hull-gen on the skinned file, a hull per joint named after it)";
+constexpr const char* kMusclesHelp =
+    "muscle locator file (.mus, appendix C), in the unit of the joints (skeleton: optional)";
 
 // The options both ways in share: the rig's name, root, kinematic bodies, joints, muscles.
 struct RigSettings {
@@ -28,9 +35,11 @@ struct RigSettings {
 };
 
 struct Args {
-  RigSettings thesis_settings, mjcf_settings;
+  RigSettings thesis_settings, skeleton_settings, mjcf_settings;
   sinew::ThesisImportRequest thesis;
+  sinew::SkeletonImportRequest skeleton;
   sinew::MjcfImportRequest mjcf;
+  std::string joint_type = "sphjnt", flexion_axis = "z", abduction_axis = "y";
   std::optional<std::string> input_unit;
   std::optional<int> max_vertices;
   std::string inertia = "mesh";
@@ -38,6 +47,7 @@ struct Args {
   std::string mjcf_tendons = "wrapped";
   std::vector<std::string> end_effectors;
   CLI::App* thesis_command = nullptr;
+  CLI::App* skeleton_command = nullptr;
   sinew::FileRoles files;
 };
 
@@ -49,8 +59,9 @@ CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s, sinew::FileRoles& f
                  "the rig's name (default: the output file's name without extension)");
   app.add_option("--root", s.root,
                  "root body (default: thesis, of the .end's linkID joint the body farther from its "
-                 "endlink; MJCF, the "
-                 "hand's base: where the fingers meet, up to the first body with joints)");
+                 "endlink; skeleton, likewise of --tip's chain, else the one body no joint above "
+                 "joins; MJCF, the hand's base: where the fingers meet, up to the first body with "
+                 "joints)");
   app.add_option("--kinematic", s.kinematic,
                  "kinematic bodies, moved only by their animation: NAME,NAME... or 'none' "
                  "(default: the root and every "
@@ -83,50 +94,85 @@ CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s, sinew::FileRoles& f
   return force;
 }
 
+// The MuJoCo export and the muscle placement the thesis and skeleton ways in share.
+void add_build_options(CLI::App& app, Args& args, std::string& mjcf_out,
+                       sinew::RigBuildOptions& options) {
+  args.files.output(app.add_option(
+      "--mjcf-out", mjcf_out,
+      "also the rig as a MuJoCo model of its own (checked by loading it in MuJoCo): one actuator "
+      "per muscle strand (ctrl: the activation), the armature, damping, springs and near-hard "
+      "limits simulate uses, the via-point model's joint wraps as wrapping cylinders "
+      "(formats/rig.md, \"MJCF export\")"));
+  app.add_option("--mjcf-tendons", args.mjcf_tendons,
+                 "with --mjcf-out: 'wrapped' (the via-point model's joint wraps) or 'straight' "
+                 "(simulate --model straight's tendons, which MuJoCo then reproduces exactly)")
+      ->check(CLI::IsMember({"wrapped", "straight"}));
+  app.add_flag("--couple-dip-pip", options.couple_dip_pip,
+               "hold each DIP flexion at 2/3 of its PIP's (eq. 4.7)");
+  app.add_option("--height", options.default_height,
+                 "height of locators without a height= line, metres: the tendon runs this far "
+                 "off the bone")
+      ->check(sinew::non_negative());
+}
+
+// x, y, z, -x, -y, -z as skeleton_joints.h numbers them.
+int axis_number(const std::string& axis) {
+  const int number = axis.back() - 'x' + 1;
+  return axis.front() == '-' ? -number : number;
+}
+
 void Configure(CLI::App& app, Args& args) {
   sinew::FileRoles& files = args.files;
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print the help of every subcommand and exit");
   app.footer(
-      "Two ways in: 'rig-import thesis' from the thesis's files, 'rig-import mjcf' from a MuJoCo "
-      "model "
+      "Three ways in: 'rig-import thesis' from the thesis's files, 'rig-import skeleton' from a "
+      "skeleton file and the hulls of its skin, 'rig-import mjcf' from a MuJoCo model "
       "(formats/rig.md). 'rig-import SUBCOMMAND --help' lists each one's options.");
   CLI::App* thesis = app.add_subcommand(
       "thesis", "a rig from hull-gen's hulls and the thesis's .jnt, .mus and .end files");
   args.thesis_command = thesis;
   sinew::add_old_spelling(*thesis, "--default-force",
                           add_rig_settings(*thesis, args.thesis_settings, files));
-  files
-      .input(thesis->add_option("--hulls", args.thesis.hulls,
-                                "hulls file (hull-gen's output): the bodies, named as in the .bdy"))
-      ->required();
+  files.input(thesis->add_option("--hulls", args.thesis.hulls, kHullsHelp))->required();
   files.input(thesis->add_option("--joints", args.thesis.joints, "joint file (.jnt, appendix C)"))
       ->required();
-  files
-      .input(thesis->add_option("--muscles", args.thesis.muscles,
-                                "muscle locator file (.mus, appendix C)"))
-      ->required();
+  files.input(thesis->add_option("--muscles", args.thesis.muscles, kMusclesHelp))->required();
   files.input(thesis->add_option("--end", args.thesis.end,
                                  "end-effector file (.end, appendix C); also tells the root body"));
-  files.output(thesis->add_option(
-      "--mjcf-out", args.thesis.mjcf_out,
-      "also the rig as a MuJoCo model of its own (checked by loading it in MuJoCo): one actuator "
-      "per muscle strand (ctrl: the activation), the armature, damping, springs and near-hard "
-      "limits simulate uses, the via-point model's joint wraps as wrapping cylinders "
-      "(formats/rig.md, \"MJCF export\")"));
-  thesis
-      ->add_option("--mjcf-tendons", args.mjcf_tendons,
-                   "with --mjcf-out: 'wrapped' (the via-point model's joint wraps) or 'straight' "
-                   "(simulate --model straight's tendons, which MuJoCo then reproduces exactly)")
-      ->check(CLI::IsMember({"wrapped", "straight"}));
   sinew::add_old_spelling(*thesis, "--unit", sinew::add_input_unit(*thesis, args.input_unit));
-  thesis->add_flag("--couple-dip-pip", args.thesis.options.couple_dip_pip,
-                   "hold each DIP flexion at 2/3 of its PIP's (eq. 4.7)");
-  thesis
-      ->add_option("--height", args.thesis.options.default_height,
-                   "height of locators without a height= line, metres: the tendon runs this far "
-                   "off the bone")
-      ->check(sinew::non_negative());
+  add_build_options(*thesis, args, args.thesis.mjcf_out, args.thesis.options);
+
+  CLI::App* skeleton = app.add_subcommand(
+      "skeleton", "a rig from a skeleton's rest pose (BVH, glTF, FBX) and the hulls of its skin");
+  args.skeleton_command = skeleton;
+  add_rig_settings(*skeleton, args.skeleton_settings, files);
+  files
+      .input(skeleton->add_option("skeleton", args.skeleton.skeleton,
+                                  "the skeleton file (.bvh, .gltf, .glb, .fbx): its rest pose"))
+      ->required();
+  files.input(skeleton->add_option("--hulls", args.skeleton.hulls, kHullsHelp))->required();
+  files.input(skeleton->add_option("--muscles", args.skeleton.muscles, kMusclesHelp));
+  skeleton->add_option("--tip", args.skeleton.joints.tip,
+                       "a joint or End Site whose rest place is the end effector, on the body "
+                       "of the nearest joint from it to the root that names a hull; its chain "
+                       "starts at the first joint below the root body");
+  skeleton
+      ->add_option("--joint-type", args.joint_type,
+                   "the type of every joint (formats/jnt.md): revjnt, sphjnt, fixjnt or d6jnt")
+      ->check(CLI::IsMember({"revjnt", "sphjnt", "fixjnt", "d6jnt"}));
+  const auto axes = CLI::IsMember({"x", "y", "z", "-x", "-y", "-z"});
+  skeleton
+      ->add_option("--flexion-axis", args.flexion_axis,
+                   "the skeleton joints' axis (x, y, z, -x, -y, -z) that flexes: sinew's flexion "
+                   "axis, the joint frame's z (positive flexion curls the finger palmar)")
+      ->check(axes);
+  skeleton
+      ->add_option("--abduction-axis", args.abduction_axis,
+                   "the skeleton joints' axis that abducts: the joint frame's y")
+      ->check(axes);
+  sinew::add_input_unit(*skeleton, args.input_unit);
+  add_build_options(*skeleton, args, args.skeleton.mjcf_out, args.skeleton.options);
 
   CLI::App* mjcf = app.add_subcommand(
       "mjcf", "a rig from a MuJoCo model (MJCF): its bodies, joints and muscles");
@@ -224,6 +270,23 @@ sinew::ThesisImportRequest thesis_request(const Args& args) {
   return r;
 }
 
+// The request of `rig-import skeleton`, from its options.
+sinew::SkeletonImportRequest skeleton_request(const Args& args) {
+  const RigSettings& s = args.skeleton_settings;
+  sinew::SkeletonImportRequest r = args.skeleton;
+  r.output = s.output;
+  r.limits = s.limits;
+  r.unit = args.input_unit.value_or("");
+  r.mjcf_joint_wraps = args.mjcf_tendons == "wrapped";
+  r.joints.type = *sinew::joint_type_from_name(args.joint_type);
+  r.joints.flexion_axis = axis_number(args.flexion_axis);
+  r.joints.abduction_axis = axis_number(args.abduction_axis);
+  set_rig_settings(s, r.options);
+  if (s.stiffness) r.options.stiffness = *s.stiffness;
+  r.options.default_force = sinew::every_muscle(s.forces).value_or(r.options.default_force);
+  return r;
+}
+
 // The request of `rig-import mjcf`, from its options.
 sinew::MjcfImportRequest mjcf_request(const Args& args) {
   const RigSettings& s = args.mjcf_settings;
@@ -249,9 +312,10 @@ sinew::MjcfImportRequest mjcf_request(const Args& args) {
 
 int Run(const Args& args) {
   args.files.check();
-  sinew::write_files_atomically(args.thesis_command->parsed()
-                                    ? sinew::import_thesis_rig(thesis_request(args))
-                                    : sinew::import_mjcf_rig(mjcf_request(args)));
+  sinew::write_files_atomically(
+      args.thesis_command->parsed()     ? sinew::import_thesis_rig(thesis_request(args))
+      : args.skeleton_command->parsed() ? sinew::import_skeleton_rig(skeleton_request(args))
+                                        : sinew::import_mjcf_rig(mjcf_request(args)));
   return 0;
 }
 
@@ -262,5 +326,6 @@ int main(int argc, char** argv) {
   std::vector<char*> pointers;
   for (std::string& word : words) pointers.push_back(word.data());
   return sinew::run_tool<Args>(static_cast<int>(pointers.size()), pointers.data(), "rig-import",
-                               "A rig from the thesis's files or a MuJoCo model.", Configure, Run);
+                               "A rig from the thesis's files, a skeleton file or a MuJoCo model.",
+                               Configure, Run);
 }

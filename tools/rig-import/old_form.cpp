@@ -7,8 +7,8 @@ std::vector<std::string> rig_import_words(int argc, char** argv) {
   std::vector<std::string> words(argv, argv + argc);
   if (words.size() < 2) return words;
   const std::string& first = words[1];
-  if (first == "thesis" || first == "mjcf" || first == "-h" || first == "--help" ||
-      first == "--version")
+  if (first == "thesis" || first == "skeleton" || first == "mjcf" || first == "-h" ||
+      first == "--help" || first == "--version")
     return words;
   const bool thesis = std::any_of(words.begin(), words.end(), [](const std::string& word) {
     return word == "--hulls" || word == "--joints" || word == "--muscles" ||
