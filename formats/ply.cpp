@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <sstream>
 
 #include "formats/byte_reader.h"
 #include "formats/word_reader.h"
@@ -171,6 +172,21 @@ double read_binary(ByteReader& reader, Scalar type, const std::string& what) {
   return 0;
 }
 
+// A face's vertex list (`vertex_indices`, or `vertex_index` as some writers name it): its items
+// must name vertices the file has.
+bool is_vertex_list(const Element& element, const Property& property) {
+  return element.name == "face" &&
+         (property.name == "vertex_indices" || property.name == "vertex_index");
+}
+
+// Why `index` names no vertex of the `vertices` the file has; empty when it names one.
+std::string bad_vertex_index(double index, long long vertices) {
+  if (index >= 0 && index < static_cast<double>(vertices) && index == std::floor(index)) return "";
+  std::ostringstream text;
+  text << "vertex index " << index << " is not one of the file's " << vertices << " vertices";
+  return text.str();
+}
+
 std::string instance_name(const Element& element, long long i) {
   return "element '" + element.name + "' " + std::to_string(i + 1) + " of " +
          std::to_string(element.count);
@@ -180,6 +196,7 @@ std::vector<Eigen::Vector3d> read_binary_body(const std::string& file_name, std:
                                               const Header& header, const VertexLayout& layout) {
   ByteReader reader(file_name, bytes, header.body_offset,
                     header.encoding == Encoding::BinaryBigEndian);
+  const long long vertices = header.elements[layout.element].count;
   std::vector<Eigen::Vector3d> points;
   for (std::size_t e = 0; e < header.elements.size(); ++e) {
     const Element& element = header.elements[e];
@@ -191,7 +208,12 @@ std::vector<Eigen::Vector3d> read_binary_body(const std::string& file_name, std:
         if (property.list_count) {
           double items = read_binary(reader, *property.list_count, what);
           if (items < 0) reader.fail(what + ": negative list length");
-          for (double k = 0; k < items; ++k) read_binary(reader, property.type, what);
+          for (double k = 0; k < items; ++k) {
+            const double item = read_binary(reader, property.type, what);
+            const std::string bad =
+                is_vertex_list(element, property) ? bad_vertex_index(item, vertices) : "";
+            if (!bad.empty()) reader.fail(what + ": " + bad);
+          }
           continue;
         }
         double value = read_binary(reader, property.type, what);
@@ -216,6 +238,7 @@ std::vector<Eigen::Vector3d> read_binary_body(const std::string& file_name, std:
 std::vector<Eigen::Vector3d> read_ascii_body(const std::string& file_name, std::string_view bytes,
                                              const Header& header, const VertexLayout& layout) {
   WordReader reader(file_name, bytes.substr(header.body_offset), '\0', header.body_first_line);
+  const long long vertices = header.elements[layout.element].count;
   std::vector<Eigen::Vector3d> points;
   for (std::size_t e = 0; e < header.elements.size(); ++e) {
     const Element& element = header.elements[e];
@@ -236,7 +259,12 @@ std::vector<Eigen::Vector3d> read_ascii_body(const std::string& file_name, std::
           double items = value(property.name + " count");
           if (items < 0 || items != std::floor(items))
             reader.fail(line, property.name + ": bad list length");
-          for (double k = 0; k < items; ++k) value(property.name);
+          for (double k = 0; k < items; ++k) {
+            const double item = value(property.name);
+            const std::string bad =
+                is_vertex_list(element, property) ? bad_vertex_index(item, vertices) : "";
+            if (!bad.empty()) reader.fail(line, instance_name(element, i) + ": " + bad);
+          }
           continue;
         }
         double v = value(property.name);

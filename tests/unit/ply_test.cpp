@@ -60,6 +60,11 @@ TEST_CASE("PLY: malformed ASCII input is an error at its line") {
         "t.ply:8: element 'vertex' 1 of 1: too many values");
   CHECK(ply_error(header("ascii", 1, true) + "0 0 0\n3 0 0\n") ==
         "t.ply:11: element 'face' 1 of 1: too few values");
+  // A face names vertices the file has (found by bench-mesh_readers_cgal: read before).
+  CHECK(ply_error(header("ascii", 1, true) + "0 0 0\n3 0 0 99\n") ==
+        "t.ply:11: element 'face' 1 of 1: vertex index 99 is not one of the file's 1 vertices");
+  CHECK(ply_error(header("ascii", 1, true) + "0 0 0\n3 0 0 -1\n") ==
+        "t.ply:11: element 'face' 1 of 1: vertex index -1 is not one of the file's 1 vertices");
 }
 
 TEST_CASE("PLY: malformed binary input is an error at its byte") {
@@ -74,4 +79,8 @@ TEST_CASE("PLY: malformed binary input is an error at its byte") {
         "t.ply: element 'vertex' 1 of 1: z is not a finite number");
   CHECK(ply_error(header("binary_little_endian", 1, true) + vertex + "\3" + std::string(8, '\0')) ==
         "t.ply: truncated: the file ends at byte 190, inside element 'face' 1 of 1");
+  const std::string two("\2\0\0\0", 4);  // int 2, little-endian
+  CHECK(ply_error(header("binary_little_endian", 1, true) + vertex + "\3" + std::string(8, '\0') +
+                  two) ==
+        "t.ply: element 'face' 1 of 1: vertex index 2 is not one of the file's 1 vertices");
 }
