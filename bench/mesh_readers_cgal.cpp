@@ -42,10 +42,14 @@ enum class Format { Obj, Off, Ply, Stl };
 long sinew_points(Format format, const std::string& bytes) {
   try {
     switch (format) {
-      case Format::Obj: return static_cast<long>(sinew::parse_obj_points("m", bytes).size());
-      case Format::Off: return static_cast<long>(sinew::parse_off_points("m", bytes).size());
-      case Format::Ply: return static_cast<long>(sinew::parse_ply_points("m", bytes).size());
-      case Format::Stl: return static_cast<long>(sinew::parse_stl_points("m", bytes).size());
+      case Format::Obj:
+        return static_cast<long>(sinew::parse_obj_points("m", bytes).size());
+      case Format::Off:
+        return static_cast<long>(sinew::parse_off_points("m", bytes).size());
+      case Format::Ply:
+        return static_cast<long>(sinew::parse_ply_points("m", bytes).size());
+      case Format::Stl:
+        return static_cast<long>(sinew::parse_stl_points("m", bytes).size());
     }
   } catch (const sinew::Error&) {
   }
@@ -59,10 +63,18 @@ long cgal_points(Format format, const std::string& bytes) {
   std::vector<std::array<std::size_t, 3>> triangles;
   bool ok = false;
   switch (format) {
-    case Format::Obj: ok = CGAL::IO::read_OBJ(in, points, polygons); break;
-    case Format::Off: ok = CGAL::IO::read_OFF(in, points, polygons); break;
-    case Format::Ply: ok = CGAL::IO::read_PLY(in, points, polygons); break;
-    case Format::Stl: ok = CGAL::IO::read_STL(in, points, triangles); break;
+    case Format::Obj:
+      ok = CGAL::IO::read_OBJ(in, points, polygons);
+      break;
+    case Format::Off:
+      ok = CGAL::IO::read_OFF(in, points, polygons);
+      break;
+    case Format::Ply:
+      ok = CGAL::IO::read_PLY(in, points, polygons);
+      break;
+    case Format::Stl:
+      ok = CGAL::IO::read_STL(in, points, triangles);
+      break;
   }
   return ok ? static_cast<long>(points.size()) : -1;
 }
@@ -114,7 +126,9 @@ std::string joined(const std::vector<std::string>& lines) {
 // mesh, −1 where it has none.
 std::pair<int, int> data_lines(Format format, const std::vector<std::string>& lines) {
   int vertex = -1, face = -1;
-  const auto starts = [&](int i, const char* word) { return lines[static_cast<std::size_t>(i)].rfind(word, 0) == 0; };
+  const auto starts = [&](int i, const char* word) {
+    return lines[static_cast<std::size_t>(i)].rfind(word, 0) == 0;
+  };
   const int n = static_cast<int>(lines.size());
   if (format == Format::Obj) {
     for (int i = 0; i < n; ++i) {
@@ -137,7 +151,8 @@ std::pair<int, int> data_lines(Format format, const std::vector<std::string>& li
       if (starts(i, "end_header")) vertex = i + 1;
     }
     for (int i = 0; i < n; ++i) {
-      if (starts(i, "element vertex")) face = vertex + std::stoi(lines[static_cast<std::size_t>(i)].substr(15));
+      if (starts(i, "element vertex"))
+        face = vertex + std::stoi(lines[static_cast<std::size_t>(i)].substr(15));
     }
   }
   return {vertex, face};
@@ -159,9 +174,11 @@ struct Variant {
 };
 
 // The broken variants of a valid file that make sense for its format and encoding.
-std::vector<Variant> broken_variants(Format format, const std::string& file, const std::string& bytes) {
+std::vector<Variant> broken_variants(Format format, const std::string& file,
+                                     const std::string& bytes) {
   std::vector<Variant> variants{{"empty", ""}, {"cut in half", bytes.substr(0, bytes.size() / 2)}};
-  const bool binary = file.find("binary") != std::string::npos || file.find("_le") != std::string::npos ||
+  const bool binary = file.find("binary") != std::string::npos ||
+                      file.find("_le") != std::string::npos ||
                       file.find("_be") != std::string::npos;
   if (format == Format::Stl && binary) {
     std::string more = bytes;
@@ -175,7 +192,8 @@ std::vector<Variant> broken_variants(Format format, const std::string& file, con
     std::string more = bytes;
     const std::size_t at = more.find("element vertex ");
     const std::size_t end = more.find('\n', at);
-    more.replace(at, end - at, "element vertex " + std::to_string(std::stoi(more.substr(at + 15)) + 1));
+    more.replace(at, end - at,
+                 "element vertex " + std::to_string(std::stoi(more.substr(at + 15)) + 1));
     variants.push_back({"vertex count + 1", more});
   }
   if (binary) return variants;
@@ -184,21 +202,25 @@ std::vector<Variant> broken_variants(Format format, const std::string& file, con
   const int skip = format == Format::Obj ? 1 : format == Format::Stl ? 1 : 0;
   for (const char* word : {"abc", "nan", "1e999"}) {
     std::vector<std::string> changed = lines;
-    changed[static_cast<std::size_t>(vertex)] = replace_word(changed[static_cast<std::size_t>(vertex)], skip, word);
+    changed[static_cast<std::size_t>(vertex)] =
+        replace_word(changed[static_cast<std::size_t>(vertex)], skip, word);
     variants.push_back({std::string("coordinate '") + word + "'", joined(changed)});
   }
   if (format == Format::Off) {
     std::vector<std::string> changed = lines;
-    changed[static_cast<std::size_t>(vertex - 1)] = replace_word(changed[static_cast<std::size_t>(vertex - 1)], 0,
-                                                                 std::to_string(std::stoi(lines[static_cast<std::size_t>(vertex - 1)]) + 1));
+    changed[static_cast<std::size_t>(vertex - 1)] =
+        replace_word(changed[static_cast<std::size_t>(vertex - 1)], 0,
+                     std::to_string(std::stoi(lines[static_cast<std::size_t>(vertex - 1)]) + 1));
     variants.push_back({"vertex count + 1", joined(changed)});
   }
   if (face >= 0 && face < static_cast<int>(lines.size())) {
     std::vector<std::string> changed = lines;
-    changed[static_cast<std::size_t>(face)] = replace_word(changed[static_cast<std::size_t>(face)], 1, "99");
+    changed[static_cast<std::size_t>(face)] =
+        replace_word(changed[static_cast<std::size_t>(face)], 1, "99");
     variants.push_back({"face index 99", joined(changed)});
     changed = lines;
-    changed[static_cast<std::size_t>(face)] = replace_word(changed[static_cast<std::size_t>(face)], 1, "x");
+    changed[static_cast<std::size_t>(face)] =
+        replace_word(changed[static_cast<std::size_t>(face)], 1, "x");
     variants.push_back({"face index 'x'", joined(changed)});
   }
   return variants;
@@ -226,14 +248,16 @@ std::string large_obj(int n) {
   char line[96];
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", i * 0.001, j * 0.001, 0.0001 * ((i * j) % 7));
+      std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", i * 0.001, j * 0.001,
+                    0.0001 * ((i * j) % 7));
       text += line;
     }
   }
   for (int i = 0; i + 1 < n; ++i) {
     for (int j = 0; j + 1 < n; ++j) {
       const int a = i * n + j + 1;
-      std::snprintf(line, sizeof line, "f %d %d %d\nf %d %d %d\n", a, a + n, a + 1, a + 1, a + n, a + n + 1);
+      std::snprintf(line, sizeof line, "f %d %d %d\nf %d %d %d\n", a, a + n, a + 1, a + 1, a + n,
+                    a + n + 1);
       text += line;
     }
   }
@@ -245,8 +269,8 @@ std::string large_obj(int n) {
 int main() {
   const std::string dir = std::string(SINEW_SOURCE_DIR) + "/tests/data/meshes/";
   const std::vector<std::pair<std::string, Format>> files{
-      {"box.obj", Format::Obj},       {"pebble.obj", Format::Obj},  {"box.off", Format::Off},
-      {"box_ascii.ply", Format::Ply}, {"box_le.ply", Format::Ply},  {"box_be.ply", Format::Ply},
+      {"box.obj", Format::Obj},       {"pebble.obj", Format::Obj},    {"box.off", Format::Off},
+      {"box_ascii.ply", Format::Ply}, {"box_le.ply", Format::Ply},    {"box_be.ply", Format::Ply},
       {"box_ascii.stl", Format::Stl}, {"box_binary.stl", Format::Stl}};
   int sinew_refused = 0, cgal_refused = 0, cgal_crashed = 0, broken = 0;
   std::printf("mesh readers on tests/data/meshes and broken variants of each\n");
@@ -255,8 +279,8 @@ int main() {
     const std::string bytes = read_file(dir + file);
     int signal = 0;
     const long theirs = cgal_points_isolated(format, bytes, signal);
-    std::printf("%-16s %-22s %-22s %s\n", file.c_str(), "as written", verdict(sinew_points(format, bytes)).c_str(),
-                verdict(theirs, signal).c_str());
+    std::printf("%-16s %-22s %-22s %s\n", file.c_str(), "as written",
+                verdict(sinew_points(format, bytes)).c_str(), verdict(theirs, signal).c_str());
     for (const Variant& variant : broken_variants(format, file, bytes)) {
       const long ours = sinew_points(format, variant.bytes);
       const long broken_theirs = cgal_points_isolated(format, variant.bytes, signal);
@@ -268,14 +292,16 @@ int main() {
                   verdict(broken_theirs, signal).c_str());
     }
   }
-  std::printf("broken variants refused: sinew %d of %d; CGAL %d, and %d crashed\n", sinew_refused, broken,
-              cgal_refused, cgal_crashed);
+  std::printf("broken variants refused: sinew %d of %d; CGAL %d, and %d crashed\n", sinew_refused,
+              broken, cgal_refused, cgal_crashed);
 
   const std::string big = large_obj(700);
   const double mb = static_cast<double>(big.size()) / 1e6;
   const double ours = median_seconds(5, [&] { sinew_points(Format::Obj, big); });
   const double theirs = median_seconds(5, [&] { cgal_points(Format::Obj, big); });
-  std::printf("OBJ of %.1f MB (490,000 vertices), median of 5: sinew %.0f MB/s, CGAL %.0f MB/s (sinew %.2fx CGAL's speed)\n",
-              mb, mb / ours, mb / theirs, theirs / ours);
+  std::printf(
+      "OBJ of %.1f MB (490,000 vertices), median of 5: sinew %.0f MB/s, CGAL %.0f MB/s (sinew "
+      "%.2fx CGAL's speed)\n",
+      mb, mb / ours, mb / theirs, theirs / ours);
   return 0;
 }
