@@ -1,5 +1,7 @@
 #include "tools/train-controller/mpi_session.h"
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -72,19 +74,29 @@ class Unpacker {
   const char* end_;
 };
 
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
 // One generation's work at every rank: the chromosomes from rank 0 (count, then genes), the
 // share k ≡ rank (mod size) evaluated here, the results gathered at rank 0 into
 // `population`'s `slots` (there only). Returns the count; −1 when rank 0 says stop. Rank 0's
-// own share failing is rethrown after the gather, so that no rank is left waiting.
+// own share failing is rethrown after the gather, so that no rank is left waiting. Adds the
+// wall time of each part to `timing`.
 long long exchange(int rank, int size, long long count, std::vector<double>& genes, int gene_count,
                    const Evaluator& evaluate, int threads, std::vector<Individual>* population,
-                   const std::vector<std::size_t>& slots) {
+                   const std::vector<std::size_t>& slots, MpiTiming& timing) {
+  Clock::time_point start = Clock::now();
   MPI_Bcast(&count, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
   if (count < 0) return count;
   int genes_per = gene_count;
   MPI_Bcast(&genes_per, 1, MPI_INT, 0, MPI_COMM_WORLD);
   genes.resize(static_cast<std::size_t>(count) * static_cast<std::size_t>(genes_per));
   MPI_Bcast(genes.data(), static_cast<int>(genes.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  timing.broadcast += seconds_since(start);
+  start = Clock::now();
   std::vector<Individual> mine;
   std::vector<long long> indices;
   for (long long k = rank; k < count; k += size) {
@@ -100,6 +112,8 @@ long long exchange(int rank, int size, long long count, std::vector<double>& gen
     if (rank != 0) throw;  // serve() ends the whole run
     failure = std::current_exception();
   }
+  timing.evaluation += seconds_since(start);
+  start = Clock::now();
   Packer packer;
   for (std::size_t i = 0; i < mine.size(); ++i) {
     if (mine[i].evaluated) packer.put_evaluation(indices[i], mine[i].evaluation);
@@ -122,6 +136,8 @@ long long exchange(int rank, int size, long long count, std::vector<double>& gen
     Unpacker unpacker(all.data(), all.size());
     while (!unpacker.done()) unpacker.get_evaluation(*population, slots);
   }
+  timing.gather += seconds_since(start);
+  ++timing.generations;
   if (failure) std::rethrow_exception(failure);
   return count;
 }
@@ -139,6 +155,12 @@ MpiSession::MpiSession(int& argc, char**& argv) {
 MpiSession::~MpiSession() {
   if (!initialized_) return;
   if (rank_ == 0) stop();
+  if (rank_ == 0 && std::getenv("SINEW_MPI_TIMING")) {  // docs/performance.md, "Past one machine"
+    std::fprintf(stderr,
+                 "train-controller: %d ranks, %ld exchanges: broadcast %.3f s, rank 0's own "
+                 "evaluations %.3f s, gather (with the wait for the other ranks) %.3f s\n",
+                 size_, timing_.generations, timing_.broadcast, timing_.evaluation, timing_.gather);
+  }
   MPI_Finalize();
 }
 
@@ -155,14 +177,14 @@ int MpiSession::evaluate(std::vector<Individual>& population, const Evaluator& e
   for (std::size_t slot : slots)
     genes.insert(genes.end(), population[slot].genes.begin(), population[slot].genes.end());
   exchange(rank_, size_, static_cast<long long>(slots.size()), genes, gene_count, evaluate, threads,
-           &population, slots);
+           &population, slots, timing_);
   return static_cast<int>(slots.size());
 }
 
 void MpiSession::serve(const Evaluator& evaluate, int threads) {
   std::vector<double> genes;
   try {
-    while (exchange(rank_, size_, 0, genes, 0, evaluate, threads, nullptr, {}) >= 0) {
+    while (exchange(rank_, size_, 0, genes, 0, evaluate, threads, nullptr, {}, timing_) >= 0) {
     }
   } catch (const std::exception& e) {
     std::cerr << "train-controller: rank " << rank_ << ": " << e.what() << "\n";

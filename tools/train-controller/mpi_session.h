@@ -19,6 +19,12 @@
 
 namespace sinew {
 
+// Rank 0's wall time per part of the exchanges, printed at the end when SINEW_MPI_TIMING is set.
+struct MpiTiming {
+  long generations = 0;
+  double broadcast = 0, evaluation = 0, gather = 0;  // s
+};
+
 class MpiSession {
  public:
   // MPI_Init when launched by mpirun; else nothing.
@@ -44,6 +50,7 @@ class MpiSession {
  private:
   int rank_ = 0, size_ = 1;
   bool initialized_ = false, stopped_ = false;
+  MpiTiming timing_;
 };
 
 }  // namespace sinew
