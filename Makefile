@@ -50,8 +50,8 @@ realdata: deps
 # UndefinedBehaviorSanitizer (GCC's), in its own folder: any report fails the test it is in.
 # The install tests are left out (their consumer builds without the sanitizers' runtime), and
 # leaks inside assimp and Open MPI are suppressed (tests/sanitize/lsan.supp); the long tests'
-# time limits are scaled by 6. About 36 minutes to build on two cores and 17 to test (with the
-# MyoHand data, whose tests take most of it): not part of `make test`.
+# time limits are scaled by 6. About 36 minutes to build on two cores and 10 to test (616 s on
+# 2026-12-21, the Slurm recipe's test 444 s of it, the MyoHand ones 2 minutes): not part of `make test`.
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 check-sanitize: deps
