@@ -3,7 +3,6 @@
 #include "formats/end.h"
 #include "formats/hulls_file.h"
 #include "formats/jnt.h"
-#include "formats/length_unit.h"
 #include "formats/limits_file.h"
 #include "formats/mjcf_import_report.h"
 #include "formats/mot.h"
@@ -61,18 +60,6 @@ std::vector<OutputFile> rig_files(const Rig& rig, const std::string& output,
   return files;
 }
 
-// The metres in one of the skeleton's units: the unit given, else the file's own, else its
-// format's.
-double skeleton_metres_per_unit(const SkeletonImportRequest& request, const SkeletonClip& clip,
-                                MotionFormat format) {
-  if (request.unit.empty() && clip.units_per_metre) return 1 / *clip.units_per_metre;
-  const std::string unit = request.unit.empty() ? default_length_unit(format) : request.unit;
-  const std::optional<double> metres = metres_per_unit(unit);
-  if (!metres)
-    throw Error("unknown length unit '" + unit + "' (" + std::string(kLengthUnitNames) + ")");
-  return *metres;
-}
-
 }  // namespace
 
 std::vector<OutputFile> import_thesis_rig(const ThesisImportRequest& request) {
@@ -102,7 +89,10 @@ std::vector<OutputFile> import_skeleton_rig(const SkeletonImportRequest& request
   const SkeletonRigRecords records = skeleton_rig_records(clip, names, request.joints);
   RigBuildOptions options = request.options;
   options.joint_settings = joint_settings(request.limits, request.options.joint_settings);
-  options.metres_per_unit = skeleton_metres_per_unit(request, clip, format);
+  // The unit given, else the file's own (FBX), else its format's.
+  options.metres_per_unit = request.unit.empty() && clip.units_per_metre
+                                ? 1 / *clip.units_per_metre
+                                : metres_per_unit_or_default(request.unit, format);
   if (options.root.empty() && !records.end_effector) {
     if (records.roots.size() != 1) {
       std::string roots;

@@ -109,17 +109,22 @@ VecFile read_rig_motion(const std::string& path, const MotionConversion& convers
 
 }  // namespace
 
+double metres_per_unit_or_default(const std::string& unit, MotionFormat format) {
+  const std::string name = unit.empty() ? default_length_unit(format) : unit;
+  const std::optional<double> metres = metres_per_unit(name);
+  if (!metres)
+    throw Error("unknown length unit '" + name + "' (" + std::string(kLengthUnitNames) + ")");
+  return *metres;
+}
+
 VecFile read_motion_as_vectors(const std::string& path, MotionConversion conversion) {
   MotionFormat format = motion_format(path, conversion.format);
   if (conversion.tip_length && format != MotionFormat::Gltf && format != MotionFormat::Fbx)
     throw Error({path, 0}, "--tip-length is for glTF's and FBX's end bones (BVH has End Sites)");
-  std::string unit = conversion.unit.empty() ? default_length_unit(format) : conversion.unit;
-  std::optional<double> metres = metres_per_unit(unit);
-  if (!metres)
-    throw Error("unknown length unit '" + unit + "' (" + std::string(kLengthUnitNames) + ")");
-  conversion.options.units_per_metre = 1 / *metres;
+  const double metres = metres_per_unit_or_default(conversion.unit, format);
+  conversion.options.units_per_metre = 1 / metres;
   if (format == MotionFormat::Vectors) {
-    VecFile file = read_vec_file(path, 1 / *metres);
+    VecFile file = read_vec_file(path, 1 / metres);
     file.motion = rework_vectors(file.motion, conversion.options, path);
     return file;
   }

@@ -26,6 +26,9 @@ MotionFormat motion_format(const std::string& path, const std::string& declared 
 
 // The length unit a format's files are written in when they do not say ("cm", "m").
 std::string default_length_unit(MotionFormat format);
+// Metres per unit of `unit` ("m", "cm", "mm"), or of the format's default where it is empty;
+// an unknown unit is a sinew::Error naming those known.
+double metres_per_unit_or_default(const std::string& unit, MotionFormat format);
 
 // Which animation of a file with several (glTF, FBX): its name, or its index as a number;
 // empty: the first.
