@@ -14,6 +14,8 @@ std::string format_architecture(const Controller& controller) {
             std::to_string(input.window) + ", spacing " + std::to_string(input.spacing) +
             ", lead " + std::to_string(input.lead) + ", " + pose_space_name(input.space) +
             (input.state_feedback ? ", state feedback" : "") +
+            (input.velocity_feedback ? ", velocity feedback" : "") +
+            (input.relative_window ? ", window relative to the simulated pose" : "") +
             (input.recurrent ? ", recurrent" : "") + "\n";
     text += "  muscles:";
     for (const std::string& muscle : part.muscles) text += " " + muscle;

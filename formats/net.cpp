@@ -57,10 +57,11 @@ std::vector<std::string> words(const std::string& text) {
 }
 
 void parse_input_model(TaggedReader& reader, ControllerPart& part) {
-  TaggedRecord record = read_tagged_record(reader, "inputmodel",
-                                           {"kind", "window", "spacing", "lead", "statefeedback",
-                                            "recurrent", "space", "chains", "muscles"},
-                                           false);
+  TaggedRecord record =
+      read_tagged_record(reader, "inputmodel",
+                         {"kind", "window", "spacing", "lead", "statefeedback", "velocityfeedback",
+                          "relativewindow", "recurrent", "space", "chains", "muscles"},
+                         false);
   const TaggedLine& kind = required_field(reader, record, "kind");
   if (!parse_input_kind(kind.value, part.input.kind))
     reader.fail(kind, "kind: '" + kind.value + "' is not pose or end-effector");
@@ -79,6 +80,11 @@ void parse_input_model(TaggedReader& reader, ControllerPart& part) {
     part.input.lead = static_cast<int>(value);
   }
   part.input.state_feedback = parse_flag(reader, required_field(reader, record, "statefeedback"));
+  // Optional, false where absent: the files of networks before them read as they were.
+  for (auto [key, target] : {std::pair{"velocityfeedback", &part.input.velocity_feedback},
+                             std::pair{"relativewindow", &part.input.relative_window}}) {
+    if (const TaggedLine* line = record.find(key)) *target = parse_flag(reader, *line);
+  }
   part.input.recurrent = parse_flag(reader, required_field(reader, record, "recurrent"));
   const TaggedLine& space = required_field(reader, record, "space");
   if (!parse_pose_space(space.value, part.input.space)) {
@@ -212,6 +218,9 @@ std::string format_net(const Controller& controller, bool wired) {
       out.field("spacing", std::to_string(input.spacing));
       out.field("lead", std::to_string(input.lead));
       out.field("statefeedback", input.state_feedback ? "true" : "false");
+      // Written only where they are on, so that networks without them write as before.
+      if (input.velocity_feedback) out.field("velocityfeedback", "true");
+      if (input.relative_window) out.field("relativewindow", "true");
       out.field("recurrent", input.recurrent ? "true" : "false");
       out.field("space", pose_space_name(input.space));
       std::vector<std::string> chains;

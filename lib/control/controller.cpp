@@ -147,7 +147,12 @@ ControllerActivations::ControllerActivations(const Controller& controller,
     muscles_.push_back(std::move(muscles));
     inputs_.emplace_back(Eigen::VectorXd::Zero(part.network.input_size()));
     outputs_.emplace_back(Eigen::VectorXd::Zero(part.network.output_size()));
-    if (part.input.state_feedback && chains_.empty()) chains_ = rig_chains(rig);
+    const bool feedback = reads_simulated_pose(part.input);
+    if (feedback && chains_.empty()) chains_ = rig_chains(rig);
+    const Eigen::Index per_frame =
+        feedback ? features.captured[simulated_.size()].front().size() : 0;
+    simulated_.emplace_back(Eigen::VectorXd::Zero(per_frame));
+    simulated_before_.emplace_back(Eigen::VectorXd::Zero(per_frame));
   }
   work_.resize(controller.parts.size());
 }
@@ -162,17 +167,28 @@ void ControllerActivations::activations(int frame, double,
     const Eigen::Index per_frame = captured.front().size();
     Eigen::VectorXd& x = inputs_[p];
     const int t = std::min(frame, features_.frames - 1);
-    Eigen::Index at = 0;
-    for (int k = 0; k < part.input.window; ++k, at += per_frame) {
-      x.segment(at, per_frame) = captured[window_frame(part.input, t, k, features_.frames)];
-    }
-    if (part.input.state_feedback) {
+    Eigen::VectorXd &now = simulated_[p], &before = simulated_before_[p];
+    if (reads_simulated_pose(part.input)) {
       if (simulated.empty()) {
         for (std::size_t c = 0; c < chains_.size(); ++c) {
           simulated.push_back(rig_vector_chain(chains_[c], X_WB, static_cast<int>(c)));
         }
       }
-      part_features(part, simulated, x.data() + at);
+      now.swap(before);
+      part_features(part, simulated, now.data());
+      if (frame == 0) before = now;
+    }
+    Eigen::Index at = 0;
+    for (int k = 0; k < part.input.window; ++k, at += per_frame) {
+      x.segment(at, per_frame) = captured[window_frame(part.input, t, k, features_.frames)];
+      if (part.input.relative_window) x.segment(at, per_frame) -= now;
+    }
+    if (part.input.state_feedback) {
+      x.segment(at, per_frame) = now;
+      at += per_frame;
+    }
+    if (part.input.velocity_feedback) {
+      x.segment(at, per_frame) = now - before;
       at += per_frame;
     }
     if (part.input.recurrent) {

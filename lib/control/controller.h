@@ -70,9 +70,10 @@ struct ControllerFeatures {
 ControllerFeatures controller_features(const Controller& controller, const Motion& motion);
 
 // The controller driving a rig over a clip. Each frame, each part's network reads the window
-// of captured inputs, the simulated pose (state feedback) and its previous outputs
-// (recurrent), and its outputs become its muscles' activations; muscles no part drives stay
-// at 0. Frames past the clip's end read its last frame.
+// of captured inputs, the simulated pose (state feedback), its change since the frame before
+// (velocity feedback: 0 at frame 0) and its previous outputs (recurrent), and its outputs become
+// its muscles' activations; muscles no part drives stay at 0. Frames past the clip's end read its
+// last frame.
 class ControllerActivations final : public ActivationSource {
  public:
   // `controller`, `features` (of this controller) and `rig` must outlive the source. A muscle
@@ -92,6 +93,8 @@ class ControllerActivations final : public ActivationSource {
   std::vector<RigChain> chains_;
   std::vector<std::vector<int>> muscles_;  // [part] Rig::muscles indices
   std::vector<Eigen::VectorXd> inputs_, outputs_;
+  // [part] the simulated pose's features at this frame and the one before (velocity feedback)
+  std::vector<Eigen::VectorXd> simulated_, simulated_before_;
   std::vector<std::vector<Eigen::VectorXd>> work_;
 };
 

@@ -37,6 +37,10 @@ void check_input_model(const InputModel& model) {
     throw Error("the input lead must not be negative, not " + std::to_string(model.lead));
 }
 
+bool reads_simulated_pose(const InputModel& model) {
+  return model.state_feedback || model.velocity_feedback || model.relative_window;
+}
+
 int chain_feature_count(InputKind kind, int vectors) {
   if (vectors < 2) {
     throw Error("a chain of " + std::to_string(vectors) +
@@ -70,7 +74,7 @@ int input_count(const InputModel& model, const std::vector<int>& vectors, int ou
   int per_frame = 0;
   for (int n : vectors) per_frame += chain_feature_count(model.kind, n);
   return model.window * per_frame + (model.state_feedback ? per_frame : 0) +
-         (model.recurrent ? outputs : 0);
+         (model.velocity_feedback ? per_frame : 0) + (model.recurrent ? outputs : 0);
 }
 
 }  // namespace sinew

@@ -4,6 +4,12 @@
 //                          the thesis: w = 3, s = 1; s = 15 failed to converge, §6.4)
 //   state feedback         also the simulated pose at t (the thesis: "successful in single
 //                          pose retention" only)
+//   velocity feedback      also the simulated pose's change over the last frame (sinew's: the
+//                          tracker's activations follow the joints' velocities as much as
+//                          their angles, so a network taught by it needs them; 0 at frame 0)
+//   relative window        the window's captured poses less the simulated pose at t (sinew's:
+//                          the network reads where the capture is from the finger, not where
+//                          either is, so that a clip of other poses reads as the training did)
 //   recurrent              also the network's own outputs at t−1, into the hidden layer (the
 //                          discrete-time recurrent network of fig. 5.9)
 //   end effector           the end effector instead of the whole pose (§6.4.2, eq. 6.23–6.24)
@@ -45,12 +51,17 @@ struct InputModel {
   // reach at the end of the frame.
   int lead = 0;
   bool state_feedback = false;
+  bool velocity_feedback = false;
+  bool relative_window = false;
   bool recurrent = false;
   PoseSpace space = PoseSpace::LocalRootVector;
 };
 
 // A window below 1, a spacing below 1 or a negative lead is an Error naming the option.
 void check_input_model(const InputModel& model);
+
+// Whether the network reads the simulated pose (in any form).
+bool reads_simulated_pose(const InputModel& model);
 
 // How many numbers one chain of `vectors` vectors gives per frame: 3·(vectors − 1) for a
 // pose, 3 for an end effector. A chain of fewer than two vectors is an Error.
@@ -66,7 +77,8 @@ int window_frame(const InputModel& model, int t, int k, int frames);
 
 // The network's input count for a model reading chains with `vectors` vectors each
 // (#chains) and driving `outputs` muscles: the window's, plus the simulated pose's with
-// state feedback, plus the outputs with recurrence. For the forefinger's 4-vector chain,
+// state feedback, plus its change with velocity feedback, plus the outputs with recurrence.
+// They are laid out in that order. For the forefinger's 4-vector chain,
 // the time series with w = 3: 3 · 9 = 27.
 int input_count(const InputModel& model, const std::vector<int>& vectors, int outputs);
 

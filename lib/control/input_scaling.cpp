@@ -7,6 +7,38 @@
 
 namespace sinew {
 
+namespace {
+
+// The mean and standard deviation of each number over a set of per-frame vectors.
+class Moments {
+ public:
+  explicit Moments(Eigen::Index size)
+      : sum_(Eigen::VectorXd::Zero(size)), squares_(Eigen::VectorXd::Zero(size)) {}
+  void add(const Eigen::VectorXd& x) {
+    sum_ += x;
+    squares_ += x.cwiseAbs2();
+    ++count_;
+  }
+  // Writes w = 1/max(σ, floor) and θ = μ·w (or 0, not `centred`) for each number to the
+  // input layer from `at` on.
+  void scale(Network& network, Eigen::Index at, double floor, bool centred = true) const {
+    const Eigen::VectorXd mean = sum_ / std::max(count_, 1.0);
+    const Eigen::VectorXd variance =
+        (squares_ / std::max(count_, 1.0) - mean.cwiseAbs2()).cwiseMax(0.0);
+    for (Eigen::Index i = 0; i < mean.size(); ++i) {
+      const double w = 1 / std::max(std::sqrt(variance[i]), floor);
+      network.input_weights()[at + i] = w;
+      network.input_thresholds()[at + i] = centred ? mean[i] * w : 0.0;
+    }
+  }
+
+ private:
+  Eigen::VectorXd sum_, squares_;
+  double count_ = 0;
+};
+
+}  // namespace
+
 void standardize_inputs(Controller& controller, const std::vector<Motion>& clips,
                         double deviation_floor) {
   if (clips.empty()) throw Error("input scaling needs at least one clip");
@@ -14,30 +46,31 @@ void standardize_inputs(Controller& controller, const std::vector<Motion>& clips
   for (const Motion& clip : clips) features.push_back(controller_features(controller, clip));
   for (std::size_t p = 0; p < controller.parts.size(); ++p) {
     const Eigen::Index per_frame = features.front().captured[p].front().size();
-    Eigen::VectorXd sum = Eigen::VectorXd::Zero(per_frame),
-                    squares = Eigen::VectorXd::Zero(per_frame);
-    double frames = 0;
+    Moments pose(per_frame), change(per_frame);
     for (const ControllerFeatures& clip : features) {
-      for (const Eigen::VectorXd& x : clip.captured[p]) {
-        sum += x;
-        squares += x.cwiseAbs2();
-        ++frames;
+      const std::vector<Eigen::VectorXd>& frames = clip.captured[p];
+      for (std::size_t f = 0; f < frames.size(); ++f) {
+        pose.add(frames[f]);
+        if (f > 0) change.add(frames[f] - frames[f - 1]);
       }
     }
-    const Eigen::VectorXd mean = sum / frames;
-    const Eigen::VectorXd variance = (squares / frames - mean.cwiseAbs2()).cwiseMax(0.0);
     ControllerPart& part = controller.parts[p];
     Network& network = part.network;
-    const int slots = part.input.window + (part.input.state_feedback ? 1 : 0);
     network.input_weights().setOnes();
     network.input_thresholds().setZero();
-    for (int slot = 0; slot < slots; ++slot) {
-      for (Eigen::Index i = 0; i < per_frame; ++i) {
-        const double w = 1 / std::max(std::sqrt(variance[i]), deviation_floor);
-        network.input_weights()[slot * per_frame + i] = w;
-        network.input_thresholds()[slot * per_frame + i] = mean[i] * w;
-      }
+    const double change_floor = deviation_floor / 10;
+    Eigen::Index at = 0;
+    for (int slot = 0; slot < part.input.window; ++slot, at += per_frame) {
+      if (part.input.relative_window)
+        change.scale(network, at, change_floor, false);
+      else
+        pose.scale(network, at, deviation_floor);
     }
+    if (part.input.state_feedback) {
+      pose.scale(network, at, deviation_floor);
+      at += per_frame;
+    }
+    if (part.input.velocity_feedback) change.scale(network, at, change_floor);
   }
 }
 

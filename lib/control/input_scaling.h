@@ -24,8 +24,12 @@ inline constexpr double kInputDeviationFloor = 0.05;
 // frame of `clips` (the motions it is trained on, with the chains it reads): for each number
 // a chain gives per frame, with mean μ and standard deviation σ over the frames,
 // w = 1/max(σ, floor) and θ = μ·w, the same for each window slot and the simulated pose
-// (state feedback) that reads it; the previous outputs of a recurrent network (already in
-// (0, 1)) pass unscaled. Errors as controller_features.
+// (state feedback) that reads it; the simulated pose's change (velocity feedback) scaled in
+// the same way by the captured pose's change from frame to frame, its floor a tenth of the
+// pose's (one frame moves a unit direction by a few hundredths at most), and so the window's
+// poses less the simulated one (relative window) too, centred on 0 (on the capture); the
+// previous outputs of a recurrent network (already in (0, 1)) pass unscaled. Errors as
+// controller_features.
 void standardize_inputs(Controller& controller, const std::vector<Motion>& clips,
                         double deviation_floor = kInputDeviationFloor);
 

@@ -56,8 +56,8 @@ chain_thumb := trapezium,cmc,mp_flexion,ip_flexion
 chain_options = $(foreach f,$(if $(filter hand,$(1)),$(FINGERS),$(1)),--chain $(chain_$(f)))
 
 RIG_OPTIONS ?= --max-vertices 64 --force-scale 0.3
-TRAIN_OPTIONS ?= --optimizer cmaes --cma-covariance full --init-sigma 0.3 --threshold-genes --hidden 10 --state-feedback --spacing 1 \
-  --population 16 --seed 1
+TRAIN_OPTIONS ?= --optimizer cmaes --cma-covariance full --init-sigma 0.3 --threshold-genes --hidden 10 \
+  --relative-window --velocity-feedback --spacing 1 --population 16 --seed 1
 GENERATIONS ?= 300
 THREADS ?= 1
 BASE := --base rig-rest

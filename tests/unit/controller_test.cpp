@@ -1,5 +1,6 @@
 #include "lib/control/controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -107,6 +108,60 @@ TEST_CASE("state feedback reads the simulated pose", "[controller]") {
   CHECK(std::abs(f[1]) > 0.01);  // the test reads something
 }
 
+TEST_CASE(
+    "velocity feedback reads the simulated pose's change, a relative window the capture less it",
+    "[controller]") {
+  const Rig rig = test::forefinger_rig();
+  const Motion motion = sample_motion();
+  ControllerDesign design;
+  design.hidden = {};
+  design.input.window = 1;
+  design.input.velocity_feedback = true;
+  design.input.relative_window = true;
+  Controller controller = design_controller(rig, {4}, design);
+  REQUIRE(controller.parts[0].network.input_size() == 18);
+  std::vector<Eigen::Isometry3d> X_WB, X_WB_moved;
+  for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
+  const RigChain chain = rig_chains(rig).front();
+  const VectorChain rest = rig_vector_chain(chain, X_WB, 0);
+  // Everything past the metacarpal turned about the MCP, across the proximal phalanx.
+  const Eigen::Vector3d mcp = rest.vectors[1].pos, along = rest.vectors[1].coords.normalized();
+  const Eigen::Vector3d across = along.cross(Eigen::Vector3d::UnitX()).normalized();
+  const Eigen::Isometry3d turn =
+      Eigen::Translation3d(mcp) * Eigen::AngleAxisd(0.3, across) * Eigen::Translation3d(-mcp);
+  X_WB_moved = X_WB;
+  for (std::size_t b = 1; b < X_WB.size(); ++b) X_WB_moved[b] = turn * X_WB[b];
+  const VectorChain moved = rig_vector_chain(chain, X_WB_moved, 0);
+  // The number that moves most (the proximal's direction) is what the muscles read.
+  const auto feature = [](const VectorChain& chain, int i) {
+    double f[9];
+    chain_features(chain, InputKind::PoseVectors, PoseSpace::LocalRootVector, f);
+    return f[i];
+  };
+  int i = 0;
+  for (int j = 1; j < 9; ++j) {
+    if (std::abs(feature(moved, j) - feature(rest, j)) >
+        std::abs(feature(moved, i) - feature(rest, i)))
+      i = j;
+  }
+  REQUIRE(std::abs(feature(moved, i) - feature(rest, i)) > 0.01);  // the test reads something
+  Network& net = controller.parts[0].network;
+  net.layers()[0].weights(0, i) = 5;      // muscle 0: the captured pose less the simulated
+  net.layers()[0].weights(1, 9 + i) = 5;  // muscle 1: the simulated pose's change
+
+  const ControllerFeatures features = controller_features(controller, motion);
+  ControllerActivations source(controller, features, rig);
+  Eigen::VectorXd a(8);
+  source.activations(0, 0, X_WB, a);
+  CHECK(a[0] == Approx(sigmoid(5 * (feature(motion.frames[0].chains[0], i) - feature(rest, i)))));
+  CHECK(a[1] == 0.5);  // no change at the first frame
+  source.activations(1, 0, X_WB_moved, a);
+  CHECK(a[0] == Approx(sigmoid(5 * (feature(motion.frames[1].chains[0], i) - feature(moved, i)))));
+  CHECK(a[1] == Approx(sigmoid(5 * (feature(moved, i) - feature(rest, i)))));
+  source.activations(2, 0, X_WB_moved, a);  // still: no change
+  CHECK(a[1] == Approx(0.5));
+}
+
 TEST_CASE("a network file that does not say its wiring gets the thesis's", "[controller]") {
   const Rig rig = test::forefinger_rig();
   Controller unwired = design_controller(rig, {4}, ControllerDesign());
@@ -166,6 +221,45 @@ TEST_CASE("standardised inputs have mean 0 and deviation 1 over the training fra
   for (int j = 36; j < 44; ++j) {  // the previous outputs pass unscaled
     CHECK(net.input_weights()[j] == 1);
     CHECK(net.input_thresholds()[j] == 0);
+  }
+}
+
+TEST_CASE("the pose's change and a relative window are scaled by the captured pose's change",
+          "[controller]") {
+  const Rig rig = test::forefinger_rig();
+  const Motion motion = sample_motion();
+  ControllerDesign design;
+  design.input.window = 2;
+  design.input.state_feedback = true;
+  design.input.velocity_feedback = true;
+  design.input.relative_window = true;
+  Controller controller = design_controller(rig, {4}, design);
+  standardize_inputs(controller, {motion});
+  const Network& net = controller.parts[0].network;
+  REQUIRE(net.input_size() == 4 * 9);
+  const ControllerFeatures features = controller_features(controller, motion);
+  const std::vector<Eigen::VectorXd>& x = features.captured[0];
+  const double changes = static_cast<double>(x.size() - 1);
+  for (int i = 0; i < 9; ++i) {
+    double sum = 0, squares = 0, pose = 0;
+    for (std::size_t f = 1; f < x.size(); ++f) {
+      const double change = x[f][i] - x[f - 1][i];
+      sum += change;
+      squares += change * change;
+    }
+    for (const Eigen::VectorXd& frame : x) pose += frame[i];
+    const double mean = sum / changes;
+    const double w =
+        1 / std::max(std::sqrt(squares / changes - mean * mean), kInputDeviationFloor / 10);
+    for (int slot : {0, 1}) {  // the relative window: the change's scale, centred on the capture
+      CHECK(net.input_weights()[slot * 9 + i] == Approx(w));
+      CHECK(net.input_thresholds()[slot * 9 + i] == 0);
+    }
+    // the simulated pose as the pose, its change as the captured change
+    CHECK(net.input_thresholds()[18 + i] ==
+          Approx(pose / static_cast<double>(x.size()) * net.input_weights()[18 + i]));
+    CHECK(net.input_weights()[27 + i] == Approx(w));
+    CHECK(net.input_thresholds()[27 + i] == Approx(mean * w));
   }
 }
 

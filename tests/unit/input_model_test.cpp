@@ -46,6 +46,15 @@ TEST_CASE("input counts: 27 for the thesis's forefinger predictor", "[input_mode
   CHECK(input_count(model, {4}, 8) == 36);
   model.recurrent = true;
   CHECK(input_count(model, {4}, 8) == 44);
+  model.velocity_feedback = true;
+  CHECK(input_count(model, {4}, 8) == 53);
+  model.relative_window = true;  // the window's numbers, relative: no more of them
+  CHECK(input_count(model, {4}, 8) == 53);
+  CHECK(reads_simulated_pose(model));
+  InputModel relative;
+  relative.relative_window = true;
+  CHECK(reads_simulated_pose(relative));
+  CHECK_FALSE(reads_simulated_pose(InputModel()));
   InputModel end;
   end.kind = InputKind::EndEffector;
   CHECK(input_count(end, {4}, 8) == 9);  // §6.4.2: three temporal end-effector positions

@@ -69,6 +69,36 @@ TEST_CASE("a wired controller round-trips with its input model", "[net]") {
   CHECK(sinew::format_net(back.controller) == text);
 }
 
+TEST_CASE("velocity feedback and a relative window are written where on, read off where absent",
+          "[net]") {
+  sinew::Controller controller;
+  sinew::ControllerPart part;
+  part.chains = {0};
+  part.muscles = {"flexor"};
+  part.input.kind = sinew::InputKind::EndEffector;
+  part.input.window = 1;
+  part.input.velocity_feedback = true;
+  part.input.relative_window = true;
+  part.network = sinew::Network({6, 1});
+  controller.parts = {part};
+  const std::string text = sinew::format_net(controller);
+  CHECK(text.find("velocityfeedback=true") != std::string::npos);
+  CHECK(text.find("relativewindow=true") != std::string::npos);
+  const sinew::ControllerPart read = sinew::parse_net("x.net", text).controller.parts.at(0);
+  CHECK(read.input.velocity_feedback);
+  CHECK(read.input.relative_window);
+
+  controller.parts[0].input.velocity_feedback = false;
+  controller.parts[0].input.relative_window = false;
+  controller.parts[0].network = sinew::Network({3, 1});
+  const std::string plain = sinew::format_net(controller);
+  CHECK(plain.find("velocityfeedback") == std::string::npos);
+  CHECK(plain.find("relativewindow") == std::string::npos);
+  const sinew::ControllerPart off = sinew::parse_net("x.net", plain).controller.parts.at(0);
+  CHECK_FALSE(off.input.velocity_feedback);
+  CHECK_FALSE(off.input.relative_window);
+}
+
 namespace {
 
 std::string small_net(const std::string& hidden_inputs) {

@@ -104,6 +104,11 @@ void Configure(CLI::App& app, Args& args) {
       ->check(sinew::whole_within(0, 1000));
   app.add_flag("--state-feedback", r.spec.design.input.state_feedback,
                "also feed the simulated pose back into the network");
+  app.add_flag("--velocity-feedback", r.spec.design.input.velocity_feedback,
+               "also feed the simulated pose's change over the last frame back into the network");
+  app.add_flag("--relative-window", r.spec.design.input.relative_window,
+               "the window's captured poses less the simulated pose: where the capture is from "
+               "the finger, not where either is");
   app.add_flag("--recurrent", r.spec.design.input.recurrent,
                "also feed the network's previous outputs into its hidden layer");
   app.add_option("--pose-space", args.pose_space,
