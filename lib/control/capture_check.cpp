@@ -84,7 +84,10 @@ std::vector<std::string> check_capture_on_rig(const Rig& rig, const Motion& moti
                                   degrees(fit.max_rad) + " from the nearest pose of rig '" +
                                   rig.name + "', without them " + degrees(by_vector.max_rad) +
                                   ": the root frames disagree with the rig's";
-      if (fit.max_rad * kDegreesPerRadian > kRootFrameRefusedDegrees) {
+      // Refused by what the root frames cost, not by the fit's own miss: a clip past the rig's
+      // joint limits misses by as much in either frame (MyoHand's little finger: 42.6° in its
+      // root frames, 40.5° without, the root frames the rig's own).
+      if (excess > kRootFrameRefusedDegrees) {
         throw Error({source, 0}, message + " (refused past " +
                                      degrees(kRootFrameRefusedDegrees / kDegreesPerRadian) +
                                      "): the capture's rest pose is not the rig's (a BVH whose "

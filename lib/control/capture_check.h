@@ -13,8 +13,8 @@
 namespace sinew {
 
 // Bounds of the checks, in degrees (the largest direction missed): root frames that cost the
-// fit more than the second are warned of, and refused where the fit then misses by more than
-// the first; a start pose that misses the clip's first frame by more than the third is warned of.
+// fit more than the second are warned of, and refused where they cost it more than the first;
+// a start pose that misses the clip's first frame by more than the third is warned of.
 constexpr double kRootFrameRefusedDegrees = 20;
 constexpr double kRootFrameWarnedDegrees = 2;
 constexpr double kStartPoseWarnedDegrees = 1;
@@ -24,7 +24,7 @@ constexpr double kStartPoseWarnedDegrees = 1;
 // - root frames: the fit in the chains' root frames against the same fit without them (in
 //   the root vectors' bases). Where the first misses by more than the second, the capture's
 //   rest pose is not the rig's (a BVH whose root stands turned, another skeleton's bones) and
-//   every comparison in root frames would be off: past kRootFrameRefusedDegrees an Error
+//   every comparison in root frames would be off: by more than kRootFrameRefusedDegrees an Error
 //   saying so and how to fit the capture onto the rig (`fit_hint`, the caller's words for it:
 //   ": mocap-to-vectors CAPTURE --rig RIG"), else a warning;
 // - the start pose (`start` Captured): how far the rig's chains at the fitted pose miss the

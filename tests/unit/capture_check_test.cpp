@@ -73,3 +73,20 @@ TEST_CASE("a first pose past the rig's limits is warned of with the start pose's
   CHECK(warnings[0].find("past.vec: warning: frame 1: the replay's start pose misses the clip's "
                          "first pose by up to ") == 0);
 }
+
+TEST_CASE("a clip far past the rig's limits is not taken for turned root frames",
+          "[capture_check]") {
+  const Rig rig = test::forefinger_rig();
+  // The PIP at 150°, 40° past its limit, the root frame tilted: the fit misses by more than
+  // the refusal's 20° in either frame, the root frames cost it only a few degrees.
+  Motion past = clip_at(rig, {0, 30 * kDegree, 150 * kDegree, 20 * kDegree});
+  *past.frames[0].chains[0].R_WR =
+      *past.frames[0].chains[0].R_WR * Eigen::AngleAxisd(25 * kDegree, Eigen::Vector3d::UnitX());
+  std::vector<std::string> warnings;
+  REQUIRE_NOTHROW(warnings = check_capture_on_rig(rig, past, StartPose::Captured, "past.vec"));
+  REQUIRE(warnings.size() == 2);
+  CHECK(warnings[0].find("past.vec: warning: frame 1: measured in its root frames, the clip's "
+                         "first pose is ") == 0);
+  CHECK(warnings[1].find("the replay's start pose misses the clip's first pose by up to ") !=
+        std::string::npos);
+}
