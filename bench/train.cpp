@@ -179,6 +179,22 @@ EvolutionSettings seeded(EvolutionSettings settings, int seed) {
   return settings;
 }
 
+// train-controller --teacher with `seed`: taught by the tracker, then `generations` of the
+// default evolution fine-tune it from σ0 0.05. Adds its wall time to `seconds`.
+Trained teach_and_tune(Training& training, int seed, int generations, int threads,
+                       double& seconds) {
+  TeacherSettings teacher;
+  teacher.seed = static_cast<std::uint64_t>(seed);
+  EvolutionSettings fine = seeded(training_evolution_settings(), seed);
+  fine.init_sigma = 0.05;
+  Trained run;
+  seconds += seconds_of([&] {
+    fine.initial_genes = teach_controller(*training.problem, teacher).genes;
+    run = train(training, fine, generations, threads);
+  });
+  return run;
+}
+
 }  // namespace
 
 int main() {
@@ -287,15 +303,7 @@ int main() {
   std::vector<Tracking> taught_rows;
   double taught_seconds = 0;
   for (int seed = 1; seed <= 3; ++seed) {
-    TeacherSettings teacher;
-    teacher.seed = static_cast<std::uint64_t>(seed);
-    EvolutionSettings fine = seeded(defaults, seed);
-    fine.init_sigma = 0.05;
-    Trained run;
-    taught_seconds += seconds_of([&] {
-      fine.initial_genes = teach_controller(*taught_training.problem, teacher).genes;
-      run = train(taught_training, fine, generations, threads);
-    });
+    const Trained run = teach_and_tune(taught_training, seed, generations, threads, taught_seconds);
     const std::string name = "taught by the tracker, seed " + std::to_string(seed);
     taught_rows.push_back(
         print_row(name.c_str(), taught_training.problem->run(run.state.best->genes, 0), clip));
@@ -354,6 +362,31 @@ int main() {
   ConstantActivations tail_constant_source(tail_constant.activations);
   print_row("unseen, best constant", test_part.run(tail_constant_source, 0), tail);
   print_row("unseen, random network", test_part.run(random, 0), tail);
+  // Taught by the tracker on the training part (as above), reading the simulated pose itself
+  // or the window relative to it with its velocity (train-controller --relative-window
+  // --velocity-feedback): how each carries to the unseen part.
+  ControllerDesign relative_design = taught_design;
+  relative_design.input.state_feedback = false;
+  relative_design.input.relative_window = true;
+  relative_design.input.velocity_feedback = true;
+  for (const auto& [inputs, taught_part_design] :
+       {std::pair<const char*, ControllerDesign>{"absolute", taught_design},
+        {"relative", relative_design}}) {
+    Training taught_head = training_for(rig, {head}, taught_part_design, options, threads);
+    TrainingProblem taught_test(rig, taught_head.controller, {tail}, taught_head.problem->options(),
+                                threads);
+    std::vector<Tracking> taught_unseen;
+    double seconds = 0;
+    for (int seed = 1; seed <= 3; ++seed) {
+      const Trained run = teach_and_tune(taught_head, seed, generations, threads, seconds);
+      const std::string name =
+          std::string("unseen, taught, ") + inputs + ", seed " + std::to_string(seed);
+      taught_unseen.push_back(
+          print_row(name.c_str(), taught_test.run(run.state.best->genes, 0), tail));
+    }
+    std::printf("  unseen part, taught (%s inputs):\n", inputs);
+    print_spread(taught_unseen);
+  }
 
   // Each default against its alternative: everything else at the defaults, seeds 1–3.
   struct Variant {
