@@ -1,7 +1,8 @@
 #!/bin/sh
 # Integration test on the real hand (ctest: integration/real-hand): MyoHand's index finger
 # imported from its MJCF, one MyoDM clip as its chain, a network trained briefly on it, and
-# the replay's fingertip error checked to be below the best constant activations'; then the
+# the replay's fingertip error checked to be below the best constant activations', on that
+# clip and on one it was not trained on; then the
 # whole hand as one rig, where that network must move the index finger as in its own rig.
 #   tests/integration/real_hand.sh BIN ROOT
 # The data is `make realdata`'s, fetched when missing (tests/integration/myohand_data.sh).
@@ -16,7 +17,7 @@ cd "$work"
 "$bin/rig-import" mjcf "$model" -o index.rig --fingers distph2 --end-effector distph2 --max-vertices 64 --force-scale 0.3
 "$bin/mocap-to-vectors" "$clip" --rig index.rig --chain secondmc,mcp2,pm2_flexion,md2_flexion -o clip.vec 2> /dev/null
 "$bin/train-controller" index.rig clip.vec --base rig-rest --optimizer cmaes --cma-covariance full --init-sigma 0.3 --threshold-genes \
-    --hidden 10 --state-feedback --spacing 1 --generations 100 --population 16 --seed 1 -q -o index.net --baseline constant.sto
+    --hidden 10 --relative-window --velocity-feedback --spacing 1 --generations 100 --population 16 --seed 1 -q -o index.net --baseline constant.sto
 "$bin/simulate" index.rig --network index.net --motion clip.vec --base rig-rest -o trained.vec --report trained.txt
 "$bin/simulate" index.rig --activations constant.sto --motion clip.vec --base rig-rest -o constant.vec --report constant.txt
 trained=$(awk '$1 == "fingertip" { print $2 }' trained.txt)
@@ -25,6 +26,21 @@ echo "real-hand: phone_lift, index finger: fingertip RMS error $trained mm train
 cat trained.txt constant.txt
 awk -v a="$trained" -v b="$constant" 'BEGIN { exit !(a < b) }' || {
     echo "real-hand: the trained network does not track better than the constant baseline" >&2
+    exit 1
+}
+
+# A clip the network was not trained on (the inputs relative to the finger are what carry it
+# there: docs/performance.md), against the same baseline.
+"$bin/mocap-to-vectors" "$mot/cylindersmall_pass1.mot" --rig index.rig --chain secondmc,mcp2,pm2_flexion,md2_flexion \
+    -o unseen.vec 2> /dev/null
+"$bin/simulate" index.rig --network index.net --motion unseen.vec --base rig-rest -o unseen-trained.vec --report unseen-trained.txt
+"$bin/simulate" index.rig --activations constant.sto --motion unseen.vec --base rig-rest -o unseen-constant.vec \
+    --report unseen-constant.txt
+unseen_trained=$(awk '$1 == "fingertip" { print $2 }' unseen-trained.txt)
+unseen_constant=$(awk '$1 == "fingertip" { print $2 }' unseen-constant.txt)
+echo "real-hand: cylindersmall_pass1, not trained on: fingertip RMS error $unseen_trained mm trained, $unseen_constant mm constant"
+awk -v a="$unseen_trained" -v b="$unseen_constant" 'BEGIN { exit !(a < b) }' || {
+    echo "real-hand: on a clip it was not trained on, the network does not track better than the constant baseline" >&2
     exit 1
 }
 
