@@ -141,16 +141,15 @@ ControllerFeatures controller_features(const Controller& controller, const Motio
 ControllerActivations::ControllerActivations(const Controller& controller,
                                              const ControllerFeatures& features, const Rig& rig)
     : controller_(controller), features_(features) {
-  for (const ControllerPart& part : controller.parts) {
+  for (std::size_t p = 0; p < controller.parts.size(); ++p) {
+    const ControllerPart& part = controller.parts[p];
     std::vector<int> muscles;
     for (const std::string& name : part.muscles) muscles.push_back(muscle_index(rig, name));
     muscles_.push_back(std::move(muscles));
     inputs_.emplace_back(Eigen::VectorXd::Zero(part.network.input_size()));
     outputs_.emplace_back(Eigen::VectorXd::Zero(part.network.output_size()));
-    const bool feedback = reads_simulated_pose(part.input);
-    if (feedback && chains_.empty()) chains_ = rig_chains(rig);
-    const Eigen::Index per_frame =
-        feedback ? features.captured[simulated_.size()].front().size() : 0;
+    if (reads_simulated_pose(part.input) && chains_.empty()) chains_ = rig_chains(rig);
+    const Eigen::Index per_frame = features.captured[p].front().size();
     simulated_.emplace_back(Eigen::VectorXd::Zero(per_frame));
     simulated_before_.emplace_back(Eigen::VectorXd::Zero(per_frame));
   }
