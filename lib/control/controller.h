@@ -72,9 +72,8 @@ ControllerFeatures controller_features(const Controller& controller, const Motio
 // The controller driving a rig over a clip. Each frame, each part's network reads the window
 // of captured inputs (less the simulated pose with a relative window), the simulated pose
 // (state feedback), its change since the frame before (velocity feedback: 0 at frame 0) and its
-// previous outputs (recurrent), and its outputs become
-// its muscles' activations; muscles no part drives stay at 0. Frames past the clip's end read its
-// last frame.
+// previous outputs (recurrent), and its outputs become its muscles' activations; muscles no
+// part drives stay at 0. Frames past the clip's end read its last frame.
 class ControllerActivations final : public ActivationSource {
  public:
   // `controller`, `features` (of this controller) and `rig` must outlive the source. A muscle
