@@ -9,17 +9,14 @@
 // on part of the clip, replayed on the rest; last, each default against its alternative.
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include <sys/resource.h>
-
 #include "app/train.h"
+#include "bench/training_timing.h"
 #include "formats/motion_input.h"
 #include "lib/control/input_scaling.h"
 #include "lib/control/inverse_kinematics.h"
@@ -33,27 +30,9 @@
 #include "tests/unit/forefinger_sample.h"
 
 using namespace sinew;
+using namespace sinew::bench;
 
 namespace {
-
-double seconds_of(const std::function<void()>& work) {
-  const auto start = std::chrono::steady_clock::now();
-  work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// CPU seconds this process has used, all threads together.
-double cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
 
 // The sample motion's frames first..last (1-based; 0: the ends).
 Motion sample_motion(long long first = 0, long long last = 0) {
@@ -62,47 +41,6 @@ Motion sample_motion(long long first = 0, long long last = 0) {
   if (first > 0) conversion.options.first_frame = first;
   if (last > 0) conversion.options.last_frame = last;
   return read_motion_as_vectors(test::sample_path("forefinger.bvh"), conversion).motion;
-}
-
-struct Trained {
-  EvolutionState state;
-  double seconds = 0;
-  double cpu = 0;
-  long long evaluations = 0;
-};
-
-// train-controller's training (app/train.h), timed.
-Trained train(Training& training, EvolutionSettings settings, int generations, int threads) {
-  Evolution evolution(settings, training.problem->gene_count());
-  ExitCriteria exit;
-  exit.generations = generations;
-  Trained result;
-  const double cpu_start = cpu_seconds();
-  result.seconds = seconds_of([&] {
-    run_training(training, evolution, exit, threads,
-                 [&](const EvolutionState&, const GenerationReport& report) {
-                   result.evaluations += report.evaluations;
-                 });
-  });
-  result.cpu = cpu_seconds() - cpu_start;
-  result.state = evolution.state();
-  return result;
-}
-
-// `steps` bare physics steps of the rig, shared among `threads` worlds as the evaluations are.
-double bare_steps_seconds(const Rig& rig, const PhysicsOptions& options, long long steps,
-                          int threads) {
-  std::vector<std::unique_ptr<PhysicsWorld>> worlds;
-  for (int t = 0; t < threads; ++t) worlds.push_back(make_physics_world(rig, options));
-  return seconds_of([&] {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) {
-      pool.emplace_back([&, t] {
-        for (long long s = t; s < steps; s += threads) worlds[t]->step();
-      });
-    }
-    for (std::thread& thread : pool) thread.join();
-  });
 }
 
 // One row of the tracking table: joint bends (°), fingertip (mm), pose differential (rad).

@@ -62,7 +62,7 @@ GENERATIONS ?= 300
 THREADS ?= 1
 BASE := --base rig-rest
 
-.PHONY: all hand rigs networks track summary clean
+.PHONY: all hand rigs networks track training-inputs summary clean
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
 
@@ -73,6 +73,10 @@ all: $(foreach f,$(FINGERS),$(foreach c,$(CLIPS),$(OUT)/$(f)/$(c).report $(OUT)/
 hand: $(foreach c,$(CLIPS),$(OUT)/hand/$(c).report)
 rigs: $(foreach f,$(FINGERS),$(OUT)/rigs/$(f).rig) $(OUT)/rigs/hand.rig
 networks: $(foreach f,$(FINGERS),$(OUT)/$(f)/network.net)
+# What bench-train_batch reads (`make bench`): the rigs, each finger's training chains, and the
+# whole hand's chains of each finger's first training clip.
+training-inputs: rigs $(foreach f,$(FINGERS),$(call training_vecs,$(f))) \
+  $(foreach f,$(FINGERS),$(OUT)/hand/$(firstword $(train_$(f))).vec)
 # Computed muscle control (simulate --track) of every clip and finger: what the muscles can do,
 # with the torque they could not give frame by frame (CLIP.track.sto).
 track: $(foreach f,$(FINGERS),$(foreach c,$(CLIPS),$(OUT)/$(f)/$(c).track.report))
