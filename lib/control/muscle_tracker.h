@@ -1,14 +1,9 @@
 #pragma once
 // Computed muscle control (after OpenSim's CMC, Thelen & Anderson 2006), in sinew's own
 // physics: at every frame, the accelerations that take the simulated joints towards the
-// captured ones, the joint torques those need (inverse dynamics of the rig's world), and the
-// activations whose tendon forces give those torques at the least effort:
+// captured ones,
 //   q̈* = q̈_c + Kp·(q_c − q) + Kd·(q̇_c − q̇)          (q_c and its derivatives: a smoothing spline)
-//   τ* = inverse_dynamics(q̈*)                         (gravity, springs, damping, limits)
-//   a  = argmin Σ a_m² + w·‖G·a − τ*‖²,  0 ≤ a ≤ 1     (G: each muscle's generalised force at a =
-//   1)
-// G's columns are the muscle model's own forces at unit activation mapped to the joints, so
-// they are its moment arms times F (∂l/∂q·F for the via-point models) at the current pose.
+// and the least-effort activations that give the torques those need (static_optimization.h).
 // What the muscles cannot give is reported frame by frame, never hidden.
 
 #include <vector>
@@ -16,10 +11,9 @@
 #include <Eigen/Core>
 
 #include "lib/control/inverse_kinematics.h"
+#include "lib/control/static_optimization.h"
 #include "lib/motion/smoothing_spline.h"
 #include "lib/muscle/activation_source.h"
-#include "lib/muscle/muscle_forces.h"
-#include "lib/muscle/muscle_paths.h"
 
 namespace sinew {
 
@@ -31,8 +25,8 @@ struct TrackerSettings {
   // with it.
   double kp = 1600;
   double kd = 80;
-  double torque_weight = 1e8;  // w, 1/(N·m)²: the torque's miss against the effort Σ a²
-  double cutoff_hz = 8;        // the smoothing spline's cutoff on the captured coordinates
+  double torque_weight = default_torque_weight;  // static_optimization.h's w
+  double cutoff_hz = 8;  // the smoothing spline's cutoff on the captured coordinates
 };
 
 // The captured joint coordinates (joint_coordinates(rig) order) as smoothing splines over the
@@ -40,14 +34,6 @@ struct TrackerSettings {
 std::vector<SmoothingSpline> captured_coordinate_curves(const Rig& rig,
                                                         const std::vector<IkFrame>& fit,
                                                         double frame_time, double cutoff_hz);
-
-// One frame of tracking.
-struct TrackedFrame {
-  double needed_torque = 0;  // ‖τ*‖, N·m
-  double unmet_torque = 0;   // ‖G·a − τ*‖, N·m: what the muscles could not give
-  int saturated = 0;         // muscles at activation 1
-  int idle = 0;              // muscles at activation 0
-};
 
 class MuscleTracker final : public ActivationSource {
  public:
@@ -60,16 +46,17 @@ class MuscleTracker final : public ActivationSource {
                    Eigen::VectorXd& a) override;
   // Every frame tracked so far, in order.
   const std::vector<TrackedFrame>& frames() const { return frames_; }
+  // q̈* of the last frame (joint_positions() order): what a network of acceleration outputs
+  // is taught.
+  const Eigen::VectorXd& desired_accelerations() const { return qacc_; }
 
  private:
-  MusclePaths paths_;
+  StaticOptimization muscles_;
   std::vector<SmoothingSpline> curves_;
   double frame_time_;
-  MuscleModel model_;
   TrackerSettings settings_;
-  PhysicsWorld* world_ = nullptr;
-  const MuscleDrive* drive_ = nullptr;
   std::vector<TrackedFrame> frames_;
+  Eigen::VectorXd qacc_;
 };
 
 }  // namespace sinew

@@ -1,0 +1,61 @@
+#pragma once
+// Static optimisation (the muscle redundancy step of OpenSim's CMC): the joint torques that
+// given accelerations need at the current state (inverse dynamics of the rig's world), and
+// the activations whose tendon forces give those torques at the least effort:
+//   τ* = inverse_dynamics(q̈*)                 (gravity, springs, damping, limits)
+//   a  = argmin Σ a_m² + w·‖G·a − τ*‖²,  0 ≤ a ≤ 1
+// G's columns are each muscle's generalised force at activation 1: the muscle model's own
+// forces mapped to the joints, so its moment arms times F (∂l/∂q·F for the via-point models)
+// at the current pose. The tracker (muscle_tracker.h) gives it the accelerations that follow a
+// capture; a controller network of acceleration outputs (controller.h) its own.
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "lib/muscle/muscle_forces.h"
+#include "lib/muscle/muscle_paths.h"
+#include "lib/rig/rig.h"
+
+namespace sinew {
+
+class MuscleDrive;
+class PhysicsWorld;
+
+// w, 1/(N·m)²: the torque's miss weighed against the effort Σ a².
+constexpr double default_torque_weight = 1e8;
+
+// One frame of it.
+struct TrackedFrame {
+  double needed_torque = 0;  // ‖τ*‖, N·m
+  double unmet_torque = 0;   // ‖G·a − τ*‖, N·m: what the muscles could not give
+  int saturated = 0;         // muscles at activation 1
+  int idle = 0;              // muscles at activation 0
+};
+
+class StaticOptimization {
+ public:
+  // `model`: the muscle model the replay drives (its forces make G).
+  StaticOptimization(const Rig& rig, MuscleModel model, double torque_weight);
+  // The world the replay runs in and the drive whose tensions the muscles pull with.
+  void start(PhysicsWorld& world, const MuscleDrive& drive);
+  bool started() const { return world_ != nullptr; }
+  const PhysicsWorld& world() const;
+  // The activations (`a`, sized: one per rig muscle) for the joint accelerations `qacc`
+  // (joint_positions() order) at `time` with the bodies at X_WB. Only the muscles `pulls`
+  // marks (#muscles; all where empty) and the drive has not disabled take part; the others
+  // get 0.
+  TrackedFrame solve(const Eigen::VectorXd& qacc, double time,
+                     const std::vector<Eigen::Isometry3d>& X_WB, const std::vector<bool>& pulls,
+                     Eigen::VectorXd& a) const;
+
+ private:
+  MusclePaths paths_;
+  MuscleModel model_;
+  double torque_weight_;
+  PhysicsWorld* world_ = nullptr;
+  const MuscleDrive* drive_ = nullptr;
+};
+
+}  // namespace sinew
