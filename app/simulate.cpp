@@ -66,7 +66,8 @@ std::unique_ptr<ActivationSource> activation_source(const SimulateRequest& reque
     if (motion.frames.empty())
       throw Error({"--network", 0},
                   "a controller network replays a motion: give --motion CLIP.vec");
-    return std::make_unique<ControllerSource>(read_controllers(request.networks, rig), motion, rig);
+    return std::make_unique<ControllerSource>(read_controllers(request.networks, rig), motion, rig,
+                                              request.model);
   }
   if (!request.activations.empty()) {
     auto table = std::make_unique<TableActivations>(

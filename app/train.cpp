@@ -24,7 +24,7 @@ Training prepare_training(const Rig& rig, std::vector<Motion> clips, const Train
   ControllerDesign design = spec.design;
   design.input.space = spec.pose_space ? *spec.pose_space : supported_pose_space(clips);
   Training training{design_controller(rig, chain_vector_counts(clips), design), nullptr};
-  if (spec.standardize_inputs) standardize_inputs(training.controller, clips);
+  if (spec.standardize_inputs) standardize_inputs(training.controller, clips, rig);
   TrainingOptions options = spec.options;
   options.objective.space = design.input.space;
   training.problem = std::make_unique<TrainingProblem>(rig, training.controller, std::move(clips),

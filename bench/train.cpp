@@ -119,9 +119,8 @@ EvolutionSettings seeded(EvolutionSettings settings, int seed) {
 
 // train-controller --teacher with `seed`: taught by the tracker, then `generations` of the
 // default evolution fine-tune it from σ0 0.05. Adds its wall time to `seconds`.
-Trained teach_and_tune(Training& training, int seed, int generations, int threads,
-                       double& seconds) {
-  TeacherSettings teacher;
+Trained teach_and_tune(Training& training, int seed, int generations, int threads, double& seconds,
+                       TeacherSettings teacher = {}) {
   teacher.seed = static_cast<std::uint64_t>(seed);
   EvolutionSettings fine = seeded(training_evolution_settings(), seed);
   fine.init_sigma = 0.05;
@@ -246,10 +245,35 @@ int main() {
     taught_rows.push_back(
         print_row(name.c_str(), taught_training.problem->run(run.state.best->genes, 0), clip));
   }
+  // The batch's network (samples/myohand): joint coordinates in, their accelerations out.
+  ControllerDesign accelerations_design = taught_design;
+  accelerations_design.input.state_feedback = false;
+  accelerations_design.input.relative_window = true;
+  accelerations_design.input.velocity_feedback = true;
+  accelerations_design.input.kind = InputKind::JointCoordinates;
+  accelerations_design.input.spacing = 1;
+  accelerations_design.input.lead = 1;
+  accelerations_design.hidden = {};
+  accelerations_design.output = ControllerOutput::Accelerations;
+  TeacherSettings spread;  // README's settings for it
+  spread.rounds = 6;
+  spread.rollouts = 8;
+  spread.noise = 0.3;
+  spread.fit.ridge = 1e-4;
+  Training accelerations_training =
+      training_for(rig, {clip}, accelerations_design, options, threads, false);
+  double accelerations_seconds = 0;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const Trained run = teach_and_tune(accelerations_training, seed, generations, threads,
+                                       accelerations_seconds, spread);
+    const std::string name = "taught, coordinates to accelerations, seed " + std::to_string(seed);
+    print_row(name.c_str(), accelerations_training.problem->run(run.state.best->genes, 0), clip);
+  }
   std::printf(
       "  (full CMA-ES took %.1f s, the state feedback run %.1f s, teaching and fine-tuning %.1f s "
-      "per seed; the tracker's fingertip %.2f mm)\n",
-      full_run.seconds, feedback.seconds, taught_seconds / 3, tracker_row.tip);
+      "per seed, with accelerations out %.1f s; the tracker's fingertip %.2f mm)\n",
+      full_run.seconds, feedback.seconds, taught_seconds / 3, accelerations_seconds / 3,
+      tracker_row.tip);
   const auto ratio = [&](double Tracking::*field, const Tracking& baseline) {
     std::vector<double> values;
     for (const Tracking& row : trained) values.push_back(baseline.*field / row.*field);
@@ -303,26 +327,36 @@ int main() {
   // Taught by the tracker on the training part (as above), reading the simulated pose itself
   // or the window relative to it with its velocity (train-controller --relative-window
   // --velocity-feedback): how each carries to the unseen part.
+  // Last, the batch's network, as above.
   ControllerDesign relative_design = taught_design;
   relative_design.input.state_feedback = false;
   relative_design.input.relative_window = true;
   relative_design.input.velocity_feedback = true;
-  for (const auto& [inputs, taught_part_design] :
-       {std::pair<const char*, ControllerDesign>{"absolute", taught_design},
-        {"relative", relative_design}}) {
-    Training taught_head = training_for(rig, {head}, taught_part_design, options, threads);
+  struct Taught {
+    const char* inputs;
+    ControllerDesign design;
+    TeacherSettings teacher;
+    bool standardize;
+  };
+  for (const Taught& taught :
+       {Taught{"absolute", taught_design, {}, true}, Taught{"relative", relative_design, {}, true},
+        Taught{"coordinates to accelerations", accelerations_design, spread, false}}) {
+    Training taught_head =
+        training_for(rig, {head}, taught.design, options, threads, taught.standardize);
     TrainingProblem taught_test(rig, taught_head.controller, {tail}, taught_head.problem->options(),
                                 threads);
     std::vector<Tracking> taught_unseen;
     double seconds = 0;
+    const char* inputs = taught.inputs;
     for (int seed = 1; seed <= 3; ++seed) {
-      const Trained run = teach_and_tune(taught_head, seed, generations, threads, seconds);
+      const Trained run =
+          teach_and_tune(taught_head, seed, generations, threads, seconds, taught.teacher);
       const std::string name =
           std::string("unseen, taught, ") + inputs + ", seed " + std::to_string(seed);
       taught_unseen.push_back(
           print_row(name.c_str(), taught_test.run(run.state.best->genes, 0), tail));
     }
-    std::printf("  unseen part, taught (%s inputs):\n", inputs);
+    std::printf("  unseen part, taught (%s inputs; %.1f s per seed):\n", inputs, seconds / 3);
     print_spread(taught_unseen);
   }
 

@@ -1,5 +1,7 @@
 #include "formats/controller_summary.h"
 
+#include "formats/numbers.h"
+
 namespace sinew {
 
 std::string format_architecture(const Controller& controller) {
@@ -19,6 +21,14 @@ std::string format_architecture(const Controller& controller) {
             (input.recurrent ? ", recurrent" : "") + "\n";
     text += "  muscles:";
     for (const std::string& muscle : part.muscles) text += " " + muscle;
+    if (!part.coordinates.empty()) {
+      text += "\n  coordinates:";
+      for (const std::string& coordinate : part.coordinates) text += " " + coordinate;
+    }
+    if (part.output == ControllerOutput::Accelerations) {
+      text += "\n  outputs: the coordinates' accelerations within ±" +
+              format_double(part.acceleration_range) + " rad/s²";
+    }
     text += "\n  layers:";
     for (int size : part.network.sizes()) text += " " + std::to_string(size);
     text +=

@@ -1,5 +1,6 @@
 #include "formats/net.h"
 
+#include <cmath>
 #include <set>
 
 #include "formats/numbers.h"
@@ -57,14 +58,14 @@ std::vector<std::string> words(const std::string& text) {
 }
 
 void parse_input_model(TaggedReader& reader, ControllerPart& part) {
-  TaggedRecord record =
-      read_tagged_record(reader, "inputmodel",
-                         {"kind", "window", "spacing", "lead", "statefeedback", "velocityfeedback",
-                          "relativewindow", "recurrent", "space", "chains", "muscles"},
-                         false);
+  TaggedRecord record = read_tagged_record(
+      reader, "inputmodel",
+      {"kind", "window", "spacing", "lead", "statefeedback", "velocityfeedback", "relativewindow",
+       "recurrent", "space", "chains", "muscles", "output", "coordinates", "accelerationrange"},
+      false);
   const TaggedLine& kind = required_field(reader, record, "kind");
   if (!parse_input_kind(kind.value, part.input.kind))
-    reader.fail(kind, "kind: '" + kind.value + "' is not pose or end-effector");
+    reader.fail(kind, "kind: '" + kind.value + "' is not pose, end-effector or coordinates");
   for (auto [key, target] :
        {std::pair{"window", &part.input.window}, std::pair{"spacing", &part.input.spacing}}) {
     const TaggedLine& line = required_field(reader, record, key);
@@ -98,6 +99,26 @@ void parse_input_model(TaggedReader& reader, ControllerPart& part) {
   }
   if (part.chains.empty()) reader.fail(chains, "chains: none given");
   part.muscles = words(required_field(reader, record, "muscles").value);
+  // Optional, activations where absent (the files of networks before them).
+  if (const TaggedLine* output = record.find("output")) {
+    if (!parse_controller_output(output->value, part.output))
+      reader.fail(*output, "output: '" + output->value + "' is not activations or accelerations");
+  }
+  const bool accelerations = part.output == ControllerOutput::Accelerations;
+  if (accelerations || part.input.kind == InputKind::JointCoordinates) {
+    part.coordinates = words(required_field(reader, record, "coordinates").value);
+  } else if (const TaggedLine* line = record.find("coordinates")) {
+    reader.fail(*line, "coordinates is for networks of kind coordinates or output accelerations");
+  }
+  if (!accelerations) {
+    if (const TaggedLine* line = record.find("accelerationrange"))
+      reader.fail(*line, "accelerationrange is for networks of output accelerations");
+    return;
+  }
+  const TaggedLine& range = required_field(reader, record, "accelerationrange");
+  part.acceleration_range = reader.number(range, range.value, "accelerationrange");
+  if (!(part.acceleration_range > 0) || !std::isfinite(part.acceleration_range))
+    reader.fail(range, "accelerationrange must be a positive number of rad/s²");
 }
 
 ControllerPart parse_network(TaggedReader& reader, bool& wired) {
@@ -157,10 +178,12 @@ ControllerPart parse_network(TaggedReader& reader, bool& wired) {
         layer.weights(i, j) = layers[l][i].second[j];
     }
   }
-  if (wired && static_cast<int>(part.muscles.size()) != part.network.output_size()) {
+  const bool accelerations = part.output == ControllerOutput::Accelerations;
+  const std::size_t outputs = accelerations ? part.coordinates.size() : part.muscles.size();
+  if (wired && static_cast<int>(outputs) != part.network.output_size()) {
     reader.fail(open, "the network has " + std::to_string(part.network.output_size()) +
-                          " outputs, its <inputmodel> " + std::to_string(part.muscles.size()) +
-                          " muscles");
+                          " outputs, its <inputmodel> " + std::to_string(outputs) +
+                          (accelerations ? " coordinates" : " muscles"));
   }
   return part;
 }
@@ -227,6 +250,11 @@ std::string format_net(const Controller& controller, bool wired) {
       for (int c : part.chains) chains.push_back(std::to_string(c));
       out.field("chains", join(chains));
       out.field("muscles", join(part.muscles));
+      if (part.output == ControllerOutput::Accelerations)
+        out.field("output", controller_output_name(part.output));
+      if (!part.coordinates.empty()) out.field("coordinates", join(part.coordinates));
+      if (part.output == ControllerOutput::Accelerations)
+        out.field("accelerationrange", format_double(part.acceleration_range));
       out.end_tag("inputmodel");
     }
     for (std::size_t l = 0; l < layers; ++l) {

@@ -3,6 +3,7 @@
 // the whole rig, each reading its chains through an input model and driving its muscles;
 // and the activation source that runs it over a clip (§5.3 steps (i)–(iii)).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,18 +12,42 @@
 #include "lib/control/input_model.h"
 #include "lib/control/network.h"
 #include "lib/control/rig_chain.h"
+#include "lib/control/static_optimization.h"
 #include "lib/motion/vector_chain.h"
 #include "lib/muscle/activation_source.h"
 #include "lib/rig/rig.h"
 
 namespace sinew {
 
+// What a network's outputs are.
+//   activations     its muscles' activations, one per output (the thesis's)
+//   accelerations   the desired accelerations of its joint coordinates, one per output, each
+//                   output s ∈ (0, 1) giving A·(2s − 1) rad/s²; the activations of its
+//                   muscles are the least effort that gives the torques those need
+//                   (static_optimization.h, as the tracker turns its own into activations).
+//                   sinew's: the tracker's activations jump where the least-effort solution
+//                   moves from one muscle to another, and no network reading the capture and
+//                   the simulated pose learns them (docs/performance.md); its accelerations are
+//                   smooth in those inputs, and the same step turns them into activations.
+enum class ControllerOutput { Activations, Accelerations };
+
+// "activations" / "accelerations" and back (false for other text).
+std::string controller_output_name(ControllerOutput output);
+bool parse_controller_output(const std::string& text, ControllerOutput& output);
+
 // One network and what it is wired to.
 struct ControllerPart {
   std::vector<int> chains;  // the chains it reads (indices into the motion's and the rig's chains)
-  std::vector<std::string> muscles;  // the muscles it drives, one per output, in output order
+  // The muscles it drives: one per output, in output order, for activation outputs; those the
+  // accelerations are shared among for acceleration outputs.
+  std::vector<std::string> muscles;
   InputModel input;
   Network network{std::vector<int>{1, 1}};
+  ControllerOutput output = ControllerOutput::Activations;
+  // With acceleration outputs or joint-coordinate inputs: the joint coordinates (coordinate_name:
+  // "JOINT.AXIS") that move its chains, the outputs' (in output order) and the inputs' per frame.
+  std::vector<std::string> coordinates;
+  double acceleration_range = 0;  // A of acceleration outputs, rad/s²
 };
 
 struct Controller {
@@ -49,13 +74,19 @@ struct ControllerDesign {
   std::vector<int> hidden = {30};  // neurons per hidden layer (the thesis: one layer of 30)
   bool per_finger = true;          // one network per chain, or one for the whole rig
   bool threshold_genes = false;
+  ControllerOutput output = ControllerOutput::Activations;
+  // A of acceleration outputs, rad/s²: the tracker's accelerations on the MyoHand clips stay
+  // within about ±300 (its gains over errors of a few degrees, and the captured ones).
+  double acceleration_range = 400;
 };
 
 // The controller `design` gives for `rig`, whose chains have `vectors` vectors each (those of
 // the motion it will read; #rig_chains(rig)). Per finger, each chain's network drives
 // chain_muscles of it; for the whole rig, one network reads every chain and drives every
-// muscle. A chain whose vector count differs from the rig's, or a finger without muscles, is
-// an Error. Weights start at 0.
+// muscle. With acceleration outputs or joint-coordinate inputs, a network's coordinates are the
+// joint coordinates that move its chains (coordinates_moving). A chain whose vector count differs
+// from the rig's, or a finger without muscles (or without coordinates), is an Error. Weights start
+// at 0.
 Controller design_controller(const Rig& rig, const std::vector<int>& vectors,
                              const ControllerDesign& design);
 
@@ -65,33 +96,52 @@ struct ControllerFeatures {
   std::vector<std::vector<Eigen::VectorXd>> captured;
   int frames = 0;
 };
+// Joint coordinates are the capture's fitted onto `rig` (fit_rig_to_capture, once per motion).
 // A controller reading a chain the motion lacks, or a motion whose chains' vectors differ
 // from what the networks take, is an Error.
-ControllerFeatures controller_features(const Controller& controller, const Motion& motion);
+ControllerFeatures controller_features(const Controller& controller, const Motion& motion,
+                                       const Rig& rig);
 
 // The controller driving a rig over a clip. Each frame, each part's network reads the window
 // of captured inputs (less the simulated pose with a relative window), the simulated pose
 // (state feedback), its change since the frame before (velocity feedback: 0 at frame 0) and its
-// previous outputs (recurrent), and its outputs become its muscles' activations; muscles no
-// part drives stay at 0. Frames past the clip's end read its last frame.
+// previous outputs (recurrent), and its outputs become its muscles' activations, or, with
+// acceleration outputs, accelerations of its coordinates that static optimisation turns into
+// its muscles' activations (a coordinate that several parts give: their mean; one that none
+// gives: 0); muscles no part drives stay at 0. Frames past the clip's end read its last frame.
 class ControllerActivations final : public ActivationSource {
  public:
-  // `controller`, `features` (of this controller) and `rig` must outlive the source. A muscle
-  // name the rig lacks is an Error.
+  // `controller`, `features` (of this controller) and `rig` must outlive the source; `model`
+  // is the muscle model the replay drives (what static optimisation maps acceleration outputs
+  // through). A muscle or coordinate name the rig lacks, or parts of both output kinds, is an
+  // Error.
   ControllerActivations(const Controller& controller, const ControllerFeatures& features,
-                        const Rig& rig);
+                        const Rig& rig, MuscleModel model);
+  void start(PhysicsWorld& world, const MuscleDrive& drive) override;
   void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB,
                    Eigen::VectorXd& a) override;
   // What each part's network read at the last frame (the teacher's training samples).
   const std::vector<Eigen::VectorXd>& inputs() const { return inputs_; }
   // The rig muscles (Rig::muscles indices) each part drives, in output order.
   const std::vector<std::vector<int>>& part_muscles() const { return muscles_; }
+  // The joint coordinates (joint_positions() indices) each part's acceleration outputs give,
+  // in output order (none for activation outputs).
+  const std::vector<std::vector<int>>& part_coordinates() const { return coordinates_; }
 
  private:
+  // The activations for the acceleration outputs of every part at this frame.
+  void solve_accelerations(double time, const std::vector<Eigen::Isometry3d>& X_WB,
+                           Eigen::VectorXd& a);
+
   const Controller& controller_;
   const ControllerFeatures& features_;
   std::vector<RigChain> chains_;
-  std::vector<std::vector<int>> muscles_;  // [part] Rig::muscles indices
+  std::vector<std::vector<int>> muscles_;      // [part] Rig::muscles indices
+  std::vector<std::vector<int>> coordinates_;  // [part] joint_positions() indices
+  bool accelerations_ = false;                 // whether the parts' outputs are accelerations
+  std::optional<StaticOptimization> muscle_solver_;
+  const PhysicsWorld* world_ = nullptr;  // the replay's (start): joint coordinates read from it
+  std::vector<bool> pulls_;              // [muscle] whether a part drives it
   std::vector<Eigen::VectorXd> inputs_, outputs_;
   // [part] the simulated pose's features at this frame and the one before (velocity feedback)
   std::vector<Eigen::VectorXd> simulated_, simulated_before_;
@@ -103,7 +153,10 @@ class ControllerActivations final : public ActivationSource {
 class ControllerSource final : public ActivationSource {
  public:
   // Errors as for controller_features and ControllerActivations.
-  ControllerSource(Controller controller, const Motion& motion, const Rig& rig);
+  ControllerSource(Controller controller, const Motion& motion, const Rig& rig, MuscleModel model);
+  void start(PhysicsWorld& world, const MuscleDrive& drive) override {
+    source_.start(world, drive);
+  }
   void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB,
                    Eigen::VectorXd& a) override {
     source_.activations(frame, time, X_WB, a);

@@ -10,7 +10,8 @@ namespace sinew {
 namespace {
 
 const EnumName<InputKind> kInputKinds[] = {{InputKind::PoseVectors, "pose"},
-                                           {InputKind::EndEffector, "end-effector"}};
+                                           {InputKind::EndEffector, "end-effector"},
+                                           {InputKind::JointCoordinates, "coordinates"}};
 const EnumName<PoseSpace> kPoseSpaces[] = {{PoseSpace::Global, "global"},
                                            {PoseSpace::LocalRootVector, "root-vector"},
                                            {PoseSpace::LocalRootFrame, "root-frame"}};
@@ -42,6 +43,8 @@ bool reads_simulated_pose(const InputModel& model) {
 }
 
 int chain_feature_count(InputKind kind, int vectors) {
+  if (kind == InputKind::JointCoordinates)
+    throw Error("joint coordinates are the rig's, not a chain's: no chain features");
   if (vectors < 2) {
     throw Error("a chain of " + std::to_string(vectors) +
                 " vector(s) gives no input: the first vector only sets the local frame");
@@ -73,6 +76,10 @@ int window_frame(const InputModel& model, int t, int k, int frames) {
 int input_count(const InputModel& model, const std::vector<int>& vectors, int outputs) {
   int per_frame = 0;
   for (int n : vectors) per_frame += chain_feature_count(model.kind, n);
+  return input_count_per_frame(model, per_frame, outputs);
+}
+
+int input_count_per_frame(const InputModel& model, int per_frame, int outputs) {
   return model.window * per_frame + (model.state_feedback ? per_frame : 0) +
          (model.velocity_feedback ? per_frame : 0) + (model.recurrent ? outputs : 0);
 }

@@ -13,6 +13,10 @@
 //   recurrent              also the network's own outputs at t−1, into the hidden layer (the
 //                          discrete-time recurrent network of fig. 5.9)
 //   end effector           the end effector instead of the whole pose (§6.4.2, eq. 6.23–6.24)
+//   joint coordinates      the rig's joint coordinates instead of the pose's vectors (sinew's:
+//                          the capture's by inverse kinematics onto the rig, the simulated
+//                          ones from the physics; where a joint is bent reads the same in any
+//                          pose, which a vector's direction does not)
 // A window of w = 1 without feedback is the thesis's plain feed-forward model.
 //
 // A pose enters as the unit directions of the chain's vectors after the root one, in the
@@ -33,9 +37,9 @@
 
 namespace sinew {
 
-enum class InputKind { PoseVectors, EndEffector };
+enum class InputKind { PoseVectors, EndEffector, JointCoordinates };
 
-// "pose" / "end-effector" and back (false for other text).
+// "pose" / "end-effector" / "coordinates" and back (false for other text).
 std::string input_kind_name(InputKind kind);
 bool parse_input_kind(const std::string& text, InputKind& kind);
 // "global" / "root-vector" / "root-frame" and back.
@@ -64,7 +68,8 @@ void check_input_model(const InputModel& model);
 bool reads_simulated_pose(const InputModel& model);
 
 // How many numbers one chain of `vectors` vectors gives per frame: 3·(vectors − 1) for a
-// pose, 3 for an end effector. A chain of fewer than two vectors is an Error.
+// pose, 3 for an end effector. A chain of fewer than two vectors, or joint coordinates (which
+// are the rig's, not a chain's), is an Error.
 int chain_feature_count(InputKind kind, int vectors);
 
 // The numbers one chain gives for one frame (#chain_feature_count), written to `out`.
@@ -81,5 +86,7 @@ int window_frame(const InputModel& model, int t, int k, int frames);
 // They are laid out in that order. For the forefinger's 4-vector chain,
 // the time series with w = 3: 3 · 9 = 27.
 int input_count(const InputModel& model, const std::vector<int>& vectors, int outputs);
+// The same from the numbers one frame gives (`per_frame`: for joint coordinates, how many).
+int input_count_per_frame(const InputModel& model, int per_frame, int outputs);
 
 }  // namespace sinew

@@ -30,7 +30,7 @@ inline constexpr double kInputDeviationFloor = 0.05;
 // poses less the simulated one (relative window) too, centred on 0 (on the capture); the
 // previous outputs of a recurrent network (already in (0, 1)) pass unscaled. Errors as
 // controller_features.
-void standardize_inputs(Controller& controller, const std::vector<Motion>& clips,
+void standardize_inputs(Controller& controller, const std::vector<Motion>& clips, const Rig& rig,
                         double deviation_floor = kInputDeviationFloor);
 
 }  // namespace sinew

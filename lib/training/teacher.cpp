@@ -19,9 +19,11 @@ struct Samples {
 // every frame, each network's inputs beside the tracker's activations for that state.
 class LabellingSource final : public ActivationSource {
  public:
-  LabellingSource(MuscleTracker& tracker, ControllerActivations& reader, bool student_drives,
-                  Samples& samples, double noise = 0, std::uint64_t seed = 1)
-      : tracker_(tracker),
+  LabellingSource(const Controller& controller, MuscleTracker& tracker,
+                  ControllerActivations& reader, bool student_drives, Samples& samples,
+                  double noise = 0, std::uint64_t seed = 1)
+      : controller_(controller),
+        tracker_(tracker),
         reader_(reader),
         student_drives_(student_drives),
         samples_(samples),
@@ -29,6 +31,7 @@ class LabellingSource final : public ActivationSource {
         random_(seed) {}
   void start(PhysicsWorld& world, const MuscleDrive& drive) override {
     tracker_.start(world, drive);
+    reader_.start(world, drive);
   }
   void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB,
                    Eigen::VectorXd& a) override {
@@ -36,12 +39,8 @@ class LabellingSource final : public ActivationSource {
     tracker_.activations(frame, time, X_WB, label);
     reader_.activations(frame, time, X_WB, student);
     for (std::size_t p = 0; p < reader_.inputs().size(); ++p) {
-      const std::vector<int>& muscles = reader_.part_muscles()[p];
-      Eigen::VectorXd target(static_cast<Eigen::Index>(muscles.size()));
-      for (std::size_t i = 0; i < muscles.size(); ++i)
-        target[static_cast<Eigen::Index>(i)] = label[muscles[i]];
       samples_.inputs[p].push_back(reader_.inputs()[p]);
-      samples_.targets[p].push_back(target);
+      samples_.targets[p].push_back(target(p, label));
     }
     a = student_drives_ ? student : label;
     if (noise_ > 0) {
@@ -51,6 +50,26 @@ class LabellingSource final : public ActivationSource {
   }
 
  private:
+  // What part p's outputs should have been: the tracker's activations of its muscles, or its
+  // accelerations of the part's coordinates as outputs in (0, 1) (controller.h), those past
+  // the range held at its ends.
+  Eigen::VectorXd target(std::size_t p, const Eigen::VectorXd& label) const {
+    const ControllerPart& part = controller_.parts[p];
+    const bool accelerations = part.output == ControllerOutput::Accelerations;
+    const std::vector<int>& from =
+        accelerations ? reader_.part_coordinates()[p] : reader_.part_muscles()[p];
+    Eigen::VectorXd target(static_cast<Eigen::Index>(from.size()));
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      target[static_cast<Eigen::Index>(i)] =
+          accelerations ? std::clamp(0.5 + tracker_.desired_accelerations()[from[i]] /
+                                               (2 * part.acceleration_range),
+                                     0.0, 1.0)
+                        : label[from[i]];
+    }
+    return target;
+  }
+
+  const Controller& controller_;
   MuscleTracker& tracker_;
   ControllerActivations& reader_;
   bool student_drives_;
@@ -93,16 +112,16 @@ Teaching teach_controller(TrainingProblem& problem, const TeacherSettings& setti
   for (int round = 0; round <= settings.rounds; ++round) {
     TeachingRound record;
     for (int c = 0; c < problem.clip_count(); ++c) {
-      const ControllerFeatures features = controller_features(controller, problem.clip(c));
+      const ControllerFeatures features = controller_features(controller, problem.clip(c), rig);
       for (int rollout = 0; rollout < (round > 0 ? settings.rollouts : 1); ++rollout) {
-        ControllerActivations reader(controller, features, rig);
+        ControllerActivations reader(controller, features, rig, problem.options().muscle_model);
         MuscleTracker tracker(rig, curves[c], frame_times[c], problem.options().muscle_model,
                               settings.tracker);
         const std::uint64_t seed =
             settings.seed +
             7919 * static_cast<std::uint64_t>(
                        (round * problem.clip_count() + c) * settings.rollouts + rollout);
-        LabellingSource source(tracker, reader, round > 0, samples,
+        LabellingSource source(controller, tracker, reader, round > 0, samples,
                                rollout > 0 ? settings.noise : 0.0, seed);
         record.blown_up += problem.run(source, c, 0).blew_up;
       }

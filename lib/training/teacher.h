@@ -3,7 +3,8 @@
 // tracker's activations on each training clip are targets the controller's networks are
 // fitted to (supervised, on the inputs the networks read at the states the tracker's replay
 // visits); then, round after round, the student drives each clip while the tracker labels the
-// states the student visits with the activations it would give there, and the networks are
+// states the student visits with the activations it would give there (for networks of
+// acceleration outputs, the accelerations q̈* it asks there, controller.h), and the networks are
 // refitted to every sample so far (DAgger: Ross, Gordon & Bagnell 2011). Evolution fine-tunes
 // from the genes it returns (train-controller --teacher).
 

@@ -93,7 +93,7 @@ TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vec
   if (workers < 1) throw Error("training needs at least one worker");
   options_.physics.frame_rate = clip_frame_rate(clips_, options.physics.frame_rate);
   for (const Motion& clip : clips_) {
-    features_.push_back(controller_features(controller_, clip));
+    features_.push_back(controller_features(controller_, clip, rig_));
     objectives_.emplace_back(clip, options_.objective, 1 / options_.physics.frame_rate);
     base_poses_.push_back(rig_.bodies.front().kinematic
                               ? base_poses_from_motion(rig_, clip, options_.base)
@@ -146,7 +146,7 @@ ClipOutcome TrainingProblem::run(ActivationSource& source, int c, int worker) {
 ClipOutcome TrainingProblem::run(const std::vector<double>& genes, int c, int worker) {
   Worker& w = *workers_.at(worker);
   w.controller.set_genes(genes);
-  ControllerActivations source(w.controller, features_[c], rig_);
+  ControllerActivations source(w.controller, features_[c], rig_, options_.muscle_model);
   return run(source, c, worker);
 }
 

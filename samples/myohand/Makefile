@@ -56,9 +56,10 @@ chain_thumb := trapezium,cmc,mp_flexion,ip_flexion
 chain_options = $(foreach f,$(if $(filter hand,$(1)),$(FINGERS),$(1)),--chain $(chain_$(f)))
 
 RIG_OPTIONS ?= --max-vertices 64 --force-scale 0.3
-TRAIN_OPTIONS ?= --optimizer cmaes --cma-covariance full --init-sigma 0.3 --threshold-genes --hidden 10 \
-  --relative-window --velocity-feedback --spacing 1 --population 16 --seed 1
-GENERATIONS ?= 300
+TRAIN_OPTIONS ?= --teacher --teacher-rounds 6 --teacher-rollouts 8 --teacher-noise 0.3 --teacher-ridge 1e-4 \
+  --inputs coordinates --network-outputs accelerations --relative-window --velocity-feedback --spacing 1 --lead 1 \
+  --hidden 0 --input-scaling none --threshold-genes --init-sigma 0.05 --seed 1
+GENERATIONS ?= 32
 THREADS ?= 1
 BASE := --base rig-rest
 
@@ -111,10 +112,10 @@ $(OUT)/%/network.net: $(OUT)/rigs/%.rig $$(call training_vecs,$$*) $(BIN)/train-
 	echo "$$(date +%s.%N) $$start" | awk '{ printf "%.1f\n", $$1 - $$2 }' > $(OUT)/$*/training.seconds && mv $@.part $@
 
 # The baseline: the best constant activations on the same clips (train-controller --baseline,
-# its one generation of training thrown away).
+# its one short generation of training thrown away: the network's options do not change it).
 $(OUT)/%/constant.sto: $(OUT)/rigs/%.rig $$(call training_vecs,$$*) $(BIN)/train-controller
-	$(BIN)/train-controller $(OUT)/rigs/$*.rig $(call training_vecs,$*) $(BASE) $(TRAIN_OPTIONS) --threads $(THREADS) \
-	  --generations 1 -q -o $@.net --baseline $@ && rm $@.net
+	$(BIN)/train-controller $(OUT)/rigs/$*.rig $(call training_vecs,$*) $(BASE) --threads $(THREADS) \
+	  --generations 1 --population 2 -q -o $@.net --baseline $@ && rm $@.net
 
 # Per clip: the replay by the network (clip, activations, plot, report), and by the constant
 # baseline (report).

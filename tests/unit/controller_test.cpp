@@ -2,10 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <catch2/catch.hpp>
 
 #include "lib/control/input_scaling.h"
+#include "lib/control/inverse_kinematics.h"
+#include "lib/control/muscle_tracker.h"
+#include "lib/motion/rig_motion.h"
+#include "lib/muscle/muscle_drive.h"
+#include "lib/physics/physics_world.h"
 
 #include "error_text.h"
 #include "forefinger_sample.h"
@@ -65,8 +71,8 @@ TEST_CASE("the controller reads the window of captured poses and drives its musc
   net.layers()[0].weights(1, 0) = 1;   // muscle 1 that of frame t − 2·spacing
   net.layers()[0].weights(2, 27) = 1;  // muscle 2 muscle 0's previous output
 
-  const ControllerFeatures features = controller_features(controller, motion);
-  ControllerActivations source(controller, features, rig);
+  const ControllerFeatures features = controller_features(controller, motion, rig);
+  ControllerActivations source(controller, features, rig, MuscleModel::ViaPoint);
   std::vector<Eigen::Isometry3d> X_WB;
   for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
   Eigen::VectorXd a(8), previous(8);
@@ -95,8 +101,8 @@ TEST_CASE("state feedback reads the simulated pose", "[controller]") {
   Controller controller = design_controller(rig, {4}, design);
   REQUIRE(controller.parts[0].network.input_size() == 18);
   controller.parts[0].network.layers()[0].weights(0, 10) = 5;  // the simulated proximal's local y
-  const ControllerFeatures features = controller_features(controller, motion);
-  ControllerActivations source(controller, features, rig);
+  const ControllerFeatures features = controller_features(controller, motion, rig);
+  ControllerActivations source(controller, features, rig, MuscleModel::ViaPoint);
   std::vector<Eigen::Isometry3d> X_WB;
   for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
   Eigen::VectorXd a(8);
@@ -149,8 +155,8 @@ TEST_CASE(
   net.layers()[0].weights(0, i) = 5;      // muscle 0: the captured pose less the simulated
   net.layers()[0].weights(1, 9 + i) = 5;  // muscle 1: the simulated pose's change
 
-  const ControllerFeatures features = controller_features(controller, motion);
-  ControllerActivations source(controller, features, rig);
+  const ControllerFeatures features = controller_features(controller, motion, rig);
+  ControllerActivations source(controller, features, rig, MuscleModel::ViaPoint);
   Eigen::VectorXd a(8);
   source.activations(0, 0, X_WB, a);
   CHECK(a[0] == Approx(sigmoid(5 * (feature(motion.frames[0].chains[0], i) - feature(rest, i)))));
@@ -177,7 +183,7 @@ TEST_CASE("a network file that does not say its wiring gets the thesis's", "[con
   CHECK(part.input.lead == 0);
   CHECK(part.input.space == PoseSpace::LocalRootVector);
   // it replays the clip
-  ControllerSource source(unwired, sample_motion(), rig);
+  ControllerSource source(unwired, sample_motion(), rig, MuscleModel::ViaPoint);
   std::vector<Eigen::Isometry3d> X_WB;
   for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
   Eigen::VectorXd a(8);
@@ -185,7 +191,8 @@ TEST_CASE("a network file that does not say its wiring gets the thesis's", "[con
   CHECK(a == Eigen::VectorXd::Constant(8, 0.5));  // all weights 0
 
   Controller small;
-  small.parts.push_back({{}, {}, InputModel(), Network({3, 5, 3})});
+  small.parts.emplace_back();
+  small.parts.back().network = Network({3, 5, 3});
   CHECK(test::error_text([&] { wire_controller(small, rig); }) ==
         "network 1 has 3 outputs, and the file does not say which muscles they drive (no "
         "<inputmodel>); the rig offers 8");
@@ -199,10 +206,10 @@ TEST_CASE("standardised inputs have mean 0 and deviation 1 over the training fra
   design.input.state_feedback = true;
   design.input.recurrent = true;
   Controller controller = design_controller(rig, {4}, design);
-  standardize_inputs(controller, {motion});
+  standardize_inputs(controller, {motion}, rig);
   const Network& net = controller.parts[0].network;
   REQUIRE(net.input_size() == 4 * 9 + 8);
-  const ControllerFeatures features = controller_features(controller, motion);
+  const ControllerFeatures features = controller_features(controller, motion, rig);
   const double frames = static_cast<double>(motion.frames.size());
   for (int slot = 0; slot < 4; ++slot) {  // the window's three frames and the simulated pose
     for (int i = 0; i < 9; ++i) {
@@ -234,10 +241,10 @@ TEST_CASE("the pose's change and a relative window are scaled by the captured po
   design.input.velocity_feedback = true;
   design.input.relative_window = true;
   Controller controller = design_controller(rig, {4}, design);
-  standardize_inputs(controller, {motion});
+  standardize_inputs(controller, {motion}, rig);
   const Network& net = controller.parts[0].network;
   REQUIRE(net.input_size() == 4 * 9);
-  const ControllerFeatures features = controller_features(controller, motion);
+  const ControllerFeatures features = controller_features(controller, motion, rig);
   const std::vector<Eigen::VectorXd>& x = features.captured[0];
   const double changes = static_cast<double>(x.size() - 1);
   for (int i = 0; i < 9; ++i) {
@@ -269,9 +276,9 @@ TEST_CASE("an input that never moves is centred, and scaled by the floor", "[con
   still.frames.resize(1);
   still.frames.resize(5, still.frames.front());
   Controller controller = design_controller(rig, {4}, ControllerDesign());
-  standardize_inputs(controller, {still});
+  standardize_inputs(controller, {still}, rig);
   const Network& net = controller.parts[0].network;
-  const Eigen::VectorXd x = controller_features(controller, still).captured[0].front();
+  const Eigen::VectorXd x = controller_features(controller, still, rig).captured[0].front();
   for (int j = 0; j < 27; ++j) {
     CHECK(net.input_weights()[j] == Approx(1 / kInputDeviationFloor));
     CHECK(net.input_weights()[j] * x[j % 9] - net.input_thresholds()[j] == Approx(0).margin(1e-12));
@@ -307,4 +314,92 @@ TEST_CASE(
         }) ==
         "3.net: muscle muscleGrp_distalEXT is driven by 1.net too: each muscle may be driven by "
         "one network file only");
+}
+
+TEST_CASE("acceleration outputs become activations through static optimisation", "[controller]") {
+  const Rig rig = test::forefinger_rig();
+  const Motion motion = sample_motion();
+  ControllerDesign design;
+  design.output = ControllerOutput::Accelerations;
+  design.acceleration_range = 100;
+  Controller controller = design_controller(rig, {4}, design);
+  ControllerPart& part = controller.parts[0];
+  CHECK(part.coordinates == std::vector<std::string>{"MCPJnt.abduction", "MCPJnt.flexion",
+                                                     "PIPJnt.flexion", "DIPJnt.flexion"});
+  CHECK(part.network.sizes() == std::vector<int>{27, 30, 4});
+  CHECK(part.muscles.size() == 8);
+  part.network.layers()[1].thresholds[1] = -2;  // MCP flexion: 100·(2·S(2) − 1) rad/s²
+
+  const ControllerFeatures features = controller_features(controller, motion, rig);
+  ControllerActivations source(controller, features, rig, MuscleModel::ViaPoint);
+  std::vector<Eigen::Isometry3d> X_WB;
+  for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
+  Eigen::VectorXd a(8), expected(8);
+  CHECK(test::error_text([&] { source.activations(0, 0, X_WB, a); }) ==
+        "a controller of acceleration outputs needs the replay's world (start)");
+
+  const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, PhysicsOptions());
+  const MuscleDrive drive(rig, MuscleDriveSettings());
+  source.start(*world, drive);
+  source.activations(0, 0, X_WB, a);
+  StaticOptimization muscles(rig, MuscleModel::ViaPoint, default_torque_weight);
+  muscles.start(*world, drive);
+  Eigen::VectorXd qacc = Eigen::VectorXd::Zero(4);
+  qacc[1] = 100 * (2 * sigmoid(2) - 1);
+  muscles.solve(qacc, 0, X_WB, {}, expected);
+  CHECK(a == expected);
+  CHECK(a[5] > 0.01);  // the proximal flexor pulls
+
+  Controller mixed = controller;
+  mixed.parts.push_back(design_controller(rig, {4}, ControllerDesign()).parts[0]);
+  CHECK(test::error_text(
+            [&] { ControllerActivations(mixed, features, rig, MuscleModel::ViaPoint); }) ==
+        "the controller's networks give activations and accelerations both: every one must "
+        "give the same");
+}
+
+TEST_CASE("joint-coordinate inputs read the capture on the rig and the simulated joints",
+          "[controller]") {
+  const Rig rig = test::forefinger_rig();
+  const Motion motion = sample_motion();
+  ControllerDesign design;
+  design.input.kind = InputKind::JointCoordinates;
+  design.input.window = 2;
+  design.input.spacing = 1;
+  design.input.relative_window = true;
+  design.input.velocity_feedback = true;
+  design.hidden = {};
+  const Controller controller = design_controller(rig, {4}, design);
+  const ControllerPart& part = controller.parts[0];
+  CHECK(part.coordinates == std::vector<std::string>{"MCPJnt.abduction", "MCPJnt.flexion",
+                                                     "PIPJnt.flexion", "DIPJnt.flexion"});
+  CHECK(part.network.sizes() == std::vector<int>{12, 8});  // 2 slots and the velocity, 4 each
+
+  // The captured coordinates: the rig fitted to the capture, smoothed as the tracker's.
+  const ControllerFeatures features = controller_features(controller, motion, rig);
+  const double frame_time = motion.frame_time.value_or(1.0 / 30);
+  const std::vector<SmoothingSpline> curves = captured_coordinate_curves(
+      rig, fit_rig_to_capture(rig, motion, end_effector_chains(rig), "the motion"), frame_time,
+      TrackerSettings().cutoff_hz);
+  for (int f : {0, 100}) {
+    for (int i = 0; i < 4; ++i)
+      CHECK(features.captured[0][f][i] == curves[i].value(f * frame_time));
+  }
+  CHECK(std::abs(features.captured[0][100][2]) > 0.1);  // the PIP bends there
+
+  // The simulated ones from the world: at rest, 0, so the relative window is the capture.
+  ControllerActivations source(controller, features, rig, MuscleModel::ViaPoint);
+  std::vector<Eigen::Isometry3d> X_WB;
+  for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
+  Eigen::VectorXd a(8);
+  CHECK(test::error_text([&] { source.activations(0, 0, X_WB, a); }) ==
+        "a network reading the simulated joint coordinates needs the replay's world");
+  const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, PhysicsOptions());
+  const MuscleDrive drive(rig, MuscleDriveSettings());
+  source.start(*world, drive);
+  source.activations(100, 0, X_WB, a);
+  const Eigen::VectorXd& x = source.inputs()[0];
+  CHECK(x.segment(0, 4) == features.captured[0][99]);
+  CHECK(x.segment(4, 4) == features.captured[0][100]);
+  CHECK(x.segment(8, 4) == Eigen::VectorXd::Zero(4));  // no change since the frame before
 }

@@ -141,10 +141,73 @@ TEST_CASE("an <inputmodel> must agree with its network", "[net]") {
   std::string bad_kind = text;
   bad_kind.replace(bad_kind.find("kind=pose"), 9, "kind=joint");
   CHECK(error_text([&] { sinew::parse_net("a.net", bad_kind); }) ==
-        "a.net:4: kind: 'joint' is not pose or end-effector");
+        "a.net:4: kind: 'joint' is not pose, end-effector or coordinates");
   std::string mixed = text;
   mixed.replace(mixed.find("muscles=a b"), 11, "muscles=a");
   CHECK(sinew::parse_net("a.net", mixed).wired);
   CHECK(error_text([&] { sinew::parse_net("a.net", mixed + small_net("1")); }) ==
         "a.net:1: some <network>s have an <inputmodel> and some not: every one needs it, or none");
+}
+
+TEST_CASE("acceleration outputs are written with their coordinates and range, and checked",
+          "[net]") {
+  sinew::Controller controller;
+  sinew::ControllerPart part;
+  part.chains = {0};
+  part.muscles = {"flexor", "extensor", "abductor"};
+  part.input.window = 1;
+  part.network = sinew::Network({9, 2});
+  part.output = sinew::ControllerOutput::Accelerations;
+  part.coordinates = {"MCP.flexion", "PIP.flexion"};
+  part.acceleration_range = 250;
+  controller.parts = {part};
+  const std::string text = sinew::format_net(controller);
+  CHECK(text.find("output=accelerations\ncoordinates=MCP.flexion PIP.flexion\n"
+                  "accelerationrange=250\n") != std::string::npos);
+  const sinew::ControllerPart read = sinew::parse_net("x.net", text).controller.parts.at(0);
+  CHECK(read.output == sinew::ControllerOutput::Accelerations);
+  CHECK(read.coordinates == part.coordinates);
+  CHECK(read.acceleration_range == 250);
+  CHECK(read.muscles == part.muscles);
+  CHECK(sinew::format_net(sinew::parse_net("x.net", text).controller) == text);
+
+  // The error of the file with `from` replaced by `to`.
+  const auto error_with = [&text](const std::string& from, const std::string& to) {
+    std::string changed = text;
+    changed.replace(changed.find(from), from.size(), to);
+    return error_text([&] { sinew::parse_net("a.net", changed); });
+  };
+  CHECK(error_with(" PIP.flexion", "") ==
+        "a.net:1: the network has 2 outputs, its <inputmodel> 1 coordinates");
+  CHECK(error_with("accelerationrange=250", "accelerationrange=0") ==
+        "a.net:15: accelerationrange must be a positive number of rad/s²");
+  CHECK(error_with("output=accelerations", "output=torques") ==
+        "a.net:13: output: 'torques' is not activations or accelerations");
+  CHECK(error_with("output=accelerations", "output=activations") ==
+        "a.net:14: coordinates is for networks of kind coordinates or output accelerations");
+}
+
+TEST_CASE("joint-coordinate inputs are written with their coordinates", "[net]") {
+  sinew::Controller controller;
+  sinew::ControllerPart part;
+  part.chains = {0};
+  part.muscles = {"flexor"};
+  part.input.kind = sinew::InputKind::JointCoordinates;
+  part.input.window = 1;
+  part.coordinates = {"MCP.flexion", "PIP.flexion"};
+  part.network = sinew::Network({2, 1});
+  controller.parts = {part};
+  const std::string text = sinew::format_net(controller);
+  CHECK(text.find("kind=coordinates\n") != std::string::npos);
+  CHECK(text.find("coordinates=MCP.flexion PIP.flexion\n") != std::string::npos);
+  CHECK(text.find("accelerationrange") == std::string::npos);
+  const sinew::ControllerPart read = sinew::parse_net("x.net", text).controller.parts.at(0);
+  CHECK(read.input.kind == sinew::InputKind::JointCoordinates);
+  CHECK(read.coordinates == part.coordinates);
+  CHECK(read.output == sinew::ControllerOutput::Activations);
+  std::string missing = text;
+  const std::size_t line = missing.find("coordinates=MCP");
+  missing.erase(line, missing.find('\n', line) + 1 - line);
+  CHECK(error_text([&] { sinew::parse_net("a.net", missing); }) ==
+        "a.net:3: <inputmodel> without coordinates=");
 }

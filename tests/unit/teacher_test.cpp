@@ -23,7 +23,7 @@ TEST_CASE("the tracker teaches a network to follow the clip better than untaught
   design.input.state_feedback = true;
   design.input.space = PoseSpace::LocalRootFrame;
   Controller controller = design_controller(rig, {4}, design);
-  standardize_inputs(controller, {clip});
+  standardize_inputs(controller, {clip}, rig);
   TrainingOptions options;
   options.objective.space = design.input.space;
   TrainingProblem problem(rig, controller, {clip}, options, 1);

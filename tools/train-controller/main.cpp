@@ -26,6 +26,7 @@ struct Args {
   std::string inputs = "pose";
   std::string pose_space = "auto";
   std::string input_scaling = "standardize";
+  std::string outputs = "activations";
   bool whole_rig = false;
   std::vector<sinew::MuscleValue> forces, force_scales;
   bool teacher = false;
@@ -88,12 +89,14 @@ void Configure(CLI::App& app, Args& args) {
       ->check(sinew::non_negative());
 
   app.add_option("--hidden", r.spec.design.hidden,
-                 "hidden neurons, per hidden layer (comma-separated; the thesis: 30)")
+                 "hidden neurons, per hidden layer (comma-separated; the thesis: 30; 0: no "
+                 "hidden layer, the inputs straight to the outputs)")
       ->delimiter(',')
-      ->check(sinew::whole_within(1, 100000));
+      ->check(sinew::whole_within(0, 100000));
   app.add_option("--inputs", args.inputs,
-                 "what the network reads: pose vectors, or the end effector (§6.4.2)")
-      ->check(CLI::IsMember({"pose", "end-effector"}));
+                 "what the network reads: pose vectors, the end effector (§6.4.2), or the "
+                 "rig's joint coordinates (the capture's by inverse kinematics)")
+      ->check(CLI::IsMember({"pose", "end-effector", "coordinates"}));
   app.add_option("--window", r.spec.design.input.window,
                  "frames in the input window (time-series predictor)")
       ->check(sinew::whole_within(1, 1000));
@@ -121,6 +124,14 @@ void Configure(CLI::App& app, Args& args) {
                  "deviation 1), or "
                  "none (inputs passed on as they are)")
       ->check(CLI::IsMember({"standardize", "none"}));
+  app.add_option("--network-outputs", args.outputs,
+                 "what the network gives: its muscles' activations, or its joints' accelerations "
+                 "that the muscles' least-effort activations meet (the tracker's static "
+                 "optimisation, every frame)")
+      ->check(CLI::IsMember({"activations", "accelerations"}));
+  app.add_option("--acceleration-range", r.spec.design.acceleration_range,
+                 "with --network-outputs accelerations: the outputs span ±this, rad/s²")
+      ->check(sinew::positive());
   app.add_flag("--whole-rig", args.whole_rig,
                "one network for the whole rig instead of one per finger");
   app.add_flag("--threshold-genes", r.spec.design.threshold_genes,
@@ -160,6 +171,11 @@ void Configure(CLI::App& app, Args& args) {
                  "standard deviation of the Gaussian noise on the student's activations in the "
                  "extra rollouts, so that the tracker labels states around its path")
       ->check(sinew::within(0, 1));
+  app.add_option("--teacher-ridge", args.teaching.fit.ridge,
+                 "the teacher's weight penalty (ridge · ‖genes‖² / genes beside the fit's mean "
+                 "squared miss): larger keeps the weights the samples barely tell apart small "
+                 "(with --inputs coordinates --network-outputs accelerations: 1e-4)")
+      ->check(sinew::non_negative());
   sinew::add_tracker_options(app, args.teaching.tracker);
   sinew::add_substeps(app, r.spec.options.physics.substeps);
   sinew::add_base_and_start(app, r.spec.options.base, r.spec.options.start);
@@ -215,6 +231,7 @@ void complete_request(Args& args) {
   sinew::parse_optimizer(args.optimizer, r.evolution.optimizer);
   sinew::parse_covariance(args.cma_covariance, r.evolution.cma_covariance);
   sinew::parse_input_kind(args.inputs, r.spec.design.input.kind);
+  sinew::parse_controller_output(args.outputs, r.spec.design.output);
   if (args.pose_space != "auto") {
     sinew::PoseSpace space = sinew::PoseSpace::Global;
     sinew::parse_pose_space(args.pose_space, space);
@@ -222,6 +239,7 @@ void complete_request(Args& args) {
   }
   r.spec.standardize_inputs = args.input_scaling == "standardize";
   r.spec.design.per_finger = !args.whole_rig;
+  if (r.spec.design.hidden == std::vector<int>{0}) r.spec.design.hidden.clear();
   sinew::MuscleDriveSettings& drive = r.spec.options.drive;
   drive.force = sinew::every_muscle(args.forces);
   drive.forces = sinew::each_muscle(args.forces);
