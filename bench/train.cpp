@@ -4,7 +4,8 @@
 // and, timed in the same run, the same number of bare physics steps; then how well the
 // replays track the clip: the trained controllers (the defaults, sep-CMA-ES; the thesis's GA;
 // full CMA-ES; with state feedback), a random network, the best constant activations, computed
-// muscle control (the tracker) and networks taught by it (seeds 1-3),
+// muscle control (the tracker) and networks taught by it (seeds 1-3; the last reading joint
+// coordinates and giving accelerations, the MyoHand batch's),
 // with the ratios of the baselines' errors to the trained ones; then generalisation: trained
 // on part of the clip, replayed on the rest; last, each default against its alternative.
 
@@ -49,7 +50,7 @@ struct Tracking {
 };
 
 void print_tracking(const char* name, const Tracking& t) {
-  std::printf("  %-34s %7.1f %7.1f %7.1f %9.1f %9.3f\n", name, t.mcp, t.pip, t.dip, t.tip, t.pose);
+  std::printf("  %-36s %7.1f %7.1f %7.1f %9.1f %9.3f\n", name, t.mcp, t.pip, t.dip, t.tip, t.pose);
 }
 
 // The row of a replay (a blow-up scores the failure terms' pose and infinite errors).
@@ -62,7 +63,7 @@ Tracking tracking_of(const ClipOutcome& outcome, const Motion& clip) {
 
 // Prints the row of a replay and returns it.
 Tracking print_row(const char* name, const ClipOutcome& outcome, const Motion& clip) {
-  if (outcome.blew_up) std::printf("  %-34s blew up: %s\n", name, outcome.failure.c_str());
+  if (outcome.blew_up) std::printf("  %-36s blew up: %s\n", name, outcome.failure.c_str());
   const Tracking t = tracking_of(outcome, clip);
   if (!outcome.blew_up) print_tracking(name, t);
   return t;
@@ -97,7 +98,7 @@ void print_spread(const std::vector<Tracking>& rows) {
 }
 
 void print_header() {
-  std::printf("  %-34s %7s %7s %7s %9s %9s\n", "controller", "MCP °", "PIP °", "DIP °", "tip mm",
+  std::printf("  %-36s %7s %7s %7s %9s %9s\n", "controller", "MCP °", "PIP °", "DIP °", "tip mm",
               "pose rad");
 }
 
@@ -266,7 +267,7 @@ int main() {
   for (int seed = 1; seed <= 3; ++seed) {
     const Trained run = teach_and_tune(accelerations_training, seed, generations, threads,
                                        accelerations_seconds, spread);
-    const std::string name = "taught, coordinates to accelerations, seed " + std::to_string(seed);
+    const std::string name = "taught, coordinates, seed " + std::to_string(seed);
     print_row(name.c_str(), accelerations_training.problem->run(run.state.best->genes, 0), clip);
   }
   std::printf(
@@ -326,8 +327,8 @@ int main() {
   print_row("unseen, random network", test_part.run(random, 0), tail);
   // Taught by the tracker on the training part (as above), reading the simulated pose itself
   // or the window relative to it with its velocity (train-controller --relative-window
-  // --velocity-feedback): how each carries to the unseen part.
-  // Last, the batch's network, as above.
+  // --velocity-feedback), and the batch's network, joint coordinates in and accelerations out
+  // (as on the whole clip): how each carries to the unseen part.
   ControllerDesign relative_design = taught_design;
   relative_design.input.state_feedback = false;
   relative_design.input.relative_window = true;
@@ -340,7 +341,7 @@ int main() {
   };
   for (const Taught& taught :
        {Taught{"absolute", taught_design, {}, true}, Taught{"relative", relative_design, {}, true},
-        Taught{"coordinates to accelerations", accelerations_design, spread, false}}) {
+        Taught{"coordinates", accelerations_design, spread, false}}) {
     Training taught_head =
         training_for(rig, {head}, taught.design, options, threads, taught.standardize);
     TrainingProblem taught_test(rig, taught_head.controller, {tail}, taught_head.problem->options(),
