@@ -285,10 +285,17 @@ Eigen::VectorXd MujocoWorld::inverse_dynamics(const Eigen::VectorXd& qacc) const
     throw Error("the rig has " + std::to_string(dof_.size()) + " joint coordinates, not " +
                 std::to_string(qacc.size()) + " accelerations");
   }
-  ensure_forward();
   const mjModel* m = model_.get();
   mjData* d = scratch_.get();
-  mj_copyData(d, m, data_.get());
+  // The state only: mj_inverse computes everything else from it, and the whole of mjData
+  // (mj_copyData: its arena too) is most of a controller's cost when it asks every frame.
+  const mjData* state = data_.get();
+  d->time = state->time;
+  mju_copy(d->qpos, state->qpos, m->nq);
+  mju_copy(d->qvel, state->qvel, m->nv);
+  mju_copy(d->act, state->act, m->na);
+  mju_copy(d->mocap_pos, state->mocap_pos, 3 * m->nmocap);
+  mju_copy(d->mocap_quat, state->mocap_quat, 4 * m->nmocap);
   mju_zero(d->qacc, m->nv);
   for (std::size_t i = 0; i < dof_.size(); ++i)
     d->qacc[dof_[i]] = qacc[static_cast<Eigen::Index>(i)];
