@@ -5,23 +5,26 @@
 
 #include "lib/control/inverse_kinematics.h"
 #include "lib/control/muscle_tracker.h"
+#include "lib/core/enum_names.h"
 #include "lib/core/error.h"
 #include "lib/physics/physics_world.h"
 
 namespace sinew {
 
+namespace {
+
+const EnumName<ControllerOutput> kControllerOutputs[] = {
+    {ControllerOutput::Activations, "activations"},
+    {ControllerOutput::Accelerations, "accelerations"}};
+
+}  // namespace
+
 std::string controller_output_name(ControllerOutput output) {
-  return output == ControllerOutput::Accelerations ? "accelerations" : "activations";
+  return enum_name(kControllerOutputs, output);
 }
 
 bool parse_controller_output(const std::string& text, ControllerOutput& output) {
-  for (ControllerOutput o : {ControllerOutput::Activations, ControllerOutput::Accelerations}) {
-    if (text == controller_output_name(o)) {
-      output = o;
-      return true;
-    }
-  }
-  return false;
+  return parse_enum_name(kControllerOutputs, text, output);
 }
 
 int Controller::gene_count() const {
