@@ -230,7 +230,10 @@ ControllerFeatures controller_features(const Controller& controller, const Motio
 ControllerActivations::ControllerActivations(const Controller& controller,
                                              const ControllerFeatures& features, const Rig& rig,
                                              MuscleModel model)
-    : controller_(controller), features_(features), pulls_(rig.muscles.size(), false) {
+    : controller_(controller),
+      features_(features),
+      coordinate_count_(joint_coordinates(rig).size()),
+      pulls_(rig.muscles.size(), false) {
   for (std::size_t p = 0; p < controller.parts.size(); ++p) {
     const ControllerPart& part = controller.parts[p];
     const bool accelerations = part.output == ControllerOutput::Accelerations;
@@ -320,7 +323,7 @@ void ControllerActivations::solve_accelerations(double time,
                                                 Eigen::VectorXd& a) {
   if (!muscle_solver_->started())
     throw Error("a controller of acceleration outputs needs the replay's world (start)");
-  const Eigen::Index n = muscle_solver_->world().joint_positions().size();
+  const auto n = static_cast<Eigen::Index>(coordinate_count_);
   Eigen::VectorXd qacc = Eigen::VectorXd::Zero(n), givers = Eigen::VectorXd::Zero(n);
   for (std::size_t p = 0; p < controller_.parts.size(); ++p) {
     const double range = controller_.parts[p].acceleration_range;

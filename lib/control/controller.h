@@ -138,6 +138,7 @@ class ControllerActivations final : public ActivationSource {
   std::vector<RigChain> chains_;
   std::vector<std::vector<int>> muscles_;      // [part] Rig::muscles indices
   std::vector<std::vector<int>> coordinates_;  // [part] joint_positions() indices
+  std::size_t coordinate_count_;               // the rig's joint coordinates
   bool accelerations_ = false;                 // whether the parts' outputs are accelerations
   std::optional<StaticOptimization> muscle_solver_;
   const PhysicsWorld* world_ = nullptr;  // the replay's (start): joint coordinates read from it
