@@ -94,13 +94,10 @@ Teaching teach_controller(TrainingProblem& problem, const TeacherSettings& setti
   for (double& gene : genes) gene = settings.init_range * (2 * random.uniform() - 1);
   controller.set_genes(genes);
 
-  // The tracker of each clip: its captured coordinates, fitted onto the rig; and what the
-  // networks read of it (the same in every round: the genes do not change it).
+  // The tracker of each clip: its captured coordinates, fitted onto the rig.
   std::vector<std::vector<SmoothingSpline>> curves;
   std::vector<double> frame_times;
-  std::vector<ControllerFeatures> features;
   for (int c = 0; c < problem.clip_count(); ++c) {
-    features.push_back(controller_features(controller, problem.clip(c), rig));
     const Motion& clip = problem.clip(c);
     const double frame_time = 1 / problem.options().physics.frame_rate;
     const std::vector<IkFrame> fit =
@@ -116,7 +113,8 @@ Teaching teach_controller(TrainingProblem& problem, const TeacherSettings& setti
     TeachingRound record;
     for (int c = 0; c < problem.clip_count(); ++c) {
       for (int rollout = 0; rollout < (round > 0 ? settings.rollouts : 1); ++rollout) {
-        ControllerActivations reader(controller, features[c], rig, problem.options().muscle_model);
+        ControllerActivations reader(controller, problem.features(c), rig,
+                                     problem.options().muscle_model);
         MuscleTracker tracker(rig, curves[c], frame_times[c], problem.options().muscle_model,
                               settings.tracker);
         const std::uint64_t seed =

@@ -83,6 +83,8 @@ class TrainingProblem {
   int clip_count() const { return static_cast<int>(clips_.size()); }
   const Motion& clip(int c) const { return clips_[c]; }
   const MotionObjective& objective(int c) const { return objectives_[c]; }
+  // What the controller's networks read of clip `c` (controller_features).
+  const ControllerFeatures& features(int c) const { return features_[c]; }
   const TrainingOptions& options() const { return options_; }
   // Physics steps one evaluation takes (every clip's frames − 1, times the substeps).
   long long steps_per_evaluation() const;
