@@ -1,12 +1,13 @@
 // bench-train_batch: training past one finger, on the real hand. The MyoHand batch's networks
-// (samples/myohand: a network per finger on its three training clips, with the batch's
-// TRAIN_OPTIONS and 300 generations, one finger after the other on every thread here where
-// the batch trains them side by side) and the whole hand's (the hand rig's five fingers, a
-// network each, trained together on each finger's first training clip as whole-hand chains,
-// 30 generations), each timed against the same number of bare physics steps of its rigs in
-// the same run. Reads the batch's rigs and chains (`make -C samples/myohand training-inputs`,
-// which scripts/bench runs where `make realdata` has fetched the hand); without them it says
-// so and stops.
+// (samples/myohand: a network per finger on its three training clips, by the evolution the
+// batch's TRAIN_OPTIONS ran until 2026-12-22, 300 generations, one finger after the other on
+// every thread here where the batch trains them side by side; the batch now teaches networks
+// of acceleration outputs first, whose teaching this bench does not time) and the whole hand's (the
+// hand rig's five fingers, a network each, trained together on each finger's first training clip as
+// whole-hand chains, 30 generations), each timed against the same number of bare physics steps of
+// its rigs in the same run. Reads the batch's rigs and chains (`make -C samples/myohand
+// training-inputs`, which scripts/bench runs where `make realdata` has fetched the hand); without
+// them it says so and stops.
 
 #include <cstdio>
 #include <cstdlib>
@@ -38,7 +39,7 @@ const std::vector<Finger> kFingers = {
     {"thumb", {"train_play1", "stapler_staple1", "stapler_staple2"}},
 };
 
-// The batch's TRAIN_OPTIONS (samples/myohand/Makefile) and BASE.
+// The batch's TRAIN_OPTIONS until 2026-12-22 (samples/myohand/Makefile) and its BASE.
 TrainingSpec batch_spec() {
   TrainingSpec spec;
   spec.design.hidden = {10};
@@ -108,9 +109,9 @@ int main() {
   const int threads = thread_count(0);
   const int generations = 300, hand_generations = 30;
   std::printf(
-      "the MyoHand batch's training (samples/myohand: population 16, full CMA-ES, 10 hidden, "
-      "relative window and velocity, %d threads), against the same number of bare physics "
-      "steps of each rig\n",
+      "the MyoHand batch's evolution until 2026-12-22 (samples/myohand: population 16, full "
+      "CMA-ES, 10 hidden, relative window and velocity, %d threads), against the same number of "
+      "bare physics steps of each rig\n",
       threads);
   std::printf("  %-28s %11s %9s %12s %11s %8s\n", "training", "wall", "evals", "steps", "bare",
               "ratio");
