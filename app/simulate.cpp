@@ -19,6 +19,7 @@
 #include "lib/control/controller.h"
 #include "lib/motion/rig_motion.h"
 #include "lib/muscle/activation_source.h"
+#include "lib/simulation/base_motion.h"
 #include "lib/simulation/replay_motion.h"
 #include "lib/simulation/simulate.h"
 #include "lib/training/tracking_error.h"
@@ -48,15 +49,16 @@ Controller read_controllers(const std::vector<std::string>& paths, const Rig& ri
 }
 
 // What drives the muscles, and how long it lasts where no motion says.
+// `fit`: the motion fitted onto the rig (fit_rig_to_capture), its root where the replay holds
+// it: what the tracker follows.
 std::unique_ptr<ActivationSource> activation_source(const SimulateRequest& request, const Rig& rig,
-                                                    const Motion& motion, double& default_seconds) {
+                                                    const Motion& motion,
+                                                    const std::vector<IkFrame>& fit,
+                                                    double& default_seconds) {
   default_seconds = 1;
   if (request.track) {
     if (motion.frames.size() < 2)
       throw Error({"--track", 0}, "the tracker follows a motion: give --motion CLIP.vec");
-    const std::vector<IkFrame> fit = with_source(request.motion, [&] {
-      return fit_rig_to_capture(rig, motion, end_effector_chains(rig), request.motion);
-    });
     const double frame_time = motion.frame_time.value_or(1.0 / 30);
     return std::make_unique<MuscleTracker>(
         rig, captured_coordinate_curves(rig, fit, frame_time, request.tracker.cutoff_hz),
@@ -67,7 +69,8 @@ std::unique_ptr<ActivationSource> activation_source(const SimulateRequest& reque
       throw Error({"--network", 0},
                   "a controller network replays a motion: give --motion CLIP.vec");
     return std::make_unique<ControllerSource>(read_controllers(request.networks, rig), motion, rig,
-                                              request.model);
+                                              request.model,
+                                              replay_base_poses(rig, motion, request.base));
   }
   if (!request.activations.empty()) {
     auto table = std::make_unique<TableActivations>(
@@ -157,10 +160,11 @@ CoordinateTable tracker_table(const std::vector<double>& times,
   return table;
 }
 
+// `fit`: the motion fitted onto the rig (fit_rig_to_capture), its root where the replay holds it.
 std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& replayed,
                             const std::vector<std::vector<std::string>>& chains,
-                            const std::string& motion_path, const Replay& replay,
-                            const std::vector<TrackedFrame>& tracked) {
+                            const std::vector<IkFrame>& fit, const std::string& motion_path,
+                            const Replay& replay, const std::vector<TrackedFrame>& tracked) {
   if (motion.frames.size() != replayed.frames.size()) {
     throw Error({"--report", 0},
                 "the report compares the replay with --motion frame by frame: give --motion, "
@@ -173,6 +177,11 @@ std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& 
   TrackingError error = with_source(motion_path, [&] { return tracking_error(motion, simulated); });
   error.mean_activation = mean_activation(replay.activations);
   if (!tracked.empty()) error.tracker = tracker_summary(tracked);
+  std::vector<RigPose> poses;
+  for (const IkFrame& frame : fit) poses.push_back(fitted_pose(rig, frame));
+  const Motion fitted = rig_poses_to_vectors(rig, poses, motion.frame_time, chains, motion_path);
+  error.reachable =
+      with_source(motion_path, [&] { return reachable_error(motion, fitted, simulated); });
   return format_tracking_report(error, chains, ends, static_cast<int>(replayed.frames.size()),
                                 std::filesystem::path(motion_path).filename().string());
 }
@@ -191,9 +200,24 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
     result.warnings = file.warnings;
     motion = std::move(file.motion);
   }
+  const std::vector<std::vector<std::string>> chains =
+      request.chains.empty() ? with_source(request.rig, [&] { return end_effector_chains(rig); })
+                             : request.chains;
+  // The motion fitted onto the rig, once, its root held where the replay puts it: the tracker
+  // follows it (through the rig's own chains) and the report measures what the replay can
+  // reach (through the chains it compares).
+  std::vector<IkFrame> fit;
+  if (motion.frames.size() >= 2 && (request.track || !request.report.empty())) {
+    const std::vector<std::vector<std::string>> fit_chains =
+        request.track ? end_effector_chains(rig) : chains;
+    fit = with_source(request.motion, [&] {
+      return fit_rig_to_capture(rig, motion, fit_chains, request.motion,
+                                replay_base_poses(rig, motion, request.base));
+    });
+  }
   double default_seconds = 1;
   std::unique_ptr<ActivationSource> source =
-      activation_source(request, rig, motion, default_seconds);
+      activation_source(request, rig, motion, fit, default_seconds);
   const SimulateSettings settings =
       replay_settings(request, rig, motion, default_seconds, result.warnings);
   result.replay = with_source(request.rig, [&] { return simulate(rig, *source, settings); });
@@ -202,15 +226,12 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   const Replay& replay = result.replay;
 
   // Every output is made before any is written: a failure leaves none behind.
-  const std::vector<std::vector<std::string>> chains =
-      request.chains.empty() ? with_source(request.rig, [&] { return end_effector_chains(rig); })
-                             : request.chains;
   const Motion replayed = replay_vectors(rig, replay, chains, "--chain");
   result.files.push_back({request.output, format_vec(replayed, request.output_unit)});
   if (!request.report.empty()) {
     result.files.push_back(
-        {request.report,
-         tracking_report(rig, motion, replayed, chains, request.motion, replay, result.tracked)});
+        {request.report, tracking_report(rig, motion, replayed, chains, fit, request.motion, replay,
+                                         result.tracked)});
   }
   if (!request.bvh.empty())
     result.files.push_back({request.bvh, format_bvh(replay_skeleton(rig, replay))});

@@ -15,6 +15,7 @@
 #include "lib/control/capture_check.h"
 #include "lib/control/input_scaling.h"
 #include "lib/evolution/parallel_evaluation.h"
+#include "lib/simulation/base_motion.h"
 #include "lib/training/constant_baseline.h"
 
 namespace sinew {
@@ -24,7 +25,12 @@ Training prepare_training(const Rig& rig, std::vector<Motion> clips, const Train
   ControllerDesign design = spec.design;
   design.input.space = spec.pose_space ? *spec.pose_space : supported_pose_space(clips);
   Training training{design_controller(rig, chain_vector_counts(clips), design), nullptr};
-  if (spec.standardize_inputs) standardize_inputs(training.controller, clips, rig);
+  if (spec.standardize_inputs) {
+    std::vector<std::vector<Eigen::Isometry3d>> root_poses;
+    for (const Motion& clip : clips)
+      root_poses.push_back(replay_base_poses(rig, clip, spec.options.base));
+    standardize_inputs(training.controller, clips, rig, root_poses);
+  }
   TrainingOptions options = spec.options;
   options.objective.space = design.input.space;
   training.problem = std::make_unique<TrainingProblem>(rig, training.controller, std::move(clips),

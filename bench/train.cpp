@@ -24,6 +24,7 @@
 #include "lib/control/muscle_tracker.h"
 #include "lib/evolution/evolution.h"
 #include "lib/motion/rig_motion.h"
+#include "lib/simulation/base_motion.h"
 #include "lib/training/constant_baseline.h"
 #include "lib/training/teacher.h"
 #include "lib/training/tracking_error.h"
@@ -228,8 +229,8 @@ int main() {
       print_row("best constant activations", problem.run(constant_source, 0), clip);
   // Computed muscle control, and networks taught by it (train-controller --teacher with
   // threshold genes and state feedback), then fine-tuned by 32 generations from σ0 0.05.
-  const std::vector<IkFrame> fit =
-      fit_rig_to_capture(rig, clip, end_effector_chains(rig), "the clip");
+  const std::vector<IkFrame> fit = fit_rig_to_capture(
+      rig, clip, end_effector_chains(rig), "the clip", replay_base_poses(rig, clip, options.base));
   MuscleTracker tracker(
       rig, captured_coordinate_curves(rig, fit, *clip.frame_time, TrackerSettings().cutoff_hz),
       *clip.frame_time, options.muscle_model, TrackerSettings());

@@ -49,6 +49,12 @@ std::string format_tracking_report(const TrackingError& error,
   out += "fingertip_local\t" + fixed(error.fingertip_local_rms_mm) + "\tmm\n";
   out += "start_fingertip\t" + fixed(error.start_fingertip_mm) + "\tmm\n";
   out += "start_bend\t" + fixed(error.start_bend_max_degrees) + "\tdegrees\n";
+  if (error.reachable) {
+    const ReachableError& r = *error.reachable;
+    out += "reachable_fingertip\t" + fixed(r.fingertip_rms_mm) + "\tmm\n";
+    out += "reachable_bend\t" + fixed(r.bend_max_rms_degrees) + "\tdegrees\n";
+    out += "fingertip_to_reachable\t" + fixed(r.replay_fingertip_rms_mm) + "\tmm\n";
+  }
   out += "mean_activation\t" + fixed(error.mean_activation) + "\t-\n";
   if (error.tracker) {
     const TrackerSummary& t = *error.tracker;
@@ -62,6 +68,13 @@ std::string format_tracking_report(const TrackingError& error,
       "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge "
       "a capture of another skeleton by it); start_*: frame 1, where the replay starts "
       "(start_bend: the largest); mean_activation: the effort";
+  if (error.reachable) {
+    out +=
+        "; reachable_*: the motion fitted onto the rig within its joint limits (inverse "
+        "kinematics, the root where the replay holds it: what the tracker follows) against the "
+        "motion, the part the rig's joints cannot reach (reachable_bend: the largest joint's); "
+        "fingertip_to_reachable: the replay against that fit";
+  }
   if (error.tracker) {
     out +=
         "; the tracker: needed_torque and unmet_torque RMS over the frames, frames_unmet those "

@@ -11,6 +11,9 @@
 //   fingertip_local	16.000	mm   the same from each chain's root, in its root frame
 //   start_fingertip	0.000	mm    frame 1 (where the replay starts): the ends, in the world
 //   start_bend	0.000	degrees      frame 1: the largest bend difference
+//   reachable_fingertip	0.000	mm  the motion fitted onto the rig within its joint limits
+//   reachable_bend	0.000	degrees      (IK, as the tracker follows it) against the motion
+//   fingertip_to_reachable	17.000	mm  the replay against that fit
 //   fingertip: in the world; ...   what the lines mean, in one line
 
 #include <string>

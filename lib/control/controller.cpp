@@ -182,7 +182,8 @@ void part_features(const ControllerPart& part, const std::vector<VectorChain>& c
 }  // namespace
 
 ControllerFeatures controller_features(const Controller& controller, const Motion& motion,
-                                       const Rig& rig) {
+                                       const Rig& rig,
+                                       const std::vector<Eigen::Isometry3d>& root_poses) {
   if (motion.frames.empty()) throw Error("the motion has no frames");
   ControllerFeatures features;
   features.frames = static_cast<int>(motion.frames.size());
@@ -205,7 +206,7 @@ ControllerFeatures controller_features(const Controller& controller, const Motio
     }
     if (coordinates && curves.empty()) {
       const std::vector<IkFrame> fit =
-          fit_rig_to_capture(rig, motion, end_effector_chains(rig), "the motion");
+          fit_rig_to_capture(rig, motion, end_effector_chains(rig), "the motion", root_poses);
       curves = captured_coordinate_curves(rig, fit, frame_time, TrackerSettings().cutoff_hz);
     }
     const std::vector<int> indices = coordinate_indices(rig, part.coordinates);
@@ -339,9 +340,10 @@ void ControllerActivations::solve_accelerations(double time,
 }
 
 ControllerSource::ControllerSource(Controller controller, const Motion& motion, const Rig& rig,
-                                   MuscleModel model)
+                                   MuscleModel model,
+                                   const std::vector<Eigen::Isometry3d>& root_poses)
     : controller_(std::move(controller)),
-      features_(controller_features(controller_, motion, rig)),
+      features_(controller_features(controller_, motion, rig, root_poses)),
       source_(controller_, features_, rig, model) {}
 
 void wire_controller(Controller& controller, const Rig& rig) {

@@ -96,11 +96,13 @@ struct ControllerFeatures {
   std::vector<std::vector<Eigen::VectorXd>> captured;
   int frames = 0;
 };
-// Joint coordinates are the capture's fitted onto `rig` (fit_rig_to_capture, once per motion).
+// Joint coordinates are the capture's fitted onto `rig` (fit_rig_to_capture, once per motion),
+// its root held at `root_poses` where given: where the replay holds it (replay_base_poses).
 // A controller reading a chain the motion lacks, or a motion whose chains' vectors differ
 // from what the networks take, is an Error.
 ControllerFeatures controller_features(const Controller& controller, const Motion& motion,
-                                       const Rig& rig);
+                                       const Rig& rig,
+                                       const std::vector<Eigen::Isometry3d>& root_poses = {});
 
 // The controller driving a rig over a clip. Each frame, each part's network reads the window
 // of captured inputs (less the simulated pose with a relative window), the simulated pose
@@ -153,8 +155,9 @@ class ControllerActivations final : public ActivationSource {
 // source simulate --network drives a rig with.
 class ControllerSource final : public ActivationSource {
  public:
-  // Errors as for controller_features and ControllerActivations.
-  ControllerSource(Controller controller, const Motion& motion, const Rig& rig, MuscleModel model);
+  // Errors as for controller_features (`root_poses` its) and ControllerActivations.
+  ControllerSource(Controller controller, const Motion& motion, const Rig& rig, MuscleModel model,
+                   const std::vector<Eigen::Isometry3d>& root_poses);
   void start(PhysicsWorld& world, const MuscleDrive& drive) override {
     source_.start(world, drive);
   }

@@ -40,10 +40,15 @@ class Moments {
 }  // namespace
 
 void standardize_inputs(Controller& controller, const std::vector<Motion>& clips, const Rig& rig,
+                        const std::vector<std::vector<Eigen::Isometry3d>>& root_poses,
                         double deviation_floor) {
   if (clips.empty()) throw Error("input scaling needs at least one clip");
   std::vector<ControllerFeatures> features;
-  for (const Motion& clip : clips) features.push_back(controller_features(controller, clip, rig));
+  for (std::size_t c = 0; c < clips.size(); ++c) {
+    features.push_back(
+        controller_features(controller, clips[c], rig,
+                            root_poses.empty() ? std::vector<Eigen::Isometry3d>{} : root_poses[c]));
+  }
   for (std::size_t p = 0; p < controller.parts.size(); ++p) {
     const Eigen::Index per_frame = features.front().captured[p].front().size();
     Moments pose(per_frame), change(per_frame);

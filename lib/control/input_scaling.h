@@ -28,9 +28,10 @@ inline constexpr double kInputDeviationFloor = 0.05;
 // the same way by the captured pose's change from frame to frame, its floor a tenth of the
 // pose's (one frame moves a unit direction by a few hundredths at most), and so the window's
 // poses less the simulated one (relative window) too, centred on 0 (on the capture); the
-// previous outputs of a recurrent network (already in (0, 1)) pass unscaled. Errors as
-// controller_features.
+// previous outputs of a recurrent network (already in (0, 1)) pass unscaled. `root_poses`:
+// per clip, or none, controller_features's. Errors as controller_features.
 void standardize_inputs(Controller& controller, const std::vector<Motion>& clips, const Rig& rig,
+                        const std::vector<std::vector<Eigen::Isometry3d>>& root_poses = {},
                         double deviation_floor = kInputDeviationFloor);
 
 }  // namespace sinew

@@ -68,15 +68,16 @@ namespace {
 struct CaptureFit {
   const Rig& rig;
   const std::vector<RigChain>& chains;
-  std::vector<JointCoordinate> joints;  // the fitted coordinates of rig.joints
-  std::vector<JointCoordinate> base;    // of rig.base_joints: all of them
-  std::vector<Eigen::Vector3d> target;  // the captured unit directions, chain after chain
-  Eigen::VectorXd x;                    // the whole fit so far
-  std::vector<Eigen::Index> free;       // the entries of x this stage moves
-  std::vector<bool> counted;            // per target vector: whether this stage fits it
+  std::vector<JointCoordinate> joints;        // the fitted coordinates of rig.joints
+  std::vector<JointCoordinate> base;          // of rig.base_joints: all of them
+  std::vector<Eigen::Vector3d> target;        // the captured unit directions, chain after chain
+  std::optional<Eigen::Isometry3d> X_W_root;  // where the root is held, if it is
+  Eigen::VectorXd x;                          // the whole fit so far
+  std::vector<Eigen::Index> free;             // the entries of x this stage moves
+  std::vector<bool> counted;                  // per target vector: whether this stage fits it
 
   IkFrame frame_at(const Eigen::VectorXd& all) const {
-    IkFrame frame{rest_coordinates(rig), rest_base_coordinates(rig), {}};
+    IkFrame frame{rest_coordinates(rig), rest_base_coordinates(rig), {}, X_W_root};
     Eigen::Index at = 0;
     for (const JointCoordinate& c : joints) frame.q[c.joint][c.axis] = all[at++];
     for (const JointCoordinate& c : base) frame.q_base[c.joint][c.axis] = all[at++];
@@ -134,17 +135,23 @@ struct CaptureFit {
 }  // namespace
 
 RigPose fitted_pose(const Rig& rig, const IkFrame& frame) {
-  return forward_kinematics(rig, frame.q, root_pose(rig, frame.q_base));
+  return forward_kinematics(rig, frame.q,
+                            frame.X_W_root ? *frame.X_W_root : root_pose(rig, frame.q_base));
 }
 
 std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
                                         const std::vector<std::vector<std::string>>& chain_names,
-                                        const std::string& source) {
+                                        const std::string& source,
+                                        const std::vector<Eigen::Isometry3d>& root_poses) {
+  if (!root_poses.empty() && root_poses.size() != capture.frames.size()) {
+    throw Error({source, 0}, "the root is held at " + std::to_string(root_poses.size()) +
+                                 " poses for " + std::to_string(capture.frames.size()) + " frames");
+  }
   std::vector<RigChain> chains;
   for (const std::vector<std::string>& names : chain_names) chains.push_back(rig_chain(rig, names));
   const std::vector<JointCoordinate> all = joint_coordinates(rig);
   const std::vector<bool> moving = coordinates_moving(rig, all, chains);
-  CaptureFit fit{rig, chains, {}, axis_coordinates(rig.base_joints), {}, {}, {}, {}};
+  CaptureFit fit{rig, chains, {}, axis_coordinates(rig.base_joints), {}, {}, {}, {}, {}};
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (moving[i]) fit.joints.push_back(all[i]);
   }
@@ -160,16 +167,19 @@ std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
   // With several chains on a moving base, the base is fitted to the chains' root vectors
   // alone (they lie on the base), then each chain's own coordinates to its vectors: a chain
   // the rig cannot reach (a finger past its limits) then costs its own fit only, not the
-  // base's and every other finger's. One chain fits everything at once.
+  // base's and every other finger's. One chain fits everything at once. A root held where
+  // the replay puts it is not fitted.
   std::vector<std::size_t> first_vector;  // per chain, its first vector's index in the targets
   std::size_t vector_count = 0;
   for (const RigChain& chain : chains) {
     first_vector.push_back(vector_count);
     vector_count += chain.points.size() - 1;
   }
-  const bool staged = chains.size() > 1 && !fit.base.empty();
+  const bool held = !root_poses.empty();
+  const bool staged = chains.size() > 1 && !fit.base.empty() && !held;
   std::vector<Eigen::Index> everything, base_entries;
-  for (Eigen::Index i = 0; i < n; ++i) everything.push_back(i);
+  const auto fitted_entries = held ? static_cast<Eigen::Index>(fit.joints.size()) : n;
+  for (Eigen::Index i = 0; i < fitted_entries; ++i) everything.push_back(i);
   for (std::size_t b = 0; b < fit.base.size(); ++b)
     base_entries.push_back(static_cast<Eigen::Index>(fit.joints.size() + b));
   std::vector<std::vector<Eigen::Index>> chain_entries(chains.size());
@@ -183,6 +193,7 @@ std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
   std::vector<IkFrame> frames;
   fit.x = Eigen::VectorXd::Zero(n);
   for (const MotionFrame& frame : capture.frames) {
+    if (held) fit.X_W_root = root_poses[frames.size()];
     if (frame.chains.size() != chains.size()) {
       throw Error({source, 0}, "frame " + std::to_string(frame.number) + " has " +
                                    std::to_string(frame.chains.size()) +

@@ -6,10 +6,12 @@
 // capture of another skeleton fits as well as the rig's joints and limits allow, and its
 // residual says how well.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "lib/control/rig_chain.h"
 #include "lib/motion/rig_motion.h"
@@ -48,8 +50,10 @@ FitResidual fit_residual(const std::vector<VectorChain>& captured,
 
 struct IkFrame {
   JointCoordinates q;       // rig.joints' coordinates (forward_kinematics's shape)
-  JointCoordinates q_base;  // rig.base_joints'
+  JointCoordinates q_base;  // rig.base_joints' (at rest where the root was held)
   FitResidual residual;
+  std::optional<Eigen::Isometry3d> X_W_root;  // where the root was held (fit_rig_to_capture's
+                                              // root_poses); else root_pose(q_base)
 };
 
 // Per frame of `capture` (chains in W), the coordinates at which the rig's chains through
@@ -64,10 +68,15 @@ struct IkFrame {
 // only place the kinematic root, unbounded), the first frame from the rest pose, each later
 // one from the frame before. The root of a rig without
 // base joints stays at rest, so a capture that turns its root leaves that turn in the
-// residual. A chain count or vector count that differs is an Error naming `source`.
+// residual. `root_poses` (one per frame of `capture`, or none) holds the root where a replay
+// puts it instead (base_poses_from_motion) and fits the joints' coordinates alone: the closest
+// pose the replay can reach, where the base joints, fitted, would turn the whole rig towards a
+// capture past its joints' limits. A chain count or vector count that differs, or a pose
+// count, is an Error naming `source`.
 std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
                                         const std::vector<std::vector<std::string>>& chains,
-                                        const std::string& source);
+                                        const std::string& source,
+                                        const std::vector<Eigen::Isometry3d>& root_poses = {});
 
 // The rig's pose at a fitted frame.
 RigPose fitted_pose(const Rig& rig, const IkFrame& frame);

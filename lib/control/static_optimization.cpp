@@ -3,14 +3,24 @@
 #include <cmath>
 
 #include "lib/control/bounded_least_squares.h"
+#include "lib/control/inverse_kinematics.h"
 #include "lib/core/error.h"
 #include "lib/muscle/muscle_drive.h"
 #include "lib/physics/physics_world.h"
 
 namespace sinew {
 
+namespace {
+
+// A joint this close to a limit (rad or m), or past it, is at it.
+constexpr double kAtLimit = 1e-3;
+
+}  // namespace
+
 StaticOptimization::StaticOptimization(const Rig& rig, MuscleModel model, double torque_weight)
-    : paths_(muscle_paths(rig)), model_(model), torque_weight_(torque_weight) {}
+    : paths_(muscle_paths(rig)), model_(model), torque_weight_(torque_weight) {
+  coordinate_bounds(rig, joint_coordinates(rig), lower_, upper_);
+}
 
 void StaticOptimization::start(PhysicsWorld& world, const MuscleDrive& drive) {
   world_ = &world;
@@ -25,7 +35,16 @@ const PhysicsWorld& StaticOptimization::world() const {
 TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
                                        const std::vector<Eigen::Isometry3d>& X_WB,
                                        const std::vector<bool>& pulls, Eigen::VectorXd& a) const {
-  const Eigen::VectorXd needed = world().inverse_dynamics(qacc);
+  // Per coordinate, the side a limit holds it from: +1 at the lower (the limit pushes up), −1
+  // at the upper, 0 where the accelerations press into neither.
+  const Eigen::VectorXd q = world().joint_positions();
+  Eigen::VectorXd held_qacc = qacc, held = Eigen::VectorXd::Zero(qacc.size());
+  for (Eigen::Index i = 0; i < qacc.size(); ++i) {
+    if (q[i] <= lower_[i] + kAtLimit && qacc[i] < 0) held[i] = 1;
+    if (q[i] >= upper_[i] - kAtLimit && qacc[i] > 0) held[i] = -1;
+    if (held[i] != 0) held_qacc[i] = 0;
+  }
+  const Eigen::VectorXd needed = world().inverse_dynamics(held_qacc);
   // G: each muscle's generalised force at activation 1 (one that does not pull: none).
   const Eigen::Index muscles = a.size();
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(needed.size(), muscles);
@@ -40,17 +59,27 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
     muscle_forces(paths_, model_, X_WB, tension, forces);
     G.col(m) = world_->generalized_forces(forces);
   }
+  // The torque the muscles miss: at a held coordinate, only what pulls it off its limit (the
+  // limit adds any force that presses it on).
+  const auto miss = [&G, &needed, &held](const Eigen::VectorXd& x) {
+    Eigen::VectorXd m = G * x - needed;
+    for (Eigen::Index i = 0; i < m.size(); ++i) {
+      if (held[i] * m[i] < 0) m[i] = 0;
+    }
+    return m;
+  };
   const double w = std::sqrt(torque_weight_);
-  const Residual residual = [&G, &needed, w](const Eigen::VectorXd& x) {
-    Eigen::VectorXd r(x.size() + needed.size());
-    r << x, w * (G * x - needed);
+  const Residual residual = [&miss, w](const Eigen::VectorXd& x) {
+    const Eigen::VectorXd m = miss(x);
+    Eigen::VectorXd r(x.size() + m.size());
+    r << x, w * m;
     return r;
   };
   a = bounded_least_squares(residual, Eigen::VectorXd::Zero(muscles),
                             Eigen::VectorXd::Zero(muscles), Eigen::VectorXd::Ones(muscles));
   TrackedFrame frame;
   frame.needed_torque = needed.norm();
-  frame.unmet_torque = (G * a - needed).norm();
+  frame.unmet_torque = miss(a).norm();
   for (Eigen::Index m = 0; m < muscles; ++m) {
     frame.saturated += a[m] >= 1;
     frame.idle += a[m] <= 0;

@@ -2,8 +2,13 @@
 // Static optimisation (the muscle redundancy step of OpenSim's CMC): the joint torques that
 // given accelerations need at the current state (inverse dynamics of the rig's world), and
 // the activations whose tendon forces give those torques at the least effort:
-//   τ* = inverse_dynamics(q̈*)                 (gravity, springs, damping, limits)
+//   τ* = inverse_dynamics(q̈*)                 (gravity, springs, damping; no limits)
 //   a  = argmin Σ a_m² + w·‖G·a − τ*‖²,  0 ≤ a ≤ 1
+// A joint at a limit that q̈* would press further into it is held there by the limit: its
+// q̈* is 0, and its torque a bound rather than a target (the muscles may press it into the
+// limit as hard as they like; only a torque that pulls it away is a miss). Without that, the
+// limit's reaction to the joint's penetration (near-hard: large) would be asked of the
+// muscles, and every other joint they cross would pay for it.
 // G's columns are each muscle's generalised force at activation 1: the muscle model's own
 // forces mapped to the joints, so its moment arms times F (∂l/∂q·F for the via-point models)
 // at the current pose. The tracker (muscle_tracker.h) gives it the accelerations that follow a
@@ -52,6 +57,7 @@ class StaticOptimization {
 
  private:
   MusclePaths paths_;
+  Eigen::VectorXd lower_, upper_;  // per joint coordinate, its limits (±infinity for none)
   MuscleModel model_;
   double torque_weight_;
   PhysicsWorld* world_ = nullptr;

@@ -96,8 +96,9 @@ class MujocoWorld final : public PhysicsWorld {
   // Point forces gathered for the next step, per MuJoCo body (nbody × 3): their sum and
   // their moment about the world origin (N, N·m, in W).
   std::vector<mjtNum> force_, moment_;
-  bool pushed_ = false;  // any force gathered
-  MujocoData scratch_;   // a copy of the state for inverse dynamics, which writes into its data
+  bool pushed_ = false;        // any force gathered
+  MujocoModel inverse_model_;  // the model without its joint limits, for inverse dynamics
+  MujocoData scratch_;  // a copy of the state for inverse dynamics, which writes into its data
   mutable bool forward_ = false;
 };
 
@@ -132,7 +133,10 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options)
   wrench_to_joints_ = std::make_unique<WrenchToJoints>(m);
   force_.assign(3 * m->nbody, 0);
   moment_.assign(3 * m->nbody, 0);
-  scratch_.reset(mj_makeData(m));
+  inverse_model_.reset(mj_copyModel(nullptr, m));
+  if (!inverse_model_) throw Error("MuJoCo: cannot copy the model");
+  inverse_model_->opt.disableflags |= mjDSBL_LIMIT;
+  scratch_.reset(mj_makeData(inverse_model_.get()));
   if (!scratch_) throw Error("MuJoCo: cannot allocate the simulation data");
 }
 
@@ -285,7 +289,7 @@ Eigen::VectorXd MujocoWorld::inverse_dynamics(const Eigen::VectorXd& qacc) const
     throw Error("the rig has " + std::to_string(dof_.size()) + " joint coordinates, not " +
                 std::to_string(qacc.size()) + " accelerations");
   }
-  const mjModel* m = model_.get();
+  const mjModel* m = inverse_model_.get();
   mjData* d = scratch_.get();
   // The state only: mj_inverse computes everything else from it, and the whole of mjData
   // (mj_copyData: its arena too) is most of a controller's cost when it asks every frame.

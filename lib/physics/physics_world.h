@@ -120,8 +120,10 @@ class PhysicsWorld {
   // Inverse dynamics at the current state (positions, rates, the base where it is): the
   // generalised forces (joint_positions() order) the joints need for the accelerations
   // `qacc`, given gravity, the springs, damping and armature, and the constraint forces of
-  // the joint limits and couplings that those accelerations call for (MuJoCo's mj_inverse).
-  // A `qacc` of another size is an Error.
+  // the couplings that those accelerations call for (MuJoCo's mj_inverse), as if the joints
+  // had no limits: at a limit, what the limit holds is the caller's to judge (a joint pressed
+  // into it needs no torque to stay, whatever its penetration). A `qacc` of another size is
+  // an Error.
   virtual Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& qacc) const = 0;
 
   // The nearest body surface along the ray from `origin_W` in the unit direction

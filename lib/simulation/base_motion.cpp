@@ -21,6 +21,12 @@ Eigen::Isometry3d root_pose(const MotionFrame& frame) {
 
 }  // namespace
 
+std::vector<Eigen::Isometry3d> replay_base_poses(const Rig& rig, const Motion& motion,
+                                                 BaseReference reference) {
+  if (rig.bodies.empty() || !rig.bodies.front().kinematic) return {};
+  return base_poses_from_motion(rig, motion, reference);
+}
+
 std::vector<Eigen::Isometry3d> base_poses_from_motion(const Rig& rig, const Motion& motion,
                                                       BaseReference reference) {
   if (rig.bodies.empty() || !rig.bodies.front().kinematic) {

@@ -35,6 +35,11 @@ enum class BaseReference {
 std::vector<Eigen::Isometry3d> base_poses_from_motion(
     const Rig& rig, const Motion& motion, BaseReference reference = BaseReference::FirstFrame);
 
+// Where a replay of `motion` holds the rig's root, frame by frame: base_poses_from_motion for a
+// kinematic root, none (at rest) for another.
+std::vector<Eigen::Isometry3d> replay_base_poses(const Rig& rig, const Motion& motion,
+                                                 BaseReference reference);
+
 // "first-frame" or "rig-rest", as options spell them, and back (false for another name).
 std::string base_reference_name(BaseReference reference);
 bool parse_base_reference(const std::string& text, BaseReference& reference);

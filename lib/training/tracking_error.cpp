@@ -1,5 +1,6 @@
 #include "lib/training/tracking_error.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -80,6 +81,19 @@ TrackingError tracking_error(const Motion& captured,
   error.fingertip_local_rms_mm = std::sqrt(local_tip_sum / ends) * 1000;
   for (double sum : chain_tip_sums)
     error.chain_fingertip_rms_mm.push_back(std::sqrt(sum / frames) * 1000);
+  return error;
+}
+
+ReachableError reachable_error(const Motion& captured, const Motion& fitted,
+                               const std::vector<std::vector<VectorChain>>& simulated) {
+  std::vector<std::vector<VectorChain>> fitted_chains;
+  for (const MotionFrame& frame : fitted.frames) fitted_chains.push_back(frame.chains);
+  const TrackingError unreached = tracking_error(captured, fitted_chains);
+  ReachableError error;
+  error.fingertip_rms_mm = unreached.fingertip_rms_mm;
+  for (double bend : unreached.joint_rms_degrees)
+    error.bend_max_rms_degrees = std::max(error.bend_max_rms_degrees, bend);
+  error.replay_fingertip_rms_mm = tracking_error(fitted, simulated).fingertip_rms_mm;
   return error;
 }
 

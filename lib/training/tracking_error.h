@@ -27,6 +27,17 @@ struct TrackerSummary {
   double saturated_mean = 0;  // muscles at activation 1, per frame
 };
 
+// The capture fitted onto the rig within its joint limits (inverse kinematics, frame by frame,
+// the root where the replay holds it: what the tracker follows): how far the fit is from the
+// capture, the part the rig's joints cannot reach, and how far the replay is from the fit,
+// the replay's own part. (The fit matches directions, so a replay may come a little closer to
+// the capture's fingertip than the fit does.)
+struct ReachableError {
+  double fingertip_rms_mm = 0;         // the fit's ends against the capture's
+  double bend_max_rms_degrees = 0;     // the fit's largest RMS bend difference
+  double replay_fingertip_rms_mm = 0;  // the replay's ends against the fit's
+};
+
 struct TrackingError {
   std::vector<double>
       joint_rms_degrees;  // per chain point between two vectors (MCP, PIP, DIP), chains in order
@@ -38,7 +49,8 @@ struct TrackingError {
   double start_fingertip_mm = 0;
   double start_bend_max_degrees = 0;
   double mean_activation = 0;  // the effort: every muscle's activation, averaged over the frames
-  std::optional<TrackerSummary> tracker;  // where the tracker drove the muscles
+  std::optional<TrackerSummary> tracker;    // where the tracker drove the muscles
+  std::optional<ReachableError> reachable;  // where the capture was fitted onto the rig
 };
 
 // The mean of every activation of every frame (0 for none), or of their squares (`power` 2:
@@ -52,5 +64,9 @@ std::vector<double> chain_bends(const VectorChain& chain);
 // chains), over the frames after the first (their common start), and at the first.
 TrackingError tracking_error(const Motion& captured,
                              const std::vector<std::vector<VectorChain>>& simulated);
+
+// The same frames' ReachableError: `fitted` is the rig's chains at the fit of `captured`.
+ReachableError reachable_error(const Motion& captured, const Motion& fitted,
+                               const std::vector<std::vector<VectorChain>>& simulated);
 
 }  // namespace sinew

@@ -93,11 +93,9 @@ TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vec
   if (workers < 1) throw Error("training needs at least one worker");
   options_.physics.frame_rate = clip_frame_rate(clips_, options.physics.frame_rate);
   for (const Motion& clip : clips_) {
-    features_.push_back(controller_features(controller_, clip, rig_));
+    base_poses_.push_back(replay_base_poses(rig_, clip, options_.base));
+    features_.push_back(controller_features(controller_, clip, rig_, base_poses_.back()));
     objectives_.emplace_back(clip, options_.objective, 1 / options_.physics.frame_rate);
-    base_poses_.push_back(rig_.bodies.front().kinematic
-                              ? base_poses_from_motion(rig_, clip, options_.base)
-                              : std::vector<Eigen::Isometry3d>{});
     start_positions_.push_back(start_coordinates(rig_, clip.frames.front(), options_.start));
   }
   for (int w = 0; w < workers; ++w) {

@@ -85,6 +85,8 @@ class TrainingProblem {
   const MotionObjective& objective(int c) const { return objectives_[c]; }
   // What the controller's networks read of clip `c` (controller_features).
   const ControllerFeatures& features(int c) const { return features_[c]; }
+  // Where clip `c`'s replay holds the rig's root, frame by frame (replay_base_poses).
+  const std::vector<Eigen::Isometry3d>& base_poses(int c) const { return base_poses_[c]; }
   const TrainingOptions& options() const { return options_; }
   // Physics steps one evaluation takes (every clip's frames − 1, times the substeps).
   long long steps_per_evaluation() const;

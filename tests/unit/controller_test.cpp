@@ -183,7 +183,7 @@ TEST_CASE("a network file that does not say its wiring gets the thesis's", "[con
   CHECK(part.input.lead == 0);
   CHECK(part.input.space == PoseSpace::LocalRootVector);
   // it replays the clip
-  ControllerSource source(unwired, sample_motion(), rig, MuscleModel::ViaPoint);
+  ControllerSource source(unwired, sample_motion(), rig, MuscleModel::ViaPoint, {});
   std::vector<Eigen::Isometry3d> X_WB;
   for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
   Eigen::VectorXd a(8);

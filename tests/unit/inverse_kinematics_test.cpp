@@ -1,5 +1,7 @@
 #include "lib/control/inverse_kinematics.h"
 
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include "error_text.h"
@@ -95,6 +97,31 @@ TEST_CASE("the fit keeps the joints within their limits, and says by how much it
   CHECK(fit[0].q[2][0] == Approx(110 * kDegree).margin(1e-12));
   CHECK(fit[0].residual.max_rad > 3 * kDegree);
   CHECK(fit[0].residual.points_rms_m > 1e-3);
+}
+
+TEST_CASE("a root held where the replay puts it fits the joints alone, the base not turned",
+          "[inverse_kinematics]") {
+  const Rig rig = forefinger_on_base();
+  // The PIP past its limit, the base turned: fitted freely, the base joints turn the whole
+  // finger towards what the PIP cannot reach.
+  const Eigen::Vector2d base(0.3, -0.2);
+  const Motion capture = motion_at(rig, {{0, 30 * kDegree, 125 * kDegree, 20 * kDegree}}, {base});
+  const std::vector<IkFrame> free = fit_rig_to_capture(rig, capture, kChain, "capture.vec");
+  CHECK(std::abs(free[0].q_base[0][0] - base[0]) + std::abs(free[0].q_base[1][0] - base[1]) > 1e-3);
+  JointCoordinates base_q = rest_base_coordinates(rig);
+  base_q[0][0] = base[0];
+  base_q[1][0] = base[1];
+  const Eigen::Isometry3d X_W_root = root_pose(rig, base_q);
+  const std::vector<IkFrame> held =
+      fit_rig_to_capture(rig, capture, kChain, "capture.vec", {X_W_root});
+  REQUIRE(held[0].X_W_root);
+  CHECK(held[0].X_W_root->isApprox(X_W_root, 1e-15));
+  CHECK(fitted_pose(rig, held[0]).X_WB[0].isApprox(X_W_root, 1e-15));
+  CHECK(held[0].q[2][0] == Approx(110 * kDegree).margin(1e-12));
+  CHECK(held[0].residual.max_rad > 3 * kDegree);
+  CHECK(test::error_text([&] {
+          fit_rig_to_capture(rig, capture, kChain, "capture.vec", {X_W_root, X_W_root});
+        }) == "capture.vec: the root is held at 2 poses for 1 frames");
 }
 
 TEST_CASE("a capture whose chains do not match the rig's is an error naming it",

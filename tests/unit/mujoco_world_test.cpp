@@ -76,6 +76,19 @@ TEST_CASE("joint limits hold against a strong push") {
   CHECK(worst < 2 * M_PI / 180);
 }
 
+TEST_CASE("inverse dynamics leaves the limits out: a joint past one needs no more than inside") {
+  const Rig rig = test::box_finger();
+  const auto world = make_physics_world(rig, options_without_gravity());
+  // The MCP 0.02 rad past its 0° limit, and as far inside: only the spring's torque differs.
+  world->set_joint_positions(Eigen::Vector3d(-0.02, 0, 0));
+  const Eigen::VectorXd past = world->inverse_dynamics(Eigen::Vector3d::Zero());
+  world->set_joint_positions(Eigen::Vector3d(0.02, 0, 0));
+  const Eigen::VectorXd inside = world->inverse_dynamics(Eigen::Vector3d::Zero());
+  // Springs 0.02 N·m/rad towards 0.
+  CHECK(past[0] == Approx(-0.02 * 0.02).margin(1e-9));
+  CHECK(inside[0] == Approx(0.02 * 0.02).margin(1e-9));
+}
+
 TEST_CASE("a saved state restores to the same trajectory") {
   const Rig rig = test::box_finger();
   const auto world = make_physics_world(rig, PhysicsOptions{});

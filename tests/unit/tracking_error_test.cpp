@@ -47,3 +47,21 @@ TEST_CASE("tracking error: the fingertip from the chain's root in its root frame
   CHECK(error.start_fingertip_mm == Approx(1000 * std::sqrt(5.0)));  // (1, 2, 0) against (2, 0, 0)
   CHECK(error.start_bend_max_degrees == Approx(90));
 }
+
+TEST_CASE("reachable error: the fit against the capture, and the replay against the fit",
+          "[tracking_error]") {
+  const VectorChain straight = make_vector_chain(0, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {}, "a");
+  const VectorChain bent = make_vector_chain(0, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {}, "a");
+  Motion captured, fitted;
+  captured.frames.resize(3);
+  fitted.frames.resize(3);
+  // The capture bends 90° in its last two frames; the fit reaches it in the last only, and the
+  // replay stays straight.
+  captured.frames[0].chains = fitted.frames[0].chains = fitted.frames[1].chains = {straight};
+  captured.frames[1].chains = captured.frames[2].chains = fitted.frames[2].chains = {bent};
+  const std::vector<std::vector<VectorChain>> replay = {{straight}, {straight}, {straight}};
+  const ReachableError error = reachable_error(captured, fitted, replay);
+  CHECK(error.fingertip_rms_mm == Approx(1000));  // sqrt(2 m² / 2 frames)
+  CHECK(error.bend_max_rms_degrees == Approx(90 / std::sqrt(2.0)));
+  CHECK(error.replay_fingertip_rms_mm == Approx(1000));  // frame 3 only
+}

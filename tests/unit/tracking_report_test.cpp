@@ -63,3 +63,21 @@ TEST_CASE("a tracking report of the tracker says what the muscles could not give
             "N·m\nframes_unmet\t2/10\tframes\nsaturated\t0.500\tmuscles\n") != std::string::npos);
   CHECK(report.find("the tracker: needed_torque and unmet_torque") != std::string::npos);
 }
+
+TEST_CASE("a tracking report with the motion fitted onto the rig says what the rig cannot reach",
+          "[tracking_report]") {
+  TrackingError error;
+  error.joint_rms_degrees = {1};
+  error.fingertip_rms_mm = 7.5;
+  error.chain_fingertip_rms_mm = {7.5};
+  error.reachable = ReachableError{6.25, 12.5, 2.125};
+  const std::string report = format_tracking_report(error, {{"MCP", "PIP"}}, {"tip"}, 10, "a.vec");
+  CHECK(report.find("start_bend\t0.000\tdegrees\nreachable_fingertip\t6.250\tmm\nreachable_bend\t"
+                    "12.500\tdegrees\nfingertip_to_reachable\t2.125\tmm\nmean_activation") !=
+        std::string::npos);
+  CHECK(report.find("fingertip_to_reachable: the replay against that fit") != std::string::npos);
+  // Without the fit, none of it.
+  error.reachable.reset();
+  CHECK(format_tracking_report(error, {{"MCP", "PIP"}}, {"tip"}, 10, "a.vec").find("reachable") ==
+        std::string::npos);
+}
