@@ -1,8 +1,10 @@
 #include "lib/control/static_optimization.h"
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
-#include "lib/control/bounded_least_squares.h"
+#include "lib/control/bounded_linear_least_squares.h"
 #include "lib/control/inverse_kinematics.h"
 #include "lib/core/error.h"
 #include "lib/muscle/muscle_drive.h"
@@ -68,15 +70,30 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
     }
     return m;
   };
+  // As a bounded linear least-squares problem: min ‖[a; w·(G·a − τ* − s)]‖² over the
+  // activations a in [0, 1] and a free slack s_i per held coordinate on the side its limit
+  // takes up (≤ 0 at a lower limit, ≥ 0 at an upper), so that the miss there counts one way.
+  std::vector<Eigen::Index> held_rows;
+  for (Eigen::Index i = 0; i < held.size(); ++i) {
+    if (held[i] != 0) held_rows.push_back(i);
+  }
+  const Eigen::Index coordinates = needed.size(), slacks = Eigen::Index(held_rows.size());
   const double w = std::sqrt(torque_weight_);
-  const Residual residual = [&miss, w](const Eigen::VectorXd& x) {
-    const Eigen::VectorXd m = miss(x);
-    Eigen::VectorXd r(x.size() + m.size());
-    r << x, w * m;
-    return r;
-  };
-  a = bounded_least_squares(residual, Eigen::VectorXd::Zero(muscles),
-                            Eigen::VectorXd::Zero(muscles), Eigen::VectorXd::Ones(muscles));
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(muscles + coordinates, muscles + slacks);
+  A.topLeftCorner(muscles, muscles).setIdentity();
+  A.bottomLeftCorner(coordinates, muscles) = w * G;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(muscles + coordinates);
+  b.tail(coordinates) = w * needed;
+  Eigen::VectorXd lower = Eigen::VectorXd::Zero(muscles + slacks);
+  Eigen::VectorXd upper = Eigen::VectorXd::Ones(muscles + slacks);
+  const double infinity = std::numeric_limits<double>::infinity();
+  for (Eigen::Index j = 0; j < slacks; ++j) {
+    const Eigen::Index i = held_rows[static_cast<std::size_t>(j)];
+    A(muscles + i, muscles + j) = -w;
+    lower[muscles + j] = held[i] > 0 ? -infinity : 0;
+    upper[muscles + j] = held[i] > 0 ? 0 : infinity;
+  }
+  a = bounded_linear_least_squares(A, b, lower, upper).head(muscles);
   TrackedFrame frame;
   frame.needed_torque = needed.norm();
   frame.unmet_torque = miss(a).norm();
