@@ -55,7 +55,7 @@ chain_thumb := trapezium,cmc,mp_flexion,ip_flexion
 # finger in FINGERS order.
 chain_options = $(foreach f,$(if $(filter hand,$(1)),$(FINGERS),$(1)),--chain $(chain_$(f)))
 
-RIG_OPTIONS ?= --max-vertices 64 --force-scale 0.3
+RIG_OPTIONS ?= --max-vertices 64
 TRAIN_OPTIONS ?= --teacher --teacher-rounds 6 --teacher-rollouts 8 --teacher-noise 0.3 --teacher-ridge 1e-4 \
   --inputs coordinates --network-outputs accelerations --relative-window --velocity-feedback --spacing 1 --lead 1 \
   --hidden 0 --input-scaling none --threshold-genes --init-sigma 0.05 --seed 1
