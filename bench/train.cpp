@@ -114,26 +114,6 @@ Training training_for(const Rig& rig, const std::vector<Motion>& clips,
   return prepare_training(rig, clips, spec, threads);
 }
 
-EvolutionSettings seeded(EvolutionSettings settings, int seed) {
-  settings.seed = static_cast<std::uint64_t>(seed);
-  return settings;
-}
-
-// train-controller --teacher with `seed`: taught by the tracker, then `generations` of the
-// default evolution fine-tune it from σ0 0.05. Adds its wall time to `seconds`.
-Trained teach_and_tune(Training& training, int seed, int generations, int threads, double& seconds,
-                       TeacherSettings teacher = {}) {
-  teacher.seed = static_cast<std::uint64_t>(seed);
-  EvolutionSettings fine = seeded(training_evolution_settings(), seed);
-  fine.init_sigma = 0.05;
-  Trained run;
-  seconds += seconds_of([&] {
-    fine.initial_genes = teach_controller(*training.problem, teacher).genes;
-    run = train(training, fine, generations, threads);
-  });
-  return run;
-}
-
 }  // namespace
 
 int main() {
@@ -257,11 +237,7 @@ int main() {
   accelerations_design.input.lead = 1;
   accelerations_design.hidden = {};
   accelerations_design.output = ControllerOutput::Accelerations;
-  TeacherSettings spread;  // README's settings for it
-  spread.rounds = 6;
-  spread.rollouts = 8;
-  spread.noise = 0.3;
-  spread.fit.ridge = 1e-4;
+  const TeacherSettings spread = batch_teacher();  // README's settings for it
   Training accelerations_training =
       training_for(rig, {clip}, accelerations_design, options, threads, false);
   double accelerations_seconds = 0;

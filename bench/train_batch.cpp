@@ -1,13 +1,14 @@
 // bench-train_batch: training past one finger, on the real hand. The MyoHand batch's networks
-// (samples/myohand: a network per finger on its three training clips, by the evolution the
-// batch's TRAIN_OPTIONS ran until 2026-12-22, 300 generations, one finger after the other on
-// every thread here where the batch trains them side by side; the batch now teaches networks
-// of acceleration outputs first, whose teaching this bench does not time) and the whole hand's (the
-// hand rig's five fingers, a network each, trained together on each finger's first training clip as
-// whole-hand chains, 30 generations), each timed against the same number of bare physics steps of
-// its rigs in the same run. Reads the batch's rigs and chains (`make -C samples/myohand
-// training-inputs`, which scripts/bench runs where `make realdata` has fetched the hand); without
-// them it says so and stops.
+// (samples/myohand: a network per finger on its three training clips, by the batch's
+// TRAIN_OPTIONS: taught by the tracker, 6 DAgger rounds of 8 rollouts, then 32 generations of
+// evolution from σ0 0.05; joint coordinates in, accelerations out; one finger after the other,
+// each on one thread as the batch trains them side by side) and the whole hand's (the hand
+// rig's five fingers, a network each, taught and tuned together on each finger's first training
+// clip as whole-hand chains), each timed against the same number of bare physics steps of its
+// rigs in the same run: the evolution's evaluations and the teacher's replays (the tracker's,
+// one per clip, and the student's rollouts). Reads the batch's rigs and chains (`make -C
+// samples/myohand training-inputs`, which scripts/bench runs where `make realdata` has fetched
+// the hand); without them it says so and stops.
 
 #include <cstdio>
 #include <cstdlib>
@@ -19,7 +20,6 @@
 #include "bench/training_timing.h"
 #include "formats/motion_input.h"
 #include "formats/rig_file.h"
-#include "lib/evolution/parallel_evaluation.h"
 
 using namespace sinew;
 using namespace sinew::bench;
@@ -39,26 +39,20 @@ const std::vector<Finger> kFingers = {
     {"thumb", {"train_play1", "stapler_staple1", "stapler_staple2"}},
 };
 
-// The batch's TRAIN_OPTIONS until 2026-12-22 (samples/myohand/Makefile) and its BASE.
+// The batch's TRAIN_OPTIONS (samples/myohand/Makefile) and its BASE.
 TrainingSpec batch_spec() {
   TrainingSpec spec;
-  spec.design.hidden = {10};
-  spec.design.input.spacing = 1;
+  spec.design.input.kind = InputKind::JointCoordinates;
   spec.design.input.relative_window = true;
   spec.design.input.velocity_feedback = true;
+  spec.design.input.spacing = 1;
+  spec.design.input.lead = 1;
+  spec.design.hidden = {};
+  spec.design.output = ControllerOutput::Accelerations;
   spec.design.threshold_genes = true;
+  spec.standardize_inputs = false;  // --input-scaling none
   spec.options.base = BaseReference::RigRest;
   return spec;
-}
-
-EvolutionSettings batch_evolution() {
-  EvolutionSettings settings = training_evolution_settings();
-  settings.optimizer = OptimizerKind::CmaEs;
-  settings.cma_covariance = CmaCovariance::Full;
-  settings.init_sigma = 0.3;
-  settings.population = 16;
-  settings.seed = 1;
-  return settings;
 }
 
 Motion read_chains(const std::string& path) {
@@ -67,25 +61,28 @@ Motion read_chains(const std::string& path) {
 
 // A training timed beside its bare physics steps.
 struct Timed {
-  double seconds = 0, bare = 0;
+  double seconds = 0, teaching = 0, bare = 0;
   long long evaluations = 0, steps = 0;
 };
 
 Timed timed_training(const Rig& rig, const std::vector<Motion>& clips, int generations,
                      int threads) {
   Training training = prepare_training(rig, clips, batch_spec(), threads);
-  const Trained run = train(training, batch_evolution(), generations, threads);
+  const TeacherSettings teacher = batch_teacher();
   Timed timed;
-  timed.seconds = run.seconds;
+  const Trained run = teach_and_tune(training, 1, generations, threads, timed.seconds, teacher);
+  timed.teaching = timed.seconds - run.seconds;
   timed.evaluations = run.evaluations;
-  timed.steps = run.evaluations * training.problem->steps_per_evaluation();
+  // Each evaluation replays every clip, as does the tracker once and each student rollout.
+  const long long replays = run.evaluations + 1 + teacher.rounds * teacher.rollouts;
+  timed.steps = replays * training.problem->steps_per_evaluation();
   timed.bare = bare_steps_seconds(rig, training.problem->options().physics, timed.steps, threads);
   return timed;
 }
 
 void print_row(const std::string& name, const Timed& t) {
-  std::printf("  %-28s %9.1f s %9lld %12lld %9.1f s %8.2f\n", name.c_str(), t.seconds,
-              t.evaluations, t.steps, t.bare, t.seconds / t.bare);
+  std::printf("  %-28s %9.1f s %9.1f s %9lld %12lld %9.1f s %8.2f\n", name.c_str(), t.seconds,
+              t.teaching, t.evaluations, t.steps, t.bare, t.seconds / t.bare);
 }
 
 }  // namespace
@@ -106,15 +103,14 @@ int main() {
         batch.c_str());
     return 0;
   }
-  const int threads = thread_count(0);
-  const int generations = 300, hand_generations = 30;
+  const int threads = 1, generations = 32;
   std::printf(
-      "the MyoHand batch's evolution until 2026-12-22 (samples/myohand: population 16, full "
-      "CMA-ES, 10 hidden, relative window and velocity, %d threads), against the same number of "
+      "the MyoHand batch's training (samples/myohand TRAIN_OPTIONS: taught by the tracker, then "
+      "%d generations; %d thread, as the batch trains each network), against the same number of "
       "bare physics steps of each rig\n",
-      threads);
-  std::printf("  %-28s %11s %9s %12s %11s %8s\n", "training", "wall", "evals", "steps", "bare",
-              "ratio");
+      generations, threads);
+  std::printf("  %-28s %11s %11s %9s %12s %11s %8s\n", "training", "wall", "teaching", "evals",
+              "steps", "bare", "ratio");
   Timed all;
   for (const Finger& finger : kFingers) {
     const Rig rig = read_rig_file((batch / "rigs" / (std::string(finger.name) + ".rig")).string());
@@ -124,6 +120,7 @@ int main() {
     const Timed t = timed_training(rig, clips, generations, threads);
     print_row(std::string(finger.name) + ", 3 clips, " + std::to_string(generations) + " gen.", t);
     all.seconds += t.seconds;
+    all.teaching += t.teaching;
     all.bare += t.bare;
     all.evaluations += t.evaluations;
     all.steps += t.steps;
@@ -135,7 +132,7 @@ int main() {
   for (const Finger& finger : kFingers)
     hand_clips.push_back(
         read_chains((batch / "hand" / (std::string(finger.clips[0]) + ".vec")).string()));
-  print_row("whole hand, 5 clips, " + std::to_string(hand_generations) + " gen.",
-            timed_training(hand, hand_clips, hand_generations, threads));
+  print_row("whole hand, 5 clips, " + std::to_string(generations) + " gen.",
+            timed_training(hand, hand_clips, generations, threads));
   return 0;
 }

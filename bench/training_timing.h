@@ -14,6 +14,7 @@
 #include "app/train.h"
 #include "lib/evolution/evolution.h"
 #include "lib/physics/physics_world.h"
+#include "lib/training/teacher.h"
 
 namespace sinew::bench {
 
@@ -59,6 +60,38 @@ inline Trained train(Training& training, EvolutionSettings settings, int generat
   result.cpu = cpu_seconds() - cpu_start;
   result.state = evolution.state();
   return result;
+}
+
+inline EvolutionSettings seeded(EvolutionSettings settings, int seed) {
+  settings.seed = static_cast<std::uint64_t>(seed);
+  return settings;
+}
+
+// The teacher of README.md's worked example and of the MyoHand batch's TRAIN_OPTIONS
+// (samples/myohand/Makefile): 6 DAgger rounds of 8 rollouts, noise 0.3, ridge 1e-4.
+inline TeacherSettings batch_teacher() {
+  TeacherSettings teacher;
+  teacher.rounds = 6;
+  teacher.rollouts = 8;
+  teacher.noise = 0.3;
+  teacher.fit.ridge = 1e-4;
+  return teacher;
+}
+
+// train-controller --teacher with `seed`: taught by the tracker, then `generations` of the
+// default evolution fine-tune it from σ0 0.05. Adds its wall time, teaching and evolution, to
+// `seconds` (the returned run's own seconds are the evolution's).
+inline Trained teach_and_tune(Training& training, int seed, int generations, int threads,
+                              double& seconds, TeacherSettings teacher = {}) {
+  teacher.seed = static_cast<std::uint64_t>(seed);
+  EvolutionSettings fine = seeded(training_evolution_settings(), seed);
+  fine.init_sigma = 0.05;
+  Trained run;
+  seconds += seconds_of([&] {
+    fine.initial_genes = teach_controller(*training.problem, teacher).genes;
+    run = train(training, fine, generations, threads);
+  });
+  return run;
 }
 
 // `steps` bare physics steps of the rig, shared among `threads` worlds as the evaluations are.
