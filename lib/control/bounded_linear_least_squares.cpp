@@ -8,9 +8,10 @@ namespace sinew {
 
 Eigen::VectorXd bounded_linear_least_squares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
                                              const Eigen::VectorXd& lower,
-                                             const Eigen::VectorXd& upper) {
+                                             const Eigen::VectorXd& upper,
+                                             const Eigen::VectorXd& start) {
   const Eigen::Index n = A.cols();
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(n).cwiseMax(lower).cwiseMin(upper);
+  Eigen::VectorXd x = start.cwiseMax(lower).cwiseMin(upper);
   // Per variable: held at its bound (the lower or upper, whichever it sits on), or free.
   std::vector<bool> held(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) held[i] = x[i] == lower[i] || x[i] == upper[i];

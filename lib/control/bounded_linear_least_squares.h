@@ -10,8 +10,10 @@
 namespace sinew {
 
 // The x minimising ‖A·x − b‖² with lower ≤ x ≤ upper (per component; ±infinity for none, lower ≤
-// upper). A must have full column rank (the minimum is then one point). From the point of 0
-// clamped to the bounds: the variables at a bound stay there while the gradient presses them
+// upper). A must have full column rank (the minimum is then one point). From `start` (#x)
+// clamped to the bounds, which only decides how many steps it takes (a start near the minimum,
+// with its variables on the minimum's bounds, the fewest): the variables at a bound stay there
+// while the gradient presses them
 // outward; the others take the least-squares solution with them fixed, stepping only as far as
 // the first bound it crosses; a bound variable the gradient pulls inward (the largest pull
 // first) is freed. Ends when no bound variable is pulled inward, or after 4·n + 20 steps (the
@@ -19,6 +21,7 @@ namespace sinew {
 // same x, bit for bit.
 Eigen::VectorXd bounded_linear_least_squares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
                                              const Eigen::VectorXd& lower,
-                                             const Eigen::VectorXd& upper);
+                                             const Eigen::VectorXd& upper,
+                                             const Eigen::VectorXd& start);
 
 }  // namespace sinew

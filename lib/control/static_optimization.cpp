@@ -27,6 +27,7 @@ StaticOptimization::StaticOptimization(const Rig& rig, MuscleModel model, double
 void StaticOptimization::start(PhysicsWorld& world, const MuscleDrive& drive) {
   world_ = &world;
   drive_ = &drive;
+  previous_.resize(0);
 }
 
 const PhysicsWorld& StaticOptimization::world() const {
@@ -36,7 +37,7 @@ const PhysicsWorld& StaticOptimization::world() const {
 
 TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
                                        const std::vector<Eigen::Isometry3d>& X_WB,
-                                       const std::vector<bool>& pulls, Eigen::VectorXd& a) const {
+                                       const std::vector<bool>& pulls, Eigen::VectorXd& a) {
   // Per coordinate, the side a limit holds it from: +1 at the lower (the limit pushes up), −1
   // at the upper, 0 where the accelerations press into neither.
   const Eigen::VectorXd q = world().joint_positions();
@@ -93,7 +94,10 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
     lower[muscles + j] = held[i] > 0 ? -infinity : 0;
     upper[muscles + j] = held[i] > 0 ? 0 : infinity;
   }
-  a = bounded_linear_least_squares(A, b, lower, upper).head(muscles);
+  Eigen::VectorXd start = Eigen::VectorXd::Zero(muscles + slacks);
+  if (previous_.size() == muscles) start.head(muscles) = previous_;
+  a = bounded_linear_least_squares(A, b, lower, upper, start).head(muscles);
+  previous_ = a;
   TrackedFrame frame;
   frame.needed_torque = needed.norm();
   frame.unmet_torque = miss(a).norm();

@@ -43,17 +43,19 @@ class StaticOptimization {
  public:
   // `model`: the muscle model the replay drives (its forces make G).
   StaticOptimization(const Rig& rig, MuscleModel model, double torque_weight);
-  // The world the replay runs in and the drive whose tensions the muscles pull with.
+  // The world the replay runs in and the drive whose tensions the muscles pull with; a replay
+  // starts here.
   void start(PhysicsWorld& world, const MuscleDrive& drive);
   bool started() const { return world_ != nullptr; }
   const PhysicsWorld& world() const;
   // The activations (`a`, sized: one per rig muscle) for the joint accelerations `qacc`
   // (joint_positions() order) at `time` with the bodies at X_WB. Only the muscles `pulls`
   // marks (#muscles; all where empty) and the drive has not disabled take part; the others
-  // get 0.
+  // get 0. The solve starts from the previous frame's activations (a replay's first: from 0),
+  // which only saves steps (bounded_linear_least_squares.h): the minimum is one point.
   TrackedFrame solve(const Eigen::VectorXd& qacc, double time,
                      const std::vector<Eigen::Isometry3d>& X_WB, const std::vector<bool>& pulls,
-                     Eigen::VectorXd& a) const;
+                     Eigen::VectorXd& a);
 
  private:
   MusclePaths paths_;
@@ -62,6 +64,7 @@ class StaticOptimization {
   double torque_weight_;
   PhysicsWorld* world_ = nullptr;
   const MuscleDrive* drive_ = nullptr;
+  Eigen::VectorXd previous_;  // the last frame's activations (none at a replay's start)
 };
 
 }  // namespace sinew

@@ -35,17 +35,18 @@ void check_optimal(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eig
 TEST_CASE("bounded linear least squares: the minimum held by the bounds it presses on",
           "[bounded_linear_least_squares]") {
   // ‖x − (2, −1, 0.5)‖² within [0, 1]³: (1, 0, 0.5).
-  const Eigen::VectorXd x =
-      bounded_linear_least_squares(Eigen::MatrixXd::Identity(3, 3), Eigen::Vector3d(2, -1, 0.5),
-                                   Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  const Eigen::VectorXd x = bounded_linear_least_squares(
+      Eigen::MatrixXd::Identity(3, 3), Eigen::Vector3d(2, -1, 0.5), Eigen::Vector3d::Zero(),
+      Eigen::Vector3d::Ones(), Eigen::Vector3d::Zero());
   CHECK(x[0] == 1);
   CHECK(x[1] == 0);
   CHECK(x[2] == Approx(0.5).margin(1e-15));
   // Without bounds: the least-squares solution itself.
   const Eigen::Matrix<double, 3, 2> A =
       (Eigen::Matrix<double, 3, 2>() << 1, 0, 0, 1, 1, 1).finished();
-  const Eigen::VectorXd unbounded = bounded_linear_least_squares(
-      A, Eigen::Vector3d(1, 2, 4), Eigen::Vector2d(-inf, -inf), Eigen::Vector2d(inf, inf));
+  const Eigen::VectorXd unbounded =
+      bounded_linear_least_squares(A, Eigen::Vector3d(1, 2, 4), Eigen::Vector2d(-inf, -inf),
+                                   Eigen::Vector2d(inf, inf), Eigen::Vector2d::Zero());
   const Eigen::VectorXd expected = A.householderQr().solve(Eigen::Vector3d(1, 2, 4));
   CHECK(unbounded[0] == Approx(expected[0]).margin(1e-14));
   CHECK(unbounded[1] == Approx(expected[1]).margin(1e-14));
@@ -77,8 +78,15 @@ TEST_CASE(
       upper[muscles + j] = j % 2 ? inf : 0;
     }
     INFO("problem " << problem);
-    const Eigen::VectorXd x = bounded_linear_least_squares(A, b, lower, upper);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(muscles + slacks);
+    const Eigen::VectorXd x = bounded_linear_least_squares(A, b, lower, upper, zero);
     check_optimal(A, b, lower, upper, x);
+    // From anywhere else (the tracker starts from the frame before's): the same minimum.
+    Eigen::VectorXd elsewhere(muscles + slacks);
+    for (Eigen::Index i = 0; i < elsewhere.size(); ++i) elsewhere[i] = 2 * uniform(random);
+    const Eigen::VectorXd warm = bounded_linear_least_squares(A, b, lower, upper, elsewhere);
+    check_optimal(A, b, lower, upper, warm);
+    CHECK((warm - x).lpNorm<Eigen::Infinity>() <= 1e-9);
     const Residual residual = [&A, &b](const Eigen::VectorXd& y) {
       return Eigen::VectorXd(A * y - b);
     };
@@ -86,6 +94,6 @@ TEST_CASE(
         bounded_least_squares(residual, Eigen::VectorXd::Zero(muscles + slacks), lower, upper);
     CHECK((A * x - b).squaredNorm() <= (A * lm - b).squaredNorm() * (1 + 1e-9) + 1e-12);
     // The same inputs, the same bits.
-    CHECK(bounded_linear_least_squares(A, b, lower, upper) == x);
+    CHECK(bounded_linear_least_squares(A, b, lower, upper, zero) == x);
   }
 }
