@@ -97,6 +97,9 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
   Eigen::VectorXd start = Eigen::VectorXd::Zero(muscles + slacks);
   if (previous_.size() == muscles) start.head(muscles) = previous_;
   a = bounded_linear_least_squares(A, b, lower, upper, start).head(muscles);
+  // A state gone to NaN (a replay that blew up, which the training counts as failed) asks for
+  // NaN torques: the muscles rest rather than pass NaN on to the activations' outputs.
+  if (!a.allFinite()) a.setZero();
   previous_ = a;
   TrackedFrame frame;
   frame.needed_torque = needed.norm();

@@ -1,5 +1,7 @@
 #include "lib/control/static_optimization.h"
 
+#include <limits>
+
 #include <catch2/catch.hpp>
 
 #include "lib/muscle/muscle_drive.h"
@@ -63,4 +65,41 @@ TEST_CASE("a limit holds only its own side: gravity pulling a joint off it is th
   CHECK(into.frame.needed_torque == Approx(still.frame.needed_torque).epsilon(1e-12));
   CHECK(still.frame.unmet_torque > 1e-5);
   CHECK(into.frame.unmet_torque < 0.1 * still.frame.unmet_torque);
+}
+
+TEST_CASE("a pose gone to NaN (a replay blown up) leaves the muscles at rest",
+          "[static_optimization]") {
+  const Rig rig = test::box_finger();
+  const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, PhysicsOptions());
+  const MuscleDrive drive(rig, MuscleDriveSettings());
+  StaticOptimization muscles(rig, MuscleModel::ViaPoint, default_torque_weight);
+  muscles.start(*world, drive);
+  std::vector<Eigen::Isometry3d> X_WB;
+  for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
+  Eigen::VectorXd a(static_cast<Eigen::Index>(rig.muscles.size()));
+  muscles.solve(Eigen::Vector3d::Constant(50), 0, X_WB, {}, a);  // the flexor pulls
+  REQUIRE(a[0] > 0.001);
+  X_WB.back().translation().setConstant(std::numeric_limits<double>::quiet_NaN());
+  muscles.solve(Eigen::Vector3d::Constant(50), 0, X_WB, {}, a);
+  CHECK(a.allFinite());
+  CHECK(a.isZero());
+}
+
+TEST_CASE("each frame starts from the one before, and reaches the same activations as from rest",
+          "[static_optimization]") {
+  const Rig rig = test::box_finger();
+  const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, PhysicsOptions());
+  const MuscleDrive drive(rig, MuscleDriveSettings());
+  StaticOptimization muscles(rig, MuscleModel::ViaPoint, default_torque_weight);
+  muscles.start(*world, drive);
+  std::vector<Eigen::Isometry3d> X_WB;
+  for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
+  Eigen::VectorXd first(static_cast<Eigen::Index>(rig.muscles.size())), second = first;
+  muscles.solve(Eigen::Vector3d::Constant(50), 0, X_WB, {}, first);
+  muscles.solve(Eigen::Vector3d(20, 80, 10), 0, X_WB, {}, second);
+  muscles.start(*world, drive);  // a new replay: from rest again
+  Eigen::VectorXd fresh = second;
+  muscles.solve(Eigen::Vector3d(20, 80, 10), 0, X_WB, {}, fresh);
+  CHECK((second - fresh).lpNorm<Eigen::Infinity>() <= 1e-9);
+  CHECK(first[0] > 0.001);
 }
