@@ -17,22 +17,33 @@ struct Solved {
   TrackedFrame frame;
 };
 
-// The box finger at rest, every joint at its 0° lower limit: the activations (flexor,
-// extensor) for the accelerations `qacc`.
-Solved solve_at_rest(const Eigen::VectorXd& qacc, bool gravity) {
+// The box finger at rest, every joint at its 0° lower limit, and its static optimisation
+// started on a world of it: one replay's solves.
+struct BoxFingerAtRest {
+  explicit BoxFingerAtRest(bool gravity) {
+    PhysicsOptions options;
+    options.gravity = gravity;
+    world = make_physics_world(rig, options);
+    muscles.start(*world, drive);
+    for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
+  }
+  // The activations (flexor, extensor) for the accelerations `qacc`.
+  Solved solve(const Eigen::VectorXd& qacc) {
+    Solved solved;
+    solved.a.resize(static_cast<Eigen::Index>(rig.muscles.size()));
+    solved.frame = muscles.solve(qacc, 0, X_WB, {}, solved.a);
+    return solved;
+  }
+
   const Rig rig = test::box_finger();
-  PhysicsOptions options;
-  options.gravity = gravity;
-  const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, options);
-  const MuscleDrive drive(rig, MuscleDriveSettings());
-  StaticOptimization muscles(rig, MuscleModel::ViaPoint, default_torque_weight);
-  muscles.start(*world, drive);
+  std::unique_ptr<PhysicsWorld> world;
+  const MuscleDrive drive{rig, MuscleDriveSettings()};
+  StaticOptimization muscles{rig, MuscleModel::ViaPoint, default_torque_weight};
   std::vector<Eigen::Isometry3d> X_WB;
-  for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
-  Solved solved;
-  solved.a.resize(static_cast<Eigen::Index>(rig.muscles.size()));
-  solved.frame = muscles.solve(qacc, 0, X_WB, {}, solved.a);
-  return solved;
+};
+
+Solved solve_at_rest(const Eigen::VectorXd& qacc, bool gravity) {
+  return BoxFingerAtRest(gravity).solve(qacc);
 }
 
 }  // namespace
@@ -69,37 +80,20 @@ TEST_CASE("a limit holds only its own side: gravity pulling a joint off it is th
 
 TEST_CASE("a pose gone to NaN (a replay blown up) leaves the muscles at rest",
           "[static_optimization]") {
-  const Rig rig = test::box_finger();
-  const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, PhysicsOptions());
-  const MuscleDrive drive(rig, MuscleDriveSettings());
-  StaticOptimization muscles(rig, MuscleModel::ViaPoint, default_torque_weight);
-  muscles.start(*world, drive);
-  std::vector<Eigen::Isometry3d> X_WB;
-  for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
-  Eigen::VectorXd a(static_cast<Eigen::Index>(rig.muscles.size()));
-  muscles.solve(Eigen::Vector3d::Constant(50), 0, X_WB, {}, a);  // the flexor pulls
-  REQUIRE(a[0] > 0.001);
-  X_WB.back().translation().setConstant(std::numeric_limits<double>::quiet_NaN());
-  muscles.solve(Eigen::Vector3d::Constant(50), 0, X_WB, {}, a);
-  CHECK(a.allFinite());
-  CHECK(a.isZero());
+  BoxFingerAtRest finger(false);
+  REQUIRE(finger.solve(Eigen::Vector3d::Constant(50)).a[0] > 0.001);  // the flexor pulls
+  finger.X_WB.back().translation().setConstant(std::numeric_limits<double>::quiet_NaN());
+  const Solved blown = finger.solve(Eigen::Vector3d::Constant(50));
+  CHECK(blown.a.allFinite());
+  CHECK(blown.a.isZero());
 }
 
 TEST_CASE("each frame starts from the one before, and reaches the same activations as from rest",
           "[static_optimization]") {
-  const Rig rig = test::box_finger();
-  const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, PhysicsOptions());
-  const MuscleDrive drive(rig, MuscleDriveSettings());
-  StaticOptimization muscles(rig, MuscleModel::ViaPoint, default_torque_weight);
-  muscles.start(*world, drive);
-  std::vector<Eigen::Isometry3d> X_WB;
-  for (const Body& body : rig.bodies) X_WB.push_back(body.X_WB);
-  Eigen::VectorXd first(static_cast<Eigen::Index>(rig.muscles.size())), second = first;
-  muscles.solve(Eigen::Vector3d::Constant(50), 0, X_WB, {}, first);
-  muscles.solve(Eigen::Vector3d(20, 80, 10), 0, X_WB, {}, second);
-  muscles.start(*world, drive);  // a new replay: from rest again
-  Eigen::VectorXd fresh = second;
-  muscles.solve(Eigen::Vector3d(20, 80, 10), 0, X_WB, {}, fresh);
+  BoxFingerAtRest finger(false);
+  CHECK(finger.solve(Eigen::Vector3d::Constant(50)).a[0] > 0.001);
+  const Eigen::VectorXd second = finger.solve(Eigen::Vector3d(20, 80, 10)).a;
+  finger.muscles.start(*finger.world, finger.drive);  // a new replay: from rest again
+  const Eigen::VectorXd fresh = finger.solve(Eigen::Vector3d(20, 80, 10)).a;
   CHECK((second - fresh).lpNorm<Eigen::Infinity>() <= 1e-9);
-  CHECK(first[0] > 0.001);
 }
