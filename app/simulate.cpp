@@ -51,10 +51,11 @@ Controller read_controllers(const std::vector<std::string>& paths, const Rig& ri
 // What drives the muscles, and how long it lasts where no motion says.
 // `fit`: the motion fitted onto the rig (fit_rig_to_capture), its root where the replay holds
 // it: what the tracker follows.
-std::unique_ptr<ActivationSource> activation_source(const SimulateRequest& request, const Rig& rig,
-                                                    const Motion& motion,
-                                                    const std::vector<IkFrame>& fit,
-                                                    double& default_seconds) {
+// `root_poses`: where the replay holds the rig's root (replay_base_poses).
+std::unique_ptr<ActivationSource> activation_source(
+    const SimulateRequest& request, const Rig& rig, const Motion& motion,
+    const std::vector<IkFrame>& fit, const std::vector<Eigen::Isometry3d>& root_poses,
+    double& default_seconds) {
   default_seconds = 1;
   if (request.track) {
     if (motion.frames.size() < 2)
@@ -69,8 +70,7 @@ std::unique_ptr<ActivationSource> activation_source(const SimulateRequest& reque
       throw Error({"--network", 0},
                   "a controller network replays a motion: give --motion CLIP.vec");
     return std::make_unique<ControllerSource>(read_controllers(request.networks, rig), motion, rig,
-                                              request.model,
-                                              replay_base_poses(rig, motion, request.base));
+                                              request.model, root_poses);
   }
   if (!request.activations.empty()) {
     auto table = std::make_unique<TableActivations>(
@@ -203,6 +203,11 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   const std::vector<std::vector<std::string>> chains =
       request.chains.empty() ? with_source(request.rig, [&] { return end_effector_chains(rig); })
                              : request.chains;
+  // Where the replay holds the rig's root, frame by frame, for the fit and the networks' inputs.
+  const std::vector<Eigen::Isometry3d> root_poses = with_source(request.motion, [&] {
+    return motion.frames.empty() ? std::vector<Eigen::Isometry3d>{}
+                                 : replay_base_poses(rig, motion, request.base);
+  });
   // The motion fitted onto the rig, once, its root held where the replay puts it: the tracker
   // follows it (through the rig's own chains) and the report measures what the replay can
   // reach (through the chains it compares).
@@ -211,13 +216,12 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
     const std::vector<std::vector<std::string>> fit_chains =
         request.track ? end_effector_chains(rig) : chains;
     fit = with_source(request.motion, [&] {
-      return fit_rig_to_capture(rig, motion, fit_chains, request.motion,
-                                replay_base_poses(rig, motion, request.base));
+      return fit_rig_to_capture(rig, motion, fit_chains, request.motion, root_poses);
     });
   }
   double default_seconds = 1;
   std::unique_ptr<ActivationSource> source =
-      activation_source(request, rig, motion, fit, default_seconds);
+      activation_source(request, rig, motion, fit, root_poses, default_seconds);
   const SimulateSettings settings =
       replay_settings(request, rig, motion, default_seconds, result.warnings);
   result.replay = with_source(request.rig, [&] { return simulate(rig, *source, settings); });

@@ -42,10 +42,14 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
   // at the upper, 0 where the accelerations press into neither.
   const Eigen::VectorXd q = world().joint_positions();
   Eigen::VectorXd held_qacc = qacc, held = Eigen::VectorXd::Zero(qacc.size());
+  std::vector<Eigen::Index> held_rows;  // the coordinates held, in order
   for (Eigen::Index i = 0; i < qacc.size(); ++i) {
     if (q[i] <= lower_[i] + kAtLimit && qacc[i] < 0) held[i] = 1;
     if (q[i] >= upper_[i] - kAtLimit && qacc[i] > 0) held[i] = -1;
-    if (held[i] != 0) held_qacc[i] = 0;
+    if (held[i] != 0) {
+      held_qacc[i] = 0;
+      held_rows.push_back(i);
+    }
   }
   const Eigen::VectorXd needed = world().inverse_dynamics(held_qacc);
   // G: each muscle's generalised force at activation 1 (one that does not pull: none).
@@ -74,10 +78,6 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
   // As a bounded linear least-squares problem: min ‖[a; w·(G·a − τ* − s)]‖² over the
   // activations a in [0, 1] and a free slack s_i per held coordinate on the side its limit
   // takes up (≤ 0 at a lower limit, ≥ 0 at an upper), so that the miss there counts one way.
-  std::vector<Eigen::Index> held_rows;
-  for (Eigen::Index i = 0; i < held.size(); ++i) {
-    if (held[i] != 0) held_rows.push_back(i);
-  }
   const Eigen::Index coordinates = needed.size(), slacks = Eigen::Index(held_rows.size());
   const double w = std::sqrt(torque_weight_);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(muscles + coordinates, muscles + slacks);
