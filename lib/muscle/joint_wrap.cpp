@@ -1,5 +1,6 @@
 #include "lib/muscle/joint_wrap.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -14,6 +15,23 @@ Eigen::Vector3d in_plane(const Eigen::Vector3d& p, const Eigen::Vector3d& O,
   return r - r.dot(u) * u;
 }
 
+// The 2D cross product of two vectors of the plane normal to u.
+double cross(const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& u) {
+  return x.cross(y).dot(u);
+}
+
+// Whether the segments p1–p2 and p3–p4 of the plane normal to u cross (MuJoCo's is_intersect).
+bool segments_cross(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& p3,
+                    const Eigen::Vector3d& p4, const Eigen::Vector3d& u) {
+  const Eigen::Vector3d a = p2 - p1, b = p4 - p3;
+  const double det = cross(a, b, u);
+  if (std::abs(det) < 1e-15) return false;
+  const double s = det > 0 ? 1 : -1;
+  const Eigen::Vector3d w = p1 - p3, d = p2 - p4;
+  return cross(b, w, u) * s >= 0 && cross(b, d, u) * s < 0 && cross(a, w, u) * s >= 0 &&
+         cross(a, d, u) * s < 0;
+}
+
 }  // namespace
 
 double signed_axis_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -21,6 +39,49 @@ double signed_axis_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   const Eigen::Vector3d a2 = in_plane(a, O, u), d = in_plane(b, O, u) - a2;
   const double length = d.norm();
   return length > 1e-15 ? a2.cross(d).dot(u) / length : 0.0;
+}
+
+std::optional<WrapTangents> wrap_tangents(const Eigen::Vector3d& p_from,
+                                          const Eigen::Vector3d& p_to, const Eigen::Vector3d& O,
+                                          const Eigen::Vector3d& u, double radius,
+                                          const Eigen::Vector3d& toward_side) {
+  const double R = radius, R2 = R * R;
+  const Eigen::Vector3d a = in_plane(p_from, O, u), b = in_plane(p_to, O, u);
+  const double a2 = a.squaredNorm(), b2 = b.squaredNorm();
+  if (!(a2 >= R2 && b2 >= R2 && R > 1e-15)) return std::nullopt;  // an end within the radius
+  const Eigen::Vector3d d = b - a;
+  const double length2 = d.squaredNorm();
+  if (!(length2 >= 1e-15)) return std::nullopt;
+  // Straight where the segment's point nearest the axis lies outside the cylinder, on the side.
+  const Eigen::Vector3d nearest = a + std::clamp(-d.dot(a) / length2, 0.0, 1.0) * d;
+  if (nearest.squaredNorm() > R2 && toward_side.dot(nearest) >= 0) return std::nullopt;
+  // The two ways round: the tangents from both ends on one side of the axis, or on the other.
+  // Taken: the one whose touching points lie more towards the side, unless its tangents cross.
+  const double approach = std::sqrt(a2 - R2), leave = std::sqrt(b2 - R2);
+  const Eigen::Vector3d ua = u.cross(a), ub = u.cross(b);
+  Eigen::Vector3d touch[2][2];
+  double goodness[2];
+  for (int i = 0; i < 2; ++i) {
+    const double sign = i == 0 ? 1 : -1;
+    touch[i][0] = (R2 * a - sign * R * approach * ua) / a2;
+    touch[i][1] = (R2 * b + sign * R * leave * ub) / b2;
+    goodness[i] = segments_cross(a, touch[i][0], b, touch[i][1], u)
+                      ? -10000
+                      : (touch[i][0] + touch[i][1]).normalized().dot(toward_side);
+  }
+  const int i = goodness[0] > goodness[1] ? 0 : 1;
+  const Eigen::Vector3d &t_from = touch[i][0], &t_to = touch[i][1];
+  if (segments_cross(a, t_from, b, t_to, u)) return std::nullopt;
+  // The arc between the touching points, the way round taken (MuJoCo's length_circle).
+  const double turn = -cross(t_from, t_to, u);
+  double angle = std::atan2(std::abs(turn), t_from.dot(t_to));
+  if (angle > 1e-6 && ((turn > 0 && i == 1) || (turn < 0 && i == 0))) angle = 2 * M_PI - angle;
+  const double arc = R * angle;
+  const double l_from = (a - t_from).norm(), l_to = (b - t_to).norm();
+  const double h_from = (p_from - O).dot(u), h_to = (p_to - O).dot(u);
+  const double total = l_from + arc + l_to;
+  return WrapTangents{O + t_from + (h_from + (h_to - h_from) * l_from / total) * u,
+                      O + t_to + (h_from + (h_to - h_from) * (l_from + arc) / total) * u};
 }
 
 }  // namespace sinew

@@ -23,6 +23,16 @@
 // cylinder: the segment acts as a straight one from that exit point, on the parent, to the
 // locator on the child: equal and opposite forces on one line, T·radius about the joint.
 // Where the segment's line clears the cylinder it acts as before.
+//
+// The `wrapped` muscle model wraps the same segments over the same cylinders by MuJoCo's own
+// rule for a spatial tendon over a wrapping cylinder with a side site (mju_wrap in MuJoCo
+// 2.2's engine_util_misc.c), so that the rig's MJCF export (lib/physics/mjcf.h) moves in plain
+// MuJoCo as simulate moves it: a segment wraps only where the segment itself, between its two
+// points, would cut into the cylinder, or where its point nearest the axis has crossed to the
+// other side; it then runs along the tangent from each end and round the arc between. It has
+// no pulley: past about 66° of the sample's MCP flexion the flexor's line swings through the
+// axis beyond its parent locator, its segment runs straight and loses its moment arm, as the
+// straight model's does.
 
 #include <cmath>
 #include <optional>
@@ -42,7 +52,14 @@ struct JointWrap {
   // The side the tendon passes the axis on, travelling from its point on the parent to its
   // point on the child: the sign of signed_axis_distance of the two at the rest pose.
   int side = 1;
+  // Unit, normal to u: from the axis towards the segment's point nearest it at the rest pose
+  // (where MuJoCo's side site lies).
+  Eigen::Vector3d toward_side = Eigen::Vector3d::UnitX();
 };
+
+// The radius of the cylinder the wrapped model and the MJCF export wrap over: a hair inside
+// the rest line, which just touches the full radius, where MuJoCo's wrap gives no length (NaN).
+inline double mujoco_cylinder_radius(const JointWrap& wrap) { return wrap.radius * (1 - 1e-6); }
 
 // The signed distance from the axis through O along the unit u of the line from a to b,
 // measured in the plane normal to u: positive when the line, travelling from a to b, passes
@@ -104,5 +121,20 @@ inline std::optional<Eigen::Vector3d> wrap_exit_point(const Eigen::Vector3d& p_p
   const double h_exit = h_child + (h_parent - h_child) * leave / (approach + leave);
   return O + t2 + h_exit * u;
 }
+
+// The wrapped model's wrap (see above): where the segment from `p_from` to `p_to` touches the
+// cylinder of `radius` about the axis (O, unit u) when it wraps round it towards `toward_side`
+// (normal to u), the tangent point from each end; nullopt where it runs straight (it clears the
+// cylinder on that side, an end lies within the radius, or the wrapped path would cross
+// itself). All points in one frame (m). Along u the tangent points lie where the path unrolled
+// (the tangents and the arc) puts them: MuJoCo's helix.
+struct WrapTangents {
+  Eigen::Vector3d from;  // the tangent point from p_from
+  Eigen::Vector3d to;    // from p_to
+};
+std::optional<WrapTangents> wrap_tangents(const Eigen::Vector3d& p_from,
+                                          const Eigen::Vector3d& p_to, const Eigen::Vector3d& O,
+                                          const Eigen::Vector3d& u, double radius,
+                                          const Eigen::Vector3d& toward_side);
 
 }  // namespace sinew

@@ -24,17 +24,17 @@ void thesis_strand_forces(const TendonPath& path, const std::vector<Eigen::Isome
   }
 }
 
-// The via-point model's forces along one strand carrying `tension`: each segment across two
-// bodies pulls its ends together; with `wrap`, a segment wrapped at its joint pulls from
-// where it leaves the joint's cylinder, on the parent (joint_wrap.h).
+// The via-point models' forces along one strand carrying `tension`: each segment across two
+// bodies pulls its ends together; with joint wraps (ViaPoint, Wrapped), a segment wrapped at its
+// joint pulls from where it touches the joint's cylinder, on the cylinder's body (joint_wrap.h).
 void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Isometry3d>& X_WB,
-                             double tension, bool wrap, std::vector<PointForce>& forces) {
+                             double tension, MuscleModel model, std::vector<PointForce>& forces) {
   for (const TendonCrossing& crossing : path.crossings) {
     const TendonPoint& from = path.points[crossing.k - 1];
     const TendonPoint& to = path.points[crossing.k];
     Eigen::Vector3d p_from_W = X_WB[from.body] * from.p_BT_B;
     Eigen::Vector3d p_to_W = X_WB[to.body] * to.p_BT_B;
-    if (wrap && crossing.wrap) {
+    if (crossing.wrap && model == MuscleModel::ViaPoint) {
       const JointWrap& w = *crossing.wrap;
       const Eigen::Isometry3d& X = X_WB[w.frame_body];
       Eigen::Vector3d& p_parent_W = crossing.parent_first ? p_from_W : p_to_W;
@@ -42,6 +42,19 @@ void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Is
       if (const std::optional<Eigen::Vector3d> exit_W = wrap_exit_point(
               p_parent_W, p_child_W, X * w.p_O, X.linear() * w.u, w.radius, w.side)) {
         p_parent_W = *exit_W;
+      }
+    } else if (crossing.wrap && model == MuscleModel::Wrapped) {
+      const JointWrap& w = *crossing.wrap;
+      const Eigen::Isometry3d& X = X_WB[w.frame_body];
+      if (const std::optional<WrapTangents> tangents =
+              wrap_tangents(p_from_W, p_to_W, X * w.p_O, X.linear() * w.u,
+                            mujoco_cylinder_radius(w), X.linear() * w.toward_side)) {
+        // The pull joins the end off the cylinder's body to its tangent point, on that body.
+        if (w.frame_body == from.body) {
+          p_from_W = tangents->to;
+        } else {
+          p_to_W = tangents->from;
+        }
       }
     }
     const Eigen::Vector3d pull_W = via_point_pull(tension, p_from_W, p_to_W);
@@ -52,6 +65,7 @@ void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Is
 
 const EnumName<MuscleModel> kMuscleModels[] = {{MuscleModel::ViaPoint, "via-point"},
                                                {MuscleModel::Straight, "straight"},
+                                               {MuscleModel::Wrapped, "wrapped"},
                                                {MuscleModel::Thesis, "thesis"}};
 
 }  // namespace
@@ -74,7 +88,7 @@ void muscle_forces(const MusclePaths& paths, MuscleModel model,
     if (model == MuscleModel::Thesis) {
       thesis_strand_forces(path, X_WB, t, forces);
     } else {
-      via_point_strand_forces(path, X_WB, t, model == MuscleModel::ViaPoint, forces);
+      via_point_strand_forces(path, X_WB, t, model, forces);
     }
   }
 }

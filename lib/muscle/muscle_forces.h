@@ -1,5 +1,5 @@
 #pragma once
-// The two locator muscle models: from the bodies' poses and each muscle's tension, the point
+// The locator muscle models: from the bodies' poses and each muscle's tension, the point
 // forces the muscles exert on the bodies. Pure functions: the caller hands the forces to
 // PhysicsWorld::apply_forces.
 
@@ -28,10 +28,14 @@ enum class MuscleModel {
   // loses its moment arm as the joint bends (and turns it back past about 74° on the
   // sample's MCP).
   Straight,
+  // Via points wrapped as MuJoCo wraps the MJCF export's tendons (joint_wrap.h): the via-point
+  // model's cylinders, without its pulley on a bend's concave side. The export driven in plain
+  // MuJoCo moves as simulate moves the rig with it.
+  Wrapped,
 };
 
-// "via-point", "straight" or "thesis"; parse_muscle_model is its inverse (nullopt for other
-// text).
+// "via-point", "straight", "wrapped" or "thesis"; parse_muscle_model is its inverse (nullopt for
+// other text).
 std::string muscle_model_name(MuscleModel model);
 std::optional<MuscleModel> parse_muscle_model(const std::string& name);
 std::vector<std::string> muscle_model_names();  // every name, for an option's choices

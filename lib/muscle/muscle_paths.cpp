@@ -38,6 +38,7 @@ std::optional<JointWrap> joint_wrap(const Rig& rig, const Joint& joint, int pare
     wrap.u = X_BW.linear() * u;
     wrap.radius = std::abs(m);
     wrap.side = m > 0 ? 1 : -1;
+    wrap.toward_side = X_BW.linear() * (a + foot * d).normalized();
     best = wrap;
   }
   return best;

@@ -97,10 +97,9 @@ void write_sites(std::string& xml, const std::string& indent, const Rig& rig, co
 }
 
 // A tendon segment's joint wrap (lib/muscle/joint_wrap.h) as MJCF writes it: a cylinder about
-// the joint's axis and a side site that keeps the tendon on its side. MuJoCo wraps a segment
-// only where the segment itself, between its two sites, cuts into the cylinder (or passes it
-// on the other side); sinew's wrap acts wherever the segment's line would, a pulley in the
-// corner of the bend (formats/rig.md, "MJCF export", says what that changes).
+// the joint's axis and a side site that keeps the tendon on its side, which MuJoCo wraps over
+// as the wrapped muscle model does. The via-point model's pulley at a bend's corner has no
+// MJCF counterpart (formats/rig.md, "MJCF export", says what that changes).
 struct WrapGeom {
   std::string name;                // "MUSCLE.STRAND.wrapK"
   int body = 0;                    // the body the cylinder is fixed in
@@ -121,25 +120,13 @@ std::vector<std::vector<std::pair<int, WrapGeom>>> wrap_geoms(const Rig& rig) {
     for (const TendonCrossing& crossing : path.crossings) {
       if (!crossing.wrap) continue;
       const JointWrap& wrap = *crossing.wrap;
-      const TendonPoint& before = path.points[crossing.k - 1];
-      const TendonPoint& after = path.points[crossing.k];
-      const Eigen::Isometry3d X_FW = rig.bodies[wrap.frame_body].X_WB.inverse();
-      auto in_frame = [&](const TendonPoint& p) {
-        return Eigen::Vector3d(X_FW * (rig.bodies[p.body].X_WB * p.p_BT_B) - wrap.p_O);
-      };
-      // The rest line's point nearest the axis, in the plane normal to it: the tendon's side.
-      const Eigen::Vector3d a = in_frame(before), d = in_frame(after) - a;
-      const Eigen::Vector3d a2 = a - a.dot(wrap.u) * wrap.u, d2 = d - d.dot(wrap.u) * wrap.u;
-      const Eigen::Vector3d nearest = a2 - a2.dot(d2) / d2.squaredNorm() * d2;
       WrapGeom geom;
       geom.name = tendon + ".wrap" + std::to_string(crossing.k);
       geom.body = wrap.frame_body;
       geom.p_O = wrap.p_O;
       geom.u = wrap.u;
-      // A hair inside the rest line: MuJoCo's wrap of a line that just touches the cylinder
-      // (as the rest pose's does at the full radius) gives no length (NaN).
-      geom.radius = wrap.radius * (1 - 1e-6);
-      geom.p_side = wrap.p_O + 2 * wrap.radius * nearest.normalized();
+      geom.radius = mujoco_cylinder_radius(wrap);
+      geom.p_side = wrap.p_O + 2 * wrap.radius * wrap.toward_side;
       wraps[s].push_back({crossing.k, geom});
     }
   }

@@ -97,3 +97,41 @@ TEST_CASE("where wrapping begins, the pull does not jump") {
   REQUIRE(f_exit);
   CHECK((*f_exit - fb).normalized().dot((fa - fb).normalized()) > 1 - 1e-6);
 }
+
+TEST_CASE("MuJoCo's wrap: a segment cutting into the cylinder runs along both tangents") {
+  // The extensor of the convex case: from (−2, 1) the tangent on the tendon's side (+y) touches
+  // the unit circle at (0, 1), from (1, −2) at (1, 0); the tangents are 2 long, the arc π/2, and
+  // the heights (0.3 to −0.1) are shared out along the unrolled path.
+  const Vector3d a(-2, 1, 0.3), b(1, -2, -0.1);
+  const auto tangents = wrap_tangents(a, b, kO, kZ, 1, Vector3d::UnitY());
+  REQUIRE(tangents);
+  const double total = 4 + M_PI / 2;
+  CHECK(tangents->from.isApprox(Vector3d(0, 1, 0.3 - 0.4 * 2 / total), 1e-12));
+  CHECK(tangents->to.isApprox(Vector3d(1, 0, 0.3 - 0.4 * (2 + M_PI / 2) / total), 1e-12));
+  // The other way round: towards −y the segment (its nearest point at (−0.5, −0.5)) also wraps,
+  // below the axis.
+  const auto below = wrap_tangents(a, b, kO, kZ, 1, -Vector3d::UnitY());
+  REQUIRE(below);
+  CHECK(below->from.head<2>().isApprox(Eigen::Vector2d(-0.8, -0.6), 1e-12));
+  CHECK(below->to.head<2>().isApprox(Eigen::Vector2d(-0.6, -0.8), 1e-12));
+}
+
+TEST_CASE("MuJoCo's wrap: a segment passing the axis on the far side wraps round the side") {
+  // y = 1 kept towards −y: around the bottom of the circle, from (−0.8, −0.6) to (0.8, −0.6).
+  const auto tangents = wrap_tangents({-2, 1, 0}, {2, 1, 0}, kO, kZ, 1, -Vector3d::UnitY());
+  REQUIRE(tangents);
+  CHECK(tangents->from.isApprox(Vector3d(-0.8, -0.6, 0), 1e-12));
+  CHECK(tangents->to.isApprox(Vector3d(0.8, -0.6, 0), 1e-12));
+  // Kept towards +y it clears the cylinder (y = 1 at radius 0.9).
+  CHECK_FALSE(wrap_tangents({-2, 1, 0}, {2, 1, 0}, kO, kZ, 0.9, Vector3d::UnitY()));
+}
+
+TEST_CASE("MuJoCo's wrap has no pulley: a segment clear of the cylinder runs straight") {
+  // The flexor at 150° that wrap_exit_point holds at the radius: its segment's nearest point to
+  // the axis, the middle, lies 2.2 from it on the flexor's side (−y), so MuJoCo leaves it straight.
+  const Vector3d a(-2, -1, 0), b = turned(2, -1, 0, -150);
+  REQUIRE(wrap_exit_point(a, b, kO, kZ, 1, 1));
+  CHECK_FALSE(wrap_tangents(a, b, kO, kZ, 1, -Vector3d::UnitY()));
+  // Nor does an end within the radius wrap.
+  CHECK_FALSE(wrap_tangents({-2, -1, 0}, {0.5, 0.1, 0}, kO, kZ, 1, -Vector3d::UnitY()));
+}

@@ -72,7 +72,7 @@ std::pair<double, double> replay_and_drive(const Rig& rig, MuscleModel model,
   settings.frames = frames_for(seconds, settings.physics.frame_rate);
   const Replay replay = simulate(rig, source, settings);
   MjcfOptions export_options;
-  export_options.joint_wraps = model == MuscleModel::ViaPoint;
+  export_options.joint_wraps = model != MuscleModel::Straight;
   const std::string xml = rig_to_mjcf(rig, export_options);
   const std::vector<Eigen::VectorXd> driven =
       drive_in_mujoco(xml, rig, replay, settings.physics.substeps);
@@ -107,9 +107,13 @@ TEST_CASE("the exported MJCF driven by activations in MuJoCo alone moves as simu
         replay_and_drive(rig, MuscleModel::Straight, table, seconds);
     CHECK(straight_range > 20);
     CHECK(straight < 0.5);
-    // The via-point model: its joint wraps become MuJoCo's wrapping cylinders, which act only
-    // where a segment itself cuts into one, where sinew's act wherever its line would (the
-    // pulley at a bend's corner, formats/rig.md "MJCF export"). They agree until a flexor's
+    // Wrapped tendons: MuJoCo's wrapping cylinders are the wrapped model's, by the same rule.
+    const auto [wrapped, wrapped_range] =
+        replay_and_drive(rig, MuscleModel::Wrapped, table, seconds);
+    CHECK(wrapped_range > 20);
+    CHECK(wrapped < 0.01);
+    // The via-point model: its joint wraps become the same cylinders, but its pulley at a bend's
+    // corner (formats/rig.md "MJCF export") has no MJCF counterpart. They agree until a flexor's
     // line swings past the MCP axis (about 66°): measured 45° apart at worst on flex-extend.sto,
     // 19° on the graded table, so here only that the wrapped model moves as far.
     const auto [via_point, via_point_range] =

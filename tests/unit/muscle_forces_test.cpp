@@ -141,7 +141,8 @@ TEST_CASE("a muscle of two strands gives each half its tension") {
 }
 
 TEST_CASE("muscle model names read back") {
-  for (MuscleModel model : {MuscleModel::Thesis, MuscleModel::ViaPoint, MuscleModel::Straight}) {
+  for (MuscleModel model :
+       {MuscleModel::Thesis, MuscleModel::ViaPoint, MuscleModel::Straight, MuscleModel::Wrapped}) {
     CHECK(parse_muscle_model(muscle_model_name(model)) == model);
   }
   CHECK_FALSE(parse_muscle_model("hill"));
@@ -219,6 +220,40 @@ TEST_CASE("a segment over a hinge is held at its rest moment arm") {
   muscle_forces(paths, MuscleModel::Straight, s.bent(30), tension, straight);
   CHECK(hinge_torque(held, 1) == Approx(hinge_torque(straight, 1)));
   CHECK(hinge_torque(held, 1) == Approx(-2 * 1.4835639).epsilon(1e-6));
+}
+
+TEST_CASE("the wrapped model has no pulley: the flexor runs straight past the corner") {
+  Hinged s;
+  const MusclePaths paths = muscle_paths(s.rig);
+  const Eigen::VectorXd tension = Eigen::VectorXd::Constant(1, 2.0);
+  std::vector<PointForce> wrapped, straight;
+  // At rest and at 30° (bowstrung) the segment clears the cylinder: both pull along it.
+  for (double degrees : {0.0, 30.0}) {
+    muscle_forces(paths, MuscleModel::Wrapped, s.bent(degrees), tension, wrapped);
+    muscle_forces(paths, MuscleModel::Straight, s.bent(degrees), tension, straight);
+    CHECK(hinge_torque(wrapped, 1) == Approx(hinge_torque(straight, 1)));
+  }
+  // At 150° the segment's point nearest the axis (its middle) lies outside the cylinder on the
+  // flexor's side: MuJoCo's rule runs it straight, and it extends the joint.
+  muscle_forces(paths, MuscleModel::Wrapped, s.bent(150), tension, wrapped);
+  muscle_forces(paths, MuscleModel::Straight, s.bent(150), tension, straight);
+  CHECK(hinge_torque(wrapped, 1) == Approx(hinge_torque(straight, 1)));
+  CHECK(hinge_torque(wrapped, 1) > 0);
+}
+
+TEST_CASE("the wrapped model holds a segment over the convex side at its rest moment arm") {
+  // The flexor turned into an extensor: the child bent the other way (−60°) puts the joint's
+  // convex side under the tendon, which wraps the cylinder there (radius 1, a hair less).
+  Hinged s;
+  const MusclePaths paths = muscle_paths(s.rig);
+  std::vector<PointForce> wrapped, straight;
+  muscle_forces(paths, MuscleModel::Wrapped, s.bent(-60), Eigen::VectorXd::Constant(1, 2.0),
+                wrapped);
+  muscle_forces(paths, MuscleModel::Straight, s.bent(-60), Eigen::VectorXd::Constant(1, 2.0),
+                straight);
+  CHECK(hinge_torque(wrapped, 1) == Approx(-2).epsilon(1e-5));
+  CHECK(std::abs(hinge_torque(straight, 1)) < 1.9);
+  CHECK(total_force(wrapped).norm() < 1e-12);
 }
 
 TEST_CASE("a path that runs from the child to the parent is held the same") {

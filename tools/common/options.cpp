@@ -142,8 +142,9 @@ CLI::Option* add_muscle_model(CLI::App& app, MuscleModel& model) {
       [](const std::string& text, MuscleModel& value) { value = *parse_muscle_model(text); },
       "muscle force model: via-point (tension along the path, equal and opposite, each tendon held "
       "at its rest moment "
-      "arm where it crosses a joint), straight (the same with straight segments only) or thesis "
-      "(eq. 4.12)",
+      "arm where it crosses a joint), straight (the same with straight segments only), wrapped "
+      "(wrapped over the joints as MuJoCo wraps rig-import's MJCF export: no pulley on a bend's "
+      "concave side) or thesis (eq. 4.12)",
       muscle_model_name(model));
 }
 

@@ -43,7 +43,7 @@ CLI::Option* add_input_unit(CLI::App& app, std::optional<std::string>& unit);
 CLI::Option* add_output_unit(CLI::App& app, std::string& unit);
 // --frame-rate: frames per second of the motion made (empty: the input's).
 CLI::Option* add_frame_rate(CLI::App& app, std::optional<double>& rate);
-// --muscle-model via-point|straight|thesis.
+// --muscle-model via-point|straight|wrapped|thesis.
 CLI::Option* add_muscle_model(CLI::App& app, MuscleModel& model);
 // --force F or NAME=F (repeatable): the muscles' force magnitude, newtons.
 CLI::Option* add_muscle_force(CLI::App& app, std::vector<MuscleValue>& forces);

@@ -101,8 +101,8 @@ void add_build_options(CLI::App& app, Args& args, std::string& mjcf_out,
       "--mjcf-out", mjcf_out,
       "also the rig as a MuJoCo model of its own (checked by loading it in MuJoCo): one actuator "
       "per muscle strand (ctrl: the activation), the armature, damping, springs and near-hard "
-      "limits simulate uses, the via-point model's joint wraps as wrapping cylinders "
-      "(formats/rig.md, \"MJCF export\")"));
+      "limits simulate uses, the joint wraps as wrapping cylinders (formats/rig.md, \"MJCF "
+      "export\")"));
   app.add_option("--mjcf-tendons", args.mjcf_tendons,
                  "with --mjcf-out: 'wrapped' (the via-point model's joint wraps) or 'straight' "
                  "(simulate --model straight's tendons, which MuJoCo then reproduces exactly)")
