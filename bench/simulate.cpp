@@ -107,6 +107,7 @@ void print_reach(const Rig& rig) {
   // The thesis model's forces are about twenty times the via-point model's at one F.
   for (const Model& m : {Model{"via-point (default), F = 10 N", MuscleModel::ViaPoint, 10},
                          Model{"straight, F = 10 N", MuscleModel::Straight, 10},
+                         Model{"wrapped, F = 10 N", MuscleModel::Wrapped, 10},
                          Model{"thesis, F = 0.5 N", MuscleModel::Thesis, 0.5},
                          Model{"thesis, F = 1 N", MuscleModel::Thesis, 1}}) {
     struct Group {
@@ -220,7 +221,9 @@ int main() {
       {"backend, via-point run's forces", with_recorded_forces(MuscleModel::ViaPoint), 0},
       {"via-point muscles, all 8 active", with_muscles(MuscleModel::ViaPoint), 1},
       {"backend, thesis run's forces", with_recorded_forces(MuscleModel::Thesis), 0},
-      {"thesis muscles, all 8 active", with_muscles(MuscleModel::Thesis), 3}};
+      {"thesis muscles, all 8 active", with_muscles(MuscleModel::Thesis), 3},
+      {"backend, wrapped run's forces", with_recorded_forces(MuscleModel::Wrapped), 0},
+      {"wrapped muscles, all 8 active", with_muscles(MuscleModel::Wrapped), 5}};
   const int count = static_cast<int>(std::size(runs));
   std::vector<std::vector<double>> wall(count), cpu(count);
   for (int r = 0; r < repetitions; ++r) {

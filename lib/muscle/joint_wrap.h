@@ -32,7 +32,10 @@
 // other side; it then runs along the tangent from each end and round the arc between. It has
 // no pulley: past about 66° of the sample's MCP flexion the flexor's line swings through the
 // axis beyond its parent locator, its segment runs straight and loses its moment arm, as the
-// straight model's does.
+// straight model's does. Its way round is MuJoCo's too: the pair of tangents whose touching
+// points' middle lies more towards the side site, which takes the long way round where the
+// long way's two touching points lie nearly opposite (MuJoCo 2.2.2 to 3.5.0 do the same; on
+// the sample, two extensors turn the MCP the wrong way between about 5° and 18° of flexion).
 
 #include <cmath>
 #include <optional>
@@ -124,8 +127,8 @@ inline std::optional<Eigen::Vector3d> wrap_exit_point(const Eigen::Vector3d& p_p
 
 // The wrapped model's wrap (see above): where the segment from `p_from` to `p_to` touches the
 // cylinder of `radius` about the axis (O, unit u) when it wraps round it towards `toward_side`
-// (normal to u), the tangent point from each end; nullopt where it runs straight (it clears the
-// cylinder on that side, an end lies within the radius, or the wrapped path would cross
+// (unit, normal to u), the tangent point from each end; nullopt where it runs straight (it clears
+// the cylinder on that side, an end lies within the radius, or the wrapped path would cross
 // itself). All points in one frame (m). Along u the tangent points lie where the path unrolled
 // (the tangents and the arc) puts them: MuJoCo's helix.
 struct WrapTangents {

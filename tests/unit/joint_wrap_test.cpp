@@ -135,3 +135,17 @@ TEST_CASE("MuJoCo's wrap has no pulley: a segment clear of the cylinder runs str
   // Nor does an end within the radius wrap.
   CHECK_FALSE(wrap_tangents({-2, -1, 0}, {0.5, 0.1, 0}, kO, kZ, 1, -Vector3d::UnitY()));
 }
+
+TEST_CASE("MuJoCo 2.2's side rule can take the long way round, and so does the replica") {
+  // A segment cutting into the circle of radius 5.1 just inside x = 5.1, kept towards +x: the
+  // short way round touches at (5.04, −0.78) and (5.10, −0.10), the long way, round −x, at
+  // (0.24, −5.09) and (0, 5.1). MuJoCo 2.2 takes the pair whose touching points' middle lies
+  // more towards the side site, and the long way's two touching points, nearly opposite,
+  // have a middle a hair nearer +x (0.99973 against 0.99624). MuJoCo does this up to 3.5.0 at
+  // least (the same touching points in 2.2.2 and, by hand, in the 3.3.0 and 3.5.0 wheels).
+  const auto tangents =
+      wrap_tangents({4.4, -4.9, 0}, {5.2, 5.1, 0}, kO, kZ, 5.1, Vector3d::UnitX());
+  REQUIRE(tangents);
+  CHECK(tangents->from.isApprox(Vector3d(0.238, -5.094, 0), 1e-3));
+  CHECK(tangents->to.isApprox(Vector3d(0, 5.1, 0), 1e-3));
+}
