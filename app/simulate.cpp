@@ -69,8 +69,12 @@ std::unique_ptr<ActivationSource> activation_source(
     if (motion.frames.empty())
       throw Error({"--network", 0},
                   "a controller network replays a motion: give --motion CLIP.vec");
-    return std::make_unique<ControllerSource>(read_controllers(request.networks, rig), motion, rig,
-                                              request.model, root_poses);
+    Controller controller = read_controllers(request.networks, rig);
+    // A network of acceleration outputs tracks the motion: what it cannot follow is the motion's.
+    return with_source(request.motion, [&] {
+      return std::make_unique<ControllerSource>(std::move(controller), motion, rig, request.model,
+                                                root_poses);
+    });
   }
   if (!request.activations.empty()) {
     auto table = std::make_unique<TableActivations>(
