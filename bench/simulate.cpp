@@ -27,6 +27,7 @@
 #include "formats/jnt.h"
 #include "formats/mus.h"
 #include "lib/geometry/bone_hull.h"
+#include "lib/muscle/side_sites.h"
 #include "lib/rig/rig_builder.h"
 #include "lib/simulation/replay.h"
 
@@ -153,7 +154,7 @@ std::vector<std::vector<PointForce>> muscle_forces_per_step(PhysicsWorld& world,
                                                             MuscleModel model, int steps) {
   world.restore_state(start);
   const Rig& rig = world.rig();
-  const MusclePaths paths = muscle_paths(rig);
+  const MusclePaths paths = model_muscle_paths(rig, model);
   const Eigen::VectorXd tension = half_active_tensions(rig, model);
   std::vector<std::vector<PointForce>> per_step(steps);
   std::vector<Eigen::Isometry3d> X_WB;

@@ -8,6 +8,7 @@
 #include "lib/control/inverse_kinematics.h"
 #include "lib/core/error.h"
 #include "lib/muscle/muscle_drive.h"
+#include "lib/muscle/side_sites.h"
 #include "lib/physics/physics_world.h"
 
 namespace sinew {
@@ -20,7 +21,7 @@ constexpr double kAtLimit = 1e-3;
 }  // namespace
 
 StaticOptimization::StaticOptimization(const Rig& rig, MuscleModel model, double torque_weight)
-    : paths_(muscle_paths(rig)), model_(model), torque_weight_(torque_weight) {
+    : paths_(model_muscle_paths(rig, model)), model_(model), torque_weight_(torque_weight) {
   coordinate_bounds(rig, joint_coordinates(rig), lower_, upper_);
 }
 

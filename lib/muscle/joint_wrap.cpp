@@ -87,7 +87,7 @@ std::optional<WrapTangents> wrap_tangents(const Eigen::Vector3d& p_from,
   const double h_touch_from = h_from + (h_to - h_from) * approach / total;
   const double h_touch_to = h_from + (h_to - h_from) * (approach + arc) / total;
   return WrapTangents{O + t_from.x() * x + t_from.y() * y + h_touch_from * u,
-                      O + t_to.x() * x + t_to.y() * y + h_touch_to * u};
+                      O + t_to.x() * x + t_to.y() * y + h_touch_to * u, arc};
 }
 
 }  // namespace sinew

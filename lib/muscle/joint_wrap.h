@@ -34,8 +34,8 @@
 // axis beyond its parent locator, its segment runs straight and loses its moment arm, as the
 // straight model's does. Its way round is MuJoCo's too: the pair of tangents whose touching
 // points' middle lies more towards the side site, which takes the long way round where the
-// long way's two touching points lie nearly opposite (MuJoCo 2.2.2 to 3.5.0 do the same; on
-// the sample, two extensors turn the MCP the wrong way between about 5° and 18° of flexion).
+// long way's two touching points lie nearly opposite (MuJoCo 2.2.2 to 3.5.0 do the same):
+// side_sites.h turns a side site where that would happen within its joint's range.
 
 #include <cmath>
 #include <optional>
@@ -134,6 +134,7 @@ inline std::optional<Eigen::Vector3d> wrap_exit_point(const Eigen::Vector3d& p_p
 struct WrapTangents {
   Eigen::Vector3d from;  // the tangent point from p_from
   Eigen::Vector3d to;    // from p_to
+  double arc = 0;        // m: the arc between them in the plane normal to u, the way round taken
 };
 std::optional<WrapTangents> wrap_tangents(const Eigen::Vector3d& p_from,
                                           const Eigen::Vector3d& p_to, const Eigen::Vector3d& O,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "lib/muscle/side_sites.h"
+
 namespace sinew {
 namespace {
 
@@ -76,7 +78,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
     throw Error("the base motion has " + std::to_string(options.base_poses.size()) +
                 " frames, the replay " + std::to_string(options.frames));
   }
-  const MusclePaths paths = muscle_paths(rig);
+  const MusclePaths paths = model_muscle_paths(rig, options.model);
   const int body_count = static_cast<int>(rig.bodies.size());
   std::vector<int> tip_bodies;  // per end effector
   for (const EndEffector& end : rig.end_effectors) {

@@ -148,4 +148,5 @@ TEST_CASE("MuJoCo 2.2's side rule can take the long way round, and so does the r
   REQUIRE(tangents);
   CHECK(tangents->from.isApprox(Vector3d(0.238, -5.094, 0), 1e-3));
   CHECK(tangents->to.isApprox(Vector3d(0, 5.1, 0), 1e-3));
+  CHECK(tangents->arc > M_PI * 5.1);
 }
