@@ -56,7 +56,8 @@ Eigen::Vector3d side_direction(const JointWrap& wrap, const Eigen::Vector3d& fix
       const std::vector<Way> way = ways(side);
       bool short_way = true;
       for (std::size_t k = 0; k < way.size(); ++k)
-        short_way = short_way && way[k] != LongWay && (way[k] == Straight) == (at_rest_line[k] == Straight);
+        short_way =
+            short_way && way[k] != LongWay && (way[k] == Straight) == (at_rest_line[k] == Straight);
       if (short_way) return side;
     }
   }
@@ -82,8 +83,7 @@ void place_side_sites(const Rig& rig, MusclePaths& paths) {
         const Eigen::Isometry3d X_PC = X_PJ * joint_motion(joint, q) * X_JC;
         others_F.push_back(on_parent ? X_PC * child.p_BT_B : X_PC.inverse() * parent.p_BT_B);
       }
-      wrap.toward_side =
-          side_direction(wrap, on_parent ? parent.p_BT_B : child.p_BT_B, others_F);
+      wrap.toward_side = side_direction(wrap, on_parent ? parent.p_BT_B : child.p_BT_B, others_F);
     }
   }
 }

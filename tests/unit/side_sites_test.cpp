@@ -23,7 +23,8 @@ std::vector<int> wrong_way_angles(const Rig& rig, const MusclePaths& paths) {
     world->body_poses(X_WB);
     for (std::size_t m = 0; m < rig.muscles.size(); ++m) {
       if (rig.muscles[m].name.find("EXT") == std::string::npos) continue;
-      Eigen::VectorXd tension = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rig.muscles.size()));
+      Eigen::VectorXd tension =
+          Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rig.muscles.size()));
       tension[static_cast<Eigen::Index>(m)] = 10;
       std::vector<PointForce> forces;
       muscle_forces(paths, MuscleModel::Wrapped, X_WB, tension, forces);
