@@ -115,7 +115,7 @@ TEST_CASE("the exported MJCF driven by activations in MuJoCo alone moves as simu
     // The via-point model: its joint wraps become the same cylinders, but its pulley at a bend's
     // corner (formats/rig.md "MJCF export") has no MJCF counterpart. They agree until a flexor's
     // line swings past the MCP axis (about 66°): measured 45° apart at worst on flex-extend.sto,
-    // 19° on the graded table, so here only that the wrapped model moves as far.
+    // 5.3° on the graded table, so here only that the via-point model moves as far.
     const auto [via_point, via_point_range] =
         replay_and_drive(rig, MuscleModel::ViaPoint, table, seconds);
     CHECK(via_point_range > 20);
