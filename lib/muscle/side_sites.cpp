@@ -64,8 +64,7 @@ Eigen::Vector3d side_direction(const JointWrap& wrap, const Eigen::Vector3d& fix
   return wrap.toward_side;
 }
 
-}  // namespace
-
+// The side sites of every joint wrap of `paths` (muscle_paths(rig)), placed (side_sites.h).
 void place_side_sites(const Rig& rig, MusclePaths& paths) {
   for (TendonPath& path : paths.strands) {
     for (TendonCrossing& crossing : path.crossings) {
@@ -87,6 +86,8 @@ void place_side_sites(const Rig& rig, MusclePaths& paths) {
     }
   }
 }
+
+}  // namespace
 
 MusclePaths model_muscle_paths(const Rig& rig, MuscleModel model) {
   MusclePaths paths = muscle_paths(rig);

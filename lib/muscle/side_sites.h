@@ -16,10 +16,8 @@
 
 namespace sinew {
 
-// The side sites of every joint wrap of `paths` (muscle_paths(rig)), placed as above.
-void place_side_sites(const Rig& rig, MusclePaths& paths);
-
-// The paths `model` walks: muscle_paths, with the side sites placed for the wrapped model.
+// The paths `model` walks: muscle_paths, with the side sites placed as above for the wrapped
+// model (and the MJCF export, which is its counterpart).
 MusclePaths model_muscle_paths(const Rig& rig, MuscleModel model);
 
 }  // namespace sinew

@@ -110,8 +110,7 @@ struct WrapGeom {
 // The joint wraps of every strand (the outer list in muscle_paths' strand order), each with
 // the segment end k it precedes.
 std::vector<std::vector<std::pair<int, WrapGeom>>> wrap_geoms(const Rig& rig) {
-  MusclePaths paths = muscle_paths(rig);
-  place_side_sites(rig, paths);
+  const MusclePaths paths = model_muscle_paths(rig, MuscleModel::Wrapped);
   std::vector<std::vector<std::pair<int, WrapGeom>>> wraps(paths.strands.size());
   std::vector<int> strand_of_muscle(rig.muscles.size(), 0);
   for (std::size_t s = 0; s < paths.strands.size(); ++s) {
