@@ -1,5 +1,7 @@
 #include "app/import.h"
 
+#include <algorithm>
+
 #include "formats/end.h"
 #include "formats/hulls_file.h"
 #include "formats/jnt.h"
@@ -44,6 +46,24 @@ std::string tendon_length_tables(const std::string& model_path, const std::strin
         compare_tendon_lengths(model_path, model, rig, report, clip.columns, clip.rows, hold));
   }
   return text;
+}
+
+// The MJCF muscles of `rig` whose model gives no length range get MuJoCo's own (its compiler's
+// default, which the import turns off: lib/physics/mujoco_import.h), so that they pull in the
+// native model as in the model.
+void fill_length_ranges(const std::string& model, Rig& rig) {
+  std::vector<std::string> missing;
+  for (const Muscle& muscle : rig.muscles) {
+    if (muscle.model && !(muscle.model->length_range[0] < muscle.model->length_range[1]))
+      missing.push_back(muscle.name);
+  }
+  if (missing.empty()) return;
+  const std::vector<std::array<double, 2>> ranges = mjcf_length_ranges(model, missing);
+  for (std::size_t k = 0; k < missing.size(); ++k) {
+    Muscle& muscle = *std::find_if(rig.muscles.begin(), rig.muscles.end(),
+                                   [&](const Muscle& m) { return m.name == missing[k]; });
+    muscle.model->length_range = ranges[k];
+  }
 }
 
 // The rig file, and the rig as MuJoCo XML where asked for (MuJoCo must accept it before
@@ -121,9 +141,15 @@ std::vector<OutputFile> import_mjcf_rig(const MjcfImportRequest& request) {
   load.wrap_reference = request.wrap_reference;
   const MjcfModel model = load_mjcf_model(request.model, load);
   MjcfRigReport report;
-  const Rig rig = rig_from_mjcf(model, options, &report);
-  inspect_mjcf(rig_to_mjcf(rig));  // the rig must make a model MuJoCo accepts
+  Rig rig = rig_from_mjcf(model, options, &report);
+  fill_length_ranges(request.model, rig);
+  MjcfOptions export_options;
+  export_options.physics = request.mjcf_physics;
+  export_options.model_muscles = has_model_muscles(rig);
+  const std::string mjcf = rig_to_mjcf(rig, export_options);
+  inspect_mjcf(mjcf);  // the rig must make a model MuJoCo accepts
   std::vector<OutputFile> files{{request.output, format_rig(rig)}};
+  if (!request.mjcf_out.empty()) files.push_back({request.mjcf_out, mjcf});
   if (!request.report.empty()) {
     std::string text = format_mjcf_import_report(model, rig, report);
     if (!request.tendon_check.empty())

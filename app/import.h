@@ -8,6 +8,7 @@
 
 #include "formats/text_file.h"
 #include "lib/physics/mujoco_import.h"
+#include "lib/physics/physics_world.h"
 #include "lib/rig/mjcf_rig.h"
 #include "lib/rig/rig_builder.h"
 #include "lib/rig/skeleton_joints.h"
@@ -41,8 +42,10 @@ struct MjcfImportRequest {
   std::string limits;  // a limits file, optional
   MjcfRigOptions options;
   WrapReference wrap_reference = WrapReference::MidRange;
-  std::string output;  // the rig (.rig)
-  std::string report;  // also what the import kept, left out and moved (empty: none)
+  std::string output;    // the rig (.rig)
+  std::string report;    // also what the import kept, left out and moved (empty: none)
+  std::string mjcf_out;  // also the rig as MuJoCo XML, with the model's own muscles (empty: none)
+  PhysicsOptions mjcf_physics;  // the export's time step (frame rate, substeps)
   std::string
       tendon_check;  // a joint-angle table (.mot, radians) the report compares tendon lengths over
 };

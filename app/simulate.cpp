@@ -19,6 +19,7 @@
 #include "lib/control/controller.h"
 #include "lib/motion/rig_motion.h"
 #include "lib/muscle/activation_source.h"
+#include "lib/muscle/muscle_actuation.h"
 #include "lib/simulation/base_motion.h"
 #include "lib/simulation/replay_motion.h"
 #include "lib/simulation/simulate.h"
@@ -46,6 +47,20 @@ Controller read_controllers(const std::vector<std::string>& paths, const Rig& ri
     sources.push_back({path, 0});
   }
   return merge_controllers(controllers, sources);
+}
+
+// An excitation table for the native model drives every muscle of the model: a muscle without a
+// column is an Error at the table's labels (the first missing).
+void check_every_muscle(const Rig& rig, const CoordinateTable& table,
+                        const std::vector<std::pair<int, TimeCurve>>& curves) {
+  std::vector<bool> given(rig.muscles.size(), false);
+  for (const auto& [muscle, curve] : curves) given[static_cast<std::size_t>(muscle)] = true;
+  for (std::size_t m = 0; m < given.size(); ++m) {
+    if (!given[m])
+      throw Error({table.source, table.label_line},
+                  "no column for muscle " + rig.muscles[m].name +
+                      ": the native muscle model drives every actuator of the model");
+  }
 }
 
 // What drives the muscles, and how long it lasts where no motion says.
@@ -77,9 +92,11 @@ std::unique_ptr<ActivationSource> activation_source(
     });
   }
   if (!request.activations.empty()) {
-    auto table = std::make_unique<TableActivations>(
-        static_cast<int>(rig.muscles.size()),
-        read_muscle_curves(request.activations, rig, MuscleTableKind::Activation));
+    const CoordinateTable columns = read_mot_file(request.activations).table;
+    auto curves = muscle_curves(rig, columns, MuscleTableKind::Activation);
+    if (request.model == MuscleModel::Native) check_every_muscle(rig, columns, curves);
+    auto table =
+        std::make_unique<TableActivations>(static_cast<int>(rig.muscles.size()), std::move(curves));
     default_seconds = table->end_time();
     return table;
   }
@@ -112,14 +129,17 @@ SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
   check_physics_steps(settings.frames, settings.physics.substeps);
   settings.on_frame = request.on_frame;
   if (motion.frames.empty()) return settings;
-  settings.base_poses = with_source(
-      request.motion, [&] { return base_poses_from_motion(rig, motion, request.base); });
-  if (static_cast<int>(settings.base_poses.size()) < settings.frames) {
+  if (request.base != BaseReference::Fixed) {
+    settings.base_poses = with_source(
+        request.motion, [&] { return base_poses_from_motion(rig, motion, request.base); });
+  }
+  if (request.base != BaseReference::Fixed &&
+      static_cast<int>(settings.base_poses.size()) < settings.frames) {
     throw Error({request.motion, 0},
                 "the motion has " + std::to_string(settings.base_poses.size()) +
                     " frames, fewer than the " + std::to_string(settings.frames) + " asked for");
   }
-  settings.base_poses.resize(settings.frames);
+  if (request.base != BaseReference::Fixed) settings.base_poses.resize(settings.frames);
   try {
     settings.start_positions = start_coordinates(rig, motion.frames.front(), request.start);
   } catch (const Error& e) {
@@ -194,6 +214,10 @@ std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& 
 
 SimulateResult simulate_rig(const SimulateRequest& request) {
   const Rig rig = read_rig_file(request.rig);
+  if (request.model == MuscleModel::Native) {
+    with_source(request.rig, [&] { check_model_muscles(rig); });
+    check_native_drive(request.drive, !request.force_scale_curves.empty());
+  }
   if (!request.tip_path.empty() && rig.end_effectors.empty()) {
     throw Error({request.rig, 0}, "the rig has no end effector: no tip path to write");
   }
@@ -249,8 +273,11 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
     result.files.push_back({request.gltf, format_glb(animation)});
   }
   if (!request.activations_out.empty()) {
+    // The native model's are the excitations, a column per actuator named as in the model.
     const CoordinateTable table =
-        muscle_table(rig, replay.times, replay.activations, MuscleTableKind::Activation);
+        muscle_table(rig, replay.times, replay.activations,
+                     request.model == MuscleModel::Native ? MuscleTableKind::Excitation
+                                                          : MuscleTableKind::Activation);
     result.files.push_back({request.activations_out, format_mot(table, rig.name + "_activations")});
   }
   if (!request.plot.empty()) {
@@ -265,6 +292,11 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
     result.files.push_back(
         {request.track_log,
          format_mot(tracker_table(replay.times, result.tracked), rig.name + "_tracker")});
+  }
+  if (!request.coordinates_out.empty()) {
+    result.files.push_back({request.coordinates_out,
+                            format_mot(coordinate_table(rig, replay.times, replay.joint_positions),
+                                       rig.name + "_coordinates")});
   }
   if (!request.tip_path.empty()) {
     std::vector<std::string> names;

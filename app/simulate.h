@@ -45,7 +45,8 @@ struct SimulateRequest {
   std::string output;  // the replay's vector chains (.vec), in `output_unit`
   std::string output_unit = "m";
   std::string report, bvh, gltf, activations_out, plot, tip_path;
-  bool no_ghost = false;  // the .glb without the captured pose (formats/gltf-replay.md)
+  std::string coordinates_out;  // the replay's joint coordinates (.mot, radians)
+  bool no_ghost = false;        // the .glb without the captured pose (formats/gltf-replay.md)
   std::string
       track_log;  // the tracker's frames (.sto: needed and unmet torque, muscles at a bound)
   std::function<void(int frame, int frames)> on_frame;  // progress

@@ -15,6 +15,7 @@
 #include "lib/control/capture_check.h"
 #include "lib/control/input_scaling.h"
 #include "lib/evolution/parallel_evaluation.h"
+#include "lib/muscle/muscle_actuation.h"
 #include "lib/simulation/base_motion.h"
 #include "lib/training/constant_baseline.h"
 
@@ -158,6 +159,10 @@ TrainResult train_controller(const TrainRequest& request) {
     population_lock.emplace(
         request.population_file);  // the writer's: a serving process writes none
   const Rig rig = read_rig_file(request.rig);
+  if (request.spec.options.muscle_model == MuscleModel::Native) {
+    with_source(request.rig, [&] { check_model_muscles(rig); });
+    check_native_drive(request.spec.options.drive, false);
+  }
   TrainResult result;
   std::vector<Motion> clips;
   for (const std::string& path : request.motions) {

@@ -8,7 +8,14 @@ namespace sinew {
 namespace {
 
 std::string suffix(MuscleTableKind kind) {
-  return kind == MuscleTableKind::Activation ? ".activation" : ".force_scale";
+  switch (kind) {
+    case MuscleTableKind::Activation:
+      return ".activation";
+    case MuscleTableKind::ForceScale:
+      return ".force_scale";
+    default:
+      return "";
+  }
 }
 
 // The muscle a column names (its name, or its name and the kind's suffix); an unknown one
@@ -37,15 +44,15 @@ std::vector<std::pair<int, TimeCurve>> muscle_curves(const Rig& rig, const Coord
     for (std::size_t k = 0; k < table.rows.size(); ++k) {
       const double value = table.rows[k][c];
       const bool valid =
-          kind == MuscleTableKind::Activation ? value >= 0 && value <= 1 : value >= 0;
+          kind == MuscleTableKind::ForceScale ? value >= 0 : value >= 0 && value <= 1;
       if (!valid) {
         const int line = k < table.row_lines.size() ? table.row_lines[k] : 0;
         throw Error(
             {table.source, line},
             "muscle " + rig.muscles[muscle].name + ": " +
-                (kind == MuscleTableKind::Activation ? "activation " : "force scale ") +
+                (kind == MuscleTableKind::ForceScale ? "force scale " : "activation ") +
                 format_double(value) +
-                (kind == MuscleTableKind::Activation ? " is outside [0, 1]" : " is negative"));
+                (kind == MuscleTableKind::ForceScale ? " is negative" : " is outside [0, 1]"));
       }
       values.push_back(value);
     }

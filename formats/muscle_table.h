@@ -15,6 +15,7 @@ namespace sinew {
 enum class MuscleTableKind {
   Activation,  // columns <muscle>.activation or <muscle>; values in [0, 1]
   ForceScale,  // columns <muscle>.force_scale or <muscle>; values ≥ 0
+  Excitation,  // columns <muscle> (the native model's actuators, named as in the MJCF); [0, 1]
 };
 
 // The table's columns as curves of the rig's muscles: (muscle index, curve) in column order.
@@ -26,7 +27,7 @@ std::vector<std::pair<int, TimeCurve>> read_muscle_curves(const std::string& pat
                                                           MuscleTableKind kind);
 
 // The table of `values` (one row per time, one value per muscle of the rig, in rig order) as
-// simulate writes it: columns <muscle>.activation, or <muscle>.force_scale.
+// simulate writes it: columns <muscle>.activation, <muscle>.force_scale, or <muscle>.
 CoordinateTable muscle_table(const Rig& rig, const std::vector<double>& times,
                              const std::vector<Eigen::VectorXd>& values, MuscleTableKind kind);
 

@@ -1,5 +1,6 @@
 #include "formats/rig_file.h"
 
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -150,6 +151,111 @@ MuscleLocator read_locator(TaggedReader& reader, const Rig& rig) {
   return locator;
 }
 
+double positive_field(TaggedReader& reader, std::string_view key) {
+  const TaggedLine& line = reader.peek();
+  double value = reader.expect_number_field(key);
+  if (!(value > 0)) reader.fail(line, std::string(key) + " must be positive");
+  return value;
+}
+
+// Two numbers, the first below the second.
+std::array<double, 2> ordered_pair_field(TaggedReader& reader, std::string_view key) {
+  const TaggedLine& line = reader.peek();
+  std::vector<double> v = expect_numbers_field(reader, key, 2);
+  if (!(v[0] < v[1])) reader.fail(line, std::string(key) + ": the first must be below the second");
+  return {v[0], v[1]};
+}
+
+// name=, body= (a rig body) and position= of a model's site, with `prefix` before each key.
+ModelTendonSite read_site_fields(TaggedReader& reader, const Rig& rig, const std::string& prefix,
+                                 const char* name_key) {
+  ModelTendonSite site;
+  site.name = name_field(reader, name_key);
+  const TaggedLine& body = reader.peek();
+  site.body = name_field(reader, prefix + "body");
+  check_body(reader, body, rig, site.body);
+  site.p_B = vector3(reader, prefix + "position");
+  return site;
+}
+
+ModelTendonWrap read_wrap(TaggedReader& reader, const Rig& rig) {
+  reader.expect_tag("wrap");
+  ModelTendonWrap wrap;
+  wrap.name = name_field(reader, "name");
+  const TaggedLine& body = reader.peek();
+  wrap.body = name_field(reader, "body");
+  check_body(reader, body, rig, wrap.body);
+  const TaggedLine& shape = reader.peek();
+  std::string kind = reader.expect_field("shape");
+  if (kind != "sphere" && kind != "cylinder")
+    reader.fail(shape, "shape: '" + kind + "' is not sphere or cylinder");
+  wrap.shape = kind == "sphere" ? ModelTendonWrap::Shape::Sphere : ModelTendonWrap::Shape::Cylinder;
+  wrap.radius = positive_field(reader, "radius");
+  const TaggedLine& half_length = reader.peek();
+  wrap.half_length = non_negative_field(reader, "halflength");
+  if (wrap.shape == ModelTendonWrap::Shape::Cylinder && !(wrap.half_length > 0))
+    reader.fail(half_length, "halflength: a cylinder's must be positive");
+  wrap.X_BG = pose(reader);
+  if (reader.peek_is_field("sidesite"))
+    wrap.side = read_site_fields(reader, rig, "side", "sidesite");
+  reader.expect_end_tag("wrap");
+  return wrap;
+}
+
+// A muscle's <model> block (formats/rig.md, "Model muscles"): the path is MuJoCo's spatial
+// tendon, which starts and ends at a site and has a site on each side of every wrap.
+ModelMuscle read_model(TaggedReader& reader, const Rig& rig) {
+  const TaggedLine& open = reader.expect_tag("model");
+  ModelMuscle model;
+  model.tendon = name_field(reader, "tendon");
+  model.tendon_stiffness = non_negative_field(reader, "tendonstiffness");
+  model.tendon_damping = non_negative_field(reader, "tendondamping");
+  model.spring_length = reader.expect_number_field("springlength");
+  const TaggedLine& time_constants = reader.peek();
+  std::vector<double> times = expect_numbers_field(reader, "timeconst", 2);
+  if (!(times[0] > 0 && times[1] > 0))
+    reader.fail(time_constants, "timeconst: both time constants must be positive");
+  model.time_constants = {times[0], times[1]};
+  model.range = ordered_pair_field(reader, "range");
+  model.scale = non_negative_field(reader, "scale");
+  model.lmin = reader.expect_number_field("lmin");
+  model.lmax = reader.expect_number_field("lmax");
+  model.vmax = non_negative_field(reader, "vmax");
+  model.fpmax = non_negative_field(reader, "fpmax");
+  model.fvmax = non_negative_field(reader, "fvmax");
+  model.length_range = ordered_pair_field(reader, "lengthrange");
+  const TaggedLine* last_wrap = nullptr;
+  while (reader.peek_is_tag("site") || reader.peek_is_tag("wrap")) {
+    const TaggedLine& line = reader.peek();
+    ModelTendonPoint point;
+    if (reader.peek_is_tag("site")) {
+      reader.expect_tag("site");
+      point.site = read_site_fields(reader, rig, "", "name");
+      reader.expect_end_tag("site");
+      last_wrap = nullptr;
+    } else {
+      if (model.path.empty()) {
+        reader.fail(line,
+                    "a <model>'s path must start with a <site>, not a <wrap> (MuJoCo's spatial "
+                    "tendon starts and ends at a site)");
+      }
+      if (last_wrap) reader.fail(line, "a <wrap> must lie between two <site>s, not after a <wrap>");
+      point.wrap = read_wrap(reader, rig);
+      last_wrap = &line;
+    }
+    model.path.push_back(std::move(point));
+  }
+  if (model.path.size() < 2)
+    reader.fail(open, "a <model> needs two points or more (<site> or <wrap>)");
+  if (last_wrap) {
+    reader.fail(*last_wrap,
+                "a <model>'s path must end with a <site>, not a <wrap> (MuJoCo's spatial tendon "
+                "starts and ends at a site)");
+  }
+  reader.expect_end_tag("model");
+  return model;
+}
+
 Muscle read_muscle(TaggedReader& reader, const Rig& rig) {
   const TaggedLine& open = reader.expect_tag("muscle");
   Muscle muscle;
@@ -164,6 +270,7 @@ Muscle read_muscle(TaggedReader& reader, const Rig& rig) {
     muscle.strands.push_back(std::move(strand));
   }
   if (muscle.strands.empty()) reader.fail(open, "muscle '" + muscle.name + "' has no <strand>");
+  if (reader.peek_is_tag("model")) muscle.model = read_model(reader, rig);
   reader.expect_end_tag("muscle");
   return muscle;
 }
@@ -361,6 +468,52 @@ void write_joint(TaggedWriter& out, const Joint& joint, const char* tag = "joint
   out.end_tag(tag);
 }
 
+std::string pair_text(const std::array<double, 2>& v) {
+  return format_double(v[0]) + " " + format_double(v[1]);
+}
+
+void write_model(TaggedWriter& out, const ModelMuscle& model) {
+  out.tag("model");
+  out.field("tendon", model.tendon);
+  out.field("tendonstiffness", model.tendon_stiffness);
+  out.field("tendondamping", model.tendon_damping);
+  out.field("springlength", model.spring_length);
+  out.field("timeconst", pair_text(model.time_constants));
+  out.field("range", pair_text(model.range));
+  out.field("scale", model.scale);
+  out.field("lmin", model.lmin);
+  out.field("lmax", model.lmax);
+  out.field("vmax", model.vmax);
+  out.field("fpmax", model.fpmax);
+  out.field("fvmax", model.fvmax);
+  out.field("lengthrange", pair_text(model.length_range));
+  for (const ModelTendonPoint& point : model.path) {
+    if (point.site) {
+      out.tag("site");
+      out.field("name", point.site->name);
+      out.field("body", point.site->body);
+      out.field("position", numbers_text(point.site->p_B));
+      out.end_tag("site");
+    } else if (point.wrap) {
+      const ModelTendonWrap& wrap = *point.wrap;
+      out.tag("wrap");
+      out.field("name", wrap.name);
+      out.field("body", wrap.body);
+      out.field("shape", wrap.shape == ModelTendonWrap::Shape::Sphere ? "sphere" : "cylinder");
+      out.field("radius", wrap.radius);
+      out.field("halflength", wrap.half_length);
+      write_pose(out, wrap.X_BG);
+      if (wrap.side) {
+        out.field("sidesite", wrap.side->name);
+        out.field("sidebody", wrap.side->body);
+        out.field("sideposition", numbers_text(wrap.side->p_B));
+      }
+      out.end_tag("wrap");
+    }
+  }
+  out.end_tag("model");
+}
+
 void write_muscle(TaggedWriter& out, const Muscle& muscle) {
   out.tag("muscle");
   out.field("name", muscle.name);
@@ -377,6 +530,7 @@ void write_muscle(TaggedWriter& out, const Muscle& muscle) {
     }
     out.end_tag("strand");
   }
+  if (muscle.model) write_model(out, *muscle.model);
   out.end_tag("muscle");
 }
 

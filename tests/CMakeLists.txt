@@ -34,6 +34,12 @@ add_test(NAME integration/real-hand
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/real_hand.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration/real-hand PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${long_test_limit})
 
+# MyoHand's own muscles (--muscle-model native): the whole hand's excitations drive its MJCF
+# export in MuJoCo alone to simulate's joint angles (its data fetched or skipped as above).
+add_test(NAME integration/native-export
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/native_export.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration/native-export PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${long_test_limit})
+
 # The same capture by two routes (joint angles, and a BVH export fitted onto the rig) gives the
 # same chains, training and replay: on the sample forefinger, and on MyoHand's index finger
 # (its data fetched or skipped as above).
@@ -76,3 +82,5 @@ set_tests_properties(install/man-pages PROPERTIES TIMEOUT 60)
 # Test helpers: executables the golden and integration tests run beside the tools (not installed).
 add_executable(rig-to-bvh tools/rig_to_bvh.cpp)
 target_link_libraries(rig-to-bvh PRIVATE sinew_formats sinew)
+add_executable(drive-mjcf tools/drive_mjcf.cpp)
+target_link_libraries(drive-mjcf PRIVATE sinew_formats sinew mujoco::mujoco)

@@ -8,7 +8,6 @@
 #include "lib/control/inverse_kinematics.h"
 #include "lib/core/error.h"
 #include "lib/muscle/muscle_drive.h"
-#include "lib/muscle/side_sites.h"
 #include "lib/physics/physics_world.h"
 
 namespace sinew {
@@ -21,7 +20,7 @@ constexpr double kAtLimit = 1e-3;
 }  // namespace
 
 StaticOptimization::StaticOptimization(const Rig& rig, MuscleModel model, double torque_weight)
-    : paths_(model_muscle_paths(rig, model)), model_(model), torque_weight_(torque_weight) {
+    : actuation_(make_muscle_actuation(rig, model)), torque_weight_(torque_weight) {
   coordinate_bounds(rig, joint_coordinates(rig), lower_, upper_);
 }
 
@@ -52,21 +51,20 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
       held_rows.push_back(i);
     }
   }
-  const Eigen::VectorXd needed = world().inverse_dynamics(held_qacc);
-  // G: each muscle's generalised force at activation 1 (one that does not pull: none).
+  // G: each muscle's generalised force per unit activation (one that does not pull: none); the
+  // muscles' passive force is given whatever the activations, so the rest is what they need.
   const Eigen::Index muscles = a.size();
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(needed.size(), muscles);
-  Eigen::VectorXd tension = Eigen::VectorXd::Zero(muscles), full;
+  Eigen::VectorXd full;
   drive_->tensions(Eigen::VectorXd::Ones(muscles), time, full);
-  std::vector<PointForce> forces;
+  std::vector<bool> pulling(static_cast<std::size_t>(muscles));
   for (Eigen::Index m = 0; m < muscles; ++m) {
-    const bool pulling = pulls.empty() || pulls[static_cast<std::size_t>(m)];
-    if (!pulling || drive_->disabled(static_cast<int>(m))) continue;
-    tension.setZero();
-    tension[m] = full[m];
-    muscle_forces(paths_, model_, X_WB, tension, forces);
-    G.col(m) = world_->generalized_forces(forces);
+    pulling[static_cast<std::size_t>(m)] = (pulls.empty() || pulls[static_cast<std::size_t>(m)]) &&
+                                           !drive_->disabled(static_cast<int>(m));
   }
+  Eigen::MatrixXd G;
+  Eigen::VectorXd passive;
+  actuation_->torques(*world_, X_WB, full, pulling, G, passive);
+  const Eigen::VectorXd needed = world().inverse_dynamics(held_qacc) - passive;
   // The torque the muscles miss: at a held coordinate, only what pulls it off its limit (the
   // limit adds any force that presses it on).
   const auto miss = [&G, &needed, &held](const Eigen::VectorXd& x) {
@@ -86,8 +84,17 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
   A.bottomLeftCorner(coordinates, muscles) = w * G;
   Eigen::VectorXd b = Eigen::VectorXd::Zero(muscles + coordinates);
   b.tail(coordinates) = w * needed;
+  // Each muscle within what it can reach over the frame (all of [0, 1] but under activation
+  // dynamics); one that does not pull at none.
+  Eigen::VectorXd reach_low, reach_high;
+  actuation_->activation_range(*world_, world_->options().substeps, reach_low, reach_high);
   Eigen::VectorXd lower = Eigen::VectorXd::Zero(muscles + slacks);
   Eigen::VectorXd upper = Eigen::VectorXd::Ones(muscles + slacks);
+  for (Eigen::Index m = 0; m < muscles; ++m) {
+    if (!pulling[static_cast<std::size_t>(m)]) continue;
+    lower[m] = reach_low[m];
+    upper[m] = reach_high[m];
+  }
   const double infinity = std::numeric_limits<double>::infinity();
   for (Eigen::Index j = 0; j < slacks; ++j) {
     const Eigen::Index i = held_rows[static_cast<std::size_t>(j)];
@@ -97,6 +104,7 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
   }
   Eigen::VectorXd start = Eigen::VectorXd::Zero(muscles + slacks);
   if (previous_.size() == muscles) start.head(muscles) = previous_;
+  start = start.cwiseMax(lower).cwiseMin(upper);
   a = bounded_linear_least_squares(A, b, lower, upper, start).head(muscles);
   // A state gone to NaN (a replay that blew up, which the training counts as failed) asks for
   // NaN torques: the muscles rest rather than pass NaN on to the activations' outputs.
@@ -109,6 +117,8 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
     frame.saturated += a[m] >= 1;
     frame.idle += a[m] <= 0;
   }
+  // What drives the muscles to those activations over the frame (the native model's excitations).
+  actuation_->drive_for(*world_, world_->options().substeps, a);
   return frame;
 }
 

@@ -11,16 +11,18 @@
 // muscles, and every other joint they cross would pay for it.
 // G's columns are each muscle's generalised force at activation 1: the muscle model's own
 // forces mapped to the joints, so its moment arms times F (∂l/∂q·F for the via-point models)
-// at the current pose. The tracker (muscle_tracker.h) gives it the accelerations that follow a
-// capture; a controller network of acceleration outputs (controller.h) its own.
+// at the current pose; for the native model MuJoCo's moment arms times the muscle's
+// force-length-velocity gain at its length and velocity now, its passive force moved to τ*'s
+// side (muscle_actuation.h). The tracker (muscle_tracker.h) gives it the accelerations that follow
+// a capture; a controller network of acceleration outputs (controller.h) its own.
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "lib/muscle/muscle_forces.h"
-#include "lib/muscle/muscle_paths.h"
+#include "lib/muscle/muscle_actuation.h"
 #include "lib/rig/rig.h"
 
 namespace sinew {
@@ -51,16 +53,17 @@ class StaticOptimization {
   // The activations (`a`, sized: one per rig muscle) for the joint accelerations `qacc`
   // (joint_positions() order) at `time` with the bodies at X_WB. Only the muscles `pulls`
   // marks (#muscles; all where empty) and the drive has not disabled take part; the others
-  // get 0. The solve starts from the previous frame's activations (a replay's first: from 0),
-  // which only saves steps (bounded_linear_least_squares.h): the minimum is one point.
+  // get 0. For a model with activation dynamics (native) `a` is then the excitations that reach
+  // those activations over the frame (MuscleActuation::drive_for). The solve starts from the
+  // previous frame's activations (a replay's first: from 0), which only saves steps
+  // (bounded_linear_least_squares.h): the minimum is one point.
   TrackedFrame solve(const Eigen::VectorXd& qacc, double time,
                      const std::vector<Eigen::Isometry3d>& X_WB, const std::vector<bool>& pulls,
                      Eigen::VectorXd& a);
 
  private:
-  MusclePaths paths_;
+  std::unique_ptr<MuscleActuation> actuation_;
   Eigen::VectorXd lower_, upper_;  // per joint coordinate, its limits (±infinity for none)
-  MuscleModel model_;
   double torque_weight_;
   PhysicsWorld* world_ = nullptr;
   const MuscleDrive* drive_ = nullptr;

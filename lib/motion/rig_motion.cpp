@@ -9,6 +9,23 @@ namespace sinew {
 
 namespace {
 
+// The (joint, axis) of `joints` that an MJCF import named after the model's joint `column`:
+// an axis of that name on a joint named as its body (a body of several MuJoCo joints without a
+// shared prefix, lib/rig/mjcf_rig.h), where exactly one is; else (−1, −1).
+std::pair<int, int> model_joint_axis(const std::vector<Joint>& joints, const std::string& column) {
+  std::pair<int, int> match{-1, -1};
+  int found = 0;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    if (joints[j].name != joints[j].child) continue;
+    for (std::size_t a = 0; a < joints[j].axes.size(); ++a) {
+      if (joints[j].axes[a].name != column) continue;
+      match = {static_cast<int>(j), static_cast<int>(a)};
+      ++found;
+    }
+  }
+  return found == 1 ? match : std::pair<int, int>{-1, -1};
+}
+
 // Per column, the (joint, axis) of `joints` it names, or (−1, −1); two columns naming one
 // coordinate are an Error.
 std::vector<std::pair<int, int>> match_columns(const std::vector<Joint>& joints,
@@ -25,6 +42,7 @@ std::vector<std::pair<int, int>> match_columns(const std::vector<Joint>& joints,
         if (named) match = {static_cast<int>(j), static_cast<int>(a)};
       }
     }
+    if (match.first < 0) match = model_joint_axis(joints, column);
     if (match.first >= 0) {
       for (std::size_t c = 0; c < matches.size(); ++c) {
         if (matches[c] == match)
@@ -62,6 +80,27 @@ CoordinateColumns match_coordinate_columns(const Rig& rig,
       result.unused.push_back(columns[c]);
   }
   return result;
+}
+
+std::string coordinate_column(const Joint& joint, const JointAxis& axis) {
+  const std::string end = "_" + axis.name;
+  const bool named_by_axis =
+      joint.name.size() > end.size() &&
+      joint.name.compare(joint.name.size() - end.size(), end.size(), end) == 0;
+  const bool one = joint.axes.size() == 1 && (named_by_axis || joint.name == axis.name);
+  return one ? joint.name : joint.name + end;
+}
+
+CoordinateTable coordinate_table(const Rig& rig, const std::vector<double>& times,
+                                 const std::vector<Eigen::VectorXd>& positions) {
+  CoordinateTable table;
+  for (const Joint& joint : rig.joints) {  // joint_coordinates' order: joints, then their axes
+    for (const JointAxis& axis : joint.axes)
+      table.columns.push_back(coordinate_column(joint, axis));
+  }
+  table.times = times;
+  for (const Eigen::VectorXd& q : positions) table.rows.emplace_back(q.data(), q.data() + q.size());
+  return table;
 }
 
 JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table,

@@ -26,8 +26,11 @@ struct CoordinateTable {
 };
 
 // Which rig coordinate each column drives: the column named "<joint>_<axis>" or
-// "<joint>.<axis>" (rig-import's spelling) drives that axis of that joint, and one named
-// "<joint>" the only axis of a one-axis joint.
+// "<joint>.<axis>" (rig-import's spelling) drives that axis of that joint, one named
+// "<joint>" the only axis of a one-axis joint, and one named "<axis>" that axis of a joint
+// named as its body (an MJCF import's body of several joints without a shared prefix, whose
+// axes keep the model's joint names: MyoHand's lunate, deviation and flexion) where it is the
+// only such axis of that name.
 // Columns name the rig's base joints (Rig::base_joints, which place its root) the same way.
 struct CoordinateColumns {
   std::vector<std::pair<int, int>> coordinate;       // per column: (joint, axis), or (−1, −1)
@@ -35,6 +38,16 @@ struct CoordinateColumns {
   std::vector<std::string> unused;                   // columns that drive nothing, in file order
 };
 CoordinateColumns match_coordinate_columns(const Rig& rig, const std::vector<std::string>& columns);
+
+// The column name of a joint's axis as match_coordinate_columns reads it: "<joint>" for a
+// one-axis joint named as its axis or ending in "_<axis>" (an MJCF import's "pm2_flexion"), else
+// "<joint>_<axis>" (for an MJCF import, the MuJoCo joint's name where the axes share a prefix).
+std::string coordinate_column(const Joint& joint, const JointAxis& axis);
+
+// The rig's joint coordinates over time (one per joint_coordinates entry and time) as a table of
+// coordinate_column names, in radians (metres for translations).
+CoordinateTable coordinate_table(const Rig& rig, const std::vector<double>& times,
+                                 const std::vector<Eigen::VectorXd>& positions);
 
 // The rig's coordinates at row `k` of `table` (rad, m); coordinates no column drives stay 0.
 JointCoordinates coordinates_at(const Rig& rig, const CoordinateTable& table,

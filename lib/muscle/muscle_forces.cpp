@@ -66,7 +66,8 @@ void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Is
 const EnumName<MuscleModel> kMuscleModels[] = {{MuscleModel::ViaPoint, "via-point"},
                                                {MuscleModel::Straight, "straight"},
                                                {MuscleModel::Wrapped, "wrapped"},
-                                               {MuscleModel::Thesis, "thesis"}};
+                                               {MuscleModel::Thesis, "thesis"},
+                                               {MuscleModel::Native, "native"}};
 
 }  // namespace
 
@@ -82,6 +83,7 @@ void muscle_forces(const MusclePaths& paths, MuscleModel model,
                    const std::vector<Eigen::Isometry3d>& X_WB, const Eigen::VectorXd& tension,
                    std::vector<PointForce>& forces) {
   forces.clear();
+  if (model == MuscleModel::Native) return;  // the engine's own
   for (const TendonPath& path : paths.strands) {
     const double t = strand_tension(tension[path.muscle], path.strand_count);
     if (!(t > 0)) continue;  // muscles only pull; also skips NaN

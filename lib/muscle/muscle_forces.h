@@ -32,10 +32,15 @@ enum class MuscleModel {
   // model's cylinders, without its pulley on a bend's concave side. The export driven in plain
   // MuJoCo moves as simulate moves the rig with it.
   Wrapped,
+  // The MJCF model's own muscles (Muscle::model), computed by the physics engine: paths over the
+  // model's sites and wrapping geoms, first-order activation dynamics, force-length-velocity
+  // and passive force (MuJoCo's <muscle>). The muscles are driven by excitations; sinew computes
+  // no force of its own (muscle_forces gives none: muscle_actuation.h drives them).
+  Native,
 };
 
-// "via-point", "straight", "wrapped" or "thesis"; parse_muscle_model is its inverse (nullopt for
-// other text).
+// "via-point", "straight", "wrapped", "thesis" or "native"; parse_muscle_model is its inverse
+// (nullopt for other text).
 std::string muscle_model_name(MuscleModel model);
 std::optional<MuscleModel> parse_muscle_model(const std::string& name);
 std::vector<std::string> muscle_model_names();  // every name, for an option's choices

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <functional>
+#include <set>
 
 #include <Eigen/Geometry>
 
@@ -78,8 +79,10 @@ void write_joint_axes(std::string& xml, const std::string& indent, const Body& b
   }
 }
 
-void write_sites(std::string& xml, const std::string& indent, const Rig& rig, const Body& body) {
+void write_sites(std::string& xml, const std::string& indent, const Rig& rig, const Body& body,
+                 bool locators) {
   for (const Muscle& muscle : rig.muscles) {
+    if (!locators) break;
     for (std::size_t s = 0; s < muscle.strands.size(); ++s) {
       for (std::size_t l = 0; l < muscle.strands[s].size(); ++l) {
         const MuscleLocator& locator = muscle.strands[s][l];
@@ -94,6 +97,72 @@ void write_sites(std::string& xml, const std::string& indent, const Rig& rig, co
     xml += indent + "<site name=" + quoted(end.name) + " pos=" + quoted(vector_text(end.p_BE_B)) +
            " size=\"0.0015\" rgba=\"1 0.5 0 1\"/>\n";
   }
+}
+
+// The sites and wrapping geoms of the rig's MJCF muscles on `body`, each once (tendons share
+// them).
+void write_model_muscle_points(std::string& xml, const std::string& indent, const Rig& rig,
+                               const Body& body) {
+  std::set<std::string> sites, geoms;
+  auto site = [&](const ModelTendonSite& s) {
+    if (s.body != body.name || !sites.insert(s.name).second) return;
+    xml += indent + "<site name=" + quoted(s.name) + " pos=" + quoted(vector_text(s.p_B)) +
+           " size=\"0.001\"/>\n";
+  };
+  for (const Muscle& muscle : rig.muscles) {
+    if (!muscle.model) continue;
+    for (const ModelTendonPoint& point : muscle.model->path) {
+      if (point.site) site(*point.site);
+      if (!point.wrap) continue;
+      const ModelTendonWrap& wrap = *point.wrap;
+      if (wrap.side) site(*wrap.side);
+      if (wrap.body != body.name || !geoms.insert(wrap.name).second) continue;
+      const bool sphere = wrap.shape == ModelTendonWrap::Shape::Sphere;
+      xml += indent + "<geom name=" + quoted(wrap.name) +
+             " type=" + quoted(sphere ? "sphere" : "cylinder") + " size=" +
+             quoted(sphere ? number(wrap.radius) : numbers({wrap.radius, wrap.half_length})) +
+             pose_attributes(wrap.X_BG) +
+             " contype=\"0\" conaffinity=\"0\" group=\"3\" rgba=\"0.5 0.5 0.9 0.3\"/>\n";
+    }
+  }
+}
+
+void write_model_muscles(std::string& xml, const Rig& rig) {
+  xml += "  <tendon>\n";
+  for (const Muscle& muscle : rig.muscles) {
+    if (!muscle.model) continue;
+    const ModelMuscle& model = *muscle.model;
+    xml += "    <spatial name=" + quoted(model.tendon) +
+           " stiffness=" + quoted(number(model.tendon_stiffness)) +
+           " damping=" + quoted(number(model.tendon_damping)) +
+           " springlength=" + quoted(number(model.spring_length)) + " width=\"0.0005\">\n";
+    for (const ModelTendonPoint& point : model.path) {
+      if (point.site) xml += "      <site site=" + quoted(point.site->name) + "/>\n";
+      if (point.wrap) {
+        xml += "      <geom geom=" + quoted(point.wrap->name);
+        if (point.wrap->side) xml += " sidesite=" + quoted(point.wrap->side->name);
+        xml += "/>\n";
+      }
+    }
+    xml += "    </spatial>\n";
+  }
+  xml += "  </tendon>\n";
+  xml += "  <actuator>\n";
+  for (const Muscle& muscle : rig.muscles) {
+    if (!muscle.model) continue;
+    const ModelMuscle& model = *muscle.model;
+    xml += "    <muscle name=" + quoted(muscle.name) + " tendon=" + quoted(model.tendon) +
+           " ctrllimited=\"true\" ctrlrange=\"0 1\" force=" + quoted(number(muscle.max_force)) +
+           " scale=" + quoted(number(model.scale)) +
+           " timeconst=" + quoted(numbers({model.time_constants[0], model.time_constants[1]})) +
+           " range=" + quoted(numbers({model.range[0], model.range[1]})) +
+           " lmin=" + quoted(number(model.lmin)) + " lmax=" + quoted(number(model.lmax)) +
+           " vmax=" + quoted(number(model.vmax)) + " fpmax=" + quoted(number(model.fpmax)) +
+           " fvmax=" + quoted(number(model.fvmax)) +
+           " lengthrange=" + quoted(numbers({model.length_range[0], model.length_range[1]})) +
+           "/>\n";
+  }
+  xml += "  </actuator>\n";
 }
 
 // A tendon segment's joint wrap (lib/muscle/joint_wrap.h) as MJCF writes it: a cylinder about
@@ -157,6 +226,13 @@ std::string wrap_path(const WrapGeom& geom) {
 
 }  // namespace
 
+bool has_model_muscles(const Rig& rig) {
+  for (const Muscle& muscle : rig.muscles) {
+    if (muscle.model) return true;
+  }
+  return false;
+}
+
 std::string mjcf_joint_name(const std::string& joint, const std::string& axis) {
   return joint + "." + axis;
 }
@@ -184,7 +260,8 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
          " solver=\"PGS\">\n";
   if (!physics.collisions) xml += "    <flag contact=\"disable\"/>\n";
   xml += "  </option>\n";
-  const bool wrapped = options.muscle_paths && options.joint_wraps && !rig.muscles.empty();
+  const bool sinew_paths = options.muscle_paths && !options.model_muscles;
+  const bool wrapped = sinew_paths && options.joint_wraps && !rig.muscles.empty();
   const auto wraps = wrapped ? wrap_geoms(rig) : decltype(wrap_geoms(rig)){};
   xml += "  <asset>\n";
   for (const Body& body : rig.bodies) write_mesh(xml, body);
@@ -209,7 +286,8 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
         if (joint) write_joint_axes(xml, inner, body, *joint, physics);
         xml += inner + "<geom name=" + quoted(body.name) +
                " type=\"mesh\" mesh=" + quoted(body.name) + "/>\n";
-        if (options.muscle_paths) write_sites(xml, inner, rig, body);
+        if (options.muscle_paths) write_sites(xml, inner, rig, body, !options.model_muscles);
+        if (options.model_muscles) write_model_muscle_points(xml, inner, rig, body);
         write_wrap_geoms(xml, inner, static_cast<int>(&body - rig.bodies.data()), wraps);
         for (const Joint& child_joint : rig.joints) {
           if (child_joint.parent == body.name)
@@ -227,7 +305,8 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
     }
     xml += "  </contact>\n";
   }
-  if (!rig.muscles.empty() && options.muscle_paths) {
+  if (options.model_muscles && has_model_muscles(rig)) write_model_muscles(xml, rig);
+  if (!rig.muscles.empty() && sinew_paths) {
     xml += "  <tendon>\n";
     std::size_t flat = 0;  // the strand's index in muscle_paths' order
     for (const Muscle& muscle : rig.muscles) {

@@ -72,7 +72,16 @@ struct MjcfOptions {
   // With muscle_paths: the via-point model's wrap cylinders at the joints (else the tendons
   // run straight from site to site, sinew's `straight` model).
   bool joint_wraps = true;
+  // The rig's MJCF muscles (Muscle::model: the native muscle model's) in place of sinew's paths:
+  // their sites and wrapping geoms (the model's names, contacts off), spatial tendons (the
+  // model's names) and <muscle> actuators named as the rig's muscles, with every parameter
+  // written out (force, scale, time constants, range, lmin, lmax, vmax, fpmax, fvmax,
+  // lengthrange; ctrl the excitation in [0, 1]). Muscles without them are left out.
+  bool model_muscles = false;
 };
+
+// Whether any muscle of `rig` is an MJCF muscle (Muscle::model).
+bool has_model_muscles(const Rig& rig);
 
 std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options = {});
 

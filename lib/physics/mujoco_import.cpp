@@ -189,6 +189,40 @@ std::vector<MjcfSite> read_sites(const mjModel* m, const mjData* rest) {
   return sites;
 }
 
+// Tendon t's definition: its sites and wrapping geoms in order, where they lie at rest.
+std::vector<MjcfTendonElement> tendon_elements(const mjModel* m, const mjData* rest, int t) {
+  std::vector<MjcfTendonElement> elements;
+  for (int w = m->tendon_adr[t]; w < m->tendon_adr[t] + m->tendon_num[t]; ++w) {
+    const int type = m->wrap_type[w], object = m->wrap_objid[w];
+    MjcfTendonElement element;
+    if (type == mjWRAP_SITE) {
+      element.kind = MjcfTendonElement::Kind::Site;
+      element.name = name_of(m, mjOBJ_SITE, object, "site");
+      element.body = m->site_bodyid[object];
+      element.X_W.translation() = vector_at(rest->site_xpos, object);
+    } else if (type == mjWRAP_SPHERE || type == mjWRAP_CYLINDER) {
+      element.kind = type == mjWRAP_SPHERE ? MjcfTendonElement::Kind::Sphere
+                                           : MjcfTendonElement::Kind::Cylinder;
+      element.name = name_of(m, mjOBJ_GEOM, object, "geom");
+      element.body = m->geom_bodyid[object];
+      element.X_W.linear() = matrix_at(rest->geom_xmat, object);
+      element.X_W.translation() = vector_at(rest->geom_xpos, object);
+      element.radius = m->geom_size[3 * object];
+      element.half_length = type == mjWRAP_CYLINDER ? m->geom_size[3 * object + 1] : 0;
+      const int side = static_cast<int>(m->wrap_prm[w]);
+      if (side >= 0) {
+        element.side_site = name_of(m, mjOBJ_SITE, side, "site");
+        element.side_body = m->site_bodyid[side];
+        element.p_W_side = vector_at(rest->site_xpos, side);
+      }
+    } else {
+      continue;  // a pulley: such tendons are not imported
+    }
+    elements.push_back(std::move(element));
+  }
+  return elements;
+}
+
 // The reference pose of the wrapped paths, in d->qpos.
 void set_reference_pose(const mjModel* m, mjData* d, WrapReference reference) {
   mju_copy(d->qpos, m->qpos0, m->nq);
@@ -231,6 +265,10 @@ std::vector<MjcfTendon> read_tendons(const mjModel* m, const mjData* rest,
       }
     }
     if (!spatial) continue;  // a fixed tendon couples joints: no path to import
+    tendon.elements = tendon_elements(m, rest, t);
+    tendon.stiffness = m->tendon_stiffness[t];
+    tendon.damping = m->tendon_damping[t];
+    tendon.spring_length = m->tendon_lengthspring[t];
     tendon.length_at_reference = reference->ten_length[t];
     std::size_t next_site = 0;
     int previous_geom = -1;
@@ -263,6 +301,15 @@ std::vector<MjcfTendon> read_tendons(const mjModel* m, const mjData* rest,
   return tendons;
 }
 
+std::string actuator_kind(const mjModel* m, int u) {
+  const int dyn = m->actuator_dyntype[u], gain = m->actuator_gaintype[u],
+            bias = m->actuator_biastype[u];
+  if (dyn == mjDYN_MUSCLE && gain == mjGAIN_MUSCLE && bias == mjBIAS_MUSCLE) return "muscle";
+  if (dyn == mjDYN_NONE && gain == mjGAIN_FIXED && bias == mjBIAS_NONE) return "motor";
+  if (dyn == mjDYN_NONE && gain == mjGAIN_FIXED && bias == mjBIAS_AFFINE) return "position servo";
+  return "general";
+}
+
 // The tendon index of each model tendon in `tendons` (fixed tendons are left out there).
 std::vector<MjcfActuator> read_actuators(const mjModel* m, const std::vector<MjcfTendon>& tendons) {
   std::vector<MjcfActuator> actuators;
@@ -276,6 +323,12 @@ std::vector<MjcfActuator> read_actuators(const mjModel* m, const std::vector<Mjc
       }
     }
     const mjtNum* gain = m->actuator_gainprm + mjNGAIN * u;
+    actuator.kind = actuator_kind(m, u);
+    std::copy(gain, gain + actuator.gain.size(), actuator.gain.begin());
+    std::copy(m->actuator_dynprm + mjNDYN * u, m->actuator_dynprm + mjNDYN * u + 2,
+              actuator.time_constants.begin());
+    std::copy(m->actuator_lengthrange + 2 * u, m->actuator_lengthrange + 2 * u + 2,
+              actuator.length_range.begin());
     if (m->actuator_gaintype[u] == mjGAIN_MUSCLE && gain[2] > 0) {
       actuator.force = gain[2];  // the muscle's peak active force
     } else if (m->actuator_gaintype[u] == mjGAIN_MUSCLE && gain[2] < 0 && gain[3] > 0 &&
@@ -313,6 +366,18 @@ MjcfModel load_mjcf_model(const std::string& path, const MjcfLoadOptions& option
   out.tendons = read_tendons(m, rest.get(), reference.get());
   out.actuators = read_actuators(m, out.tendons);
   return out;
+}
+
+std::vector<std::array<double, 2>> mjcf_length_ranges(const std::string& path,
+                                                      const std::vector<std::string>& actuators) {
+  MujocoModel model = load_mujoco_model_file(path, true);
+  std::vector<std::array<double, 2>> ranges;
+  for (const std::string& name : actuators) {
+    const int u = mj_name2id(model.get(), mjOBJ_ACTUATOR, name.c_str());
+    if (u < 0) throw Error({path, 0}, "MuJoCo: no actuator named '" + name + "'");
+    ranges.push_back({model->actuator_lengthrange[2 * u], model->actuator_lengthrange[2 * u + 1]});
+  }
+  return ranges;
 }
 
 TendonLengths mjcf_tendon_lengths(const std::string& path, const std::vector<std::string>& joints,

@@ -5,6 +5,7 @@
 // over a list of poses, to measure how well a rig's muscles follow the model's tendons.
 // No MuJoCo types here.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,12 @@ struct MjcfLoadOptions {
 // The model in the MJCF file at `path`. MuJoCo's refusal is a sinew::Error carrying its
 // message, at the file.
 MjcfModel load_mjcf_model(const std::string& path, const MjcfLoadOptions& options = {});
+
+// MuJoCo's own length ranges (m, lower and upper) of the actuators named, as its compiler
+// computes them by default (mj_setLengthRange: load_mjcf_model turns that off, since it simulates
+// the model). An unknown name is an Error at the file.
+std::vector<std::array<double, 2>> mjcf_length_ranges(const std::string& path,
+                                                      const std::vector<std::string>& actuators);
 
 // MuJoCo's tendon lengths (m) of the model at `path` at each pose: row k sets the joints
 // named in `joints` to rows[k] (rad or m, as qpos), every other joint to qpos0.

@@ -81,7 +81,7 @@ MujocoModel load_mujoco_model(const std::string& xml) {
   return load_from_memory("model.xml", xml);
 }
 
-MujocoModel load_mujoco_model_file(const std::string& path) {
+MujocoModel load_mujoco_model_file(const std::string& path, bool length_ranges) {
   install_mujoco_handlers();
   check_input_file(path);
   std::ifstream file(path, std::ios::binary);
@@ -91,7 +91,7 @@ MujocoModel load_mujoco_model_file(const std::string& path) {
   // MuJoCo muscle dynamics, so that step is turned off: a last <compiler> (later settings
   // win) with <lengthrange mode="none"/>. A file without </mujoco> is MuJoCo's to refuse.
   const std::size_t end = xml.rfind("</mujoco>");
-  if (end != std::string::npos)
+  if (end != std::string::npos && !length_ranges)
     xml.insert(end, "<compiler><lengthrange mode=\"none\"/></compiler>\n");
   try {
     return load_from_memory(path, xml);

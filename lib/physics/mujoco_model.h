@@ -28,7 +28,8 @@ MujocoModel load_mujoco_model(const std::string& xml);
 // MJCF import), with MuJoCo's muscle length-range computation off (it simulates the model, and
 // can spin for minutes on a wild mesh; sinew uses none of MuJoCo's muscle dynamics). A file that
 // cannot be opened, or MuJoCo's refusal (its message on one line), is a sinew::Error at the
-// file.
-MujocoModel load_mujoco_model_file(const std::string& path);
+// file. With `length_ranges`, MuJoCo's compiler computes them as it would by default (for the
+// native muscle model's muscles whose file gives none).
+MujocoModel load_mujoco_model_file(const std::string& path, bool length_ranges = false);
 
 }  // namespace sinew

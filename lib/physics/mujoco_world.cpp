@@ -73,10 +73,19 @@ class MujocoWorld final : public PhysicsWorld {
   std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W,
                                  const Eigen::Vector3d& direction_W,
                                  int exclude_body) const override;
+  void set_excitations(const Eigen::VectorXd& u) override;
+  Eigen::VectorXd muscle_activations() const override;
+  void muscle_torques(Eigen::MatrixXd& per_activation, Eigen::VectorXd& passive) const override;
+  void activation_range(int steps, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
+  Eigen::VectorXd excitations_for(const Eigen::VectorXd& a, int steps) const override;
   WorldState save_state() const override;
   void restore_state(const WorldState& state) override;
 
  private:
+  // The mean activation of MuJoCo actuator `actuator` over `steps` steps from activation `act`
+  // under excitation `ctrl`, as MuJoCo integrates it (Euler: act += dt · act_dot, each step's
+  // force from the activation at its start).
+  double mean_activation(int actuator, double act, double ctrl, int steps) const;
   // Brings positions and velocities (kinematics, mass matrix, passive forces) up to date
   // with the state: mj_step1, once per state change.
   void ensure_forward() const;
@@ -93,6 +102,7 @@ class MujocoWorld final : public PhysicsWorld {
   std::vector<char> movable_;    // rig body has degrees of freedom
   std::vector<int> qpos_, dof_;  // per joint coordinate: MuJoCo qpos and qvel address
   int mocap_ = -1;               // the kinematic root's mocap index, or −1
+  std::vector<int> actuator_;    // per rig muscle: its MuJoCo actuator, or −1
   // Point forces gathered for the next step, per MuJoCo body (nbody × 3): their sum and
   // their moment about the world origin (N, N·m, in W).
   std::vector<mjtNum> force_, moment_;
@@ -112,6 +122,7 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options)
   mjcf.physics = options;
   mjcf.mocap_kinematic_root = true;
   mjcf.muscle_paths = false;
+  mjcf.model_muscles = options.model_muscles;
   model_ = load_mujoco_model(rig_to_mjcf(rig, mjcf));
   mjModel* m = model_.get();
   data_.reset(mj_makeData(m));
@@ -130,6 +141,10 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options)
     dof_.push_back(m->jnt_dofadr[id]);
   }
   if (!rig.bodies.empty() && rig.bodies[0].kinematic) mocap_ = m->body_mocapid[body_id_[0]];
+  for (const Muscle& muscle : rig.muscles)
+    actuator_.push_back(options.model_muscles && muscle.model
+                            ? find_id(m, mjOBJ_ACTUATOR, muscle.name, "actuator")
+                            : -1);
   wrench_to_joints_ = std::make_unique<WrenchToJoints>(m);
   force_.assign(3 * m->nbody, 0);
   moment_.assign(3 * m->nbody, 0);
@@ -210,6 +225,7 @@ void MujocoWorld::set_joint_positions(const Eigen::VectorXd& q) {
     data_->qpos[qpos_[i]] = q[static_cast<Eigen::Index>(i)];
   mju_zero(data_->qvel, model_->nv);
   mju_zero(data_->qacc_warmstart, model_->nv);
+  mju_zero(data_->act, model_->na);  // at rest: the muscles too
   forward_ = false;
 }
 
@@ -326,6 +342,95 @@ std::optional<RayHit> MujocoWorld::cast_ray(const Eigen::Vector3d& origin_W,
                 origin_W + distance * direction_W};
 }
 
+void MujocoWorld::set_excitations(const Eigen::VectorXd& u) {
+  if (u.size() != static_cast<Eigen::Index>(actuator_.size()))
+    throw Error("the rig has " + std::to_string(actuator_.size()) + " muscles, not " +
+                std::to_string(u.size()) + " excitations");
+  for (std::size_t k = 0; k < actuator_.size(); ++k) {
+    if (actuator_[k] >= 0) data_->ctrl[actuator_[k]] = u[static_cast<Eigen::Index>(k)];
+  }
+}
+
+Eigen::VectorXd MujocoWorld::muscle_activations() const {
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(actuator_.size()));
+  for (std::size_t k = 0; k < actuator_.size(); ++k) {
+    const int u = actuator_[k];
+    // MuJoCo 2.2 keeps the actuators with a state (activation dynamics) last, one act each.
+    if (u >= 0 && model_->actuator_dyntype[u] != mjDYN_NONE)
+      a[static_cast<Eigen::Index>(k)] = data_->act[u - (model_->nu - model_->na)];
+  }
+  return a;
+}
+
+void MujocoWorld::muscle_torques(Eigen::MatrixXd& per_activation, Eigen::VectorXd& passive) const {
+  ensure_forward();  // lengths, velocities and moment arms of the state
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  const Eigen::Index coordinates = static_cast<Eigen::Index>(dof_.size());
+  per_activation.setZero(coordinates, static_cast<Eigen::Index>(actuator_.size()));
+  passive.setZero(coordinates);
+  for (std::size_t k = 0; k < actuator_.size(); ++k) {
+    const int u = actuator_[k];
+    if (u < 0) continue;
+    const mjtNum* range = m->actuator_lengthrange + 2 * u;
+    const mjtNum gain = mju_muscleGain(d->actuator_length[u], d->actuator_velocity[u], range,
+                                       m->actuator_acc0[u], m->actuator_gainprm + mjNGAIN * u);
+    const mjtNum bias = mju_muscleBias(d->actuator_length[u], range, m->actuator_acc0[u],
+                                       m->actuator_biasprm + mjNBIAS * u);
+    const mjtNum* moment = d->actuator_moment + static_cast<std::size_t>(u) * m->nv;  // dense
+    for (Eigen::Index i = 0; i < coordinates; ++i) {
+      const mjtNum arm = moment[dof_[static_cast<std::size_t>(i)]];
+      per_activation(i, static_cast<Eigen::Index>(k)) = arm * gain;
+      passive[i] += arm * bias;
+    }
+  }
+}
+
+double MujocoWorld::mean_activation(int actuator, double act, double ctrl, int steps) const {
+  const mjtNum* prm = model_->actuator_dynprm + mjNDYN * actuator;
+  double sum = 0;
+  for (int k = 0; k < steps; ++k) {
+    sum += act;
+    act += model_->opt.timestep * mju_muscleDynamics(ctrl, act, prm);
+  }
+  return sum / steps;
+}
+
+void MujocoWorld::activation_range(int steps, Eigen::VectorXd& lower,
+                                   Eigen::VectorXd& upper) const {
+  const Eigen::VectorXd now = muscle_activations();
+  lower.setZero(now.size());
+  upper.setOnes(now.size());
+  for (std::size_t k = 0; k < actuator_.size(); ++k) {
+    if (actuator_[k] < 0) continue;
+    const Eigen::Index i = static_cast<Eigen::Index>(k);
+    lower[i] = mean_activation(actuator_[k], now[i], 0, steps);
+    upper[i] = mean_activation(actuator_[k], now[i], 1, steps);
+  }
+}
+
+Eigen::VectorXd MujocoWorld::excitations_for(const Eigen::VectorXd& a, int steps) const {
+  const Eigen::VectorXd now = muscle_activations();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(a.size());
+  for (std::size_t k = 0; k < actuator_.size(); ++k) {
+    const int actuator = actuator_[k];
+    const Eigen::Index i = static_cast<Eigen::Index>(k);
+    if (actuator < 0 || i >= a.size()) continue;
+    if (mean_activation(actuator, now[i], 1, steps) <= a[i]) {
+      u[i] = 1;
+      continue;
+    }
+    if (mean_activation(actuator, now[i], 0, steps) >= a[i]) continue;  // 0
+    double low = 0, high = 1;  // the mean rises with the excitation: bisection
+    for (int iteration = 0; iteration < 48; ++iteration) {
+      const double middle = (low + high) / 2;
+      (mean_activation(actuator, now[i], middle, steps) < a[i] ? low : high) = middle;
+    }
+    u[i] = (low + high) / 2;
+  }
+  return u;
+}
+
 WorldState MujocoWorld::save_state() const {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
@@ -337,13 +442,14 @@ WorldState MujocoWorld::save_state() const {
   v.insert(v.end(), d->qacc_warmstart, d->qacc_warmstart + m->nv);
   v.insert(v.end(), d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
   v.insert(v.end(), d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
+  v.insert(v.end(), d->act, d->act + m->na);
   return state;
 }
 
 void MujocoWorld::restore_state(const WorldState& state) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
-  const std::size_t size = 1 + m->nq + 2 * m->nv + 7 * m->nmocap;
+  const std::size_t size = 1 + m->nq + 2 * m->nv + 7 * m->nmocap + m->na;
   if (state.values.size() != size)
     throw Error("a saved state of another world cannot be restored here");
   const double* v = state.values.data();
@@ -357,6 +463,7 @@ void MujocoWorld::restore_state(const WorldState& state) {
   take(d->qacc_warmstart, m->nv);
   take(d->mocap_pos, 3 * m->nmocap);
   take(d->mocap_quat, 4 * m->nmocap);
+  take(d->act, m->na);
   std::fill(force_.begin(), force_.end(), 0);
   std::fill(moment_.begin(), moment_.end(), 0);
   pushed_ = false;

@@ -42,6 +42,10 @@ struct PhysicsOptions {
   // constraints (they hold only while damping·step ≪ inertia). Motion stays damping-
   // dominated: the added inertial lag, armature/damping, is 15 ms at the rig defaults.
   double armature = 3e-4;
+  // The rig's MJCF muscles (Muscle::model) as the engine's own actuators: the native muscle
+  // model, where the engine computes their paths, activation dynamics and forces, and the
+  // muscles are driven by excitations (set_excitations). Off: the world has no actuators.
+  bool model_muscles = false;
 
   double time_step() const { return 1.0 / (frame_rate * substeps); }  // s
 };
@@ -131,6 +135,28 @@ class PhysicsWorld {
   virtual std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W,
                                          const Eigen::Vector3d& direction_W,
                                          int exclude_body = -1) const = 0;
+
+  // The rig's MJCF muscles, in a world built with PhysicsOptions::model_muscles (else a muscle
+  // has none of this: its excitation is ignored, its activation and forces are 0). Vectors are
+  // in Rig::muscles order.
+  // Every muscle's excitation (MuJoCo's ctrl, in [0, 1]), held until set again.
+  virtual void set_excitations(const Eigen::VectorXd& u) = 0;
+  // Every muscle's activation (MuJoCo's act), which follows its excitation through the
+  // first-order activation dynamics.
+  virtual Eigen::VectorXd muscle_activations() const = 0;
+  // At the current state: the generalised forces (joint_positions() order) of each muscle per
+  // unit activation (a column each: its moment arms times its force-length-velocity gain at
+  // its length and velocity now), and of all the muscles at activation 0 (the passive force).
+  virtual void muscle_torques(Eigen::MatrixXd& per_activation, Eigen::VectorXd& passive) const = 0;
+  // The least and the most activation each muscle can have on average over the next `steps`
+  // physics steps (its excitation held at 0, or at 1, from its activation now); [0, 1] for a
+  // muscle without activation dynamics.
+  virtual void activation_range(int steps, Eigen::VectorXd& lower,
+                                Eigen::VectorXd& upper) const = 0;
+  // The excitations which, held over the next `steps` physics steps, give each muscle the
+  // activation `a` on average over those steps (the activation dynamics inverted, as OpenSim's
+  // CMC does), each the nearest in [0, 1] where `a` is out of reach.
+  virtual Eigen::VectorXd excitations_for(const Eigen::VectorXd& a, int steps) const = 0;
 
   virtual WorldState save_state() const = 0;
   virtual void restore_state(const WorldState& state) = 0;

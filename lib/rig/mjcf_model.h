@@ -4,6 +4,7 @@
 // rig builder (lib/rig/mjcf_rig.h) and its tests need no MuJoCo. Everything is in the MJCF's
 // world frame W (MuJoCo's: z up) at the model's rest pose qpos0, in SI units.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,9 +61,25 @@ struct MjcfPathPoint {
       Eigen::Vector3d::Zero();  // in W at qpos0 (moved with its body from the reference pose)
 };
 
+// One element of a spatial tendon's definition, as the model writes it: a site, or a wrapping
+// geom (sphere or cylinder) with its side site (an empty side_site: none). At qpos0, in W.
+struct MjcfTendonElement {
+  enum class Kind { Site, Sphere, Cylinder };
+  Kind kind = Kind::Site;
+  std::string name;  // the site's or the geom's
+  int body = 0;
+  Eigen::Isometry3d X_W = Eigen::Isometry3d::Identity();  // the site's place, or the geom's frame
+  double radius = 0, half_length = 0;                     // a geom's size
+  std::string side_site;
+  int side_body = 0;
+  Eigen::Vector3d p_W_side = Eigen::Vector3d::Zero();
+};
+
 // One spatial tendon.
 struct MjcfTendon {
   std::string name;
+  std::vector<MjcfTendonElement> elements;  // its definition, in order
+  double stiffness = 0, damping = 0, spring_length = 0;
   std::vector<MjcfPathPoint> path;  // origin first
   int wraps = 0;                    // wrapping geoms in its definition
   int wraps_touched = 0;            // of those, the ones the path touched at the reference pose
@@ -75,6 +92,14 @@ struct MjcfActuator {
   std::string name;
   int tendon = -1;              // index into MjcfModel::tendons, −1 when it drives something else
   std::optional<double> force;  // N: a muscle's peak force, or the largest |force range|
+  // What MuJoCo compiled it to: "muscle" (muscle dynamics, gain and bias: a <muscle>), "motor",
+  // "position servo", or "general" for anything else.
+  std::string kind;
+  // A muscle's parameters as compiled (mjModel's actuator_dynprm, _gainprm, _lengthrange):
+  // time constants; range, force, scale, lmin, lmax, vmax, fpmax, fvmax.
+  std::array<double, 2> time_constants{0, 0};
+  std::array<double, 9> gain{};
+  std::array<double, 2> length_range{0, 0};
 };
 
 struct MjcfModel {

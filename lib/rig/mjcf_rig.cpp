@@ -244,6 +244,66 @@ Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints,
   return joint;
 }
 
+// The MuJoCo muscle of actuator `actuator` as the rig keeps it (rig.h's ModelMuscle): its
+// tendon's sites and wrapping geoms in the rig's bodies (one above the root on the root, where it
+// lies at rest), or nullopt with the reason in `why`.
+std::optional<ModelMuscle> model_muscle(const MjcfModel& model, const MjcfActuator& actuator,
+                                        const Rig& rig, const std::vector<int>& rig_body, int root,
+                                        std::string& why) {
+  const MjcfTendon& tendon = model.tendons[actuator.tendon];
+  // The rig body of a model body, or −1 where the rig leaves it out.
+  auto body_in_rig = [&](int body) {
+    if (rig_body[body] >= 0) return rig_body[body];
+    if (is_below(model, root, body)) return 0;
+    why = "its path runs over '" + model.bodies[body].name + "', which the rig leaves out";
+    return -1;
+  };
+  ModelMuscle out;
+  out.tendon = tendon.name;
+  out.tendon_stiffness = tendon.stiffness;
+  out.tendon_damping = tendon.damping;
+  out.spring_length = tendon.spring_length;
+  for (const MjcfTendonElement& element : tendon.elements) {
+    const int body = body_in_rig(element.body);
+    if (body < 0) return std::nullopt;
+    const Body& B = rig.bodies[body];
+    ModelTendonPoint point;
+    if (element.kind == MjcfTendonElement::Kind::Site) {
+      point.site =
+          ModelTendonSite{element.name, B.name, B.X_WB.inverse() * element.X_W.translation()};
+    } else {
+      ModelTendonWrap wrap;
+      wrap.name = element.name;
+      wrap.body = B.name;
+      wrap.shape = element.kind == MjcfTendonElement::Kind::Sphere
+                       ? ModelTendonWrap::Shape::Sphere
+                       : ModelTendonWrap::Shape::Cylinder;
+      wrap.radius = element.radius;
+      wrap.half_length = element.half_length;
+      wrap.X_BG = B.X_WB.inverse() * element.X_W;
+      if (!element.side_site.empty()) {
+        const int side = body_in_rig(element.side_body);
+        if (side < 0) return std::nullopt;
+        const Body& S = rig.bodies[side];
+        wrap.side = ModelTendonSite{element.side_site, S.name, S.X_WB.inverse() * element.p_W_side};
+      }
+      point.wrap = std::move(wrap);
+    }
+    out.path.push_back(std::move(point));
+  }
+  out.time_constants = actuator.time_constants;
+  const std::array<double, 9>& gain = actuator.gain;  // range, force, scale, lmin, ..., fvmax
+  out.range = {gain[0], gain[1]};
+  out.scale = gain[3];
+  out.lmin = gain[4];
+  out.lmax = gain[5];
+  out.vmax = gain[6];
+  out.fpmax = gain[7];
+  out.fvmax = gain[8];
+  out.length_range = actuator.length_range;
+  return out;
+}
+
 // The muscle of actuator `actuator`, or nullopt with the reason in `why`.
 std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& actuator,
                                   const Rig& rig, const std::vector<int>& rig_body, int root,
@@ -312,6 +372,10 @@ std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& ac
   }
   muscle.max_force = *force * scale;
   muscle.strands.push_back(std::move(strand));
+  if (actuator.kind == "muscle") {
+    muscle.model = model_muscle(model, actuator, rig, rig_body, root, why);
+    if (!muscle.model) return std::nullopt;
+  }
   return muscle;
 }
 

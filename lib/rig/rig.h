@@ -7,6 +7,8 @@
 // joint's frame. X_WB is the pose of B in W; p_BL_B is point L measured from B's origin,
 // expressed in B.
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,10 +80,49 @@ struct MuscleLocator {
 // A muscle group (§4.3.4): one activation a ∈ [0, 1] drives it, with force magnitude F
 // (eq. 4.11). Each strand is an ordered locator path, origin first, insertion last; a group
 // of several strands shares its force equally between them.
+// A point of an MJCF tendon's path as the model defines it, in the rig's bodies: a site, or a
+// wrapping geom (a sphere or a cylinder) with its side site where it has one.
+struct ModelTendonSite {
+  std::string name;  // the model's site name
+  std::string body;  // the rig body it is fixed in (a body above the root: the root)
+  Eigen::Vector3d p_B = Eigen::Vector3d::Zero();
+};
+struct ModelTendonWrap {
+  enum class Shape { Sphere, Cylinder };
+  std::string name;  // the model's geom name
+  std::string body;
+  Shape shape = Shape::Cylinder;
+  double radius = 0;
+  double half_length = 0;  // a cylinder's; 0 for a sphere
+  Eigen::Isometry3d X_BG =
+      Eigen::Isometry3d::Identity();    // the geom's frame in B (z: a cylinder's axis)
+  std::optional<ModelTendonSite> side;  // its side site
+};
+struct ModelTendonPoint {
+  std::optional<ModelTendonSite> site;  // exactly one of the two
+  std::optional<ModelTendonWrap> wrap;
+};
+
+// A muscle as the MJCF model defines it (MuJoCo's <muscle> actuator on a spatial tendon), kept
+// by rig-import mjcf for the `native` muscle model: MuJoCo computes its path, length, moment arms,
+// activation dynamics and force (formats/rig.md, "Model muscles"). Its peak force is the
+// Muscle's max_force.
+struct ModelMuscle {
+  std::string tendon;  // the model's tendon name
+  std::vector<ModelTendonPoint> path;
+  double tendon_stiffness = 0, tendon_damping = 0, spring_length = 0;  // the tendon's own
+  std::array<double, 2> time_constants{0.01, 0.04};  // activation, deactivation, s
+  std::array<double, 2> range{0.75, 1.05};           // operating lengths, in optimal fibre lengths
+  double scale = 200;  // force = scale / acc0 where the force is not given
+  double lmin = 0.5, lmax = 1.6, vmax = 1.5, fpmax = 1.3, fvmax = 1.2;
+  std::array<double, 2> length_range{0, 0};  // the actuator's lengthrange, m
+};
+
 struct Muscle {
   std::string name;
   double max_force = 0;  // F, newtons
   std::vector<std::vector<MuscleLocator>> strands;
+  std::optional<ModelMuscle> model;  // from an MJCF muscle actuator (the native model's)
 };
 
 // The end of a chain (the .end file): a point on the last body of a finger.

@@ -8,7 +8,8 @@ namespace sinew {
 namespace {
 
 const EnumName<BaseReference> kBaseReferences[] = {{BaseReference::FirstFrame, "first-frame"},
-                                                   {BaseReference::RigRest, "rig-rest"}};
+                                                   {BaseReference::RigRest, "rig-rest"},
+                                                   {BaseReference::Fixed, "fixed"}};
 
 // X_WR of the first chain of `frame`: its root frame (identity when unknown) at its start.
 Eigen::Isometry3d root_pose(const MotionFrame& frame) {
@@ -23,7 +24,8 @@ Eigen::Isometry3d root_pose(const MotionFrame& frame) {
 
 std::vector<Eigen::Isometry3d> replay_base_poses(const Rig& rig, const Motion& motion,
                                                  BaseReference reference) {
-  if (rig.bodies.empty() || !rig.bodies.front().kinematic) return {};
+  if (rig.bodies.empty() || !rig.bodies.front().kinematic || reference == BaseReference::Fixed)
+    return {};
   return base_poses_from_motion(rig, motion, reference);
 }
 

@@ -21,6 +21,9 @@ enum class BaseReference {
   // joint angles, base joints included), whose first chain is the rig's end-effector chain.
   // The base goes where the capture has it.
   RigRest,
+  // None: the base stays at rest whatever the motion (a rig whose root is welded to the world in
+  // its model, as MyoHand's forearm: the capture's wrist is the rig's own joints then).
+  Fixed,
 };
 
 // The pose of the rig's root at every frame of `motion`, following the motion's first chain:
@@ -36,11 +39,11 @@ std::vector<Eigen::Isometry3d> base_poses_from_motion(
     const Rig& rig, const Motion& motion, BaseReference reference = BaseReference::FirstFrame);
 
 // Where a replay of `motion` holds the rig's root, frame by frame: base_poses_from_motion for a
-// kinematic root, none (at rest) for another.
+// kinematic root, none (at rest) for another or with BaseReference::Fixed.
 std::vector<Eigen::Isometry3d> replay_base_poses(const Rig& rig, const Motion& motion,
                                                  BaseReference reference);
 
-// "first-frame" or "rig-rest", as options spell them, and back (false for another name).
+// "first-frame", "rig-rest" or "fixed", as options spell them, and back (false for another name).
 std::string base_reference_name(BaseReference reference);
 bool parse_base_reference(const std::string& text, BaseReference& reference);
 std::vector<std::string> base_reference_names();  // every name, for an option's choices

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "lib/muscle/side_sites.h"
+#include "lib/muscle/muscle_actuation.h"
 
 namespace sinew {
 namespace {
@@ -78,7 +78,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
     throw Error("the base motion has " + std::to_string(options.base_poses.size()) +
                 " frames, the replay " + std::to_string(options.frames));
   }
-  const MusclePaths paths = model_muscle_paths(rig, options.model);
+  const std::unique_ptr<MuscleActuation> muscles = make_muscle_actuation(rig, options.model);
   const int body_count = static_cast<int>(rig.bodies.size());
   std::vector<int> tip_bodies;  // per end effector
   for (const EndEffector& end : rig.end_effectors) {
@@ -94,7 +94,6 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
   Replay out;
   out.frame_rate = world.options().frame_rate;
   std::vector<Eigen::Isometry3d> X_WB(body_count);
-  std::vector<PointForce> forces;
   Eigen::VectorXd a(static_cast<Eigen::Index>(rig.muscles.size()));
   Eigen::VectorXd tension;
   if (!options.base_poses.empty()) world.set_base_pose(options.base_poses[0]);
@@ -140,8 +139,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
       }
       if (step > 0 || base_moves) world.body_poses(X_WB);
       if (scales_vary) drive.tensions(a, t + step * dt, tension);
-      muscle_forces(paths, options.model, X_WB, tension, forces);
-      world.apply_forces(forces);
+      muscles->actuate(world, X_WB, a, tension);
       try {
         world.step();
       } catch (const Error& e) {  // the engine's own check (MuJoCo resets such a state)

@@ -28,7 +28,9 @@ void check_physics_steps(int frames, int substeps) {
 
 Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings& settings) {
   MuscleDrive drive(rig, settings.drive);
-  const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, settings.physics);
+  PhysicsOptions physics = settings.physics;
+  physics.model_muscles = settings.model == MuscleModel::Native;  // the engine's own muscles
+  const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, physics);
   if (settings.start_positions.size() > 0) world->set_joint_positions(settings.start_positions);
   ReplayOptions options;
   options.frames = settings.frames;

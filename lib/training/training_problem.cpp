@@ -92,6 +92,7 @@ TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vec
   if (clips_.empty()) throw Error("training needs at least one clip");
   if (workers < 1) throw Error("training needs at least one worker");
   options_.physics.frame_rate = clip_frame_rate(clips_, options.physics.frame_rate);
+  options_.physics.model_muscles = options_.muscle_model == MuscleModel::Native;
   for (const Motion& clip : clips_) {
     base_poses_.push_back(replay_base_poses(rig_, clip, options_.base));
     features_.push_back(controller_features(controller_, clip, rig_, base_poses_.back()));

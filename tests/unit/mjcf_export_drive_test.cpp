@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -10,7 +11,9 @@
 #include "formats/muscle_table.h"
 #include "lib/muscle/activation_source.h"
 #include "lib/physics/mjcf.h"
+#include "lib/physics/mujoco_import.h"
 #include "lib/physics/mujoco_model.h"
+#include "lib/rig/mjcf_rig.h"
 #include "lib/simulation/simulate.h"
 #include "tests/unit/forefinger_sample.h"
 
@@ -33,6 +36,12 @@ std::vector<Eigen::VectorXd> drive_in_mujoco(const std::string& xml, const Rig& 
     qpos.push_back(model->jnt_qposadr[mj_name2id(model.get(), mjOBJ_JOINT, name.c_str())]);
   }
   for (std::size_t m = 0; m < rig.muscles.size(); ++m) {
+    if (rig.muscles[m].model) {  // the model's own muscle: one actuator, named as the muscle
+      const int id = mj_name2id(model.get(), mjOBJ_ACTUATOR, rig.muscles[m].name.c_str());
+      REQUIRE(id >= 0);
+      actuator_muscle[static_cast<std::size_t>(id)] = static_cast<int>(m);
+      continue;
+    }
     for (std::size_t s = 0; s < rig.muscles[m].strands.size(); ++s) {
       const std::string name = mjcf_tendon_name(rig.muscles[m], s);
       const int id = mj_name2id(model.get(), mjOBJ_ACTUATOR, name.c_str());
@@ -73,6 +82,7 @@ std::pair<double, double> replay_and_drive(const Rig& rig, MuscleModel model,
   const Replay replay = simulate(rig, source, settings);
   MjcfOptions export_options;
   export_options.joint_wraps = model != MuscleModel::Straight;
+  export_options.model_muscles = model == MuscleModel::Native;
   const std::string xml = rig_to_mjcf(rig, export_options);
   const std::vector<Eigen::VectorXd> driven =
       drive_in_mujoco(xml, rig, replay, settings.physics.substeps);
@@ -121,4 +131,30 @@ TEST_CASE("the exported MJCF driven by activations in MuJoCo alone moves as simu
     CHECK(via_point_range > 20);
     CHECK(via_point < 50);
   }
+}
+
+TEST_CASE("the MJCF export of a rig with the model's own muscles moves in MuJoCo as native does") {
+  // tests/data/mjcf/finger.xml: two <muscle>s (FLEX1 over a wrapping cylinder with a side site,
+  // EXT1 over sites only), a general actuator and a motor, which the native model leaves out.
+  const std::string path = std::string(SINEW_SOURCE_DIR) + "/tests/data/mjcf/finger.xml";
+  const MjcfModel model = load_mjcf_model(path);
+  Rig rig = rig_from_mjcf(model, MjcfRigOptions{});
+  rig.muscles.erase(std::remove_if(rig.muscles.begin(), rig.muscles.end(),
+                                   [](const Muscle& m) { return !m.model; }),
+                    rig.muscles.end());
+  REQUIRE(rig.muscles.size() == 2);
+  const auto ranges = mjcf_length_ranges(path, {rig.muscles[0].name, rig.muscles[1].name});
+  for (std::size_t m = 0; m < 2; ++m) rig.muscles[m].model->length_range = ranges[m];
+  // The flexor's excitation up, then the extensor's: the activations lag, the force follows the
+  // muscles' lengths and speeds.
+  std::vector<std::pair<int, TimeCurve>> table;
+  for (int m = 0; m < 2; ++m) {
+    const bool flexor = rig.muscles[static_cast<std::size_t>(m)].name == "FLEX1";
+    table.push_back({m, TimeCurve({0, 0.1, 0.6, 0.7, 1.2},
+                                  flexor ? std::vector<double>{0, 0.4, 0.4, 0.05, 0.05}
+                                         : std::vector<double>{0, 0.05, 0.05, 0.5, 0.5})});
+  }
+  const auto [native, range] = replay_and_drive(rig, MuscleModel::Native, table, 1.2);
+  CHECK(range > 10);     // it moves
+  CHECK(native < 1e-9);  // and MuJoCo alone, on the export, moves it the same to rounding
 }

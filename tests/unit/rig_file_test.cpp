@@ -194,3 +194,151 @@ TEST_CASE(
       rig_error(replaced(text, "point=site IFtip", "point=site")).find("'site' is not end-file") !=
       std::string::npos);
 }
+
+namespace {
+
+// The box finger with its flexor kept as a model muscle: two sites, a cylinder wrap with a
+// side site, and a sphere wrap without.
+Rig rig_with_model_muscle() {
+  Rig rig = test::box_finger();
+  ModelMuscle model;
+  model.tendon = "flexor_tendon";
+  model.tendon_stiffness = 0.5;
+  model.tendon_damping = 0.1;
+  model.spring_length = -1;
+  model.time_constants = {0.01, 0.04};
+  model.range = {0.75, 1.05};
+  model.scale = 200;
+  model.lmin = 0.5;
+  model.lmax = 1.6;
+  model.vmax = 1.5;
+  model.fpmax = 1.3;
+  model.fvmax = 1.2;
+  model.length_range = {0.1 / 3, 0.081234567890123};
+  auto site = [](const std::string& name, const std::string& body, Eigen::Vector3d p) {
+    ModelTendonPoint point;
+    point.site = ModelTendonSite{name, body, p};
+    return point;
+  };
+  ModelTendonWrap cylinder;
+  cylinder.name = "mcp_wrap";
+  cylinder.body = "Proximal";
+  cylinder.shape = ModelTendonWrap::Shape::Cylinder;
+  cylinder.radius = 0.0055;
+  cylinder.half_length = 0.01;
+  cylinder.X_BG.linear() =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
+  cylinder.X_BG.translation() = Eigen::Vector3d(0.0191, -0.003, 1.0 / 7);
+  cylinder.side = ModelTendonSite{"mcp_side", "Base", Eigen::Vector3d(0.001, -0.02, 0.1 / 3)};
+  ModelTendonWrap sphere;
+  sphere.name = "pip_condyle";
+  sphere.body = "Middle";
+  sphere.shape = ModelTendonWrap::Shape::Sphere;
+  sphere.radius = 0.004;
+  sphere.X_BG.translation() = Eigen::Vector3d(0.02, -0.001, 0);
+  ModelTendonPoint cylinder_point, sphere_point;
+  cylinder_point.wrap = cylinder;
+  sphere_point.wrap = sphere;
+  model.path = {site("flexor_origin", "Base", Eigen::Vector3d(0.01, -0.006, 0)), cylinder_point,
+                site("flexor_via", "Proximal", Eigen::Vector3d(-0.01, -0.0061, 0.0001)),
+                sphere_point, site("flexor_insertion", "Distal", Eigen::Vector3d(0, -0.005, 0))};
+  rig.muscles[0].model = model;
+  return rig;
+}
+
+}  // namespace
+
+TEST_CASE("a model muscle round-trips exactly at the end of its <muscle>") {
+  const Rig rig = rig_with_model_muscle();
+  const std::string text = format_rig(rig);
+  CHECK(text.find("</strand>\n<model>\ntendon=flexor_tendon\n") != std::string::npos);
+  CHECK(text.find("</model>\n</muscle>") != std::string::npos);
+  const Rig again = parse_rig("model.rig", text);
+  CHECK(format_rig(again) == text);
+  REQUIRE(again.muscles.size() == 2);
+  CHECK_FALSE(again.muscles[1].model);
+  REQUIRE(again.muscles[0].model);
+  const ModelMuscle& a = *again.muscles[0].model;
+  const ModelMuscle& b = *rig.muscles[0].model;
+  CHECK(again.muscles[0].max_force == rig.muscles[0].max_force);
+  CHECK(a.tendon == b.tendon);
+  CHECK(a.tendon_stiffness == b.tendon_stiffness);
+  CHECK(a.tendon_damping == b.tendon_damping);
+  CHECK(a.spring_length == b.spring_length);
+  CHECK(a.time_constants == b.time_constants);
+  CHECK(a.range == b.range);
+  CHECK(a.scale == b.scale);
+  CHECK(a.lmin == b.lmin);
+  CHECK(a.lmax == b.lmax);
+  CHECK(a.vmax == b.vmax);
+  CHECK(a.fpmax == b.fpmax);
+  CHECK(a.fvmax == b.fvmax);
+  CHECK(a.length_range == b.length_range);
+  REQUIRE(a.path.size() == b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    REQUIRE(a.path[i].site.has_value() == b.path[i].site.has_value());
+    REQUIRE(a.path[i].wrap.has_value() == b.path[i].wrap.has_value());
+    if (b.path[i].site) {
+      CHECK(a.path[i].site->name == b.path[i].site->name);
+      CHECK(a.path[i].site->body == b.path[i].site->body);
+      CHECK(a.path[i].site->p_B == b.path[i].site->p_B);
+    } else {
+      const ModelTendonWrap& wa = *a.path[i].wrap;
+      const ModelTendonWrap& wb = *b.path[i].wrap;
+      CHECK(wa.name == wb.name);
+      CHECK(wa.body == wb.body);
+      CHECK(wa.shape == wb.shape);
+      CHECK(wa.radius == wb.radius);
+      CHECK(wa.half_length == wb.half_length);
+      CHECK(wa.X_BG.matrix() == wb.X_BG.matrix());
+      REQUIRE(wa.side.has_value() == wb.side.has_value());
+      if (wb.side) {
+        CHECK(wa.side->name == wb.side->name);
+        CHECK(wa.side->body == wb.side->body);
+        CHECK(wa.side->p_B == wb.side->p_B);
+      }
+    }
+  }
+  CHECK(a.path[1].wrap->side);
+  CHECK_FALSE(a.path[3].wrap->side);
+  CHECK(a.path[3].wrap->shape == ModelTendonWrap::Shape::Sphere);
+  // Without the model, the text is the box finger's as before.
+  CHECK(format_rig(test::box_finger()) ==
+        text.substr(0, text.find("<model>")) + text.substr(text.find("</model>\n") + 9));
+}
+
+TEST_CASE("a bad <model> is an error at its line") {
+  const std::string text = format_rig(rig_with_model_muscle());
+  CHECK(rig_error(replaced(text, "sidebody=Base", "sidebody=Nail")) ==
+        "t.rig:" + std::to_string(line_of(text, "sidebody=Base")) + ": unknown body 'Nail'");
+  // The origin site taken out: the path starts with the cylinder.
+  const std::string origin = text.substr(text.find("<site>\nname=flexor_origin"));
+  const std::string wrap_first = replaced(text, origin.substr(0, origin.find("</site>\n") + 8), "");
+  CHECK(rig_error(wrap_first) ==
+        "t.rig:" + std::to_string(line_of(wrap_first, "<wrap>\nname=mcp_wrap")) +
+            ": a <model>'s path must start with a <site>, not a <wrap> (MuJoCo's spatial tendon "
+            "starts and ends at a site)");
+  CHECK(rig_error(replaced(text, "radius=0.0055", "radius=0")) ==
+        "t.rig:" + std::to_string(line_of(text, "radius=0.0055")) + ": radius must be positive");
+  // And a few more of the rules.
+  const std::string via = text.substr(text.find("<site>\nname=flexor_via"));
+  const std::string two_wraps = replaced(text, via.substr(0, via.find("</site>\n") + 8), "");
+  CHECK(rig_error(two_wraps) ==
+        "t.rig:" + std::to_string(line_of(two_wraps, "<wrap>\nname=pip_condyle")) +
+            ": a <wrap> must lie between two <site>s, not after a <wrap>");
+  const std::string insertion = text.substr(text.find("<site>\nname=flexor_insertion"));
+  const std::string wrap_last =
+      replaced(text, insertion.substr(0, insertion.find("</site>\n") + 8), "");
+  CHECK(rig_error(wrap_last).find(": a <model>'s path must end with a <site>") !=
+        std::string::npos);
+  CHECK(rig_error(replaced(text, "halflength=0.01", "halflength=0"))
+            .find("halflength: a cylinder's must be positive") != std::string::npos);
+  CHECK(rig_error(replaced(text, "shape=sphere", "shape=box"))
+            .find("shape: 'box' is not sphere or cylinder") != std::string::npos);
+  CHECK(rig_error(replaced(text, "timeconst=0.01 0.04", "timeconst=0 0.04"))
+            .find("timeconst: both time constants must be positive") != std::string::npos);
+  CHECK(rig_error(replaced(text, "range=0.75 1.05", "range=1.05 0.75"))
+            .find("range: the first must be below the second") != std::string::npos);
+  CHECK(rig_error(replaced(text, "vmax=1.5", "vmax=-1.5")).find("vmax must not be negative") !=
+        std::string::npos);
+}

@@ -137,15 +137,20 @@ CLI::Option* add_frame_rate(CLI::App& app, std::optional<double>& rate) {
 }
 
 CLI::Option* add_muscle_model(CLI::App& app, MuscleModel& model) {
-  return add_choice(
-      app, "--muscle-model", model, muscle_model_names(),
-      [](const std::string& text, MuscleModel& value) { value = *parse_muscle_model(text); },
-      "muscle force model: via-point (tension along the path, equal and opposite, each tendon held "
-      "at its rest moment "
-      "arm where it crosses a joint), straight (the same with straight segments only), wrapped "
-      "(wrapped over the joints as MuJoCo wraps rig-import's MJCF export: no pulley on a bend's "
-      "concave side) or thesis (eq. 4.12)",
-      muscle_model_name(model));
+  // The choices are in the text: CLI11 would print them after the type as one long word.
+  return app
+      .add_option_function<std::string>(
+          "--muscle-model",
+          [&model](const std::string& text) { model = *parse_muscle_model(text); },
+          "muscle force model: via-point (tension along the path, equal and opposite, each tendon "
+          "held at its rest moment arm where it crosses a joint), straight (the same with straight "
+          "segments only), wrapped (wrapped over the joints as MuJoCo wraps rig-import's MJCF "
+          "export: no pulley on a bend's concave side), thesis (eq. 4.12) or native (an MJCF "
+          "rig's own muscles, computed by MuJoCo: activation dynamics, force-length-velocity, the "
+          "model's tendons; driven by excitations)")
+      ->check(CLI::IsMember(muscle_model_names()).description(""))
+      ->type_name("MODEL")
+      ->default_str(muscle_model_name(model));
 }
 
 CLI::Option* add_muscle_force(CLI::App& app, std::vector<MuscleValue>& forces) {
@@ -171,7 +176,8 @@ void add_base_and_start(CLI::App& app, BaseReference& base, StartPose& start) {
       "follows the "
       "capture's changes: a capture of another skeleton) or rig-rest (the capture is this rig's "
       "own, mocap-to-vectors "
-      "--rig: the base goes where the capture has it)",
+      "--rig: the base goes where the capture has it) or fixed (it stays at rest: a root welded to "
+      "the world, the capture's wrist the rig's own joints)",
       base_reference_name(base));
   add_choice(
       app, "--start", start, start_pose_names(),

@@ -45,6 +45,7 @@ struct Args {
   std::string inertia = "mesh";
   std::string wrap_pose = "mid";
   std::string mjcf_tendons = "wrapped";
+  std::optional<double> mjcf_frame_rate;  // rig-import mjcf --frame-rate
   std::vector<std::string> end_effectors;
   CLI::App* thesis_command = nullptr;
   CLI::App* skeleton_command = nullptr;
@@ -94,15 +95,17 @@ CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s, sinew::FileRoles& f
   return force;
 }
 
+const char* const kMjcfOutHelp =
+    "also the rig as a MuJoCo model of its own (checked by loading it in MuJoCo): its muscles as "
+    "actuators (sinew's, one per strand, ctrl: the activation, the joint wraps as wrapping "
+    "cylinders; an MJCF import's own <muscle>s over the model's tendons, sites and wrapping geoms, "
+    "ctrl: the excitation), the armature, damping, springs and near-hard limits simulate uses, a "
+    "time step of 1 / (frame rate x substeps) (formats/rig.md, \"MJCF export\")";
+
 // The MuJoCo export and the muscle placement the thesis and skeleton ways in share.
 void add_build_options(CLI::App& app, Args& args, std::string& mjcf_out,
                        sinew::RigBuildOptions& options) {
-  args.files.output(app.add_option(
-      "--mjcf-out", mjcf_out,
-      "also the rig as a MuJoCo model of its own (checked by loading it in MuJoCo): one actuator "
-      "per muscle strand (ctrl: the activation), the armature, damping, springs and near-hard "
-      "limits simulate uses, the joint wraps as wrapping cylinders (formats/rig.md, \"MJCF "
-      "export\")"));
+  args.files.output(app.add_option("--mjcf-out", mjcf_out, kMjcfOutHelp));
   app.add_option("--mjcf-tendons", args.mjcf_tendons,
                  "with --mjcf-out: 'wrapped' (the via-point model's joint wraps) or 'straight' "
                  "(simulate --model straight's tendons, which MuJoCo then reproduces exactly)")
@@ -207,6 +210,9 @@ void Configure(CLI::App& app, Args& args) {
                    : "";
       });
   files.output(sinew::add_report(*mjcf, args.mjcf.report));
+  files.output(mjcf->add_option("--mjcf-out", args.mjcf.mjcf_out, kMjcfOutHelp));
+  sinew::add_frame_rate(*mjcf, args.mjcf_frame_rate);
+  sinew::add_substeps(*mjcf, args.mjcf.mjcf_physics.substeps);
   files
       .input(mjcf->add_option(
           "--tendon-check", args.mjcf.tendon_check,
@@ -300,6 +306,7 @@ sinew::MjcfImportRequest mjcf_request(const Args& args) {
   o.inertia = args.inertia == "model" ? sinew::MjcfRigOptions::Inertia::Model
                                       : sinew::MjcfRigOptions::Inertia::Mesh;
   o.hull.max_vertices = args.max_vertices.value_or(0);
+  if (args.mjcf_frame_rate) r.mjcf_physics.frame_rate = *args.mjcf_frame_rate;
   o.stiffness = s.stiffness;
   o.force = sinew::every_muscle(s.forces);
   for (const std::string& end : args.end_effectors) {

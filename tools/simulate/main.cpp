@@ -74,6 +74,10 @@ void Configure(CLI::App& app, Args& args) {
   files.output(app.add_option("--activations-out", r.activations_out,
                               "also the activations per frame (.sto)"));
   files.output(sinew::add_plot(app, r.plot));
+  files.output(app.add_option(
+      "--coordinates-out", r.coordinates_out,
+      "also the replay's joint coordinates per frame (.mot, radians; columns JOINT_AXIS, or JOINT "
+      "for a joint of one axis: an MJCF rig's are the model's joint names)"));
   files.output(app.add_option("--tip-path", r.tip_path,
                               "also every end effector's position per frame (.csv)"));
   app.add_option(
