@@ -18,16 +18,16 @@
 
 #include "app/simulate.h"
 #include "formats/mot.h"
-#include "lib/control/inverse_kinematics.h"
-#include "lib/simulation/base_motion.h"
 #include "formats/rig_file.h"
 #include "formats/text_file.h"
 #include "formats/vec.h"
+#include "lib/control/inverse_kinematics.h"
 #include "lib/motion/rig_motion.h"
 #include "lib/physics/mjcf.h"
 #include "lib/physics/mujoco_import.h"
 #include "lib/physics/mujoco_model.h"
 #include "lib/rig/mjcf_rig.h"
+#include "lib/simulation/base_motion.h"
 #include "lib/simulation/replay.h"
 #include "training_timing.h"
 
@@ -115,11 +115,12 @@ struct Tracked {
   double seconds, fit, clip;
 };
 Tracked track(const Rig& rig, const std::string& clip,
-                                const std::vector<std::vector<std::string>>& chains,
-                                BaseReference base) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "sinew-bench-native";
+              const std::vector<std::vector<std::string>>& chains, BaseReference base) {
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "sinew-bench-native";
   std::filesystem::create_directories(folder);
-  const std::string rig_path = (folder / "rig.rig").string(), vec_path = (folder / "clip.vec").string();
+  const std::string rig_path = (folder / "rig.rig").string(),
+                    vec_path = (folder / "clip.vec").string();
   write_file_atomically(rig_path, format_rig(rig));
   MocapOptions options;
   options.chains = chains;
@@ -141,15 +142,17 @@ Tracked track(const Rig& rig, const std::string& clip,
     }));
   }
   std::filesystem::remove_all(folder);
-  return {bench::median(times), bench::median(fits), (motion.frames.size() - 1) * *motion.frame_time};
+  return {bench::median(times), bench::median(fits),
+          (motion.frames.size() - 1) * *motion.frame_time};
 }
 
 }  // namespace
 
 int main() {
   const char* env = std::getenv("SINEW_DATA");
-  const std::string data =
-      env ? env : std::string(std::getenv("HOME") ? std::getenv("HOME") : "") + "/.cache/sinew/myosuite-2.12.2";
+  const std::string data = env ? env
+                               : std::string(std::getenv("HOME") ? std::getenv("HOME") : "") +
+                                     "/.cache/sinew/myosuite-2.12.2";
   const std::string model = data + "/myo_sim/hand/myohand.xml", clip = data + "/mot/phone_lift.mot";
   if (!std::filesystem::exists(model) || !std::filesystem::exists(clip)) {
     std::printf("skipped: no MyoHand data in %s (make realdata)\n", data.c_str());
@@ -158,11 +161,13 @@ int main() {
   const Rigs rigs = myohand_rigs(model);
   PhysicsOptions physics;
   physics.frame_rate = kFrameRate;
-  std::printf("MyoHand's own muscles (--muscle-model native), %g s at %g frames/s x %d steps, one "
-              "thread, median of %d:\n",
-              (kFrames - 1) / kFrameRate, kFrameRate, physics.substeps, kRepetitions);
-  for (const auto& [name, rig] : {std::pair<const char*, const Rig&>{"whole hand, wrist driven", rigs.hand},
-                                  std::pair<const char*, const Rig&>{"index finger", rigs.index}}) {
+  std::printf(
+      "MyoHand's own muscles (--muscle-model native), %g s at %g frames/s x %d steps, one "
+      "thread, median of %d:\n",
+      (kFrames - 1) / kFrameRate, kFrameRate, physics.substeps, kRepetitions);
+  for (const auto& [name, rig] :
+       {std::pair<const char*, const Rig&>{"whole hand, wrist driven", rigs.hand},
+        std::pair<const char*, const Rig&>{"index finger", rigs.index}}) {
     const auto [sinew_s, mujoco_s] = replay_against_mujoco(rig, physics);
     std::printf("  %-26s %2zu muscles: simulate %.3f s, MuJoCo alone %.3f s: %.3fx\n", name,
                 rig.muscles.size(), sinew_s, mujoco_s, sinew_s / mujoco_s);
@@ -175,11 +180,13 @@ int main() {
       {"trapezium", "cmc", "mp_flexion", "ip_flexion"}};
   const Tracked index = track(rigs.index, clip, {hand_chains.front()}, BaseReference::RigRest);
   const Tracked hand = track(rigs.hand, clip, hand_chains, BaseReference::Fixed);
-  std::printf("simulate --track on phone_lift (%.2f s): all of it (x real time); the capture's "
-              "fit onto the rig; the rest, the tracked replay and its outputs (x real time):\n",
-              index.clip);
-  for (const auto& [name, t] : {std::pair<const char*, Tracked>{"index finger", index},
-                                std::pair<const char*, Tracked>{"whole hand, wrist driven", hand}}) {
+  std::printf(
+      "simulate --track on phone_lift (%.2f s): all of it (x real time); the capture's "
+      "fit onto the rig; the rest, the tracked replay and its outputs (x real time):\n",
+      index.clip);
+  for (const auto& [name, t] :
+       {std::pair<const char*, Tracked>{"index finger", index},
+        std::pair<const char*, Tracked>{"whole hand, wrist driven", hand}}) {
     std::printf("  %-26s %.3f s (%.0fx), fit %.3f s, the rest %.3f s (%.0fx)\n", name, t.seconds,
                 t.clip / t.seconds, t.fit, t.seconds - t.fit, t.clip / (t.seconds - t.fit));
   }

@@ -82,7 +82,12 @@ CoordinateColumns match_coordinate_columns(const Rig& rig,
   return result;
 }
 
-std::string coordinate_column(const Joint& joint, const JointAxis& axis) {
+std::string coordinate_column(const std::vector<Joint>& joints, const Joint& joint,
+                              const JointAxis& axis) {
+  const int a = static_cast<int>(&axis - joint.axes.data());
+  if (model_joint_axis(joints, axis.name) ==
+      std::pair<int, int>{static_cast<int>(&joint - joints.data()), a})
+    return axis.name;  // the model's joint name (match_columns reads it back)
   const std::string end = "_" + axis.name;
   const bool named_by_axis =
       joint.name.size() > end.size() &&
@@ -96,7 +101,7 @@ CoordinateTable coordinate_table(const Rig& rig, const std::vector<double>& time
   CoordinateTable table;
   for (const Joint& joint : rig.joints) {  // joint_coordinates' order: joints, then their axes
     for (const JointAxis& axis : joint.axes)
-      table.columns.push_back(coordinate_column(joint, axis));
+      table.columns.push_back(coordinate_column(rig.joints, joint, axis));
   }
   table.times = times;
   for (const Eigen::VectorXd& q : positions) table.rows.emplace_back(q.data(), q.data() + q.size());

@@ -39,10 +39,12 @@ struct CoordinateColumns {
 };
 CoordinateColumns match_coordinate_columns(const Rig& rig, const std::vector<std::string>& columns);
 
-// The column name of a joint's axis as match_coordinate_columns reads it: "<joint>" for a
-// one-axis joint named as its axis or ending in "_<axis>" (an MJCF import's "pm2_flexion"), else
-// "<joint>_<axis>" (for an MJCF import, the MuJoCo joint's name where the axes share a prefix).
-std::string coordinate_column(const Joint& joint, const JointAxis& axis);
+// The column name of `axis` of `joint` (one of `joints`) as match_coordinate_columns reads it:
+// "<axis>" for an axis named after the model's joint (see above), "<joint>" for a one-axis joint
+// named as its axis or ending in "_<axis>" (an MJCF import's "pm2_flexion"), else
+// "<joint>_<axis>" (for an MJCF import, the model's joint name where the axes share a prefix).
+std::string coordinate_column(const std::vector<Joint>& joints, const Joint& joint,
+                              const JointAxis& axis);
 
 // The rig's joint coordinates over time (one per joint_coordinates entry and time) as a table of
 // coordinate_column names, in radians (metres for translations).

@@ -75,7 +75,8 @@ void write_joint_axes(std::string& xml, const std::string& indent, const Body& b
     xml += " stiffness=" + quoted(number(axis.stiffness)) +
            " springref=" + quoted(number(axis.spring_rest)) +
            " damping=" + quoted(number(axis.damping)) +
-           " armature=" + quoted(number(physics.armature)) + limit_softness(physics) + "/>\n";
+           " armature=" + quoted(number(physics.armature)) +
+           (physics.constraints == Constraints::Sinew ? limit_softness(physics) : "") + "/>\n";
   }
 }
 
@@ -257,7 +258,7 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
   xml += "  <option gravity=" + quoted(vector_text(gravity)) +
          " timestep=" + quoted(number(physics.time_step())) + " integrator=" +
          quoted(physics.integrator == Integrator::Implicit ? "implicit" : "Euler") +
-         " solver=\"PGS\">\n";
+         (physics.constraints == Constraints::Sinew ? " solver=\"PGS\"" : "") + ">\n";
   if (!physics.collisions) xml += "    <flag contact=\"disable\"/>\n";
   xml += "  </option>\n";
   const bool sinew_paths = options.muscle_paths && !options.model_muscles;

@@ -1,6 +1,24 @@
 #include "lib/physics/physics_world.h"
 
+#include "lib/core/enum_names.h"
+
 namespace sinew {
+namespace {
+
+const EnumName<Constraints> kConstraints[] = {{Constraints::Sinew, "sinew"},
+                                              {Constraints::MuJoCo, "mujoco"}};
+
+}  // namespace
+
+std::string constraints_name(Constraints constraints) {
+  return enum_name(kConstraints, constraints);
+}
+
+bool parse_constraints(const std::string& text, Constraints& constraints) {
+  return parse_enum_name(kConstraints, text, constraints);
+}
+
+std::vector<std::string> constraints_names() { return enum_names(kConstraints); }
 
 void check_physics_options(const PhysicsOptions& options) {
   if (!(options.frame_rate > 0)) throw Error("the frame rate must be positive");

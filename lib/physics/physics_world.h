@@ -25,6 +25,21 @@ enum class Integrator {
   Implicit,  // implicit in velocity (damping and velocity-dependent forces)
 };
 
+// How the engine holds joint limits (and any other constraint).
+enum class Constraints {
+  // sinew's: near-hard limits (lib/physics/mjcf.h, kLimitSoftness) solved by projected
+  // Gauss-Seidel, so that a light phalanx pulled by a tendon stays within its limits.
+  Sinew,
+  // MuJoCo's own defaults, as a model that sets none has them (MyoHand): Newton's solver, soft
+  // limits (solref 0.02 1, solimp 0.9 0.95 0.001).
+  MuJoCo,
+};
+
+// "sinew" or "mujoco", as options spell them, and back (false for another name).
+std::string constraints_name(Constraints constraints);
+bool parse_constraints(const std::string& text, Constraints& constraints);
+std::vector<std::string> constraints_names();  // every name, for an option's choices
+
 // The defaults are tuned on the forefinger sample (README.md, simulate):
 // 8 steps of 4.2 ms per frame of a 30 fps clip hold the joint limits within 1° under full
 // muscle force at over 2000 times real time.
@@ -46,6 +61,7 @@ struct PhysicsOptions {
   // model, where the engine computes their paths, activation dynamics and forces, and the
   // muscles are driven by excitations (set_excitations). Off: the world has no actuators.
   bool model_muscles = false;
+  Constraints constraints = Constraints::Sinew;
 
   double time_step() const { return 1.0 / (frame_rate * substeps); }  // s
 };

@@ -230,7 +230,10 @@ Joint make_joint(const MjcfModel& model, const std::vector<int>& mjcf_joints,
     axis.name = names.size() == 1 ? axis_after_underscore(mjcf.name)
                 : !prefix.empty() ? mjcf.name.substr(prefix.size() + 1)
                                   : mjcf.name;
-    if (axis.kind == JointAxis::Kind::Rotation) {
+    if (options.model_joint_dynamics) {
+      axis.stiffness = mjcf.stiffness;
+      axis.damping = mjcf.damping;
+    } else if (axis.kind == JointAxis::Kind::Rotation) {
       axis.stiffness = options.stiffness ? *options.stiffness : finger_stiffness(place);
       axis.damping = options.damping;
     }

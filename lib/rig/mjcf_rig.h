@@ -80,7 +80,10 @@ struct MjcfRigOptions {
   // (finger_stiffness()).
   std::optional<double> stiffness;
   double damping = RigBuildOptions().damping;  // N·m·s/rad, of every rotation axis
-  std::vector<JointSetting> joint_settings;    // overrides, applied in order
+  // Every axis's damping and spring stiffness the model's own (its <joint damping, stiffness>)
+  // in place of `stiffness` and `damping` above: MyoHand as shipped.
+  bool model_joint_dynamics = false;
+  std::vector<JointSetting> joint_settings;  // overrides, applied in order
   // Each muscle's F: its own given (`forces`, newtons), else `force` for every muscle, else
   // the actuator's own; then times `force_scale` and its own factor in `force_scales`.
   std::vector<MuscleForce> forces;

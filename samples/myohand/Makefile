@@ -60,8 +60,11 @@ TRAIN_OPTIONS ?= --teacher --teacher-rounds 6 --teacher-rollouts 8 --teacher-noi
   --inputs coordinates --network-outputs accelerations --relative-window --velocity-feedback --spacing 1 --lead 1 \
   --hidden 0 --input-scaling none --threshold-genes --init-sigma 0.05 --seed 1
 GENERATIONS ?= 32
+# The muscle model of every training and replay: via-point (sinew's, the default) or native
+# (MyoHand's own muscles, computed by MuJoCo; README.md here, "MyoHand's own muscles").
+MUSCLE_MODEL ?= via-point
 THREADS ?= 1
-BASE := --base rig-rest
+BASE := --base rig-rest --muscle-model $(MUSCLE_MODEL)
 
 .PHONY: all hand rigs networks track training-inputs summary clean
 .DELETE_ON_ERROR:

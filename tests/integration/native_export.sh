@@ -5,7 +5,8 @@
 # muscles pull on moving bones), a MyoDM clip tracked by computed muscle control on the model's
 # muscles; the excitation table simulate writes then drives the rig's MJCF export in MuJoCo
 # alone (tests/tools/drive_mjcf.cpp, no sinew in the loop) to simulate's joint angles within
-# 0.01° at every joint and frame. Also the index finger's own rig tracked on the same clip, its
+# 0.01° at every joint and frame; likewise MyoHand as shipped, through the unmodified
+# myohand.xml (below). Also the index finger's own rig tracked on the same clip, its
 # fingertip within 6 mm of the capture (measured 2.9 mm; the via-point model's 0.7 mm).
 #   tests/integration/native_export.sh BIN ROOT
 set -eu
@@ -33,6 +34,28 @@ echo "native-export: the whole hand's export driven in MuJoCo alone by simulate'
 cat drive.txt
 moved=$(awk '$1 == "moved" { print $2 }' drive.txt)
 awk -v a="$moved" 'BEGIN { exit !(a > 5) }' || { echo "native-export: the hand moved only $moved degrees" >&2; exit 1; }
+
+# MyoHand exactly as shipped: the model's own masses and inertias (--inertia model), its joints'
+# damping and springs (--joint-dynamics model), its armature (1e-4), MuJoCo's default solver and
+# soft limits (--constraints mujoco), its time step (0.002 s: 50 frames/s x 10). The table drives
+# the unmodified myohand.xml in MuJoCo alone to sinew's joint angles, its skin capsules'
+# contacts turned off (the rig has no skin: with them the fingers touch on this clip).
+"$bin/rig-import" mjcf "$model" -o shipped.rig --root ulna --end-effector $tips --inertia model \
+    --joint-dynamics model
+"$bin/simulate" shipped.rig --track --motion hand.vec --base fixed --muscle-model native --substeps 10 \
+    --armature 1e-4 --constraints mujoco -q -o shipped.vec --activations-out shipped.sto \
+    --coordinates-out shipped.mot 2> /dev/null
+echo "native-export: the unmodified myohand.xml driven in MuJoCo alone by simulate's excitations (no contacts):"
+"$bin/drive-mjcf" "$model" shipped.sto shipped.mot --no-contacts --tolerance 0.01 > shipped.txt ||
+    { cat shipped.txt; exit 1; }
+cat shipped.txt
+moved=$(awk '$1 == "moved" { print $2 }' shipped.txt)
+awk -v a="$moved" 'BEGIN { exit !(a > 5) }' || { echo "native-export: MyoHand moved only $moved degrees" >&2; exit 1; }
+echo "native-export: the same with the model's skin contacts on (a number, not a check):"
+"$bin/drive-mjcf" "$model" shipped.sto shipped.mot | tail -3 || true
+# The same table in another MuJoCo (pip's newest `mujoco`, where the python3 on PATH has it):
+# a number for the notes (tests/integration/native_in_python.py; prints that it skipped without).
+python3 "$root/tests/integration/native_in_python.py" "$model" shipped.sto shipped.mot --no-contacts || true
 
 "$bin/rig-import" mjcf "$model" -o index.rig --fingers distph2 --end-effector distph2 --max-vertices 64
 "$bin/mocap-to-vectors" "$mot/phone_lift.mot" --rig index.rig --chain secondmc,mcp2,pm2_flexion,md2_flexion \

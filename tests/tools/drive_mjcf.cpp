@@ -2,6 +2,7 @@
 // sinew in the loop, by an excitation table, and compares its joints with a replay's:
 //
 //   drive-mjcf MODEL.xml EXCITATIONS.sto COORDINATES.mot [--rig RIG] [--tolerance DEGREES]
+//              [--no-contacts]
 //
 // The model is loaded as MuJoCo loads any file (mj_loadXML). Each actuator takes its ctrl from
 // the table's column of its name (or NAME.activation), held over a frame (a row): the model's
@@ -11,7 +12,9 @@
 // (match_coordinate_columns) turned into its MJCF export's joint names (JOINT.AXIS). Prints the
 // worst difference per joint and over all (degrees, or mm for a slide), and how far the joints
 // moved from their start (at most: a run that moves nothing proves nothing); exits 1 past the
-// tolerance (default 0.01), 2 on bad input.
+// tolerance (default 0.01), 2 on bad input. --no-contacts turns the model's contacts off
+// (mjDSBL_CONTACT) where the replay it is compared with has none; the most contacts at once are
+// printed.
 
 #include <mujoco/mujoco.h>
 
@@ -34,10 +37,13 @@ int run(int argc, char** argv) {
   std::vector<std::string> positional;
   std::string rig_path;
   double tolerance = 0.01;
+  bool no_contacts = false;
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];
     if (word == "--rig" && i + 1 < argc) {
       rig_path = argv[++i];
+    } else if (word == "--no-contacts") {
+      no_contacts = true;
     } else if (word == "--tolerance" && i + 1 < argc) {
       tolerance = std::stod(argv[++i]);
     } else {
@@ -52,6 +58,7 @@ int run(int argc, char** argv) {
   char error[1000] = "";
   mjModel* m = mj_loadXML(positional[0].c_str(), nullptr, error, sizeof error);
   if (!m) throw sinew::Error({positional[0], 0}, std::string("MuJoCo: ") + error);
+  if (no_contacts) m->opt.disableflags |= mjDSBL_CONTACT;
   mjData* d = mj_makeData(m);
   const sinew::CoordinateTable excitations = sinew::read_mot_file(positional[1]).table;
   const sinew::CoordinateTable coordinates = sinew::read_mot_file(positional[2]).table;
@@ -103,11 +110,15 @@ int run(int argc, char** argv) {
     d->qpos[m->jnt_qposadr[joint[c]]] = coordinates.rows[0][c];
   std::vector<double> worst(joint.size(), 0);
   double moved = 0;  // the farthest any joint went from its start, degrees (mm)
+  int contacts = 0;  // the most at once
   for (std::size_t f = 0; f + 1 < excitations.rows.size(); ++f) {
     for (int u = 0; u < m->nu; ++u)
       d->ctrl[u] =
           excitations.rows[f][static_cast<std::size_t>(column[static_cast<std::size_t>(u)])];
-    for (int step = 0; step < substeps; ++step) mj_step(m, d);
+    for (int step = 0; step < substeps; ++step) {
+      mj_step(m, d);
+      contacts = std::max(contacts, d->ncon);
+    }
     for (std::size_t c = 0; c < joint.size(); ++c) {
       const double scale = m->jnt_type[joint[c]] == mjJNT_SLIDE ? 1000 : kDegrees;
       const double difference =
@@ -122,8 +133,8 @@ int run(int argc, char** argv) {
     std::printf("%s\t%.3g\n", joint_names[c].c_str(), worst[c]);
     overall = std::max(overall, worst[c]);
   }
-  std::printf("worst\t%.3g\t(%zu frames of %d steps)\nmoved\t%.3g\n", overall,
-              excitations.rows.size() - 1, substeps, moved);
+  std::printf("worst\t%.3g\t(%zu frames of %d steps)\nmoved\t%.3g\ncontacts\t%d\n", overall,
+              excitations.rows.size() - 1, substeps, moved, contacts);
   mj_deleteData(d);
   mj_deleteModel(m);
   return overall <= tolerance ? 0 : 1;

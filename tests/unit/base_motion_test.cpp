@@ -81,3 +81,15 @@ TEST_CASE("a capture of the rig itself places the base where the capture has it"
   CHECK(base_reference_name(BaseReference::FirstFrame) == "first-frame");
   CHECK_FALSE(parse_base_reference("absolute", parsed));
 }
+
+TEST_CASE("a fixed base stays at rest whatever the motion") {
+  const Rig rig = test::box_finger();
+  Motion motion;
+  motion.frames = {frame_at({0, 0, 0}, Eigen::Matrix3d::Identity()),
+                   frame_at({0, 0, 1}, Eigen::Matrix3d::Identity())};
+  CHECK(replay_base_poses(rig, motion, BaseReference::Fixed).empty());
+  CHECK(replay_base_poses(rig, motion, BaseReference::FirstFrame).size() == 2);
+  BaseReference parsed = BaseReference::FirstFrame;
+  CHECK(parse_base_reference("fixed", parsed));
+  CHECK(parsed == BaseReference::Fixed);
+}

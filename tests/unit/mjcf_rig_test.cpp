@@ -527,3 +527,18 @@ TEST_CASE("an end-effector site the model lacks, or on another body, is an error
           rig_from_mjcf(model, options);
         }).find("site 'tip1' is on body 'b1', neither 'b2'") != std::string::npos);
 }
+
+TEST_CASE("the model's joint dynamics: every axis's damping and spring are the model's own") {
+  MjcfRigOptions options;
+  options.model_joint_dynamics = true;
+  const Rig rig = finger_rig(options);
+  const Joint* mcp = rig.find_joint("mcp1");
+  REQUIRE(mcp);
+  for (const JointAxis& axis : mcp->axes) {
+    CHECK(axis.damping == 0.05);  // the finger class's
+    CHECK(axis.stiffness == 0);
+  }
+  const Rig sinew = finger_rig();
+  CHECK(sinew.find_joint("mcp1")->axes[0].damping == RigBuildOptions().damping);
+  CHECK(sinew.find_joint("mcp1")->axes[0].stiffness == finger_stiffness(1));
+}

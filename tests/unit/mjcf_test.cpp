@@ -133,3 +133,16 @@ TEST_CASE("a d6jnt becomes slide and hinge joints, its locked axes left out") {
   Eigen::Vector3d rest = model.sites_at.at("endEffectorPointLocator");
   CHECK(((slid - rest) - 0.001 * rig.find_joint("PIPJnt")->X_WJ.linear().col(0)).norm() < 1e-12);
 }
+
+TEST_CASE("with MuJoCo's own constraints the model keeps MuJoCo's default solver and limits") {
+  sinew::MjcfOptions options;
+  const std::string near_hard = sinew::rig_to_mjcf(forefinger_rig(), options);
+  CHECK(near_hard.find("solver=\"PGS\"") != std::string::npos);
+  CHECK(near_hard.find("solreflimit=") != std::string::npos);
+  options.physics.constraints = sinew::Constraints::MuJoCo;
+  const std::string mujoco = sinew::rig_to_mjcf(forefinger_rig(), options);
+  CHECK(mujoco.find("solver=") == std::string::npos);
+  CHECK(mujoco.find("solreflimit=") == std::string::npos);
+  CHECK(mujoco.find("solimplimit=") == std::string::npos);
+  CHECK_NOTHROW(sinew::inspect_mjcf(mujoco));
+}

@@ -167,3 +167,27 @@ TEST_CASE("a rig's own chains: one per end effector, in order, each named by its
   CHECK(motion.frames.front().chains[1].endnode.isApprox(rig.find_body("Distal2")->X_WB *
                                                          rig.end_effectors[1].p_BE_B));
 }
+
+TEST_CASE(
+    "a column named as a model's joint drives the axis of that name on a joint named as its body") {
+  // An MJCF import's body of two joints without a shared prefix (MyoHand's lunate: deviation,
+  // flexion): the rig joint is named as the body, its axes keep the model's joint names.
+  Rig rig = finger_rig();
+  rig.joints[0].name = "Prox";  // named as its child body
+  JointAxis deviation = rig.joints[0].axes[0];
+  deviation.name = "deviation";
+  rig.joints[0].axes.insert(rig.joints[0].axes.begin(), deviation);
+  CHECK(match_coordinate_columns(rig, {"flexion", "deviation", "Tip"}).coordinate ==
+        std::vector<std::pair<int, int>>{{0, 1}, {0, 0}, {1, 0}});
+  // The replay's table names them so, and reads back to the same coordinates.
+  const CoordinateTable table = coordinate_table(rig, {0.0}, {Eigen::Vector3d(0.1, 0.2, 0.3)});
+  CHECK(table.columns == std::vector<std::string>{"deviation", "flexion", "Tip_flexion"});
+  CHECK(match_coordinate_columns(rig, table.columns).coordinate ==
+        std::vector<std::pair<int, int>>{{0, 0}, {0, 1}, {1, 0}});
+  // Where two such joints have the axis, the bare name is no joint's.
+  rig.joints[1].name = "Dist";
+  CHECK(match_coordinate_columns(rig, {"flexion"}).coordinate ==
+        std::vector<std::pair<int, int>>{{-1, -1}});
+  CHECK(coordinate_table(rig, {0.0}, {Eigen::Vector3d(0, 0, 0)}).columns ==
+        std::vector<std::string>{"deviation", "Prox_flexion", "Dist_flexion"});
+}

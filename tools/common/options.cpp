@@ -193,6 +193,16 @@ CLI::Option* add_substeps(CLI::App& app, int& substeps) {
       ->check(whole_within(1, 100000));
 }
 
+CLI::Option* add_constraints(CLI::App& app, Constraints& constraints) {
+  return add_choice(
+      app, "--constraints", constraints, constraints_names(),
+      [](const std::string& text, Constraints& value) { parse_constraints(text, value); },
+      "how the engine holds the joint limits: sinew (near-hard limits, projected Gauss-Seidel) or "
+      "mujoco (MuJoCo's own defaults, as a model that sets none: Newton, soft limits; MyoHand as "
+      "shipped)",
+      constraints_name(constraints));
+}
+
 CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed) {
   // Read here rather than by CLI11, whose conversion clamps a number past 2^64 - 1 to it.
   return app

@@ -54,6 +54,7 @@ CLI::Option* add_force_scale(CLI::App& app, std::vector<MuscleValue>& scales);
 void add_base_and_start(CLI::App& app, BaseReference& base, StartPose& start);
 // --substeps: physics steps per frame.
 CLI::Option* add_substeps(CLI::App& app, int& substeps);
+CLI::Option* add_constraints(CLI::App& app, Constraints& constraints);
 // --seed: the random seed.
 CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed);
 // -q,--quiet: no progress line, no summary.

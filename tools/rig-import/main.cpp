@@ -46,6 +46,7 @@ struct Args {
   std::string wrap_pose = "mid";
   std::string mjcf_tendons = "wrapped";
   std::optional<double> mjcf_frame_rate;  // rig-import mjcf --frame-rate
+  std::string joint_dynamics = "sinew";   // rig-import mjcf --joint-dynamics
   std::vector<std::string> end_effectors;
   CLI::App* thesis_command = nullptr;
   CLI::App* skeleton_command = nullptr;
@@ -211,6 +212,12 @@ void Configure(CLI::App& app, Args& args) {
       });
   files.output(sinew::add_report(*mjcf, args.mjcf.report));
   files.output(mjcf->add_option("--mjcf-out", args.mjcf.mjcf_out, kMjcfOutHelp));
+  mjcf->add_option("--joint-dynamics", args.joint_dynamics,
+                   "the joints' damping and springs: sinew (--damping, --stiffness and the "
+                   "finger defaults) or model (each joint's own damping and stiffness in the MJCF: "
+                   "MyoHand as shipped, with simulate --armature of its armature)")
+      ->check(CLI::IsMember({"sinew", "model"}))
+      ->default_str("sinew");
   sinew::add_frame_rate(*mjcf, args.mjcf_frame_rate);
   sinew::add_substeps(*mjcf, args.mjcf.mjcf_physics.substeps);
   files
@@ -307,6 +314,7 @@ sinew::MjcfImportRequest mjcf_request(const Args& args) {
                                       : sinew::MjcfRigOptions::Inertia::Mesh;
   o.hull.max_vertices = args.max_vertices.value_or(0);
   if (args.mjcf_frame_rate) r.mjcf_physics.frame_rate = *args.mjcf_frame_rate;
+  o.model_joint_dynamics = args.joint_dynamics == "model";
   o.stiffness = s.stiffness;
   o.force = sinew::every_muscle(s.forces);
   for (const std::string& end : args.end_effectors) {

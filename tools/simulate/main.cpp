@@ -86,6 +86,7 @@ void Configure(CLI::App& app, Args& args) {
       ->check(sinew::positive());
   sinew::add_frame_rate(app, r.frame_rate);
   sinew::add_substeps(app, r.physics.substeps);
+  sinew::add_constraints(app, r.physics.constraints);
   sinew::add_old_spelling(app, "--model", sinew::add_muscle_model(app, r.model));
   sinew::add_muscle_force(app, args.forces);
   sinew::add_force_scale(app, args.force_scales);

@@ -178,6 +178,7 @@ void Configure(CLI::App& app, Args& args) {
       ->check(sinew::non_negative());
   sinew::add_tracker_options(app, args.teaching.tracker);
   sinew::add_substeps(app, r.spec.options.physics.substeps);
+  sinew::add_constraints(app, r.spec.options.physics.constraints);
   sinew::add_base_and_start(app, r.spec.options.base, r.spec.options.start);
   sinew::add_muscle_model(app, r.spec.options.muscle_model);
   sinew::add_muscle_force(app, args.forces);
