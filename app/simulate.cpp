@@ -240,7 +240,11 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   // follows it (through the rig's own chains) and the report measures what the replay can
   // reach (through the chains it compares).
   std::vector<IkFrame> fit;
-  if (motion.frames.size() >= 2 && (request.track || !request.report.empty())) {
+  // A fixed base: the clip's first pose is the fit's, which places the rig's own joints above
+  // the chains (a wrist the muscles drive) where the chains' local frames cannot.
+  const bool fixed_start =
+      request.base == BaseReference::Fixed && request.start == StartPose::Captured;
+  if (motion.frames.size() >= 2 && (request.track || !request.report.empty() || fixed_start)) {
     const std::vector<std::vector<std::string>> fit_chains =
         request.track ? end_effector_chains(rig) : chains;
     fit = with_source(request.motion, [&] {
@@ -250,8 +254,9 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   double default_seconds = 1;
   std::unique_ptr<ActivationSource> source =
       activation_source(request, rig, motion, fit, root_poses, default_seconds);
-  const SimulateSettings settings =
+  SimulateSettings settings =
       replay_settings(request, rig, motion, default_seconds, result.warnings);
+  if (fixed_start && !fit.empty()) settings.start_positions = fitted_coordinates(rig, fit.front());
   result.replay = with_source(request.rig, [&] { return simulate(rig, *source, settings); });
   if (const auto* tracker = dynamic_cast<const MuscleTracker*>(source.get()))
     result.tracked = tracker->frames();

@@ -134,6 +134,14 @@ struct CaptureFit {
 
 }  // namespace
 
+Eigen::VectorXd fitted_coordinates(const Rig& rig, const IkFrame& frame) {
+  const std::vector<JointCoordinate> coordinates = joint_coordinates(rig);
+  Eigen::VectorXd q(static_cast<Eigen::Index>(coordinates.size()));
+  for (std::size_t i = 0; i < coordinates.size(); ++i)
+    q[static_cast<Eigen::Index>(i)] = frame.q[coordinates[i].joint][coordinates[i].axis];
+  return q;
+}
+
 RigPose fitted_pose(const Rig& rig, const IkFrame& frame) {
   return forward_kinematics(rig, frame.q,
                             frame.X_W_root ? *frame.X_W_root : root_pose(rig, frame.q_base));

@@ -78,6 +78,9 @@ std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
                                         const std::string& source,
                                         const std::vector<Eigen::Isometry3d>& root_poses = {});
 
+// A fitted frame's joint coordinates as a vector (joint_coordinates(rig) order).
+Eigen::VectorXd fitted_coordinates(const Rig& rig, const IkFrame& frame);
+
 // The rig's pose at a fitted frame.
 RigPose fitted_pose(const Rig& rig, const IkFrame& frame);
 
