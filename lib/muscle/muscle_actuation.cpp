@@ -52,17 +52,27 @@ class PathActuation final : public MuscleActuation {
   std::vector<PointForce> forces_;
 };
 
+// A world without the rig's MJCF muscles would take the excitations and move nothing.
+void check_engine_muscles(const PhysicsWorld& world) {
+  if (!world.options().model_muscles)
+    throw Error(
+        "the native muscle model needs a world built with the rig's MJCF muscles "
+        "(PhysicsOptions::model_muscles)");
+}
+
 // The native model: the engine's own muscles, driven by excitations.
 class EngineActuation final : public MuscleActuation {
  public:
   void actuate(PhysicsWorld& world, const std::vector<Eigen::Isometry3d>& /*X_WB*/,
                const Eigen::VectorXd& a, const Eigen::VectorXd& /*tension*/) override {
+    check_engine_muscles(world);
     world.set_excitations(a);
   }
 
   void torques(const PhysicsWorld& world, const std::vector<Eigen::Isometry3d>& /*X_WB*/,
                const Eigen::VectorXd& /*full*/, const std::vector<bool>& pulling,
                Eigen::MatrixXd& per_activation, Eigen::VectorXd& passive) const override {
+    check_engine_muscles(world);
     world.muscle_torques(per_activation, passive);
     for (std::size_t m = 0; m < pulling.size(); ++m) {
       if (!pulling[m]) per_activation.col(static_cast<Eigen::Index>(m)).setZero();

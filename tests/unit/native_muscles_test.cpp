@@ -121,3 +121,14 @@ TEST_CASE("a muscle's torque per unit activation is MuJoCo's own force at the st
   world->restore_state(state);
   CHECK(world->muscle_activations() == act);
 }
+
+TEST_CASE("the native model refuses a world built without the rig's MJCF muscles") {
+  const Rig rig = muscle_finger();
+  const auto world = make_physics_world(rig, PhysicsOptions{});  // model_muscles off
+  const auto actuation = make_muscle_actuation(rig, MuscleModel::Native);
+  std::vector<Eigen::Isometry3d> X_WB;
+  world->body_poses(X_WB);
+  CHECK_THROWS_WITH(
+      actuation->actuate(*world, X_WB, Eigen::Vector2d(0.5, 0), Eigen::Vector2d::Zero()),
+      Catch::Contains("PhysicsOptions::model_muscles"));
+}
