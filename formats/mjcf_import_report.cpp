@@ -84,16 +84,29 @@ std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig,
            (mjcf ? scientific(mjcf->damping) + "\t" + scientific(mjcf->armature) : "-\t-") + "\n";
   }
   out += "\nmuscles: " + std::to_string(rig.muscles.size()) + "\n";
-  out += "muscle\ttendon\tforce_N\tlocators\tbodies\n";
+  out += "muscle\ttendon\tactuator\tforce_N\tlocators\tbodies\n";
+  std::vector<std::string> not_muscles;  // rig muscles the native model cannot drive
   for (std::size_t m = 0; m < rig.muscles.size(); ++m) {
     const Muscle& muscle = rig.muscles[m];
+    std::string kind = "-";
+    for (const MjcfActuator& actuator : model.actuators) {
+      if (actuator.name == muscle.name) kind = actuator.kind;
+    }
+    if (!muscle.model) not_muscles.push_back(muscle.name + " (" + kind + ")");
     std::vector<std::string> bodies;
     for (const MuscleLocator& locator : muscle.strands.front()) {
       if (bodies.empty() || bodies.back() != locator.body) bodies.push_back(locator.body);
     }
-    out += muscle.name + "\t" + report.muscle_tendons[m] + "\t" + fixed(muscle.max_force, 3) +
-           "\t" + std::to_string(muscle.strands.front().size()) + "\t" + list(bodies) + "\n";
+    out += muscle.name + "\t" + report.muscle_tendons[m] + "\t" + kind + "\t" +
+           fixed(muscle.max_force, 3) + "\t" + std::to_string(muscle.strands.front().size()) +
+           "\t" + list(bodies) + "\n";
   }
+  out += "the model's own muscles (--muscle-model native drives them): " +
+         std::to_string(rig.muscles.size() - not_muscles.size()) + " of " +
+         std::to_string(rig.muscles.size()) +
+         (not_muscles.empty() ? std::string()
+                              : "; not: " + list(not_muscles) + " (native refuses this rig)") +
+         "\n";
   out += "muscles left out: " + std::to_string(report.left_out_muscles.size()) + "\n";
   for (const std::string& why : report.left_out_muscles) out += "  " + why + "\n";
   out += "\npath points moved onto the root (on bodies above it, as they lie at rest): " +
