@@ -512,7 +512,8 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options,
   MjcfRigReport report;
   const BodyTree tree = body_tree(model);
   // The hand's base unless a root is given (a scene with an object has no one base of fingers).
-  const int root = options.root.empty() ? default_root(model, tree) : find_body(model, options.root);
+  const int root =
+      options.root.empty() ? default_root(model, tree) : find_body(model, options.root);
   if (root < 0)
     throw Error({model.source, 0}, "the root: no body '" + options.root + "' in the model");
   report.root = model.bodies[root].name;
