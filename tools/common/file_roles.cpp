@@ -47,6 +47,10 @@ void FileRoles::check() const {
       }
       for (std::size_t other = 0; other < o; ++other) {
         for (const std::string& written : outputs_[other]->results()) {
+          if (path == "-" && written == "-") {
+            throw UsageError(option_name(outputs_[other]) + " - and " + option_name(outputs_[o]) +
+                             " - both write to standard output: one output at most may");
+          }
           if (same_file(path, written)) {
             throw UsageError(option_name(outputs_[other]) + " " + written + " and " +
                              option_name(outputs_[o]) + " " + path +
