@@ -1,10 +1,10 @@
 // pose-query: compare two poses of vector chains, or find a pose in a motion (thesis §5.7,
 // tables 5.3-5.5).
 
-#include <iostream>
 #include <string>
 
 #include "app/query.h"
+#include "formats/text_file.h"
 #include "tools/common/options.h"
 #include "tools/common/tool_main.h"
 
@@ -59,8 +59,10 @@ void Configure(CLI::App& app, Args& args) {
 
 int Run(const Args& args) {
   auto warn = [](const std::string& warning) { sinew::print_warnings("pose-query", {warning}); };
-  std::cout << (args.command == "compare" ? sinew::compare_report(args.compare, warn)
-                                          : sinew::find_report(args.find, warn));
+  // Through the outputs' writer, which fails on a full disk or a closed pipe (/dev/full).
+  sinew::write_files_atomically(
+      {{"-", args.command == "compare" ? sinew::compare_report(args.compare, warn)
+                                       : sinew::find_report(args.find, warn)}});
   return 0;
 }
 

@@ -293,7 +293,7 @@ int Run(Args& args) {
   if (worker) return 0;  // rank 0 reports and writes
   sinew::print_warnings("train-controller", result.warnings);
   if (request.print_architecture) {
-    std::cout << result.architecture;
+    sinew::write_files_atomically({{"-", result.architecture}});  // fails on a full output
     return 0;
   }
   sinew::write_files_atomically(result.files);
