@@ -33,9 +33,11 @@ void require_thickness(const ConvexHull& hull, double volume) {
   }
   double size = (highest - lowest).norm();
   if (volume <= 1e-12 * size * size * size) {
-    throw Error(
-        "the points span no volume: they are flat or on a line to within rounding (hull volume " +
-        format_number(volume) + " m³, size " + format_number(size) + " m)");
+    throw Error("the points span almost no volume for their extent: their hull of " +
+                format_number(volume) + " m³ is under 1e-12 of the cube of its size, " +
+                format_number(size) +
+                " m (flat or on a line to within rounding, or a point far "
+                "off the rest)");
   }
 }
 

@@ -66,10 +66,8 @@ TEST_CASE("points made slightly non-flat by a unit conversion are still no volum
   CHECK_THROWS_WITH(make_bone_hull(flat, HullOptions{}),
                     "'Flat': the points span no volume: all 5 lie on one plane");
   for (Eigen::Vector3d& p : flat.points) p *= 0.01;
-  CHECK_THROWS_WITH(
-      make_bone_hull(flat, HullOptions{}),
-      Catch::StartsWith(
-          "'Flat': the points span no volume: they are flat or on a line to within rounding"));
+  CHECK_THROWS_WITH(make_bone_hull(flat, HullOptions{}),
+                    Catch::StartsWith("'Flat': the points span almost no volume for their extent"));
   // A thin but real plate (40 × 10 × 0.1 mm) is a bone.
   BoneMesh plate{"Plate", test::cuboid_corners(0.04, 0.01, 0.0001), {"plate.stl", 0}};
   CHECK(make_bone_hull(plate, HullOptions{}).mass.volume == Approx(4e-8));
