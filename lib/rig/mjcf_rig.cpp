@@ -154,6 +154,11 @@ JointAxis joint_axis(const MjcfModel& model, const MjcfJoint& mjcf, const MjcfBo
                                        std::to_string(mjcf.qpos0) +
                                        ": the rig's coordinates are 0 at qpos0 only when ref is 0");
   }
+  // MuJoCo takes "nan" for a number; a rig's limits must be numbers.
+  if (mjcf.limited && !(std::isfinite(mjcf.lower) && std::isfinite(mjcf.upper))) {
+    throw Error({model.source, 0}, "joint '" + mjcf.name +
+                                       "': its range is not two finite numbers (a 'nan' or 'inf')");
+  }
   JointAxis axis;
   axis.name = axis_after_underscore(mjcf.name);
   axis.kind = mjcf.kind == MjcfJoint::Kind::Slide ? JointAxis::Kind::Translation
