@@ -186,6 +186,13 @@ TrainResult train_controller(const TrainRequest& request) {
         format_architecture(design_controller(rig, chain_vector_counts(clips), design));
     return result;
   }
+  // The rig must make a world: MuJoCo's refusal names the rig, not the clips (prepare_training's
+  // errors are the clips').
+  with_source(request.rig, [&] {
+    PhysicsOptions physics = request.spec.options.physics;
+    physics.model_muscles = request.spec.options.muscle_model == MuscleModel::Native;
+    make_physics_world(rig, physics);
+  });
   Training training = with_source(
       request.motions.front(), [&] { return prepare_training(rig, clips, request.spec, threads); });
   TrainingProblem& problem = *training.problem;

@@ -21,7 +21,10 @@ TEST_CASE("line ends: LF and CRLF pass, CR alone is refused, and bytes that are 
   CHECK(test::error_text([&] { check_line_ends("noise.obj", binary); }) ==
         "noise.obj:3: not a text file: a NUL byte at byte 11 (binary data, or text in UTF-16: "
         "sinew reads ASCII or UTF-8 text)");
-  const std::string utf16be("\x00v\x00 \x00" "1\x00\n", 8);
+  const std::string utf16be(
+      "\x00v\x00 \x00"
+      "1\x00\n",
+      8);
   CHECK_THAT(test::error_text([&] { check_line_ends("wide.obj", utf16be); }),
              Catch::StartsWith("wide.obj:1: not a text file: a NUL byte at byte 1"));
 }
