@@ -189,9 +189,8 @@ TrainResult train_controller(const TrainRequest& request) {
   // The rig must make a world: MuJoCo's refusal names the rig, not the clips (prepare_training's
   // errors are the clips').
   with_source(request.rig, [&] {
-    PhysicsOptions physics = request.spec.options.physics;
-    physics.model_muscles = request.spec.options.muscle_model == MuscleModel::Native;
-    make_physics_world(rig, physics);
+    make_physics_world(
+        rig, physics_for_model(request.spec.options.physics, request.spec.options.muscle_model));
   });
   Training training = with_source(
       request.motions.front(), [&] { return prepare_training(rig, clips, request.spec, threads); });

@@ -23,6 +23,7 @@
 #include "formats/vec.h"
 #include "lib/control/inverse_kinematics.h"
 #include "lib/motion/rig_motion.h"
+#include "lib/muscle/muscle_actuation.h"
 #include "lib/physics/mjcf.h"
 #include "lib/physics/mujoco_import.h"
 #include "lib/physics/mujoco_model.h"
@@ -72,7 +73,7 @@ Rigs myohand_rigs(const std::string& model) {
 // same controls: (sinew's seconds, MuJoCo's seconds), medians, the replay recording every frame
 // as simulate's does.
 std::pair<double, double> replay_against_mujoco(const Rig& rig, PhysicsOptions physics) {
-  physics.model_muscles = true;
+  physics = physics_for_model(physics, MuscleModel::Native);
   MjcfOptions mjcf;
   mjcf.physics = physics;
   mjcf.model_muscles = true;

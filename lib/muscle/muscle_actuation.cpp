@@ -2,7 +2,6 @@
 
 #include "lib/core/error.h"
 #include "lib/muscle/side_sites.h"
-#include "lib/physics/physics_world.h"
 
 namespace sinew {
 namespace {
@@ -112,6 +111,11 @@ void check_native_drive(const MuscleDriveSettings& drive, bool force_scale_curve
         "muscles' own forces, which MuJoCo scales by nothing else (rig-import mjcf --force and "
         "--force-scale set them in the rig)");
   }
+}
+
+PhysicsOptions physics_for_model(PhysicsOptions physics, MuscleModel model) {
+  physics.model_muscles = model == MuscleModel::Native;
+  return physics;
 }
 
 std::unique_ptr<MuscleActuation> make_muscle_actuation(const Rig& rig, MuscleModel model) {

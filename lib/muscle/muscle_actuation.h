@@ -14,11 +14,10 @@
 
 #include "lib/muscle/muscle_drive.h"
 #include "lib/muscle/muscle_forces.h"
+#include "lib/physics/physics_world.h"
 #include "lib/rig/rig.h"
 
 namespace sinew {
-
-class PhysicsWorld;
 
 class MuscleActuation {
  public:
@@ -45,6 +44,11 @@ class MuscleActuation {
   // excitations through the inverted activation dynamics for the native model.
   virtual void drive_for(const PhysicsWorld& world, int steps, Eigen::VectorXd& a) const = 0;
 };
+
+// The physics options of a world that `model` drives: `physics` with the rig's MJCF muscles as
+// the engine's actuators for the native model (PhysicsOptions::model_muscles), without for the
+// others.
+PhysicsOptions physics_for_model(PhysicsOptions physics, MuscleModel model);
 
 // The actuation of `model` on `rig`. The native model on a rig without MJCF muscles
 // (Muscle::model) is an Error.

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "lib/motion/frame_limit.h"
+#include "lib/muscle/muscle_actuation.h"
 
 namespace sinew {
 
@@ -28,9 +29,8 @@ void check_physics_steps(int frames, int substeps) {
 
 Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings& settings) {
   MuscleDrive drive(rig, settings.drive);
-  PhysicsOptions physics = settings.physics;
-  physics.model_muscles = settings.model == MuscleModel::Native;  // the engine's own muscles
-  const std::unique_ptr<PhysicsWorld> world = make_physics_world(rig, physics);
+  const std::unique_ptr<PhysicsWorld> world =
+      make_physics_world(rig, physics_for_model(settings.physics, settings.model));
   if (settings.start_positions.size() > 0) world->set_joint_positions(settings.start_positions);
   ReplayOptions options;
   options.frames = settings.frames;

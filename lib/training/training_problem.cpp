@@ -4,6 +4,7 @@
 
 #include "lib/control/rig_chain.h"
 #include "lib/core/error.h"
+#include "lib/muscle/muscle_actuation.h"
 #include "lib/simulation/base_motion.h"
 #include "lib/training/tracking_error.h"
 
@@ -92,7 +93,7 @@ TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vec
   if (clips_.empty()) throw Error("training needs at least one clip");
   if (workers < 1) throw Error("training needs at least one worker");
   options_.physics.frame_rate = clip_frame_rate(clips_, options.physics.frame_rate);
-  options_.physics.model_muscles = options_.muscle_model == MuscleModel::Native;
+  options_.physics = physics_for_model(options_.physics, options_.muscle_model);
   for (const Motion& clip : clips_) {
     base_poses_.push_back(replay_base_poses(rig_, clip, options_.base));
     features_.push_back(controller_features(controller_, clip, rig_, base_poses_.back()));
