@@ -80,10 +80,9 @@ void write_joint_axes(std::string& xml, const std::string& indent, const Body& b
   }
 }
 
-void write_sites(std::string& xml, const std::string& indent, const Rig& rig, const Body& body,
-                 bool locators) {
+void write_locator_sites(std::string& xml, const std::string& indent, const Rig& rig,
+                         const Body& body) {
   for (const Muscle& muscle : rig.muscles) {
-    if (!locators) break;
     for (std::size_t s = 0; s < muscle.strands.size(); ++s) {
       for (std::size_t l = 0; l < muscle.strands[s].size(); ++l) {
         const MuscleLocator& locator = muscle.strands[s][l];
@@ -93,6 +92,10 @@ void write_sites(std::string& xml, const std::string& indent, const Rig& rig, co
       }
     }
   }
+}
+
+void write_end_effector_sites(std::string& xml, const std::string& indent, const Rig& rig,
+                              const Body& body) {
   for (const EndEffector& end : rig.end_effectors) {
     if (end.body != body.name) continue;
     xml += indent + "<site name=" + quoted(end.name) + " pos=" + quoted(vector_text(end.p_BE_B)) +
@@ -287,7 +290,8 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
         if (joint) write_joint_axes(xml, inner, body, *joint, physics);
         xml += inner + "<geom name=" + quoted(body.name) +
                " type=\"mesh\" mesh=" + quoted(body.name) + "/>\n";
-        if (options.muscle_paths) write_sites(xml, inner, rig, body, !options.model_muscles);
+        if (sinew_paths) write_locator_sites(xml, inner, rig, body);
+        if (options.muscle_paths) write_end_effector_sites(xml, inner, rig, body);
         if (options.model_muscles) write_model_muscle_points(xml, inner, rig, body);
         write_wrap_geoms(xml, inner, static_cast<int>(&body - rig.bodies.data()), wraps);
         for (const Joint& child_joint : rig.joints) {
