@@ -104,10 +104,18 @@ std::unique_ptr<ActivationSource> activation_source(
                                                SourceLocation{"--activate", 0});
 }
 
-// The settings of the replay: physics, drive, frames, and the base and start a motion gives.
+// Whether a replay of the clip starts from its fit's first frame: with a fixed base, which places
+// the rig's own joints above the chains (a wrist the muscles drive) where the chains' local frames
+// (start_coordinates) cannot.
+bool starts_from_fit(const SimulateRequest& request) {
+  return request.base == BaseReference::Fixed && request.start == StartPose::Captured;
+}
+
+// The settings of the replay: physics, drive, frames, and the base and start a motion gives
+// (`fit`: the motion fitted onto the rig, where it was).
 SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
-                                 const Motion& motion, double default_seconds,
-                                 std::vector<std::string>& warnings) {
+                                 const Motion& motion, const std::vector<IkFrame>& fit,
+                                 double default_seconds, std::vector<std::string>& warnings) {
   SimulateSettings settings;
   settings.physics = request.physics;
   settings.physics.frame_rate = request.frame_rate  ? *request.frame_rate
@@ -132,19 +140,22 @@ SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
   if (request.base != BaseReference::Fixed) {
     settings.base_poses = with_source(
         request.motion, [&] { return base_poses_from_motion(rig, motion, request.base); });
+    if (static_cast<int>(settings.base_poses.size()) < settings.frames) {
+      throw Error({request.motion, 0},
+                  "the motion has " + std::to_string(settings.base_poses.size()) +
+                      " frames, fewer than the " + std::to_string(settings.frames) + " asked for");
+    }
+    settings.base_poses.resize(settings.frames);
   }
-  if (request.base != BaseReference::Fixed &&
-      static_cast<int>(settings.base_poses.size()) < settings.frames) {
-    throw Error({request.motion, 0},
-                "the motion has " + std::to_string(settings.base_poses.size()) +
-                    " frames, fewer than the " + std::to_string(settings.frames) + " asked for");
-  }
-  if (request.base != BaseReference::Fixed) settings.base_poses.resize(settings.frames);
-  try {
-    settings.start_positions = start_coordinates(rig, motion.frames.front(), request.start);
-  } catch (const Error& e) {
-    throw Error({request.motion, 0},
-                std::string(e.what()) + " (--start rest replays it from the rest pose)");
+  if (starts_from_fit(request) && !fit.empty()) {
+    settings.start_positions = fitted_coordinates(rig, fit.front());
+  } else {
+    try {
+      settings.start_positions = start_coordinates(rig, motion.frames.front(), request.start);
+    } catch (const Error& e) {
+      throw Error({request.motion, 0},
+                  std::string(e.what()) + " (--start rest replays it from the rest pose)");
+    }
   }
   for (const std::string& warning : with_source(request.motion, [&] {
          return check_capture_on_rig(rig, motion, request.start, request.motion, kFitHint);
@@ -240,11 +251,8 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   // follows it (through the rig's own chains) and the report measures what the replay can
   // reach (through the chains it compares).
   std::vector<IkFrame> fit;
-  // A fixed base: the clip's first pose is the fit's, which places the rig's own joints above
-  // the chains (a wrist the muscles drive) where the chains' local frames cannot.
-  const bool fixed_start =
-      request.base == BaseReference::Fixed && request.start == StartPose::Captured;
-  if (motion.frames.size() >= 2 && (request.track || !request.report.empty() || fixed_start)) {
+  if (motion.frames.size() >= 2 &&
+      (request.track || !request.report.empty() || starts_from_fit(request))) {
     const std::vector<std::vector<std::string>> fit_chains =
         request.track ? end_effector_chains(rig) : chains;
     fit = with_source(request.motion, [&] {
@@ -254,9 +262,8 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   double default_seconds = 1;
   std::unique_ptr<ActivationSource> source =
       activation_source(request, rig, motion, fit, root_poses, default_seconds);
-  SimulateSettings settings =
-      replay_settings(request, rig, motion, default_seconds, result.warnings);
-  if (fixed_start && !fit.empty()) settings.start_positions = fitted_coordinates(rig, fit.front());
+  const SimulateSettings settings =
+      replay_settings(request, rig, motion, fit, default_seconds, result.warnings);
   result.replay = with_source(request.rig, [&] { return simulate(rig, *source, settings); });
   if (const auto* tracker = dynamic_cast<const MuscleTracker*>(source.get()))
     result.tracked = tracker->frames();
