@@ -90,7 +90,7 @@ std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig,
     const Muscle& muscle = rig.muscles[m];
     std::string kind = "-";
     for (const MjcfActuator& actuator : model.actuators) {
-      if (actuator.name == muscle.name) kind = actuator.kind;
+      if (actuator.name == muscle.name) kind = actuator_kind_name(actuator.kind);
     }
     if (!muscle.model) not_muscles.push_back(muscle.name + " (" + kind + ")");
     std::vector<std::string> bodies;

@@ -301,13 +301,16 @@ std::vector<MjcfTendon> read_tendons(const mjModel* m, const mjData* rest,
   return tendons;
 }
 
-std::string actuator_kind(const mjModel* m, int u) {
+MjcfActuator::Kind actuator_kind(const mjModel* m, int u) {
   const int dyn = m->actuator_dyntype[u], gain = m->actuator_gaintype[u],
             bias = m->actuator_biastype[u];
-  if (dyn == mjDYN_MUSCLE && gain == mjGAIN_MUSCLE && bias == mjBIAS_MUSCLE) return "muscle";
-  if (dyn == mjDYN_NONE && gain == mjGAIN_FIXED && bias == mjBIAS_NONE) return "motor";
-  if (dyn == mjDYN_NONE && gain == mjGAIN_FIXED && bias == mjBIAS_AFFINE) return "position servo";
-  return "general";
+  if (dyn == mjDYN_MUSCLE && gain == mjGAIN_MUSCLE && bias == mjBIAS_MUSCLE)
+    return MjcfActuator::Kind::Muscle;
+  if (dyn == mjDYN_NONE && gain == mjGAIN_FIXED && bias == mjBIAS_NONE)
+    return MjcfActuator::Kind::Motor;
+  if (dyn == mjDYN_NONE && gain == mjGAIN_FIXED && bias == mjBIAS_AFFINE)
+    return MjcfActuator::Kind::PositionServo;
+  return MjcfActuator::Kind::General;
 }
 
 // The tendon index of each model tendon in `tendons` (fixed tendons are left out there).

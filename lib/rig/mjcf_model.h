@@ -92,15 +92,30 @@ struct MjcfActuator {
   std::string name;
   int tendon = -1;              // index into MjcfModel::tendons, −1 when it drives something else
   std::optional<double> force;  // N: a muscle's peak force, or the largest |force range|
-  // What MuJoCo compiled it to: "muscle" (muscle dynamics, gain and bias: a <muscle>), "motor",
-  // "position servo", or "general" for anything else.
-  std::string kind;
+  // What MuJoCo compiled it to: a muscle (muscle dynamics, gain and bias: a <muscle>), a motor, a
+  // position servo, or anything else.
+  enum class Kind { Muscle, Motor, PositionServo, General };
+  Kind kind = Kind::General;
   // A muscle's parameters as compiled (mjModel's actuator_dynprm, _gainprm, _lengthrange):
   // time constants; range, force, scale, lmin, lmax, vmax, fpmax, fvmax.
   std::array<double, 2> time_constants{0, 0};
   std::array<double, 9> gain{};
   std::array<double, 2> length_range{0, 0};
 };
+
+// "muscle", "motor", "position servo" or "general", as the import's report names them.
+inline const char* actuator_kind_name(MjcfActuator::Kind kind) {
+  switch (kind) {
+    case MjcfActuator::Kind::Muscle:
+      return "muscle";
+    case MjcfActuator::Kind::Motor:
+      return "motor";
+    case MjcfActuator::Kind::PositionServo:
+      return "position servo";
+    default:
+      return "general";
+  }
+}
 
 struct MjcfModel {
   std::string name;                                        // the MJCF's model=

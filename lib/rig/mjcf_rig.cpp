@@ -380,7 +380,7 @@ std::optional<Muscle> make_muscle(const MjcfModel& model, const MjcfActuator& ac
   }
   muscle.max_force = *force * scale;
   muscle.strands.push_back(std::move(strand));
-  if (actuator.kind == "muscle") {
+  if (actuator.kind == MjcfActuator::Kind::Muscle) {
     muscle.model = model_muscle(model, actuator, rig, rig_body, root, why);
     if (!muscle.model) return std::nullopt;
   }
