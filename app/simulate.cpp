@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/grasp.h"
 #include "app/source_errors.h"
 #include "formats/bvh.h"
 #include "formats/gltf_replay.h"
@@ -115,6 +116,7 @@ bool starts_from_fit(const SimulateRequest& request) {
 // (`fit`: the motion fitted onto the rig, where it was).
 SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
                                  const Motion& motion, const std::vector<IkFrame>& fit,
+                                 const std::vector<Eigen::Isometry3d>& object_poses,
                                  double default_seconds, std::vector<std::string>& warnings) {
   SimulateSettings settings;
   settings.physics = request.physics;
@@ -136,6 +138,16 @@ SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
                                              : frames_for(default_seconds, rate);
   check_physics_steps(settings.frames, settings.physics.substeps);
   settings.on_frame = request.on_frame;
+  for (const std::string& push : request.pushes) settings.pushes.push_back(parse_push(push, rig));
+  if (!(request.object_mass_scale > 0 && std::isfinite(request.object_mass_scale)))
+    throw Error({"--object-mass-scale", 0}, "the scale must be positive and finite");
+  settings.object_mass_scale = request.object_mass_scale;
+  settings.physics.model_contacts = !request.object_motion.empty();
+  for (const Push& push : settings.pushes) {
+    if (push.body == kObjectBody && request.object_motion.empty())
+      throw Error({"--push", 0}, "a push on the object needs the object: give --object-motion");
+  }
+  if (!object_poses.empty()) settings.object_start = object_poses.front();
   if (motion.frames.empty()) return settings;
   if (request.base != BaseReference::Fixed) {
     settings.base_poses = with_source(
@@ -196,10 +208,12 @@ CoordinateTable tracker_table(const std::vector<double>& times,
 }
 
 // `fit`: the motion fitted onto the rig (fit_rig_to_capture), its root where the replay holds it.
+// `object`: the object's error, where the replay held one.
 std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& replayed,
                             const std::vector<std::vector<std::string>>& chains,
                             const std::vector<IkFrame>& fit, const std::string& motion_path,
-                            const Replay& replay, const std::vector<TrackedFrame>& tracked) {
+                            const Replay& replay, const std::vector<TrackedFrame>& tracked,
+                            const std::optional<ObjectError>& object) {
   if (motion.frames.size() != replayed.frames.size()) {
     throw Error({"--report", 0},
                 "the report compares the replay with --motion frame by frame: give --motion, "
@@ -212,6 +226,7 @@ std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& 
   TrackingError error = with_source(motion_path, [&] { return tracking_error(motion, simulated); });
   error.mean_activation = mean_activation(replay.activations);
   if (!tracked.empty()) error.tracker = tracker_summary(tracked);
+  error.object = object;
   std::vector<RigPose> poses;
   for (const IkFrame& frame : fit) poses.push_back(fitted_pose(rig, frame));
   const Motion fitted = rig_poses_to_vectors(rig, poses, motion.frame_time, chains, motion_path);
@@ -259,11 +274,19 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
       return fit_rig_to_capture(rig, motion, fit_chains, request.motion, root_poses);
     });
   }
+  std::vector<Eigen::Isometry3d> object_poses;
+  if (!request.object_motion.empty()) {
+    if (motion.frames.empty())
+      throw Error({request.object_motion, 0}, "an object motion goes with its clip: give --motion");
+    object_poses =
+        read_object_motion(request.object_motion, rig, static_cast<int>(motion.frames.size()),
+                           motion.frame_time.value_or(1.0 / 30));
+  }
   double default_seconds = 1;
   std::unique_ptr<ActivationSource> source =
       activation_source(request, rig, motion, fit, root_poses, default_seconds);
   const SimulateSettings settings =
-      replay_settings(request, rig, motion, fit, default_seconds, result.warnings);
+      replay_settings(request, rig, motion, fit, object_poses, default_seconds, result.warnings);
   result.replay = with_source(request.rig, [&] { return simulate(rig, *source, settings); });
   if (const auto* tracker = dynamic_cast<const MuscleTracker*>(source.get()))
     result.tracked = tracker->frames();
@@ -272,10 +295,20 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   // Every output is made before any is written: a failure leaves none behind.
   const Motion replayed = replay_vectors(rig, replay, chains, "--chain");
   result.files.push_back({request.output, format_vec(replayed, request.output_unit)});
+  std::optional<ObjectError> object;
+  if (!object_poses.empty()) {
+    object_poses.resize(replay.object_X_WO.size());
+    std::optional<int> push_frame;
+    for (const Push& push : settings.pushes) {
+      const int frame = static_cast<int>(std::ceil(push.time * settings.physics.frame_rate));
+      push_frame = std::min(push_frame.value_or(frame), frame);
+    }
+    object = object_error(object_poses, replay.object_X_WO, push_frame);
+  }
   if (!request.report.empty()) {
     result.files.push_back(
         {request.report, tracking_report(rig, motion, replayed, chains, fit, request.motion, replay,
-                                         result.tracked)});
+                                         result.tracked, object)});
   }
   if (!request.bvh.empty())
     result.files.push_back({request.bvh, format_bvh(replay_skeleton(rig, replay))});

@@ -49,6 +49,12 @@ struct SimulateRequest {
   bool no_ghost = false;        // the .glb without the captured pose (formats/gltf-replay.md)
   std::string
       track_log;  // the tracker's frames (.sto: needed and unmet torque, muscles at a bound)
+  // A grasp (formats/rig.md, "Contacts"): the rig's object in the replay, from its captured
+  // first pose, under gravity and the model's contacts, measured against its captured motion
+  // (.sto: x y z qw qx qy qz per frame of `motion`); empty: no object, no contacts.
+  std::string object_motion;
+  std::vector<std::string> pushes;  // "BODY:TIME:FX,FY,FZ:DURATION" (app/grasp.h)
+  double object_mass_scale = 1;
   std::function<void(int frame, int frames)> on_frame;  // progress
 };
 

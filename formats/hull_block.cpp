@@ -16,6 +16,10 @@ void read_inertia_and_hull(TaggedReader& reader, double metres_per_unit, Eigen::
     for (int k = 0; k < 3; ++k) inertia(row, k) = values[k] * metres_per_unit * metres_per_unit;
   }
   reader.expect_end_tag("inertia");
+  read_hull(reader, metres_per_unit, hull);
+}
+
+void read_hull(TaggedReader& reader, double metres_per_unit, ConvexHull& hull) {
   hull = ConvexHull();
   for (const CountedRow& row : expect_counted_rows(reader, "vertices", 3)) {
     hull.vertices.push_back(Eigen::Vector3d(row.values.data()) * metres_per_unit);
@@ -46,6 +50,10 @@ void write_inertia_and_hull(TaggedWriter& out, const Eigen::Matrix3d& inertia,
     out.numbers(values, 3);
   }
   out.end_tag("inertia");
+  write_hull(out, hull);
+}
+
+void write_hull(TaggedWriter& out, const ConvexHull& hull) {
   out.tag("vertices", std::to_string(hull.vertices.size()));
   for (const Eigen::Vector3d& v : hull.vertices) out.numbers(v.data(), 3);
   out.end_tag("vertices");

@@ -21,4 +21,8 @@ void read_inertia_and_hull(TaggedReader& reader, double metres_per_unit, Eigen::
 void write_inertia_and_hull(TaggedWriter& out, const Eigen::Matrix3d& inertia,
                             const ConvexHull& hull);
 
+// The <vertices> and <triangles> blocks alone (a contact mesh of the rig file).
+void read_hull(TaggedReader& reader, double metres_per_unit, ConvexHull& hull);
+void write_hull(TaggedWriter& out, const ConvexHull& hull);
+
 }  // namespace sinew

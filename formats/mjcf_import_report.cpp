@@ -134,6 +134,17 @@ std::string format_mjcf_import_report(const MjcfModel& model, const Rig& rig,
              " is free of tendons)\n";
     }
   }
+  if (rig.object) {
+    out += "\nobject: " + rig.object->name + ", " + fixed(rig.object->mass.mass * 1e3, 1) +
+           " g, free from where the model places it\n";
+  }
+  if (const std::optional<MjcfContactReport>& contacts = report.contacts) {
+    out += "\ncontact geoms: " + std::to_string(contacts->on_bodies) + " on the rig's bodies, " +
+           std::to_string(contacts->on_object) + " on the object, " +
+           std::to_string(contacts->in_world) +
+           " in the world; left out: " + std::to_string(contacts->left_out.size()) + "\n";
+    for (const std::string& why : contacts->left_out) out += "  " + why + "\n";
+  }
   return out;
 }
 

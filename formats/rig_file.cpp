@@ -62,7 +62,7 @@ Eigen::Isometry3d pose(TaggedReader& reader) {
   return X;
 }
 
-void read_hull(TaggedReader& reader, Body& body) {
+void read_body_hull(TaggedReader& reader, Body& body) {
   body.mass.mass = non_negative_field(reader, "mass");
   body.mass.volume = non_negative_field(reader, "volume");
   body.mass.center_of_mass = vector3(reader, "centerofmass");
@@ -75,7 +75,7 @@ Body read_body(TaggedReader& reader) {
   body.name = name_field(reader, "name");
   body.kinematic = flag_field(reader, "kinematic");
   body.X_WB = pose(reader);
-  read_hull(reader, body);
+  read_body_hull(reader, body);
   reader.expect_end_tag("body");
   return body;
 }
@@ -334,6 +334,74 @@ void check_axis(const TaggedReader& reader, const TaggedLine& line, const Joint&
 
 }  // namespace
 
+// An <object> (formats/rig.md, "Contacts"): the free body a hand grasps.
+RigObject read_object(TaggedReader& reader) {
+  reader.expect_tag("object");
+  RigObject object;
+  object.name = name_field(reader, "name");
+  object.X_WO = pose(reader);
+  const TaggedLine& mass = reader.peek();
+  object.mass.mass = non_negative_field(reader, "mass");
+  if (!(object.mass.mass > 0)) reader.fail(mass, "mass: an object needs a positive mass");
+  object.mass.center_of_mass = vector3(reader, "centerofmass");
+  reader.expect_tag("inertia");
+  for (int row = 0; row < 3; ++row) {
+    std::vector<double> values = reader.expect_numbers(3);
+    for (int k = 0; k < 3; ++k) object.mass.inertia(row, k) = values[k];
+  }
+  reader.expect_end_tag("inertia");
+  reader.expect_end_tag("object");
+  return object;
+}
+
+int contact_bits(TaggedReader& reader, std::string_view key) {
+  const TaggedLine& line = reader.peek();
+  const long long value = reader.expect_integer_field(key);
+  if (value < 0 || value > 0x7fffffff)
+    reader.fail(line, std::string(key) + " must be a bit mask from 0 to 2^31 - 1");
+  return static_cast<int>(value);
+}
+
+// A <contact> (formats/rig.md, "Contacts") on a body of `rig`, its object or the world.
+ContactGeom read_contact(TaggedReader& reader, const Rig& rig) {
+  reader.expect_tag("contact");
+  ContactGeom geom;
+  geom.name = name_field(reader, "name");
+  const TaggedLine& body = reader.peek();
+  geom.body = name_field(reader, "body");
+  if (geom.body != "world" && !rig.find_body(geom.body) &&
+      !(rig.object && rig.object->name == geom.body))
+    reader.fail(body, "unknown body '" + geom.body + "' (a body of the rig, its object or world)");
+  const TaggedLine& shape = reader.peek();
+  if (!parse_contact_shape(reader.expect_field("shape"), geom.shape))
+    reader.fail(shape, "shape: '" + shape.value + "' is not one of MuJoCo's geom types");
+  const TaggedLine& size = reader.peek();
+  geom.size = vector3(reader, "size");
+  if (!(geom.size.minCoeff() >= 0)) reader.fail(size, "size must not be negative");
+  geom.X_BG = pose(reader);
+  geom.contype = contact_bits(reader, "contype");
+  geom.conaffinity = contact_bits(reader, "conaffinity");
+  const TaggedLine& condim = reader.peek();
+  geom.condim = static_cast<int>(reader.expect_integer_field("condim"));
+  if (geom.condim != 1 && geom.condim != 3 && geom.condim != 4 && geom.condim != 6)
+    reader.fail(condim, "condim must be 1, 3, 4 or 6 (MuJoCo's)");
+  const TaggedLine& friction = reader.peek();
+  geom.friction = vector3(reader, "friction");
+  if (!(geom.friction.minCoeff() >= 0)) reader.fail(friction, "friction must not be negative");
+  geom.margin = non_negative_field(reader, "margin");
+  const std::vector<double> solref = expect_numbers_field(reader, "solref", 2);
+  std::copy(solref.begin(), solref.end(), geom.solref.begin());
+  const std::vector<double> solimp = expect_numbers_field(reader, "solimp", 5);
+  std::copy(solimp.begin(), solimp.end(), geom.solimp.begin());
+  if (geom.shape == ContactGeom::Shape::Mesh) {
+    const TaggedLine& mesh = reader.peek();
+    read_hull(reader, 1, geom.mesh);
+    if (geom.mesh.vertices.size() < 4) reader.fail(mesh, "a mesh needs four vertices or more");
+  }
+  reader.expect_end_tag("contact");
+  return geom;
+}
+
 Rig parse_rig(const std::string& file_name, const std::string& text) {
   TaggedReader reader(file_name, text);
   if (reader.empty()) throw Error({file_name, 1}, "empty file");
@@ -409,6 +477,13 @@ Rig parse_rig(const std::string& file_name, const std::string& text) {
     }
     rig.end_effectors.push_back(end);
   }
+  if (reader.peek_is_tag("object")) {
+    const TaggedLine& line = reader.peek();
+    rig.object = read_object(reader);
+    if (rig.find_body(rig.object->name) || rig.object->name == "world")
+      reader.fail(line, "the object is named as a body of the rig");
+  }
+  while (reader.peek_is_tag("contact")) rig.contacts.push_back(read_contact(reader, rig));
   reader.expect_end_tag("rig");
   if (!reader.at_end()) reader.fail_here("text after </rig>");
   return rig;
@@ -534,6 +609,46 @@ void write_muscle(TaggedWriter& out, const Muscle& muscle) {
   out.end_tag("muscle");
 }
 
+std::string solver_text(const double* values, int count) {
+  std::string text;
+  for (int k = 0; k < count; ++k) text += (k ? " " : "") + format_double(values[k]);
+  return text;
+}
+
+void write_object(TaggedWriter& out, const RigObject& object) {
+  out.tag("object");
+  out.field("name", object.name);
+  write_pose(out, object.X_WO);
+  out.field("mass", object.mass.mass);
+  out.field("centerofmass", numbers_text(object.mass.center_of_mass));
+  out.tag("inertia");
+  for (int row = 0; row < 3; ++row) {
+    double values[3] = {object.mass.inertia(row, 0), object.mass.inertia(row, 1),
+                        object.mass.inertia(row, 2)};
+    out.numbers(values, 3);
+  }
+  out.end_tag("inertia");
+  out.end_tag("object");
+}
+
+void write_contact(TaggedWriter& out, const ContactGeom& geom) {
+  out.tag("contact");
+  out.field("name", geom.name);
+  out.field("body", geom.body);
+  out.field("shape", contact_shape_name(geom.shape));
+  out.field("size", numbers_text(geom.size));
+  write_pose(out, geom.X_BG);
+  out.field("contype", std::to_string(geom.contype));
+  out.field("conaffinity", std::to_string(geom.conaffinity));
+  out.field("condim", std::to_string(geom.condim));
+  out.field("friction", numbers_text(geom.friction));
+  out.field("margin", geom.margin);
+  out.field("solref", solver_text(geom.solref.data(), 2));
+  out.field("solimp", solver_text(geom.solimp.data(), 5));
+  if (geom.shape == ContactGeom::Shape::Mesh) write_hull(out, geom.mesh);
+  out.end_tag("contact");
+}
+
 }  // namespace
 
 std::string format_rig(const Rig& rig) {
@@ -578,6 +693,8 @@ std::string format_rig(const Rig& rig) {
     out.field("chainstart", end.chain_start_joint);
     out.end_tag("endeffector");
   }
+  if (rig.object) write_object(out, *rig.object);
+  for (const ContactGeom& geom : rig.contacts) write_contact(out, geom);
   out.end_tag("rig");
   return out.text();
 }

@@ -64,6 +64,17 @@ std::string format_tracking_report(const TrackingError& error,
            "\tframes\n";
     out += "saturated\t" + fixed(t.saturated_mean) + "\tmuscles\n";
   }
+  if (error.object) {
+    const ObjectError& o = *error.object;
+    out += "object_position\t" + fixed(o.position_rms_mm) + "\tmm\n";
+    out += "object_position_max\t" + fixed(o.position_max_mm) + "\tmm\n";
+    out += "object_orientation\t" + fixed(o.orientation_rms_degrees) + "\tdegrees\n";
+    out += "object_within_2cm\t" + fixed(o.within_fraction) + "\tframes\n";
+    out += "object_dropped\t" + std::to_string(o.dropped_frame) + "\tframe\n";
+    out += "object_held\t" + std::string(o.held ? "1" : "0") + "\t-\n";
+    if (o.position_rms_after_push_mm)
+      out += "object_position_after_push\t" + fixed(*o.position_rms_after_push_mm) + "\tmm\n";
+  }
   out +=
       "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge "
       "a capture of another skeleton by it); start_*: frame 1, where the replay starts "
@@ -79,6 +90,14 @@ std::string format_tracking_report(const TrackingError& error,
     out +=
         "; the tracker: needed_torque and unmet_torque RMS over the frames, frames_unmet those "
         "missing more than a tenth, saturated the muscles at activation 1 per frame";
+  }
+  if (error.object) {
+    out +=
+        "; object_*: the object's frame against its captured path over every frame (RMS, "
+        "_max the worst), object_within_2cm the share of frames within 2 cm, object_dropped the "
+        "first frame 25 cm away (MyoDM's end of an episode; 0: none), object_held 1 where it "
+        "never dropped and stayed within 2 cm on 80% of the frames";
+    if (error.object->position_rms_after_push_mm) out += ", _after_push from the push on";
   }
   out += "\n";
   return out;

@@ -53,6 +53,61 @@ void write_mesh(std::string& xml, const Body& body) {
          " face=" + quoted(faces) + "/>\n";
 }
 
+// The asset of contact geom `k` (Rig::contacts), a mesh.
+std::string contact_mesh_name(std::size_t k) { return "sinew.contact." + std::to_string(k); }
+
+void write_contact_meshes(std::string& xml, const Rig& rig) {
+  for (std::size_t k = 0; k < rig.contacts.size(); ++k) {
+    const ContactGeom& geom = rig.contacts[k];
+    if (geom.shape != ContactGeom::Shape::Mesh) continue;
+    std::string vertices;
+    for (const Eigen::Vector3d& v : geom.mesh.vertices)
+      vertices += (vertices.empty() ? "" : "  ") + vector_text(v);
+    xml +=
+        "    <mesh name=" + quoted(contact_mesh_name(k)) + " vertex=" + quoted(vertices) + "/>\n";
+  }
+}
+
+// The contact geoms fixed in `body` (a rig body's name, the object's, or "world"), as the model
+// had them: shape, size, pose, contype/conaffinity, condim, friction, margin, solref, solimp.
+void write_contact_geoms(std::string& xml, const std::string& indent, const Rig& rig,
+                         const std::string& body) {
+  for (std::size_t k = 0; k < rig.contacts.size(); ++k) {
+    const ContactGeom& geom = rig.contacts[k];
+    if (geom.body != body) continue;
+    const Eigen::Vector3d& f = geom.friction;
+    const std::array<double, 5>& imp = geom.solimp;
+    xml += indent + "<geom type=" + quoted(contact_shape_name(geom.shape));
+    if (geom.shape == ContactGeom::Shape::Mesh) {
+      xml += " mesh=" + quoted(contact_mesh_name(k));
+    } else {
+      xml += " size=" + quoted(vector_text(geom.size));
+    }
+    xml += pose_attributes(geom.X_BG) + " contype=" + quoted(std::to_string(geom.contype)) +
+           " conaffinity=" + quoted(std::to_string(geom.conaffinity)) +
+           " condim=" + quoted(std::to_string(geom.condim)) +
+           " friction=" + quoted(vector_text(f)) + " margin=" + quoted(number(geom.margin)) +
+           " solref=" + quoted(numbers({geom.solref[0], geom.solref[1]})) +
+           " solimp=" + quoted(numbers({imp[0], imp[1], imp[2], imp[3], imp[4]})) +
+           " group=\"4\" rgba=\"0.8 0.7 0.5 0.5\"/>\n";
+  }
+}
+
+// The object: a free body named as it (its joint "OBJECT.free"), with its inertial and
+// contact geoms, where the model placed it.
+void write_object(std::string& xml, const Rig& rig) {
+  const RigObject& object = *rig.object;
+  const Eigen::Matrix3d& I = object.mass.inertia;
+  xml += "    <body name=" + quoted(object.name) + pose_attributes(object.X_WO) + ">\n";
+  xml += "      <freejoint name=" + quoted(object.name + ".free") + "/>\n";
+  xml += "      <inertial pos=" + quoted(vector_text(object.mass.center_of_mass)) +
+         " mass=" + quoted(number(object.mass.mass)) +
+         " fullinertia=" + quoted(numbers({I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)})) +
+         "/>\n";
+  write_contact_geoms(xml, "      ", rig, object.name);
+  xml += "    </body>\n";
+}
+
 // solreflimit= and solimplimit= of kLimitSoftness at the world's time step.
 std::string limit_softness(const PhysicsOptions& physics) {
   const LimitSoftness& s = kLimitSoftness;
@@ -262,13 +317,15 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
          " timestep=" + quoted(number(physics.time_step())) + " integrator=" +
          quoted(physics.integrator == Integrator::Implicit ? "implicit" : "Euler") +
          (physics.constraints == Constraints::Sinew ? " solver=\"PGS\"" : "") + ">\n";
-  if (!physics.collisions) xml += "    <flag contact=\"disable\"/>\n";
+  const bool contacts = physics.model_contacts && !rig.contacts.empty();
+  if (!physics.collisions && !contacts) xml += "    <flag contact=\"disable\"/>\n";
   xml += "  </option>\n";
   const bool sinew_paths = options.muscle_paths && !options.model_muscles;
   const bool wrapped = sinew_paths && options.joint_wraps && !rig.muscles.empty();
   const auto wraps = wrapped ? wrap_geoms(rig) : decltype(wrap_geoms(rig)){};
   xml += "  <asset>\n";
   for (const Body& body : rig.bodies) write_mesh(xml, body);
+  if (contacts) write_contact_meshes(xml, rig);
   xml += "  </asset>\n";
   xml += "  <worldbody>\n";
   // Bodies depth first; the rig lists parents before children.
@@ -288,8 +345,11 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
         if (root && !body.kinematic)
           xml += inner + "<freejoint name=" + quoted(body.name + ".free") + "/>\n";
         if (joint) write_joint_axes(xml, inner, body, *joint, physics);
+        // The bones' hulls touch only each other (collisions); the model's contacts are its own.
         xml += inner + "<geom name=" + quoted(body.name) +
-               " type=\"mesh\" mesh=" + quoted(body.name) + "/>\n";
+               " type=\"mesh\" mesh=" + quoted(body.name) +
+               (contacts && !physics.collisions ? " contype=\"0\" conaffinity=\"0\"" : "") + "/>\n";
+        if (contacts) write_contact_geoms(xml, inner, rig, body.name);
         if (sinew_paths) write_locator_sites(xml, inner, rig, body);
         if (options.muscle_paths) write_end_effector_sites(xml, inner, rig, body);
         if (options.model_muscles) write_model_muscle_points(xml, inner, rig, body);
@@ -301,6 +361,10 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
         xml += indent + "</body>\n";
       };
   if (!rig.bodies.empty()) write_body(rig.bodies.front(), Eigen::Isometry3d::Identity(), "    ");
+  if (contacts) {
+    write_contact_geoms(xml, "    ", rig, "world");
+    if (rig.object) write_object(xml, rig);
+  }
   xml += "  </worldbody>\n";
   if (!rig.joints.empty()) {
     xml += "  <contact>\n";

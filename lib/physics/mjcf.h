@@ -38,6 +38,11 @@
 //             curve, no activation dynamics).
 //   contact   one <exclude> per joint: two bones joined by a joint never collide (MuJoCo
 //             filters parent and child only where neither is welded to the world).
+//   contacts  with PhysicsOptions::model_contacts, the rig's contact geoms (Rig::contacts,
+//             unnamed, group 4) in their bodies and the world's in <worldbody>, a mesh one's
+//             hull an asset "sinew.contact.K" (K: its index in Rig::contacts); the bones' hull
+//             geoms then collide with nothing (unless collisions); the object a free body named
+//             as it (joint "OBJECT.free") where the model placed it.
 //   equality  one <joint> per coupling: joint1 = "JOINT.AXIS" coupled, joint2 = the
 //             reference, polycoef = "0 ratio 0 0 0" (q1 = ratio·q2, a soft constraint).
 

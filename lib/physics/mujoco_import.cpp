@@ -151,6 +151,58 @@ std::vector<MjcfBody> read_bodies(const mjModel* m, const mjData* d) {
   return bodies;
 }
 
+MjcfGeom::Type geom_type(int type) {
+  switch (type) {
+    case mjGEOM_PLANE:
+      return MjcfGeom::Type::Plane;
+    case mjGEOM_SPHERE:
+      return MjcfGeom::Type::Sphere;
+    case mjGEOM_CAPSULE:
+      return MjcfGeom::Type::Capsule;
+    case mjGEOM_ELLIPSOID:
+      return MjcfGeom::Type::Ellipsoid;
+    case mjGEOM_CYLINDER:
+      return MjcfGeom::Type::Cylinder;
+    case mjGEOM_BOX:
+      return MjcfGeom::Type::Box;
+    case mjGEOM_MESH:
+      return MjcfGeom::Type::Mesh;
+    default:
+      return MjcfGeom::Type::Other;
+  }
+}
+
+// The geoms that collide (contype or conaffinity set), at the rest pose.
+std::vector<MjcfGeom> read_contact_geoms(const mjModel* m, const mjData* rest) {
+  std::vector<MjcfGeom> geoms;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    MjcfGeom geom;
+    geom.name = name_of(m, mjOBJ_GEOM, g, "geom");
+    geom.body = m->geom_bodyid[g];
+    geom.type = geom_type(m->geom_type[g]);
+    geom.size = vector_at(m->geom_size, g);
+    geom.X_WG.linear() = matrix_at(rest->geom_xmat, g);
+    geom.X_WG.translation() = vector_at(rest->geom_xpos, g);
+    if (m->geom_type[g] == mjGEOM_MESH) {
+      const int mesh = m->geom_dataid[g];
+      const float* vertices = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
+      for (int v = 0; v < m->mesh_vertnum[mesh]; ++v)
+        geom.mesh_vertices_G.emplace_back(vertices[3 * v], vertices[3 * v + 1],
+                                          vertices[3 * v + 2]);
+    }
+    geom.contype = m->geom_contype[g];
+    geom.conaffinity = m->geom_conaffinity[g];
+    geom.condim = m->geom_condim[g];
+    geom.friction = vector_at(m->geom_friction, g);
+    geom.margin = m->geom_margin[g];
+    std::copy(m->geom_solref + mjNREF * g, m->geom_solref + mjNREF * g + 2, geom.solref.begin());
+    std::copy(m->geom_solimp + mjNIMP * g, m->geom_solimp + mjNIMP * g + 5, geom.solimp.begin());
+    geoms.push_back(std::move(geom));
+  }
+  return geoms;
+}
+
 std::vector<MjcfJoint> read_joints(const mjModel* m) {
   std::vector<MjcfJoint> joints(m->njnt);
   for (int j = 0; j < m->njnt; ++j) {
@@ -366,6 +418,7 @@ MjcfModel load_mjcf_model(const std::string& path, const MjcfLoadOptions& option
   out.bodies = read_bodies(m, rest.get());
   out.joints = read_joints(m);
   out.sites = read_sites(m, rest.get());
+  out.contact_geoms = read_contact_geoms(m, rest.get());
   out.tendons = read_tendons(m, rest.get(), reference.get());
   out.actuators = read_actuators(m, out.tendons);
   return out;

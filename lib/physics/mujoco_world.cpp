@@ -78,6 +78,12 @@ class MujocoWorld final : public PhysicsWorld {
   void muscle_torques(Eigen::MatrixXd& per_activation, Eigen::VectorXd& passive) const override;
   void activation_range(int steps, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
   Eigen::VectorXd excitations_for(const Eigen::VectorXd& a, int steps) const override;
+  bool has_object() const override { return object_body_ >= 0; }
+  Eigen::Isometry3d object_pose() const override;
+  Eigen::Vector3d object_velocity() const override;
+  void set_object_pose(const Eigen::Isometry3d& X_WO) override;
+  void apply_object_force(const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) override;
+  Eigen::VectorXd contact_forces() const override { return contact_forces_; }
   WorldState save_state() const override;
   void restore_state(const WorldState& state) override;
 
@@ -89,6 +95,13 @@ class MujocoWorld final : public PhysicsWorld {
   // Brings positions and velocities (kinematics, mass matrix, passive forces) up to date
   // with the state: mj_step1, once per state change.
   void ensure_forward() const;
+  // The object's body and its free joint, or an Error where the world has none.
+  void check_object() const;
+  // Adds a point force on MuJoCo body `id` to those gathered for the next step.
+  void gather_force(int id, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W);
+  // contact_forces_ from the step just taken (its constraint forces are gone at the next
+  // mj_step1).
+  void gather_contact_forces();
   // X_WB of MuJoCo body `id`, from the kinematics.
   void pose_of(int id, Eigen::Isometry3d& X) const;
   // An Error when MuJoCo has found (and reset) a bad state since the world was made or
@@ -98,11 +111,14 @@ class MujocoWorld final : public PhysicsWorld {
   MujocoModel model_;
   MujocoData data_;
   std::unique_ptr<WrenchToJoints> wrench_to_joints_;
-  std::vector<int> body_id_;     // rig body → MuJoCo body
-  std::vector<char> movable_;    // rig body has degrees of freedom
-  std::vector<int> qpos_, dof_;  // per joint coordinate: MuJoCo qpos and qvel address
-  int mocap_ = -1;               // the kinematic root's mocap index, or −1
-  std::vector<int> actuator_;    // per rig muscle: its MuJoCo actuator, or −1
+  std::vector<int> body_id_;              // rig body → MuJoCo body
+  std::vector<char> movable_;             // rig body has degrees of freedom
+  std::vector<int> qpos_, dof_;           // per joint coordinate: MuJoCo qpos and qvel address
+  int mocap_ = -1;                        // the kinematic root's mocap index, or −1
+  int object_body_ = -1;                  // the object's MuJoCo body, or −1
+  int object_qpos_ = 0, object_dof_ = 0;  // its free joint's addresses
+  Eigen::VectorXd contact_forces_;        // of the last step
+  std::vector<int> actuator_;             // per rig muscle: its MuJoCo actuator, or −1
   // Point forces gathered for the next step, per MuJoCo body (nbody × 3): their sum and
   // their moment about the world origin (N, N·m, in W).
   std::vector<mjtNum> force_, moment_;
@@ -145,12 +161,22 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options)
     actuator_.push_back(options.model_muscles && muscle.model
                             ? find_id(m, mjOBJ_ACTUATOR, muscle.name, "actuator")
                             : -1);
+  if (options.model_contacts && rig.object && !rig.contacts.empty()) {
+    object_body_ = find_id(m, mjOBJ_BODY, rig.object->name, "body");
+    const int joint = find_id(m, mjOBJ_JOINT, rig.object->name + ".free", "joint");
+    object_qpos_ = m->jnt_qposadr[joint];
+    object_dof_ = m->jnt_dofadr[joint];
+  }
+  contact_forces_.setZero(static_cast<Eigen::Index>(dof_.size()));
   wrench_to_joints_ = std::make_unique<WrenchToJoints>(m);
   force_.assign(3 * m->nbody, 0);
   moment_.assign(3 * m->nbody, 0);
   inverse_model_.reset(mj_copyModel(nullptr, m));
   if (!inverse_model_) throw Error("MuJoCo: cannot copy the model");
   inverse_model_->opt.disableflags |= mjDSBL_LIMIT;
+  // Contacts are the caller's to add (contact_forces): for accelerations asked of the joints
+  // alone, the inverse contact model would find the forces of an object that does not move.
+  if (options.model_contacts) inverse_model_->opt.disableflags |= mjDSBL_CONTACT;
   scratch_.reset(mj_makeData(inverse_model_.get()));
   if (!scratch_) throw Error("MuJoCo: cannot allocate the simulation data");
 }
@@ -251,19 +277,75 @@ void MujocoWorld::apply_force(int body, const Eigen::Vector3d& force_W,
 
 void MujocoWorld::apply_forces(const std::vector<PointForce>& forces) {
   for (const PointForce& f : forces) {
-    if (!movable_[f.body]) continue;
-    mjtNum* F = force_.data() + 3 * body_id_[f.body];
-    mjtNum* M = moment_.data() + 3 * body_id_[f.body];
-    const Eigen::Vector3d& p = f.p_W;
-    const Eigen::Vector3d& v = f.force_W;
-    F[0] += v[0];
-    F[1] += v[1];
-    F[2] += v[2];
-    M[0] += p[1] * v[2] - p[2] * v[1];
-    M[1] += p[2] * v[0] - p[0] * v[2];
-    M[2] += p[0] * v[1] - p[1] * v[0];
-    pushed_ = true;
+    if (movable_[f.body]) gather_force(body_id_[f.body], f.force_W, f.p_W);
   }
+}
+
+void MujocoWorld::gather_force(int id, const Eigen::Vector3d& v, const Eigen::Vector3d& p) {
+  mjtNum* F = force_.data() + 3 * id;
+  mjtNum* M = moment_.data() + 3 * id;
+  F[0] += v[0];
+  F[1] += v[1];
+  F[2] += v[2];
+  M[0] += p[1] * v[2] - p[2] * v[1];
+  M[1] += p[2] * v[0] - p[0] * v[2];
+  M[2] += p[0] * v[1] - p[1] * v[0];
+  pushed_ = true;
+}
+
+void MujocoWorld::check_object() const {
+  if (object_body_ < 0)
+    throw Error("the world has no object (a rig with an object, and model contacts)");
+}
+
+Eigen::Isometry3d MujocoWorld::object_pose() const {
+  check_object();
+  ensure_forward();
+  Eigen::Isometry3d X;
+  pose_of(object_body_, X);
+  return X;
+}
+
+Eigen::Vector3d MujocoWorld::object_velocity() const {
+  check_object();
+  const mjtNum* v = data_->qvel + object_dof_;  // a free joint's: linear (in W), then angular
+  return {v[0], v[1], v[2]};
+}
+
+void MujocoWorld::set_object_pose(const Eigen::Isometry3d& X_WO) {
+  check_object();
+  const Eigen::Quaterniond q(X_WO.linear());
+  mjtNum* qpos = data_->qpos + object_qpos_;
+  for (int i = 0; i < 3; ++i) qpos[i] = X_WO.translation()[i];
+  qpos[3] = q.w();
+  qpos[4] = q.x();
+  qpos[5] = q.y();
+  qpos[6] = q.z();
+  mju_zero(data_->qvel + object_dof_, 6);
+  forward_ = false;
+}
+
+void MujocoWorld::apply_object_force(const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) {
+  check_object();
+  gather_force(object_body_, force_W, p_W);
+}
+
+void MujocoWorld::gather_contact_forces() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  contact_forces_.setZero(static_cast<Eigen::Index>(dof_.size()));
+  if (d->nefc == 0) return;
+  // Jᵀf over the contact rows of the step's constraints alone.
+  std::vector<mjtNum> force(d->efc_force, d->efc_force + d->nefc), qfrc(m->nv, 0);
+  for (int row = 0; row < d->nefc; ++row) {
+    const int type = d->efc_type[row];
+    if (type != mjCNSTR_CONTACT_FRICTIONLESS && type != mjCNSTR_CONTACT_PYRAMIDAL &&
+        type != mjCNSTR_CONTACT_ELLIPTIC)
+      force[row] = 0;
+  }
+  mj_mulJacTVec(m, d, qfrc.data(), force.data());
+  for (std::size_t i = 0; i < dof_.size(); ++i)
+    contact_forces_[static_cast<Eigen::Index>(i)] = qfrc[dof_[i]];
 }
 
 void MujocoWorld::step() {
@@ -277,6 +359,7 @@ void MujocoWorld::step() {
     pushed_ = false;
   }
   mj_step2(m, d);
+  if (options().model_contacts) gather_contact_forces();
   mju_zero(d->qfrc_applied, m->nv);
   forward_ = false;
   check_engine_warnings();
@@ -467,6 +550,7 @@ void MujocoWorld::restore_state(const WorldState& state) {
   std::fill(force_.begin(), force_.end(), 0);
   std::fill(moment_.begin(), moment_.end(), 0);
   pushed_ = false;
+  contact_forces_.setZero();
   mju_zero(d->qfrc_applied, m->nv);
   for (mjWarningStat& warning : d->warning)
     warning = mjWarningStat{};  // a blown-up world may start again

@@ -61,6 +61,10 @@ struct PhysicsOptions {
   // model, where the engine computes their paths, activation dynamics and forces, and the
   // muscles are driven by excitations (set_excitations). Off: the world has no actuators.
   bool model_muscles = false;
+  // The rig's contact shapes (Rig::contacts: the model's skin, the object's parts, the table)
+  // colliding as the model has them (contype, conaffinity, friction, solref, solimp), and its
+  // object (Rig::object) a free body in the world. Off: neither is in the world.
+  bool model_contacts = false;
   Constraints constraints = Constraints::Sinew;
 
   double time_step() const { return 1.0 / (frame_rate * substeps); }  // s
@@ -173,6 +177,20 @@ class PhysicsWorld {
   // activation `a` on average over those steps (the activation dynamics inverted, as OpenSim's
   // CMC does), each the nearest in [0, 1] where `a` is out of reach.
   virtual Eigen::VectorXd excitations_for(const Eigen::VectorXd& a, int steps) const = 0;
+
+  // The rig's object (Rig::object), in a world built with PhysicsOptions::model_contacts (else
+  // there is none: has_object() is false and the others are an Error).
+  virtual bool has_object() const = 0;
+  // X_WO of the object's frame O now, and its linear velocity (m/s, of O's origin, in W).
+  virtual Eigen::Isometry3d object_pose() const = 0;
+  virtual Eigen::Vector3d object_velocity() const = 0;
+  // Puts the object at X_WO, at rest.
+  virtual void set_object_pose(const Eigen::Isometry3d& X_WO) = 0;
+  // apply_force on the object: `force_W` at the point `p_W`, during the next step only.
+  virtual void apply_object_force(const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) = 0;
+  // The generalised forces (joint_positions() order) the contacts exerted on the joint
+  // coordinates in the last step (0 before the first, or without model contacts).
+  virtual Eigen::VectorXd contact_forces() const = 0;
 
   virtual WorldState save_state() const = 0;
   virtual void restore_state(const WorldState& state) = 0;

@@ -87,6 +87,23 @@ struct MjcfTendon {
   bool has_pulley = false;          // branching tendons (pulleys) are not imported
 };
 
+// One geom that collides (contype or conaffinity set), as compiled: a contact shape for
+// the rig (Rig::contacts). At qpos0, in W.
+struct MjcfGeom {
+  enum class Type { Plane, Sphere, Capsule, Ellipsoid, Cylinder, Box, Mesh, Other };
+  std::string name;
+  int body = 0;
+  Type type = Type::Sphere;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();          // MuJoCo's geom_size
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();  // its frame
+  std::vector<Eigen::Vector3d> mesh_vertices_G;            // a mesh's (as MuJoCo keeps them), in G
+  int contype = 1, conaffinity = 1, condim = 3;
+  Eigen::Vector3d friction = Eigen::Vector3d(1, 0.005, 0.0001);
+  double margin = 0;
+  std::array<double, 2> solref{0.02, 1};
+  std::array<double, 5> solimp{0.9, 0.95, 0.001, 0.5, 2};
+};
+
 // One actuator.
 struct MjcfActuator {
   std::string name;
@@ -123,7 +140,8 @@ struct MjcfModel {
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  // m/s², in W
   std::vector<MjcfBody> bodies;  // MuJoCo's order: parents before children
   std::vector<MjcfJoint> joints;
-  std::vector<MjcfSite> sites;  // MuJoCo's order
+  std::vector<MjcfSite> sites;          // MuJoCo's order
+  std::vector<MjcfGeom> contact_geoms;  // MuJoCo's order
   std::vector<MjcfTendon> tendons;
   std::vector<MjcfActuator> actuators;
 };

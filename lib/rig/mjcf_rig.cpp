@@ -585,6 +585,8 @@ Rig rig_from_mjcf(const MjcfModel& model, const MjcfRigOptions& options,
     rig.end_effectors.push_back(
         make_end_effector(model, tree, rig, end, report.end_points.emplace_back()));
   }
+  if (options.contacts || !options.object.empty())
+    add_mjcf_contacts(model, rig_body, options.object, rig, report.contacts.emplace());
   if (report_out) *report_out = std::move(report);
   return rig;
 }

@@ -51,6 +51,7 @@
 #include <vector>
 
 #include "lib/geometry/bone_hull.h"
+#include "lib/rig/mjcf_contacts.h"
 #include "lib/rig/mjcf_model.h"
 #include "lib/rig/rig.h"
 #include "lib/rig/rig_builder.h"
@@ -95,6 +96,10 @@ struct MjcfRigOptions {
   // How far outside its hull a point may lie and still count as on it, as a fraction of
   // the hull's size (its bounding-box diagonal).
   double locator_tolerance = 1e-3;
+  // The model's contact geoms (lib/rig/mjcf_contacts.h), and the body a grasp holds (its
+  // name; empty: none, and contact geoms only with `contacts`).
+  bool contacts = false;
+  std::string object;
 };
 
 // The default spring of a rotation axis of the `place`-th moving joint along a finger, from
@@ -129,6 +134,7 @@ struct MjcfRigReport {
     std::vector<std::string> candidate_sites;
   };
   std::vector<EndPoint> end_points;
+  std::optional<MjcfContactReport> contacts;  // with contacts or an object
 };
 
 // The rig of `model`. Anything the rig cannot hold — a ball or free joint or a joint with a

@@ -1,5 +1,7 @@
 #include "lib/rig/rig.h"
 
+#include "lib/core/enum_names.h"
+
 namespace sinew {
 namespace {
 
@@ -20,7 +22,20 @@ JointAxis unlimited_axis(const char* name, JointAxis::Kind kind, const Eigen::Ve
   return axis;
 }
 
+using Shape = ContactGeom::Shape;
+constexpr EnumName<Shape> kShapeNames[] = {
+    {Shape::Plane, "plane"},       {Shape::Sphere, "sphere"},
+    {Shape::Capsule, "capsule"},   {Shape::Ellipsoid, "ellipsoid"},
+    {Shape::Cylinder, "cylinder"}, {Shape::Box, "box"},
+    {Shape::Mesh, "mesh"}};
+
 }  // namespace
+
+std::string contact_shape_name(ContactGeom::Shape shape) { return enum_name(kShapeNames, shape); }
+
+bool parse_contact_shape(const std::string& text, ContactGeom::Shape& shape) {
+  return parse_enum_name(kShapeNames, text, shape);
+}
 
 std::vector<JointAxis> joint_type_axes(JointType type) {
   using Kind = JointAxis::Kind;

@@ -140,6 +140,41 @@ struct EndEffector {
   std::string site;  // with Point::Site, the site's name; with Point::SkeletonJoint, the joint's
 };
 
+// A contact shape as an MJCF model defines it (a MuJoCo geom that collides: contype or
+// conaffinity set), kept by rig-import mjcf: MyoHand's skin capsules on the hand's bodies, the
+// parts of a grasp's object, the table (formats/rig.md, "Contacts"). MuJoCo decides which
+// pairs touch from contype and conaffinity, as in the model.
+struct ContactGeom {
+  enum class Shape { Plane, Sphere, Capsule, Ellipsoid, Cylinder, Box, Mesh };
+  std::string name;  // the model's geom name
+  // The rig body it is fixed in, the object's name (Rig::object), or "world" (the scenery).
+  std::string body;
+  Shape shape = Shape::Sphere;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // MuJoCo's geom size, m
+  // The geom's frame in the body's frame (B; the object's O; W for the world).
+  Eigen::Isometry3d X_BG = Eigen::Isometry3d::Identity();
+  ConvexHull mesh;  // Shape::Mesh: the shape MuJoCo collides with (its convex hull), in G
+  int contype = 1, conaffinity = 1, condim = 3;
+  Eigen::Vector3d friction = Eigen::Vector3d(1, 0.005, 0.0001);  // sliding, torsional, rolling
+  double margin = 0;                                             // m
+  std::array<double, 2> solref{0.02, 1};
+  std::array<double, 5> solimp{0.9, 0.95, 0.001, 0.5, 2};
+};
+
+// "plane", "sphere", "capsule", "ellipsoid", "cylinder", "box", "mesh" (MuJoCo's geom types),
+// and back (false for another name).
+std::string contact_shape_name(ContactGeom::Shape shape);
+bool parse_contact_shape(const std::string& text, ContactGeom::Shape& shape);
+
+// The body a hand grasps (a MyoDM clip's object): free in the world, moved only by gravity and
+// its contacts (and pushes). Its frame O is the model's body frame; a captured object motion
+// gives O's pose relative to X_WO, where the model places it (formats/rig.md, "Contacts").
+struct RigObject {
+  std::string name;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  MassProperties mass;  // centre of mass and inertia in O (its volume unused)
+};
+
 struct Rig {
   std::string name;
   // Root first, every parent before its children; body 0 is the root.
@@ -157,6 +192,10 @@ struct Rig {
   // whole hand); empty: none.
   std::vector<EndEffector> end_effectors;
   Eigen::Vector3d gravity = Eigen::Vector3d(0, -9.81, 0);  // m/s², in W
+  // What touches (PhysicsOptions::model_contacts): contact shapes on the bodies, the object's
+  // and the world's, and the object itself; none in a rig of the thesis's files.
+  std::vector<ContactGeom> contacts;
+  std::optional<RigObject> object;
 
   const Body* find_body(const std::string& name) const;
   const Joint* find_joint(const std::string& name) const;

@@ -25,6 +25,20 @@ Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d& a, const Eigen::Isom
   throw Error(text.str());
 }
 
+// The pushes acting over the step that begins `elapsed` s after the replay's start.
+void apply_pushes(PhysicsWorld& world, const std::vector<Push>& pushes, double elapsed,
+                  const std::vector<Eigen::Isometry3d>& X_WB) {
+  for (const Push& push : pushes) {
+    if (elapsed < push.time || elapsed >= push.time + push.duration) continue;
+    if (push.body == kObjectBody) {
+      const Eigen::Vector3d p_W = world.object_pose() * world.rig().object->mass.center_of_mass;
+      world.apply_object_force(push.force_W, p_W);
+    } else {
+      world.apply_force(push.body, push.force_W, X_WB[push.body].translation());
+    }
+  }
+}
+
 }  // namespace
 
 double worst_limit_violation(const Rig& rig, const Replay& replay) {
@@ -97,6 +111,11 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
   Eigen::VectorXd a(static_cast<Eigen::Index>(rig.muscles.size()));
   Eigen::VectorXd tension;
   if (!options.base_poses.empty()) world.set_base_pose(options.base_poses[0]);
+  if (options.object_start) world.set_object_pose(*options.object_start);
+  for (const Push& push : options.pushes) {
+    if (push.body == kObjectBody ? !world.has_object() : push.body >= body_count)
+      throw Error("a push on a body the world lacks");
+  }
   source.start(world, drive);
 
   const double start = world.time();
@@ -106,6 +125,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
     out.times.push_back(t);
     out.X_WB.push_back(X_WB);
     out.joint_positions.push_back(world.joint_positions());
+    if (world.has_object()) out.object_X_WO.push_back(world.object_pose());
     std::vector<Eigen::Vector3d>& tips = out.tip_W.emplace_back();
     for (std::size_t e = 0; e < tip_bodies.size(); ++e)
       tips.push_back(X_WB[tip_bodies[e]] * rig.end_effectors[e].p_BE_B);
@@ -140,6 +160,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
       if (step > 0 || base_moves) world.body_poses(X_WB);
       if (scales_vary) drive.tensions(a, t + step * dt, tension);
       muscles->actuate(world, X_WB, a, tension);
+      apply_pushes(world, options.pushes, t - start + step * dt, X_WB);
       try {
         world.step();
       } catch (const Error& e) {  // the engine's own check (MuJoCo resets such a state)

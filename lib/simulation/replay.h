@@ -23,6 +23,16 @@ struct BlowUpLimits {
   double max_limit_violation = 0.35;  // rad (m) past a joint limit, about 20°
 };
 
+// A force on a body for a while (simulate --push): `force_W` (N, in W) at the centre of mass of
+// rig body `body`, or of the object where `body` is kObjectBody, over the steps that begin in
+// [time, time + duration) s after the replay's start.
+constexpr int kObjectBody = -1;
+struct Push {
+  int body = kObjectBody;
+  double time = 0, duration = 0;
+  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();
+};
+
 struct ReplayOptions {
   int frames = 1;  // frames to record, ≥ 1: frame 0 is the start state, then one per 1/frame_rate s
   MuscleModel model = MuscleModel::ViaPoint;
@@ -30,6 +40,9 @@ struct ReplayOptions {
   // empty: the base stays where it is.
   std::vector<Eigen::Isometry3d> base_poses;
   BlowUpLimits limits;
+  // The object of a world that has one: where it starts, at rest (nullopt: where it is).
+  std::optional<Eigen::Isometry3d> object_start;
+  std::vector<Push> pushes;
   // Called after each frame is recorded with its index and the frame count (a tool's progress
   // line); empty: nothing.
   std::function<void(int frame, int frames)> on_frame;
@@ -46,6 +59,7 @@ struct Replay {
   std::vector<Eigen::VectorXd>
       activations;                        // [frame] what the muscles got (after noise, disabling)
   std::vector<Eigen::VectorXd> tensions;  // [frame] N, at the frame's start
+  std::vector<Eigen::Isometry3d> object_X_WO;  // [frame] the object's pose, where there is one
 };
 
 // Runs the world from its current state. The source's activations are shaped by `drive`

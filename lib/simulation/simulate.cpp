@@ -27,7 +27,14 @@ void check_physics_steps(int frames, int substeps) {
   throw Error(text);
 }
 
-Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings& settings) {
+Replay simulate(const Rig& given, ActivationSource& source, const SimulateSettings& settings) {
+  if (!(settings.object_mass_scale > 0 && std::isfinite(settings.object_mass_scale)))
+    throw Error("the object's mass scale must be positive and finite");
+  Rig rig = given;
+  if (rig.object) {
+    rig.object->mass.mass *= settings.object_mass_scale;
+    rig.object->mass.inertia *= settings.object_mass_scale;
+  }
   MuscleDrive drive(rig, settings.drive);
   const std::unique_ptr<PhysicsWorld> world =
       make_physics_world(rig, physics_for_model(settings.physics, settings.model));
@@ -37,6 +44,8 @@ Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings
   options.model = settings.model;
   options.base_poses = settings.base_poses;
   options.limits = settings.limits;
+  options.object_start = settings.object_start;
+  options.pushes = settings.pushes;
   options.on_frame = settings.on_frame;
   return replay(*world, source, drive, options);
 }

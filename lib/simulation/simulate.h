@@ -3,6 +3,7 @@
 // replay out.
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -21,6 +22,11 @@ struct SimulateSettings {
   // The joint coordinates it starts at (joint_coordinates order), at rest; empty: the rest pose.
   Eigen::VectorXd start_positions;
   BlowUpLimits limits;
+  // The object's start and the pushes (ReplayOptions'), and its mass and inertia scaled by
+  // `object_mass_scale` (> 0).
+  std::optional<Eigen::Isometry3d> object_start;
+  std::vector<Push> pushes;
+  double object_mass_scale = 1;
   std::function<void(int frame, int frames)> on_frame;  // ReplayOptions::on_frame
 };
 

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "lib/motion/vector_chain.h"
+#include "lib/simulation/object_error.h"
 
 namespace sinew {
 
@@ -51,6 +52,7 @@ struct TrackingError {
   double mean_activation = 0;  // the effort: every muscle's activation, averaged over the frames
   std::optional<TrackerSummary> tracker;    // where the tracker drove the muscles
   std::optional<ReachableError> reachable;  // where the capture was fitted onto the rig
+  std::optional<ObjectError> object;        // where the replay held a grasp's object
 };
 
 // The mean of every activation of every frame (0 for none), or of their squares (`power` 2:

@@ -210,6 +210,12 @@ void Configure(CLI::App& app, Args& args) {
                    ? "'" + end + "' is not BODY or BODY:SITE"
                    : "";
       });
+  mjcf->add_flag("--contacts", args.mjcf.options.contacts,
+                 "keep the model's contact geoms (contype or conaffinity set: MyoHand's skin, a "
+                 "table), for simulate's contacts");
+  mjcf->add_option("--object", args.mjcf.options.object,
+                   "BODY: the free body a grasp holds (a scene with the hand and an object, as "
+                   "MyoSuite's myohand_object.xml), with its contact geoms; implies --contacts");
   files.output(sinew::add_report(*mjcf, args.mjcf.report));
   files.output(mjcf->add_option("--mjcf-out", args.mjcf.mjcf_out, kMjcfOutHelp));
   mjcf->add_option("--joint-dynamics", args.joint_dynamics,

@@ -105,6 +105,16 @@ void Configure(CLI::App& app, Args& args) {
   sinew::add_quiet(app, args.quiet);
   app.add_option("--armature", r.physics.armature, "inertia added to every joint coordinate, kg·m²")
       ->check(sinew::non_negative());
+  files.input(app.add_option(
+      "--object-motion", r.object_motion,
+      "a grasp: the rig's object (rig-import mjcf --object) in the replay, from this captured "
+      "motion's first pose (.sto: x y z qw qx qy qz per frame of --motion, make realdata's "
+      "object/CLIP.sto), with the model's contacts; --report gains the object's error"));
+  app.add_option("--push", r.pushes,
+                 "BODY:TIME:FX,FY,FZ:DURATION: a force (N, in the world) on a rig body or the "
+                 "object, at its centre of mass, from TIME for DURATION s (repeatable)");
+  app.add_option("--object-mass-scale", r.object_mass_scale,
+                 "the object's mass and inertia times this (> 0)");
   sinew::add_chains(app, r.chains);
   sinew::add_old_spelling(app, "--unit", sinew::add_output_unit(app, r.output_unit));
 }
