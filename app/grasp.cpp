@@ -17,7 +17,7 @@ std::vector<Eigen::Isometry3d> read_object_motion(const std::string& path, const
                 "the rig has no object: import it with rig-import mjcf --object BODY (a scene "
                 "with the hand and the object)");
   const CoordinateTable table = read_mot_file(path).table;
-  static const char* const kColumns[] = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+  static const char* const kColumns[] = {"x", "y", "z", "qw", "qx", "qy", "qz"};  // as written
   std::array<std::size_t, 7> column{};
   for (std::size_t k = 0; k < 7; ++k) {
     std::size_t c = 0;
@@ -35,8 +35,8 @@ std::vector<Eigen::Isometry3d> read_object_motion(const std::string& path, const
     const double step = table.times[r] - table.times[r - 1];
     if (std::abs(step - frame_time) > 1e-6 * std::max(1.0, frame_time) + 1e-9)
       throw Error({path, table.row_lines.empty() ? 0 : table.row_lines[r]},
-                  "the object motion's frames are " + std::to_string(step) +
-                      " s apart, the clip's " + std::to_string(frame_time) + " s");
+                  "the object motion's frames are " + format_double(step) +
+                      " s apart, the clip's " + format_double(frame_time) + " s");
   }
   std::vector<std::array<double, 7>> rows;
   for (const std::vector<double>& row : table.rows) {
@@ -50,6 +50,20 @@ std::vector<Eigen::Isometry3d> read_object_motion(const std::string& path, const
   }
 }
 
+CoordinateTable object_motion_table(const RigObject& object, const std::vector<double>& times,
+                                    const std::vector<Eigen::Isometry3d>& X_WO) {
+  CoordinateTable table;
+  table.columns = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+  table.times = times;
+  for (const Eigen::Isometry3d& X : X_WO) {
+    const Eigen::Isometry3d X_OF = object.X_WO.inverse() * X;
+    const Eigen::Quaterniond q(X_OF.linear());
+    const Eigen::Vector3d& p = X_OF.translation();
+    table.rows.push_back({p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()});
+  }
+  return table;
+}
+
 Push parse_push(const std::string& text, const Rig& rig) {
   const SourceLocation at{"--push", 0};
   std::vector<std::string> parts;
@@ -57,8 +71,7 @@ Push parse_push(const std::string& text, const Rig& rig) {
   for (std::size_t colon; (colon = text.find(':', begin)) != std::string::npos; begin = colon + 1)
     parts.push_back(text.substr(begin, colon - begin));
   parts.push_back(text.substr(begin));
-  if (parts.size() != 4)
-    throw Error(at, "'" + text + "' is not BODY:TIME:FX,FY,FZ:DURATION");
+  if (parts.size() != 4) throw Error(at, "'" + text + "' is not BODY:TIME:FX,FY,FZ:DURATION");
   Push push;
   if (rig.object && parts[0] == rig.object->name) {
     push.body = kObjectBody;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "lib/motion/rig_motion.h"
 #include "lib/rig/rig.h"
 #include "lib/simulation/replay.h"
 
@@ -19,6 +20,11 @@ namespace sinew {
 // naming the file (its line where there is one).
 std::vector<Eigen::Isometry3d> read_object_motion(const std::string& path, const Rig& rig,
                                                   int frames, double frame_time);
+
+// The object's poses `X_WO` at `times` as read_object_motion reads them (x y z qw qx qy qz,
+// relative to where the model places it).
+CoordinateTable object_motion_table(const RigObject& object, const std::vector<double>& times,
+                                    const std::vector<Eigen::Isometry3d>& X_WO);
 
 // "BODY:TIME:FX,FY,FZ:DURATION" (s, N, s): BODY a rig body or the rig's object. A body the rig
 // lacks, a duration not positive, a time negative or a number not finite is an Error at --push.

@@ -68,18 +68,25 @@ void check_every_muscle(const Rig& rig, const CoordinateTable& table,
 // `fit`: the motion fitted onto the rig (fit_rig_to_capture), its root where the replay holds
 // it: what the tracker follows.
 // `root_poses`: where the replay holds the rig's root (replay_base_poses).
+// `object_poses`: the captured object's, where the replay holds one.
 std::unique_ptr<ActivationSource> activation_source(
     const SimulateRequest& request, const Rig& rig, const Motion& motion,
     const std::vector<IkFrame>& fit, const std::vector<Eigen::Isometry3d>& root_poses,
-    double& default_seconds) {
+    const std::vector<Eigen::Isometry3d>& object_poses, double& default_seconds) {
   default_seconds = 1;
   if (request.track) {
     if (motion.frames.size() < 2)
       throw Error({"--track", 0}, "the tracker follows a motion: give --motion CLIP.vec");
     const double frame_time = motion.frame_time.value_or(1.0 / 30);
-    return std::make_unique<MuscleTracker>(
+    auto tracker = std::make_unique<MuscleTracker>(
         rig, captured_coordinate_curves(rig, fit, frame_time, request.tracker.cutoff_hz),
         frame_time, request.model, request.tracker);
+    if (!object_poses.empty()) {
+      std::vector<Eigen::Vector3d> path;
+      for (const Eigen::Isometry3d& X_WO : object_poses) path.push_back(X_WO.translation());
+      tracker->follow_object(path);
+    }
+    return tracker;
   }
   if (!request.networks.empty()) {
     if (motion.frames.empty())
@@ -193,27 +200,48 @@ TrackerSummary tracker_summary(const std::vector<TrackedFrame>& frames) {
   return summary;
 }
 
-// The tracker's frames as a table: needed and unmet torque (N·m), muscles at 1 and at 0.
+// The tracker's frames as a table: needed and unmet torque (N·m), muscles at 1 and at 0, and
+// `with_object` the hand's contacts with the object.
 CoordinateTable tracker_table(const std::vector<double>& times,
-                              const std::vector<TrackedFrame>& frames) {
+                              const std::vector<TrackedFrame>& frames, bool with_object) {
   CoordinateTable table;
   table.columns = {"needed_torque", "unmet_torque", "saturated", "idle"};
+  if (with_object) table.columns.push_back("object_contacts");
   for (std::size_t f = 0; f < frames.size(); ++f) {
     table.times.push_back(times[f]);
     table.rows.push_back({frames[f].needed_torque, frames[f].unmet_torque,
                           static_cast<double>(frames[f].saturated),
                           static_cast<double>(frames[f].idle)});
+    if (with_object) table.rows.back().push_back(frames[f].object_contacts);
   }
   return table;
 }
 
 // `fit`: the motion fitted onto the rig (fit_rig_to_capture), its root where the replay holds it.
-// `object`: the object's error, where the replay held one.
+// The first frame (from 0) a push acts in, where there is one.
+std::optional<int> first_push_frame(const SimulateSettings& settings) {
+  std::optional<int> first;
+  for (const Push& push : settings.pushes) {
+    const int frame = static_cast<int>(std::ceil(push.time * settings.physics.frame_rate));
+    first = std::min(first.value_or(frame), frame);
+  }
+  return first;
+}
+
+// The frames of `motion` from `first` on.
+Motion frames_from(const Motion& motion, int first) {
+  Motion part = motion;
+  part.frames.erase(part.frames.begin(), part.frames.begin() + first);
+  return part;
+}
+
+// `object`: the object's error, where the replay held one; `push_frame`: where a push began.
 std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& replayed,
                             const std::vector<std::vector<std::string>>& chains,
                             const std::vector<IkFrame>& fit, const std::string& motion_path,
                             const Replay& replay, const std::vector<TrackedFrame>& tracked,
-                            const std::optional<ObjectError>& object) {
+                            const std::optional<ObjectError>& object,
+                            std::optional<int> push_frame) {
   if (motion.frames.size() != replayed.frames.size()) {
     throw Error({"--report", 0},
                 "the report compares the replay with --motion frame by frame: give --motion, "
@@ -227,6 +255,14 @@ std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& 
   error.mean_activation = mean_activation(replay.activations);
   if (!tracked.empty()) error.tracker = tracker_summary(tracked);
   error.object = object;
+  // From the frame before the push: tracking_error leaves its first frame out (the start).
+  const int frames = static_cast<int>(motion.frames.size());
+  if (push_frame && *push_frame >= 1 && *push_frame + 1 < frames) {
+    std::vector<std::vector<VectorChain>> after(simulated.begin() + *push_frame - 1,
+                                                simulated.end());
+    error.fingertip_after_push_mm =
+        tracking_error(frames_from(motion, *push_frame - 1), after).fingertip_rms_mm;
+  }
   std::vector<RigPose> poses;
   for (const IkFrame& frame : fit) poses.push_back(fitted_pose(rig, frame));
   const Motion fitted = rig_poses_to_vectors(rig, poses, motion.frame_time, chains, motion_path);
@@ -276,7 +312,7 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   }
   std::vector<Eigen::Isometry3d> object_poses;
   if (!request.object_motion.empty()) {
-    if (motion.frames.empty())
+    if (motion.frames.empty() && rig.object)
       throw Error({request.object_motion, 0}, "an object motion goes with its clip: give --motion");
     object_poses =
         read_object_motion(request.object_motion, rig, static_cast<int>(motion.frames.size()),
@@ -284,7 +320,7 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   }
   double default_seconds = 1;
   std::unique_ptr<ActivationSource> source =
-      activation_source(request, rig, motion, fit, root_poses, default_seconds);
+      activation_source(request, rig, motion, fit, root_poses, object_poses, default_seconds);
   const SimulateSettings settings =
       replay_settings(request, rig, motion, fit, object_poses, default_seconds, result.warnings);
   result.replay = with_source(request.rig, [&] { return simulate(rig, *source, settings); });
@@ -295,20 +331,16 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   // Every output is made before any is written: a failure leaves none behind.
   const Motion replayed = replay_vectors(rig, replay, chains, "--chain");
   result.files.push_back({request.output, format_vec(replayed, request.output_unit)});
+  const std::optional<int> push_frame = first_push_frame(settings);
   std::optional<ObjectError> object;
   if (!object_poses.empty()) {
     object_poses.resize(replay.object_X_WO.size());
-    std::optional<int> push_frame;
-    for (const Push& push : settings.pushes) {
-      const int frame = static_cast<int>(std::ceil(push.time * settings.physics.frame_rate));
-      push_frame = std::min(push_frame.value_or(frame), frame);
-    }
     object = object_error(object_poses, replay.object_X_WO, push_frame);
   }
   if (!request.report.empty()) {
     result.files.push_back(
         {request.report, tracking_report(rig, motion, replayed, chains, fit, request.motion, replay,
-                                         result.tracked, object)});
+                                         result.tracked, object, push_frame)});
   }
   if (!request.bvh.empty())
     result.files.push_back({request.bvh, format_bvh(replay_skeleton(rig, replay))});
@@ -336,7 +368,17 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
     if (result.tracked.empty()) throw Error({"--track-log", 0}, "the tracker's log needs --track");
     result.files.push_back(
         {request.track_log,
-         format_mot(tracker_table(replay.times, result.tracked), rig.name + "_tracker")});
+         format_mot(tracker_table(replay.times, result.tracked, !object_poses.empty()),
+                    rig.name + "_tracker")});
+  }
+  if (!request.object_out.empty()) {
+    if (object_poses.empty())
+      throw Error({"--object-out", 0},
+                  "the object's replay needs the object: give --object-motion");
+    result.files.push_back(
+        {request.object_out,
+         format_mot(object_motion_table(*rig.object, replay.times, replay.object_X_WO),
+                    rig.object->name + " object")});
   }
   if (!request.coordinates_out.empty()) {
     result.files.push_back({request.coordinates_out,

@@ -54,6 +54,7 @@ struct SimulateRequest {
   // (.sto: x y z qw qx qy qz per frame of `motion`); empty: no object, no contacts.
   std::string object_motion;
   std::vector<std::string> pushes;  // "BODY:TIME:FX,FY,FZ:DURATION" (app/grasp.h)
+  std::string object_out;           // the replayed object's pose per frame (.sto, as object_motion)
   double object_mass_scale = 1;
   std::function<void(int frame, int frames)> on_frame;  // progress
 };

@@ -47,6 +47,8 @@ std::string format_tracking_report(const TrackingError& error,
   }
   out += "fingertip\t" + fixed(error.fingertip_rms_mm) + "\tmm\n";
   out += "fingertip_local\t" + fixed(error.fingertip_local_rms_mm) + "\tmm\n";
+  if (error.fingertip_after_push_mm)
+    out += "fingertip_after_push\t" + fixed(*error.fingertip_after_push_mm) + "\tmm\n";
   out += "start_fingertip\t" + fixed(error.start_fingertip_mm) + "\tmm\n";
   out += "start_bend\t" + fixed(error.start_bend_max_degrees) + "\tdegrees\n";
   if (error.reachable) {
@@ -79,6 +81,8 @@ std::string format_tracking_report(const TrackingError& error,
       "fingertip: in the world; fingertip_local: from the chain's root, in its root frame (judge "
       "a capture of another skeleton by it); start_*: frame 1, where the replay starts "
       "(start_bend: the largest); mean_activation: the effort";
+  if (error.fingertip_after_push_mm)
+    out += "; fingertip_after_push: fingertip over the frames from the first push on";
   if (error.reachable) {
     out +=
         "; reachable_*: the motion fitted onto the rig within its joint limits (inverse "

@@ -28,6 +28,10 @@ MuscleTracker::MuscleTracker(const Rig& rig, std::vector<SmoothingSpline> curves
     throw Error("the tracker needs a curve per joint coordinate");
 }
 
+void MuscleTracker::follow_object(const std::vector<Eigen::Vector3d>& captured_W) {
+  grip_.emplace(captured_W, frame_time_, settings_.cutoff_hz, settings_.grip);
+}
+
 void MuscleTracker::start(PhysicsWorld& world, const MuscleDrive& drive) {
   muscles_.start(world, drive);
   frames_.clear();
@@ -48,7 +52,11 @@ void MuscleTracker::activations(int frame, double time, const std::vector<Eigen:
     qacc_[i] = c.acceleration(middle) + settings_.kp * (c.value(t) - q[i]) +
                settings_.kd * (c.rate(t) - v[i]);
   }
-  frames_.push_back(muscles_.solve(qacc_, time, X_WB, {}, a));
+  Eigen::VectorXd extra;
+  if (settings_.contact_term == ContactTerm::Reaction) extra = -world.contact_forces();
+  if (settings_.contact_term == ContactTerm::Grip && grip_) extra = grip_->torques(world, middle);
+  frames_.push_back(muscles_.solve(qacc_, time, X_WB, {}, a, extra));
+  frames_.back().object_contacts = static_cast<int>(world.object_contacts().size());
 }
 
 }  // namespace sinew

@@ -6,11 +6,13 @@
 // and the least-effort activations that give the torques those need (static_optimization.h).
 // What the muscles cannot give is reported frame by frame, never hidden.
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "lib/control/inverse_kinematics.h"
+#include "lib/control/object_grip.h"
 #include "lib/control/static_optimization.h"
 #include "lib/motion/smoothing_spline.h"
 #include "lib/muscle/activation_source.h"
@@ -27,6 +29,10 @@ struct TrackerSettings {
   double kd = 80;
   double torque_weight = default_torque_weight;  // static_optimization.h's w
   double cutoff_hz = 8;  // the smoothing spline's cutoff on the captured coordinates
+  // With a grasp's object (follow_object): what the muscles give for its contacts
+  // (lib/control/object_grip.h).
+  ContactTerm contact_term = ContactTerm::None;
+  GripSettings grip;
 };
 
 // The captured joint coordinates (joint_coordinates(rig) order) as smoothing splines over the
@@ -41,6 +47,9 @@ class MuscleTracker final : public ActivationSource {
   // model the replay drives (its forces make G).
   MuscleTracker(const Rig& rig, std::vector<SmoothingSpline> curves, double frame_time,
                 MuscleModel model, const TrackerSettings& settings);
+  // The captured path of a grasp's object (its frame's origin per frame of the clip), for the
+  // grip contact term.
+  void follow_object(const std::vector<Eigen::Vector3d>& captured_W);
   void start(PhysicsWorld& world, const MuscleDrive& drive) override;
   void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB,
                    Eigen::VectorXd& a) override;
@@ -57,6 +66,7 @@ class MuscleTracker final : public ActivationSource {
   TrackerSettings settings_;
   std::vector<TrackedFrame> frames_;
   Eigen::VectorXd qacc_;
+  std::optional<ObjectGrip> grip_;
 };
 
 }  // namespace sinew

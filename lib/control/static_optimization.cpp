@@ -37,7 +37,8 @@ const PhysicsWorld& StaticOptimization::world() const {
 
 TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
                                        const std::vector<Eigen::Isometry3d>& X_WB,
-                                       const std::vector<bool>& pulls, Eigen::VectorXd& a) {
+                                       const std::vector<bool>& pulls, Eigen::VectorXd& a,
+                                       const Eigen::VectorXd& extra) {
   // Per coordinate, the side a limit holds it from: +1 at the lower (the limit pushes up), −1
   // at the upper, 0 where the accelerations press into neither.
   const Eigen::VectorXd q = world().joint_positions();
@@ -64,7 +65,8 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
   Eigen::MatrixXd G;
   Eigen::VectorXd passive;
   actuation_->torques(*world_, X_WB, full, pulling, G, passive);
-  const Eigen::VectorXd needed = world().inverse_dynamics(held_qacc) - passive;
+  Eigen::VectorXd needed = world().inverse_dynamics(held_qacc) - passive;
+  if (extra.size() > 0) needed += extra;
   // The torque the muscles miss: at a held coordinate, only what pulls it off its limit (the
   // limit adds any force that presses it on).
   const auto miss = [&G, &needed, &held](const Eigen::VectorXd& x) {

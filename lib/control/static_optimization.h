@@ -39,6 +39,7 @@ struct TrackedFrame {
   double unmet_torque = 0;   // ‖G·a − τ*‖, N·m: what the muscles could not give
   int saturated = 0;         // muscles at activation 1
   int idle = 0;              // muscles at activation 0
+  int object_contacts = 0;   // the hand's contacts with a grasp's object (the tracker's)
 };
 
 class StaticOptimization {
@@ -56,10 +57,11 @@ class StaticOptimization {
   // get 0. For a model with activation dynamics (native) `a` is then the excitations that reach
   // those activations over the frame (MuscleActuation::drive_for). The solve starts from the
   // previous frame's activations (a replay's first: from 0), which only saves steps
-  // (bounded_linear_least_squares.h): the minimum is one point.
+  // (bounded_linear_least_squares.h): the minimum is one point. `extra` (joint_positions()
+  // order; empty: none) is torque the muscles give besides what the accelerations need (a grip).
   TrackedFrame solve(const Eigen::VectorXd& qacc, double time,
                      const std::vector<Eigen::Isometry3d>& X_WB, const std::vector<bool>& pulls,
-                     Eigen::VectorXd& a);
+                     Eigen::VectorXd& a, const Eigen::VectorXd& extra = {});
 
  private:
   std::unique_ptr<MuscleActuation> actuation_;

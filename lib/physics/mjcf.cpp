@@ -318,6 +318,9 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
          quoted(physics.integrator == Integrator::Implicit ? "implicit" : "Euler") +
          (physics.constraints == Constraints::Sinew ? " solver=\"PGS\"" : "") + ">\n";
   const bool contacts = physics.model_contacts && !rig.contacts.empty();
+  // A mocap base moves without a velocity: its contacts could not carry an object by friction.
+  const bool welded_base = contacts && options.mocap_kinematic_root && !rig.bodies.empty() &&
+                           rig.bodies.front().kinematic;
   if (!physics.collisions && !contacts) xml += "    <flag contact=\"disable\"/>\n";
   xml += "  </option>\n";
   const bool sinew_paths = options.muscle_paths && !options.model_muscles;
@@ -335,14 +338,15 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
         bool root = joint == nullptr;
         xml += indent + "<body name=" + quoted(body.name) +
                pose_attributes(X_WP.inverse() * body.X_WB);
-        if (root && body.kinematic && options.mocap_kinematic_root) xml += " mocap=\"true\"";
+        if (root && body.kinematic && options.mocap_kinematic_root && !welded_base)
+          xml += " mocap=\"true\"";
         xml += ">\n";
         std::string inner = indent + "  ";
         const Eigen::Matrix3d& I = body.mass.inertia;
         xml += inner + "<inertial pos=" + quoted(vector_text(body.mass.center_of_mass)) +
                " mass=" + quoted(number(body.mass.mass)) + " fullinertia=" +
                quoted(numbers({I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)})) + "/>\n";
-        if (root && !body.kinematic)
+        if (root && (!body.kinematic || welded_base))
           xml += inner + "<freejoint name=" + quoted(body.name + ".free") + "/>\n";
         if (joint) write_joint_axes(xml, inner, body, *joint, physics);
         // The bones' hulls touch only each other (collisions); the model's contacts are its own.
@@ -364,6 +368,10 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
   if (contacts) {
     write_contact_geoms(xml, "    ", rig, "world");
     if (rig.object) write_object(xml, rig);
+  }
+  if (welded_base) {
+    xml += "    <body name=\"sinew.base_target\" mocap=\"true\"" +
+           pose_attributes(rig.bodies.front().X_WB) + "/>\n";
   }
   xml += "  </worldbody>\n";
   if (!rig.joints.empty()) {
@@ -404,8 +412,16 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
     }
     xml += "  </actuator>\n";
   }
-  if (!rig.couplings.empty()) {
+  if (!rig.couplings.empty() || welded_base) {
     xml += "  <equality>\n";
+    if (welded_base) {
+      // As stiff as the joint limits (two steps, critically damped).
+      const LimitSoftness& s = kLimitSoftness;
+      xml += "    <weld body1=" + quoted(rig.bodies.front().name) +
+             " body2=\"sinew.base_target\" solref=" +
+             quoted(numbers({s.time_constant_steps * physics.time_step(), s.damping_ratio})) +
+             " solimp=" + quoted(numbers({s.impedance_low, s.impedance_high, s.width})) + "/>\n";
+    }
     for (const JointCoupling& coupling : rig.couplings) {
       xml +=
           "    <joint joint1=" + quoted(mjcf_joint_name(coupling.joint, coupling.axis)) +

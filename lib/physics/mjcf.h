@@ -42,7 +42,9 @@
 //             unnamed, group 4) in their bodies and the world's in <worldbody>, a mesh one's
 //             hull an asset "sinew.contact.K" (K: its index in Rig::contacts); the bones' hull
 //             geoms then collide with nothing (unless collisions); the object a free body named
-//             as it (joint "OBJECT.free") where the model placed it.
+//             as it (joint "OBJECT.free") where the model placed it; a kinematic root (with
+//             mocap_kinematic_root) is then a free body ("ROOT.free") held by a stiff <weld> to
+//             the mocap body "sinew.base_target", which the simulation moves.
 //   equality  one <joint> per coupling: joint1 = "JOINT.AXIS" coupled, joint2 = the
 //             reference, polycoef = "0 ratio 0 0 0" (q1 = ratio·q2, a soft constraint).
 

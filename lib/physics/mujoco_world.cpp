@@ -64,7 +64,7 @@ class MujocoWorld final : public PhysicsWorld {
   Eigen::VectorXd joint_velocities() const override;
   double mechanical_energy() const override;
   void set_joint_positions(const Eigen::VectorXd& q) override;
-  void set_base_pose(const Eigen::Isometry3d& X_WB) override;
+  void set_base_pose(const Eigen::Isometry3d& X_WB, BaseMove move) override;
   void apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) override;
   void apply_forces(const std::vector<PointForce>& forces) override;
   void step() override;
@@ -83,6 +83,7 @@ class MujocoWorld final : public PhysicsWorld {
   Eigen::Vector3d object_velocity() const override;
   void set_object_pose(const Eigen::Isometry3d& X_WO) override;
   void apply_object_force(const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) override;
+  std::vector<ObjectContact> object_contacts() const override;
   Eigen::VectorXd contact_forces() const override { return contact_forces_; }
   WorldState save_state() const override;
   void restore_state(const WorldState& state) override;
@@ -115,6 +116,7 @@ class MujocoWorld final : public PhysicsWorld {
   std::vector<char> movable_;             // rig body has degrees of freedom
   std::vector<int> qpos_, dof_;           // per joint coordinate: MuJoCo qpos and qvel address
   int mocap_ = -1;                        // the kinematic root's mocap index, or −1
+  int base_qpos_ = -1, base_dof_ = -1;    // a welded base's free joint (mjcf.h), or −1
   int object_body_ = -1;                  // the object's MuJoCo body, or −1
   int object_qpos_ = 0, object_dof_ = 0;  // its free joint's addresses
   Eigen::VectorXd contact_forces_;        // of the last step
@@ -156,7 +158,15 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options)
     qpos_.push_back(m->jnt_qposadr[id]);
     dof_.push_back(m->jnt_dofadr[id]);
   }
-  if (!rig.bodies.empty() && rig.bodies[0].kinematic) mocap_ = m->body_mocapid[body_id_[0]];
+  if (!rig.bodies.empty() && rig.bodies[0].kinematic) {
+    mocap_ = m->body_mocapid[body_id_[0]];
+    if (mocap_ < 0) {  // a welded base: its target is the mocap body
+      mocap_ = m->body_mocapid[find_id(m, mjOBJ_BODY, "sinew.base_target", "body")];
+      const int joint = find_id(m, mjOBJ_JOINT, rig.bodies[0].name + ".free", "joint");
+      base_qpos_ = m->jnt_qposadr[joint];
+      base_dof_ = m->jnt_dofadr[joint];
+    }
+  }
   for (const Muscle& muscle : rig.muscles)
     actuator_.push_back(options.model_muscles && muscle.model
                             ? find_id(m, mjOBJ_ACTUATOR, muscle.name, "actuator")
@@ -255,7 +265,7 @@ void MujocoWorld::set_joint_positions(const Eigen::VectorXd& q) {
   forward_ = false;
 }
 
-void MujocoWorld::set_base_pose(const Eigen::Isometry3d& X_WB) {
+void MujocoWorld::set_base_pose(const Eigen::Isometry3d& X_WB, BaseMove move) {
   if (mocap_ < 0)
     throw Error("the rig's root " + rig().bodies.front().name +
                 " is not kinematic: it has no base to move");
@@ -267,6 +277,11 @@ void MujocoWorld::set_base_pose(const Eigen::Isometry3d& X_WB) {
   quat[1] = q.x();
   quat[2] = q.y();
   quat[3] = q.z();
+  if (base_qpos_ >= 0 && move == BaseMove::Place) {
+    mju_copy(data_->qpos + base_qpos_, pos, 3);
+    mju_copy(data_->qpos + base_qpos_ + 3, quat, 4);
+    mju_zero(data_->qvel + base_dof_, 6);
+  }
   forward_ = false;
 }
 
@@ -328,6 +343,28 @@ void MujocoWorld::set_object_pose(const Eigen::Isometry3d& X_WO) {
 void MujocoWorld::apply_object_force(const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) {
   check_object();
   gather_force(object_body_, force_W, p_W);
+}
+
+std::vector<ObjectContact> MujocoWorld::object_contacts() const {
+  std::vector<ObjectContact> contacts;
+  if (object_body_ < 0) return contacts;
+  ensure_forward();  // mj_step1 finds the contacts
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& contact = d->contact[c];
+    const int body1 = m->geom_bodyid[contact.geom1], body2 = m->geom_bodyid[contact.geom2];
+    // The frame's first row is the normal, from geom1 to geom2.
+    const int hand = body1 == object_body_ ? body2 : body2 == object_body_ ? body1 : -1;
+    const auto found = std::find(body_id_.begin(), body_id_.end(), hand);
+    if (hand < 0 || found == body_id_.end()) continue;
+    const double sign = body2 == object_body_ ? 1 : -1;
+    contacts.push_back(
+        {static_cast<int>(found - body_id_.begin()),
+         Eigen::Vector3d(contact.pos[0], contact.pos[1], contact.pos[2]),
+         sign * Eigen::Vector3d(contact.frame[0], contact.frame[1], contact.frame[2])});
+  }
+  return contacts;
 }
 
 void MujocoWorld::gather_contact_forces() {

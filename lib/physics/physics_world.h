@@ -92,6 +92,13 @@ struct RayHit {
   Eigen::Vector3d point_W;  // where, in W
 };
 
+// A contact between a rig body and the object (PhysicsWorld::object_contacts).
+struct ObjectContact {
+  int body = 0;                                         // the rig body, Rig::bodies index
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();        // the contact point, in W
+  Eigen::Vector3d normal_W = Eigen::Vector3d::UnitZ();  // unit, from the body into the object
+};
+
 // The full dynamic state of a world, to return to it later (the trainer starts every
 // individual from the same state). Opaque: only the world that saved it reads it.
 struct WorldState {
@@ -125,8 +132,12 @@ class PhysicsWorld {
 
   // Moves the kinematic base: the root body, when kinematic, to X_WB (the bodies welded to
   // it follow), at once: body_pose() sees it, and so does the next step. A root that is not
-  // kinematic is an Error.
-  virtual void set_base_pose(const Eigen::Isometry3d& X_WB) = 0;
+  // kinematic is an Error. In a world with model contacts the base is a body welded to where it
+  // is put (a stiff weld constraint to a mocap target: a mocap body has no velocity, so its
+  // contacts have no friction to carry an object with): BaseMove::Drive then only moves the
+  // target, which the base reaches over the next steps, moving as a body does.
+  enum class BaseMove { Place, Drive };
+  virtual void set_base_pose(const Eigen::Isometry3d& X_WB, BaseMove move = BaseMove::Place) = 0;
 
   // Applies `force_W` (N, in W) at the point `p_W` (m, in W) of body `body` during the next
   // step only; forces on one body add up. Kinematic bodies ignore forces.
@@ -188,6 +199,9 @@ class PhysicsWorld {
   virtual void set_object_pose(const Eigen::Isometry3d& X_WO) = 0;
   // apply_force on the object: `force_W` at the point `p_W`, during the next step only.
   virtual void apply_object_force(const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) = 0;
+  // The contacts between the rig's bodies and the object at the current state (MuJoCo's, within
+  // the geoms' margins); none without an object.
+  virtual std::vector<ObjectContact> object_contacts() const = 0;
   // The generalised forces (joint_positions() order) the contacts exerted on the joint
   // coordinates in the last step (0 before the first, or without model contacts).
   virtual Eigen::VectorXd contact_forces() const = 0;

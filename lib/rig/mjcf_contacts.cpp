@@ -43,7 +43,8 @@ RigObject make_object(const MjcfModel& model, int b, const Rig& rig) {
   const MjcfBody& body = model.bodies[b];
   const SourceLocation at{model.source, 0};
   if (rig.find_body(body.name))
-    throw Error(at, "the object '" + body.name + "' is a body of the rig (choose the root below it)");
+    throw Error(at,
+                "the object '" + body.name + "' is a body of the rig (choose the root below it)");
   for (const MjcfBody& other : model.bodies) {
     if (other.parent == b)
       throw Error(at, "the object '" + body.name + "' has a body below it ('" + other.name +
@@ -136,8 +137,9 @@ void add_mjcf_contacts(const MjcfModel& model, const std::vector<int>& rig_body,
     geom.margin = mjcf.margin;
     geom.solref = mjcf.solref;
     geom.solimp = mjcf.solimp;
-    (geom.body == "world" ? report.in_world : geom.body == object ? report.on_object
-                                                                  : report.on_bodies)++;
+    (geom.body == "world"  ? report.in_world
+     : geom.body == object ? report.on_object
+                           : report.on_bodies)++;
     rig.contacts.push_back(std::move(geom));
   }
   if (rig.object && report.on_object == 0)

@@ -155,7 +155,8 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
       if (base_moves) {
         const double s = static_cast<double>(step + 1) / substeps;
         world.set_base_pose(
-            interpolate_pose(options.base_poses[frame], options.base_poses[frame + 1], s));
+            interpolate_pose(options.base_poses[frame], options.base_poses[frame + 1], s),
+            PhysicsWorld::BaseMove::Drive);
       }
       if (step > 0 || base_moves) world.body_poses(X_WB);
       if (scales_vary) drive.tensions(a, t + step * dt, tension);

@@ -50,9 +50,10 @@ struct TrackingError {
   double start_fingertip_mm = 0;
   double start_bend_max_degrees = 0;
   double mean_activation = 0;  // the effort: every muscle's activation, averaged over the frames
-  std::optional<TrackerSummary> tracker;    // where the tracker drove the muscles
-  std::optional<ReachableError> reachable;  // where the capture was fitted onto the rig
-  std::optional<ObjectError> object;        // where the replay held a grasp's object
+  std::optional<TrackerSummary> tracker;          // where the tracker drove the muscles
+  std::optional<ReachableError> reachable;        // where the capture was fitted onto the rig
+  std::optional<ObjectError> object;              // where the replay held a grasp's object
+  std::optional<double> fingertip_after_push_mm;  // fingertip_rms_mm from a push on
 };
 
 // The mean of every activation of every frame (0 for none), or of their squares (`power` 2:

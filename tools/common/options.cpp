@@ -284,6 +284,20 @@ void add_tracker_options(CLI::App& app, TrackerSettings& tracker) {
       ->check(positive());
 }
 
+void add_grip_options(CLI::App& app, TrackerSettings& tracker) {
+  add_choice(
+      app, "--contact-term", tracker.contact_term, contact_term_names(),
+      [](const std::string& text, ContactTerm& value) { parse_contact_term(text, value); },
+      "with --object-motion, what the tracker's muscles give for the object's contacts: none (the "
+      "captured fingers alone), reaction (the contacts' last torques on the joints given back) or "
+      "grip (the force the object needs to follow its path, shared among the hand's contacts "
+      "within friction cones, plus a squeeze)",
+      contact_term_name(tracker.contact_term));
+  app.add_option("--grip-squeeze", tracker.grip.squeeze,
+                 "with --contact-term grip: the push along each contact's normal, N")
+      ->check(non_negative());
+}
+
 void add_old_spelling(CLI::App& app, const std::string& old, CLI::Option* current) {
   const CLI::App* root = &app;
   while (root->get_parent()) root = root->get_parent();

@@ -70,6 +70,9 @@ CLI::Option* add_plot(CLI::App& app, std::string& path);
 // --track-kp, --track-kd, --track-weight, --track-cutoff: the tracker's settings (simulate
 // --track, train-controller --teacher).
 void add_tracker_options(CLI::App& app, TrackerSettings& tracker);
+// The tracker's terms for a grasp's object (simulate --object-motion): --contact-term and
+// --grip-squeeze.
+void add_grip_options(CLI::App& app, TrackerSettings& tracker);
 
 // `old` (e.g. "--unit") as a hidden alias of the tool's option `current`, for one release:
 // it sets the same value, and warns on standard error that it is going.

@@ -51,6 +51,7 @@ void Configure(CLI::App& app, Args& args) {
                   "rig towards the motion's joint angles (fitted onto the rig)");
   drive->require_option(1);
   sinew::add_tracker_options(app, r.tracker);
+  sinew::add_grip_options(app, r.tracker);
   files.output(app.add_option(
       "--track-log", r.track_log,
       "also the tracker's frames (.sto: the torque needed and unmet, N·m; the muscles at "
@@ -110,6 +111,9 @@ void Configure(CLI::App& app, Args& args) {
       "a grasp: the rig's object (rig-import mjcf --object) in the replay, from this captured "
       "motion's first pose (.sto: x y z qw qx qy qz per frame of --motion, make realdata's "
       "object/CLIP.sto), with the model's contacts; --report gains the object's error"));
+  files.output(
+      app.add_option("--object-out", r.object_out,
+                     "also the replayed object's pose per frame (.sto, as --object-motion)"));
   app.add_option("--push", r.pushes,
                  "BODY:TIME:FX,FY,FZ:DURATION: a force (N, in the world) on a rig body or the "
                  "object, at its centre of mass, from TIME for DURATION s (repeatable)");
