@@ -347,6 +347,9 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   if (!request.gltf.empty()) {
     MeshAnimation animation = rig_mesh_animation(rig, replay.times, replay.X_WB);
     if (!request.no_ghost) add_capture_ghost(animation, motion);
+    if (!replay.object_X_WO.empty())
+      add_object(animation, rig, replay.object_X_WO,
+                 request.no_ghost ? std::vector<Eigen::Isometry3d>{} : object_poses);
     result.files.push_back({request.gltf, format_glb(animation)});
   }
   if (!request.activations_out.empty()) {

@@ -1,5 +1,6 @@
 #include "formats/gltf_replay.h"
 
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -94,7 +95,7 @@ int add_mesh(tinygltf::Model& model, BufferBuilder& buffer, const AnimatedMesh& 
   primitive.attributes["POSITION"] =
       buffer.add_floats(positions, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, low, high);
   primitive.indices = buffer.add_indices(indices);
-  primitive.material = mesh.joint ? 0 : 1;
+  primitive.material = static_cast<int>(mesh.kind);  // the materials' order
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   tinygltf::Mesh gltf_mesh;
   gltf_mesh.name = mesh.name;
@@ -140,6 +141,12 @@ std::string format_glb(const MeshAnimation& animation) {
   ghost.alphaMode = "BLEND";
   ghost.doubleSided = true;
   model.materials.push_back(ghost);
+  tinygltf::Material object;  // a grasp's object
+  object.name = "object";
+  object.pbrMetallicRoughness.baseColorFactor = {0.85, 0.45, 0.2, 1};
+  object.pbrMetallicRoughness.metallicFactor = 0;
+  object.pbrMetallicRoughness.roughnessFactor = 0.6;
+  model.materials.push_back(object);
 
   tinygltf::Scene scene;
   scene.name = animation.name;
@@ -182,7 +189,7 @@ std::string format_glb(const MeshAnimation& animation) {
     } else {
       model.nodes[static_cast<std::size_t>(mesh.parent)].children.push_back(index);
     }
-    if (mesh.joint && !mesh.X_WN.empty()) {
+    if (mesh.kind == AnimatedMesh::Kind::Joint && !mesh.X_WN.empty()) {
       skin.joints.push_back(index);
       const Eigen::Matrix4d inverse_bind = mesh.X_WN.front().inverse().matrix();
       for (int k = 0; k < 16; ++k) inverse_binds.push_back(static_cast<float>(inverse_bind(k)));
@@ -241,7 +248,7 @@ void add_capture_ghost(MeshAnimation& animation, const Motion& capture) {
     for (std::size_t k = 0; k < first.chains[c].vectors.size(); ++k) {
       AnimatedMesh bone;
       bone.name = "capture." + std::to_string(first.chains[c].id) + "." + std::to_string(k);
-      bone.joint = false;
+      bone.kind = AnimatedMesh::Kind::Ghost;
       const double length = first.chains[c].vectors[k].coords.norm();
       for (double y : {0.0, length}) {
         for (int corner = 0; corner < 4; ++corner)
@@ -263,6 +270,111 @@ void add_capture_ghost(MeshAnimation& animation, const Motion& capture) {
       animation.meshes.push_back(std::move(bone));
     }
   }
+}
+
+namespace {
+
+// A latitude-longitude sphere of unit radius (poles and rings of `segments`), its triangles
+// counter-clockwise seen from outside; a capsule's halves moved apart by ±`half_length` along z.
+void add_round_shape(AnimatedMesh& mesh, const Eigen::Isometry3d& X_OG,
+                     const Eigen::Vector3d& radii, double half_length) {
+  constexpr int kRings = 8, kSegments = 16;
+  const double pi = 3.14159265358979323846;
+  const int first = static_cast<int>(mesh.vertices.size());
+  for (int i = 0; i <= kRings; ++i) {
+    const double polar = pi * i / kRings;
+    for (int j = 0; j < kSegments; ++j) {
+      const double azimuth = 2 * pi * j / kSegments;
+      Eigen::Vector3d p(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth),
+                        std::cos(polar));
+      p = p.cwiseProduct(radii);
+      p.z() += i <= kRings / 2 ? half_length : -half_length;
+      mesh.vertices.push_back(X_OG * p);
+    }
+  }
+  for (int i = 0; i < kRings; ++i) {
+    for (int j = 0; j < kSegments; ++j) {
+      const int a = first + i * kSegments + j, b = first + i * kSegments + (j + 1) % kSegments;
+      const int c = a + kSegments, d = b + kSegments;
+      mesh.triangles.push_back({a, c, d});
+      mesh.triangles.push_back({a, d, b});
+    }
+  }
+}
+
+// Contact shape `geom` (in its body's frame) into `mesh`: a mesh's hull, a box, or a round shape
+// (sphere, ellipsoid, capsule; a cylinder as a capsule's middle). A plane is left out.
+void add_contact_shape(AnimatedMesh& mesh, const ContactGeom& geom) {
+  using Shape = ContactGeom::Shape;
+  const Eigen::Vector3d& s = geom.size;
+  const int first = static_cast<int>(mesh.vertices.size());
+  switch (geom.shape) {
+    case Shape::Mesh:
+      for (const Eigen::Vector3d& v : geom.mesh.vertices) mesh.vertices.push_back(geom.X_BG * v);
+      for (const std::array<int, 3>& t : geom.mesh.triangles)
+        mesh.triangles.push_back({first + t[0], first + t[1], first + t[2]});
+      break;
+    case Shape::Box:
+      for (int corner = 0; corner < 8; ++corner) {
+        mesh.vertices.push_back(geom.X_BG * Eigen::Vector3d(corner & 1 ? s[0] : -s[0],
+                                                            corner & 2 ? s[1] : -s[1],
+                                                            corner & 4 ? s[2] : -s[2]));
+      }
+      for (const std::array<int, 3>& t : std::vector<std::array<int, 3>>{{0, 2, 3},
+                                                                         {0, 3, 1},
+                                                                         {4, 5, 7},
+                                                                         {4, 7, 6},
+                                                                         {0, 1, 5},
+                                                                         {0, 5, 4},
+                                                                         {2, 6, 7},
+                                                                         {2, 7, 3},
+                                                                         {0, 4, 6},
+                                                                         {0, 6, 2},
+                                                                         {1, 3, 7},
+                                                                         {1, 7, 5}})
+        mesh.triangles.push_back({first + t[0], first + t[1], first + t[2]});
+      break;
+    case Shape::Sphere:
+      add_round_shape(mesh, geom.X_BG, Eigen::Vector3d::Constant(s[0]), 0);
+      break;
+    case Shape::Ellipsoid:
+      add_round_shape(mesh, geom.X_BG, s, 0);
+      break;
+    case Shape::Capsule:
+    case Shape::Cylinder:
+      add_round_shape(mesh, geom.X_BG, Eigen::Vector3d::Constant(s[0]), s[1]);
+      break;
+    case Shape::Plane:
+      break;
+  }
+}
+
+}  // namespace
+
+void add_object(MeshAnimation& animation, const Rig& rig,
+                const std::vector<Eigen::Isometry3d>& X_WO,
+                const std::vector<Eigen::Isometry3d>& captured) {
+  if (!rig.object || X_WO.empty()) return;
+  AnimatedMesh object;
+  object.name = rig.object->name;
+  object.kind = AnimatedMesh::Kind::Object;
+  for (const ContactGeom& geom : rig.contacts) {
+    if (geom.body == rig.object->name) add_contact_shape(object, geom);
+  }
+  if (object.vertices.empty()) return;
+  for (std::size_t t = 0; t < animation.times.size(); ++t)
+    object.X_WN.push_back(X_WO[std::min(t, X_WO.size() - 1)]);
+  if (!captured.empty()) {
+    AnimatedMesh ghost = object;
+    ghost.name = "capture." + object.name;
+    ghost.kind = AnimatedMesh::Kind::Ghost;
+    for (std::size_t t = 0; t < animation.times.size(); ++t)
+      ghost.X_WN[t] = captured[std::min(t, captured.size() - 1)];
+    animation.meshes.push_back(std::move(object));
+    animation.meshes.push_back(std::move(ghost));
+    return;
+  }
+  animation.meshes.push_back(std::move(object));
 }
 
 }  // namespace sinew

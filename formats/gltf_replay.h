@@ -21,8 +21,10 @@ struct AnimatedMesh {
   // The mesh whose node this one's hangs from (an index before this one's), −1: the scene's
   // root. The node is animated in its parent's frame.
   int parent = -1;
-  // A joint of the skeleton (the glTF skin), drawn in bone colour; else a translucent ghost.
-  bool joint = true;
+  // A joint of the skeleton (the glTF skin), drawn in bone colour; a translucent ghost (the
+  // capture); or a grasp's object, opaque, not a joint.
+  enum class Kind { Joint, Ghost, Object };
+  Kind kind = Kind::Joint;
 };
 
 struct MeshAnimation {
@@ -49,5 +51,13 @@ MeshAnimation rig_mesh_animation(const Rig& rig, const std::vector<double>& time
 // frame, its frame f at animation time f (the last frame held after its end), named
 // "capture.CHAIN.BONE".
 void add_capture_ghost(MeshAnimation& animation, const Motion& capture);
+
+// Adds a grasp's object (Rig::object) to `animation`: its contact shapes as one mesh in its
+// frame O, at X_WO[t] per animation time ("OBJECT", Kind::Object), and with `captured` (its
+// captured poses, the last held after their end; empty: none) the same as a ghost
+// ("capture.OBJECT").
+void add_object(MeshAnimation& animation, const Rig& rig,
+                const std::vector<Eigen::Isometry3d>& X_WO,
+                const std::vector<Eigen::Isometry3d>& captured);
 
 }  // namespace sinew

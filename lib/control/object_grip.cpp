@@ -48,8 +48,8 @@ Eigen::VectorXd ObjectGrip::torques(const PhysicsWorld& world, double t) const {
   Eigen::Vector3d acceleration;
   for (int k = 0; k < 3; ++k) {
     const SmoothingSpline& c = path_[static_cast<std::size_t>(k)];
-    acceleration[k] = c.acceleration(t) + settings_.kp * (c.value(t) - p[k]) +
-                      settings_.kd * (c.rate(t) - v[k]);
+    acceleration[k] =
+        c.acceleration(t) + settings_.kp * (c.value(t) - p[k]) + settings_.kd * (c.rate(t) - v[k]);
   }
   const Rig& rig = world.rig();
   const Eigen::Vector3d gravity = world.options().gravity ? rig.gravity : Eigen::Vector3d::Zero();

@@ -9,6 +9,8 @@
 #   make -C samples/myohand -j2 hand                  the whole hand only (and the networks it needs)
 #   make -C samples/myohand -j2 FINGERS=index CLIPS="phone_lift train_play1"
 #   make -C samples/myohand summary                   the reports as one table
+#   make -C samples/myohand -j2 grasp                 every clip's grasp: the object in the replay
+#   make -C samples/myohand grasp-summary             the grasps' reports as one table
 #
 # Everything made from the clips goes to OUT, outside the source tree (the clips derive from
 # the GRAB capture, research use only: never commit them or anything made from them).
@@ -66,7 +68,7 @@ MUSCLE_MODEL ?= via-point
 THREADS ?= 1
 BASE := --base rig-rest --muscle-model $(MUSCLE_MODEL)
 
-.PHONY: all hand rigs networks track training-inputs summary clean
+.PHONY: all hand rigs networks track training-inputs summary grasp grasp-summary clean
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
 
@@ -151,6 +153,52 @@ $(OUT)/hand/%.report: $(OUT)/hand/%.vec $(OUT)/rigs/hand.rig $(foreach f,$(FINGE
 $(OUT)/%.track.report: $(OUT)/%.vec $(BIN)/simulate
 	$(BIN)/simulate $(OUT)/rigs/$(patsubst %/,%,$(dir $*)).rig --track --motion $< $(BASE) \
 	  -o $(OUT)/$*.track.vec --track-log $(OUT)/$*.track.sto --report $@
+
+# Grasps: per clip, the whole hand in MyoDM's table-top scene with the clip's object (a rig per
+# object: rig-import mjcf SCENE --root lunate --object OBJECT, the skin, the object and the table
+# as the scene has them), its base carried by the clip's arm coordinates (grasp/CLIP.mot: the
+# hand's joints and ARTx..ARRz, which the rig's base joints read); the object free from its
+# captured first pose, measured against object/CLIP.sto. Per clip the tracker (GRASP_OPTIONS: its
+# contact term) and, beside it, zero activations (the hand limp, the base still carried).
+SCENES := $(DATA)/myosuite/envs/myo/assets/hand
+GRASP_OPTIONS ?= --contact-term none
+# (No dollar sign in it: it is expanded a second time in prerequisites.)
+grasp_object = $(shell grep -m1 '^$(1)[[:space:]]' $(DATA)/objects.tsv | cut -f2)
+grasp_chains = $(foreach f,$(FINGERS),--chain $(chain_$(f)))
+grasp: $(foreach c,$(CLIPS),$(OUT)/grasp/$(c).report $(OUT)/grasp/$(c).zero.report)
+$(OUT)/grasp/rigs/%.rig: $(BIN)/rig-import
+	@mkdir -p $(@D)
+	$(BIN)/rig-import mjcf $(SCENES)/scene_$*.xml -o $@ --root lunate --object $* \
+	  $(foreach f,$(FINGERS),--fingers $(tip_$(f)) --end-effector $(tip_$(f))) $(RIG_OPTIONS) --report $(OUT)/grasp/rigs/$*.report
+# Static pattern rules: they take precedence over the fingers' $(OUT)/%.vec and %.report.
+$(foreach c,$(CLIPS),$(OUT)/grasp/$(c).vec): $(OUT)/grasp/%.vec: $(DATA)/grasp/%.mot \
+  $$(OUT)/grasp/rigs/$$(call grasp_object,$$*).rig $(BIN)/mocap-to-vectors
+	$(BIN)/mocap-to-vectors $< --rig $(OUT)/grasp/rigs/$(call grasp_object,$*).rig $(grasp_chains) -o $@ 2> $@.warnings
+$(foreach c,$(CLIPS),$(OUT)/grasp/$(c).report): $(OUT)/grasp/%.report: $(OUT)/grasp/%.vec $(BIN)/simulate
+	$(BIN)/simulate $(OUT)/grasp/rigs/$(call grasp_object,$*).rig --track --motion $< $(BASE) \
+	  --object-motion $(DATA)/object/$*.sto $(GRASP_OPTIONS) -o $(OUT)/grasp/$*.replay.vec \
+	  --object-out $(OUT)/grasp/$*.object.sto --track-log $(OUT)/grasp/$*.track.sto --report $@
+$(foreach c,$(CLIPS),$(OUT)/grasp/$(c).zero.report): $(OUT)/grasp/%.zero.report: $(OUT)/grasp/%.vec \
+  $(BIN)/simulate
+	$(BIN)/simulate $(OUT)/grasp/rigs/$(call grasp_object,$*).rig --activate FDS2=0 --motion $< $(BASE) \
+	  --object-motion $(DATA)/object/$*.sto -o $(OUT)/grasp/$*.zero.vec --report $@
+
+# One line per clip and replay: the object's error (RMS mm, share of frames within 2 cm, first
+# frame 25 cm off, held), the fingertips' (mm) and the effort; then per replay the clips held,
+# those never dropped, and the medians.
+grasp-summary: grasp
+	@printf 'clip\treplay\tobject_mm\twithin_2cm\tdropped\theld\tfingertip_mm\tmean_activation\n'
+	@for c in $(CLIPS); do for kind in report zero.report; do \
+	  awk -F'\t' -v clip=$$c -v kind=$$kind '{ v[$$1] = $$2 } END { printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", clip, \
+	    kind == "report" ? "tracker" : "zero", v["object_position"], v["object_within_2cm"], v["object_dropped"], \
+	    v["object_held"], v["fingertip"], v["mean_activation"] }' $(OUT)/grasp/$$c.$$kind; done; done > $(OUT)/grasp/summary.tsv
+	@cat $(OUT)/grasp/summary.tsv
+	@awk -F'\t' '{ n[$$2]++; held[$$2] += $$6; kept[$$2] += ($$5 == 0); o[$$2] = o[$$2] " " $$3; t[$$2] = t[$$2] " " $$7 } \
+	    END { for (k in n) printf "%s: held %d of %d, never dropped %d, median object %s mm, median fingertip %s mm\n", \
+	      k, held[k], n[k], kept[k], median(o[k]), median(t[k]) } \
+	    function median(list,  a, m, i, j, x) { m = split(list, a, " "); for (i = 2; i <= m; i++) { x = a[i]; \
+	      for (j = i - 1; j >= 1 && a[j] + 0 > x + 0; j--) a[j + 1] = a[j]; a[j + 1] = x }; \
+	      return m % 2 ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2 }' $(OUT)/grasp/summary.tsv
 
 summary: all
 	@$(foreach f,$(FINGERS),\

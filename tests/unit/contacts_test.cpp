@@ -124,12 +124,14 @@ TEST_CASE("an object that is not one free body with contact geoms is refused, na
   };
   CHECK_THAT(refusal(kScene, "table_top"), Catch::Contains("the object: no body 'table_top'"));
   CHECK_THAT(refusal(kScene, "finger"), Catch::Contains("is a body of the rig"));
-  CHECK_THAT(refusal(edited_scene("<joint name=\"OBJRz\"", "<joint name=\"OBJRz\" ref=\"0\" "
-                                                           "pos=\"0.01 0 0\""),
+  CHECK_THAT(refusal(edited_scene("<joint name=\"OBJRz\"",
+                                  "<joint name=\"OBJRz\" ref=\"0\" "
+                                  "pos=\"0.01 0 0\""),
                      "box"),
              Catch::Contains("is not a free body"));
-  CHECK_THAT(refusal(edited_scene("class=\"object\" size", "class=\"object\" contype=\"0\" "
-                                                           "conaffinity=\"0\" size"),
+  CHECK_THAT(refusal(edited_scene("class=\"object\" size",
+                                  "class=\"object\" contype=\"0\" "
+                                  "conaffinity=\"0\" size"),
                      "box"),
              Catch::Contains("the object 'box' has no contact geoms"));
   CHECK_THAT(refusal(edited_scene("<geom name=\"box_contact\"",
@@ -185,8 +187,8 @@ TEST_CASE("the fingers closed on the object touch it, the normals from each into
   CHECK(finger);
   CHECK(thumb);
   // The grip's torques close both digits on the box (it must rise from the table: F up).
-  ObjectGrip grip({world->object_pose().translation(), world->object_pose().translation()}, 0.02,
-                  8, GripSettings{});
+  ObjectGrip grip({world->object_pose().translation(), world->object_pose().translation()}, 0.02, 8,
+                  GripSettings{});
   const Eigen::VectorXd tau = grip.torques(*world, 0);
   CHECK(tau[0] > 0);  // finger_mcp
   CHECK(tau[2] > 0);  // thumb_mcp
@@ -219,6 +221,8 @@ TEST_CASE("a captured object pose is relative to where the model places the obje
   const auto poses = captured_object_poses(object, {{0.1, 0, -0.01, 0, 0, 0, 1}});
   CHECK(poses[0].translation().isApprox(Eigen::Vector3d(0.1, 0, 0.025)));
   CHECK(poses[0].linear().isApprox(Eigen::Vector3d(-1, -1, 1).asDiagonal().toDenseMatrix()));
-  CHECK_THAT(test::error_text([&] { captured_object_poses(object, {{0, 0, 0, 2, 0, 0, 0}}); }),
+  CHECK_THAT(test::error_text([&] {
+               captured_object_poses(object, {{0, 0, 0, 2, 0, 0, 0}});
+             }),
              Catch::Contains("row 1: the quaternion's norm is 2"));
 }

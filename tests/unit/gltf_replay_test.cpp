@@ -115,7 +115,7 @@ TEST_CASE("a replay glb carries the rig's skeleton, and the capture as a ghost")
   add_capture_ghost(animation, capture);
   REQUIRE(animation.meshes.size() == 3);
   CHECK(animation.meshes[2].name == "capture.0.0");
-  CHECK_FALSE(animation.meshes[2].joint);
+  CHECK(animation.meshes[2].kind == AnimatedMesh::Kind::Ghost);
   CHECK(animation.meshes[2].X_WN.size() == 2);  // the capture's one frame held
   CHECK((animation.meshes[2].X_WN[1].linear() * Eigen::Vector3d::UnitY())
             .isApprox(Eigen::Vector3d::UnitX()));
@@ -132,4 +132,38 @@ TEST_CASE("a replay glb carries the rig's skeleton, and the capture as a ghost")
             .alphaMode == "BLEND");
   animation.meshes[0].parent = 1;
   CHECK_THROWS_AS(format_glb(animation), Error);  // a parent after its child
+}
+
+TEST_CASE("a grasp's object is one opaque mesh of its contact shapes, its capture a ghost") {
+  Rig rig;
+  rig.object = RigObject{"cup", Eigen::Isometry3d::Identity(), {}};
+  ContactGeom box;
+  box.body = "cup";
+  box.shape = ContactGeom::Shape::Box;
+  box.size = Eigen::Vector3d(0.01, 0.02, 0.03);
+  ContactGeom ball = box;
+  ball.shape = ContactGeom::Shape::Sphere;
+  ball.X_BG.translate(Eigen::Vector3d(0, 0, 0.05));
+  ContactGeom skin = ball;
+  skin.body = "finger";  // not the object's
+  rig.contacts = {box, ball, skin};
+  MeshAnimation animation;
+  animation.times = {0, 0.5};
+  Eigen::Isometry3d lifted = Eigen::Isometry3d::Identity();
+  lifted.translate(Eigen::Vector3d(0, 0.1, 0));
+  add_object(animation, rig, {Eigen::Isometry3d::Identity(), lifted}, {lifted});
+  REQUIRE(animation.meshes.size() == 2);
+  const AnimatedMesh& cup = animation.meshes[0];
+  CHECK(cup.name == "cup");
+  CHECK(cup.kind == AnimatedMesh::Kind::Object);
+  CHECK(cup.vertices.size() == 8 + 9 * 16);  // the box's corners, the sphere's rings
+  CHECK(cup.X_WN[1].isApprox(lifted));
+  CHECK(animation.meshes[1].name == "capture.cup");
+  CHECK(animation.meshes[1].kind == AnimatedMesh::Kind::Ghost);
+  CHECK(animation.meshes[1].X_WN[0].isApprox(lifted));  // its one pose held
+  const tinygltf::Model model = load_glb(format_glb(animation));
+  REQUIRE(model.materials.size() == 3);
+  CHECK(model.materials[2].name == "object");
+  CHECK(model.meshes[0].primitives[0].material == 2);
+  CHECK(model.skins.empty());  // an object is not a joint
 }
