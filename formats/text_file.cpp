@@ -37,10 +37,13 @@ namespace {
 
 // Where writing `path` lands: the file a symbolic link names (followed link after link, as
 // open() would), so that rewriting a linked output updates its target and keeps the link.
+// More than 40 links in a row (a loop) is an Error, as open() fails with ELOOP.
 std::filesystem::path write_target(const std::string& path) {
   std::filesystem::path target = path;
   std::error_code error;
-  for (int links = 0; links < 40 && std::filesystem::is_symlink(target, error); ++links) {
+  for (int links = 0; std::filesystem::is_symlink(target, error); ++links) {
+    if (links == 40)
+      throw Error({path, 0}, "cannot write: a loop of symbolic links (or more than 40 in a row)");
     const std::filesystem::path next = std::filesystem::read_symlink(target, error);
     if (error) break;
     target = next.is_absolute() ? next : target.parent_path() / next;
@@ -154,6 +157,10 @@ void write_files_atomically(const std::vector<OutputFile>& files) {
     for (const OutputFile& file : files) {
       if (file.path == "-") continue;
       const std::filesystem::path target = write_target(file.path);
+      // Found before any output is renamed into place: rename() would refuse it after others.
+      std::error_code error;
+      if (std::filesystem::is_directory(target, error))
+        throw Error({file.path, 0}, "cannot write: it is a folder");
       written.push_back({write_temporary(file.path, target, file.contents), file.path, target});
     }
   } catch (const Error&) {
@@ -171,6 +178,19 @@ void write_files_atomically(const std::vector<OutputFile>& files) {
   for (const OutputFile& file : files) {
     if (file.path == "-") write_standard_output(file.contents);
   }
+}
+
+CreatedCheckpoints::CreatedCheckpoints(const std::vector<std::string>& paths) {
+  std::error_code error;
+  for (const std::string& path : paths) {
+    if (!path.empty() && path != "-" && !std::filesystem::exists(path, error))
+      created_.push_back(path);
+  }
+}
+
+CreatedCheckpoints::~CreatedCheckpoints() {
+  std::error_code error;
+  for (const std::string& path : created_) std::filesystem::remove(path, error);
 }
 
 }  // namespace sinew

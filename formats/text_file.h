@@ -34,4 +34,20 @@ struct OutputFile {
 // standard output last). A failure before the renames leaves no file of the run behind.
 void write_files_atomically(const std::vector<OutputFile>& files);
 
+// The checkpoints a run writes as it goes (train-controller's --log and --population-file),
+// taken note of before it starts: those that did not exist yet are removed when the guard goes
+// out of scope before keep() (the run failed: its outputs are all or none), those that did are
+// left as the run last wrote them (a checkpoint to resume from).
+class CreatedCheckpoints {
+ public:
+  explicit CreatedCheckpoints(const std::vector<std::string>& paths);
+  ~CreatedCheckpoints();
+  CreatedCheckpoints(const CreatedCheckpoints&) = delete;
+  CreatedCheckpoints& operator=(const CreatedCheckpoints&) = delete;
+  void keep() { created_.clear(); }
+
+ private:
+  std::vector<std::string> created_;  // the paths that did not exist before the run
+};
+
 }  // namespace sinew

@@ -288,15 +288,22 @@ int Run(Args& args) {
                   sinew::duration_text(seconds / done * (request.exit.generations - done)).c_str());
     progress.show(line);
   };
+  // A run that fails leaves none of the checkpoints it created (an interrupted one ends normally);
+  // MPI workers write none.
+  sinew::CreatedCheckpoints checkpoints(
+      worker ? std::vector<std::string>{}
+             : std::vector<std::string>{request.log, request.population_file});
   const sinew::TrainResult result = sinew::train_controller(request);
   progress.finish();
   if (worker) return 0;  // rank 0 reports and writes
   sinew::print_warnings("train-controller", result.warnings);
   if (request.print_architecture) {
     sinew::write_files_atomically({{"-", result.architecture}});  // fails on a full output
+    checkpoints.keep();
     return 0;
   }
   sinew::write_files_atomically(result.files);
+  checkpoints.keep();
   if (!args.quiet) {
     std::istringstream lines(result.summary);
     for (std::string line; std::getline(lines, line);)
