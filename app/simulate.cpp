@@ -6,6 +6,7 @@
 
 #include "app/grasp.h"
 #include "app/source_errors.h"
+#include "app/tracking_plot.h"
 #include "formats/bvh.h"
 #include "formats/gltf_replay.h"
 #include "formats/mot.h"
@@ -228,6 +229,15 @@ std::optional<int> first_push_frame(const SimulateSettings& settings) {
   return first;
 }
 
+// The rig's chains at the fit of the motion (what it can reach), frame by frame.
+Motion fitted_motion(const Rig& rig, const std::vector<IkFrame>& fit, const Motion& motion,
+                     const std::vector<std::vector<std::string>>& chains,
+                     const std::string& motion_path) {
+  std::vector<RigPose> poses;
+  for (const IkFrame& frame : fit) poses.push_back(fitted_pose(rig, frame));
+  return rig_poses_to_vectors(rig, poses, motion.frame_time, chains, motion_path);
+}
+
 // The frames of `motion` from `first` on.
 Motion frames_from(const Motion& motion, int first) {
   Motion part = motion;
@@ -263,9 +273,7 @@ std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& 
     error.fingertip_after_push_mm =
         tracking_error(frames_from(motion, *push_frame - 1), after).fingertip_rms_mm;
   }
-  std::vector<RigPose> poses;
-  for (const IkFrame& frame : fit) poses.push_back(fitted_pose(rig, frame));
-  const Motion fitted = rig_poses_to_vectors(rig, poses, motion.frame_time, chains, motion_path);
+  const Motion fitted = fitted_motion(rig, fit, motion, chains, motion_path);
   error.reachable =
       with_source(motion_path, [&] { return reachable_error(motion, fitted, simulated); });
   return format_tracking_report(error, chains, ends, static_cast<int>(replayed.frames.size()),
@@ -302,8 +310,8 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   // follows it (through the rig's own chains) and the report measures what the replay can
   // reach (through the chains it compares).
   std::vector<IkFrame> fit;
-  if (motion.frames.size() >= 2 &&
-      (request.track || !request.report.empty() || starts_from_fit(request))) {
+  if (motion.frames.size() >= 2 && (request.track || !request.report.empty() ||
+                                    !request.tracking_plot.empty() || starts_from_fit(request))) {
     const std::vector<std::vector<std::string>> fit_chains =
         request.track ? end_effector_chains(rig) : chains;
     fit = with_source(request.motion, [&] {
@@ -341,6 +349,27 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
     result.files.push_back(
         {request.report, tracking_report(rig, motion, replayed, chains, fit, request.motion, replay,
                                          result.tracked, object, push_frame)});
+  }
+  if (!request.tracking_plot.empty()) {
+    if (motion.frames.size() != replayed.frames.size())
+      throw Error({"--tracking-plot", 0},
+                  "the tracking plot compares the replay with --motion frame by frame: give "
+                  "--motion, and no --duration or --frame-rate that change its frames");
+    std::vector<std::string> bends;
+    for (const std::vector<std::string>& chain : chains)
+      bends.insert(bends.end(), chain.begin() + std::min<std::size_t>(1, chain.size()),
+                   chain.end());
+    std::vector<double> object_mm;
+    for (std::size_t f = 0; f < replay.object_X_WO.size() && f < object_poses.size(); ++f)
+      object_mm.push_back(
+          (replay.object_X_WO[f].translation() - object_poses[f].translation()).norm() * 1e3);
+    const Motion reachable =
+        fit.empty() ? Motion{} : fitted_motion(rig, fit, motion, chains, request.motion);
+    result.files.push_back(
+        {request.tracking_plot, format_svg_plot(tracking_plot(
+                                    "Tracking of " + rig.name + ": " +
+                                        std::filesystem::path(request.motion).filename().string(),
+                                    motion, replayed, reachable, bends, replay.times, object_mm))});
   }
   if (!request.bvh.empty())
     result.files.push_back({request.bvh, format_bvh(replay_skeleton(rig, replay))});

@@ -45,6 +45,8 @@ struct SimulateRequest {
   std::string output;  // the replay's vector chains (.vec), in `output_unit`
   std::string output_unit = "m";
   std::string report, bvh, gltf, activations_out, plot, tip_path;
+  // The replay against its capture over time (.svg, app/tracking_plot.h); needs `motion`.
+  std::string tracking_plot;
   std::string coordinates_out;  // the replay's joint coordinates (.mot, radians)
   bool no_ghost = false;        // the .glb without the captured pose (formats/gltf-replay.md)
   std::string

@@ -40,7 +40,34 @@ double tick_step(double span, int count) {
   return 10 * power;
 }
 
+// The polyline of `values` in a panel.
+template <class X, class Y>
+std::string polyline(const std::vector<double>& times, const std::vector<double>& values, X x_of,
+                     Y y_of, const std::string& style) {
+  std::string points;
+  for (std::size_t i = 0; i < times.size(); ++i)
+    points += (i ? " " : "") + coordinate(x_of(times[i])) + "," + coordinate(y_of(values[i]));
+  return "<polyline fill=\"none\" " + style + " points=\"" + points + "\"/>\n";
+}
+
 }  // namespace
+
+std::pair<double, double> fit_range(const PlotSeries& series, double least) {
+  double low = INFINITY, high = -INFINITY;
+  auto take = [&](const std::vector<double>& values) {
+    for (double v : values) {
+      if (std::isfinite(v)) low = std::min(low, v), high = std::max(high, v);
+    }
+  };
+  take(series.values);
+  for (const PlotLine& line : series.others) take(line.values);
+  if (!(low <= high)) return {0, least};
+  const double middle = (low + high) / 2;
+  low = std::min(low, middle - least / 2);
+  high = std::max(high, middle + least / 2);
+  const double step = tick_step(high - low, 2);
+  return {std::floor(low / step) * step, std::ceil(high / step) * step};
+}
 
 TimePlot plot_of_columns(const std::string& title, const std::vector<std::string>& names,
                          const std::vector<double>& times,
@@ -64,6 +91,12 @@ std::string format_svg_plot(const TimePlot& plot) {
       throw Error("plot series " + series.name + " has " + std::to_string(series.values.size()) +
                   " values for " + std::to_string(plot.times.size()) + " times");
     }
+    for (const PlotLine& line : series.others) {
+      if (line.values.size() != plot.times.size())
+        throw Error("plot line " + line.name + " of " + series.name + " has " +
+                    std::to_string(line.values.size()) + " values for " +
+                    std::to_string(plot.times.size()) + " times");
+    }
   }
   const std::size_t panels = std::max<std::size_t>(plot.series.size(), 1);
   const double height = kTop + kBottom + panels * kPanelHeight + (panels - 1) * kPanelGap;
@@ -71,7 +104,6 @@ std::string format_svg_plot(const TimePlot& plot) {
   const double t1 = plot.times.empty() ? 1 : std::max(plot.times.back(), t0 + 1e-9);
   const double plot_width = kWidth - kLeft - kRight;
   auto x_of = [&](double t) { return kLeft + (t - t0) / (t1 - t0) * plot_width; };
-  const double y_span = plot.y_max > plot.y_min ? plot.y_max - plot.y_min : 1;
 
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + coordinate(kWidth) +
@@ -80,32 +112,42 @@ std::string format_svg_plot(const TimePlot& plot) {
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   if (!plot.title.empty())
     svg += text_element(kWidth / 2, 22, "middle", plot.title, " font-size=\"14\"");
+  double legend_x = kLeft;
+  for (const auto& [name, colour] : plot.legend) {
+    svg += line_element(legend_x, 33, legend_x + 16, 33,
+                        "stroke=\"" + colour + "\" stroke-width=\"1.5\"");
+    svg += text_element(legend_x + 20, 36, "start", name, " font-size=\"10\"");
+    legend_x += 28 + 6.5 * static_cast<double>(name.size());
+  }
 
   for (std::size_t p = 0; p < plot.series.size(); ++p) {
     const PlotSeries& series = plot.series[p];
     const double top = kTop + p * (kPanelHeight + kPanelGap);
     const double bottom = top + kPanelHeight;
+    const double y_min = series.range ? series.range->first : plot.y_min;
+    const double y_max = series.range ? series.range->second : plot.y_max;
+    const double y_span = y_max > y_min ? y_max - y_min : 1;
     auto y_of = [&](double v) {
-      const double clipped = std::clamp(v, plot.y_min, plot.y_min + y_span);
-      return bottom - (clipped - plot.y_min) / y_span * kPanelHeight;
+      const double clipped = std::clamp(v, y_min, y_min + y_span);
+      return bottom - (clipped - y_min) / y_span * kPanelHeight;
     };
     svg += "<g>\n";
     svg += "<rect x=\"" + coordinate(kLeft) + "\" y=\"" + coordinate(top) + "\" width=\"" +
            coordinate(plot_width) + "\" height=\"" + coordinate(kPanelHeight) +
            "\" fill=\"none\" stroke=\"#999\"/>\n";
     svg += text_element(kLeft - 8, top + kPanelHeight / 2 + 4, "end", series.name);
-    svg += text_element(kLeft - 3, top + 4, "end", format_double(plot.y_min + y_span),
+    svg += text_element(kLeft - 3, top + 4, "end", format_double(y_min + y_span),
                         " font-size=\"9\" fill=\"#666\"");
-    svg += text_element(kLeft - 3, bottom, "end", format_double(plot.y_min),
+    svg += text_element(kLeft - 3, bottom, "end", format_double(y_min),
                         " font-size=\"9\" fill=\"#666\"");
     if (!plot.times.empty()) {
-      std::string points;
-      for (std::size_t i = 0; i < plot.times.size(); ++i) {
-        points += (i ? " " : "") + coordinate(x_of(plot.times[i])) + "," +
-                  coordinate(y_of(series.values[i]));
+      for (const PlotLine& line : series.others) {
+        svg += polyline(plot.times, line.values, x_of, y_of,
+                        "stroke=\"" + line.colour + "\" stroke-width=\"1.2\"" +
+                            (line.dashed ? " stroke-dasharray=\"4 3\"" : ""));
       }
-      svg += "<polyline fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"1.2\" points=\"" + points +
-             "\"/>\n";
+      svg += polyline(plot.times, series.values, x_of, y_of,
+                      "stroke=\"#1f5fbf\" stroke-width=\"1.2\"");
     }
     svg += "</g>\n";
   }

@@ -76,6 +76,11 @@ void Configure(CLI::App& app, Args& args) {
                               "also the activations per frame (.sto)"));
   files.output(sinew::add_plot(app, r.plot));
   files.output(app.add_option(
+      "--tracking-plot", r.tracking_plot,
+      "also the replay against its capture over time (.svg; needs --motion): per joint bend the "
+      "captured and the replayed angle (and what the rig can reach, where it differs), then the "
+      "fingertips' error, and with --object-motion the object's"));
+  files.output(app.add_option(
       "--coordinates-out", r.coordinates_out,
       "also the replay's joint coordinates per frame (.mot, radians; columns JOINT_AXIS, or JOINT "
       "for a joint of one axis: an MJCF rig's are the model's joint names)"));
