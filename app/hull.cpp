@@ -10,12 +10,13 @@
 
 namespace sinew {
 
-std::vector<OutputFile> make_hulls(const HullRequest& request) {
+std::vector<OutputFile> make_hulls(const HullRequest& request, std::vector<std::string>* warnings) {
   std::optional<double> metres;
   if (request.input_unit) metres = metres_per_unit(*request.input_unit);
   std::vector<BoneMesh> meshes;
   for (const std::string& input : request.inputs) {
-    for (BoneMesh& mesh : read_bone_meshes(input, metres)) meshes.push_back(std::move(mesh));
+    for (BoneMesh& mesh : read_bone_meshes(input, metres, warnings))
+      meshes.push_back(std::move(mesh));
   }
   const std::vector<BoneHull> hulls = make_bone_hulls(meshes, request.options);
   std::vector<OutputFile> files{{request.output, format_hulls(hulls)}};

@@ -24,6 +24,8 @@ struct HullRequest {
 // The hulls file and, with mesh_out, each hull's mesh file (mesh_out/BONE.EXT, the bone's name
 // with any character but letters, digits, '.', '-' and '_' as '_'), built in memory; errors
 // are sinew::Errors naming the file. Two bones whose file names would be one are an error.
-std::vector<OutputFile> make_hulls(const HullRequest& request);
+// What the readers let pass goes to `warnings` ("file:line: warning: ...") where given.
+std::vector<OutputFile> make_hulls(const HullRequest& request,
+                                   std::vector<std::string>* warnings = nullptr);
 
 }  // namespace sinew

@@ -12,6 +12,7 @@
 #include "formats/mot.h"
 #include "formats/muscle_table.h"
 #include "formats/net.h"
+#include "formats/numbers.h"
 #include "formats/rig_file.h"
 #include "formats/svg_plot.h"
 #include "formats/tip_path.h"
@@ -50,6 +51,38 @@ Controller read_controllers(const std::vector<std::string>& paths, const Rig& ri
   }
   return merge_controllers(controllers, sources);
 }
+
+// A network's activations, checked where they come from: one that is not a number or lies
+// outside [0, 1] is the network's (its weights or what they make of the inputs overflow), named
+// so, where the replay's own check would name the rig.
+class CheckedNetworkSource final : public ActivationSource {
+ public:
+  CheckedNetworkSource(std::unique_ptr<ActivationSource> network, const Rig& rig,
+                       std::string origin)
+      : network_(std::move(network)), rig_(rig), origin_(std::move(origin)) {}
+  void start(PhysicsWorld& world, const MuscleDrive& drive) override {
+    network_->start(world, drive);
+  }
+  void activations(int frame, double time, const std::vector<Eigen::Isometry3d>& X_WB,
+                   Eigen::VectorXd& a) override {
+    network_->activations(frame, time, X_WB, a);
+    for (Eigen::Index m = 0; m < a.size(); ++m) {
+      if (a[m] >= 0 && a[m] <= 1) continue;
+      const std::string value = std::isnan(a[m])
+                                    ? std::string("an activation that is not a number")
+                                    : "the activation " + format_double(a[m]) + ", outside [0, 1]";
+      throw Error({origin_, 0}, "frame " + std::to_string(frame + 1) +
+                                    ": the network gives muscle " +
+                                    rig_.muscles[static_cast<std::size_t>(m)].name + " " + value +
+                                    ": its weights, or what they make of the inputs, overflow");
+    }
+  }
+
+ private:
+  std::unique_ptr<ActivationSource> network_;
+  const Rig& rig_;
+  std::string origin_;
+};
 
 // An excitation table for the native model drives every muscle of the model: a muscle without a
 // column is an Error at the table's labels (the first missing).
@@ -95,10 +128,13 @@ std::unique_ptr<ActivationSource> activation_source(
                   "a controller network replays a motion: give --motion CLIP.vec");
     Controller controller = read_controllers(request.networks, rig);
     // A network of acceleration outputs tracks the motion: what it cannot follow is the motion's.
-    return with_source(request.motion, [&] {
+    std::unique_ptr<ActivationSource> network = with_source(request.motion, [&] {
       return std::make_unique<ControllerSource>(std::move(controller), motion, rig, request.model,
                                                 root_poses);
     });
+    return std::make_unique<CheckedNetworkSource>(
+        std::move(network), rig,
+        request.networks.size() == 1 ? request.networks.front() : "--network");
   }
   if (!request.activations.empty()) {
     const CoordinateTable columns = read_mot_file(request.activations).table;

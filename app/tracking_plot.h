@@ -19,6 +19,7 @@ namespace sinew {
 // are an Error.
 TimePlot tracking_plot(const std::string& title, const Motion& captured, const Motion& replayed,
                        const Motion& reachable, const std::vector<std::string>& bend_names,
-                       const std::vector<double>& times, const std::vector<double>& object_error_mm);
+                       const std::vector<double>& times,
+                       const std::vector<double>& object_error_mm);
 
 }  // namespace sinew

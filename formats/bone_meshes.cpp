@@ -28,7 +28,8 @@ std::vector<BoneMesh> single_mesh(const std::string& path, std::vector<Eigen::Ve
 }
 
 std::vector<BoneMesh> parse_bone_meshes(const std::string& path, MeshFormat format,
-                                        const std::string& bytes) {
+                                        const std::string& bytes,
+                                        std::vector<std::string>* warnings) {
   switch (format) {
     case MeshFormat::Bdy: {
       std::vector<BoneMesh> meshes;
@@ -42,7 +43,7 @@ std::vector<BoneMesh> parse_bone_meshes(const std::string& path, MeshFormat form
     case MeshFormat::Off:
       return single_mesh(path, parse_off_points(path, bytes));
     case MeshFormat::Ply:
-      return single_mesh(path, parse_ply_points(path, bytes));
+      return single_mesh(path, parse_ply_points(path, bytes, warnings));
     case MeshFormat::Stl:
       return single_mesh(path, parse_stl_points(path, bytes));
     case MeshFormat::Gltf:
@@ -80,7 +81,8 @@ double default_metres_per_unit(MeshFormat format) {
 }
 
 std::vector<BoneMesh> read_bone_meshes(const std::string& path,
-                                       std::optional<double> metres_per_unit) {
+                                       std::optional<double> metres_per_unit,
+                                       std::vector<std::string>* warnings) {
   MeshFormat format = mesh_format_of(path);
   if (format == MeshFormat::Fbx) return read_fbx_meshes(path, metres_per_unit);  // in its unit
   std::string bytes = read_text_file(path);
@@ -88,7 +90,7 @@ std::vector<BoneMesh> read_bone_meshes(const std::string& path,
   if (std::all_of(bytes.begin(), bytes.end(), [](unsigned char c) { return std::isspace(c); })) {
     throw Error({file_name, 1}, "empty file");
   }
-  std::vector<BoneMesh> meshes = parse_bone_meshes(file_name, format, bytes);
+  std::vector<BoneMesh> meshes = parse_bone_meshes(file_name, format, bytes, warnings);
   double scale = metres_per_unit.value_or(default_metres_per_unit(format));
   for (BoneMesh& mesh : meshes) {
     for (Eigen::Vector3d& p : mesh.points) p *= scale;

@@ -28,8 +28,10 @@ double default_metres_per_unit(MeshFormat format);
 // the file's numbers times `metres_per_unit`, or times the format's default when it is
 // nullopt. .bdy: one mesh per OBJECT, named by its NAME; OBJ, OFF, PLY, STL: one mesh, named
 // after the file's stem ("bones/Proximal.stl" → "Proximal"); glTF, GLB: one per node with a
-// mesh, named after the node. An unreadable, empty or malformed file is a sinew::Error.
+// mesh, named after the node. An unreadable, empty or malformed file is a sinew::Error; what a
+// reader lets pass ("file:line: warning: ...") goes to `warnings` where given.
 std::vector<BoneMesh> read_bone_meshes(const std::string& path,
-                                       std::optional<double> metres_per_unit);
+                                       std::optional<double> metres_per_unit,
+                                       std::vector<std::string>* warnings = nullptr);
 
 }  // namespace sinew

@@ -49,7 +49,10 @@ struct Header {
   int body_first_line = 0;      // line number of that byte, for ASCII bodies
 };
 
-Header parse_header(const std::string& file_name, std::string_view bytes) {
+// A header line that is no keyword PLY knows is skipped, as other readers skip it (assimp's
+// Wuson.ply: "Created ..."), with a warning in `warnings` where given.
+Header parse_header(const std::string& file_name, std::string_view bytes,
+                    std::vector<std::string>* warnings) {
   if (bytes.substr(0, 3) != "ply" || (bytes.size() > 3 && bytes[3] != '\n' && bytes[3] != '\r')) {
     throw Error({file_name, 1}, "not a PLY file (it must start with a line 'ply')");
   }
@@ -110,8 +113,10 @@ Header parse_header(const std::string& file_name, std::string_view bytes) {
       }
       property.name = std::string(line.words.back());
       header.elements.back().properties.push_back(std::move(property));
-    } else {
-      reader.fail(line, "unknown PLY header line '" + std::string(keyword) + "'");
+    } else if (warnings) {
+      warnings->push_back(file_name + ":" + std::to_string(line.line) +
+                          ": warning: a header line that is no PLY keyword, skipped: '" +
+                          std::string(keyword) + " ...'");
     }
   }
   if (!have_format) throw Error({file_name, 1}, "the PLY header has no format line");
@@ -283,9 +288,9 @@ std::vector<Eigen::Vector3d> read_ascii_body(const std::string& file_name, std::
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> parse_ply_points(const std::string& file_name,
-                                              std::string_view bytes) {
-  Header header = parse_header(file_name, bytes);
+std::vector<Eigen::Vector3d> parse_ply_points(const std::string& file_name, std::string_view bytes,
+                                              std::vector<std::string>* warnings) {
+  Header header = parse_header(file_name, bytes, warnings);
   VertexLayout layout = vertex_layout(file_name, header);
   if (header.encoding == Encoding::Ascii) return read_ascii_body(file_name, bytes, header, layout);
   return read_binary_body(file_name, bytes, header, layout);

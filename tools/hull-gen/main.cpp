@@ -48,7 +48,10 @@ int Run(Args& args) {
   args.files.check();
   args.request.options.max_vertices = args.max_vertices.value_or(0);
   args.request.mesh_format = *sinew::mesh_file_format(args.mesh_format);
-  sinew::write_files_atomically(sinew::make_hulls(args.request));
+  std::vector<std::string> warnings;
+  const std::vector<sinew::OutputFile> files = sinew::make_hulls(args.request, &warnings);
+  sinew::print_warnings("hull-gen", warnings);
+  sinew::write_files_atomically(files);
   return 0;
 }
 
