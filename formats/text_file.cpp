@@ -19,18 +19,37 @@
 
 namespace sinew {
 
-std::string read_text_file(const std::string& path) {
-  if (path == "-") {
-    std::ostringstream contents;
-    contents << std::cin.rdbuf();
-    return contents.str();
+namespace {
+
+std::uint64_t size_limit = kDefaultInputSizeLimit;
+
+// All of `in`, in chunks, refused once past the limit (a device or a pipe has no size to check
+// before).
+std::string read_bounded(std::istream& in, const std::string& name) {
+  std::string contents;
+  std::vector<char> chunk(1 << 20);
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    contents.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (contents.size() > size_limit)
+      throw Error({name, 0}, "more than " + std::to_string(size_limit) +
+                                 " bytes, the input limit (--max-input-size raises it)");
   }
+  if (in.bad()) throw Error({name, 0}, "cannot read");
+  return contents;
+}
+
+}  // namespace
+
+void set_input_size_limit(std::uint64_t bytes) { size_limit = bytes; }
+std::uint64_t input_size_limit() { return size_limit; }
+
+std::string read_text_file(const std::string& path) {
+  if (path == "-") return read_bounded(std::cin, "<stdin>");
   check_input_file(path, true);  // empty: each format says what that means for it
   std::ifstream file(path, std::ios::binary);
   if (!file) throw Error({path, 0}, std::string("cannot open: ") + std::strerror(errno));
-  std::string contents((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (file.bad()) throw Error({path, 0}, "cannot read");
-  return contents;
+  return read_bounded(file, path);
 }
 
 namespace {

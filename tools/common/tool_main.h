@@ -4,7 +4,9 @@
 // and a Run(const Args&) that does the work through lib/ and formats/. main() is one call
 // to run_tool().
 
+#include <cctype>
 #include <cstddef>
+#include <cstdint>
 #include <iostream>
 #include <memory>
 #include <new>
@@ -13,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "formats/text_file.h"
 #include "lib/core/error.h"
 #include "sinew_version.h"
 #include "tools/common/usage_error.h"
@@ -103,6 +106,21 @@ inline void parse_command_line(CLI::App& app, int argc, char** argv) {
 // Parses the command line into Args with `configure`, then calls `run`. Usage errors print
 // "tool: message" and exit with 2 (UsageError too); errors in the inputs print "tool: file:line:
 // message" and exit with 1.
+// Every tool's --max-input-size: "BYTES", or a number with K, M, G or T (powers of 1024); 0 or
+// anything else is a UsageError.
+inline std::uint64_t parse_byte_count(const std::string& text) {
+  std::size_t digits = 0;
+  while (digits < text.size() && std::isdigit(static_cast<unsigned char>(text[digits]))) ++digits;
+  const std::string unit = text.substr(digits);
+  const std::string units = "KMGT";
+  const std::size_t power = unit.empty() ? 0 : units.find(unit) + 1;
+  if (digits == 0 || digits > 12 || unit.size() > 1 || (!unit.empty() && power == 0) || power > 4)
+    throw UsageError("--max-input-size: '" + text + "' is not a byte count (e.g. 2G, 512M)");
+  const std::uint64_t bytes = std::stoull(text.substr(0, digits)) << (10 * power);
+  if (bytes == 0) throw UsageError("--max-input-size: must be above 0");
+  return bytes;
+}
+
 template <class Args, class Configure, class Run>
 int run_tool(int argc, char** argv, const std::string& name, const std::string& description,
              Configure configure, Run run) {
@@ -110,8 +128,15 @@ int run_tool(int argc, char** argv, const std::string& name, const std::string& 
   prepare_app(app, name);
   Args args;
   configure(app, args);
+  std::string max_input_size = "2G";
+  app.add_option("--max-input-size", max_input_size,
+                 "the most bytes one input may hold (K, M, G, T: powers of 1024); a larger input "
+                 "is refused before it takes the machine's memory");
+  // Given after a subcommand's name too (rig-import mjcf ... --max-input-size).
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) sub->fallthrough();
   try {
     parse_command_line(app, argc, argv);
+    set_input_size_limit(parse_byte_count(max_input_size));
   } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
