@@ -7,6 +7,7 @@
 #include "formats/jnt.h"
 #include "formats/limits_file.h"
 #include "formats/mjcf_import_report.h"
+#include "formats/mjcf_numbers.h"
 #include "formats/mot.h"
 #include "formats/motion_input.h"
 #include "formats/mus.h"
@@ -139,6 +140,7 @@ std::vector<OutputFile> import_mjcf_rig(const MjcfImportRequest& request) {
   options.joint_settings = joint_settings(request.limits, request.options.joint_settings);
   MjcfLoadOptions load;
   load.wrap_reference = request.wrap_reference;
+  check_mjcf_numbers(request.model);
   const MjcfModel model = load_mjcf_model(request.model, load);
   MjcfRigReport report;
   Rig rig = rig_from_mjcf(model, options, &report);
