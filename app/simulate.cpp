@@ -181,6 +181,8 @@ SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
                     : !motion.frames.empty() ? static_cast<int>(motion.frames.size())
                                              : frames_for(default_seconds, rate);
   check_physics_steps(settings.frames, settings.physics.substeps);
+  with_source(request.duration ? "--duration" : request.motion,
+              [&] { check_replay_memory(rig, settings.frames); });
   settings.on_frame = request.on_frame;
   for (const std::string& push : request.pushes) settings.pushes.push_back(parse_push(push, rig));
   if (!(request.object_mass_scale > 0 && std::isfinite(request.object_mass_scale)))

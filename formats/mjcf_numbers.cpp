@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
-#include <cstdlib>
-#include <sstream>
 
 #include "lib/core/error.h"
 
@@ -43,8 +43,8 @@ bool has_not_finite_number(const std::string& value) {
 
 // Attributes that hold names, classes or paths, never numbers.
 bool is_text_attribute(const std::string& attribute) {
-  static const std::set<std::string> text = {"name", "class", "childclass", "file", "model",
-                                             "meshdir", "texturedir", "content_type"};
+  static const std::set<std::string> text = {"name",  "class",   "childclass", "file",
+                                             "model", "meshdir", "texturedir", "content_type"};
   return text.count(attribute) > 0;
 }
 
@@ -55,9 +55,11 @@ struct Attribute {
 // The element whose tag starts at text[at] (just after '<'): its name and attributes, `at` moved
 // past its '>'. Hand-written: std::regex recurses per character and overflows the stack on a
 // mesh's long vertex list.
-std::string read_element(const std::string& text, std::size_t& at, std::vector<Attribute>& attributes) {
+std::string read_element(const std::string& text, std::size_t& at,
+                         std::vector<Attribute>& attributes) {
   auto is_name = [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == ':';
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
+           c == ':';
   };
   auto skip_space = [&] {
     while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at]))) ++at;
@@ -119,12 +121,13 @@ void check_file(const std::filesystem::path& file, const std::filesystem::path& 
       const int line =
           1 + static_cast<int>(std::count(text.begin(), text.begin() + element_start, '\n'));
       const std::string shown = a.value.size() > 60 ? a.value.substr(0, 60) + "..." : a.value;
-      throw Error({file.string(), line},
-                  "<" + tag + (name.empty() ? "" : " name=\"" + name + "\"") + "> " + a.key +
-                      "=\"" + shown + "\": " +
-                      (negative ? "a mass or density must not be negative (MuJoCo 2.2 would make "
-                                  "it 0.001 and compile on)"
-                                : "not a finite number (MuJoCo 2.2 may read it as 0 and compile on)"));
+      throw Error(
+          {file.string(), line},
+          "<" + tag + (name.empty() ? "" : " name=\"" + name + "\"") + "> " + a.key + "=\"" +
+              shown + "\": " +
+              (negative ? "a mass or density must not be negative (MuJoCo 2.2 would make "
+                          "it 0.001 and compile on)"
+                        : "not a finite number (MuJoCo 2.2 may read it as 0 and compile on)"));
     }
   }
 }

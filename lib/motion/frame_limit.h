@@ -2,7 +2,8 @@
 // The most frames a motion or a replay holds, however it is made (sampled from keyframes,
 // resampled to another frame rate, simulated for a duration): 10 million, 93 hours at 30
 // frames per second, so that a rate or duration typed wrong is an error at once rather than
-// hours of work and gigabytes (a finger's replay keeps about 1 kB a frame).
+// hours of work and gigabytes. A replay's memory is bounded too, by the rig's size
+// (lib/simulation/simulate.h, check_replay_memory: 8 GiB, about 5 kB a frame of a finger).
 
 #include <string>
 

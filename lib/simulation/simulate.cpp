@@ -27,6 +27,33 @@ void check_physics_steps(int frames, int substeps) {
   throw Error(text);
 }
 
+double replay_bytes(const Rig& rig, int frames) {
+  // Five times the record itself: the chains, the text and its growth made from it (the
+  // forefinger's 90,001 frames, `simulate --duration 3000 -o out.vec`, took 460 MB at its peak,
+  // 5.1 kB a frame, against a record of 1.07 kB).
+  const double per_frame =
+      5 * (sizeof(Eigen::Isometry3d) * (rig.bodies.size() + (rig.object ? 1 : 0)) +
+           sizeof(double) * (static_cast<double>(joint_coordinates(rig).size()) +
+                             3.0 * static_cast<double>(rig.end_effectors.size()) +
+                             2.0 * static_cast<double>(rig.muscles.size()) + 1) +
+           6 * 32);  // the frame's vectors' own heads and allocations
+  return per_frame * frames;
+}
+
+void check_replay_memory(const Rig& rig, int frames) {
+  const double bytes = replay_bytes(rig, frames);
+  if (bytes <= kMaxReplayBytes) return;
+  char text[300];
+  std::snprintf(
+      text, sizeof text,
+      "%d frames of rig '%s' would take about %.1f GiB of memory to replay, more than the "
+      "%.0f GiB a replay may (at most %.0f frames: a shorter duration or a lower frame "
+      "rate)",
+      frames, rig.name.c_str(), bytes / (1u << 30), kMaxReplayBytes / (1u << 30),
+      std::floor(kMaxReplayBytes / (bytes / frames)));
+  throw Error(text);
+}
+
 Replay simulate(const Rig& given, ActivationSource& source, const SimulateSettings& settings) {
   if (!(settings.object_mass_scale > 0 && std::isfinite(settings.object_mass_scale)))
     throw Error("the object's mass scale must be positive and finite");

@@ -40,6 +40,15 @@ constexpr double kMaxPhysicsSteps = 1e9;
 // An Error where `frames` frames of `substeps` steps each are more than kMaxPhysicsSteps.
 void check_physics_steps(int frames, int substeps);
 
+// The most memory one replay's record may take (Replay, and the outputs made from it): 8 GiB.
+constexpr double kMaxReplayBytes = 8.0 * (1u << 30);
+// About how many bytes `frames` frames of a replay of `rig` take at its peak: its record (every
+// body's pose, the joint coordinates, the tips, the activations and tensions, the object) and
+// the outputs made from it.
+double replay_bytes(const Rig& rig, int frames);
+// An Error where replay_bytes is more than kMaxReplayBytes, saying how many frames would do.
+void check_replay_memory(const Rig& rig, int frames);
+
 // The rig from its start pose (settings.start_positions, else the rest pose), at rest, driven
 // by `source` through the muscle drive.
 Replay simulate(const Rig& rig, ActivationSource& source, const SimulateSettings& settings);

@@ -20,7 +20,9 @@ std::filesystem::path scratch() {
   return folder;
 }
 
-void write(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }
+void write(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
 
 }  // namespace
 
@@ -45,10 +47,12 @@ TEST_CASE("a mesh's long vertex list is read without recursion, a negative mass 
   for (int i = 0; i < 200000; ++i) vertices += "0.5 ";
   write(folder / "mesh.xml", "<mujoco><asset><mesh name=\"m\" vertex=\"" + vertices +
                                  "nan\"/></asset>\n<geom mass='-1'/></mujoco>\n");
-  const std::string error = test::error_text([&] { check_mjcf_numbers((folder / "mesh.xml").string()); });
+  const std::string error =
+      test::error_text([&] { check_mjcf_numbers((folder / "mesh.xml").string()); });
   CHECK_THAT(error, Catch::Contains("<mesh name=\"m\"> vertex=\"0.5 0.5"));
   CHECK_THAT(error, Catch::Contains("...\": not a finite number"));
   write(folder / "mesh.xml", "<mujoco>\n<geom mass='-1'/></mujoco>\n");
-  CHECK_THAT(test::error_text([&] { check_mjcf_numbers((folder / "mesh.xml").string()); }),
-             Catch::Contains("mesh.xml:2: <geom> mass=\"-1\": a mass or density must not be negative"));
+  CHECK_THAT(
+      test::error_text([&] { check_mjcf_numbers((folder / "mesh.xml").string()); }),
+      Catch::Contains("mesh.xml:2: <geom> mass=\"-1\": a mass or density must not be negative"));
 }

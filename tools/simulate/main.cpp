@@ -88,7 +88,9 @@ void Configure(CLI::App& app, Args& args) {
                               "also every end effector's position per frame (.csv)"));
   app.add_option(
          "--duration", r.duration,
-         "seconds to simulate (default: the motion's length, else the table's last time, else 1)")
+         "seconds to simulate (default: the motion's length, else the table's last time, else 1); "
+         "a replay may take 8 GiB of memory at most (about 1.6 million frames of a finger, 300,000 "
+         "of a whole hand), and is refused before it starts past that")
       ->check(sinew::positive());
   sinew::add_frame_rate(app, r.frame_rate);
   sinew::add_substeps(app, r.physics.substeps);
