@@ -381,7 +381,9 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   std::optional<ObjectError> object;
   if (!object_poses.empty()) {
     object_poses.resize(replay.object_X_WO.size());
-    object = object_error(object_poses, replay.object_X_WO, push_frame);
+    const Eigen::Vector3d up = rig.gravity.norm() > 0 ? Eigen::Vector3d(-rig.gravity.normalized())
+                                                      : Eigen::Vector3d::UnitZ();
+    object = object_error(object_poses, replay.object_X_WO, push_frame, up);
   }
   if (!request.report.empty()) {
     result.files.push_back(

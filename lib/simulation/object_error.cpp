@@ -29,7 +29,7 @@ std::vector<Eigen::Isometry3d> captured_object_poses(
 
 ObjectError object_error(const std::vector<Eigen::Isometry3d>& captured,
                          const std::vector<Eigen::Isometry3d>& replayed,
-                         std::optional<int> push_frame) {
+                         std::optional<int> push_frame, const Eigen::Vector3d& up) {
   if (captured.size() != replayed.size() || captured.empty())
     throw Error("the object's replay has " + std::to_string(replayed.size()) +
                 " frames, its captured motion " + std::to_string(captured.size()));
@@ -52,6 +52,13 @@ ObjectError object_error(const std::vector<Eigen::Isometry3d>& captured,
       after += distance * distance;
       ++after_frames;
     }
+  }
+  const double start_c = up.dot(captured.front().translation());
+  const double start_r = up.dot(replayed.front().translation());
+  for (std::size_t f = 0; f < captured.size(); ++f) {
+    if (up.dot(captured[f].translation()) - start_c < kObjectLiftHeight) continue;
+    error.lifted = error.lifted.value_or(false) ||
+                   up.dot(replayed[f].translation()) - start_r >= kObjectLiftHeight;
   }
   const double n = static_cast<double>(captured.size());
   error.position_rms_mm = std::sqrt(position / n) * 1e3;

@@ -17,6 +17,7 @@ namespace sinew {
 constexpr double kObjectDropDistance = 0.25;  // m: MyoDM's obj_fail_thresh
 constexpr double kObjectHeldDistance = 0.02;  // m
 constexpr double kObjectHeldFraction = 0.8;   // of the frames
+constexpr double kObjectLiftHeight = 0.02;    // m: MyoDM's lift_bonus_thresh
 
 struct ObjectError {
   int frames = 0;
@@ -27,6 +28,10 @@ struct ObjectError {
   bool held = false;
   // Over the frames from the first push on (where the replay was pushed).
   std::optional<double> position_rms_after_push_mm;
+  // Where the captured object rises kObjectLiftHeight above its start (MyoDM's lift bonus):
+  // whether the replayed one did too, on a frame the captured one was up; nullopt where the
+  // capture lifts nothing (an object held by lying still is held, and lifted nowhere).
+  std::optional<bool> lifted;
 };
 
 // The object's captured poses: per row of (x, y, z, qw, qx, qy, qz), O's pose relative to where
@@ -37,9 +42,10 @@ std::vector<Eigen::Isometry3d> captured_object_poses(
     const RigObject& object, const std::vector<std::array<double, 7>>& rows);
 
 // `replayed` against `captured`, frame by frame (the same count, or an Error); `push_frame`: the
-// first frame (from 0) of a push, where there is one.
+// first frame (from 0) of a push, where there is one; `up`: the unit vector against gravity.
 ObjectError object_error(const std::vector<Eigen::Isometry3d>& captured,
                          const std::vector<Eigen::Isometry3d>& replayed,
-                         std::optional<int> push_frame = std::nullopt);
+                         std::optional<int> push_frame = std::nullopt,
+                         const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());
 
 }  // namespace sinew

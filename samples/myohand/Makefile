@@ -187,15 +187,17 @@ $(foreach c,$(CLIPS),$(OUT)/grasp/$(c).zero.report): $(OUT)/grasp/%.zero.report:
 # frame 25 cm off, held), the fingertips' (mm) and the effort; then per replay the clips held,
 # those never dropped, and the medians.
 grasp-summary: grasp
-	@printf 'clip\treplay\tobject_mm\twithin_2cm\tdropped\theld\tfingertip_mm\tmean_activation\n'
+	@printf 'clip\treplay\tobject_mm\twithin_2cm\tdropped\theld\tfingertip_mm\tmean_activation\tlifted\n'
 	@for c in $(CLIPS); do for kind in report zero.report; do \
-	  awk -F'\t' -v clip=$$c -v kind=$$kind '{ v[$$1] = $$2 } END { printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", clip, \
+	  awk -F'\t' -v clip=$$c -v kind=$$kind '{ v[$$1] = $$2 } END { printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", clip, \
 	    kind == "report" ? "tracker" : "zero", v["object_position"], v["object_within_2cm"], v["object_dropped"], \
-	    v["object_held"], v["fingertip"], v["mean_activation"] }' $(OUT)/grasp/$$c.$$kind; done; done > $(OUT)/grasp/summary.tsv
+	    v["object_held"], v["fingertip"], v["mean_activation"], ("object_lifted" in v) ? v["object_lifted"] : "-" }' \
+	    $(OUT)/grasp/$$c.$$kind; done; done > $(OUT)/grasp/summary.tsv
 	@cat $(OUT)/grasp/summary.tsv
-	@awk -F'\t' '{ n[$$2]++; held[$$2] += $$6; kept[$$2] += ($$5 == 0); o[$$2] = o[$$2] " " $$3; t[$$2] = t[$$2] " " $$7 } \
-	    END { for (k in n) printf "%s: held %d of %d, never dropped %d, median object %s mm, median fingertip %s mm\n", \
-	      k, held[k], n[k], kept[k], median(o[k]), median(t[k]) } \
+	@awk -F'\t' '{ n[$$2]++; held[$$2] += $$6; kept[$$2] += ($$5 == 0); lifts[$$2] += ($$9 != "-"); lifted[$$2] += ($$9 == 1); \
+	    o[$$2] = o[$$2] " " $$3; t[$$2] = t[$$2] " " $$7 } \
+	    END { for (k in n) printf "%s: held %d of %d, never dropped %d, lifted %d of the %d the capture lifts, median object %s mm, median fingertip %s mm\n", \
+	      k, held[k], n[k], kept[k], lifted[k], lifts[k], median(o[k]), median(t[k]) } \
 	    function median(list,  a, m, i, j, x) { m = split(list, a, " "); for (i = 2; i <= m; i++) { x = a[i]; \
 	      for (j = i - 1; j >= 1 && a[j] + 0 > x + 0; j--) a[j + 1] = a[j]; a[j + 1] = x }; \
 	      return m % 2 ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2 }' $(OUT)/grasp/summary.tsv

@@ -213,6 +213,11 @@ TEST_CASE("the object's error: RMS and worst distance, the share within 2 cm, he
   REQUIRE(dropped.position_rms_after_push_mm);
   CHECK(*dropped.position_rms_after_push_mm == Approx(300 / std::sqrt(5.0)));
   CHECK_THROWS_AS(object_error(captured, {}), Error);
+  CHECK(!same.lifted);  // a capture that lifts nothing
+  std::vector<Eigen::Isometry3d> lift = captured;
+  lift[9].translation() = Eigen::Vector3d(0, 0, 0.05);
+  CHECK(object_error(lift, captured).lifted == false);  // left lying while the capture lifts
+  CHECK(object_error(lift, lift).lifted == true);
 }
 
 TEST_CASE("a captured object pose is relative to where the model places the object") {
