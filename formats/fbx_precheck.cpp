@@ -161,10 +161,22 @@ void check_ascii_fbx(const std::string& path, const std::string& text) {
   // The keys of the open scopes, and the element being read: its key, the line it starts on,
   // its quoted values and its other words.
   std::vector<std::string> scopes;
+  // Per open scope, the value count an array's header declares ("KeyTime: *2 {"), or −1.
+  std::vector<long long> counts;
+  long long declared = -1;
+  bool star = false;  // a '*' read: the next word is a count
   std::string key;
   int key_line = 0;
   std::vector<std::string> strings, words;
   auto check_element = [&] {
+    // assimp 5.2 takes the declared count on trust ("KeyTime: *2000000000" with two values).
+    if (key == "a" && !counts.empty() && counts.back() >= 0 &&
+        static_cast<long long>(words.size()) != counts.back()) {
+      throw Error({path, key_line}, "an array of " + std::to_string(words.size()) +
+                                        " values where its header declares " +
+                                        std::to_string(counts.back()) + " (*" +
+                                        std::to_string(counts.back()) + ")");
+    }
     checks.check(scopes, key, strings, words, key_line);
     key.clear();
     strings.clear();
@@ -174,6 +186,12 @@ void check_ascii_fbx(const std::string& path, const std::string& text) {
     std::string lower;
     for (char c : word) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (!word.empty()) words.push_back(word);
+    if (star && !word.empty()) {
+      char* end = nullptr;
+      const long long count = std::strtoll(word.c_str(), &end, 10);
+      declared = *end == '\0' && count >= 0 ? count : -1;
+      star = false;
+    }
     word.clear();
     if (!lower.empty() && (lower[0] == '-' || lower[0] == '+')) lower.erase(0, 1);
     if (lower == "nan" || lower == "inf" || lower == "infinity" ||
@@ -209,16 +227,21 @@ void check_ascii_fbx(const std::string& path, const std::string& text) {
       }
       check_word();
       comment = c == ';';
+      if (c == '*') star = true;
       if (c == '{' || c == '}') {
         const std::string scope = key;
         check_element();
         if (c == '{') {
           if (++depth > kMaxNesting) fail_nesting(path, line);  // assimp's parser recurses
           scopes.push_back(scope);
+          counts.push_back(declared);
         } else {
           --depth;
           if (!scopes.empty()) scopes.pop_back();
+          if (!counts.empty()) counts.pop_back();
         }
+        declared = -1;
+        star = false;
       }
     } else {
       word += c;
