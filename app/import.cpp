@@ -99,11 +99,18 @@ std::vector<OutputFile> import_thesis_rig(const ThesisImportRequest& request) {
   return rig_files(rig, request.output, request.mjcf_out, request.mjcf_joint_wraps);
 }
 
-std::vector<OutputFile> import_skeleton_rig(const SkeletonImportRequest& request) {
+std::vector<OutputFile> import_skeleton_rig(const SkeletonImportRequest& request,
+                                            std::vector<std::string>* warnings) {
   const MotionFormat format = motion_format(request.skeleton);
   if (format == MotionFormat::Vectors || format == MotionFormat::Mot)
     throw Error({request.skeleton, 0}, "not a skeleton file (BVH, glTF or FBX)");
   const SkeletonClip clip = read_skeleton_clip(request.skeleton, ClipRequest{}, format);
+  if (warnings) {
+    for (const std::string& warning : clip.warnings) {
+      if (warning.find(kRestPoseOnly) == std::string::npos)  // a rest pose is all it reads
+        warnings->push_back(warning);
+    }
+  }
   const std::vector<BoneHull> hulls = read_hulls_file(request.hulls);
   std::vector<std::string> names;
   for (const BoneHull& hull : hulls) names.push_back(hull.name);

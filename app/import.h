@@ -52,7 +52,9 @@ struct MjcfImportRequest {
 
 // The rig and its outputs; nothing is written. Errors are sinew::Errors naming the file.
 std::vector<OutputFile> import_thesis_rig(const ThesisImportRequest& request);
-std::vector<OutputFile> import_skeleton_rig(const SkeletonImportRequest& request);
+// `warnings`: what the skeleton's reading let pass ("file:line: warning: ..."), where given.
+std::vector<OutputFile> import_skeleton_rig(const SkeletonImportRequest& request,
+                                            std::vector<std::string>* warnings = nullptr);
 std::vector<OutputFile> import_mjcf_rig(const MjcfImportRequest& request);
 
 }  // namespace sinew

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <map>
+#include <optional>
 
 #include "formats/end_sites.h"
 #include "formats/gltf_model.h"
 #include "formats/numbers.h"
+#include "formats/xr_hand_joints.h"
 #include "lib/core/error.h"
 #include "lib/motion/keyframe_curves.h"
 
@@ -28,12 +31,13 @@ class AnimationReader {
     SkeletonClip clip;
     clip.source = gltf_.file_name();
     clip.frame_time = 1 / sample_rate;
+    hang_nodes(clip);
     std::vector<int> order = nodes_parents_first(clip);
     std::vector<JointPose> rest(order.size());
     std::vector<int> position_of(model_.nodes.size());
     for (std::size_t j = 0; j < order.size(); ++j) {
       position_of[order[j]] = static_cast<int>(j);
-      rest[j] = rest_pose(order[j]);
+      rest[j] = rehung_[order[j]] ? pose_of(*rehung_[order[j]]) : rest_pose(order[j]);
     }
     add_end_sites(order, tip_length, clip, rest);
     clip.rest = rest;
@@ -67,10 +71,69 @@ class AnimationReader {
     fail("no animation '" + wanted + "'; the animations are: " + names);
   }
 
+  // Each node's parent and children: the file's, but for a WebXR hand whose joints hang flat
+  // from one node (formats/xr_hand_joints.h), without an animation in that frame: its joints
+  // then hang as their names say, each at its rest pose in its new parent's frame (rehung_).
+  void hang_nodes(SkeletonClip& clip) {
+    parent_ = gltf_.node_parents();
+    const std::size_t count = model_.nodes.size();
+    rehung_.assign(count, std::nullopt);
+    std::vector<std::string> names;
+    for (const tinygltf::Node& node : model_.nodes) names.push_back(node.name);
+    const std::optional<std::vector<int>> hand =
+        model_.animations.empty() ? xr_hand_parents(names, parent_) : std::nullopt;
+    if (hand) {
+      std::vector<std::optional<Eigen::Affine3d>> world(count);  // in the file's hierarchy
+      std::function<Eigen::Affine3d(int)> world_of = [&](int n) {
+        if (!world[n])
+          world[n] = (parent_[n] < 0 ? Eigen::Affine3d::Identity() : world_of(parent_[n])) *
+                     affine_of(rest_pose(n));
+        return *world[n];
+      };
+      for (std::size_t n = 0; n < count; ++n) {
+        const int to = (*hand)[n];
+        if (to != parent_[n]) rehung_[n] = world_of(to).inverse() * world_of(static_cast<int>(n));
+      }
+      clip.warnings.push_back(
+          Error({clip.source, 0},
+                "warning: the hand's joints hang flat from one node: they are hung as their "
+                "WebXR names say (wrist, thumb-metacarpal, ..., pinky-finger-tip)")
+              .describe());
+      parent_ = *hand;
+    }
+    children_.assign(count, {});
+    for (std::size_t p = 0; p < count; ++p) {  // the file's order, then the re-hung in theirs
+      for (int child : model_.nodes[p].children) {
+        if (parent_[child] == static_cast<int>(p)) children_[p].push_back(child);
+      }
+    }
+    for (std::size_t n = 0; n < count; ++n) {
+      if (rehung_[n]) children_[parent_[n]].push_back(static_cast<int>(n));
+    }
+  }
+
+  static Eigen::Affine3d affine_of(const JointPose& pose) {
+    Eigen::Affine3d X = Eigen::Affine3d::Identity();
+    X.translate(pose.translation);
+    X.rotate(pose.rotation);
+    X.scale(pose.scale);
+    return X;
+  }
+
+  static JointPose pose_of(const Eigen::Affine3d& X) {
+    Eigen::Matrix3d rotation, scaling;
+    X.computeRotationScaling(&rotation, &scaling);
+    JointPose pose;
+    pose.translation = X.translation();
+    pose.rotation = Eigen::Quaterniond(rotation);
+    pose.scale = scaling.diagonal();
+    return pose;
+  }
+
   // Every node, parents before children, with its name and parent filled into `clip`.
   std::vector<int> nodes_parents_first(SkeletonClip& clip) const {
     const int count = static_cast<int>(model_.nodes.size());
-    std::vector<int> parent = gltf_.node_parents();
+    const std::vector<int>& parent = parent_;
     std::vector<int> order, position(count, -1);
     for (int root = 0; root < count; ++root) {
       if (parent[root] >= 0) continue;
@@ -80,7 +143,7 @@ class AnimationReader {
         stack.pop_back();
         position[node] = static_cast<int>(order.size());
         order.push_back(node);
-        const std::vector<int>& children = model_.nodes[node].children;
+        const std::vector<int>& children = children_[node];
         for (auto child = children.rbegin(); child != children.rend(); ++child)
           stack.push_back(*child);
       }
@@ -102,7 +165,7 @@ class AnimationReader {
     std::map<int, std::vector<Eigen::Vector3d>> bind_points = skin_points_of_leaves();
     for (std::size_t j = 0, joints = order.size(); j < joints; ++j) {
       const int node = order[j];
-      if (!model_.nodes[node].children.empty()) continue;
+      if (!children_[node].empty()) continue;
       add_end_site(static_cast<int>(j), bind_points[node], tip_length, Eigen::Vector3d::UnitY(),
                    clip, rest);
     }
@@ -123,7 +186,7 @@ class AnimationReader {
       std::map<int, std::vector<Eigen::Vector3d>> by_joint = gltf_.points_by_joint(node, what);
       for (std::size_t k = 0; k < joints.size(); ++k) {
         const int joint = joints[k];
-        if (!model_.nodes[joint].children.empty()) continue;
+        if (!children_[joint].empty()) continue;
         for (const Eigen::Vector3d& p : by_joint[joint])
           points_of[joint].push_back((inverse_bind[k] * p.homogeneous()).head<3>());
         by_joint.erase(joint);  // a joint listed twice is one bone
@@ -229,6 +292,9 @@ class AnimationReader {
 
   const GltfModel& gltf_;
   const tinygltf::Model& model_;
+  std::vector<int> parent_;                             // per node (hang_nodes)
+  std::vector<std::vector<int>> children_;              // per node
+  std::vector<std::optional<Eigen::Affine3d>> rehung_;  // a re-hung node's rest, in its parent
 };
 
 }  // namespace

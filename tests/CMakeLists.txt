@@ -45,6 +45,12 @@ add_test(NAME integration/grasp-data
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/grasp_data.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration/grasp-data PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${long_test_limit})
 
+# The README's skeleton import on the real WebXR hand, whose joints hang flat (fetched from the
+# npm registry once, or skipped).
+add_test(NAME integration/webxr-hand
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/webxr_hand.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration/webxr-hand PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${long_test_limit})
+
 # A MyoDM grasp replayed with its object in MyoSuite's table-top scene (its data fetched or
 # skipped as above).
 add_test(NAME integration/grasp-replay

@@ -333,10 +333,14 @@ sinew::MjcfImportRequest mjcf_request(const Args& args) {
 
 int Run(const Args& args) {
   args.files.check();
-  sinew::write_files_atomically(
-      args.thesis_command->parsed()     ? sinew::import_thesis_rig(thesis_request(args))
-      : args.skeleton_command->parsed() ? sinew::import_skeleton_rig(skeleton_request(args))
-                                        : sinew::import_mjcf_rig(mjcf_request(args)));
+  std::vector<std::string> warnings;
+  const std::vector<sinew::OutputFile> files =
+      args.thesis_command->parsed() ? sinew::import_thesis_rig(thesis_request(args))
+      : args.skeleton_command->parsed()
+          ? sinew::import_skeleton_rig(skeleton_request(args), &warnings)
+          : sinew::import_mjcf_rig(mjcf_request(args));
+  sinew::print_warnings("rig-import", warnings);
+  sinew::write_files_atomically(files);
   return 0;
 }
 
