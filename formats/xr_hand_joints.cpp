@@ -8,8 +8,8 @@ std::optional<std::vector<int>> xr_hand_parents(const std::vector<std::string>& 
                                                 const std::vector<int>& parents) {
   // Each joint and its parent, wrist first: the thumb has no intermediate phalanx.
   std::vector<std::pair<std::string, std::string>> joints;
-  for (const std::string finger : {"thumb", "index-finger", "middle-finger", "ring-finger",
-                                   "pinky-finger"}) {
+  for (const std::string finger :
+       {"thumb", "index-finger", "middle-finger", "ring-finger", "pinky-finger"}) {
     std::vector<std::string> bones = {"metacarpal", "phalanx-proximal", "phalanx-intermediate",
                                       "phalanx-distal", "tip"};
     if (finger == "thumb") bones.erase(bones.begin() + 2);

@@ -14,8 +14,8 @@ namespace {
 // The 25 joint names in the generic-hand model's node order, then its mesh and its armature.
 std::vector<std::string> hand_nodes() {
   std::vector<std::string> names{"wrist"};
-  for (const std::string finger : {"thumb", "index-finger", "middle-finger", "ring-finger",
-                                   "pinky-finger"}) {
+  for (const std::string finger :
+       {"thumb", "index-finger", "middle-finger", "ring-finger", "pinky-finger"}) {
     for (const std::string bone :
          {"metacarpal", "phalanx-proximal", "phalanx-intermediate", "phalanx-distal", "tip"}) {
       if (finger != "thumb" || bone != "phalanx-intermediate") names.push_back(finger + "-" + bone);
