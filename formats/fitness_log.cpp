@@ -27,7 +27,7 @@ std::string format_fitness_plot(const std::vector<GenerationRecord>& history,
   plot.title = title;
   plot.x_label = "generation";
   plot.y_label = "fitness";
-  plot.series = {{"best", {}}, {"mean", {}}, {"worst", {}}};
+  plot.series = {{"best", {}, {}, {}}, {"mean", {}, {}, {}}, {"worst", {}, {}, {}}};
   double lowest = 0, highest = 0;
   for (const GenerationRecord& record : history) {
     plot.times.push_back(record.generation);

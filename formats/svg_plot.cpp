@@ -75,7 +75,7 @@ TimePlot plot_of_columns(const std::string& title, const std::vector<std::string
   TimePlot plot;
   plot.title = title;
   plot.times = times;
-  for (const std::string& name : names) plot.series.push_back({name, {}});
+  for (const std::string& name : names) plot.series.push_back({name, {}, {}, {}});
   for (const Eigen::VectorXd& row : values) {
     if (row.size() != static_cast<Eigen::Index>(names.size()))
       throw Error("a plot row does not have one value per series");
