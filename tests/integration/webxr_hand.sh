@@ -15,7 +15,7 @@ fail() { echo "webxr-hand: $*" >&2; exit 1; }
 if [ ! -f "$hand" ]; then
     mkdir -p "$cache"
     url=https://registry.npmjs.org/@webxr-input-profiles/assets/-/assets-$version.tgz
-    if ! python3 -c "import sys, urllib.request; urllib.request.urlretrieve(sys.argv[1], sys.argv[2])" \
+    if ! timeout 300 python3 -c "import sys, urllib.request; urllib.request.urlretrieve(sys.argv[1], sys.argv[2])" \
             "$url" "$cache/assets.tgz" 2> /dev/null ||
        ! tar xzf "$cache/assets.tgz" -C "$cache" package/dist/profiles/generic-hand 2> /dev/null; then
         echo "webxr-hand: skipped: the WebXR hand could not be fetched from $url"
