@@ -10,13 +10,17 @@ namespace sinew {
 
 void read_inertia_and_hull(TaggedReader& reader, double metres_per_unit, Eigen::Matrix3d& inertia,
                            ConvexHull& hull) {
+  read_inertia(reader, metres_per_unit, inertia);
+  read_hull(reader, metres_per_unit, hull);
+}
+
+void read_inertia(TaggedReader& reader, double metres_per_unit, Eigen::Matrix3d& inertia) {
   reader.expect_tag("inertia");
   for (int row = 0; row < 3; ++row) {
     std::vector<double> values = reader.expect_numbers(3);
     for (int k = 0; k < 3; ++k) inertia(row, k) = values[k] * metres_per_unit * metres_per_unit;
   }
   reader.expect_end_tag("inertia");
-  read_hull(reader, metres_per_unit, hull);
 }
 
 void read_hull(TaggedReader& reader, double metres_per_unit, ConvexHull& hull) {
@@ -44,13 +48,17 @@ void read_hull(TaggedReader& reader, double metres_per_unit, ConvexHull& hull) {
 
 void write_inertia_and_hull(TaggedWriter& out, const Eigen::Matrix3d& inertia,
                             const ConvexHull& hull) {
+  write_inertia(out, inertia);
+  write_hull(out, hull);
+}
+
+void write_inertia(TaggedWriter& out, const Eigen::Matrix3d& inertia) {
   out.tag("inertia");
   for (int row = 0; row < 3; ++row) {
     double values[3] = {inertia(row, 0), inertia(row, 1), inertia(row, 2)};
     out.numbers(values, 3);
   }
   out.end_tag("inertia");
-  write_hull(out, hull);
 }
 
 void write_hull(TaggedWriter& out, const ConvexHull& hull) {

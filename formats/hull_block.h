@@ -21,7 +21,10 @@ void read_inertia_and_hull(TaggedReader& reader, double metres_per_unit, Eigen::
 void write_inertia_and_hull(TaggedWriter& out, const Eigen::Matrix3d& inertia,
                             const ConvexHull& hull);
 
-// The <vertices> and <triangles> blocks alone (a contact mesh of the rig file).
+// The <inertia> block alone (the rig file's object), and the <vertices> and <triangles> blocks
+// alone (a contact mesh of the rig file).
+void read_inertia(TaggedReader& reader, double metres_per_unit, Eigen::Matrix3d& inertia);
+void write_inertia(TaggedWriter& out, const Eigen::Matrix3d& inertia);
 void read_hull(TaggedReader& reader, double metres_per_unit, ConvexHull& hull);
 void write_hull(TaggedWriter& out, const ConvexHull& hull);
 

@@ -344,12 +344,7 @@ RigObject read_object(TaggedReader& reader) {
   object.mass.mass = non_negative_field(reader, "mass");
   if (!(object.mass.mass > 0)) reader.fail(mass, "mass: an object needs a positive mass");
   object.mass.center_of_mass = vector3(reader, "centerofmass");
-  reader.expect_tag("inertia");
-  for (int row = 0; row < 3; ++row) {
-    std::vector<double> values = reader.expect_numbers(3);
-    for (int k = 0; k < 3; ++k) object.mass.inertia(row, k) = values[k];
-  }
-  reader.expect_end_tag("inertia");
+  read_inertia(reader, 1, object.mass.inertia);
   reader.expect_end_tag("object");
   return object;
 }
@@ -621,13 +616,7 @@ void write_object(TaggedWriter& out, const RigObject& object) {
   write_pose(out, object.X_WO);
   out.field("mass", object.mass.mass);
   out.field("centerofmass", numbers_text(object.mass.center_of_mass));
-  out.tag("inertia");
-  for (int row = 0; row < 3; ++row) {
-    double values[3] = {object.mass.inertia(row, 0), object.mass.inertia(row, 1),
-                        object.mass.inertia(row, 2)};
-    out.numbers(values, 3);
-  }
-  out.end_tag("inertia");
+  write_inertia(out, object.mass.inertia);
   out.end_tag("object");
 }
 
