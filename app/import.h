@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "formats/text_file.h"
+#include "lib/motion/skeleton_joints.h"
 #include "lib/physics/mujoco_import.h"
 #include "lib/physics/physics_world.h"
 #include "lib/rig/mjcf_rig.h"
 #include "lib/rig/rig_builder.h"
-#include "lib/rig/skeleton_joints.h"
 
 namespace sinew {
 
@@ -25,7 +25,7 @@ struct ThesisImportRequest {
 };
 
 // A rig from a skeleton's rest pose (BVH, glTF, FBX) and hull-gen's hulls of its skin, a
-// hull per joint (lib/rig/skeleton_joints.h); muscles from a .mus in the skeleton's unit.
+// hull per joint (lib/motion/skeleton_joints.h); muscles from a .mus in the skeleton's unit.
 struct SkeletonImportRequest {
   std::string skeleton;        // BVH, glTF or FBX
   std::string unit;            // its length unit and the .mus's; empty: its own, else its format's

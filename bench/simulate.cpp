@@ -27,7 +27,7 @@
 #include "formats/jnt.h"
 #include "formats/mus.h"
 #include "lib/geometry/bone_hull.h"
-#include "lib/muscle/side_sites.h"
+#include "lib/paths/side_sites.h"
 #include "lib/rig/rig_builder.h"
 #include "lib/simulation/replay.h"
 

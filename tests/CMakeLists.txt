@@ -83,6 +83,9 @@ endif()
 add_test(NAME format-check COMMAND sh -c "git ls-files '*.cpp' '*.h' | grep -v '^tests/data/' | xargs clang-format --dry-run -Werror"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# lib/'s folders are layers: none includes a folder that includes it back (folder_cycles.py).
+add_test(NAME folder-cycles COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/folder_cycles.py ${PROJECT_SOURCE_DIR})
+
 # One option vocabulary: no option name with two meanings (help texts) across the tools.
 add_test(NAME options-vocabulary COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/options_vocabulary.py ${CMAKE_BINARY_DIR}/bin)
 

@@ -1,7 +1,6 @@
 #include "lib/muscle/muscle_actuation.h"
 
 #include "lib/core/error.h"
-#include "lib/muscle/side_sites.h"
 
 namespace sinew {
 namespace {

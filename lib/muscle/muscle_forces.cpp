@@ -2,6 +2,7 @@
 
 #include "lib/core/enum_names.h"
 #include "lib/muscle/force_scaling.h"
+#include "lib/paths/side_sites.h"
 
 namespace sinew {
 namespace {
@@ -96,5 +97,9 @@ void muscle_forces(const MusclePaths& paths, MuscleModel model,
 }
 
 std::vector<std::string> muscle_model_names() { return enum_names(kMuscleModels); }
+
+MusclePaths model_muscle_paths(const Rig& rig, MuscleModel model) {
+  return model == MuscleModel::Wrapped ? wrapped_muscle_paths(rig) : muscle_paths(rig);
+}
 
 }  // namespace sinew

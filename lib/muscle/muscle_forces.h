@@ -9,7 +9,7 @@
 
 #include <Eigen/Geometry>
 
-#include "lib/muscle/muscle_paths.h"
+#include "lib/paths/muscle_paths.h"
 #include "lib/physics/point_force.h"
 
 namespace sinew {
@@ -44,6 +44,10 @@ enum class MuscleModel {
 std::string muscle_model_name(MuscleModel model);
 std::optional<MuscleModel> parse_muscle_model(const std::string& name);
 std::vector<std::string> muscle_model_names();  // every name, for an option's choices
+
+// The paths `model` walks: muscle_paths(rig), with the side sites placed for the wrapped model
+// (wrapped_muscle_paths).
+MusclePaths model_muscle_paths(const Rig& rig, MuscleModel model);
 
 // The muscles' forces on the bodies, appended to `forces` (cleared first).
 //   paths    the rig's tendon paths (muscle_paths)

@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "lib/core/xml_text.h"
-#include "lib/muscle/side_sites.h"
+#include "lib/paths/side_sites.h"
 
 namespace sinew {
 namespace {
@@ -224,7 +224,7 @@ void write_model_muscles(std::string& xml, const Rig& rig) {
   xml += "  </actuator>\n";
 }
 
-// A tendon segment's joint wrap (lib/muscle/joint_wrap.h) as MJCF writes it: a cylinder about
+// A tendon segment's joint wrap (lib/paths/joint_wrap.h) as MJCF writes it: a cylinder about
 // the joint's axis and a side site that keeps the tendon on its side, which MuJoCo wraps over
 // as the wrapped muscle model does. The via-point model's pulley at a bend's corner has no
 // MJCF counterpart (formats/rig.md, "MJCF export", says what that changes).
@@ -238,7 +238,7 @@ struct WrapGeom {
 // The joint wraps of every strand (the outer list in muscle_paths' strand order), each with
 // the segment end k it precedes.
 std::vector<std::vector<std::pair<int, WrapGeom>>> wrap_geoms(const Rig& rig) {
-  const MusclePaths paths = model_muscle_paths(rig, MuscleModel::Wrapped);
+  const MusclePaths paths = wrapped_muscle_paths(rig);
   std::vector<std::vector<std::pair<int, WrapGeom>>> wraps(paths.strands.size());
   std::vector<int> strand_of_muscle(rig.muscles.size(), 0);
   for (std::size_t s = 0; s < paths.strands.size(); ++s) {

@@ -29,8 +29,8 @@
 //             origin to insertion (with muscle_paths only); with joint_wraps, a segment that
 //             passes over a joint wraps around a cylinder geom there, "MUSCLE.STRAND.wrapK"
 //             (K: the segment's end site), of the via-point model's radius (its rest moment
-//             arm, lib/muscle/joint_wrap.h) about the joint's axis, kept to the tendon's side
-//             by the site "MUSCLE.STRAND.wrapK.side" (placed by lib/muscle/side_sites.h); the
+//             arm, lib/paths/joint_wrap.h) about the joint's axis, kept to the tendon's side
+//             by the site "MUSCLE.STRAND.wrapK.side" (placed by lib/paths/side_sites.h); the
 //             geoms have no contacts.
 //   actuator  with muscle_paths: one <general> per strand, named as its tendon, ctrl the
 //             muscle's activation in [0, 1], force −a·F/strands along the tendon (a pull of

@@ -2,7 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "lib/muscle/joint_wrap.h"
+#include "lib/paths/joint_wrap.h"
 
 using namespace sinew;
 using Eigen::Vector3d;

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "lib/muscle/muscle_paths.h"
+#include "lib/paths/muscle_paths.h"
 #include "lib/physics/mjcf.h"
 #include "lib/physics/mujoco_model_check.h"
 #include "tests/unit/error_text.h"

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "lib/muscle/side_sites.h"
+#include "lib/muscle/muscle_forces.h"
 #include "lib/physics/physics_world.h"
 #include "tests/unit/forefinger_sample.h"
 

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "lib/geometry/maya_matrix.h"
-#include "lib/rig/skeleton_joints.h"
+#include "lib/motion/skeleton_joints.h"
 #include "tests/unit/error_text.h"
 
 using namespace sinew;

@@ -1,4 +1,4 @@
-#include "lib/muscle/muscle_paths.h"
+#include "lib/paths/muscle_paths.h"
 
 #include <cmath>
 

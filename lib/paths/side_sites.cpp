@@ -1,4 +1,4 @@
-#include "lib/muscle/side_sites.h"
+#include "lib/paths/side_sites.h"
 
 #include <algorithm>
 #include <cmath>
@@ -89,9 +89,9 @@ void place_side_sites(const Rig& rig, MusclePaths& paths) {
 
 }  // namespace
 
-MusclePaths model_muscle_paths(const Rig& rig, MuscleModel model) {
+MusclePaths wrapped_muscle_paths(const Rig& rig) {
   MusclePaths paths = muscle_paths(rig);
-  if (model == MuscleModel::Wrapped) place_side_sites(rig, paths);
+  place_side_sites(rig, paths);
   return paths;
 }
 

@@ -10,14 +10,13 @@
 // sampled pose of the joint (its rotations over their ranges, unlimited ones over ±90°) and
 // wraps at the same poses; where no turn does, it stays.
 
-#include "lib/muscle/muscle_forces.h"
-#include "lib/muscle/muscle_paths.h"
+#include "lib/paths/muscle_paths.h"
 #include "lib/rig/rig.h"
 
 namespace sinew {
 
-// The paths `model` walks: muscle_paths, with the side sites placed as above for the wrapped
-// model (and the MJCF export, which is its counterpart).
-MusclePaths model_muscle_paths(const Rig& rig, MuscleModel model);
+// The paths the wrapped model walks (and the MJCF export, its counterpart): muscle_paths, with
+// the side sites placed as above.
+MusclePaths wrapped_muscle_paths(const Rig& rig);
 
 }  // namespace sinew

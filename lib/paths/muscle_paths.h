@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "lib/muscle/joint_wrap.h"
+#include "lib/paths/joint_wrap.h"
 #include "lib/rig/rig.h"
 
 namespace sinew {

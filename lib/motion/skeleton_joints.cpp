@@ -1,4 +1,4 @@
-#include "lib/rig/skeleton_joints.h"
+#include "lib/motion/skeleton_joints.h"
 
 #include <set>
 

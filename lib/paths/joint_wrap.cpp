@@ -1,4 +1,4 @@
-#include "lib/muscle/joint_wrap.h"
+#include "lib/paths/joint_wrap.h"
 
 #include <algorithm>
 #include <cmath>
