@@ -41,10 +41,7 @@ foreach(target ${fuzz_targets})
   if(target STREQUAL "mjcf")
     target_link_libraries(${exe} PRIVATE sinew_app)
   elseif(target STREQUAL "options")
-    # The tools' mains, built in (fuzz/options.cpp), and what they link.
-    # (train-controller's MPI session without MPI: one process, as the tool run alone.)
-    target_sources(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/tools/rig-import/old_form.cpp
-                                  ${PROJECT_SOURCE_DIR}/tools/train-controller/mpi_session.cpp)
+    # The tools' command lines (tools/common/<tool>_command.h) and what they link.
     target_include_directories(${exe} PRIVATE ${PROJECT_BINARY_DIR}/tools/generated)
     target_link_libraries(${exe} PRIVATE sinew_app sinew_tool_options CLI11::CLI11)
   endif()

@@ -86,6 +86,9 @@ add_test(NAME format-check COMMAND sh -c "git ls-files '*.cpp' '*.h' | grep -v '
 # lib/'s folders are layers: none includes a folder that includes it back (folder_cycles.py).
 add_test(NAME folder-cycles COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/folder_cycles.py ${PROJECT_SOURCE_DIR})
 
+# Every tool's main.cpp thin: its options in tools/common/<tool>_command.h (thin_mains.py).
+add_test(NAME thin-mains COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/thin_mains.py ${PROJECT_SOURCE_DIR})
+
 # One option vocabulary: no option name with two meanings (help texts) across the tools.
 add_test(NAME options-vocabulary COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/options_vocabulary.py ${CMAKE_BINARY_DIR}/bin)
 

@@ -1,9 +1,11 @@
 # tools/: one thin main per executable. Each tools/<name>/ holds a main.cpp.
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sinew_version.h)
-# tools/common/: the option vocabulary every tool shares (declared once), and the check of
-# the files a run reads and writes.
-add_library(sinew_tool_options STATIC common/options.cpp common/file_roles.cpp)
-target_link_libraries(sinew_tool_options PUBLIC sinew_formats sinew CLI11::CLI11)
+# tools/common/: the option vocabulary every tool shares (declared once), each tool's command
+# line over it (<tool>_command.h: its options and the request they make), and the check of the
+# files a run reads and writes.
+file(GLOB tool_option_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+add_library(sinew_tool_options STATIC ${tool_option_sources})
+target_link_libraries(sinew_tool_options PUBLIC sinew_app sinew_formats sinew CLI11::CLI11)
 file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 if(SINEW_FUZZ)  # the fuzz build needs the option vocabulary only (fuzz/options.cpp)
   set(tool_dirs "")
@@ -20,9 +22,8 @@ foreach(dir ${tool_dirs})
     target_link_libraries(${tool} PRIVATE sinew_app sinew_tool_options sinew_formats sinew CLI11::CLI11)
     install(TARGETS ${tool})
     list(APPEND tools ${tool})
-    if(tool STREQUAL "train-controller" AND MPI_CXX_FOUND)
-      target_link_libraries(${tool} PRIVATE MPI::MPI_CXX)
-      target_compile_definitions(${tool} PRIVATE SINEW_HAVE_MPI=1)
+    if(tool STREQUAL "train-controller")
+      target_link_libraries(${tool} PRIVATE sinew_mpi)
     endif()
 
     # Its manual page, build/man/man1/<tool>.1: help2man writes SYNOPSIS and OPTIONS from the

@@ -153,19 +153,25 @@ CLI::Option* add_muscle_model(CLI::App& app, MuscleModel& model) {
       ->default_str(muscle_model_name(model));
 }
 
-CLI::Option* add_muscle_force(CLI::App& app, std::vector<MuscleValue>& forces) {
-  return add_muscle_values(
-      app, "--force", forces,
+CLI::Option* add_force_options(CLI::App& app, ForceOptions& options) {
+  CLI::Option* force = add_muscle_values(
+      app, "--force", options.forces,
       "force magnitude F of the muscles, newtons: F for every muscle, or NAME=F for one muscle "
       "(group, MJCF actuator) (repeatable; default: each muscle's own: the rig's, or for "
       "rig-import the input's)");
+  add_muscle_values(app, "--force-scale", options.force_scales,
+                    "factor on the muscles' forces: K for every muscle, or NAME=K for one, on top "
+                    "of K (repeatable)");
+  return force;
 }
 
-CLI::Option* add_force_scale(CLI::App& app, std::vector<MuscleValue>& scales) {
-  return add_muscle_values(
-      app, "--force-scale", scales,
-      "factor on the muscles' forces: K for every muscle, or NAME=K for one, on top of K "
-      "(repeatable)");
+void set_drive_forces(const ForceOptions& options, MuscleDriveSettings& drive) {
+  drive.force = every_muscle(options.forces);
+  drive.forces = each_muscle(options.forces);
+  drive.force_scale = every_muscle(options.force_scales).value_or(1);
+  drive.force_scales = each_muscle(options.force_scales);
+  drive.forces_source = {"--force", 0};
+  drive.force_scales_source = {"--force-scale", 0};
 }
 
 void add_base_and_start(CLI::App& app, BaseReference& base, StartPose& start) {

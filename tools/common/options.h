@@ -16,6 +16,7 @@
 
 #include "lib/control/muscle_tracker.h"
 #include "lib/control/start_pose.h"
+#include "lib/muscle/muscle_drive.h"
 #include "lib/muscle/muscle_forces.h"
 #include "lib/simulation/base_motion.h"
 
@@ -45,10 +46,15 @@ CLI::Option* add_output_unit(CLI::App& app, std::string& unit);
 CLI::Option* add_frame_rate(CLI::App& app, std::optional<double>& rate);
 // --muscle-model via-point|straight|wrapped|thesis.
 CLI::Option* add_muscle_model(CLI::App& app, MuscleModel& model);
-// --force F or NAME=F (repeatable): the muscles' force magnitude, newtons.
-CLI::Option* add_muscle_force(CLI::App& app, std::vector<MuscleValue>& forces);
-// --force-scale K or NAME=K (repeatable): factors on the muscles' forces.
-CLI::Option* add_force_scale(CLI::App& app, std::vector<MuscleValue>& scales);
+// --force F or NAME=F (repeatable): the muscles' force magnitude, newtons; --force-scale K or
+// NAME=K (repeatable): factors on the muscles' forces.
+struct ForceOptions {
+  std::vector<MuscleValue> forces, force_scales;
+};
+// Declares both; returns --force (an old spelling may name it).
+CLI::Option* add_force_options(CLI::App& app, ForceOptions& options);
+// Into a replay's drive: the every-muscle values and the per-muscle ones, each naming its option.
+void set_drive_forces(const ForceOptions& options, MuscleDriveSettings& drive);
 // --base first-frame|rig-rest and --start captured|rest: how a replay of a motion moves the
 // kinematic base and where it starts.
 void add_base_and_start(CLI::App& app, BaseReference& base, StartPose& start);

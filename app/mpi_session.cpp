@@ -1,4 +1,4 @@
-#include "tools/train-controller/mpi_session.h"
+#include "app/mpi_session.h"
 
 #include <chrono>
 #include <cstdio>
@@ -211,5 +211,20 @@ void MpiSession::serve(const Evaluator&, int) {}
 void MpiSession::stop() {}
 
 #endif
+
+bool spread_over_ranks(MpiSession& mpi, TrainRequest& request) {
+  if (!mpi.active()) return false;
+  if (mpi.rank() != 0) {
+    request.serve = [&mpi](const Evaluator& evaluate, int threads) {
+      mpi.serve(evaluate, threads);
+    };
+    return true;
+  }
+  request.evaluate_generation = [&mpi](std::vector<Individual>& population,
+                                       const Evaluator& evaluate, int threads) {
+    return mpi.evaluate(population, evaluate, threads);
+  };
+  return false;
+}
 
 }  // namespace sinew

@@ -1,4 +1,4 @@
-#include "tools/rig-import/old_form.h"
+#include "tools/common/rig_import_old_form.h"
 
 #include <algorithm>
 #include <iostream>

@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "app/train.h"
 #include "lib/evolution/evolution.h"
 #include "lib/evolution/parallel_evaluation.h"
 
@@ -52,5 +53,10 @@ class MpiSession {
   bool initialized_ = false, stopped_ = false;
   MpiTiming timing_;
 };
+
+// `request`'s evaluations spread over `mpi`'s ranks, where it is active: rank 0 evaluates each
+// generation over them, the others serve it. Returns whether this process is such another rank
+// (a worker: it shows no progress and writes nothing).
+bool spread_over_ranks(MpiSession& mpi, TrainRequest& request);
 
 }  // namespace sinew
