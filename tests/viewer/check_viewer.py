@@ -5,8 +5,9 @@
                     --screenshot OUT.png
 
 Serves tests/viewer/replay_viewer.html, three.js (fetched once from the npm registry, pinned by
-its integrity hash, into ~/.cache/sinew/three-VERSION) and the GLB on a local port, runs Chromium
-on it and judges the page's report against sinew's own outputs, which the GLB is not read for:
+its integrity hash, into ~/.cache/sinew/three-VERSION: scripts/threejs.py) and the GLB on a local
+port, runs Chromium on it and judges the page's report against sinew's own outputs, which the
+GLB is not read for:
 - every rig body is a node of its name, a three.js Bone (a joint of the file's skin), hung from
   the body its rig joint names as parent, with its hull as a mesh;
 - the clip plays at one key time per row of the tip path, and at each of them the rig's end
@@ -19,51 +20,22 @@ Prints what it measured; exits 1 naming each failed check.
 """
 
 import argparse
-import base64
-import hashlib
 import http.server
 import json
 import math
-import os
 import shutil
 import subprocess
 import sys
-import tarfile
 import tempfile
 import threading
-import urllib.request
 from pathlib import Path
 
-THREE_VERSION = "0.187.0"
-THREE_INTEGRITY = "sha512-Qiu7R+Cmh8CstZsY1uJOSWnVlfo7ZtNLV7mF8Jltk3LB3AtDu9cRZlcnRKkAk8Y4z6KKw35z7Y7Urd7jWY8etA=="
-THREE_FILES = ["build/three.module.js", "build/three.core.js", "examples/jsm/loaders/GLTFLoader.js",
-               "examples/jsm/utils/BufferGeometryUtils.js", "examples/jsm/utils/SkeletonUtils.js",
-               "LICENSE"]
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+from threejs import three_js  # noqa: E402  (scripts/threejs.py: the pinned three.js)
+
 POSITION_TOLERANCE = 1e-4  # m: float32 keys of a hand-sized scene are good to about 1e-7 m
 DIRECTION_TOLERANCE = 1e-3  # rad
 WIDTH, HEIGHT = 960, 720
-
-
-def three_js():
-    """The three.js files the page needs, downloaded once and checked against the pinned hash."""
-    cache = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "sinew" / f"three-{THREE_VERSION}"
-    if all((cache / f).is_file() for f in THREE_FILES):
-        return cache
-    url = f"https://registry.npmjs.org/three/-/three-{THREE_VERSION}.tgz"
-    print(f"check_viewer: downloading {url}", file=sys.stderr)
-    data = urllib.request.urlopen(url, timeout=120).read()
-    digest = "sha512-" + base64.b64encode(hashlib.sha512(data).digest()).decode()
-    if digest != THREE_INTEGRITY:
-        sys.exit(f"check_viewer: {url}: integrity {digest}, expected {THREE_INTEGRITY}")
-    with tempfile.TemporaryDirectory() as tmp:
-        archive = Path(tmp) / "three.tgz"
-        archive.write_bytes(data)
-        with tarfile.open(archive) as tar:
-            for name in THREE_FILES:
-                target = cache / name
-                target.parent.mkdir(parents=True, exist_ok=True)
-                target.write_bytes(tar.extractfile(f"package/{name}").read())
-    return cache
 
 
 def read_rig(path):
