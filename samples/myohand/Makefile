@@ -9,6 +9,8 @@
 #   make -C samples/myohand -j2 hand                  the whole hand only (and the networks it needs)
 #   make -C samples/myohand -j2 FINGERS=index CLIPS="phone_lift train_play1"
 #   make -C samples/myohand summary                   the reports as one table
+#   make -C samples/myohand -j2 report                the batch as one page: OUT/report/index.html
+#   make -C samples/myohand check-report              that page in headless Chromium (make check-report)
 #   make -C samples/myohand -j2 grasp                 every clip's grasp: the object in the replay
 #   make -C samples/myohand grasp-summary             the grasps' reports as one table
 #
@@ -68,7 +70,7 @@ MUSCLE_MODEL ?= via-point
 THREADS ?= 1
 BASE := --base rig-rest --muscle-model $(MUSCLE_MODEL)
 
-.PHONY: all hand rigs networks track training-inputs summary grasp grasp-summary clean
+.PHONY: all hand rigs networks track training-inputs summary report check-report grasp grasp-summary clean
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
 
@@ -122,11 +124,13 @@ $(OUT)/%/constant.sto: $(OUT)/rigs/%.rig $$(call training_vecs,$$*) $(BIN)/train
 	$(BIN)/train-controller $(OUT)/rigs/$*.rig $(call training_vecs,$*) $(BASE) --threads $(THREADS) \
 	  --generations 1 --population 2 -q -o $@.net --baseline $@ && rm $@.net
 
-# Per clip: the replay by the network (clip, activations, plot, report), and by the constant
-# baseline (report).
-$(OUT)/%.report: $(OUT)/%.vec $(BIN)/simulate
+# Per clip: the replay by the network (clip, activations, plot, report, tracking plot, and the
+# GLB with the capture's ghost that the report page plays), and by the constant baseline (report).
+# One run makes them all (a pattern rule's targets are made together).
+$(OUT)/%.report $(OUT)/%.tracking.svg $(OUT)/%.glb: $(OUT)/%.vec $(BIN)/simulate
 	$(BIN)/simulate $(OUT)/rigs/$(patsubst %/,%,$(dir $*)).rig --network $(OUT)/$(dir $*)network.net --motion $< $(BASE) \
-	  -o $(OUT)/$*.replay.vec --activations-out $(OUT)/$*.activations.sto --plot $(OUT)/$*.activations.svg --report $@
+	  -o $(OUT)/$*.replay.vec --activations-out $(OUT)/$*.activations.sto --plot $(OUT)/$*.activations.svg --report $(OUT)/$*.report \
+	  --tracking-plot $(OUT)/$*.tracking.svg --gltf $(OUT)/$*.glb
 $(OUT)/%.constant.report: $(OUT)/%.vec $(BIN)/simulate
 	$(BIN)/simulate $(OUT)/rigs/$(patsubst %/,%,$(dir $*)).rig --activations $(OUT)/$(dir $*)constant.sto --motion $< $(BASE) \
 	  -o $(OUT)/$*.constant.vec --report $@
@@ -141,12 +145,14 @@ endef
 $(foreach f,$(FINGERS),$(eval $(call finger_rules,$(f))))
 
 # Per clip the whole hand's replay by the fingers' networks together, each driving its own
-# chain (in FINGERS order) and muscles: clip, activations, plot, report.
+# chain (in FINGERS order) and muscles: clip, activations, plot, report, tracking plot, GLB.
 $(foreach c,$(CLIPS),$(OUT)/hand/$(c).vec): $(OUT)/hand/%.vec: $(MOT)/%.mot $(OUT)/rigs/hand.rig
-$(OUT)/hand/%.report: $(OUT)/hand/%.vec $(OUT)/rigs/hand.rig $(foreach f,$(FINGERS),$(OUT)/$(f)/network.net) $(BIN)/simulate
+$(OUT)/hand/%.report $(OUT)/hand/%.tracking.svg $(OUT)/hand/%.glb: $(OUT)/hand/%.vec $(OUT)/rigs/hand.rig \
+  $(foreach f,$(FINGERS),$(OUT)/$(f)/network.net) $(BIN)/simulate
 	$(BIN)/simulate $(OUT)/rigs/hand.rig $(foreach f,$(FINGERS),--network $(OUT)/$(f)/network.net) --motion $< $(BASE) \
 	  -o $(OUT)/hand/$*.replay.vec --activations-out $(OUT)/hand/$*.activations.sto \
-	  --plot $(OUT)/hand/$*.activations.svg --report $@
+	  --plot $(OUT)/hand/$*.activations.svg --report $(OUT)/hand/$*.report \
+	  --tracking-plot $(OUT)/hand/$*.tracking.svg --gltf $(OUT)/hand/$*.glb
 
 # Per finger its training clip and wall time, then per clip the trained network's errors
 # (report) and the constant baseline's (constant.report).
@@ -215,6 +221,25 @@ summary: all
 	    printf 'hand\t%s\treport\t%s\n' $$c "$$(awk -F'\t' 'NR>2 && NF==3 { printf "%s %s %s  ", $$1, $$2, $$3 }' $(OUT)/hand/$$c.report)"; \
 	  fi; \
 	done
+
+# The batch as one page to open from the file system (scripts/batch-report): per finger (and
+# the whole hand) the medians against the baseline and the training time, per clip its numbers,
+# its tracking and activation plots, and its replay playing in 3D beside the capture's ghost.
+# check-report loads it in headless Chromium and checks it against the reports (Chromium
+# installed as `make check-viewer` installs it; screenshot in OUT/report-check.png).
+REPORT ?= $(OUT)/report
+SCRIPTS := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/../../scripts)
+empty :=
+comma := ,
+commas = $(subst $(empty) $(empty),$(comma),$(strip $(1)))
+report_groups := $(FINGERS) $(if $(word 2,$(FINGERS)),hand)
+report_options = --groups $(call commas,$(report_groups)) --clips $(call commas,$(CLIPS)) \
+  $(foreach f,$(FINGERS),--trained $(f)=$(call commas,$(train_$(f))))
+report: $(foreach g,$(report_groups),$(foreach c,$(CLIPS),$(OUT)/$(g)/$(c).report $(OUT)/$(g)/$(c).glb)) all
+	python3 $(SCRIPTS)/batch-report $(OUT) -o $(REPORT) $(report_options)
+check-report: report
+	python3 $(SCRIPTS)/../tests/report/check_report.py $(REPORT) --batch $(OUT) $(report_options) \
+	  --browser --screenshot $(OUT)/report-check.png
 
 clean:
 	rm -rf $(OUT)
