@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all build deps test demo bench goldens fixtures realdata check-sanitize check-viewer fuzz format clean
+.PHONY: all build deps test demo bench goldens fixtures realdata check-sanitize check-viewer check-report fuzz format clean
 
 all: build
 
@@ -84,6 +84,16 @@ check-viewer: deps
 	@sh scripts/install-deps scripts/viewer-packages.txt
 	@$(MAKE) --no-print-directory build
 	@sh scripts/check-viewer $(BUILD)/bin $(BUILD)/check-viewer
+
+# The batch report page (scripts/batch-report) in a browser: a small batch of the sample
+# forefinger, its page opened from file:// in headless Chromium (installed as for check-viewer)
+# and checked against the batch's reports, plots and GLBs; the viewer plays a replay (screenshot
+# in $(BUILD)/check-report/report.png). About 15 seconds: not part of `make test`, which checks
+# the page without a browser (ctest's report/page).
+check-report: deps
+	@sh scripts/install-deps scripts/viewer-packages.txt
+	@$(MAKE) --no-print-directory build
+	@sh scripts/check-report $(BUILD)/bin $(BUILD)/check-report
 
 # Every C++ file in the repository's style (.clang-format); ctest's format-check fails otherwise.
 format:

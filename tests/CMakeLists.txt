@@ -79,6 +79,13 @@ if(MPI_CXX_FOUND)
   set_tests_properties(integration/mpi-training PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${mpi_test_limit})
 endif()
 
+# The batch report page (scripts/batch-report) on a small batch of the sample forefinger, its
+# numbers, plots and replays checked against the batch's files without a browser (`make
+# check-report` opens it in Chromium); skipped where three.js cannot be fetched.
+add_test(NAME report/page
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/report/report_page.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(report/page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # Every C++ file as clang-format writes it (.clang-format; `make format` applies it).
 add_test(NAME format-check COMMAND sh -c "git ls-files '*.cpp' '*.h' | grep -v '^tests/data/' | xargs clang-format --dry-run -Werror"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
