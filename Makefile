@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all build deps test demo bench goldens fixtures realdata check-sanitize check-viewer check-report fuzz format clean
+.PHONY: all build deps test demo report bench goldens fixtures realdata check-sanitize check-viewer check-report fuzz format clean
 
 all: build
 
@@ -25,6 +25,11 @@ test: deps
 demo: deps
 	@$(MAKE) --no-print-directory build
 	@sh scripts/demo $(BUILD)/bin demo
+
+# The demo's replays (network, taught network, tracker; a clip trained on and one not) as the
+# batch report page demo/report/index.html (scripts/batch-report), to open from the file system.
+report: build
+	@sh scripts/demo-report $(BUILD)/bin demo
 
 bench: deps
 	@$(MAKE) --no-print-directory build
