@@ -9,6 +9,7 @@
 #include "lib/control/inverse_kinematics.h"
 #include "lib/control/rig_chain.h"
 #include "lib/core/error.h"
+#include "lib/core/frame_rate.h"
 
 namespace sinew {
 namespace {
@@ -126,7 +127,7 @@ ConvertResult fit_onto_rig(const ConvertRequest& request, MotionFormat format) {
   result.warnings = capture.warnings;
   result.motion =
       rig_poses_to_vectors(rig, poses, capture.motion.frame_time, chains, request.input);
-  const double frame_time = capture.motion.frame_time.value_or(1.0 / 30);
+  const double frame_time = frame_time_or_default(capture.motion.frame_time);
   result.coordinates = ik_table(rig, frames, frame_time, request.input);
   result.residuals = residual_table(frames, frame_time, request.input);
   warn_of_residual(frames, capture.motion, rig.name, request.input, result.warnings);

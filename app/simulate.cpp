@@ -20,6 +20,7 @@
 #include "formats/vec.h"
 #include "lib/control/capture_check.h"
 #include "lib/control/controller.h"
+#include "lib/core/frame_rate.h"
 #include "lib/motion/rig_motion.h"
 #include "lib/muscle/activation_source.h"
 #include "lib/muscle/muscle_actuation.h"
@@ -111,10 +112,10 @@ std::unique_ptr<ActivationSource> activation_source(
   if (request.track) {
     if (motion.frames.size() < 2)
       throw Error({"--track", 0}, "the tracker follows a motion: give --motion CLIP.vec");
-    const double frame_time = motion.frame_time.value_or(1.0 / 30);
+    const double frame_time = frame_time_or_default(motion.frame_time);
     auto tracker = std::make_unique<MuscleTracker>(
         rig, captured_coordinate_curves(rig, fit, frame_time, request.tracker.cutoff_hz),
-        frame_time, request.model, request.tracker);
+        frame_time, request.drive.model, request.tracker);
     if (!object_poses.empty()) {
       std::vector<Eigen::Vector3d> path;
       for (const Eigen::Isometry3d& X_WO : object_poses) path.push_back(X_WO.translation());
@@ -129,8 +130,8 @@ std::unique_ptr<ActivationSource> activation_source(
     Controller controller = read_controllers(request.networks, rig);
     // A network of acceleration outputs tracks the motion: what it cannot follow is the motion's.
     std::unique_ptr<ActivationSource> network = with_source(request.motion, [&] {
-      return std::make_unique<ControllerSource>(std::move(controller), motion, rig, request.model,
-                                                root_poses);
+      return std::make_unique<ControllerSource>(std::move(controller), motion, rig,
+                                                request.drive.model, root_poses);
     });
     return std::make_unique<CheckedNetworkSource>(
         std::move(network), rig,
@@ -139,7 +140,7 @@ std::unique_ptr<ActivationSource> activation_source(
   if (!request.activations.empty()) {
     const CoordinateTable columns = read_mot_file(request.activations).table;
     auto curves = muscle_curves(rig, columns, MuscleTableKind::Activation);
-    if (request.model == MuscleModel::Native) check_every_muscle(rig, columns, curves);
+    if (request.drive.model == MuscleModel::Native) check_every_muscle(rig, columns, curves);
     auto table =
         std::make_unique<TableActivations>(static_cast<int>(rig.muscles.size()), std::move(curves));
     default_seconds = table->end_time();
@@ -164,10 +165,8 @@ SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
                                  double default_seconds, std::vector<std::string>& warnings) {
   SimulateSettings settings;
   settings.physics = request.physics;
-  settings.physics.frame_rate = request.frame_rate  ? *request.frame_rate
-                                : motion.frame_time ? 1 / *motion.frame_time
-                                                    : 30;
-  settings.model = request.model;
+  if (!settings.physics.frame_rate && motion.frame_time)
+    settings.physics.frame_rate = 1 / *motion.frame_time;
   settings.drive = request.drive;
   if (!request.force_scale_curves.empty()) {
     settings.drive.force_scale_curves_source = {request.force_scale_curves, 0};
@@ -176,7 +175,7 @@ SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
       settings.drive.force_scale_curves.emplace_back(rig.muscles[muscle].name, std::move(curve));
     }
   }
-  const double rate = settings.physics.frame_rate;
+  const double rate = settings.physics.rate();
   settings.frames = request.duration         ? frames_for(*request.duration, rate)
                     : !motion.frames.empty() ? static_cast<int>(motion.frames.size())
                                              : frames_for(default_seconds, rate);
@@ -261,7 +260,7 @@ CoordinateTable tracker_table(const std::vector<double>& times,
 std::optional<int> first_push_frame(const SimulateSettings& settings) {
   std::optional<int> first;
   for (const Push& push : settings.pushes) {
-    const int frame = static_cast<int>(std::ceil(push.time * settings.physics.frame_rate));
+    const int frame = static_cast<int>(std::ceil(push.time * settings.physics.rate()));
     first = std::min(first.value_or(frame), frame);
   }
   return first;
@@ -322,7 +321,7 @@ std::string tracking_report(const Rig& rig, const Motion& motion, const Motion& 
 
 SimulateResult simulate_rig(const SimulateRequest& request) {
   const Rig rig = read_rig_file(request.rig);
-  if (request.model == MuscleModel::Native) {
+  if (request.drive.model == MuscleModel::Native) {
     with_source(request.rig, [&] { check_model_muscles(rig); });
     check_native_drive(request.drive, !request.force_scale_curves.empty());
   }
@@ -362,7 +361,7 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
       throw Error({request.object_motion, 0}, "an object motion goes with its clip: give --motion");
     object_poses =
         read_object_motion(request.object_motion, rig, static_cast<int>(motion.frames.size()),
-                           motion.frame_time.value_or(1.0 / 30));
+                           frame_time_or_default(motion.frame_time));
   }
   double default_seconds = 1;
   std::unique_ptr<ActivationSource> source =
@@ -425,8 +424,8 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
     // The native model's are the excitations, a column per actuator named as in the model.
     const CoordinateTable table =
         muscle_table(rig, replay.times, replay.activations,
-                     request.model == MuscleModel::Native ? MuscleTableKind::Excitation
-                                                          : MuscleTableKind::Activation);
+                     request.drive.model == MuscleModel::Native ? MuscleTableKind::Excitation
+                                                                : MuscleTableKind::Activation);
     result.files.push_back({request.activations_out, format_mot(table, rig.name + "_activations")});
   }
   if (!request.plot.empty()) {

@@ -32,11 +32,9 @@ struct SimulateRequest {
   TrackerSettings tracker;
   std::string
       motion;  // .vec: its frames, frame time and base; the networks' input, the tracker's target
-  std::optional<double> duration;    // s (default: the motion's, else the table's, else 1)
-  std::optional<double> frame_rate;  // (default: the motion's, else 30)
-  PhysicsOptions physics;            // its frame rate is set from the above
-  MuscleModel model = MuscleModel::ViaPoint;
-  MuscleDriveSettings drive;       // forces, scales, disabled muscles, noise, seed; sources named
+  std::optional<double> duration;  // s (default: the motion's, else the table's, else 1)
+  PhysicsOptions physics;          // its frame rate: empty, the motion's (else kDefaultFrameRate)
+  MuscleDriveSettings drive;       // muscle model, forces, scales, disabled muscles, noise, seed
   std::string force_scale_curves;  // .sto of force scales over time
   BaseReference base = BaseReference::FirstFrame;
   StartPose start = StartPose::Captured;

@@ -95,7 +95,7 @@ Evolution start_evolution(const TrainRequest& request, int gene_count,
 std::string baseline_table(const Rig& rig, const TrainingProblem& problem,
                            const ConstantBaseline& baseline) {
   const Motion& clip = problem.clip(0);
-  const double frame_time = 1 / problem.options().physics.frame_rate;
+  const double frame_time = 1 / problem.options().physics.rate();
   const std::vector<double> times = {
       0, frame_time * static_cast<double>(std::max<std::size_t>(clip.frames.size(), 2) - 1)};
   return format_mot(muscle_table(rig, times, {baseline.activations, baseline.activations},
@@ -159,7 +159,7 @@ TrainResult train_controller(const TrainRequest& request) {
     population_lock.emplace(
         request.population_file);  // the writer's: a serving process writes none
   const Rig rig = read_rig_file(request.rig);
-  if (request.spec.options.muscle_model == MuscleModel::Native) {
+  if (request.spec.options.drive.model == MuscleModel::Native) {
     with_source(request.rig, [&] { check_model_muscles(rig); });
     check_native_drive(request.spec.options.drive, false);
   }
@@ -190,7 +190,7 @@ TrainResult train_controller(const TrainRequest& request) {
   // errors are the clips').
   with_source(request.rig, [&] {
     make_physics_world(
-        rig, physics_for_model(request.spec.options.physics, request.spec.options.muscle_model));
+        rig, physics_for_model(request.spec.options.physics, request.spec.options.drive.model));
   });
   Training training = with_source(
       request.motions.front(), [&] { return prepare_training(rig, clips, request.spec, threads); });

@@ -131,7 +131,7 @@ Tracked track(const Rig& rig, const std::string& clip,
   request.rig = rig_path;
   request.motion = vec_path;
   request.track = true;
-  request.model = MuscleModel::Native;
+  request.drive.model = MuscleModel::Native;
   request.base = base;
   request.output = (folder / "replay.vec").string();
   std::vector<double> times, fits;

@@ -82,7 +82,7 @@ std::pair<Eigen::VectorXd, double> hold(PhysicsWorld& world, MuscleModel model, 
   settings.force = F;
   MuscleDrive drive(world.rig(), settings);
   ReplayOptions options;
-  options.frames = static_cast<int>(seconds * world.options().frame_rate) + 1;
+  options.frames = static_cast<int>(seconds * world.options().rate()) + 1;
   options.model = model;
   const Replay replay = sinew::replay(world, source, drive, options);
   return {replay.joint_positions.back(), worst_limit_violation(world.rig(), replay)};
@@ -173,7 +173,7 @@ int main() {
   const Rig rig = forefinger();
   const PhysicsOptions physics;  // the defaults: 30 frames per second, 8 steps each
   const int frames = 601;        // 20 s
-  const double simulated = (frames - 1) / physics.frame_rate;
+  const double simulated = (frames - 1) / physics.rate();
   const int steps = (frames - 1) * physics.substeps;
   const int repetitions = 15;
 
@@ -239,7 +239,7 @@ int main() {
       "forefinger sample, %d muscles half active, %g s simulated at %g frames/s x %d steps (%.3g "
       "ms), one "
       "thread, median of %d:\n",
-      static_cast<int>(rig.muscles.size()), simulated, physics.frame_rate, physics.substeps,
+      static_cast<int>(rig.muscles.size()), simulated, physics.rate(), physics.substeps,
       1e3 * physics.time_step(), repetitions);
   std::printf("  %-34s %24s   %s\n", "", "simulated s per wall s",
               "cost against the run above it, wall (CPU)");

@@ -213,7 +213,7 @@ int main() {
       rig, clip, end_effector_chains(rig), "the clip", replay_base_poses(rig, clip, options.base));
   MuscleTracker tracker(
       rig, captured_coordinate_curves(rig, fit, *clip.frame_time, TrackerSettings().cutoff_hz),
-      *clip.frame_time, options.muscle_model, TrackerSettings());
+      *clip.frame_time, options.drive.model, TrackerSettings());
   const Tracking tracker_row =
       print_row("computed muscle control (--track)", problem.run(tracker, 0), clip);
   ControllerDesign taught_design = feedback_design;
@@ -354,10 +354,10 @@ int main() {
       {"the GA, from ±1 with step 0.5",
        [](auto&, auto&, auto& e, bool&) { e = EvolutionSettings(); }},
       {"straight tendons",
-       [](auto&, auto& o, auto&, bool&) { o.muscle_model = MuscleModel::Straight; }},
+       [](auto&, auto& o, auto&, bool&) { o.drive.model = MuscleModel::Straight; }},
       {"thesis muscles, F 0.5 N, 16 steps",
        [](auto&, auto& o, auto&, bool&) {
-         o.muscle_model = MuscleModel::Thesis;
+         o.drive.model = MuscleModel::Thesis;
          o.drive.force = 0.5;
          o.physics.substeps = 16;
        }},

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "formats/vec.h"
+#include "lib/core/frame_rate.h"
 #include "lib/motion/mocap_to_vectors.h"
 #include "lib/motion/skeleton_clip.h"
 
@@ -34,7 +35,8 @@ double metres_per_unit_or_default(const std::string& unit, MotionFormat format);
 // empty: the first.
 struct ClipRequest {
   std::string animation;
-  double sample_rate = 30;  // frames per second at which key-framed curves are sampled
+  double sample_rate =
+      kDefaultFrameRate;  // frames per second at which key-framed curves are sampled
   // A glTF end bone's length (its leaf joint to the tip), in the file's unit; unset: the
   // skin's (formats/gltf-animation.md, "End bones"). Other formats refuse it.
   std::optional<double> tip_length;

@@ -7,6 +7,7 @@
 #include "lib/control/muscle_tracker.h"
 #include "lib/core/enum_names.h"
 #include "lib/core/error.h"
+#include "lib/core/frame_rate.h"
 #include "lib/physics/physics_world.h"
 
 namespace sinew {
@@ -189,7 +190,7 @@ ControllerFeatures controller_features(const Controller& controller, const Motio
   features.frames = static_cast<int>(motion.frames.size());
   // Where a part reads joint coordinates: the capture's on the rig, smoothed as the tracker's.
   std::vector<SmoothingSpline> curves;
-  const double frame_time = motion.frame_time.value_or(1.0 / 30);
+  const double frame_time = frame_time_or_default(motion.frame_time);
   for (const ControllerPart& part : controller.parts) {
     const std::vector<int> vectors = part_chain_vectors(part, motion.frames.front());
     const bool coordinates = part.input.kind == InputKind::JointCoordinates;

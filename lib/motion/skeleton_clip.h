@@ -10,6 +10,8 @@
 
 #include <Eigen/Geometry>
 
+#include "lib/core/frame_rate.h"
+
 namespace sinew {
 
 struct SkeletonJoint {
@@ -31,7 +33,7 @@ struct SkeletonClip {
   // unset where the format has none of its own.
   std::optional<double> units_per_metre;
   std::vector<SkeletonJoint> joints;           // every parent before its children
-  double frame_time = 1.0 / 30;                // s
+  double frame_time = 1 / kDefaultFrameRate;   // s
   std::vector<std::vector<JointPose>> frames;  // frames[f][j]: joint j at frame f
   // Each joint's pose at the skeleton's rest pose, which root frames are measured from
   // (formats/vec.md): a BVH's HIERARCHY (every channel 0), a glTF's or FBX's node transforms

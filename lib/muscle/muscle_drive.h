@@ -13,12 +13,16 @@
 #include <Eigen/Core>
 
 #include "lib/core/random.h"
+#include "lib/muscle/muscle_forces.h"
 #include "lib/muscle/time_curve.h"
 #include "lib/rig/rig.h"
 
 namespace sinew {
 
 struct MuscleDriveSettings {
+  // How activations become forces (muscle_forces.h): the one place a replay, a training or a
+  // tracker is told its muscle model.
+  MuscleModel model = MuscleModel::ViaPoint;
   // F for every muscle, N; when unset each muscle's own (Muscle::max_force).
   std::optional<double> force;
   // F per muscle, by name, in place of the above.

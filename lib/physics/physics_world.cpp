@@ -21,7 +21,7 @@ bool parse_constraints(const std::string& text, Constraints& constraints) {
 std::vector<std::string> constraints_names() { return enum_names(kConstraints); }
 
 void check_physics_options(const PhysicsOptions& options) {
-  if (!(options.frame_rate > 0)) throw Error("the frame rate must be positive");
+  if (!(options.rate() > 0)) throw Error("the frame rate must be positive");
   if (options.substeps < 1) throw Error("the substeps per frame must be at least 1");
   if (!(options.armature >= 0)) throw Error("the armature must not be negative");
 }

@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 
+#include "lib/core/frame_rate.h"
 #include "lib/physics/point_force.h"
 #include "lib/rig/rig.h"
 
@@ -44,9 +45,11 @@ std::vector<std::string> constraints_names();  // every name, for an option's ch
 // 8 steps of 4.2 ms per frame of a 30 fps clip hold the joint limits within 1° under full
 // muscle force at over 2000 times real time.
 struct PhysicsOptions {
-  double frame_rate = 30;  // motion frames per second
-  int substeps = 8;        // physics steps per motion frame
-  bool gravity = true;     // Rig::gravity, or none
+  // Motion frames per second; empty: the motion's, where the caller has one (simulate), else
+  // kDefaultFrameRate (rate()).
+  std::optional<double> frame_rate;
+  int substeps = 8;     // physics steps per motion frame
+  bool gravity = true;  // Rig::gravity, or none
   // Contacts between the bones of a finger that are not joined to each other (a distal
   // phalanx folding onto the metacarpal, fig. 6.21). Bones joined by a joint never collide.
   bool collisions = false;
@@ -67,7 +70,8 @@ struct PhysicsOptions {
   bool model_contacts = false;
   Constraints constraints = Constraints::Sinew;
 
-  double time_step() const { return 1.0 / (frame_rate * substeps); }  // s
+  double rate() const { return frame_rate.value_or(kDefaultFrameRate); }  // frames per second
+  double time_step() const { return 1.0 / (rate() * substeps); }          // s
 };
 
 // The options a world may be built with: a non-positive frame rate or substep count, or a

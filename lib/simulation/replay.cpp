@@ -106,7 +106,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
   const bool scales_vary = drive.varies_in_time();
 
   Replay out;
-  out.frame_rate = world.options().frame_rate;
+  out.frame_rate = world.options().rate();
   std::vector<Eigen::Isometry3d> X_WB(body_count);
   Eigen::VectorXd a(static_cast<Eigen::Index>(rig.muscles.size()));
   Eigen::VectorXd tension;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "lib/core/frame_rate.h"
 #include "lib/muscle/activation_source.h"
 #include "lib/muscle/muscle_drive.h"
 #include "lib/muscle/muscle_forces.h"
@@ -50,7 +51,7 @@ struct ReplayOptions {
 
 // What a replay recorded, frame by frame (frame f at time `times[f]`).
 struct Replay {
-  double frame_rate = 30;
+  double frame_rate = kDefaultFrameRate;
   std::vector<double> times;  // s: the world's time at the start + frame/frame_rate
   std::vector<std::vector<Eigen::Isometry3d>> X_WB;  // [frame][body]
   std::vector<Eigen::VectorXd> joint_positions;      // [frame], joint_coordinates() order

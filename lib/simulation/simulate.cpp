@@ -64,11 +64,11 @@ Replay simulate(const Rig& given, ActivationSource& source, const SimulateSettin
   }
   MuscleDrive drive(rig, settings.drive);
   const std::unique_ptr<PhysicsWorld> world =
-      make_physics_world(rig, physics_for_model(settings.physics, settings.model));
+      make_physics_world(rig, physics_for_model(settings.physics, settings.drive.model));
   if (settings.start_positions.size() > 0) world->set_joint_positions(settings.start_positions);
   ReplayOptions options;
   options.frames = settings.frames;
-  options.model = settings.model;
+  options.model = settings.drive.model;
   options.base_poses = settings.base_poses;
   options.limits = settings.limits;
   options.object_start = settings.object_start;

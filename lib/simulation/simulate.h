@@ -14,9 +14,8 @@ namespace sinew {
 
 struct SimulateSettings {
   PhysicsOptions physics;
-  MuscleDriveSettings drive;
-  MuscleModel model = MuscleModel::ViaPoint;
-  int frames = 31;  // 1 s at 30 frames per second
+  MuscleDriveSettings drive;  // its muscle model too
+  int frames = 31;            // 1 s at 30 frames per second
   // The kinematic root's pose per frame (base_poses_from_motion); empty: it stays at rest.
   std::vector<Eigen::Isometry3d> base_poses;
   // The joint coordinates it starts at (joint_coordinates order), at rest; empty: the rest pose.

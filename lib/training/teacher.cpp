@@ -99,7 +99,7 @@ Teaching teach_controller(TrainingProblem& problem, const TeacherSettings& setti
   std::vector<double> frame_times;
   for (int c = 0; c < problem.clip_count(); ++c) {
     const Motion& clip = problem.clip(c);
-    const double frame_time = 1 / problem.options().physics.frame_rate;
+    const double frame_time = 1 / problem.options().physics.rate();
     const std::vector<IkFrame> fit = fit_rig_to_capture(rig, clip, end_effector_chains(rig),
                                                         "the training clip", problem.base_poses(c));
     curves.push_back(captured_coordinate_curves(rig, fit, frame_time, settings.tracker.cutoff_hz));
@@ -114,8 +114,8 @@ Teaching teach_controller(TrainingProblem& problem, const TeacherSettings& setti
     for (int c = 0; c < problem.clip_count(); ++c) {
       for (int rollout = 0; rollout < (round > 0 ? settings.rollouts : 1); ++rollout) {
         ControllerActivations reader(controller, problem.features(c), rig,
-                                     problem.options().muscle_model);
-        MuscleTracker tracker(rig, curves[c], frame_times[c], problem.options().muscle_model,
+                                     problem.options().drive.model);
+        MuscleTracker tracker(rig, curves[c], frame_times[c], problem.options().drive.model,
                               settings.tracker);
         const std::uint64_t seed =
             settings.seed +

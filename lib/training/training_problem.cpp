@@ -92,12 +92,12 @@ TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vec
     : rig_(rig), controller_(std::move(controller)), clips_(std::move(clips)), options_(options) {
   if (clips_.empty()) throw Error("training needs at least one clip");
   if (workers < 1) throw Error("training needs at least one worker");
-  options_.physics.frame_rate = clip_frame_rate(clips_, options.physics.frame_rate);
-  options_.physics = physics_for_model(options_.physics, options_.muscle_model);
+  options_.physics.frame_rate = clip_frame_rate(clips_, options.physics.rate());
+  options_.physics = physics_for_model(options_.physics, options_.drive.model);
   for (const Motion& clip : clips_) {
     base_poses_.push_back(replay_base_poses(rig_, clip, options_.base));
     features_.push_back(controller_features(controller_, clip, rig_, base_poses_.back()));
-    objectives_.emplace_back(clip, options_.objective, 1 / options_.physics.frame_rate);
+    objectives_.emplace_back(clip, options_.objective, 1 / options_.physics.rate());
     start_positions_.push_back(start_coordinates(rig_, clip.frames.front(), options_.start));
   }
   for (int w = 0; w < workers; ++w) {
@@ -126,7 +126,7 @@ ClipOutcome TrainingProblem::run(ActivationSource& source, int c, int worker) {
   w.drive.restart_noise();
   ReplayOptions replay_options;
   replay_options.frames = static_cast<int>(clips_[c].frames.size());
-  replay_options.model = options_.muscle_model;
+  replay_options.model = options_.drive.model;
   replay_options.base_poses = base_poses_[c];
   ClipOutcome outcome;
   try {
@@ -146,7 +146,7 @@ ClipOutcome TrainingProblem::run(ActivationSource& source, int c, int worker) {
 ClipOutcome TrainingProblem::run(const std::vector<double>& genes, int c, int worker) {
   Worker& w = *workers_.at(worker);
   w.controller.set_genes(genes);
-  ControllerActivations source(w.controller, features_[c], rig_, options_.muscle_model);
+  ControllerActivations source(w.controller, features_[c], rig_, options_.drive.model);
   return run(source, c, worker);
 }
 

@@ -31,7 +31,6 @@ struct TrainingOptions {
   BaseReference base =
       BaseReference::FirstFrame;          // how a clip's first chain moves a kinematic base
   StartPose start = StartPose::Captured;  // where each clip's replay starts
-  MuscleModel muscle_model = MuscleModel::ViaPoint;
   MuscleDriveSettings drive;
   ObjectiveSettings objective;
 };

@@ -377,7 +377,7 @@ TEST_CASE("joint-coordinate inputs read the capture on the rig and the simulated
 
   // The captured coordinates: the rig fitted to the capture, smoothed as the tracker's.
   const ControllerFeatures features = controller_features(controller, motion, rig);
-  const double frame_time = motion.frame_time.value_or(1.0 / 30);
+  const double frame_time = frame_time_or_default(motion.frame_time);
   const std::vector<SmoothingSpline> curves = captured_coordinate_curves(
       rig, fit_rig_to_capture(rig, motion, end_effector_chains(rig), "the motion"), frame_time,
       TrackerSettings().cutoff_hz);

@@ -67,7 +67,7 @@ Replay simulate(const Run& run, const std::vector<std::string>& active, double s
   MuscleDrive drive(forefinger(), settings);
   ReplayOptions options;
   options.model = run.model;
-  options.frames = static_cast<int>(std::lround(seconds * physics.frame_rate)) + 1;
+  options.frames = static_cast<int>(std::lround(seconds * physics.rate())) + 1;
   Replay replay = sinew::replay(*world, source, drive, options);
   if (end) *end = world->save_state();
   return replay;

@@ -77,8 +77,8 @@ std::pair<double, double> replay_and_drive(const Rig& rig, MuscleModel model,
                                            double seconds) {
   TableActivations source(static_cast<int>(rig.muscles.size()), table);
   SimulateSettings settings;
-  settings.model = model;
-  settings.frames = frames_for(seconds, settings.physics.frame_rate);
+  settings.drive.model = model;
+  settings.frames = frames_for(seconds, settings.physics.rate());
   const Replay replay = simulate(rig, source, settings);
   MjcfOptions export_options;
   export_options.joint_wraps = model != MuscleModel::Straight;

@@ -124,7 +124,7 @@ TEST_CASE("simulate with the trained controller replays exactly what training sc
   const ClipOutcome trained = problem.run(genes, 0);
 
   controller.set_genes(genes);
-  ControllerSource source(controller, clip, rig, problem.options().muscle_model,
+  ControllerSource source(controller, clip, rig, problem.options().drive.model,
                           problem.base_poses(0));
   SimulateSettings settings;
   settings.physics = problem.options().physics;

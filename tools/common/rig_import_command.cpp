@@ -186,7 +186,7 @@ void Configure(CLI::App& app, Args& args) {
                    "MyoHand as shipped, with simulate --armature of its armature)")
       ->check(CLI::IsMember({"sinew", "model"}))
       ->default_str("sinew");
-  add_frame_rate(*mjcf, args.mjcf_frame_rate);
+  add_frame_rate(*mjcf, args.mjcf.mjcf_physics.frame_rate);
   add_substeps(*mjcf, args.mjcf.mjcf_physics.substeps);
   files
       .input(mjcf->add_option(
@@ -281,7 +281,6 @@ MjcfImportRequest mjcf_request(const Args& args) {
   o.inertia =
       args.inertia == "model" ? MjcfRigOptions::Inertia::Model : MjcfRigOptions::Inertia::Mesh;
   o.hull.max_vertices = args.max_vertices.value_or(0);
-  if (args.mjcf_frame_rate) r.mjcf_physics.frame_rate = *args.mjcf_frame_rate;
   o.model_joint_dynamics = args.joint_dynamics == "model";
   o.stiffness = s.stiffness;
   o.force = every_muscle(s.forces.forces);

@@ -36,8 +36,7 @@ struct Args {
   std::string inertia = "mesh";
   std::string wrap_pose = "mid";
   std::string mjcf_tendons = "wrapped";
-  std::optional<double> mjcf_frame_rate;  // rig-import mjcf --frame-rate
-  std::string joint_dynamics = "sinew";   // rig-import mjcf --joint-dynamics
+  std::string joint_dynamics = "sinew";  // rig-import mjcf --joint-dynamics
   std::vector<std::string> end_effectors;
   CLI::App* thesis_command = nullptr;
   CLI::App* skeleton_command = nullptr;

@@ -69,10 +69,10 @@ void Configure(CLI::App& app, Args& args) {
          "a replay may take 8 GiB of memory at most (about 1.6 million frames of a finger, 300,000 "
          "of a whole hand), and is refused before it starts past that")
       ->check(positive());
-  add_frame_rate(app, r.frame_rate);
+  add_frame_rate(app, r.physics.frame_rate);
   add_substeps(app, r.physics.substeps);
   add_constraints(app, r.physics.constraints);
-  add_old_spelling(app, "--model", add_muscle_model(app, r.model));
+  add_old_spelling(app, "--model", add_muscle_model(app, r.drive.model));
   add_force_options(app, args.forces);
   files.input(app.add_option(
       "--force-scale-curves", r.force_scale_curves,

@@ -150,7 +150,7 @@ void Configure(CLI::App& app, Args& args) {
   add_substeps(app, r.spec.options.physics.substeps);
   add_constraints(app, r.spec.options.physics.constraints);
   add_base_and_start(app, r.spec.options.base, r.spec.options.start);
-  add_muscle_model(app, r.spec.options.muscle_model);
+  add_muscle_model(app, r.spec.options.drive.model);
   add_force_options(app, args.forces);
 
   CLI::Option* population =
