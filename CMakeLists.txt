@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(sinew VERSION 0.1.0 DESCRIPTION "Muscle-driven physics from kinematic hand motion" LANGUAGES CXX)
+project(sinew VERSION 0.2.0 DESCRIPTION "Muscle-driven physics from kinematic hand motion" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -15,9 +15,10 @@ Motion read_motion(const std::string& path, const WarningSink& warn) {
   return std::move(file.motion);
 }
 
-// The frame numbered `number` (0: the first) of `motion`, read from `path`.
-const MotionFrame& pick_frame(const Motion& motion, long long number, const std::string& path) {
-  return motion.frames[number == 0 ? 0 : frame_index(motion, number, path)];
+// The frame numbered `number` (empty: the first) of `motion`, read from `path`.
+const MotionFrame& pick_frame(const Motion& motion, std::optional<long long> number,
+                              const std::string& path) {
+  return motion.frames[number ? frame_index(motion, *number, path) : 0];
 }
 
 std::string space_name(PoseSpace space) {
@@ -62,7 +63,7 @@ std::string compare_report(const CompareRequest& request, const WarningSink& war
   Motion b = request.b == request.a ? a : read_motion(request.b, warn);  // one file warns once
   const MotionFrame& frame_a = pick_frame(a, request.frame_a, request.a);
   const MotionFrame& frame_b = pick_frame(b, request.frame_b, request.b);
-  PoseSpace space = request.local ? local_space(a, b) : PoseSpace::Global;
+  const PoseSpace space = request.space.value_or(local_space(a, b));
   std::vector<Eigen::Vector3d> angles_a =
       frame_angles(frame_a, frame_b, space, request.a, request.b);
   std::vector<Eigen::Vector3d> angles_b =
@@ -86,10 +87,11 @@ std::string find_report(const FindRequest& request, const WarningSink& warn) {
   Motion query_motion = request.query.empty() ? Motion() : read_motion(request.query, warn);
   const Motion& source = request.query.empty() ? db : query_motion;
   const std::string& source_path = request.query.empty() ? request.db : request.query;
-  long long query_number = request.query.empty() ? request.frame : request.query_frame;
+  const std::optional<long long> query_number =
+      request.query.empty() ? request.frame : request.query_frame;
   const MotionFrame& query = pick_frame(source, query_number, source_path);
 
-  PoseSpace space = request.local ? local_space(db, source) : PoseSpace::Global;
+  const PoseSpace space = request.space.value_or(local_space(db, source));
   std::vector<Eigen::Vector3d> query_angles =
       frame_angles(query, db.frames.front(), space, source_path, request.db);
   PoseTable table = make_pose_table(db, space);

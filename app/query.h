@@ -4,7 +4,10 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
+
+#include "lib/motion/pose_differential.h"
 
 namespace sinew {
 
@@ -12,23 +15,26 @@ namespace sinew {
 using WarningSink = std::function<void(const std::string&)>;
 
 struct CompareRequest {
-  std::string a, b;                    // vector files
-  long long frame_a = 0, frame_b = 0;  // frame numbers; 0: each file's first frame
-  double threshold = 0.15;             // δ, rad (table 5.3)
-  bool local = false;                  // compare in the chains' root frames (§5.4.3.5)
+  std::string a, b;  // vector files
+  // Frame numbers, from 1, as the files number them (<frame=N>); empty: each file's first.
+  std::optional<long long> frame_a, frame_b;
+  double threshold = 0.15;  // δ, rad (table 5.3)
+  // Where the chains are compared (§5.4.3.5); empty: in their root frames where both files carry
+  // them, else in their root vectors' bases (local_space).
+  std::optional<PoseSpace> space = PoseSpace::Global;
 };
 
 // "RMS differential: ..." and the verdict, with what was compared.
 std::string compare_report(const CompareRequest& request, const WarningSink& warn);
 
 struct FindRequest {
-  std::string db;             // vector file to search
-  std::string query;          // vector file of the query pose; empty: a frame of db
-  long long query_frame = 0;  // in `query`; 0: its first frame
-  long long frame = 0;        // in `db`, where `query` is empty
-  double threshold = 0.015;   // δ, rad (table 5.5)
-  std::size_t top = 0;        // at most this many; 0: all
-  bool local = false;
+  std::string db;                        // vector file to search
+  std::string query;                     // vector file of the query pose; empty: a frame of db
+  std::optional<long long> query_frame;  // in `query`, from 1; empty: its first frame
+  std::optional<long long> frame;        // in `db`, from 1, where `query` is empty
+  double threshold = 0.015;              // δ, rad (table 5.5)
+  std::size_t top = 0;                   // at most this many; 0: all
+  std::optional<PoseSpace> space = PoseSpace::Global;  // as CompareRequest's
   bool csv = false;
 };
 

@@ -246,9 +246,9 @@ TrainResult train_controller(const TrainRequest& request) {
   if (!request.plot.empty())
     result.files.push_back(
         {request.plot, format_fitness_plot(state.history, "fitness of " + rig.name)});
-  if (!request.export_best.empty()) {
-    result.files.push_back({request.export_best, format_gas({state.settings.population,
-                                                             state.best->slot, *state.best})});
+  if (!request.best_out.empty()) {
+    result.files.push_back(
+        {request.best_out, format_gas({state.settings.population, state.best->slot, *state.best})});
   }
   if (baseline) result.files.push_back({request.baseline, baseline_table(rig, problem, *baseline)});
   result.summary = summary_of(state, reason, term_names, baseline);

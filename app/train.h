@@ -56,7 +56,7 @@ struct TrainRequest {
   EvolutionSettings evolution =
       training_evolution_settings();  // its seed too; ignored when resuming
   std::string resume;                 // .gao of the run to continue (empty: a fresh one)
-  // .gas of a chromosome saved by an earlier run (--export-best): where given, nothing is
+  // .gas of a chromosome saved by an earlier run (--best-out): where given, nothing is
   // trained; its network is written, laid out by the rig, motions and options as that run's.
   std::string from_best;
   ExitCriteria exit;
@@ -67,7 +67,7 @@ struct TrainRequest {
   bool print_architecture = false;  // lay out the networks, and stop
   // Outputs (empty: not wanted). The population file and the log are rewritten after every
   // generation, by design (a run killed keeps its last checkpoint); the others at the end.
-  std::string output, population_file, log, plot, export_best, baseline;
+  std::string output, population_file, log, plot, best_out, baseline;
   int baseline_generations = 150;
   std::function<void(const EvolutionState&, const GenerationReport&)> on_generation;  // progress
   // Past one process (mpirun): how the generations are evaluated (empty: here, on `threads`),

@@ -84,17 +84,20 @@ SkeletonRigRecords skeleton_rig_records(const SkeletonClip& clip,
   if (options.tip.empty()) return records;
 
   const int tip = clip.find_joint(options.tip);
-  if (tip < 0) throw Error(source, "--tip: the skeleton has no joint '" + options.tip + "'");
+  if (tip < 0)
+    throw Error(source, "--end-effector: the skeleton has no joint '" + options.tip + "'");
   const int body = body_of[static_cast<std::size_t>(tip)];
   if (body < 0)
-    throw Error(source, "--tip: no joint from '" + options.tip + "' to the root names a hull");
+    throw Error(source,
+                "--end-effector: no joint from '" + options.tip + "' to the root names a hull");
   // The chain starts at the first joint below the tip's root body: up the bodies to it.
   std::string chain_start;
   for (int b = body; body_above[static_cast<std::size_t>(b)] >= 0;
        b = body_above[static_cast<std::size_t>(b)])
     chain_start = name(b);
   if (chain_start.empty())
-    throw Error(source, "--tip: '" + options.tip + "' lies on a root body: no joint leads to it");
+    throw Error(source,
+                "--end-effector: '" + options.tip + "' lies on a root body: no joint leads to it");
   EndEffectorRecord end;
   end.name = options.tip;
   end.link_joint = chain_start;

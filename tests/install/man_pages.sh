@@ -1,7 +1,7 @@
 #!/bin/sh
 # install/man-pages: the manual pages that `cmake --install` puts in share/man/man1 of a
 # temporary prefix, one per tool, are the ones `man TOOL` finds with MANPATH at the prefix; each
-# renders without a warning and has the sections of LLVM's CommandGuide, and no others.
+# renders without a warning and has the sections of LLVM's CommandGuide (and HISTORY), and no others.
 #   man_pages.sh CMAKE BUILD_DIR TOOL...
 set -eu
 cmake=$1 build=$2
@@ -14,6 +14,9 @@ trap 'rm -rf "$work"' EXIT
 # UTF-8: the pages hold °, ², δ. No seccomp sandbox around groff: some containers refuse it.
 export MANPATH="$work/prefix/share/man" LC_ALL=C.UTF-8 MANWIDTH=80 MAN_DISABLE_SECCOMP=1
 sections="NAME,SYNOPSIS,DESCRIPTION,OPTIONS,EXIT STATUS,EXAMPLES,SEE ALSO,"
+# A page whose command line changed in a way that breaks scripts says so in HISTORY, which
+# man-pages(7) puts before EXAMPLES.
+with_history="NAME,SYNOPSIS,DESCRIPTION,OPTIONS,EXIT STATUS,HISTORY,EXAMPLES,SEE ALSO,"
 failed=0
 for tool in "$@"; do
     page=$(man -w "$tool" 2>&1) || true
@@ -31,7 +34,7 @@ for tool in "$@"; do
     # status before examples). Any other would be an include file's line that help2man took
     # for a section (one starting with '[').
     headings=$(sed '1d;$d' "$work/$tool.txt" | grep '^[^ ]' | tr '\n' ',')
-    if [ "$headings" != "$sections" ]; then
+    if [ "$headings" != "$sections" ] && [ "$headings" != "$with_history" ]; then
         echo "man-pages: $tool.1 has the sections $headings not $sections" >&2
         failed=1
     fi

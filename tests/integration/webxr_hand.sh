@@ -1,6 +1,6 @@
 #!/bin/sh
 # Integration test on the real WebXR hand (ctest: integration/webxr-hand): the README's own
-# `rig-import skeleton right.glb --hulls hand.hulls --flexion-axis -x --tip index-finger-tip` on
+# `rig-import skeleton right.glb --hulls hand.hulls --flexion-axis -x --end-effector index-finger-tip` on
 # @webxr-input-profiles/assets' generic-hand (MIT, from the npm registry, fetched once into
 # $SINEW_DATA/../webxr-input-profiles-assets-1.0.20, default ~/.cache/sinew/...; skipped, exit 77,
 # where it cannot be fetched). Its 25 joint nodes hang flat from the armature: the import says so
@@ -26,7 +26,7 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$bin/hull-gen" "$hand" -o "$work/hand.hulls"
-"$bin/rig-import" skeleton "$hand" --hulls "$work/hand.hulls" --flexion-axis -x --tip index-finger-tip \
+"$bin/rig-import" skeleton "$hand" --hulls "$work/hand.hulls" --flexion-axis -x --end-effector index-finger-tip \
     -o "$work/hand.rig" 2> "$work/warnings"
 grep -q "joints hang flat from one node: they are hung as their WebXR names say" "$work/warnings" ||
     fail "rig-import did not say how it hung the joints: $(cat "$work/warnings")"

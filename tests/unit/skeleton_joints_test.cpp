@@ -81,13 +81,13 @@ TEST_CASE("skeleton rig records refuse what they cannot place") {
   SkeletonJointOptions options;
   options.tip = "nail";
   CHECK(error_text([&] { skeleton_rig_records(clip, {"root"}, options); }) ==
-        "hand.glb: --tip: the skeleton has no joint 'nail'");
+        "hand.glb: --end-effector: the skeleton has no joint 'nail'");
   options.tip = "root";
   CHECK(error_text([&] { skeleton_rig_records(clip, {"root"}, options); }) ==
-        "hand.glb: --tip: 'root' lies on a root body: no joint leads to it");
+        "hand.glb: --end-effector: 'root' lies on a root body: no joint leads to it");
   options.tip = "finger";
   CHECK(error_text([&] { skeleton_rig_records(clip, {"stray"}, options); }) ==
-        "hand.glb: --tip: no joint from 'finger' to the root names a hull");
+        "hand.glb: --end-effector: no joint from 'finger' to the root names a hull");
   options.tip.clear();
   options.abduction_axis = -3;
   CHECK(error_text([&] { skeleton_rig_records(clip, {"root"}, options); }) ==

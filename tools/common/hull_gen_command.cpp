@@ -27,7 +27,8 @@ void Configure(CLI::App& app, Args& args) {
                  "with --mesh-out: obj (the default), off, ply or stl (CGAL's writers, ASCII)")
       ->check(CLI::IsMember({"obj", "off", "ply", "stl"}));
   add_hull_options(app, r.options.density, args.max_vertices);
-  add_old_spelling(app, "--unit", add_input_unit(app, r.input_unit));
+  add_input_unit(app, r.input_unit);
+  add_gone_spelling(app, "--unit", kUnitIsGone);
 }
 
 void complete_request(Args& args) {

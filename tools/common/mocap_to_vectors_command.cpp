@@ -29,14 +29,16 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--first-frame", args.first_frame,
                  "first input frame to keep, from 1 (default: the first)")
       ->check(whole_within(1));
-  app.add_option("--last-frame", args.last_frame, "last input frame to keep (default: the last)")
+  app.add_option("--last-frame", args.last_frame,
+                 "last input frame to keep, from 1 (default: the last)")
       ->check(whole_within(1));
   app.add_option(
          "--mirror", args.mirror,
          "reflect the motion in the plane normal to this axis (a capture of the other hand)")
       ->check(CLI::IsMember({"x", "y", "z"}));
   add_old_spelling(app, "--fps", add_frame_rate(app, args.frame_rate));
-  add_old_spelling(app, "--unit", add_input_unit(app, args.input_unit));
+  add_input_unit(app, args.input_unit);
+  add_gone_spelling(app, "--unit", kUnitIsGone);
   add_output_unit(app, r.output_unit);
   files.input(app.add_option("--map", args.map,
                              "joint-name map file: chain names to the input's joint names"));

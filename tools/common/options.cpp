@@ -209,6 +209,25 @@ CLI::Option* add_constraints(CLI::App& app, Constraints& constraints) {
       constraints_name(constraints));
 }
 
+CLI::Option* add_pose_space(CLI::App& app, std::optional<PoseSpace>& space) {
+  return app
+      .add_option_function<std::string>(
+          "--pose-space",
+          [&space](const std::string& text) {
+            PoseSpace parsed = PoseSpace::Global;
+            if (parse_pose_space(text, parsed)) {
+              space = parsed;
+            } else {
+              space.reset();  // auto
+            }
+          },
+          "the frame poses are measured in: root-frame (each chain's root frame, its "
+          "<rootframe>), root-vector (the basis of the chain's root vector), global (the world), "
+          "or auto (root-frame where the motions carry root frames, else root-vector)")
+      ->check(CLI::IsMember({"auto", "root-frame", "root-vector", "global"}))
+      ->default_str(space ? pose_space_name(*space) : "auto");
+}
+
 CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed) {
   // Read here rather than by CLI11, whose conversion clamps a number past 2^64 - 1 to it.
   return app
@@ -304,20 +323,54 @@ void add_grip_options(CLI::App& app, TrackerSettings& tracker) {
       ->check(non_negative());
 }
 
-void add_old_spelling(CLI::App& app, const std::string& old, CLI::Option* current) {
+namespace {
+
+// The warning an old spelling gives, naming the tool (the root app: a subcommand's parent).
+std::string old_spelling_warning(const CLI::App& app, const std::string& old,
+                                 const std::string& current) {
   const CLI::App* root = &app;
   while (root->get_parent()) root = root->get_parent();
-  const std::string tool = root->get_name(), name = current->get_name();
+  return root->get_name() + ": warning: " + old + " is the old spelling of " + current +
+         ", which it stays for one release\n";
+}
+
+}  // namespace
+
+void add_old_spelling(CLI::App& app, const std::string& old, CLI::Option* current) {
+  const std::string warning = old_spelling_warning(app, old, current->get_name());
   app.add_option_function<std::vector<std::string>>(
          old,
-         [current, tool, old, name](const std::vector<std::string>& values) {
-           std::cerr << tool << ": warning: " << old << " is the old spelling of " << name
-                     << ", which it stays for one release\n";
+         [current, warning](const std::vector<std::string>& values) {
+           std::cerr << warning;
            for (const std::string& value : values) current->add_result(value);
            current->run_callback();
          },
-         "old spelling of " + name)
+         "old spelling of " + current->get_name())
       ->group("");  // hidden from --help
+}
+
+void add_gone_spelling(CLI::App& app, const std::string& old, const std::string& why) {
+  app.add_option_function<std::vector<std::string>>(
+         old,
+         [old, why](const std::vector<std::string>&) {
+           throw CLI::ValidationError(old, "is gone: " + why);
+         },
+         "gone")
+      ->group("");
+}
+
+void add_old_flag(CLI::App& app, const std::string& old, CLI::Option* current,
+                  const std::string& value) {
+  const std::string warning = old_spelling_warning(app, old, current->get_name() + " " + value);
+  app.add_flag_callback(
+         old,
+         [current, warning, value] {
+           std::cerr << warning;
+           current->add_result(value);
+           current->run_callback();
+         },
+         "old spelling of " + current->get_name() + " " + value)
+      ->group("");
 }
 
 std::optional<double> every_muscle(const std::vector<MuscleValue>& values) {

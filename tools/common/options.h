@@ -4,7 +4,14 @@
 // as an empty std::optional rather than a magic 0. A test (tests/golden/help/check_vocabulary.py)
 // runs every tool's --help and fails where one name has two help texts.
 //
-// Old spellings stay for one release as hidden aliases that warn (add_old_spelling).
+// Outputs are named for what they write (--report, --bvh, --gltf, --plot, --log, --tip-path,
+// --tracking-plot), with -out where that name is also what a tool reads (--activations and
+// --activations-out, --object-motion and --object-out, --from-best and --best-out, MJCF
+// --mjcf-out, meshes --mesh-out, joint-coordinate tables --coordinates-out). Frames count from
+// 1. A motion's frame of reference is --pose-space; an end effector is --end-effector.
+//
+// Old spellings stay for one release as hidden aliases that warn (add_old_spelling); one that
+// meant two things (--unit) is gone, with a message saying what to give (add_gone_spelling).
 
 #include <cstdint>
 #include <limits>
@@ -14,6 +21,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "lib/control/input_model.h"
 #include "lib/control/muscle_tracker.h"
 #include "lib/control/start_pose.h"
 #include "lib/muscle/muscle_drive.h"
@@ -40,6 +48,12 @@ CLI::Validator whole_within(long long low, long long high = std::numeric_limits<
 
 // --input-unit m|cm|mm: the length unit of the inputs' numbers (empty: each format's own).
 CLI::Option* add_input_unit(CLI::App& app, std::optional<std::string>& unit);
+// Why --unit is gone, for add_gone_spelling: the tools reading lengths (hull-gen, rig-import,
+// mocap-to-vectors) and the one writing them (simulate).
+inline constexpr const char* kUnitIsGone =
+    "it meant the inputs' length unit in some tools and the output's in one: give --input-unit";
+inline constexpr const char* kOutputUnitIsGone =
+    "it meant the inputs' length unit in some tools and the output's in one: give --output-unit";
 // --output-unit m|cm|mm of the vector chains written.
 CLI::Option* add_output_unit(CLI::App& app, std::string& unit);
 // --frame-rate: frames per second of the motion made (empty: the input's).
@@ -61,6 +75,9 @@ void add_base_and_start(CLI::App& app, BaseReference& base, StartPose& start);
 // --substeps: physics steps per frame.
 CLI::Option* add_substeps(CLI::App& app, int& substeps);
 CLI::Option* add_constraints(CLI::App& app, Constraints& constraints);
+// --pose-space root-frame|root-vector|global|auto: the frame poses are measured in (the inputs
+// and objective of a training, a comparison); empty: auto.
+CLI::Option* add_pose_space(CLI::App& app, std::optional<PoseSpace>& space);
 // --seed: the random seed.
 CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed);
 // -q,--quiet: no progress line, no summary.
@@ -80,9 +97,15 @@ void add_tracker_options(CLI::App& app, TrackerSettings& tracker);
 // --grip-squeeze.
 void add_grip_options(CLI::App& app, TrackerSettings& tracker);
 
-// `old` (e.g. "--unit") as a hidden alias of the tool's option `current`, for one release:
+// `old` (e.g. "--fps") as a hidden alias of the tool's option `current`, for one release:
 // it sets the same value, and warns on standard error that it is going.
 void add_old_spelling(CLI::App& app, const std::string& old, CLI::Option* current);
+// `old`, a spelling that is gone, as a hidden option whose use is a usage error saying why and
+// what to give instead (--unit: --input-unit or --output-unit).
+void add_gone_spelling(CLI::App& app, const std::string& old, const std::string& why);
+// The same of a flag `old` that meant `current` given `value` (--local: --pose-space auto).
+void add_old_flag(CLI::App& app, const std::string& old, CLI::Option* current,
+                  const std::string& value);
 
 // The value given for every muscle (the last such, empty where none), and those given per muscle.
 std::optional<double> every_muscle(const std::vector<MuscleValue>& values);

@@ -5,6 +5,7 @@
 #include "formats/jnt.h"
 #include "formats/length_unit.h"
 #include "formats/option_text.h"
+#include "tools/common/usage_error.h"
 
 namespace sinew::rig_import_command {
 namespace {
@@ -21,11 +22,12 @@ CLI::Option* add_rig_settings(CLI::App& app, RigSettings& s, FileRoles& files) {
       ->required();
   app.add_option("--name", s.name,
                  "the rig's name (default: the output file's name without extension)");
-  app.add_option("--root", s.root,
-                 "root body (default: thesis, of the .end's linkID joint the body farther from its "
-                 "endlink; skeleton, likewise of --tip's chain, else the one body no joint above "
-                 "joins; MJCF, the hand's base: where the fingers meet, up to the first body with "
-                 "joints)");
+  app.add_option(
+      "--root", s.root,
+      "root body (default: thesis, of the .end's linkID joint the body farther from its "
+      "endlink; skeleton, likewise of --end-effector's chain, else the one body no joint above "
+      "joins; MJCF, the hand's base: where the fingers meet, up to the first body with "
+      "joints)");
   app.add_option("--kinematic", s.kinematic,
                  "kinematic bodies, moved only by their animation: NAME,NAME... or 'none' "
                  "(default: the root and every "
@@ -79,6 +81,25 @@ void add_build_options(CLI::App& app, Args& args, std::string& mjcf_out, RigBuil
       ->check(non_negative());
 }
 
+// --end-effector of the skeleton and MJCF ways in: one name, one meaning.
+CLI::Option* add_end_effectors(CLI::App& app, std::vector<std::string>& ends) {
+  return app
+      .add_option("--end-effector", ends,
+                  "NAME[:SITE],...: where the end effectors go, one chain each in the order given "
+                  "(repeatable). mjcf: on body NAME, at SITE (on it or a body welded to it), else "
+                  "at its one site that no tendon uses (a fingertip site), else at its hull "
+                  "vertex farthest from its joint; skeleton (one, no SITE): at the rest place of "
+                  "joint or End Site NAME, on the body of the nearest joint from it to the root "
+                  "that names a hull, its chain starting at the first joint below the root body")
+      ->delimiter(',')
+      ->check([](const std::string& end) {
+        const std::size_t colon = end.find(':');
+        return end.empty() || colon == 0 || colon + 1 == end.size()
+                   ? "'" + end + "' is not NAME or NAME:SITE"
+                   : "";
+      });
+}
+
 // x, y, z, -x, -y, -z as skeleton_joints.h numbers them.
 int axis_number(const std::string& axis) {
   const int number = axis.back() - 'x' + 1;
@@ -106,7 +127,8 @@ void Configure(CLI::App& app, Args& args) {
   files.input(thesis->add_option("--muscles", args.thesis.muscles, kMusclesHelp))->required();
   files.input(thesis->add_option("--end", args.thesis.end,
                                  "end-effector file (.end, appendix C); also tells the root body"));
-  add_old_spelling(*thesis, "--unit", add_input_unit(*thesis, args.input_unit));
+  add_input_unit(*thesis, args.input_unit);
+  add_gone_spelling(*thesis, "--unit", kUnitIsGone);
   add_build_options(*thesis, args, args.thesis.mjcf_out, args.thesis.options);
 
   CLI::App* skeleton = app.add_subcommand(
@@ -119,10 +141,7 @@ void Configure(CLI::App& app, Args& args) {
       ->required();
   files.input(skeleton->add_option("--hulls", args.skeleton.hulls, kHullsHelp))->required();
   files.input(skeleton->add_option("--muscles", args.skeleton.muscles, kMusclesHelp));
-  skeleton->add_option("--tip", args.skeleton.joints.tip,
-                       "a joint or End Site whose rest place is the end effector, on the body "
-                       "of the nearest joint from it to the root that names a hull; its chain "
-                       "starts at the first joint below the root body");
+  add_old_spelling(*skeleton, "--tip", add_end_effectors(*skeleton, args.skeleton_end_effectors));
   skeleton
       ->add_option("--joint-type", args.joint_type,
                    "the type of every joint (formats/jnt.md): revjnt, sphjnt, fixjnt or d6jnt")
@@ -159,19 +178,7 @@ void Configure(CLI::App& app, Args& args) {
                    "muscles over the others "
                    "are left out (default: every finger)")
       ->delimiter(',');
-  mjcf->add_option("--end-effector", args.end_effectors,
-                   "BODY[:SITE],...: bodies carrying an end effector each, one chain each in the "
-                   "order given "
-                   "(repeatable), at SITE (on BODY or a body welded to it), else at BODY's one "
-                   "site that no tendon uses "
-                   "(a fingertip site), else at its hull vertex farthest from its joint")
-      ->delimiter(',')
-      ->check([](const std::string& end) {
-        const std::size_t colon = end.find(':');
-        return end.empty() || colon == 0 || colon + 1 == end.size()
-                   ? "'" + end + "' is not BODY or BODY:SITE"
-                   : "";
-      });
+  add_end_effectors(*mjcf, args.end_effectors);
   mjcf->add_flag("--contacts", args.mjcf.options.contacts,
                  "keep the model's contact geoms (contype or conaffinity set: MyoHand's skin, a "
                  "table), for simulate's contacts");
@@ -261,6 +268,12 @@ SkeletonImportRequest skeleton_request(const Args& args) {
   r.limits = s.limits;
   r.unit = args.input_unit.value_or("");
   r.mjcf_joint_wraps = args.mjcf_tendons == "wrapped";
+  const std::vector<std::string>& ends = args.skeleton_end_effectors;
+  if (ends.size() > 1 || (ends.size() == 1 && ends[0].find(':') != std::string::npos))
+    throw UsageError(
+        "--end-effector: rig-import skeleton places one end effector, at a joint "
+        "(no :SITE)");
+  if (!ends.empty()) r.joints.tip = ends[0];
   r.joints.type = *joint_type_from_name(args.joint_type);
   r.joints.flexion_axis = axis_number(args.flexion_axis);
   r.joints.abduction_axis = axis_number(args.abduction_axis);

@@ -37,7 +37,7 @@ struct Args {
   std::string wrap_pose = "mid";
   std::string mjcf_tendons = "wrapped";
   std::string joint_dynamics = "sinew";  // rig-import mjcf --joint-dynamics
-  std::vector<std::string> end_effectors;
+  std::vector<std::string> end_effectors, skeleton_end_effectors;  // --end-effector
   CLI::App* thesis_command = nullptr;
   CLI::App* skeleton_command = nullptr;
   FileRoles files;

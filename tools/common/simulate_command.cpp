@@ -103,7 +103,8 @@ void Configure(CLI::App& app, Args& args) {
   app.add_option("--object-mass-scale", r.object_mass_scale,
                  "the object's mass and inertia times this (> 0)");
   add_chains(app, r.chains);
-  add_old_spelling(app, "--unit", add_output_unit(app, r.output_unit));
+  add_output_unit(app, r.output_unit);
+  add_gone_spelling(app, "--unit", kOutputUnitIsGone);
 }
 
 void complete_request(Args& args) {

@@ -84,11 +84,7 @@ void Configure(CLI::App& app, Args& args) {
                "the finger, not where either is");
   app.add_flag("--recurrent", r.spec.design.input.recurrent,
                "also feed the network's previous outputs into its hidden layer");
-  app.add_option("--pose-space", args.pose_space,
-                 "frame of the inputs and the pose objective: the chain root's frame, its root "
-                 "vector's, or the "
-                 "world (auto: root-frame where the motion carries root frames, else root-vector)")
-      ->check(CLI::IsMember({"auto", "root-frame", "root-vector", "global"}));
+  add_pose_space(app, r.spec.pose_space);
   app.add_option("--input-scaling", args.input_scaling,
                  "the input layer: standardize each input over the training clips (mean 0, "
                  "deviation 1), or "
@@ -160,8 +156,10 @@ void Configure(CLI::App& app, Args& args) {
   files.updates(files.input(app.add_option(
                     "--resume", r.resume, "continue the run saved in this population file (.gao)")),
                 population);
-  files.output(
-      app.add_option("--export-best", r.export_best, "write the best chromosome here (.gas)"));
+  add_old_spelling(app, "--export-best",
+                   files.output(app.add_option("--best-out", r.best_out,
+                                               "also the best chromosome (.gas, what --from-best "
+                                               "reads)")));
   files.output(app.add_option(
       "--baseline", r.baseline,
       "also the best constant activations on the clips (the baseline a trained network "
@@ -178,7 +176,7 @@ void Configure(CLI::App& app, Args& args) {
   files.output(add_plot(app, r.plot));
   files.input(app.add_option("--from-best", r.from_best,
                              "train nothing: write the network of this saved chromosome (.gas, "
-                             "--export-best's), given the rig, motions and network options it was "
+                             "--best-out's), given the rig, motions and network options it was "
                              "trained with"));
   add_quiet(app, args.quiet);
   app.add_flag("--print-architecture", r.print_architecture,
@@ -188,7 +186,7 @@ void Configure(CLI::App& app, Args& args) {
       throw CLI::RequiredError("--output");
     // Declared here rather than by CLI11's excludes(), which would note it in seven helps.
     if (args.request.from_best.empty()) return;
-    for (const char* training : {"--resume", "--teacher", "--population-file", "--export-best",
+    for (const char* training : {"--resume", "--teacher", "--population-file", "--best-out",
                                  "--baseline", "--log", "--plot"}) {
       if (app.count(training) > 0) throw CLI::ExcludesError("--from-best", training);
     }
@@ -201,11 +199,6 @@ void complete_request(Args& args) {
   parse_covariance(args.cma_covariance, r.evolution.cma_covariance);
   parse_input_kind(args.inputs, r.spec.design.input.kind);
   parse_controller_output(args.outputs, r.spec.design.output);
-  if (args.pose_space != "auto") {
-    PoseSpace space = PoseSpace::Global;
-    parse_pose_space(args.pose_space, space);
-    r.spec.pose_space = space;
-  }
   r.spec.standardize_inputs = args.input_scaling == "standardize";
   r.spec.design.per_finger = !args.whole_rig;
   if (r.spec.design.hidden == std::vector<int>{0}) r.spec.design.hidden.clear();

@@ -20,7 +20,6 @@ struct Args {
   std::string optimizer = optimizer_name(training_evolution_settings().optimizer);
   std::string cma_covariance = covariance_name(training_evolution_settings().cma_covariance);
   std::string inputs = "pose";
-  std::string pose_space = "auto";
   std::string input_scaling = "standardize";
   std::string outputs = "activations";
   bool whole_rig = false;

@@ -2,6 +2,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(sinew-consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(sinew 0.1 REQUIRED)
+find_package(sinew 0.2 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE sinew::app)
