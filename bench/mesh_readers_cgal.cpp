@@ -25,6 +25,7 @@
 #include <CGAL/IO/STL.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include "bench/ratio.h"
 #include "formats/obj.h"
 #include "formats/off.h"
 #include "formats/ply.h"
@@ -303,5 +304,7 @@ int main() {
       "OBJ of %.1f MB (490,000 vertices), median of 5: sinew %.0f MB/s, CGAL %.0f MB/s (sinew "
       "%.2fx CGAL's speed)\n",
       mb, mb / ours, mb / theirs, theirs / ours);
+  sinew::bench::print_ratio("OBJ read speed, hull-gen's reader / CGAL's", theirs / ours, "×",
+                            "CGAL 5.5's read_OBJ on the same bytes");
   return 0;
 }

@@ -5,8 +5,9 @@
 //    export with its <muscle>s) with the same controls: what sinew's replay loop adds. On the
 //    whole hand with the wrist muscle-driven (39 muscles, 23 joints) and on the index finger
 //    (7 muscles), each muscle at excitation 0.2 + 0.1 sin over the frames;
-//  - the tracker (computed muscle control on the model's muscles) following a MyoDM clip, in
-//    simulated seconds per wall second (× real time), on the index finger and the whole hand.
+//  - the tracker (computed muscle control on the model's muscles, then on the via-point model)
+//    following a MyoDM clip, in simulated seconds per wall second (× real time), on the index
+//    finger and the whole hand.
 
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include <mujoco/mujoco.h>
 
 #include "app/simulate.h"
+#include "bench/ratio.h"
 #include "formats/mot.h"
 #include "formats/rig_file.h"
 #include "formats/text_file.h"
@@ -114,9 +116,11 @@ std::pair<double, double> replay_against_mujoco(const Rig& rig, PhysicsOptions p
 // and the clip's length in seconds.
 struct Tracked {
   double seconds, fit, clip;
+  std::size_t frames;
 };
 Tracked track(const Rig& rig, const std::string& clip,
-              const std::vector<std::vector<std::string>>& chains, BaseReference base) {
+              const std::vector<std::vector<std::string>>& chains, BaseReference base,
+              MuscleModel model) {
   const std::filesystem::path folder =
       std::filesystem::temp_directory_path() / "sinew-bench-native";
   std::filesystem::create_directories(folder);
@@ -131,7 +135,7 @@ Tracked track(const Rig& rig, const std::string& clip,
   request.rig = rig_path;
   request.motion = vec_path;
   request.track = true;
-  request.drive.model = MuscleModel::Native;
+  request.drive.model = model;
   request.base = base;
   request.output = (folder / "replay.vec").string();
   std::vector<double> times, fits;
@@ -144,7 +148,7 @@ Tracked track(const Rig& rig, const std::string& clip,
   }
   std::filesystem::remove_all(folder);
   return {bench::median(times), bench::median(fits),
-          (motion.frames.size() - 1) * *motion.frame_time};
+          (motion.frames.size() - 1) * *motion.frame_time, motion.frames.size()};
 }
 
 }  // namespace
@@ -172,6 +176,9 @@ int main() {
     const auto [sinew_s, mujoco_s] = replay_against_mujoco(rig, physics);
     std::printf("  %-26s %2zu muscles: simulate %.3f s, MuJoCo alone %.3f s: %.3fx\n", name,
                 rig.muscles.size(), sinew_s, mujoco_s, sinew_s / mujoco_s);
+    bench::print_ratio(std::string("simulate / MuJoCo, native muscles, MyoHand ") + name,
+                       sinew_s / mujoco_s, "×",
+                       "MuJoCo alone stepping the same model, same controls");
   }
   const std::vector<std::vector<std::string>> hand_chains = {
       {"secondmc", "mcp2", "pm2_flexion", "md2_flexion"},
@@ -179,17 +186,29 @@ int main() {
       {"fourthmc", "mcp4", "pm4_flexion", "md4_flexion"},
       {"fifthmc", "mcp5", "pm5_flexion", "md5_flexion"},
       {"trapezium", "cmc", "mp_flexion", "ip_flexion"}};
-  const Tracked index = track(rigs.index, clip, {hand_chains.front()}, BaseReference::RigRest);
-  const Tracked hand = track(rigs.hand, clip, hand_chains, BaseReference::Fixed);
-  std::printf(
-      "simulate --track on phone_lift (%.2f s): all of it (x real time); the capture's "
-      "fit onto the rig; the rest, the tracked replay and its outputs (x real time):\n",
-      index.clip);
-  for (const auto& [name, t] :
-       {std::pair<const char*, Tracked>{"index finger", index},
-        std::pair<const char*, Tracked>{"whole hand, wrist driven", hand}}) {
-    std::printf("  %-26s %.3f s (%.0fx), fit %.3f s, the rest %.3f s (%.0fx)\n", name, t.seconds,
-                t.clip / t.seconds, t.fit, t.seconds - t.fit, t.clip / (t.seconds - t.fit));
+  // The tracker on MyoHand's own muscles, then on the via-point model (the batch's default).
+  for (const auto& [model, model_name] :
+       {std::pair<MuscleModel, const char*>{MuscleModel::Native, "native"},
+        std::pair<MuscleModel, const char*>{MuscleModel::ViaPoint, "via-point"}}) {
+    const Tracked index =
+        track(rigs.index, clip, {hand_chains.front()}, BaseReference::RigRest, model);
+    const Tracked hand = track(rigs.hand, clip, hand_chains, BaseReference::Fixed, model);
+    std::printf(
+        "simulate --track%s on phone_lift (%.2f s): all of it (x real time); the capture's "
+        "fit onto the rig; the rest, the tracked replay and its outputs (x real time):\n",
+        model == MuscleModel::Native ? "" : " --muscle-model via-point", index.clip);
+    for (const auto& [name, t] :
+         {std::pair<const char*, Tracked>{"index finger", index},
+          std::pair<const char*, Tracked>{"whole hand, wrist driven", hand}}) {
+      std::printf("  %-26s %.3f s (%.0fx), fit %.3f s, the rest %.3f s (%.0fx)\n", name, t.seconds,
+                  t.clip / t.seconds, t.fit, t.seconds - t.fit, t.clip / (t.seconds - t.fit));
+      const std::string what = std::string(model_name) + " muscles, MyoHand " + name;
+      bench::print_ratio("tracker (simulate --track), " + what, t.clip / t.seconds, "× real time",
+                         "the clip's length (phone_lift)", name[0] == 'i' ? ">= 500" : ">= 100");
+      bench::print_ratio("tracker frames per second, " + what,
+                         static_cast<double>(t.frames) / t.seconds, "frames/s",
+                         "the clip's own rate: 50 frames/s");
+    }
   }
   return 0;
 }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/ratio.h"
 #include "formats/vec.h"
 #include "lib/motion/pose_search.h"
 
@@ -123,6 +124,8 @@ int main() {
       "  baseline: summing the table            %8.1f M frames/s  (%.2f ms); scan takes %.2fx its "
       "time\n",
       frames / pass / 1e6, pass * 1e3, scan / pass);
+  sinew::bench::print_ratio("pose scan (find_poses) / summing the table", scan / pass, "×",
+                            "a plain pass over the table's memory");
 
   const std::size_t text_frames = 50000;
   sinew::Motion motion = finger_motion(text_frames);
@@ -145,6 +148,8 @@ int main() {
               parse * 1e3);
   std::printf("  baseline: strtod per number %8.1f MB/s  (%.0f ms); parse_vec is %.2fx its speed\n",
               megabytes / baseline, baseline * 1e3, baseline / parse);
+  sinew::bench::print_ratio("parse speed, parse_vec / strtod", baseline / parse, "×",
+                            "strtod over every number of the text");
   (void)sink;
   return 0;
 }

@@ -20,8 +20,10 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "bench/ratio.h"
 #include "formats/bone_meshes.h"
 #include "formats/end.h"
 #include "formats/jnt.h"
@@ -260,6 +262,22 @@ int main() {
       "%+.0f%% (%+.0f%%)\n",
       100 * (median(wall[2]) / median(wall[0]) - 1), 100 * (median(cpu[2]) / median(cpu[0]) - 1),
       100 * (median(wall[4]) / median(wall[0]) - 1), 100 * (median(cpu[4]) / median(cpu[0]) - 1));
+  // The table's ratios, one line each for scripts/bench: each model against the backend moved
+  // by its own recorded forces (what the muscle model adds), then against the backend at rest.
+  for (const auto& [run, name, target] :
+       {std::tuple<int, const char*, const char*>{2, "via-point", "<= 1.1"},
+        {4, "thesis", ""},
+        {6, "wrapped", ""}}) {
+    const int b = runs[run].baseline;
+    bench::print_ratio(std::string("simulate / backend, ") + name + " muscles (sample forefinger)",
+                       median(wall[run]) / median(wall[b]), "×",
+                       std::string("the backend moved by the ") + name + " run's recorded forces",
+                       target);
+  }
+  for (const auto& [run, name] : {std::pair<int, const char*>{2, "via-point"}, {4, "thesis"}}) {
+    bench::print_ratio(std::string("simulate / backend at rest, ") + name + " muscles",
+                       median(wall[run]) / median(wall[0]), "×", "the backend alone, at rest");
+  }
   print_reach(rig);
   return 0;
 }

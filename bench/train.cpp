@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "app/train.h"
+#include "bench/ratio.h"
 #include "bench/training_timing.h"
 #include "formats/motion_input.h"
 #include "lib/control/input_scaling.h"
@@ -168,6 +169,10 @@ int main() {
       median(bare), steps, steps / median(bare), median(wall) / median(bare));
   std::printf("  bare steps CPU time     %8.2f s   training CPU / bare CPU = %.2f\n",
               median(bare_cpu), median(cpu) / median(bare_cpu));
+  print_ratio("training / bare physics, sample forefinger (defaults, the thesis configuration)",
+              median(wall) / median(bare), "×", "the same number of bare physics steps", "<= 1.3");
+  print_ratio("training CPU / bare physics CPU, sample forefinger", median(cpu) / median(bare_cpu),
+              "×", "the same number of bare physics steps");
 
   // Quality on the whole clip.
   std::printf(

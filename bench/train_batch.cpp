@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "app/train.h"
+#include "bench/ratio.h"
 #include "bench/training_timing.h"
 #include "formats/motion_input.h"
 #include "formats/rig_file.h"
@@ -80,9 +81,12 @@ Timed timed_training(const Rig& rig, const std::vector<Motion>& clips, int gener
   return timed;
 }
 
-void print_row(const std::string& name, const Timed& t) {
+// Its row, and its ratio line (`target`: issue 29's).
+void print_row(const std::string& name, const Timed& t, const char* target) {
   std::printf("  %-28s %9.1f s %9.1f s %9lld %12lld %9.1f s %8.2f\n", name.c_str(), t.seconds,
               t.teaching, t.evaluations, t.steps, t.bare, t.seconds / t.bare);
+  print_ratio("training / bare physics, MyoHand " + name, t.seconds / t.bare, "×",
+              "the same number of bare physics steps of its rig", target);
 }
 
 }  // namespace
@@ -118,14 +122,15 @@ int main() {
     for (const char* clip : finger.clips)
       clips.push_back(read_chains((batch / finger.name / (std::string(clip) + ".vec")).string()));
     const Timed t = timed_training(rig, clips, generations, threads);
-    print_row(std::string(finger.name) + ", 3 clips, " + std::to_string(generations) + " gen.", t);
+    print_row(std::string(finger.name) + ", 3 clips, " + std::to_string(generations) + " gen.", t,
+              "<= 1.3");
     all.seconds += t.seconds;
     all.teaching += t.teaching;
     all.bare += t.bare;
     all.evaluations += t.evaluations;
     all.steps += t.steps;
   }
-  print_row("the batch's five networks", all);
+  print_row("the batch's five networks", all, "");
 
   const Rig hand = read_rig_file(hand_rig.string());
   std::vector<Motion> hand_clips;
@@ -133,6 +138,6 @@ int main() {
     hand_clips.push_back(
         read_chains((batch / "hand" / (std::string(finger.clips[0]) + ".vec")).string()));
   print_row("whole hand, 5 clips, " + std::to_string(generations) + " gen.",
-            timed_training(hand, hand_clips, generations, threads));
+            timed_training(hand, hand_clips, generations, threads), "<= 1.6");
   return 0;
 }
