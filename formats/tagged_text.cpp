@@ -5,7 +5,6 @@
 
 #include "formats/line_ends.h"
 #include "formats/numbers.h"
-#include "formats/text_file.h"
 #include "formats/text_words.h"
 
 namespace sinew {
@@ -93,10 +92,6 @@ TaggedReader::TaggedReader(std::string file_name, std::string_view contents)
   }
   // A final newline ends the last line; it does not start another.
   last_line_number_ = (!contents.empty() && contents.back() == '\n') ? number - 1 : number;
-}
-
-TaggedReader TaggedReader::from_file(const std::string& path) {
-  return TaggedReader(path, read_text_file(path));
 }
 
 SourceLocation TaggedReader::where_end() const { return {file_name_, last_line_number_}; }

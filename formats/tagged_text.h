@@ -33,8 +33,6 @@ bool same_name(std::string_view a, std::string_view b);
 class TaggedReader {
  public:
   TaggedReader(std::string file_name, std::string_view contents);
-  // Reads the file at `path` ("-": standard input); an unreadable file is an Error.
-  static TaggedReader from_file(const std::string& path);
 
   const std::string& file_name() const { return file_name_; }
   bool at_end() const { return position_ >= lines_.size(); }

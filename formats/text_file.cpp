@@ -42,7 +42,6 @@ std::string read_bounded(std::istream& in, const std::string& name) {
 }  // namespace
 
 void set_input_size_limit(std::uint64_t bytes) { size_limit = bytes; }
-std::uint64_t input_size_limit() { return size_limit; }
 
 std::string read_text_file(const std::string& path) {
   if (path == "-") return read_bounded(std::cin, "<stdin>");

@@ -11,10 +11,9 @@ namespace sinew {
 // a runaway input (`hull-gen - < /dev/zero`) is refused before it takes the machine's memory.
 constexpr std::uint64_t kDefaultInputSizeLimit = std::uint64_t{2} << 30;
 void set_input_size_limit(std::uint64_t bytes);
-std::uint64_t input_size_limit();
 
 // The contents of the file at `path`; "-" reads standard input. An unreadable file, or one of
-// more bytes than input_size_limit(), is a sinew::Error naming it.
+// more bytes than set_input_size_limit() allows, is a sinew::Error naming it.
 std::string read_text_file(const std::string& path);
 
 // Writes `contents` to `path` through a temporary file in the same folder ("NAME.tmpPID"),

@@ -45,12 +45,10 @@ class CmaEs {
   // samples of the current generation, in slot order as sample() gave them.
   void update(const std::vector<Individual>& evaluated);
 
-  int dimension() const { return static_cast<int>(mean_.size()); }
   int updates() const { return updates_; }
   double sigma() const { return sigma_; }
   const Eigen::VectorXd& mean() const { return mean_; }
   int mu() const { return static_cast<int>(weights_.size()); }
-  double mu_eff() const { return mu_eff_; }
   // The diagonal of C.
   Eigen::VectorXd covariance_diagonal() const;
 

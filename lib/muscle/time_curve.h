@@ -15,7 +15,6 @@ class TimeCurve {
   // first value before the first time, the last value after the last.
   double at(double time) const;
 
-  double start_time() const { return times_.front(); }
   double end_time() const { return times_.back(); }
   const std::vector<double>& times() const { return times_; }
   const std::vector<double>& values() const { return values_; }
