@@ -155,7 +155,7 @@ MpiSession::MpiSession(int& argc, char**& argv) {
 MpiSession::~MpiSession() {
   if (!initialized_) return;
   if (rank_ == 0) stop();
-  if (rank_ == 0 && std::getenv("SINEW_MPI_TIMING")) {  // docs/performance.md, "Past one machine"
+  if (rank_ == 0 && std::getenv("SINEW_MPI_TIMING")) {  // docs/decisions/mpi-training.md
     std::fprintf(stderr,
                  "train-controller: %d ranks, %ld exchanges: broadcast %.3f s, rank 0's own "
                  "evaluations %.3f s, gather (with the wait for the other ranks) %.3f s\n",

@@ -1,6 +1,6 @@
 #pragma once
 // pose-query's two commands as calls: read the vector files, compare or search, and return
-// the text the tool prints (formats/pose-query output is described in README.md).
+// the text the tool prints (its manual page, docs/man/pose-query.h2m, describes it).
 
 #include <cstddef>
 #include <functional>

@@ -27,8 +27,9 @@ namespace sinew {
 //                   (static_optimization.h, as the tracker turns its own into activations).
 //                   sinew's: the tracker's activations jump where the least-effort solution
 //                   moves from one muscle to another, and no network reading the capture and
-//                   the simulated pose learns them (docs/performance.md); its accelerations are
-//                   smooth in those inputs, and the same step turns them into activations.
+//                   the simulated pose learns them (docs/decisions/teacher-pose-vectors.md); its
+//                   accelerations are smooth in those inputs, and the same step turns them into
+//                   activations.
 enum class ControllerOutput { Activations, Accelerations };
 
 // "activations" / "accelerations" and back (false for other text).
@@ -66,10 +67,9 @@ struct ControllerDesign {
   // forefinger), the frames 5 apart (t − 10, t − 5, t) where the thesis's were adjacent. The
   // torque a damped finger needs follows its velocity as much as its pose, and one frame
   // moves a unit direction by a few hundredths, lost beside the pose itself; five frames move
-  // it about as far as the pose varies over the clip. On the sample, adjacent frames leave
-  // about 1.7 times the pose error of frames 5 apart (and 2.3 times on a part of the clip
-  // it was not trained on); 3 apart falls between, 5 to 10 apart are alike; a window ending
-  // past t gains nothing (README, train-controller).
+  // it about as far as the pose varies over the clip: on the sample, adjacent frames train to
+  // a larger pose error, 5 to 10 apart are alike, and a window ending past t gains nothing
+  // (bench-train; docs/decisions/training-defaults.md has the figures).
   InputModel input = {InputKind::PoseVectors, 3, 5, 0};
   std::vector<int> hidden = {30};  // neurons per hidden layer (the thesis: one layer of 30)
   bool per_finger = true;          // one network per chain, or one for the whole rig

@@ -41,9 +41,9 @@ std::string constraints_name(Constraints constraints);
 bool parse_constraints(const std::string& text, Constraints& constraints);
 std::vector<std::string> constraints_names();  // every name, for an option's choices
 
-// The defaults are tuned on the forefinger sample (README.md, simulate):
-// 8 steps of 4.2 ms per frame of a 30 fps clip hold the joint limits within 1° under full
-// muscle force at over 2000 times real time.
+// The defaults are tuned on the forefinger sample: 8 steps of 4.2 ms per frame of a 30 fps
+// clip hold its joint limits under full muscle force, fast enough to train on
+// (docs/decisions/physics-defaults.md has what was measured).
 struct PhysicsOptions {
   // Motion frames per second; empty: the motion's, where the caller has one (simulate), else
   // kDefaultFrameRate (rate()).

@@ -20,7 +20,7 @@
 //    chain's root frame is the same taken from its first joint or from that joint's body),
 //    an axis's direction the MJCF axis turned into W; ranges from the model; springs (by
 //    default by the joint's place along its finger, finger_stiffness()) and dampers from
-//    the options, not the model's (see DEPENDENCIES.md). No joints: a fixjnt (a weld). Names: one
+//    the options, not the model's (formats/rig.md). No joints: a fixjnt (a weld). Names: one
 //    MuJoCo joint keeps its name, and its axis is named after the name's last '_' ("pm2_flexion",
 //    axis "flexion"); several whose names share a prefix ending in '_' are one joint named
 //    by the prefix, axes by the rest ("mcp2_flexion", "mcp2_abduction": joint "mcp2", axes

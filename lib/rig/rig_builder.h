@@ -42,7 +42,8 @@ struct RigBuildOptions {
   std::optional<std::vector<std::string>> kinematic;
   double stiffness = 0.02;  // N·m/rad, spring of every rotation axis, towards the rest pose
   // N·m·s/rad, of every rotation axis. Passive finger joints are damping-dominated; 0.02
-  // also keeps the physics backend's joint limits within 1° at its default 4 ms step (README.md).
+  // also helps the physics backend hold the joint limits at its default 4 ms step
+  // (docs/decisions/physics-defaults.md).
   double damping = 0.02;
   std::vector<JointSetting> joint_settings;  // overrides, applied in order
   bool couple_dip_pip = false;               // eq. 4.7 for every DIP below a PIP

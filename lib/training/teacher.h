@@ -1,5 +1,5 @@
 #pragma once
-// The network taught by the tracker (DESIGN.md, "Following the capture", layer 3): the
+// The network taught by the tracker (docs/decisions/accelerations-network.md): the
 // tracker's activations on each training clip are targets the controller's networks are
 // fitted to (supervised, on the inputs the networks read at the states the tracker's replay
 // visits); then, round after round, the student drives each clip while the tracker labels the

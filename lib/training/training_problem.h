@@ -35,12 +35,11 @@ struct TrainingOptions {
   ObjectiveSettings objective;
 };
 
-// The evolution train-controller runs unless told otherwise (README, train-controller; the
-// measurements are bench-train's): CMA-ES with a diagonal covariance (sep-CMA-ES). In the
-// thesis's 32 generations of 50 it trains the forefinger's 1050 weights to a pose error of
-// 0.29 rad on the sample clip, where the thesis's GA (EvolutionSettings' own defaults, with
-// which a .gao without sinew's block is read) reaches 0.38 and full CMA-ES, at the cost of
-// its 1050 × 1050 covariance, 0.28. The mean starts uniform in
+// The evolution train-controller runs unless told otherwise: CMA-ES with a diagonal covariance
+// (sep-CMA-ES), which on the sample clip trains the forefinger's 1050 weights closer than the
+// thesis's GA (EvolutionSettings' own defaults, with which a .gao without sinew's block is read)
+// and nearly as close as full CMA-ES without its 1050 × 1050 covariance (bench-train measures
+// it; docs/decisions/training-defaults.md has the figures). The mean starts uniform in
 // ±0.3 and the step size is 0.3: about √(3/fan-in) for the network's 27 and 30 inputs per
 // neuron (LeCun's uniform initialisation), so that with standardised inputs
 // (lib/control/input_scaling.h) every sigmoid starts in its graded range instead of at 0 or 1.

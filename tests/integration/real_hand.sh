@@ -30,7 +30,7 @@ awk -v a="$trained" -v b="$constant" 'BEGIN { exit !(a < b) }' || {
 }
 
 # A clip the network was not trained on (the inputs relative to the finger are what carry it
-# there: docs/performance.md), against the same baseline.
+# there: docs/decisions/relative-inputs.md), against the same baseline.
 "$bin/mocap-to-vectors" "$mot/cylindersmall_pass1.mot" --rig index.rig --chain secondmc,mcp2,pm2_flexion,md2_flexion \
     -o unseen.vec 2> /dev/null
 "$bin/simulate" index.rig --network index.net --motion unseen.vec --base rig-rest -o unseen-trained.vec --report unseen-trained.txt

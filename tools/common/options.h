@@ -1,7 +1,7 @@
 #pragma once
 // The option vocabulary every sinew tool shares, declared once: a name means one thing in every
 // tool, with one help text, its choices from the library's own name tables, and "not given"
-// as an empty std::optional rather than a magic 0. A test (tests/golden/help/check_vocabulary.py)
+// as an empty std::optional rather than a magic 0. A test (tests/options_vocabulary.py)
 // runs every tool's --help and fails where one name has two help texts.
 //
 // Old spellings stay for one release as hidden aliases that warn (add_old_spelling).
