@@ -90,6 +90,9 @@ set_tests_properties(report/page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME format-check COMMAND sh -c "git ls-files '*.cpp' '*.h' | grep -v '^tests/data/' | xargs clang-format --dry-run -Werror"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# Every relative link in README.md and docs/ names a file that exists (and a heading there).
+add_test(NAME doc-links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py ${PROJECT_SOURCE_DIR})
+
 # lib/'s folders are layers: none includes a folder that includes it back (folder_cycles.py).
 add_test(NAME folder-cycles COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/folder_cycles.py ${PROJECT_SOURCE_DIR})
 
