@@ -21,9 +21,9 @@ namespace sinew {
 
 struct TrackerSettings {
   // The gains (1/s², 1/s): critically damped (Kd = 2·√Kp), the error closing in about
-  // 1/√Kp = 25 ms. Measured on the sample forefinger's clip (30 frames/s; bench-track): Kp 100,
-  // 400, 1600 track its fingertip to 4.5, 0.87, 0.18 mm; 6400 (√Kp·frame time past 2) is
-  // unstable. Activations are held over a frame, so the gain the frame rate allows grows
+  // 1/√Kp = 25 ms. On the sample forefinger's clip (30 frames/s) lower gains track it less
+  // closely and 6400 (√Kp·frame time past 2) is unstable (docs/decisions/teacher-pose-vectors.md
+  // has the figures). Activations are held over a frame, so the gain the frame rate allows grows
   // with it.
   double kp = 1600;
   double kd = 80;

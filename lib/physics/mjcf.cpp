@@ -308,9 +308,8 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
   std::string xml = "<mujoco model=" + quoted(rig.name) + ">\n";
   xml += "  <compiler angle=\"radian\"/>\n";
   // Projected Gauss-Seidel: a finger has a handful of constraints (limits, the DIP/PIP
-  // coupling), where it reaches the same solution as the default Newton solver (the reach
-  // table of bench-simulate is the same to 0.01°) in less time: bench-simulate's finger held
-  // at a limit by its muscles steps 2770 times real time, against Newton's 2320.
+  // coupling), where it reaches the same solution as the default Newton solver in less time
+  // (docs/decisions/physics-defaults.md has what was measured).
   const PhysicsOptions& physics = options.physics;
   const Eigen::Vector3d gravity = physics.gravity ? rig.gravity : Eigen::Vector3d::Zero();
   xml += "  <option gravity=" + quoted(vector_text(gravity)) +
