@@ -26,16 +26,18 @@ Training prepare_training(const Rig& rig, std::vector<Motion> clips, const Train
   ControllerDesign design = spec.design;
   design.input.space = spec.pose_space ? *spec.pose_space : supported_pose_space(clips);
   Training training{design_controller(rig, chain_vector_counts(clips), design), nullptr};
-  if (spec.standardize_inputs) {
-    std::vector<std::vector<Eigen::Isometry3d>> root_poses;
-    for (const Motion& clip : clips)
-      root_poses.push_back(replay_base_poses(rig, clip, spec.options.base));
-    standardize_inputs(training.controller, clips, rig, root_poses);
+  // Each clip's features once (and its fit onto the rig, where they read joint coordinates),
+  // shared by the standardisation, the problem and the teacher.
+  std::vector<ControllerFeatures> features;
+  for (const Motion& clip : clips) {
+    features.push_back(controller_features(training.controller, clip, rig,
+                                           replay_base_poses(rig, clip, spec.options.base)));
   }
+  if (spec.standardize_inputs) standardize_inputs(training.controller, features);
   TrainingOptions options = spec.options;
   options.objective.space = design.input.space;
   training.problem = std::make_unique<TrainingProblem>(rig, training.controller, std::move(clips),
-                                                       options, threads);
+                                                       options, threads, std::move(features));
   return training;
 }
 

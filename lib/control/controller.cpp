@@ -206,9 +206,10 @@ ControllerFeatures controller_features(const Controller& controller, const Motio
                   " for this motion's chains");
     }
     if (coordinates && curves.empty()) {
-      const std::vector<IkFrame> fit =
+      features.fit =
           fit_rig_to_capture(rig, motion, end_effector_chains(rig), "the motion", root_poses);
-      curves = captured_coordinate_curves(rig, fit, frame_time, TrackerSettings().cutoff_hz);
+      curves =
+          captured_coordinate_curves(rig, features.fit, frame_time, TrackerSettings().cutoff_hz);
     }
     const std::vector<int> indices = coordinate_indices(rig, part.coordinates);
     std::vector<Eigen::VectorXd> frames;

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "lib/control/input_model.h"
+#include "lib/control/inverse_kinematics.h"
 #include "lib/control/network.h"
 #include "lib/control/rig_chain.h"
 #include "lib/control/static_optimization.h"
@@ -95,6 +96,9 @@ Controller design_controller(const Rig& rig, const std::vector<int>& vectors,
 struct ControllerFeatures {
   std::vector<std::vector<Eigen::VectorXd>> captured;
   int frames = 0;
+  // The capture fitted onto the rig, where a part reads joint coordinates (empty otherwise):
+  // kept so that the teacher's tracker reads the same fit instead of fitting the clip again.
+  std::vector<IkFrame> fit;
 };
 // Joint coordinates are the capture's fitted onto `rig` (fit_rig_to_capture, once per motion),
 // its root held at `root_poses` where given: where the replay holds it (replay_base_poses).

@@ -49,6 +49,12 @@ void standardize_inputs(Controller& controller, const std::vector<Motion>& clips
         controller_features(controller, clips[c], rig,
                             root_poses.empty() ? std::vector<Eigen::Isometry3d>{} : root_poses[c]));
   }
+  standardize_inputs(controller, features, deviation_floor);
+}
+
+void standardize_inputs(Controller& controller, const std::vector<ControllerFeatures>& features,
+                        double deviation_floor) {
+  if (features.empty()) throw Error("input scaling needs at least one clip");
   for (std::size_t p = 0; p < controller.parts.size(); ++p) {
     const Eigen::Index per_frame = features.front().captured[p].front().size();
     Moments pose(per_frame), change(per_frame);

@@ -33,5 +33,9 @@ inline constexpr double kInputDeviationFloor = 0.05;
 void standardize_inputs(Controller& controller, const std::vector<Motion>& clips, const Rig& rig,
                         const std::vector<std::vector<Eigen::Isometry3d>>& root_poses = {},
                         double deviation_floor = kInputDeviationFloor);
+// The same over the clips' features already computed (controller_features of `controller`'s
+// layout, one per clip, at least one), which a training shares with its problem.
+void standardize_inputs(Controller& controller, const std::vector<ControllerFeatures>& features,
+                        double deviation_floor = kInputDeviationFloor);
 
 }  // namespace sinew

@@ -100,8 +100,11 @@ Teaching teach_controller(TrainingProblem& problem, const TeacherSettings& setti
   for (int c = 0; c < problem.clip_count(); ++c) {
     const Motion& clip = problem.clip(c);
     const double frame_time = 1 / problem.options().physics.rate();
-    const std::vector<IkFrame> fit = fit_rig_to_capture(rig, clip, end_effector_chains(rig),
-                                                        "the training clip", problem.base_poses(c));
+    const std::vector<IkFrame>& shared = problem.features(c).fit;
+    const std::vector<IkFrame> fit =
+        !shared.empty() ? shared
+                        : fit_rig_to_capture(rig, clip, end_effector_chains(rig),
+                                             "the training clip", problem.base_poses(c));
     curves.push_back(captured_coordinate_curves(rig, fit, frame_time, settings.tracker.cutoff_hz));
     frame_times.push_back(frame_time);
   }

@@ -88,15 +88,25 @@ double clip_frame_rate(const std::vector<Motion>& clips, double fallback) {
 }  // namespace
 
 TrainingProblem::TrainingProblem(const Rig& rig, Controller controller, std::vector<Motion> clips,
-                                 const TrainingOptions& options, int workers)
-    : rig_(rig), controller_(std::move(controller)), clips_(std::move(clips)), options_(options) {
+                                 const TrainingOptions& options, int workers,
+                                 std::vector<ControllerFeatures> features)
+    : rig_(rig),
+      controller_(std::move(controller)),
+      clips_(std::move(clips)),
+      options_(options),
+      features_(std::move(features)) {
   if (clips_.empty()) throw Error("training needs at least one clip");
   if (workers < 1) throw Error("training needs at least one worker");
+  if (!features_.empty() && features_.size() != clips_.size())
+    throw Error("training: features for " + std::to_string(features_.size()) + " clips, " +
+                std::to_string(clips_.size()) + " clips");
+  const bool compute_features = features_.empty();
   options_.physics.frame_rate = clip_frame_rate(clips_, options.physics.rate());
   options_.physics = physics_for_model(options_.physics, options_.drive.model);
   for (const Motion& clip : clips_) {
     base_poses_.push_back(replay_base_poses(rig_, clip, options_.base));
-    features_.push_back(controller_features(controller_, clip, rig_, base_poses_.back()));
+    if (compute_features)
+      features_.push_back(controller_features(controller_, clip, rig_, base_poses_.back()));
     objectives_.emplace_back(clip, options_.objective, 1 / options_.physics.rate());
     start_positions_.push_back(start_coordinates(rig_, clip.frames.front(), options_.start));
   }

@@ -70,9 +70,12 @@ class TrainingProblem {
  public:
   // `controller` lays out the networks (its weights do not matter); `clips` are the
   // captured motions, each with the rig's chains (at least one clip). Clips of different
-  // frame rates, or chains that do not fit the rig or the controller, are an Error.
+  // frame rates, or chains that do not fit the rig or the controller, are an Error. `features`:
+  // the clips' controller_features for `controller`'s layout at their replay's base poses,
+  // where the caller has them already (standardize_inputs); empty: computed here.
   TrainingProblem(const Rig& rig, Controller controller, std::vector<Motion> clips,
-                  const TrainingOptions& options, int workers);
+                  const TrainingOptions& options, int workers,
+                  std::vector<ControllerFeatures> features = {});
   ~TrainingProblem();
 
   const Rig& rig() const { return rig_; }
