@@ -28,7 +28,7 @@ void Configure(CLI::App& app, Args& args) {
       ->check(CLI::IsMember({"obj", "off", "ply", "stl"}));
   add_hull_options(app, r.options.density, args.max_vertices);
   add_input_unit(app, r.input_unit);
-  add_gone_spelling(app, "--unit", kUnitIsGone);
+  add_gone_spelling(app, "--unit", why_unit_is_gone("--input-unit"));
 }
 
 void complete_request(Args& args) {

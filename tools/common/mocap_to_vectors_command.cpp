@@ -38,7 +38,7 @@ void Configure(CLI::App& app, Args& args) {
       ->check(CLI::IsMember({"x", "y", "z"}));
   add_old_spelling(app, "--fps", add_frame_rate(app, args.frame_rate));
   add_input_unit(app, args.input_unit);
-  add_gone_spelling(app, "--unit", kUnitIsGone);
+  add_gone_spelling(app, "--unit", why_unit_is_gone("--input-unit"));
   add_output_unit(app, r.output_unit);
   files.input(app.add_option("--map", args.map,
                              "joint-name map file: chain names to the input's joint names"));

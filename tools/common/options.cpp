@@ -349,6 +349,10 @@ void add_old_spelling(CLI::App& app, const std::string& old, CLI::Option* curren
       ->group("");  // hidden from --help
 }
 
+std::string why_unit_is_gone(const std::string& instead) {
+  return "it meant the inputs' length unit in some tools and the output's in one: give " + instead;
+}
+
 void add_gone_spelling(CLI::App& app, const std::string& old, const std::string& why) {
   app.add_option_function<std::vector<std::string>>(
          old,

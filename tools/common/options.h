@@ -48,12 +48,10 @@ CLI::Validator whole_within(long long low, long long high = std::numeric_limits<
 
 // --input-unit m|cm|mm: the length unit of the inputs' numbers (empty: each format's own).
 CLI::Option* add_input_unit(CLI::App& app, std::optional<std::string>& unit);
-// Why --unit is gone, for add_gone_spelling: the tools reading lengths (hull-gen, rig-import,
-// mocap-to-vectors) and the one writing them (simulate).
-inline constexpr const char* kUnitIsGone =
-    "it meant the inputs' length unit in some tools and the output's in one: give --input-unit";
-inline constexpr const char* kOutputUnitIsGone =
-    "it meant the inputs' length unit in some tools and the output's in one: give --output-unit";
+// Why --unit is gone, for add_gone_spelling, naming what to give instead: --input-unit in the
+// tools reading lengths (hull-gen, rig-import, mocap-to-vectors), --output-unit in the one
+// writing them (simulate).
+std::string why_unit_is_gone(const std::string& instead);
 // --output-unit m|cm|mm of the vector chains written.
 CLI::Option* add_output_unit(CLI::App& app, std::string& unit);
 // --frame-rate: frames per second of the motion made (empty: the input's).

@@ -128,7 +128,7 @@ void Configure(CLI::App& app, Args& args) {
   files.input(thesis->add_option("--end", args.thesis.end,
                                  "end-effector file (.end, appendix C); also tells the root body"));
   add_input_unit(*thesis, args.input_unit);
-  add_gone_spelling(*thesis, "--unit", kUnitIsGone);
+  add_gone_spelling(*thesis, "--unit", why_unit_is_gone("--input-unit"));
   add_build_options(*thesis, args, args.thesis.mjcf_out, args.thesis.options);
 
   CLI::App* skeleton = app.add_subcommand(
@@ -245,6 +245,14 @@ void set_rig_settings(const RigSettings& s, Options& o) {
   o.locator_tolerance = s.locator_tolerance;
 }
 
+// The same for the thesis and skeleton ways in (RigBuildOptions), with the every-joint
+// stiffness and the every-muscle force where given.
+void set_build_settings(const RigSettings& s, RigBuildOptions& o) {
+  set_rig_settings(s, o);
+  if (s.stiffness) o.stiffness = *s.stiffness;
+  o.default_force = every_muscle(s.forces.forces).value_or(o.default_force);
+}
+
 }  // namespace
 
 ThesisImportRequest thesis_request(const Args& args) {
@@ -253,11 +261,8 @@ ThesisImportRequest thesis_request(const Args& args) {
   r.output = s.output;
   r.limits = s.limits;
   r.mjcf_joint_wraps = args.mjcf_tendons == "wrapped";
-  RigBuildOptions& o = r.options;
-  set_rig_settings(s, o);
-  o.metres_per_unit = *metres_per_unit(args.input_unit.value_or("cm"));
-  if (s.stiffness) o.stiffness = *s.stiffness;
-  o.default_force = every_muscle(s.forces.forces).value_or(o.default_force);
+  set_build_settings(s, r.options);
+  r.options.metres_per_unit = *metres_per_unit(args.input_unit.value_or("cm"));
   return r;
 }
 
@@ -277,9 +282,7 @@ SkeletonImportRequest skeleton_request(const Args& args) {
   r.joints.type = *joint_type_from_name(args.joint_type);
   r.joints.flexion_axis = axis_number(args.flexion_axis);
   r.joints.abduction_axis = axis_number(args.abduction_axis);
-  set_rig_settings(s, r.options);
-  if (s.stiffness) r.options.stiffness = *s.stiffness;
-  r.options.default_force = every_muscle(s.forces.forces).value_or(r.options.default_force);
+  set_build_settings(s, r.options);
   return r;
 }
 

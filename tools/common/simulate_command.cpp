@@ -104,7 +104,7 @@ void Configure(CLI::App& app, Args& args) {
                  "the object's mass and inertia times this (> 0)");
   add_chains(app, r.chains);
   add_output_unit(app, r.output_unit);
-  add_gone_spelling(app, "--unit", kOutputUnitIsGone);
+  add_gone_spelling(app, "--unit", why_unit_is_gone("--output-unit"));
 }
 
 void complete_request(Args& args) {
