@@ -363,19 +363,9 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
         read_object_motion(request.object_motion, rig, static_cast<int>(motion.frames.size()),
                            frame_time_or_default(motion.frame_time));
   }
-  // What the tracker follows: the fit, or its fingers moved onto the object's surface.
-  const std::vector<IkFrame> targets =
-      request.track && !object_poses.empty() &&
-              request.tracker.grasp_targets == GraspTargets::Surface
-          ? with_source("--grasp-targets",
-                        [&] {
-                          return fit_onto_object_surface(rig, request.physics, fit, object_poses,
-                                                         request.tracker.surface);
-                        })
-          : fit;
   double default_seconds = 1;
   std::unique_ptr<ActivationSource> source =
-      activation_source(request, rig, motion, targets, root_poses, object_poses, default_seconds);
+      activation_source(request, rig, motion, fit, root_poses, object_poses, default_seconds);
   const SimulateSettings settings =
       replay_settings(request, rig, motion, fit, object_poses, default_seconds, result.warnings);
   result.replay = with_source(request.rig, [&] { return simulate(rig, *source, settings); });

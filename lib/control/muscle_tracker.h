@@ -11,7 +11,6 @@
 
 #include <Eigen/Core>
 
-#include "lib/control/grasp_surface.h"
 #include "lib/control/inverse_kinematics.h"
 #include "lib/control/object_grip.h"
 #include "lib/control/static_optimization.h"
@@ -34,10 +33,6 @@ struct TrackerSettings {
   // (lib/control/object_grip.h).
   ContactTerm contact_term = ContactTerm::None;
   GripSettings grip;
-  // And what it follows there: the capture as fitted, or moved onto the object's surface
-  // (lib/control/grasp_surface.h).
-  GraspTargets grasp_targets = GraspTargets::Capture;
-  SurfaceSettings surface;
 };
 
 // The captured joint coordinates (joint_coordinates(rig) order) as smoothing splines over the

@@ -362,8 +362,7 @@ std::vector<ObjectContact> MujocoWorld::object_contacts() const {
     contacts.push_back(
         {static_cast<int>(found - body_id_.begin()),
          Eigen::Vector3d(contact.pos[0], contact.pos[1], contact.pos[2]),
-         sign * Eigen::Vector3d(contact.frame[0], contact.frame[1], contact.frame[2]),
-         contact.dist});
+         sign * Eigen::Vector3d(contact.frame[0], contact.frame[1], contact.frame[2])});
   }
   return contacts;
 }

@@ -101,7 +101,6 @@ struct ObjectContact {
   int body = 0;                                         // the rig body, Rig::bodies index
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();        // the contact point, in W
   Eigen::Vector3d normal_W = Eigen::Vector3d::UnitZ();  // unit, from the body into the object
-  double distance = 0;  // m between the surfaces along the normal: negative where they overlap
 };
 
 // The full dynamic state of a world, to return to it later (the trainer starts every

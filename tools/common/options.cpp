@@ -321,16 +321,6 @@ void add_grip_options(CLI::App& app, TrackerSettings& tracker) {
   app.add_option("--grip-squeeze", tracker.grip.squeeze,
                  "with --contact-term grip: the push along each contact's normal, N")
       ->check(non_negative());
-  add_choice(
-      app, "--grasp-targets", tracker.grasp_targets, grasp_targets_names(),
-      [](const std::string& text, GraspTargets& value) { parse_grasp_targets(text, value); },
-      "with --object-motion, what the tracker follows: capture (the captured hand as fitted, "
-      "inside the object where the capture is) or surface (each frame's hand moved out of the "
-      "object at its captured pose, its fingers and then its base, to --grasp-depth)",
-      grasp_targets_name(tracker.grasp_targets));
-  app.add_option("--grasp-depth", tracker.surface.depth,
-                 "with --grasp-targets surface: how deep into the object a contact is left, m")
-      ->check(non_negative());
 }
 
 namespace {

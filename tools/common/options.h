@@ -91,8 +91,8 @@ CLI::Option* add_plot(CLI::App& app, std::string& path);
 // --track-kp, --track-kd, --track-weight, --track-cutoff: the tracker's settings (simulate
 // --track, train-controller --teacher).
 void add_tracker_options(CLI::App& app, TrackerSettings& tracker);
-// The tracker's terms for a grasp's object (simulate --object-motion): --contact-term,
-// --grip-squeeze, --grasp-targets and --grasp-depth.
+// The tracker's terms for a grasp's object (simulate --object-motion): --contact-term and
+// --grip-squeeze.
 void add_grip_options(CLI::App& app, TrackerSettings& tracker);
 
 // `old` (e.g. "--fps") as a hidden alias of the tool's option `current`, for one release:
