@@ -66,6 +66,9 @@ namespace {
 // The fit of one frame: x holds the fitted joint coordinates, then the base's. A stage of it
 // moves the entries `free` of x (the others held) and counts the target vectors `counted`.
 struct CaptureFit {
+  CaptureFit(const Rig& rig, const std::vector<RigChain>& chains)
+      : rig(rig), chains(chains), base(axis_coordinates(rig.base_joints)), kinematics(rig) {}
+
   const Rig& rig;
   const std::vector<RigChain>& chains;
   std::vector<JointCoordinate> joints;        // the fitted coordinates of rig.joints
@@ -75,13 +78,30 @@ struct CaptureFit {
   Eigen::VectorXd x;                          // the whole fit so far
   std::vector<Eigen::Index> free;             // the entries of x this stage moves
   std::vector<bool> counted;                  // per target vector: whether this stage fits it
+  RigKinematics kinematics;
+  // This stage's counted vectors (their chain points, their index in the chain and in the
+  // targets), and the joints that place their bodies; the scratch coordinates and poses a
+  // residual fills.
+  struct CountedVector {
+    const RigChainPoint* from;
+    const RigChainPoint* to;
+    std::size_t index, target;
+  };
+  std::vector<CountedVector> ends;
+  std::vector<bool> placing;
+  mutable IkFrame scratch;
+  mutable std::vector<Eigen::Isometry3d> X_WB;
 
   IkFrame frame_at(const Eigen::VectorXd& all) const {
     IkFrame frame{rest_coordinates(rig), rest_base_coordinates(rig), {}, X_W_root};
+    fill(all, frame);
+    return frame;
+  }
+
+  void fill(const Eigen::VectorXd& all, IkFrame& frame) const {
     Eigen::Index at = 0;
     for (const JointCoordinate& c : joints) frame.q[c.joint][c.axis] = all[at++];
     for (const JointCoordinate& c : base) frame.q_base[c.joint][c.axis] = all[at++];
-    return frame;
   }
 
   std::vector<VectorChain> rig_chains_at(const IkFrame& frame) const {
@@ -98,20 +118,22 @@ struct CaptureFit {
     return all;
   }
 
+  // The counted vectors' directions at v against the targets: the vectors of the rig's chains
+  // (rig_vector_chain's, the same arithmetic) of only the bodies they lie on.
   Eigen::VectorXd residual(const Eigen::VectorXd& v) const {
-    Eigen::Index rows = 0;
-    for (bool c : counted) rows += c ? 3 : 0;
-    Eigen::VectorXd r(rows);
-    std::size_t at = 0;
-    Eigen::Index row = 0;
-    for (const VectorChain& chain : rig_chains_at(frame_at(with(v)))) {
-      for (const PoseVector& vector : chain.vectors) {
-        if (counted[at]) {
-          r.segment<3>(row) = vector.coords.normalized() - target[at];
-          row += 3;
-        }
-        ++at;
+    fill(with(v), scratch);
+    kinematics.pose(scratch.q, X_W_root ? *X_W_root : root_pose(rig, scratch.q_base), X_WB, nullptr,
+                    &placing);
+    Eigen::VectorXd r(3 * static_cast<Eigen::Index>(ends.size()));
+    for (std::size_t e = 0; e < ends.size(); ++e) {
+      const CountedVector& end = ends[e];
+      const Eigen::Vector3d coords =
+          X_WB[end.to->body] * end.to->p_BP_B - X_WB[end.from->body] * end.from->p_BP_B;
+      if (coords.squaredNorm() == 0) {
+        throw Error("the rig's chain: vector " + std::to_string(end.index) + " (" + end.from->name +
+                    " to " + end.to->name + ") has zero length");
       }
+      r.segment<3>(3 * static_cast<Eigen::Index>(e)) = coords.normalized() - target[end.target];
     }
     return r;
   }
@@ -121,6 +143,19 @@ struct CaptureFit {
              const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
     free = entries;
     counted = std::move(vectors);
+    ends.clear();
+    std::vector<int> bodies;
+    std::size_t k = 0;
+    for (const RigChain& chain : chains) {
+      for (std::size_t i = 0; i + 1 < chain.points.size(); ++i, ++k) {
+        if (!counted[k]) continue;
+        ends.push_back({&chain.points[i], &chain.points[i + 1], i, k});
+        bodies.push_back(chain.points[i].body);
+        bodies.push_back(chain.points[i + 1].body);
+      }
+    }
+    placing = kinematics.joints_to(bodies);
+    scratch = frame_at(x);
     Eigen::VectorXd v(static_cast<Eigen::Index>(free.size())), lo(v.size()), hi(v.size());
     for (std::size_t i = 0; i < free.size(); ++i) {
       v[static_cast<Eigen::Index>(i)] = x[free[i]];
@@ -159,7 +194,7 @@ std::vector<IkFrame> fit_rig_to_capture(const Rig& rig, const Motion& capture,
   for (const std::vector<std::string>& names : chain_names) chains.push_back(rig_chain(rig, names));
   const std::vector<JointCoordinate> all = joint_coordinates(rig);
   const std::vector<bool> moving = coordinates_moving(rig, all, chains);
-  CaptureFit fit{rig, chains, {}, axis_coordinates(rig.base_joints), {}, {}, {}, {}, {}};
+  CaptureFit fit(rig, chains);
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (moving[i]) fit.joints.push_back(all[i]);
   }

@@ -32,20 +32,18 @@ RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q) {
 
 RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q,
                            const Eigen::Isometry3d& X_W_root) {
-  if (rig.bodies.empty()) throw Error("rig '" + rig.name + "' has no bodies");
-  if (q.size() != rig.joints.size()) {
-    throw Error("rig '" + rig.name + "' has " + std::to_string(rig.joints.size()) +
-                " joints, given coordinates for " + std::to_string(q.size()));
-  }
   RigPose pose;
-  pose.X_WB.assign(rig.bodies.size(), Eigen::Isometry3d::Identity());
-  pose.X_WJ.assign(rig.joints.size(), Eigen::Isometry3d::Identity());
+  RigKinematics(rig).pose(q, X_W_root, pose.X_WB, &pose.X_WJ);
+  return pose;
+}
+
+RigKinematics::RigKinematics(const Rig& rig) : rig_(rig), joint_of_(rig.bodies.size(), -1) {
+  if (rig.bodies.empty()) throw Error("rig '" + rig.name + "' has no bodies");
   std::vector<bool> placed(rig.bodies.size(), false);
-  pose.X_WB[0] = X_W_root;
   placed[0] = true;
   for (std::size_t j = 0; j < rig.joints.size(); ++j) {
     const Joint& joint = rig.joints[j];
-    int parent = rig.body_index(joint.parent), child = rig.body_index(joint.child);
+    const int parent = rig.body_index(joint.parent), child = rig.body_index(joint.child);
     if (parent < 0 || child < 0) {
       throw Error("joint '" + joint.name + "' joins '" + joint.parent + "' and '" + joint.child +
                   "', which are not both bodies of the rig");
@@ -54,13 +52,42 @@ RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q,
       throw Error("joint '" + joint.name +
                   "': the rig's joints do not run from the root outwards, parents first");
     }
-    const Eigen::Isometry3d X_PJ = rig.bodies[parent].X_WB.inverse() * joint.X_WJ;
-    const Eigen::Isometry3d X_JC = joint.X_WJ.inverse() * rig.bodies[child].X_WB;
-    pose.X_WJ[j] = pose.X_WB[parent] * X_PJ * joint_motion(joint, q[j]);
-    pose.X_WB[child] = pose.X_WJ[j] * X_JC;
+    links_.push_back({parent, child, rig.bodies[parent].X_WB.inverse() * joint.X_WJ,
+                      joint.X_WJ.inverse() * rig.bodies[child].X_WB});
+    joint_of_[child] = static_cast<int>(j);
     placed[child] = true;
   }
-  return pose;
+}
+
+void RigKinematics::pose(const JointCoordinates& q, const Eigen::Isometry3d& X_W_root,
+                         std::vector<Eigen::Isometry3d>& X_WB, std::vector<Eigen::Isometry3d>* X_WJ,
+                         const std::vector<bool>* joints) const {
+  if (q.size() != rig_.joints.size()) {
+    throw Error("rig '" + rig_.name + "' has " + std::to_string(rig_.joints.size()) +
+                " joints, given coordinates for " + std::to_string(q.size()));
+  }
+  X_WB.resize(rig_.bodies.size(), Eigen::Isometry3d::Identity());
+  if (X_WJ) X_WJ->assign(rig_.joints.size(), Eigen::Isometry3d::Identity());
+  X_WB[0] = X_W_root;
+  for (std::size_t j = 0; j < links_.size(); ++j) {
+    if (joints && !(*joints)[j]) continue;
+    const Link& link = links_[j];
+    const Eigen::Isometry3d X_WJ_j =
+        X_WB[link.parent] * link.X_PJ * joint_motion(rig_.joints[j], q[j]);
+    X_WB[link.child] = X_WJ_j * link.X_JC;
+    if (X_WJ) (*X_WJ)[j] = X_WJ_j;
+  }
+}
+
+std::vector<bool> RigKinematics::joints_to(const std::vector<int>& bodies) const {
+  std::vector<bool> flags(links_.size(), false);
+  for (int body : bodies) {
+    for (int j = joint_of_[static_cast<std::size_t>(body)];
+         j >= 0 && !flags[static_cast<std::size_t>(j)];
+         j = joint_of_[static_cast<std::size_t>(links_[static_cast<std::size_t>(j)].parent)])
+      flags[static_cast<std::size_t>(j)] = true;
+  }
+  return flags;
 }
 
 JointCoordinates rest_base_coordinates(const Rig& rig) {

@@ -37,6 +37,35 @@ RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q);
 RigPose forward_kinematics(const Rig& rig, const JointCoordinates& q,
                            const Eigen::Isometry3d& X_W_root);
 
+// The rig's joint tree resolved once, for poses asked many times over (the capture's fit asks
+// thousands per frame): per joint its bodies' indices and the fixed X_PJ and X_J'C, so that a
+// pose costs the joints' motions only, no name lookups and no inverses. The same pose as
+// forward_kinematics, bit for bit. Errors as forward_kinematics's, when built; it reads `rig`,
+// which must outlive it.
+class RigKinematics {
+ public:
+  explicit RigKinematics(const Rig& rig);
+  // X_WB of every body at `q`, the root at `X_W_root`, into `X_WB` (sized to the body count);
+  // the joints' moving frames into `X_WJ` where given. With `joints` (one flag per joint, each
+  // joint's ancestors flagged as well), only the children of the flagged joints are placed: the
+  // other bodies keep whatever `X_WB` held.
+  void pose(const JointCoordinates& q, const Eigen::Isometry3d& X_W_root,
+            std::vector<Eigen::Isometry3d>& X_WB, std::vector<Eigen::Isometry3d>* X_WJ = nullptr,
+            const std::vector<bool>* joints = nullptr) const;
+  // The flags for `pose` that place the bodies `bodies` (Rig::bodies indices): the joints from
+  // the root to each.
+  std::vector<bool> joints_to(const std::vector<int>& bodies) const;
+
+ private:
+  struct Link {
+    int parent = 0, child = 0;
+    Eigen::Isometry3d X_PJ, X_JC;
+  };
+  const Rig& rig_;
+  std::vector<Link> links_;    // per joint, in rig.joints order
+  std::vector<int> joint_of_;  // per body, the joint whose child it is (−1: the root)
+};
+
 // The pose of the rig with its bodies at `X_WB` (rig.bodies order; a simulation's), each
 // joint's moving frame J' carried by its child: X_WJ' = X_WC · X_J'C.
 RigPose rig_pose_of_bodies(const Rig& rig, std::vector<Eigen::Isometry3d> X_WB);

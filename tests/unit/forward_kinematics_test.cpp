@@ -141,3 +141,33 @@ TEST_CASE("bodies' poses give the joints' moving frames, as forward kinematics d
   CHECK(again.X_WJ[0].isApprox(moved.X_WJ[0], 1e-12));
   CHECK_THROWS_AS(rig_pose_of_bodies(rig, {pose({0, 0, 0})}), Error);
 }
+
+TEST_CASE("a rig's kinematics resolved once pose it as forward kinematics does, or part of it") {
+  // Two links on the base: Link on Hinge, and Tip hinged to Link at (3, 0, 0).
+  Rig rig = hinge_rig();
+  rig.bodies.push_back({"Tip", pose({4, 0, 0}), {}, {}, false});
+  Joint tip = rig.joints[0];
+  tip.name = "TipHinge";
+  tip.parent = "Link";
+  tip.child = "Tip";
+  tip.X_WJ.translation() = Eigen::Vector3d(3, 0, 0);
+  rig.joints.push_back(tip);
+  const JointCoordinates q = {{0.3}, {-0.7}};
+  const Eigen::Isometry3d X_W_root = pose({0, 1, 2});
+  const RigPose whole = forward_kinematics(rig, q, X_W_root);
+  const RigKinematics kinematics(rig);
+  std::vector<Eigen::Isometry3d> X_WB, X_WJ;
+  kinematics.pose(q, X_W_root, X_WB, &X_WJ);
+  for (std::size_t b = 0; b < X_WB.size(); ++b) CHECK(X_WB[b].matrix() == whole.X_WB[b].matrix());
+  for (std::size_t j = 0; j < X_WJ.size(); ++j) CHECK(X_WJ[j].matrix() == whole.X_WJ[j].matrix());
+  // The joints to Link alone place Link, and leave Tip as it was.
+  const std::vector<bool> to_link = kinematics.joints_to({1});
+  CHECK(to_link == std::vector<bool>{true, false});
+  CHECK(kinematics.joints_to({2}) == std::vector<bool>{true, true});
+  std::vector<Eigen::Isometry3d> part(3, pose({9, 9, 9}));
+  kinematics.pose(q, X_W_root, part, nullptr, &to_link);
+  CHECK(part[1].matrix() == whole.X_WB[1].matrix());
+  CHECK(part[2].translation() == Eigen::Vector3d(9, 9, 9));
+  CHECK_THROWS_WITH(kinematics.pose({{0}}, X_W_root, X_WB),
+                    "rig 'hinge' has 2 joints, given coordinates for 1");
+}
