@@ -79,6 +79,28 @@ void RigKinematics::pose(const JointCoordinates& q, const Eigen::Isometry3d& X_W
   }
 }
 
+void RigKinematics::update(const JointCoordinates& q, const JointCoordinates& previous,
+                           const Eigen::Isometry3d& X_W_root, bool root_moved,
+                           std::vector<Eigen::Isometry3d>& X_WB,
+                           const std::vector<bool>* joints) const {
+  if (q.size() != rig_.joints.size() || previous.size() != q.size()) {
+    throw Error("rig '" + rig_.name + "' has " + std::to_string(rig_.joints.size()) +
+                " joints, given coordinates for " + std::to_string(q.size()));
+  }
+  moved_.assign(rig_.bodies.size(), false);
+  moved_[0] = root_moved;
+  X_WB[0] = X_W_root;
+  for (std::size_t j = 0; j < links_.size(); ++j) {
+    if (joints && !(*joints)[j]) continue;
+    const Link& link = links_[j];
+    if (!moved_[static_cast<std::size_t>(link.parent)] && q[j] == previous[j]) continue;
+    const Eigen::Isometry3d X_WJ_j =
+        X_WB[link.parent] * link.X_PJ * joint_motion(rig_.joints[j], q[j]);
+    X_WB[link.child] = X_WJ_j * link.X_JC;
+    moved_[static_cast<std::size_t>(link.child)] = true;
+  }
+}
+
 std::vector<bool> RigKinematics::joints_to(const std::vector<int>& bodies) const {
   std::vector<bool> flags(links_.size(), false);
   for (int body : bodies) {

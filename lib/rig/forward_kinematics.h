@@ -52,6 +52,14 @@ class RigKinematics {
   void pose(const JointCoordinates& q, const Eigen::Isometry3d& X_W_root,
             std::vector<Eigen::Isometry3d>& X_WB, std::vector<Eigen::Isometry3d>* X_WJ = nullptr,
             const std::vector<bool>* joints = nullptr) const;
+  // `X_WB` (of pose(previous, X_W_root, X_WB, nullptr, joints)) moved to `q`: only the joints
+  // whose coordinates differ from `previous`, and those below them, are placed again (all of
+  // them where `root_moved`). The same poses as pose(q, ...), bit for bit, at a fraction of the
+  // cost where one finger's coordinate changes (a finite-difference Jacobian's evaluations).
+  void update(const JointCoordinates& q, const JointCoordinates& previous,
+              const Eigen::Isometry3d& X_W_root, bool root_moved,
+              std::vector<Eigen::Isometry3d>& X_WB,
+              const std::vector<bool>* joints = nullptr) const;
   // The flags for `pose` that place the bodies `bodies` (Rig::bodies indices): the joints from
   // the root to each.
   std::vector<bool> joints_to(const std::vector<int>& bodies) const;
@@ -62,8 +70,9 @@ class RigKinematics {
     Eigen::Isometry3d X_PJ, X_JC;
   };
   const Rig& rig_;
-  std::vector<Link> links_;    // per joint, in rig.joints order
-  std::vector<int> joint_of_;  // per body, the joint whose child it is (−1: the root)
+  std::vector<Link> links_;          // per joint, in rig.joints order
+  std::vector<int> joint_of_;        // per body, the joint whose child it is (−1: the root)
+  mutable std::vector<bool> moved_;  // update's scratch: per body, placed again (one thread)
 };
 
 // The pose of the rig with its bodies at `X_WB` (rig.bodies order; a simulation's), each

@@ -168,6 +168,17 @@ TEST_CASE("a rig's kinematics resolved once pose it as forward kinematics does, 
   kinematics.pose(q, X_W_root, part, nullptr, &to_link);
   CHECK(part[1].matrix() == whole.X_WB[1].matrix());
   CHECK(part[2].translation() == Eigen::Vector3d(9, 9, 9));
+  // Moved from another pose, only what changed is placed again: the same poses, bit for bit.
+  std::vector<Eigen::Isometry3d> moved;
+  const JointCoordinates before = {{0.3}, {0.2}};
+  kinematics.pose(before, X_W_root, moved);
+  kinematics.update(q, before, X_W_root, false, moved);
+  for (std::size_t b = 0; b < moved.size(); ++b) CHECK(moved[b].matrix() == whole.X_WB[b].matrix());
+  const Eigen::Isometry3d elsewhere = pose({1, 1, 1});
+  kinematics.update(q, q, elsewhere, true, moved);
+  const RigPose carried = forward_kinematics(rig, q, elsewhere);
+  for (std::size_t b = 0; b < moved.size(); ++b)
+    CHECK(moved[b].matrix() == carried.X_WB[b].matrix());
   CHECK_THROWS_WITH(kinematics.pose({{0}}, X_W_root, X_WB),
                     "rig 'hinge' has 2 joints, given coordinates for 1");
 }
