@@ -63,7 +63,16 @@ RIG_OPTIONS ?= --max-vertices 64
 TRAIN_OPTIONS ?= --teacher --teacher-rounds 6 --teacher-rollouts 8 --teacher-noise 0.3 --teacher-ridge 1e-4 \
   --inputs coordinates --network-outputs accelerations --relative-window --velocity-feedback --spacing 1 --lead 1 \
   --hidden 0 --input-scaling none --threshold-genes --init-sigma 0.05 --seed 1
-GENERATIONS ?= 32
+# The evolution that fine-tunes each finger's taught network, in generations (1: the taught
+# network alone), chosen from measurement (docs/decisions/fine-tuning-generations.md: it buys
+# the thumb, ring and index fingers 2.5, 2 and 0.4 mm, the middle and little fingers nothing);
+# GENERATIONS=N sets all five.
+generations_index := 32
+generations_middle := 1
+generations_ring := 32
+generations_little := 1
+generations_thumb := 32
+GENERATIONS ?=
 # The muscle model of every training and replay: via-point (sinew's, the default) or native
 # (MyoHand's own muscles, computed by MuJoCo; README.md here, "MyoHand's own muscles").
 MUSCLE_MODEL ?= via-point
@@ -115,7 +124,7 @@ $(OUT)/%.vec: $(BIN)/mocap-to-vectors
 $(OUT)/%/network.net: $(OUT)/rigs/%.rig $$(call training_vecs,$$*) $(BIN)/train-controller
 	start=$$(date +%s.%N); \
 	$(BIN)/train-controller $(OUT)/rigs/$*.rig $(call training_vecs,$*) $(BASE) $(TRAIN_OPTIONS) --threads $(THREADS) \
-	  --generations $(GENERATIONS) -q -o $@.part --log $(OUT)/$*/fitness.csv --plot $(OUT)/$*/fitness.svg && \
+	  --generations $(or $(GENERATIONS),$(generations_$*)) -q -o $@.part --log $(OUT)/$*/fitness.csv --plot $(OUT)/$*/fitness.svg && \
 	echo "$$(date +%s.%N) $$start" | awk '{ printf "%.1f\n", $$1 - $$2 }' > $(OUT)/$*/training.seconds && mv $@.part $@
 
 # The baseline: the best constant activations on the same clips (train-controller --baseline,
