@@ -30,23 +30,26 @@ void append_local_directions(const VectorChain& chain, PoseSpace space, Eigen::V
 
 struct ChainMatch {
   const Rig& rig;
+  const RigKinematics& kinematics;  // the rig's, resolved once for every residual
   std::vector<JointCoordinate> coordinates;
   std::vector<RigChain> chains;
-  std::vector<PoseSpace> spaces;  // per chain
-  Eigen::VectorXd target;         // the frame's local directions, chain after chain
+  std::vector<PoseSpace> spaces;                // per chain
+  Eigen::VectorXd target;                       // the frame's local directions, chain after chain
+  mutable JointCoordinates joint_q;             // scratch: the coordinates, rest elsewhere
+  mutable std::vector<Eigen::Isometry3d> X_WB;  // scratch: the bodies at them
 
   // The rig's local directions at coordinates q, less the target's.
   Eigen::VectorXd residual(const Eigen::VectorXd& q) const {
-    JointCoordinates joint_q = rest_coordinates(rig);
+    if (joint_q.empty()) joint_q = rest_coordinates(rig);
     for (std::size_t i = 0; i < coordinates.size(); ++i) {
       joint_q[coordinates[i].joint][coordinates[i].axis] = q[static_cast<Eigen::Index>(i)];
     }
-    const RigPose pose = forward_kinematics(rig, joint_q);
+    kinematics.pose(joint_q, rig.bodies.front().X_WB, X_WB);
     Eigen::VectorXd directions(target.size());
     Eigen::Index at = 0;
     for (std::size_t c = 0; c < chains.size(); ++c) {
-      append_local_directions(rig_vector_chain(chains[c], pose.X_WB, static_cast<int>(c)),
-                              spaces[c], directions, at);
+      append_local_directions(rig_vector_chain(chains[c], X_WB, static_cast<int>(c)), spaces[c],
+                              directions, at);
     }
     return directions - target;
   }
@@ -116,6 +119,7 @@ bool parse_start_pose(const std::string& text, StartPose& start) {
 Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
   const std::vector<JointCoordinate> coordinates = joint_coordinates(rig);
   const std::vector<RigChain> chains = rig_chains(rig);
+  const RigKinematics kinematics(rig);
   if (frame.chains.size() < chains.size()) {
     throw Error("the motion's frame " + std::to_string(frame.number) + " has " +
                 std::to_string(frame.chains.size()) + " chain(s), the rig " +
@@ -143,7 +147,7 @@ Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
   // rounding: up to 0.02 rad on MyoDM's clips); chains that share one are fitted together.
   Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(coordinates.size()));
   for (const ChainGroup& group : coordinate_sharing_groups(posed)) {
-    ChainMatch part{rig, {}, {}, {}, {}};
+    ChainMatch part{rig, kinematics, {}, {}, {}, {}, {}, {}};
     std::vector<Eigen::Index> fitted_at;  // per coordinate of the part, its place in q
     for (std::size_t i = 0; i < coordinates.size(); ++i) {
       if (!group.moving[i]) continue;
