@@ -91,7 +91,7 @@ struct CaptureFit {
   std::vector<bool> placing;
   mutable IkFrame scratch;
   mutable std::vector<Eigen::Isometry3d> X_WB;
-  mutable IkFrame placed;                 // the coordinates X_WB was last placed at
+  mutable JointCoordinates placed_q;      // the coordinates X_WB was last placed at
   mutable Eigen::Isometry3d placed_root;  // and its root
 
   IkFrame frame_at(const Eigen::VectorXd& all) const {
@@ -125,10 +125,10 @@ struct CaptureFit {
   Eigen::VectorXd residual(const Eigen::VectorXd& v) const {
     fill(with(v), scratch);
     const Eigen::Isometry3d X_W_root_now = X_W_root ? *X_W_root : root_pose(rig, scratch.q_base);
-    kinematics.update(scratch.q, placed.q, X_W_root_now,
+    kinematics.update(scratch.q, placed_q, X_W_root_now,
                       !X_W_root_now.matrix().cwiseEqual(placed_root.matrix()).all(), X_WB,
                       &placing);
-    placed.q = scratch.q;
+    placed_q = scratch.q;
     placed_root = X_W_root_now;
     Eigen::VectorXd r(3 * static_cast<Eigen::Index>(ends.size()));
     for (std::size_t e = 0; e < ends.size(); ++e) {
@@ -162,9 +162,9 @@ struct CaptureFit {
     }
     placing = kinematics.joints_to(bodies);
     scratch = frame_at(x);
-    placed = scratch;
-    placed_root = X_W_root ? *X_W_root : root_pose(rig, placed.q_base);
-    kinematics.pose(placed.q, placed_root, X_WB, nullptr, &placing);
+    placed_q = scratch.q;
+    placed_root = X_W_root ? *X_W_root : root_pose(rig, scratch.q_base);
+    kinematics.pose(placed_q, placed_root, X_WB, nullptr, &placing);
     Eigen::VectorXd v(static_cast<Eigen::Index>(free.size())), lo(v.size()), hi(v.size());
     for (std::size_t i = 0; i < free.size(); ++i) {
       v[static_cast<Eigen::Index>(i)] = x[free[i]];

@@ -40,7 +40,6 @@ struct ChainMatch {
 
   // The rig's local directions at coordinates q, less the target's.
   Eigen::VectorXd residual(const Eigen::VectorXd& q) const {
-    if (joint_q.empty()) joint_q = rest_coordinates(rig);
     for (std::size_t i = 0; i < coordinates.size(); ++i) {
       joint_q[coordinates[i].joint][coordinates[i].axis] = q[static_cast<Eigen::Index>(i)];
     }
@@ -147,7 +146,7 @@ Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
   // rounding: up to 0.02 rad on MyoDM's clips); chains that share one are fitted together.
   Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(coordinates.size()));
   for (const ChainGroup& group : coordinate_sharing_groups(posed)) {
-    ChainMatch part{rig, kinematics, {}, {}, {}, {}, {}, {}};
+    ChainMatch part{rig, kinematics, {}, {}, {}, {}, rest_coordinates(rig), {}};
     std::vector<Eigen::Index> fitted_at;  // per coordinate of the part, its place in q
     for (std::size_t i = 0; i < coordinates.size(); ++i) {
       if (!group.moving[i]) continue;

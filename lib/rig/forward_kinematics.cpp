@@ -71,10 +71,7 @@ void RigKinematics::pose(const JointCoordinates& q, const Eigen::Isometry3d& X_W
   X_WB[0] = X_W_root;
   for (std::size_t j = 0; j < links_.size(); ++j) {
     if (joints && !(*joints)[j]) continue;
-    const Link& link = links_[j];
-    const Eigen::Isometry3d X_WJ_j =
-        X_WB[link.parent] * link.X_PJ * joint_motion(rig_.joints[j], q[j]);
-    X_WB[link.child] = X_WJ_j * link.X_JC;
+    const Eigen::Isometry3d X_WJ_j = place(j, q[j], X_WB);
     if (X_WJ) (*X_WJ)[j] = X_WJ_j;
   }
 }
@@ -94,11 +91,17 @@ void RigKinematics::update(const JointCoordinates& q, const JointCoordinates& pr
     if (joints && !(*joints)[j]) continue;
     const Link& link = links_[j];
     if (!moved_[static_cast<std::size_t>(link.parent)] && q[j] == previous[j]) continue;
-    const Eigen::Isometry3d X_WJ_j =
-        X_WB[link.parent] * link.X_PJ * joint_motion(rig_.joints[j], q[j]);
-    X_WB[link.child] = X_WJ_j * link.X_JC;
+    place(j, q[j], X_WB);
     moved_[static_cast<std::size_t>(link.child)] = true;
   }
+}
+
+Eigen::Isometry3d RigKinematics::place(std::size_t j, const std::vector<double>& q_j,
+                                       std::vector<Eigen::Isometry3d>& X_WB) const {
+  const Link& link = links_[j];
+  const Eigen::Isometry3d X_WJ = X_WB[link.parent] * link.X_PJ * joint_motion(rig_.joints[j], q_j);
+  X_WB[link.child] = X_WJ * link.X_JC;
+  return X_WJ;
 }
 
 std::vector<bool> RigKinematics::joints_to(const std::vector<int>& bodies) const {

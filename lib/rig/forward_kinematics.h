@@ -69,6 +69,11 @@ class RigKinematics {
     int parent = 0, child = 0;
     Eigen::Isometry3d X_PJ, X_JC;
   };
+  // Places joint j's child at its coordinates q_j from its parent's pose in X_WB; returns the
+  // joint's moving frame X_WJ'.
+  Eigen::Isometry3d place(std::size_t j, const std::vector<double>& q_j,
+                          std::vector<Eigen::Isometry3d>& X_WB) const;
+
   const Rig& rig_;
   std::vector<Link> links_;          // per joint, in rig.joints order
   std::vector<int> joint_of_;        // per body, the joint whose child it is (−1: the root)
