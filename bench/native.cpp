@@ -79,7 +79,8 @@ std::pair<double, double> replay_against_mujoco(const Rig& rig, PhysicsOptions p
   MjcfOptions mjcf;
   mjcf.physics = physics;
   mjcf.model_muscles = true;
-  mjcf.muscle_paths = false;  // the world's model, site for site
+  mjcf.muscle_paths = false;  // the world's model, site for site, and geom for geom
+  mjcf.bone_geoms = physics.collisions;
   MujocoModel model = load_mujoco_model(rig_to_mjcf(rig, mjcf));
   MujocoData data(mj_makeData(model.get()));
   std::vector<int> actuator;

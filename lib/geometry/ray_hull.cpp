@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -40,6 +41,35 @@ std::string millimetres(double metres) {
   return text;
 }
 
+// The t interval [enter, exit] of the line origin + t·direction inside the hull, or nullopt
+// when the line misses it by more than `tolerance` (line_hull_exit's arguments).
+std::optional<std::pair<double, double>> line_hull_span(const ConvexHull& hull,
+                                                        const Eigen::Vector3d& origin,
+                                                        const Eigen::Vector3d& direction,
+                                                        double tolerance) {
+  // Clip the line against each face's half-space: entering through faces it runs into
+  // (n·u < 0), leaving through faces it runs out of (n·u > 0).
+  double enter = -std::numeric_limits<double>::infinity();
+  double exit = std::numeric_limits<double>::infinity();
+  for (const FacePlane& plane : face_planes(hull)) {
+    double along = plane.normal.dot(direction);
+    double gap =
+        plane.offset - plane.normal.dot(origin);  // ≥ 0 while the origin is inside this plane
+    if (std::abs(along) < 1e-12) {
+      if (gap < -tolerance) return std::nullopt;  // parallel to the face, outside it
+      continue;
+    }
+    double t = gap / along;
+    if (along > 0) {
+      exit = std::min(exit, t);
+    } else {
+      enter = std::max(enter, t);
+    }
+  }
+  if (!std::isfinite(exit) || enter > exit + tolerance) return std::nullopt;
+  return std::pair{enter, exit};
+}
+
 }  // namespace
 
 double hull_size(const ConvexHull& hull) {
@@ -61,27 +91,16 @@ double distance_outside(const ConvexHull& hull, const Eigen::Vector3d& p) {
 
 std::optional<double> line_hull_exit(const ConvexHull& hull, const Eigen::Vector3d& origin,
                                      const Eigen::Vector3d& direction, double tolerance) {
-  // Clip the line against each face's half-space: entering through faces it runs into
-  // (n·u < 0), leaving through faces it runs out of (n·u > 0).
-  double enter = -std::numeric_limits<double>::infinity();
-  double exit = std::numeric_limits<double>::infinity();
-  for (const FacePlane& plane : face_planes(hull)) {
-    double along = plane.normal.dot(direction);
-    double gap =
-        plane.offset - plane.normal.dot(origin);  // ≥ 0 while the origin is inside this plane
-    if (std::abs(along) < 1e-12) {
-      if (gap < -tolerance) return std::nullopt;  // parallel to the face, outside it
-      continue;
-    }
-    double t = gap / along;
-    if (along > 0) {
-      exit = std::min(exit, t);
-    } else {
-      enter = std::max(enter, t);
-    }
-  }
-  if (!std::isfinite(exit) || enter > exit + tolerance) return std::nullopt;
-  return exit;
+  const auto span = line_hull_span(hull, origin, direction, tolerance);
+  if (!span) return std::nullopt;
+  return span->second;
+}
+
+std::optional<double> ray_hull_hit(const ConvexHull& hull, const Eigen::Vector3d& origin,
+                                   const Eigen::Vector3d& direction) {
+  const auto span = line_hull_span(hull, origin, direction, 0);
+  if (!span || span->second < 0) return std::nullopt;  // missed, or the hull is behind
+  return span->first >= 0 ? span->first : span->second;
 }
 
 // eq. 4.13–4.16

@@ -26,6 +26,12 @@ double distance_outside(const ConvexHull& hull, const Eigen::Vector3d& p);
 std::optional<double> line_hull_exit(const ConvexHull& hull, const Eigen::Vector3d& origin,
                                      const Eigen::Vector3d& direction, double tolerance);
 
+// Where the ray origin + t·direction (t ≥ 0; origin and direction 3-vectors in the hull's
+// frame, direction of unit length) first meets the hull's surface: the t where it enters the
+// hull, or from inside the hull the t where it leaves; nullopt when it misses the hull.
+std::optional<double> ray_hull_hit(const ConvexHull& hull, const Eigen::Vector3d& origin,
+                                   const Eigen::Vector3d& direction);
+
 // A locator on its bone's hull, in the hull's frame.
 struct HullLocator {
   Eigen::Vector3d point;   // on the hull's surface

@@ -1,5 +1,6 @@
 #include "lib/physics/mjcf.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <functional>
@@ -360,11 +361,22 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
                            rig.bodies.front().kinematic;
   if (!physics.collisions && !contacts) xml += "    <flag contact=\"disable\"/>\n";
   xml += "  </option>\n";
+  if (options.constraint_rows && !physics.collisions && !contacts) {
+    // Without contacts a constraint row is a joint limit or a coupling, one each at most.
+    int rows = static_cast<int>(rig.couplings.size());
+    for (const Joint& joint : rig.joints) {
+      for (const JointAxis& axis : joint.axes) rows += axis.limited ? 1 : 0;
+    }
+    xml += "  <size njmax=" + quoted(std::to_string(std::max(rows, 1))) + "/>\n";
+  }
   const bool sinew_paths = options.muscle_paths && !options.model_muscles;
   const bool wrapped = sinew_paths && options.joint_wraps && !rig.muscles.empty();
   const auto wraps = wrapped ? wrap_geoms(rig) : decltype(wrap_geoms(rig)){};
   xml += "  <asset>\n";
-  for (const Body& body : rig.bodies) write_mesh(xml, rig, body, options.hull_files);
+  const bool bone_geoms = options.bone_geoms || physics.collisions;
+  if (bone_geoms) {
+    for (const Body& body : rig.bodies) write_mesh(xml, rig, body, options.hull_files);
+  }
   if (contacts) write_contact_meshes(xml, rig);
   xml += "  </asset>\n";
   xml += "  <worldbody>\n";
@@ -389,9 +401,11 @@ std::string rig_to_mjcf(const Rig& rig, const MjcfOptions& options) {
         // The bones' hulls touch only each other (collisions); the model's contacts are its own.
         // A hull that collides with nothing is not a collision geom for MuJoCo's compiler,
         // which then leaves out its convex hull (qhull: a fifth of a finger's tracked replay).
-        xml += inner + "<geom name=" + quoted(body.name) +
-               " type=\"mesh\" mesh=" + quoted(body.name) +
-               (physics.collisions ? "" : " contype=\"0\" conaffinity=\"0\"") + "/>\n";
+        if (bone_geoms) {
+          xml += inner + "<geom name=" + quoted(body.name) +
+                 " type=\"mesh\" mesh=" + quoted(body.name) +
+                 (physics.collisions ? "" : " contype=\"0\" conaffinity=\"0\"") + "/>\n";
+        }
         if (contacts) write_contact_geoms(xml, inner, rig, body.name);
         if (sinew_paths) write_locator_sites(xml, inner, rig, body);
         if (options.muscle_paths) write_end_effector_sites(xml, inner, rig, body);

@@ -4,16 +4,19 @@
 //
 // The contract (names are what the backend looks things up by):
 //   <compiler angle="radian">; <option gravity= timestep= integrator= solver="PGS"> and contacts
-//             off unless asked (the physics options'); lengths in metres, SI throughout.
+//             off unless asked (the physics options'); lengths in metres, SI throughout;
+//             with constraint_rows and no contacts, <size njmax=> the rows it can have.
 //   mesh      one asset per body, named as the body: the hull's vertices (in B) and
 //             triangles inline (vertex=, face=), or with hull_files its file
-//             "sinew.hull.K.msh" (K: the body's index in Rig::bodies; hull_mesh_files).
+//             "sinew.hull.K.msh" (K: the body's index in Rig::bodies; hull_mesh_files);
+//             none without bone_geoms.
 //   body      one per rig body, named as it, nested as the rig's tree; its frame is B
 //             (pos/quat relative to the parent's B, or to the world for the root).
 //   inertial  explicit on every body: pos (centre of mass in B), mass, fullinertia
 //             (Ixx Iyy Izz Ixy Ixz Iyz about the centre of mass, B's axes).
 //   geom      one mesh geom per body (type="mesh", mesh= the body's name), named as the body;
 //             it collides (contype, conaffinity 1) only with PhysicsOptions::collisions.
+//             None without bone_geoms (unless collisions).
 //   joint     one per JointAxis, named "JOINT.AXIS" (e.g. "MCPJnt.flexion"), in the order of
 //             the rig's axes: hinge (rotation) or slide (translation), pos = J's origin in
 //             the child's B, axis = the axis in B, limited/range (radians or metres),
@@ -92,6 +95,16 @@ struct MjcfOptions {
   // simulate --track as a whole process: 0.06 -> 0.04 s). For a model compiled from memory
   // with those files.
   bool hull_files = false;
+  // The bones' hulls as mesh geoms (and their mesh assets). Off, a body is its inertial alone:
+  // what the physics backend builds when the bones collide with nothing, since MuJoCo places
+  // every geom at every step (a fifth of a constant replay of MyoHand's index finger). With
+  // PhysicsOptions::collisions they are written whatever this says.
+  bool bone_geoms = true;
+  // Room for only the constraint rows the model can have (<size njmax>: its joint limits and
+  // couplings) when it has no contacts. MuJoCo otherwise sizes every mjData for 500 rows and
+  // clears them all (a third of a finger's tracker as a whole process); a model that a user
+  // may give contacts keeps them.
+  bool constraint_rows = false;
 };
 
 // A file the model names, for MuJoCo's virtual file system: its name and its bytes.

@@ -70,9 +70,6 @@ class MujocoWorld final : public PhysicsWorld {
   void step() override;
   Eigen::VectorXd generalized_forces(const std::vector<PointForce>& forces) const override;
   Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& qacc) const override;
-  std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W,
-                                 const Eigen::Vector3d& direction_W,
-                                 int exclude_body) const override;
   void set_excitations(const Eigen::VectorXd& u) override;
   Eigen::VectorXd muscle_activations() const override;
   void muscle_torques(Eigen::MatrixXd& per_activation, Eigen::VectorXd& passive) const override;
@@ -141,8 +138,12 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options)
   mjcf.mocap_kinematic_root = true;
   mjcf.muscle_paths = false;
   mjcf.model_muscles = options.model_muscles;
+  // The bones' hulls only where they collide: MuJoCo places every geom at every step.
+  mjcf.bone_geoms = options.collisions;
+  mjcf.constraint_rows = true;
   mjcf.hull_files = true;
-  model_ = load_mujoco_model(rig_to_mjcf(rig, mjcf), hull_mesh_files(rig));
+  model_ = load_mujoco_model(rig_to_mjcf(rig, mjcf),
+                             mjcf.bone_geoms ? hull_mesh_files(rig) : std::vector<MjcfFile>{});
   mjModel* m = model_.get();
   data_.reset(mj_makeData(m));
   if (!data_) throw Error("MuJoCo: cannot allocate the simulation data");
@@ -208,6 +209,11 @@ void MujocoWorld::check_engine_warnings() const {
     if (data_->warning[warning].number > 0) {
       throw Error(std::string("MuJoCo found a bad number (NaN or beyond 1e10) in the ") + what);
     }
+  }
+  // Never a constraint dropped for want of room (rig_to_mjcf's constraint_rows).
+  if (data_->warning[mjWARN_CNSTRFULL].number > 0) {
+    throw Error("MuJoCo had no room for the constraints (njmax " + std::to_string(model_->njmax) +
+                ")");
   }
 }
 
@@ -445,22 +451,6 @@ Eigen::VectorXd MujocoWorld::inverse_dynamics(const Eigen::VectorXd& qacc) const
   for (std::size_t i = 0; i < dof_.size(); ++i)
     tau[static_cast<Eigen::Index>(i)] = d->qfrc_inverse[dof_[i]];
   return tau;
-}
-
-std::optional<RayHit> MujocoWorld::cast_ray(const Eigen::Vector3d& origin_W,
-                                            const Eigen::Vector3d& direction_W,
-                                            int exclude_body) const {
-  ensure_forward();
-  const mjModel* m = model_.get();
-  int geom = -1;
-  const mjtNum distance = mj_ray(m, data_.get(), origin_W.data(), direction_W.data(), nullptr, 1,
-                                 exclude_body >= 0 ? body_id_[exclude_body] : -1, &geom);
-  if (geom < 0 || distance < 0) return std::nullopt;
-  const int id = m->geom_bodyid[geom];
-  const auto found = std::find(body_id_.begin(), body_id_.end(), id);
-  if (found == body_id_.end()) return std::nullopt;
-  return RayHit{static_cast<int>(found - body_id_.begin()), distance,
-                origin_W + distance * direction_W};
 }
 
 void MujocoWorld::set_excitations(const Eigen::VectorXd& u) {

@@ -1,6 +1,7 @@
 #include "lib/physics/physics_world.h"
 
 #include "lib/core/enum_names.h"
+#include "lib/geometry/ray_hull.h"
 
 namespace sinew {
 namespace {
@@ -43,6 +44,23 @@ std::vector<JointCoordinate> axis_coordinates(const std::vector<Joint>& joints) 
 std::string coordinate_name(const Rig& rig, const JointCoordinate& coordinate) {
   const Joint& joint = rig.joints[coordinate.joint];
   return joint.name + "." + joint.axes[coordinate.axis].name;
+}
+
+std::optional<RayHit> PhysicsWorld::cast_ray(const Eigen::Vector3d& origin_W,
+                                             const Eigen::Vector3d& direction_W,
+                                             int exclude_body) const {
+  std::vector<Eigen::Isometry3d> X_WB;
+  body_poses(X_WB);
+  std::optional<RayHit> nearest;
+  for (std::size_t b = 0; b < X_WB.size(); ++b) {
+    if (static_cast<int>(b) == exclude_body) continue;
+    const Eigen::Isometry3d X_BW = X_WB[b].inverse();
+    const std::optional<double> t =
+        ray_hull_hit(rig_.bodies[b].hull, X_BW * origin_W, X_BW.linear() * direction_W);
+    if (t && (!nearest || *t < nearest->distance))
+      nearest = RayHit{static_cast<int>(b), *t, origin_W + *t * direction_W};
+  }
+  return nearest;
 }
 
 }  // namespace sinew

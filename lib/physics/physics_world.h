@@ -165,11 +165,12 @@ class PhysicsWorld {
   // an Error.
   virtual Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& qacc) const = 0;
 
-  // The nearest body surface along the ray from `origin_W` in the unit direction
-  // `direction_W`, ignoring body `exclude_body` (−1: none); nullopt when nothing is hit.
-  virtual std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W,
-                                         const Eigen::Vector3d& direction_W,
-                                         int exclude_body = -1) const = 0;
+  // The nearest body surface (a body's hull, Body::hull, at its current pose) along the ray
+  // from `origin_W` in the unit direction `direction_W`, ignoring body `exclude_body` (−1:
+  // none); nullopt when nothing is hit. The rig's own geometry, not the engine's: a world whose
+  // bones collide with nothing need not give the engine their shapes.
+  std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_W,
+                                 const Eigen::Vector3d& direction_W, int exclude_body = -1) const;
 
   // The rig's MJCF muscles, in a world built with PhysicsOptions::model_muscles (else a muscle
   // has none of this: its excitation is ignored, its activation and forces are 0). Vectors are

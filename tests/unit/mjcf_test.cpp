@@ -146,3 +146,23 @@ TEST_CASE("with MuJoCo's own constraints the model keeps MuJoCo's default solver
   CHECK(mujoco.find("solimplimit=") == std::string::npos);
   CHECK_NOTHROW(sinew::inspect_mjcf(mujoco));
 }
+
+TEST_CASE("with constraint_rows a model without contacts has room for its limits and couplings") {
+  RigBuildOptions couple;
+  couple.couple_dip_pip = true;
+  const Rig rig = forefinger_rig(couple);
+  REQUIRE(rig.couplings.size() == 1);
+  int rows = 1;  // the coupling
+  for (const Joint& joint : rig.joints) {
+    for (const JointAxis& axis : joint.axes) rows += axis.limited ? 1 : 0;
+  }
+  REQUIRE(rows > 1);
+  MjcfOptions options;
+  options.constraint_rows = true;
+  CHECK(rig_to_mjcf(rig, options).find("<size njmax=\"" + std::to_string(rows) + "\"/>") !=
+        std::string::npos);
+  CHECK(inspect_mjcf(rig_to_mjcf(rig, options)).joints == 4);
+  options.physics.collisions = true;  // contacts: MuJoCo's own room
+  CHECK(rig_to_mjcf(rig, options).find("<size") == std::string::npos);
+  CHECK(rig_to_mjcf(rig).find("<size") == std::string::npos);  // an export: a user may add contacts
+}

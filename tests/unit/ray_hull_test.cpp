@@ -136,3 +136,16 @@ TEST_CASE("a tendon point becomes a locator whose tendon point it is again") {
     CHECK_THAT(locator.normal.norm(), WithinAbs(1, 1e-15));
   }
 }
+
+TEST_CASE("a ray meets a box where it enters, or from inside where it leaves") {
+  const ConvexHull hull = box();
+  const Eigen::Vector3d up(0, 0, 1);
+  const std::optional<double> outside = ray_hull_hit(hull, {1, 0.5, -1}, up);
+  REQUIRE(outside);
+  CHECK_THAT(*outside, WithinAbs(1, 1e-15));
+  const std::optional<double> inside = ray_hull_hit(hull, {1, 0.5, 0.25}, up);
+  REQUIRE(inside);
+  CHECK_THAT(*inside, WithinAbs(0.75, 1e-15));
+  CHECK_FALSE(ray_hull_hit(hull, {1, 0.5, 2}, up));   // the box is behind the ray
+  CHECK_FALSE(ray_hull_hit(hull, {3, 0.5, -1}, up));  // beside it
+}
