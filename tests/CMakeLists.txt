@@ -57,6 +57,12 @@ add_test(NAME integration/grasp-replay
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/grasp_replay.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(integration/grasp-replay PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${long_test_limit})
 
+# The grasp's excitations on MyoHand's own muscles in MyoSuite's own environment (skipped where
+# SINEW_PYTHON, default python3, has no MyoSuite; its data fetched or skipped as above).
+add_test(NAME integration/grasp-myosuite
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integration/grasp_myosuite.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration/grasp-myosuite PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${long_test_limit})
+
 # The same capture by two routes (joint angles, and a BVH export fitted onto the rig) gives the
 # same chains, training and replay: on the sample forefinger, and on MyoHand's index finger
 # (its data fetched or skipped as above).

@@ -13,6 +13,7 @@
 #   make -C samples/myohand check-report              that page in headless Chromium (make check-report)
 #   make -C samples/myohand -j2 grasp                 every clip's grasp: the object in the replay
 #   make -C samples/myohand grasp-summary             the grasps' reports as one table
+#   make -C samples/myohand -j2 grasp-myosuite PYTHON=...   the grasps' excitations in MyoSuite
 #
 # Everything made from the clips goes to OUT, outside the source tree (the clips derive from
 # the GRAB capture, research use only: never commit them or anything made from them).
@@ -79,7 +80,7 @@ MUSCLE_MODEL ?= via-point
 THREADS ?= 1
 BASE := --base rig-rest --muscle-model $(MUSCLE_MODEL)
 
-.PHONY: all hand rigs networks track training-inputs summary report check-report grasp grasp-summary clean
+.PHONY: all hand rigs networks track training-inputs summary report check-report grasp grasp-summary grasp-myosuite clean
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
 
@@ -198,6 +199,11 @@ $(foreach c,$(CLIPS),$(OUT)/grasp/$(c).zero.report): $(OUT)/grasp/%.zero.report:
 	$(BIN)/simulate $(OUT)/grasp/rigs/$(call grasp_object,$*).rig --activate FDS2=0 --motion $< $(BASE) \
 	  --object-motion $(DATA)/object/$*.sto -o $(OUT)/grasp/$*.zero.vec --report $@
 
+# awk's median of a list of numbers (a string, each number after a space).
+awk_median = function median(list,  a, m, i, j, x) { m = split(list, a, " "); for (i = 2; i <= m; i++) { x = a[i]; \
+  for (j = i - 1; j >= 1 && a[j] + 0 > x + 0; j--) a[j + 1] = a[j]; a[j + 1] = x }; \
+  return m % 2 ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2 }
+
 # One line per clip and replay: the object's error (RMS mm, share of frames within 2 cm, first
 # frame 25 cm off, held), the fingertips' (mm) and the effort; then per replay the clips held,
 # those never dropped, and the medians.
@@ -213,9 +219,30 @@ grasp-summary: grasp
 	    o[$$2] = o[$$2] " " $$3; t[$$2] = t[$$2] " " $$7 } \
 	    END { for (k in n) printf "%s: held %d of %d, never dropped %d, lifted %d of the %d the capture lifts, median object %s mm, median fingertip %s mm\n", \
 	      k, held[k], n[k], kept[k], lifted[k], lifts[k], median(o[k]), median(t[k]) } \
-	    function median(list,  a, m, i, j, x) { m = split(list, a, " "); for (i = 2; i <= m; i++) { x = a[i]; \
-	      for (j = i - 1; j >= 1 && a[j] + 0 > x + 0; j--) a[j + 1] = a[j]; a[j + 1] = x }; \
-	      return m % 2 ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2 }' $(OUT)/grasp/summary.tsv
+	    $(awk_median)' $(OUT)/grasp/summary.tsv
+
+# The cross-check in MyoSuite's own MyoDM environment (tests/integration/grasp_in_myosuite.py),
+# per clip that has one: the tracker on MyoHand's own muscles (--muscle-model native, the
+# grasp's options as above; CLIP.native.sto its excitations) fed open-loop into it, the arm on
+# the environment's reference; per clip a line for those excitations and one for zero beside
+# them, then per replay the clips held and run to the end and the median object error.
+# PYTHON: one with MyoSuite 2.12.2 (`pip install myosuite==2.12.2`, e.g. in a virtualenv).
+PYTHON ?= python3
+CROSS_CHECK := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/../../tests/integration/grasp_in_myosuite.py)
+myosuite_clips = $(shell $(PYTHON) $(CROSS_CHECK) --clips $(CLIPS))
+$(foreach c,$(CLIPS),$(OUT)/grasp/$(c).native.sto): $(OUT)/grasp/%.native.sto: $(OUT)/grasp/%.vec $(BIN)/simulate
+	$(BIN)/simulate $(OUT)/grasp/rigs/$(call grasp_object,$*).rig --track --motion $< --base rig-rest --muscle-model native \
+	  --object-motion $(DATA)/object/$*.sto $(GRASP_OPTIONS) -o $(OUT)/grasp/$*.native.vec --activations-out $@ \
+	  --report $(OUT)/grasp/$*.native.report
+$(OUT)/grasp/%.myosuite: $(OUT)/grasp/%.native.sto $(CROSS_CHECK)
+	$(PYTHON) $(CROSS_CHECK) $* $< > $@.part && mv $@.part $@
+grasp-myosuite: $$(foreach c,$$(myosuite_clips),$(OUT)/grasp/$$(c).myosuite)
+	@cat $^
+	@cat $^ | awk '$$1 == "sinew:" || $$1 == "zero:" { k = $$1; n[k]++; held[k] += $$NF; \
+	    split($$2, s, "/"); whole[k] += (s[1] == s[2]); o[k] = o[k] " " $$5 } \
+	    END { for (k in n) printf "%s held %d of %d, ran to the end %d, median object %s mm RMS\n", \
+	      k, held[k], n[k], whole[k], median(o[k]) } \
+	    $(awk_median)'
 
 summary: all
 	@$(foreach f,$(FINGERS),\

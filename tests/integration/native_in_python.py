@@ -18,14 +18,7 @@ import argparse
 import math
 import sys
 
-
-def read_table(path):
-    with open(path, encoding="utf-8") as f:
-        lines = f.read().splitlines()
-    end = lines.index("endheader")
-    columns = lines[end + 1].split("\t")[1:]
-    rows = [[float(v) for v in line.split("\t")] for line in lines[end + 2:] if line.strip()]
-    return columns, [r[0] for r in rows], [r[1:] for r in rows]
+from sto_table import read_table
 
 
 def main():
