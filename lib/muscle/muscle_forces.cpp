@@ -33,6 +33,9 @@ void via_point_strand_forces(const TendonPath& path, const std::vector<Eigen::Is
   for (const TendonCrossing& crossing : path.crossings) {
     const TendonPoint& from = path.points[crossing.k - 1];
     const TendonPoint& to = path.points[crossing.k];
+    // Between two kinematic bodies (the base's carpals) a pull moves nothing: a third of the
+    // whole hand's crossings.
+    if (from.kinematic && to.kinematic) continue;
     Eigen::Vector3d p_from_W = X_WB[from.body] * from.p_BT_B;
     Eigen::Vector3d p_to_W = X_WB[to.body] * to.p_BT_B;
     if (crossing.wrap && model == MuscleModel::ViaPoint) {
