@@ -7,7 +7,8 @@
 namespace sinew {
 
 Eigen::VectorXd bounded_least_squares(const Residual& residual, Eigen::VectorXd x,
-                                      const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+                                      const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                                      const PartialResidual& partial) {
   const Eigen::Index n = x.size();
   auto clamp = [&](Eigen::VectorXd& v) { v = v.cwiseMax(lower).cwiseMin(upper); };
   Eigen::VectorXd r = residual(x);
@@ -15,11 +16,21 @@ Eigen::VectorXd bounded_least_squares(const Residual& residual, Eigen::VectorXd 
   const double h = 1e-7;  // the finite-difference step of the Jacobian
   for (int iteration = 0; iteration < 100 && r.lpNorm<Eigen::Infinity>() > 1e-12; ++iteration) {
     Eigen::MatrixXd J(r.size(), n);
+    Eigen::VectorXd plus = x, minus = x, r_plus = r, r_minus = r;
     for (Eigen::Index i = 0; i < n; ++i) {
-      Eigen::VectorXd plus = x, minus = x;
       plus[i] += h;
       minus[i] -= h;
-      J.col(i) = (residual(plus) - residual(minus)) / (2 * h);
+      if (partial) {
+        partial(plus, i, r_plus);
+        partial(minus, i, r_minus);
+        J.col(i) = (r_plus - r_minus) / (2 * h);
+        r_plus = r;
+        r_minus = r;
+      } else {
+        J.col(i) = (residual(plus) - residual(minus)) / (2 * h);
+      }
+      plus[i] = x[i];
+      minus[i] = x[i];
     }
     Eigen::MatrixXd JtJ = J.transpose() * J;
     Eigen::VectorXd gradient = J.transpose() * r;

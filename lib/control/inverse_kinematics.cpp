@@ -89,7 +89,9 @@ struct CaptureFit {
   };
   std::vector<CountedVector> ends;
   std::vector<bool> placing;
+  std::vector<std::vector<std::size_t>> moved_by;  // per entry of v, the counted vectors it moves
   mutable IkFrame scratch;
+  mutable Eigen::VectorXd all;  // place's: the whole fit at the point being placed
   mutable std::vector<Eigen::Isometry3d> X_WB;
   mutable JointCoordinates placed_q;      // the coordinates X_WB was last placed at
   mutable Eigen::Isometry3d placed_root;  // and its root
@@ -120,28 +122,46 @@ struct CaptureFit {
     return all;
   }
 
-  // The counted vectors' directions at v against the targets: the vectors of the rig's chains
-  // (rig_vector_chain's, the same arithmetic) of only the bodies they lie on.
-  Eigen::VectorXd residual(const Eigen::VectorXd& v) const {
-    fill(with(v), scratch);
+  // The bodies of the counted vectors placed at v.
+  void place(const Eigen::VectorXd& v) const {
+    all = x;  // x with v in its free entries, into the scratch (no allocation per residual)
+    for (std::size_t i = 0; i < free.size(); ++i) all[free[i]] = v[static_cast<Eigen::Index>(i)];
+    fill(all, scratch);
     const Eigen::Isometry3d X_W_root_now = X_W_root ? *X_W_root : root_pose(rig, scratch.q_base);
     kinematics.update(scratch.q, placed_q, X_W_root_now,
                       !X_W_root_now.matrix().cwiseEqual(placed_root.matrix()).all(), X_WB,
                       &placing);
-    placed_q = scratch.q;
+    // placed_q becomes scratch.q; the scratch keeps the old coordinates, every fitted one of
+    // which the next fill overwrites (the others are at rest in both).
+    std::swap(placed_q, scratch.q);
     placed_root = X_W_root_now;
-    Eigen::VectorXd r(3 * static_cast<Eigen::Index>(ends.size()));
-    for (std::size_t e = 0; e < ends.size(); ++e) {
-      const CountedVector& end = ends[e];
-      const Eigen::Vector3d coords =
-          X_WB[end.to->body] * end.to->p_BP_B - X_WB[end.from->body] * end.from->p_BP_B;
-      if (coords.squaredNorm() == 0) {
-        throw Error("the rig's chain: vector " + std::to_string(end.index) + " (" + end.from->name +
-                    " to " + end.to->name + ") has zero length");
-      }
-      r.segment<3>(3 * static_cast<Eigen::Index>(e)) = coords.normalized() - target[end.target];
+  }
+
+  // Counted vector e's direction against its target, into r: the vector of the rig's chain
+  // (rig_vector_chain's, the same arithmetic) from the bodies as placed.
+  void end_residual(std::size_t e, Eigen::VectorXd& r) const {
+    const CountedVector& end = ends[e];
+    const Eigen::Vector3d coords =
+        X_WB[end.to->body] * end.to->p_BP_B - X_WB[end.from->body] * end.from->p_BP_B;
+    if (coords.squaredNorm() == 0) {
+      throw Error("the rig's chain: vector " + std::to_string(end.index) + " (" + end.from->name +
+                  " to " + end.to->name + ") has zero length");
     }
+    r.segment<3>(3 * static_cast<Eigen::Index>(e)) = coords.normalized() - target[end.target];
+  }
+
+  // The counted vectors' directions at v against the targets.
+  Eigen::VectorXd residual(const Eigen::VectorXd& v) const {
+    place(v);
+    Eigen::VectorXd r(3 * static_cast<Eigen::Index>(ends.size()));
+    for (std::size_t e = 0; e < ends.size(); ++e) end_residual(e, r);
     return r;
+  }
+
+  // bounded_least_squares's partial residual: the vectors that entry i of v moves.
+  void moved_residual(const Eigen::VectorXd& v, Eigen::Index i, Eigen::VectorXd& r) const {
+    place(v);
+    for (const std::size_t e : moved_by[static_cast<std::size_t>(i)]) end_residual(e, r);
   }
 
   // Fits the entries `entries` of x to the target vectors `vectors`, within the bounds.
@@ -161,6 +181,17 @@ struct CaptureFit {
       }
     }
     placing = kinematics.joints_to(bodies);
+    // A base coordinate moves the root and with it every vector; a joint's, the vectors with an
+    // end on a body below it.
+    moved_by.assign(free.size(), {});
+    for (std::size_t e = 0; e < ends.size(); ++e) {
+      const std::vector<bool> below = kinematics.joints_to({ends[e].from->body, ends[e].to->body});
+      for (std::size_t i = 0; i < free.size(); ++i) {
+        const auto entry = static_cast<std::size_t>(free[i]);
+        if (entry >= joints.size() || below[static_cast<std::size_t>(joints[entry].joint)])
+          moved_by[i].push_back(e);
+      }
+    }
     scratch = frame_at(x);
     placed_q = scratch.q;
     placed_root = X_W_root ? *X_W_root : root_pose(rig, scratch.q_base);
@@ -171,7 +202,10 @@ struct CaptureFit {
       lo[static_cast<Eigen::Index>(i)] = lower[free[i]];
       hi[static_cast<Eigen::Index>(i)] = upper[free[i]];
     }
-    v = bounded_least_squares([this](const Eigen::VectorXd& y) { return residual(y); }, v, lo, hi);
+    v = bounded_least_squares([this](const Eigen::VectorXd& y) { return residual(y); }, v, lo, hi,
+                              [this](const Eigen::VectorXd& y, Eigen::Index i, Eigen::VectorXd& r) {
+                                moved_residual(y, i, r);
+                              });
     x = with(v);
   }
 };
