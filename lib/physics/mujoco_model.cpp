@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <regex>
 
 #include "lib/core/error.h"
 #include "lib/core/input_file.h"
@@ -56,6 +57,13 @@ std::string one_line(const std::string& message) {
   return out;
 }
 
+// `message` without MuJoCo's ", line = L, column = C" (a position in the MJCF sinew generated,
+// which the user never sees).
+std::string without_position(const std::string& message) {
+  static const std::regex position(", line = -?[0-9]+, column = -?[0-9]+");
+  return std::regex_replace(message, position, "");
+}
+
 }  // namespace
 
 namespace {
@@ -71,14 +79,15 @@ void add_virtual_file(mjVFS* vfs, const std::string& name, const std::string& by
 // includes and meshes are found beside `name` on the disk as MuJoCo would find them, and
 // `files` beside it.
 MujocoModel load_from_memory(const std::string& name, const std::string& xml,
-                             const std::vector<MjcfFile>& files = {}) {
+                             const std::vector<MjcfFile>& files = {}, bool generated = false) {
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);  // about 2 MB: not on the stack
   mj_defaultVFS(vfs.get());
   add_virtual_file(vfs.get(), name, xml);
   for (const MjcfFile& file : files) add_virtual_file(vfs.get(), file.name, file.bytes);
   char error[1000] = "";
   MujocoModel model(mj_loadXML(name.c_str(), vfs.get(), error, sizeof error));
-  if (!model) throw Error("MuJoCo: " + one_line(error));
+  if (!model)
+    throw Error("MuJoCo: " + (generated ? without_position(one_line(error)) : one_line(error)));
   return model;
 }
 
@@ -86,7 +95,7 @@ MujocoModel load_from_memory(const std::string& name, const std::string& xml,
 
 MujocoModel load_mujoco_model(const std::string& xml, const std::vector<MjcfFile>& files) {
   install_mujoco_handlers();
-  return load_from_memory("model.xml", xml, files);
+  return load_from_memory("model.xml", xml, files, true);
 }
 
 MujocoModel load_mujoco_model_file(const std::string& path, bool length_ranges) {

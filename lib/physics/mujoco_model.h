@@ -22,7 +22,8 @@ using MujocoModel = std::unique_ptr<mjModel, MujocoModelDeleter>;
 using MujocoData = std::unique_ptr<mjData, MujocoDataDeleter>;
 
 // Compiles `xml` (MJCF) through a virtual file, never the disk. MuJoCo's refusal is a
-// sinew::Error carrying its message. Also routes MuJoCo's own errors and warnings away from
+// sinew::Error carrying its message, less the line and column in `xml` it names (a generated
+// model's, which no user sees). Also routes MuJoCo's own errors and warnings away from
 // its defaults (a log file in the working folder, a prompt on the terminal): its errors
 // become sinew::Errors, its warnings are left to the counters in mjData::warning.
 // `files` lie beside it there (the meshes it names by file=).
