@@ -229,14 +229,20 @@ grasp-summary: grasp
 # PYTHON: one with MyoSuite 2.12.2 (`pip install myosuite==2.12.2`, e.g. in a virtualenv).
 PYTHON ?= python3
 CROSS_CHECK := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/../../tests/integration/grasp_in_myosuite.py)
-myosuite_clips = $(shell $(PYTHON) $(CROSS_CHECK) --clips $(CLIPS))
+# Asked of MyoSuite only when the goal is this one (a Python start, seconds with MyoSuite).
+ifneq ($(filter grasp-myosuite,$(MAKECMDGOALS)),)
+myosuite_clips := $(shell $(PYTHON) $(CROSS_CHECK) --clips $(CLIPS))
+ifeq ($(myosuite_clips),)
+$(error myohand: grasp-myosuite: no clip of CLIPS has a MyoSuite environment, or $(PYTHON) has no MyoSuite (pip install myosuite==2.12.2, then PYTHON=))
+endif
+endif
 $(foreach c,$(CLIPS),$(OUT)/grasp/$(c).native.sto): $(OUT)/grasp/%.native.sto: $(OUT)/grasp/%.vec $(BIN)/simulate
 	$(BIN)/simulate $(OUT)/grasp/rigs/$(call grasp_object,$*).rig --track --motion $< --base rig-rest --muscle-model native \
 	  --object-motion $(DATA)/object/$*.sto $(GRASP_OPTIONS) -o $(OUT)/grasp/$*.native.vec --activations-out $@ \
 	  --report $(OUT)/grasp/$*.native.report
 $(OUT)/grasp/%.myosuite: $(OUT)/grasp/%.native.sto $(CROSS_CHECK)
 	$(PYTHON) $(CROSS_CHECK) $* $< > $@.part && mv $@.part $@
-grasp-myosuite: $$(foreach c,$$(myosuite_clips),$(OUT)/grasp/$$(c).myosuite)
+grasp-myosuite: $(foreach c,$(myosuite_clips),$(OUT)/grasp/$(c).myosuite)
 	@cat $^
 	@cat $^ | awk '$$1 == "sinew:" || $$1 == "zero:" { k = $$1; n[k]++; held[k] += $$NF; \
 	    split($$2, s, "/"); whole[k] += (s[1] == s[2]); o[k] = o[k] " " $$5 } \
