@@ -92,7 +92,11 @@ def main():
     with contextlib.redirect_stdout(sys.stderr):
         env = gym.make(env_name, normalize_act=False)  # the actions are the actuators' ctrl
     m = env.unwrapped.mj_model
-    muscles, times, rows = read_table(table)
+    try:
+        muscles, times, rows = read_table(table)
+    except (OSError, ValueError) as error:  # no such file, no endheader, a word for a number
+        print(f"grasp_in_myosuite: {table}: not a readable .sto table ({error})", file=sys.stderr)
+        return 2
     actuators = []
     for name in muscles:
         name = name[: -len(".activation")] if name.endswith(".activation") else name

@@ -5,7 +5,8 @@
 # clip (tests/integration/grasp_in_myosuite.py). Skipped where $SINEW_PYTHON (default python3)
 # has no MyoSuite: `pip install myosuite==2.12.2` in a virtualenv and point SINEW_PYTHON at its
 # python. Checked: every muscle of sinew's table is an actuator of MyoSuite's model, its frames
-# are the environment's, both episodes run; a table naming a muscle MyoSuite lacks is refused.
+# are the environment's, both episodes run; a table naming a muscle MyoSuite lacks, or no table,
+# is refused.
 # The figures (steps survived, the object's error) are printed for the notes.
 #   tests/integration/grasp_myosuite.sh BIN ROOT
 set -eu
@@ -46,5 +47,10 @@ if "$python" "$check" $clip "$work/bad.sto" > /dev/null 2> "$work/err"; then
     fail "a table with an unknown muscle was accepted"
 fi
 grep -q "muscle NOSUCH is not an actuator" "$work/err" || fail "unclear refusal: $(cat "$work/err")"
+# A table that is not one: refused, naming it.
+if "$python" "$check" $clip "$work/none.sto" > /dev/null 2> "$work/err"; then
+    fail "a missing table was accepted"
+fi
+grep -q "none.sto: not a readable .sto table" "$work/err" || fail "unclear refusal: $(cat "$work/err")"
 echo "grasp-myosuite: $clip, sinew's own replay: $(awk -F'\t' '$1 == "object_position" { printf "object %s mm RMS", $2 }' "$work/report");" \
     "in MyoSuite:" $(cat "$work/out")
