@@ -26,7 +26,6 @@
 #include "lib/control/inverse_kinematics.h"
 #include "lib/motion/rig_motion.h"
 #include "lib/muscle/muscle_actuation.h"
-#include "lib/physics/mjcf.h"
 #include "lib/physics/mujoco_import.h"
 #include "lib/physics/mujoco_model.h"
 #include "lib/rig/mjcf_rig.h"
@@ -76,12 +75,7 @@ Rigs myohand_rigs(const std::string& model) {
 // as simulate's does.
 std::pair<double, double> replay_against_mujoco(const Rig& rig, PhysicsOptions physics) {
   physics = physics_for_model(physics, MuscleModel::Native);
-  MjcfOptions mjcf;
-  mjcf.physics = physics;
-  mjcf.model_muscles = true;
-  mjcf.muscle_paths = false;  // the world's model, site for site, and geom for geom
-  mjcf.bone_geoms = physics.collisions;
-  MujocoModel model = load_mujoco_model(rig_to_mjcf(rig, mjcf));
+  MujocoModel model = load_world_model(rig, physics);  // the world's, site for site
   MujocoData data(mj_makeData(model.get()));
   std::vector<int> actuator;
   for (const Muscle& muscle : rig.muscles)

@@ -91,7 +91,7 @@ struct CaptureFit {
   std::vector<bool> placing;
   std::vector<std::vector<std::size_t>> moved_by;  // per entry of v, the counted vectors it moves
   mutable IkFrame scratch;
-  mutable Eigen::VectorXd all;  // place's: the whole fit at the point being placed
+  mutable Eigen::VectorXd whole;  // the whole fit at the point being placed (with's output)
   mutable std::vector<Eigen::Isometry3d> X_WB;
   mutable JointCoordinates placed_q;      // the coordinates X_WB was last placed at
   mutable Eigen::Isometry3d placed_root;  // and its root
@@ -116,17 +116,16 @@ struct CaptureFit {
     return out;
   }
 
-  Eigen::VectorXd with(const Eigen::VectorXd& v) const {
-    Eigen::VectorXd all = x;
+  // x with v in its free entries, into `all` (sized as x: no allocation when it already is).
+  void with(const Eigen::VectorXd& v, Eigen::VectorXd& all) const {
+    all = x;
     for (std::size_t i = 0; i < free.size(); ++i) all[free[i]] = v[static_cast<Eigen::Index>(i)];
-    return all;
   }
 
   // The bodies of the counted vectors placed at v.
   void place(const Eigen::VectorXd& v) const {
-    all = x;  // x with v in its free entries, into the scratch (no allocation per residual)
-    for (std::size_t i = 0; i < free.size(); ++i) all[free[i]] = v[static_cast<Eigen::Index>(i)];
-    fill(all, scratch);
+    with(v, whole);
+    fill(whole, scratch);
     const Eigen::Isometry3d X_W_root_now = X_W_root ? *X_W_root : root_pose(rig, scratch.q_base);
     kinematics.update(scratch.q, placed_q, X_W_root_now,
                       !X_W_root_now.matrix().cwiseEqual(placed_root.matrix()).all(), X_WB,
@@ -206,7 +205,8 @@ struct CaptureFit {
                               [this](const Eigen::VectorXd& y, Eigen::Index i, Eigen::VectorXd& r) {
                                 moved_residual(y, i, r);
                               });
-    x = with(v);
+    with(v, whole);
+    x = whole;
   }
 };
 

@@ -98,6 +98,20 @@ MujocoModel load_mujoco_model(const std::string& xml, const std::vector<MjcfFile
   return load_from_memory("model.xml", xml, files, true);
 }
 
+MujocoModel load_world_model(const Rig& rig, const PhysicsOptions& physics) {
+  MjcfOptions mjcf;
+  mjcf.physics = physics;
+  mjcf.mocap_kinematic_root = true;
+  mjcf.muscle_paths = false;
+  mjcf.model_muscles = physics.model_muscles;
+  // The bones' hulls only where they collide: MuJoCo places every geom at every step.
+  mjcf.bone_geoms = physics.collisions;
+  mjcf.constraint_rows = true;
+  mjcf.hull_files = true;
+  return load_mujoco_model(rig_to_mjcf(rig, mjcf),
+                           mjcf.bone_geoms ? hull_mesh_files(rig) : std::vector<MjcfFile>{});
+}
+
 MujocoModel load_mujoco_model_file(const std::string& path, bool length_ranges) {
   install_mujoco_handlers();
   check_input_file(path);

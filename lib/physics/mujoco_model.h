@@ -29,6 +29,12 @@ using MujocoData = std::unique_ptr<mjData, MujocoDataDeleter>;
 // `files` lie beside it there (the meshes it names by file=).
 MujocoModel load_mujoco_model(const std::string& xml, const std::vector<MjcfFile>& files = {});
 
+// The model the MuJoCo backend builds its world from (rig_to_mjcf): `physics`'s options, a
+// mocap base, the MJCF muscles where `physics` has model_muscles and no sinew paths, the bones'
+// hulls (as mesh files) only where they collide, and room for only the constraint rows the
+// model can have. Benchmarks that step MuJoCo alone compile the same.
+MujocoModel load_world_model(const Rig& rig, const PhysicsOptions& physics);
+
 // Compiles the MJCF file at `path`, its includes and mesh files resolving relative to it (the
 // MJCF import), with MuJoCo's muscle length-range computation off (it simulates the model, and
 // can spin for minutes on a wild mesh; sinew uses none of MuJoCo's muscle dynamics). A file that

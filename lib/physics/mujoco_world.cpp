@@ -133,17 +133,7 @@ MujocoWorld::MujocoWorld(const Rig& rig, const PhysicsOptions& options)
   check_kinematic_bodies(rig);
   // The model carries the physics options (time step, gravity, integrator, contacts, the
   // joints' armature and near-hard limits, the PGS solver): rig-import --mjcf exports the same.
-  MjcfOptions mjcf;
-  mjcf.physics = options;
-  mjcf.mocap_kinematic_root = true;
-  mjcf.muscle_paths = false;
-  mjcf.model_muscles = options.model_muscles;
-  // The bones' hulls only where they collide: MuJoCo places every geom at every step.
-  mjcf.bone_geoms = options.collisions;
-  mjcf.constraint_rows = true;
-  mjcf.hull_files = true;
-  model_ = load_mujoco_model(rig_to_mjcf(rig, mjcf),
-                             mjcf.bone_geoms ? hull_mesh_files(rig) : std::vector<MjcfFile>{});
+  model_ = load_world_model(rig, options);
   mjModel* m = model_.get();
   data_.reset(mj_makeData(m));
   if (!data_) throw Error("MuJoCo: cannot allocate the simulation data");
