@@ -27,7 +27,7 @@ std::uint64_t size_limit = kDefaultInputSizeLimit;
 // before).
 std::string read_bounded(std::istream& in, const std::string& name) {
   std::string contents;
-  std::vector<char> chunk(1 << 20);
+  std::vector<char> chunk(1 << 16);
   while (in) {
     in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
     contents.append(chunk.data(), static_cast<std::size_t>(in.gcount()));

@@ -29,26 +29,63 @@ void append_local_directions(const VectorChain& chain, PoseSpace space, Eigen::V
 }
 
 struct ChainMatch {
+  ChainMatch(const Rig& rig, const RigKinematics& kinematics)
+      : rig(rig), kinematics(kinematics), placed_q(rest_coordinates(rig)), joint_q(placed_q) {}
+
   const Rig& rig;
   const RigKinematics& kinematics;  // the rig's, resolved once for every residual
   std::vector<JointCoordinate> coordinates;
   std::vector<RigChain> chains;
-  std::vector<PoseSpace> spaces;                // per chain
-  Eigen::VectorXd target;                       // the frame's local directions, chain after chain
-  mutable JointCoordinates joint_q;             // scratch: the coordinates, rest elsewhere
-  mutable std::vector<Eigen::Isometry3d> X_WB;  // scratch: the bodies at them
+  std::vector<PoseSpace> spaces;      // per chain
+  Eigen::VectorXd target;             // the frame's local directions, chain after chain
+  std::vector<bool> placing;          // the joints that place the chains' bodies (start())
+  mutable JointCoordinates placed_q;  // the coordinates X_WB is placed at, rest elsewhere
+  mutable JointCoordinates joint_q;   // scratch: the coordinates being placed
+  mutable std::vector<Eigen::Isometry3d> X_WB;  // the chains' bodies at placed_q
+  mutable std::vector<Eigen::Vector3d> points_W;
 
-  // The rig's local directions at coordinates q, less the target's.
+  // Places the chains' bodies at rest, the first residual's point of departure.
+  void start() {
+    std::vector<int> bodies;
+    for (const RigChain& chain : chains) {
+      for (const RigChainPoint& point : chain.points) bodies.push_back(point.body);
+      bodies.push_back(chain.root_body);
+    }
+    placing = kinematics.joints_to(bodies);
+    kinematics.pose(placed_q, rig.bodies.front().X_WB, X_WB, nullptr, &placing);
+  }
+
+  // The rig's local directions at coordinates q, less the target's: rig_vector_chain's
+  // vectors and chain_basis's frame (the same arithmetic), with only the bodies whose
+  // coordinates changed since the last residual placed again.
   Eigen::VectorXd residual(const Eigen::VectorXd& q) const {
     for (std::size_t i = 0; i < coordinates.size(); ++i) {
       joint_q[coordinates[i].joint][coordinates[i].axis] = q[static_cast<Eigen::Index>(i)];
     }
-    kinematics.pose(joint_q, rig.bodies.front().X_WB, X_WB);
+    kinematics.update(joint_q, placed_q, rig.bodies.front().X_WB, false, X_WB, &placing);
+    // placed_q becomes joint_q's coordinates; every fitted one of which the next residual
+    // overwrites (the others are at rest in both).
+    std::swap(placed_q, joint_q);
     Eigen::VectorXd directions(target.size());
     Eigen::Index at = 0;
     for (std::size_t c = 0; c < chains.size(); ++c) {
-      append_local_directions(rig_vector_chain(chains[c], X_WB, static_cast<int>(c)), spaces[c],
-                              directions, at);
+      points_W.clear();
+      for (const RigChainPoint& point : chains[c].points)
+        points_W.push_back(X_WB[point.body] * point.p_BP_B);
+      for (std::size_t k = 0; k + 1 < points_W.size(); ++k) {
+        if ((points_W[k + 1] - points_W[k]).squaredNorm() == 0) {
+          throw Error("the rig's chain: vector " + std::to_string(k) + " (" +
+                      chains[c].points[k].name + " to " + chains[c].points[k + 1].name +
+                      ") has zero length");
+        }
+      }
+      const Eigen::Matrix3d M_b = spaces[c] == PoseSpace::LocalRootFrame
+                                      ? Eigen::Matrix3d(X_WB[chains[c].root_body].linear())
+                                      : root_vector_basis(points_W[1] - points_W[0]);
+      for (std::size_t k = 1; k + 1 < points_W.size(); ++k) {
+        directions.segment<3>(at) = to_local(M_b, points_W[k + 1] - points_W[k]).normalized();
+        at += 3;
+      }
     }
     return directions - target;
   }
@@ -146,7 +183,7 @@ Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
   // rounding: up to 0.02 rad on MyoDM's clips); chains that share one are fitted together.
   Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(coordinates.size()));
   for (const ChainGroup& group : coordinate_sharing_groups(posed)) {
-    ChainMatch part{rig, kinematics, {}, {}, {}, {}, rest_coordinates(rig), {}};
+    ChainMatch part(rig, kinematics);
     std::vector<Eigen::Index> fitted_at;  // per coordinate of the part, its place in q
     for (std::size_t i = 0; i < coordinates.size(); ++i) {
       if (!group.moving[i]) continue;
@@ -163,6 +200,7 @@ Eigen::VectorXd matching_coordinates(const Rig& rig, const MotionFrame& frame) {
     Eigen::Index at = 0;
     for (std::size_t c : group.members)
       append_local_directions(*posed[c].captured, posed[c].space, part.target, at);
+    part.start();
     const Eigen::VectorXd fitted = fit_coordinates(part);
     for (std::size_t i = 0; i < fitted_at.size(); ++i)
       q[fitted_at[i]] = fitted[static_cast<Eigen::Index>(i)];
