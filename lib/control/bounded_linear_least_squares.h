@@ -5,7 +5,10 @@
 // steps, so this is the active-set method of Stark & Parker (1995, BVLS; Lawson & Hanson's NNLS
 // with two bounds) over Eigen's Householder QR.
 
+#include <vector>
+
 #include <Eigen/Core>
+#include <Eigen/QR>
 
 namespace sinew {
 
@@ -23,5 +26,29 @@ Eigen::VectorXd bounded_linear_least_squares(const Eigen::MatrixXd& A, const Eig
                                              const Eigen::VectorXd& lower,
                                              const Eigen::VectorXd& upper,
                                              const Eigen::VectorXd& start);
+
+// The same, bit for bit, with its workspace kept from one solve to the next: once it has seen
+// a problem's sizes (each count of free variables the active set passes through), a solve of
+// that size allocates nothing. For a solve every frame (the static optimisation's).
+class BoundedLinearLeastSquares {
+ public:
+  // x: the start (#A.cols()) in, the minimum out.
+  void solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& lower,
+             const Eigen::VectorXd& upper, Eigen::VectorXd& x);
+
+ private:
+  // The least-squares point of A's free columns against rhs_, into y_ (what
+  // A_free.householderQr().solve(rhs_) gives, in kept storage).
+  void solve_free(const Eigen::MatrixXd& A);
+
+  std::vector<bool> held_;          // per variable: held at its bound
+  std::vector<Eigen::Index> free_;  // the others
+  Eigen::VectorXd target_, rhs_, y_, c_, residual_, gradient_;
+  struct FreeColumns {
+    Eigen::MatrixXd A_free;
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr;
+  };
+  std::vector<FreeColumns> by_count_;  // per count of free variables (index count − 1)
+};
 
 }  // namespace sinew

@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "lib/control/bounded_linear_least_squares.h"
 #include "lib/muscle/muscle_actuation.h"
 #include "lib/rig/rig.h"
 
@@ -70,6 +71,16 @@ class StaticOptimization {
   PhysicsWorld* world_ = nullptr;
   const MuscleDrive* drive_ = nullptr;
   Eigen::VectorXd previous_;  // the last frame's activations (none at a replay's start)
+  // The workspace of solve(), kept from frame to frame so that a frame allocates nothing once
+  // the first frames have sized it (a training solves it every frame of every replay).
+  struct Workspace {
+    Eigen::VectorXd held_qacc, held, ones, full, passive, needed, miss, b, reach_low, reach_high,
+        lower, upper, x;
+    std::vector<Eigen::Index> held_rows;  // the coordinates held, in order
+    std::vector<bool> pulling;
+    Eigen::MatrixXd G, A;
+    BoundedLinearLeastSquares solver;
+  } work_;
 };
 
 }  // namespace sinew

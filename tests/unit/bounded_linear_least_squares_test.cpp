@@ -47,9 +47,10 @@ TEST_CASE("bounded linear least squares: the minimum held by the bounds it press
   const Eigen::VectorXd unbounded =
       bounded_linear_least_squares(A, Eigen::Vector3d(1, 2, 4), Eigen::Vector2d(-inf, -inf),
                                    Eigen::Vector2d(inf, inf), Eigen::Vector2d::Zero());
-  const Eigen::VectorXd expected = A.householderQr().solve(Eigen::Vector3d(1, 2, 4));
-  CHECK(unbounded[0] == Approx(expected[0]).margin(1e-14));
-  CHECK(unbounded[1] == Approx(expected[1]).margin(1e-14));
+  // Its QR solve is Eigen's HouseholderQR::solve, bit for bit (in storage it keeps).
+  const Eigen::VectorXd expected =
+      Eigen::MatrixXd(A).householderQr().solve(Eigen::VectorXd(Eigen::Vector3d(1, 2, 4)));
+  CHECK(unbounded == expected);
 }
 
 TEST_CASE(
@@ -58,6 +59,7 @@ TEST_CASE(
     "[bounded_linear_least_squares]") {
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> uniform(-1, 1);
+  BoundedLinearLeastSquares kept;  // one workspace for every problem, of every size
   for (int problem = 0; problem < 200; ++problem) {
     // [I; w·G] a = [0; w·τ] over activations in [0, 1] and slacks bounded on one side, as the
     // tracker builds it (w as its default's square root, 1e4).
@@ -93,7 +95,10 @@ TEST_CASE(
     const Eigen::VectorXd lm =
         bounded_least_squares(residual, Eigen::VectorXd::Zero(muscles + slacks), lower, upper);
     CHECK((A * x - b).squaredNorm() <= (A * lm - b).squaredNorm() * (1 + 1e-9) + 1e-12);
-    // The same inputs, the same bits.
+    // The same inputs, the same bits, and with a workspace kept from problems of other sizes.
     CHECK(bounded_linear_least_squares(A, b, lower, upper, zero) == x);
+    Eigen::VectorXd kept_x = zero;
+    kept.solve(A, b, lower, upper, kept_x);
+    CHECK(kept_x == x);
   }
 }
