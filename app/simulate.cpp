@@ -123,6 +123,12 @@ std::unique_ptr<ActivationSource> activation_source(
     }
     return tracker;
   }
+  if (request.hold_capture) {
+    if (motion.frames.size() < 2)
+      throw Error({"--hold-capture", 0}, "the held capture is a motion's: give --motion CLIP.vec");
+    return std::make_unique<ConstantActivations>(
+        Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rig.muscles.size())));
+  }
   if (!request.networks.empty()) {
     if (motion.frames.empty())
       throw Error({"--network", 0},
@@ -203,6 +209,19 @@ SimulateSettings replay_settings(const SimulateRequest& request, const Rig& rig,
                       " frames, fewer than the " + std::to_string(settings.frames) + " asked for");
     }
     settings.base_poses.resize(settings.frames);
+  }
+  if (request.hold_capture) {
+    const double frame_time = frame_time_or_default(motion.frame_time);
+    settings.held_joints =
+        [curves = captured_coordinate_curves(rig, fit, frame_time, request.tracker.cutoff_hz)](
+            double elapsed, Eigen::VectorXd& q, Eigen::VectorXd& v) {
+          q.resize(static_cast<Eigen::Index>(curves.size()));
+          v.resize(q.size());
+          for (std::size_t i = 0; i < curves.size(); ++i) {
+            q[static_cast<Eigen::Index>(i)] = curves[i].value(elapsed);
+            v[static_cast<Eigen::Index>(i)] = curves[i].rate(elapsed);
+          }
+        };
   }
   if (starts_from_fit(request) && !fit.empty()) {
     settings.start_positions = fitted_coordinates(rig, fit.front());
@@ -347,10 +366,11 @@ SimulateResult simulate_rig(const SimulateRequest& request) {
   // follows it (through the rig's own chains) and the report measures what the replay can
   // reach (through the chains it compares).
   std::vector<IkFrame> fit;
-  if (motion.frames.size() >= 2 && (request.track || !request.report.empty() ||
+  const bool follows_fit = request.track || request.hold_capture;
+  if (motion.frames.size() >= 2 && (follows_fit || !request.report.empty() ||
                                     !request.tracking_plot.empty() || starts_from_fit(request))) {
     const std::vector<std::vector<std::string>> fit_chains =
-        request.track ? end_effector_chains(rig) : chains;
+        follows_fit ? end_effector_chains(rig) : chains;
     fit = with_source(request.motion, [&] {
       return fit_rig_to_capture(rig, motion, fit_chains, request.motion, root_poses);
     });

@@ -30,6 +30,9 @@ struct SimulateRequest {
   // Or computed muscle control (the tracker) following `motion`, fitted onto the rig.
   bool track = false;
   TrackerSettings tracker;
+  // Or no muscles: the joints held to `motion` (fitted onto the rig, smoothed as the tracker's
+  // target) at every physics step, the object free (a grasp's captured pose held rigidly).
+  bool hold_capture = false;
   std::string
       motion;  // .vec: its frames, frame time and base; the networks' input, the tracker's target
   std::optional<double> duration;  // s (default: the motion's, else the table's, else 1)

@@ -64,6 +64,7 @@ class MujocoWorld final : public PhysicsWorld {
   Eigen::VectorXd joint_velocities() const override;
   double mechanical_energy() const override;
   void set_joint_positions(const Eigen::VectorXd& q) override;
+  void set_joint_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) override;
   void set_base_pose(const Eigen::Isometry3d& X_WB, BaseMove move) override;
   void apply_force(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& p_W) override;
   void apply_forces(const std::vector<PointForce>& forces) override;
@@ -259,6 +260,19 @@ void MujocoWorld::set_joint_positions(const Eigen::VectorXd& q) {
   mju_zero(data_->qvel, model_->nv);
   mju_zero(data_->qacc_warmstart, model_->nv);
   mju_zero(data_->act, model_->na);  // at rest: the muscles too
+  forward_ = false;
+}
+
+void MujocoWorld::set_joint_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  const auto n = static_cast<Eigen::Index>(qpos_.size());
+  if (q.size() != n || v.size() != n) {
+    throw Error("the rig has " + std::to_string(n) + " joint coordinates, not " +
+                std::to_string(q.size()) + " positions and " + std::to_string(v.size()) + " rates");
+  }
+  for (std::size_t i = 0; i < qpos_.size(); ++i) {
+    data_->qpos[qpos_[i]] = q[static_cast<Eigen::Index>(i)];
+    data_->qvel[dof_[i]] = v[static_cast<Eigen::Index>(i)];
+  }
   forward_ = false;
 }
 

@@ -133,6 +133,10 @@ class PhysicsWorld {
   // Puts the joint coordinates (joint_positions() order) at `q`, every rate at 0: the world
   // at rest in that pose. A `q` of another size is an Error.
   virtual void set_joint_positions(const Eigen::VectorXd& q) = 0;
+  // Puts the joint coordinates at `q` and their rates at `v` (joint_positions() order), the
+  // rest of the state (the base, the object, the muscles' activations) as it is: a joint held
+  // to a prescribed motion. Sizes other than the coordinates' are an Error.
+  virtual void set_joint_state(const Eigen::VectorXd& q, const Eigen::VectorXd& v) = 0;
 
   // Moves the kinematic base: the root body, when kinematic, to X_WB (the bodies welded to
   // it follow), at once: body_pose() sees it, and so does the next step. A root that is not

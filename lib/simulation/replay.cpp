@@ -118,6 +118,7 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
   }
   source.start(world, drive);
 
+  Eigen::VectorXd held_q, held_v;
   const double start = world.time();
   for (int frame = 0; frame < options.frames; ++frame) {
     const double t = start + frame / out.frame_rate;  // exact, not the sum of the steps
@@ -158,7 +159,11 @@ Replay replay(PhysicsWorld& world, ActivationSource& source, MuscleDrive& drive,
             interpolate_pose(options.base_poses[frame], options.base_poses[frame + 1], s),
             PhysicsWorld::BaseMove::Drive);
       }
-      if (step > 0 || base_moves) world.body_poses(X_WB);
+      if (options.held_joints) {
+        options.held_joints(t - start + step * dt, held_q, held_v);
+        world.set_joint_state(held_q, held_v);
+      }
+      if (step > 0 || base_moves || options.held_joints) world.body_poses(X_WB);
       if (scales_vary) drive.tensions(a, t + step * dt, tension);
       muscles->actuate(world, X_WB, a, tension);
       apply_pushes(world, options.pushes, t - start + step * dt, X_WB);

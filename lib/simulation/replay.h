@@ -44,6 +44,12 @@ struct ReplayOptions {
   // The object of a world that has one: where it starts, at rest (nullopt: where it is).
   std::optional<Eigen::Isometry3d> object_start;
   std::vector<Push> pushes;
+  // Joints held to a prescribed motion (simulate --hold-capture: a grasp's captured pose held
+  // rigidly): before every step, held_joints(elapsed, q, v) gives the joint coordinates and
+  // rates (joint_positions() order) at the step's start, `elapsed` s after the replay's, which
+  // the world is put at (PhysicsWorld::set_joint_state); the muscles still pull and the object
+  // moves as ever. Empty: the joints move by the physics alone.
+  std::function<void(double elapsed, Eigen::VectorXd& q, Eigen::VectorXd& v)> held_joints;
   // Called after each frame is recorded with its index and the frame count (a tool's progress
   // line); empty: nothing.
   std::function<void(int frame, int frames)> on_frame;

@@ -73,6 +73,7 @@ Replay simulate(const Rig& given, ActivationSource& source, const SimulateSettin
   options.limits = settings.limits;
   options.object_start = settings.object_start;
   options.pushes = settings.pushes;
+  options.held_joints = settings.held_joints;
   options.on_frame = settings.on_frame;
   return replay(*world, source, drive, options);
 }

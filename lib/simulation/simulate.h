@@ -26,6 +26,8 @@ struct SimulateSettings {
   std::optional<Eigen::Isometry3d> object_start;
   std::vector<Push> pushes;
   double object_mass_scale = 1;
+  // ReplayOptions::held_joints (simulate --hold-capture); empty: none.
+  std::function<void(double elapsed, Eigen::VectorXd& q, Eigen::VectorXd& v)> held_joints;
   std::function<void(int frame, int frames)> on_frame;  // ReplayOptions::on_frame
 };
 

@@ -175,13 +175,15 @@ $(OUT)/%.track.report: $(OUT)/%.vec $(BIN)/simulate
 # as the scene has them), its base carried by the clip's arm coordinates (grasp/CLIP.mot: the
 # hand's joints and ARTx..ARRz, which the rig's base joints read); the object free from its
 # captured first pose, measured against object/CLIP.sto. Per clip the tracker (GRASP_OPTIONS: its
-# contact term) and, beside it, zero activations (the hand limp, the base still carried).
+# contact term) and, beside it, zero activations (the hand limp, the base still carried) and the
+# captured pose held rigidly (--hold-capture: every joint put at the tracker's target each step).
 SCENES := $(DATA)/myosuite/envs/myo/assets/hand
 GRASP_OPTIONS ?= --contact-term none
 # (No dollar sign in it: it is expanded a second time in prerequisites.)
 grasp_object = $(shell grep -m1 '^$(1)[[:space:]]' $(DATA)/objects.tsv | cut -f2)
 grasp_chains = $(foreach f,$(FINGERS),--chain $(chain_$(f)))
-grasp: $(foreach c,$(CLIPS),$(OUT)/grasp/$(c).report $(OUT)/grasp/$(c).zero.report)
+grasp: $(foreach c,$(CLIPS),$(OUT)/grasp/$(c).report $(OUT)/grasp/$(c).zero.report \
+  $(OUT)/grasp/$(c).rigid.report)
 $(OUT)/grasp/rigs/%.rig: $(BIN)/rig-import
 	@mkdir -p $(@D)
 	$(BIN)/rig-import mjcf $(SCENES)/scene_$*.xml -o $@ --root lunate --object $* \
@@ -198,6 +200,10 @@ $(foreach c,$(CLIPS),$(OUT)/grasp/$(c).zero.report): $(OUT)/grasp/%.zero.report:
   $(BIN)/simulate
 	$(BIN)/simulate $(OUT)/grasp/rigs/$(call grasp_object,$*).rig --activate FDS2=0 --motion $< $(BASE) \
 	  --object-motion $(DATA)/object/$*.sto -o $(OUT)/grasp/$*.zero.vec --report $@
+$(foreach c,$(CLIPS),$(OUT)/grasp/$(c).rigid.report): $(OUT)/grasp/%.rigid.report: $(OUT)/grasp/%.vec \
+  $(BIN)/simulate
+	$(BIN)/simulate $(OUT)/grasp/rigs/$(call grasp_object,$*).rig --hold-capture --motion $< $(BASE) \
+	  --object-motion $(DATA)/object/$*.sto -o $(OUT)/grasp/$*.rigid.vec --report $@
 
 # awk's median of a list of numbers (a string, each number after a space).
 awk_median = function median(list,  a, m, i, j, x) { m = split(list, a, " "); for (i = 2; i <= m; i++) { x = a[i]; \
@@ -209,9 +215,9 @@ awk_median = function median(list,  a, m, i, j, x) { m = split(list, a, " "); fo
 # those never dropped, and the medians.
 grasp-summary: grasp
 	@printf 'clip\treplay\tobject_mm\twithin_2cm\tdropped\theld\tfingertip_mm\tmean_activation\tlifted\n'
-	@for c in $(CLIPS); do for kind in report zero.report; do \
+	@for c in $(CLIPS); do for kind in report zero.report rigid.report; do \
 	  awk -F'\t' -v clip=$$c -v kind=$$kind '{ v[$$1] = $$2 } END { printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", clip, \
-	    kind == "report" ? "tracker" : "zero", v["object_position"], v["object_within_2cm"], v["object_dropped"], \
+	    kind == "report" ? "tracker" : kind == "zero.report" ? "zero" : "rigid", v["object_position"], v["object_within_2cm"], v["object_dropped"], \
 	    v["object_held"], v["fingertip"], v["mean_activation"], ("object_lifted" in v) ? v["object_lifted"] : "-" }' \
 	    $(OUT)/grasp/$$c.$$kind; done; done > $(OUT)/grasp/summary.tsv
 	@cat $(OUT)/grasp/summary.tsv

@@ -7,6 +7,9 @@
 # contacts; the object starts exactly at its captured pose and rests there on the table until the
 # hand reaches it (within 1 mm over the first 9 frames); the report carries the object's error,
 # and the GLB the object and its ghost (tinygltf reads it back in the unit tests; here its bytes).
+# Then the captured pose held rigidly (--hold-capture): no effort, the fingers on the tracker's
+# target (within the 8 Hz smoothing and what the object's contacts push in a step: 6 mm, where the
+# limp hand's are some 60 mm off), the object's error reported.
 #   tests/integration/grasp_replay.sh BIN ROOT
 set -eu
 bin=$1
@@ -48,5 +51,16 @@ worst=${start#* }
 awk -v f="$first" -v w="$worst" 'BEGIN { exit !(f < 1e-6 && w < 1) }' ||
     fail "the object starts $first mm from its captured pose and moves $worst mm before the hand comes"
 grep -q "capture\.$object" "$work/replay.glb" || fail "the GLB has no ghost of the object"
+"$bin/simulate" "$work/grasp.rig" --hold-capture --motion "$work/clip.vec" --base rig-rest \
+    --object-motion "$data/object/$clip.sto" --report "$work/held.report" -o "$work/held.vec" -q \
+    2> "$work/warnings"
+value() { awk -F'\t' -v name="$1" '$1 == name { print $2 }' "$2"; }
+awk -v a="$(value mean_activation "$work/held.report")" \
+    -v d="$(value fingertip_to_reachable "$work/held.report")" -v o="$(value object_position "$work/held.report")" \
+    'BEGIN { exit !(a == 0 && d != "" && d < 6 && o != "") }' ||
+    fail "the held capture: effort $(value mean_activation "$work/held.report"), fingertips" \
+        "$(value fingertip_to_reachable "$work/held.report") mm from the target (< 6 wanted)"
 echo "grasp-replay: $clip with its $object: starts at its capture, rests on the table ($worst mm" \
-    "over 9 frames), $(awk -F'\t' '$1 == "object_position" || $1 == "object_held" { printf "%s %s ", $1, $2 }' "$work/report")"
+    "over 9 frames), $(awk -F'\t' '$1 == "object_position" || $1 == "object_held" { printf "%s %s ", $1, $2 }' "$work/report");" \
+    "held rigidly: fingertips $(value fingertip_to_reachable "$work/held.report") mm from the target," \
+    "object $(value object_position "$work/held.report") mm"

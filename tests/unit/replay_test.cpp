@@ -92,6 +92,30 @@ TEST_CASE("a moving base carries the finger") {
   CHECK_THROWS_WITH(run(rig, {}, 10, {}, physics, options), Catch::Contains("9 frames"));
 }
 
+TEST_CASE("held joints follow their prescribed motion, whatever the muscles and gravity") {
+  const Rig rig = test::box_finger();
+  const auto coordinates = static_cast<Eigen::Index>(joint_coordinates(rig).size());
+  ReplayOptions options;
+  // Every coordinate bending at 2 rad/s from rest.
+  options.held_joints = [coordinates](double elapsed, Eigen::VectorXd& q, Eigen::VectorXd& v) {
+    q = Eigen::VectorXd::Constant(coordinates, 2 * elapsed);
+    v = Eigen::VectorXd::Constant(coordinates, 2);
+  };
+  const Replay held = run(rig, {}, 10, {}, {}, options);
+  const Replay free = run(rig, {}, 10);
+  for (int f = 1; f < 10; ++f) {
+    // Recorded after the frame's last step, which starts at the prescribed state and carries
+    // it on at its rate: within what gravity adds over that one step of the prescribed angle.
+    const double expected = 2 * f / held.frame_rate;
+    for (Eigen::Index i = 0; i < coordinates; ++i) {
+      INFO("frame " << f << ", coordinate " << i);
+      CHECK(held.joint_positions[f][i] == Approx(expected).margin(1e-3));
+    }
+  }
+  // Without them the same finger hangs under gravity instead.
+  CHECK(std::abs(free.joint_positions[9][0] - held.joint_positions[9][0]) > 0.2);
+}
+
 TEST_CASE("a blow-up is an Error naming the frame") {
   const Rig rig = test::box_finger();
   MuscleDriveSettings settings;

@@ -26,6 +26,11 @@ void Configure(CLI::App& app, Args& args) {
                   "computed muscle control (needs --motion): each frame, the activations of least "
                   "effort whose tendons give the joint torques (inverse dynamics) that take the "
                   "rig towards the motion's joint angles (fitted onto the rig)");
+  drive->add_flag("--hold-capture", r.hold_capture,
+                  "no muscles: every joint held to the motion (needs --motion; fitted onto the "
+                  "rig and smoothed as --track's target) at every physics step, its coordinates "
+                  "and rates put in place; with --object-motion the object moves by gravity and "
+                  "the held hand's contacts alone (a grasp's captured pose held rigidly)");
   drive->require_option(1);
   add_tracker_options(app, r.tracker);
   add_grip_options(app, r.tracker);
