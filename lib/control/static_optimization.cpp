@@ -107,7 +107,6 @@ TrackedFrame StaticOptimization::solve(const Eigen::VectorXd& qacc, double time,
   Eigen::VectorXd& x = work_.x;
   x.setZero(muscles + slacks);
   if (previous_.size() == muscles) x.head(muscles) = previous_;
-  x = x.cwiseMax(lower).cwiseMin(upper);
   work_.solver.solve(A, b, lower, upper, x);
   a = x.head(muscles);
   // A state gone to NaN (a replay that blew up, which the training counts as failed) asks for
