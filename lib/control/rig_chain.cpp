@@ -36,15 +36,25 @@ std::vector<RigChain> rig_chains(const Rig& rig) {
   return chains;
 }
 
+void rig_chain_points(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB,
+                      std::vector<Eigen::Vector3d>& points_W) {
+  points_W.clear();
+  for (const RigChainPoint& point : chain.points)
+    points_W.push_back(X_WB[point.body] * point.p_BP_B);
+  for (std::size_t k = 0; k + 1 < points_W.size(); ++k) {
+    if ((points_W[k + 1] - points_W[k]).squaredNorm() == 0) {
+      throw Error("the rig's chain: vector " + std::to_string(k) + " (" + chain.points[k].name +
+                  " to " + chain.points[k + 1].name + ") has zero length");
+    }
+  }
+}
+
 VectorChain rig_vector_chain(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB,
                              int id) {
   std::vector<Eigen::Vector3d> points_W;
+  rig_chain_points(chain, X_WB, points_W);
   std::vector<std::string> names;
-  points_W.reserve(chain.points.size());
-  for (const RigChainPoint& point : chain.points) {
-    points_W.push_back(X_WB[point.body] * point.p_BP_B);
-    names.push_back(point.name);
-  }
+  for (const RigChainPoint& point : chain.points) names.push_back(point.name);
   VectorChain vectors = make_vector_chain(id, points_W, names, "the rig's chain");
   vectors.R_WR = X_WB[chain.root_body].linear();
   return vectors;

@@ -37,6 +37,11 @@ RigChain rig_chain(const Rig& rig, const std::vector<std::string>& joints);
 // a finger each).
 std::vector<RigChain> rig_chains(const Rig& rig);
 
+// The points of `chain` (root first) with the bodies at X_WB (Rig::bodies order, m, in W), into
+// `points_W`; two in one place, a vector of zero length, are an Error naming them.
+void rig_chain_points(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB,
+                      std::vector<Eigen::Vector3d>& points_W);
+
 // The vector chain of `chain` with the bodies at X_WB (Rig::bodies order, m, in W); R_WR is
 // the root body's orientation.
 VectorChain rig_vector_chain(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB,

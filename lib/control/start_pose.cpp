@@ -69,16 +69,7 @@ struct ChainMatch {
     Eigen::VectorXd directions(target.size());
     Eigen::Index at = 0;
     for (std::size_t c = 0; c < chains.size(); ++c) {
-      points_W.clear();
-      for (const RigChainPoint& point : chains[c].points)
-        points_W.push_back(X_WB[point.body] * point.p_BP_B);
-      for (std::size_t k = 0; k + 1 < points_W.size(); ++k) {
-        if ((points_W[k + 1] - points_W[k]).squaredNorm() == 0) {
-          throw Error("the rig's chain: vector " + std::to_string(k) + " (" +
-                      chains[c].points[k].name + " to " + chains[c].points[k + 1].name +
-                      ") has zero length");
-        }
-      }
+      rig_chain_points(chains[c], X_WB, points_W);
       const Eigen::Matrix3d M_b = spaces[c] == PoseSpace::LocalRootFrame
                                       ? Eigen::Matrix3d(X_WB[chains[c].root_body].linear())
                                       : root_vector_basis(points_W[1] - points_W[0]);
