@@ -75,6 +75,7 @@ std::string format_tracking_report(const TrackingError& error,
     out += "object_dropped\t" + std::to_string(o.dropped_frame) + "\tframe\n";
     out += "object_held\t" + std::string(o.held ? "1" : "0") + "\t-\n";
     if (o.lifted) out += "object_lifted\t" + std::string(*o.lifted ? "1" : "0") + "\t-\n";
+    if (o.before_lift_mm) out += "object_before_lift\t" + fixed(*o.before_lift_mm) + "\tmm\n";
     if (o.position_rms_after_push_mm)
       out += "object_position_after_push\t" + fixed(*o.position_rms_after_push_mm) + "\tmm\n";
   }
@@ -102,7 +103,8 @@ std::string format_tracking_report(const TrackingError& error,
         "_max the worst), object_within_2cm the share of frames within 2 cm, object_dropped the "
         "first frame 25 cm away (MyoDM's end of an episode; 0: none), object_held 1 where it "
         "never dropped and stayed within 2 cm on 80% of the frames, object_lifted (where the "
-        "capture lifts the object 2 cm) 1 where the replay lifted it 2 cm too";
+        "capture lifts the object 2 cm) 1 where the replay lifted it 2 cm too, object_before_lift "
+        "its distance on the last frame before the capture raises it 5 mm (what the approach did)";
     if (error.object->position_rms_after_push_mm) out += ", _after_push from the push on";
   }
   out += "\n";

@@ -60,6 +60,13 @@ ObjectError object_error(const std::vector<Eigen::Isometry3d>& captured,
     error.lifted = error.lifted.value_or(false) ||
                    up.dot(replayed[f].translation()) - start_r >= kObjectLiftHeight;
   }
+  for (std::size_t f = 0; f < captured.size() && error.lifted.has_value(); ++f) {
+    if (up.dot(captured[f].translation()) - start_c < kObjectRiseHeight) continue;
+    const std::size_t before = f > 0 ? f - 1 : 0;
+    error.before_lift_mm =
+        (replayed[before].translation() - captured[before].translation()).norm() * 1e3;
+    break;
+  }
   const double n = static_cast<double>(captured.size());
   error.position_rms_mm = std::sqrt(position / n) * 1e3;
   error.orientation_rms_degrees = std::sqrt(orientation / n) * 180 / M_PI;

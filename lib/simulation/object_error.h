@@ -18,6 +18,7 @@ constexpr double kObjectDropDistance = 0.25;  // m: MyoDM's obj_fail_thresh
 constexpr double kObjectHeldDistance = 0.02;  // m
 constexpr double kObjectHeldFraction = 0.8;   // of the frames
 constexpr double kObjectLiftHeight = 0.02;    // m: MyoDM's lift_bonus_thresh
+constexpr double kObjectRiseHeight = 0.005;   // m: where a captured lift starts
 
 struct ObjectError {
   int frames = 0;
@@ -32,6 +33,10 @@ struct ObjectError {
   // whether the replayed one did too, on a frame the captured one was up; nullopt where the
   // capture lifts nothing (an object held by lying still is held, and lifted nowhere).
   std::optional<bool> lifted;
+  // Where the capture lifts it: the object's distance from its captured pose on the last frame
+  // before the capture raises it kObjectRiseHeight (mm), what the hand's approach did to it
+  // before any lift (issue 27: MyoDM's deep captured fingers push most objects 1-2 cm away).
+  std::optional<double> before_lift_mm;
 };
 
 // The object's captured poses: per row of (x, y, z, qw, qx, qy, qz), O's pose relative to where

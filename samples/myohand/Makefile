@@ -211,20 +211,22 @@ awk_median = function median(list,  a, m, i, j, x) { m = split(list, a, " "); fo
   return m % 2 ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2 }
 
 # One line per clip and replay: the object's error (RMS mm, share of frames within 2 cm, first
-# frame 25 cm off, held), the fingertips' (mm) and the effort; then per replay the clips held,
+# frame 25 cm off, held, lifted, mm off just before the capture lifts it), the fingertips' (mm)
+# and the effort; then per replay the clips held,
 # those never dropped, and the medians.
 grasp-summary: grasp
-	@printf 'clip\treplay\tobject_mm\twithin_2cm\tdropped\theld\tfingertip_mm\tmean_activation\tlifted\n'
+	@printf 'clip\treplay\tobject_mm\twithin_2cm\tdropped\theld\tfingertip_mm\tmean_activation\tlifted\tbefore_lift_mm\n'
 	@for c in $(CLIPS); do for kind in report zero.report rigid.report; do \
-	  awk -F'\t' -v clip=$$c -v kind=$$kind '{ v[$$1] = $$2 } END { printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", clip, \
+	  awk -F'\t' -v clip=$$c -v kind=$$kind '{ v[$$1] = $$2 } END { printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", clip, \
 	    kind == "report" ? "tracker" : kind == "zero.report" ? "zero" : "rigid", v["object_position"], v["object_within_2cm"], v["object_dropped"], \
-	    v["object_held"], v["fingertip"], v["mean_activation"], ("object_lifted" in v) ? v["object_lifted"] : "-" }' \
+	    v["object_held"], v["fingertip"], v["mean_activation"], ("object_lifted" in v) ? v["object_lifted"] : "-", \
+	    ("object_before_lift" in v) ? v["object_before_lift"] : "-" }' \
 	    $(OUT)/grasp/$$c.$$kind; done; done > $(OUT)/grasp/summary.tsv
 	@cat $(OUT)/grasp/summary.tsv
 	@awk -F'\t' '{ n[$$2]++; held[$$2] += $$6; kept[$$2] += ($$5 == 0); lifts[$$2] += ($$9 != "-"); lifted[$$2] += ($$9 == 1); \
-	    o[$$2] = o[$$2] " " $$3; t[$$2] = t[$$2] " " $$7 } \
-	    END { for (k in n) printf "%s: held %d of %d, never dropped %d, lifted %d of the %d the capture lifts, median object %s mm, median fingertip %s mm\n", \
-	      k, held[k], n[k], kept[k], lifted[k], lifts[k], median(o[k]), median(t[k]) } \
+	    o[$$2] = o[$$2] " " $$3; t[$$2] = t[$$2] " " $$7; if ($$10 != "-") b[$$2] = b[$$2] " " $$10 } \
+	    END { for (k in n) printf "%s: held %d of %d, never dropped %d, lifted %d of the %d the capture lifts, median object %s mm, median fingertip %s mm, median before the lift %s mm\n", \
+	      k, held[k], n[k], kept[k], lifted[k], lifts[k], median(o[k]), median(t[k]), median(b[k]) } \
 	    $(awk_median)' $(OUT)/grasp/summary.tsv
 
 # The cross-check in MyoSuite's own MyoDM environment (tests/integration/grasp_in_myosuite.py),

@@ -218,6 +218,13 @@ TEST_CASE("the object's error: RMS and worst distance, the share within 2 cm, he
   lift[9].translation() = Eigen::Vector3d(0, 0, 0.05);
   CHECK(object_error(lift, captured).lifted == false);  // left lying while the capture lifts
   CHECK(object_error(lift, lift).lifted == true);
+  CHECK(!same.before_lift_mm);
+  // Pushed 15 mm aside on the approach, the frame before the capture raises it.
+  std::vector<Eigen::Isometry3d> pushed = captured;
+  pushed[8].translation() = Eigen::Vector3d(0.015, 0, 0);
+  pushed[9].translation() = Eigen::Vector3d(0.03, 0, 0);
+  REQUIRE(object_error(lift, pushed).before_lift_mm);
+  CHECK(*object_error(lift, pushed).before_lift_mm == Approx(15));
 }
 
 TEST_CASE("a captured object pose is relative to where the model places the object") {
