@@ -176,20 +176,25 @@ $(OUT)/%.track.report: $(OUT)/%.vec $(BIN)/simulate
 # hand's joints and ARTx..ARRz, which the rig's base joints read); the object free from its
 # captured first pose, measured against object/CLIP.sto. Per clip the tracker (GRASP_OPTIONS: its
 # contact term) and, beside it, zero activations (the hand limp, the base still carried) and the
-# captured pose held rigidly (--hold-capture: every joint put at the tracker's target each step).
+# captured pose held rigidly (--hold-capture: every joint put at the tracker's target each step),
+# and the grasp network: the whole hand's, taught by the tracker on the GRASP_TRAIN clips
+# (TRAIN_OPTIONS, the taught network alone; train-controller replays them without their objects),
+# replayed on every clip with its object (network.report; trained.report on its own clips).
 SCENES := $(DATA)/myosuite/envs/myo/assets/hand
 GRASP_OPTIONS ?= --contact-term none
+GRASP_TRAIN ?= airplane_lift apple_lift cubesmall_lift cylindermedium_lift duck_lift mug_lift \
+  phone_lift spheremedium_lift waterbottle_lift wineglass_lift
 # (No dollar sign in it: it is expanded a second time in prerequisites.)
 grasp_object = $(shell grep -m1 '^$(1)[[:space:]]' $(DATA)/objects.tsv | cut -f2)
 grasp_chains = $(foreach f,$(FINGERS),--chain $(chain_$(f)))
 grasp: $(foreach c,$(CLIPS),$(OUT)/grasp/$(c).report $(OUT)/grasp/$(c).zero.report \
-  $(OUT)/grasp/$(c).rigid.report)
+  $(OUT)/grasp/$(c).rigid.report $(OUT)/grasp/$(c).network.report)
 $(OUT)/grasp/rigs/%.rig: $(BIN)/rig-import
 	@mkdir -p $(@D)
 	$(BIN)/rig-import mjcf $(SCENES)/scene_$*.xml -o $@ --root lunate --object $* \
 	  $(foreach f,$(FINGERS),--fingers $(tip_$(f)) --end-effector $(tip_$(f))) $(RIG_OPTIONS) --report $(OUT)/grasp/rigs/$*.report
 # Static pattern rules: they take precedence over the fingers' $(OUT)/%.vec and %.report.
-$(foreach c,$(CLIPS),$(OUT)/grasp/$(c).vec): $(OUT)/grasp/%.vec: $(DATA)/grasp/%.mot \
+$(foreach c,$(sort $(CLIPS) $(GRASP_TRAIN)),$(OUT)/grasp/$(c).vec): $(OUT)/grasp/%.vec: $(DATA)/grasp/%.mot \
   $$(OUT)/grasp/rigs/$$(call grasp_object,$$*).rig $(BIN)/mocap-to-vectors
 	$(BIN)/mocap-to-vectors $< --rig $(OUT)/grasp/rigs/$(call grasp_object,$*).rig $(grasp_chains) -o $@ 2> $@.warnings
 $(foreach c,$(CLIPS),$(OUT)/grasp/$(c).report): $(OUT)/grasp/%.report: $(OUT)/grasp/%.vec $(BIN)/simulate
@@ -205,6 +210,15 @@ $(foreach c,$(CLIPS),$(OUT)/grasp/$(c).rigid.report): $(OUT)/grasp/%.rigid.repor
 	$(BIN)/simulate $(OUT)/grasp/rigs/$(call grasp_object,$*).rig --hold-capture --motion $< $(BASE) \
 	  --object-motion $(DATA)/object/$*.sto -o $(OUT)/grasp/$*.rigid.vec --report $@
 
+$(OUT)/grasp/network.net: $(OUT)/grasp/rigs/$(call grasp_object,$(firstword $(GRASP_TRAIN))).rig \
+  $(foreach c,$(GRASP_TRAIN),$(OUT)/grasp/$(c).vec) $(BIN)/train-controller
+	$(BIN)/train-controller $< $(foreach c,$(GRASP_TRAIN),$(OUT)/grasp/$(c).vec) $(BASE) $(TRAIN_OPTIONS) \
+	  --threads $(THREADS) --generations 1 -q -o $@.part 2> $@.warnings && mv $@.part $@
+$(foreach c,$(CLIPS),$(OUT)/grasp/$(c).network.report): $(OUT)/grasp/%.network.report: $(OUT)/grasp/%.vec \
+  $(OUT)/grasp/network.net $(BIN)/simulate
+	$(BIN)/simulate $(OUT)/grasp/rigs/$(call grasp_object,$*).rig --network $(OUT)/grasp/network.net --motion $< $(BASE) \
+	  --object-motion $(DATA)/object/$*.sto -o $(OUT)/grasp/$*.network.vec --report $@
+
 # awk's median of a list of numbers (a string, each number after a space).
 awk_median = function median(list,  a, m, i, j, x) { m = split(list, a, " "); for (i = 2; i <= m; i++) { x = a[i]; \
   for (j = i - 1; j >= 1 && a[j] + 0 > x + 0; j--) a[j + 1] = a[j]; a[j + 1] = x }; \
@@ -212,13 +226,15 @@ awk_median = function median(list,  a, m, i, j, x) { m = split(list, a, " "); fo
 
 # One line per clip and replay: the object's error (RMS mm, share of frames within 2 cm, first
 # frame 25 cm off, held, lifted, mm off just before the capture lifts it), the fingertips' (mm)
-# and the effort; then per replay the clips held,
-# those never dropped, and the medians.
+# and the effort; then per replay (the network's on its GRASP_TRAIN clips and on the others
+# apart) the clips held, those never dropped, and the medians.
 grasp-summary: grasp
 	@printf 'clip\treplay\tobject_mm\twithin_2cm\tdropped\theld\tfingertip_mm\tmean_activation\tlifted\tbefore_lift_mm\n'
-	@for c in $(CLIPS); do for kind in report zero.report rigid.report; do \
-	  awk -F'\t' -v clip=$$c -v kind=$$kind '{ v[$$1] = $$2 } END { printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", clip, \
-	    kind == "report" ? "tracker" : kind == "zero.report" ? "zero" : "rigid", v["object_position"], v["object_within_2cm"], v["object_dropped"], \
+	@for c in $(CLIPS); do for kind in report zero.report rigid.report network.report; do \
+	  trained=$$(case " $(GRASP_TRAIN) " in *" $$c "*) echo 1;; *) echo 0;; esac); \
+	  awk -F'\t' -v clip=$$c -v kind=$$kind -v trained=$$trained '{ v[$$1] = $$2 } END { printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", clip, \
+	    kind == "report" ? "tracker" : kind == "zero.report" ? "zero" : kind == "rigid.report" ? "rigid" : \
+	    trained ? "network_trained" : "network_unseen", v["object_position"], v["object_within_2cm"], v["object_dropped"], \
 	    v["object_held"], v["fingertip"], v["mean_activation"], ("object_lifted" in v) ? v["object_lifted"] : "-", \
 	    ("object_before_lift" in v) ? v["object_before_lift"] : "-" }' \
 	    $(OUT)/grasp/$$c.$$kind; done; done > $(OUT)/grasp/summary.tsv
