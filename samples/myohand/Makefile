@@ -179,7 +179,8 @@ $(OUT)/%.track.report: $(OUT)/%.vec $(BIN)/simulate
 # captured pose held rigidly (--hold-capture: every joint put at the tracker's target each step),
 # and the grasp network: the whole hand's, taught by the tracker on the GRASP_TRAIN clips
 # (TRAIN_OPTIONS, the taught network alone; train-controller replays them without their objects),
-# replayed on every clip with its object (network.report; trained.report on its own clips).
+# replayed on every clip with its object (CLIP.network.report; grasp-summary counts its own clips
+# apart).
 SCENES := $(DATA)/myosuite/envs/myo/assets/hand
 GRASP_OPTIONS ?= --contact-term none
 GRASP_TRAIN ?= airplane_lift apple_lift cubesmall_lift cylindermedium_lift duck_lift mug_lift \
