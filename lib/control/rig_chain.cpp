@@ -39,6 +39,7 @@ std::vector<RigChain> rig_chains(const Rig& rig) {
 void rig_chain_points(const RigChain& chain, const std::vector<Eigen::Isometry3d>& X_WB,
                       std::vector<Eigen::Vector3d>& points_W) {
   points_W.clear();
+  points_W.reserve(chain.points.size());
   for (const RigChainPoint& point : chain.points)
     points_W.push_back(X_WB[point.body] * point.p_BP_B);
   for (std::size_t k = 0; k + 1 < points_W.size(); ++k) {
